@@ -1,0 +1,26 @@
+# The README's two commands. Each installs what is missing, builds, then runs.
+#   make report   render the canonical suite, compare with references, write the report
+#   make test     run every test with ctest
+JOBS ?= $(shell nproc)
+BUILD := build
+
+.PHONY: deps build report test clean format
+
+deps:
+	@bash tools/install-deps.sh
+
+build: deps
+	@cmake --preset default >/dev/null
+	@cmake --build --preset default -j $(JOBS)
+
+report: build
+	$(BUILD)/bin/crosscheck report --out out/report
+
+test: build
+	ctest --preset default -j $(JOBS)
+
+format:
+	@git ls-files '*.cpp' '*.h' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD) out

@@ -1,0 +1,41 @@
+// crosscheck: render scenes with the engine, export them to reference renderers, compare.
+// Exit codes: 0 success; 2 bad input (scene, arguments, images), with a message on stderr;
+// 1 any other failure. `compare` has idiff's codes (see compare_command.h).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "app/exit_codes.h"
+#include "app/render_command.h"
+#include "engine/scene_loader.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"crosscheck: cross-validation of local-illumination rendering", "crosscheck"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", CROSSCHECK_VERSION);
+    cc::app::add_render_command(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return cc::app::kExitBadInput;
+    } catch (const cc::app::ExitWith& e) {
+        return e.code;
+    } catch (const cc::SceneError& e) {
+        std::fprintf(stderr, "crosscheck: error: %s\n", e.what());
+        return cc::app::kExitBadInput;
+    } catch (const cc::app::BadInput& e) {
+        std::fprintf(stderr, "crosscheck: error: %s\n", e.what());
+        return cc::app::kExitBadInput;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "crosscheck: error: %s\n", e.what());
+        return cc::app::kExitFailure;
+    }
+    return 0;
+}

@@ -1,0 +1,71 @@
+#include "app/render_command.h"
+
+#include <cstdio>
+#include <memory>
+
+#include "engine/image_io.h"
+#include "engine/integrator.h"
+#include "engine/scene_loader.h"
+
+namespace cc::app {
+namespace {
+
+struct RenderArgs {
+    std::string scene;
+    std::string output;
+    int spp = 0;
+    int threads = 0;
+    bool no_robust = false;
+    bool allow_outside = false;
+};
+
+void run_render(const RenderArgs& args) {
+    LoadOptions load;
+    load.allow_paths_outside_scene_dir = args.allow_outside;
+    const Scene scene = load_scene(args.scene, load);
+    RenderOptions options;
+    options.supersampling = args.spp;
+    options.threads = args.threads;
+    options.embree.robust = !args.no_robust;
+    RenderStats stats;
+    const Image image = render(scene, options, &stats);
+    const int n = args.spp > 0 ? args.spp : scene.image.supersampling;
+    write_image(image, args.output,
+                {{"crosscheck:version", CROSSCHECK_VERSION},
+                 {"crosscheck:scene", scene.source.filename().string()},
+                 {"crosscheck:scene_sha256", scene.source_sha256},
+                 {"crosscheck:settings", "supersampling=" + std::to_string(n) +
+                                             " robust=" + (options.embree.robust ? "on" : "off")}});
+    const double mrays =
+        stats.seconds > 0 ? static_cast<double>(stats.total_rays()) / stats.seconds / 1e6 : 0;
+    std::printf(
+        "%s: %dx%d, %dx%d rays/pixel, build %.3f s, render %.3f s, %llu rays "
+        "(%llu primary, %llu shadow, %llu reflection), %.1f Mrays/s -> %s\n",
+        args.scene.c_str(), image.width, image.height, n, n, stats.build_seconds, stats.seconds,
+        static_cast<unsigned long long>(stats.total_rays()),
+        static_cast<unsigned long long>(stats.primary_rays),
+        static_cast<unsigned long long>(stats.shadow_rays),
+        static_cast<unsigned long long>(stats.reflection_rays), mrays, args.output.c_str());
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+    auto args = std::make_shared<RenderArgs>();
+    CLI::App* cmd = app.add_subcommand("render", "Render a scene file with the engine");
+    cmd->add_option("scene", args->scene, "Scene file (JSON, see docs/scene-format.md)")
+        ->required();
+    cmd->add_option("-o,--output", args->output,
+                    "Output image: .exr (linear float) or .png (sRGB 8-bit)")
+        ->required();
+    cmd->add_option("--spp", args->spp, "Override the scene's supersampling: N×N rays per pixel")
+        ->check(CLI::Range(1, 16));
+    cmd->add_option("--threads", args->threads, "Worker threads (default: every core)")
+        ->check(CLI::Range(1, 1024));
+    cmd->add_flag("--no-robust", args->no_robust, "Build the Embree scene without ROBUST");
+    cmd->add_flag("--allow-outside-paths", args->allow_outside,
+                  "Allow mesh files outside the scene's folder");
+    cmd->callback([args] { run_render(*args); });
+}
+
+}  // namespace cc::app

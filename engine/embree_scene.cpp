@@ -1,0 +1,267 @@
+#include "engine/embree_scene.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "engine/shapes.h"
+
+namespace cc {
+
+struct EmbreeScene::MeshData {
+    std::vector<Vec3> positions;  // float-rounded positions, in double
+};
+
+namespace {
+
+void report_error(void*, RTCError code, const char* message) {
+    throw std::runtime_error("Embree error " + std::to_string(static_cast<int>(code)) + ": " +
+                             (message ? message : ""));
+}
+
+// Analytic shapes as user geometry. The callbacks read the float ray Embree holds and solve in
+// double; EmbreeScene::intersect then re-solves with the double ray.
+template <typename Shape>
+struct UserShape {
+    static std::optional<double> hit(const Shape& s, const Vec3& o, const Vec3& d, double t0,
+                                     double t1) {
+        if constexpr (std::is_same_v<Shape, Sphere>) {
+            return intersect_sphere(s, o, d, t0, t1);
+        } else {
+            return intersect_plane(s, o, d, t0, t1);
+        }
+    }
+
+    static void bounds(const RTCBoundsFunctionArguments* args) {
+        const Shape& s = *static_cast<const Shape*>(args->geometryUserPtr);
+        RTCBounds* b = args->bounds_o;
+        if constexpr (std::is_same_v<Shape, Sphere>) {
+            const auto lo = [&](double c) {
+                return std::nextafter(static_cast<float>(c - s.radius), -INFINITY);
+            };
+            const auto hi = [&](double c) {
+                return std::nextafter(static_cast<float>(c + s.radius), INFINITY);
+            };
+            b->lower_x = lo(s.center.x);
+            b->lower_y = lo(s.center.y);
+            b->lower_z = lo(s.center.z);
+            b->upper_x = hi(s.center.x);
+            b->upper_y = hi(s.center.y);
+            b->upper_z = hi(s.center.z);
+        } else {
+            // An infinite plane, clipped to POV-Ray's maximum distance.
+            constexpr auto m = static_cast<float>(kMaxDistance);
+            b->lower_x = b->lower_y = b->lower_z = -m;
+            b->upper_x = b->upper_y = b->upper_z = m;
+        }
+    }
+
+    static Vec3 origin(RTCRayN* r, unsigned N, unsigned i) {
+        return {RTCRayN_org_x(r, N, i), RTCRayN_org_y(r, N, i), RTCRayN_org_z(r, N, i)};
+    }
+    static Vec3 direction(RTCRayN* r, unsigned N, unsigned i) {
+        return normalize(
+            Vec3{RTCRayN_dir_x(r, N, i), RTCRayN_dir_y(r, N, i), RTCRayN_dir_z(r, N, i)});
+    }
+
+    static void intersect(const RTCIntersectFunctionNArguments* args) {
+        const Shape& s = *static_cast<const Shape*>(args->geometryUserPtr);
+        RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+        RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+        for (unsigned i = 0; i < args->N; ++i) {
+            if (args->valid[i] != -1) continue;
+            const Vec3 d_raw{RTCRayN_dir_x(ray, args->N, i), RTCRayN_dir_y(ray, args->N, i),
+                             RTCRayN_dir_z(ray, args->N, i)};
+            const double scale = length(d_raw);  // Embree's t is in units of |dir|
+            const auto t = hit_of(s, origin(ray, args->N, i), d_raw / scale,
+                                  RTCRayN_tnear(ray, args->N, i) * scale,
+                                  RTCRayN_tfar(ray, args->N, i) * scale);
+            if (!t) continue;
+            RTCRayN_tfar(ray, args->N, i) = static_cast<float>(*t / scale);
+            RTCHitN_Ng_x(hit, args->N, i) = 0;
+            RTCHitN_Ng_y(hit, args->N, i) = 0;
+            RTCHitN_Ng_z(hit, args->N, i) = 1;
+            RTCHitN_u(hit, args->N, i) = 0;
+            RTCHitN_v(hit, args->N, i) = 0;
+            RTCHitN_primID(hit, args->N, i) = args->primID;
+            RTCHitN_geomID(hit, args->N, i) = args->geomID;
+            RTCHitN_instID(hit, args->N, i, 0) = args->context->instID[0];
+        }
+    }
+
+    static void occluded(const RTCOccludedFunctionNArguments* args) {
+        const Shape& s = *static_cast<const Shape*>(args->geometryUserPtr);
+        for (unsigned i = 0; i < args->N; ++i) {
+            if (args->valid[i] != -1) continue;
+            const Vec3 d_raw{RTCRayN_dir_x(args->ray, args->N, i),
+                             RTCRayN_dir_y(args->ray, args->N, i),
+                             RTCRayN_dir_z(args->ray, args->N, i)};
+            const double scale = length(d_raw);
+            const float tnear = RTCRayN_tnear(args->ray, args->N, i);
+            const float tfar = RTCRayN_tfar(args->ray, args->N, i);
+            // Open interval (tnear, tfar): POV-Ray's shadow test is strict on both sides.
+            const auto t = hit_of(s, origin(args->ray, args->N, i), d_raw / scale,
+                                  std::nextafter(tnear * scale, INFINITY),
+                                  std::nextafter(tfar * scale, -INFINITY));
+            if (t) RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
+        }
+    }
+
+    static std::optional<double> hit_of(const Shape& s, const Vec3& o, const Vec3& d, double t0,
+                                        double t1) {
+        return hit(s, o, d, t0, t1);
+    }
+
+    static RTCGeometry create(RTCDevice device, const Shape& shape) {
+        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(g, 1);
+        rtcSetGeometryUserData(g, const_cast<Shape*>(&shape));
+        rtcSetGeometryBoundsFunction(g, &bounds, nullptr);
+        rtcSetGeometryIntersectFunction(g, &intersect);
+        rtcSetGeometryOccludedFunction(g, &occluded);
+        return g;
+    }
+};
+
+Vec3 to_float_precision(const Vec3& v) {
+    return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+}
+
+}  // namespace
+
+EmbreeScene::EmbreeScene(const Scene& scene, const EmbreeOptions& options) : scene_(scene) {
+    device_ = rtcNewDevice(nullptr);
+    if (!device_) throw std::runtime_error("cannot create the Embree device");
+    rtcSetDeviceErrorFunction(device_, &report_error, nullptr);
+    rtc_scene_ = rtcNewScene(device_);
+    rtcSetSceneFlags(rtc_scene_, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
+    rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
+
+    meshes_.resize(scene.objects.size());
+    for (std::size_t id = 0; id < scene.objects.size(); ++id) {
+        const Object& obj = scene.objects[id];
+        RTCGeometry geom = nullptr;
+        if (const auto* s = std::get_if<Sphere>(&obj.shape)) {
+            geom = UserShape<Sphere>::create(device_, *s);
+        } else if (const auto* p = std::get_if<Plane>(&obj.shape)) {
+            geom = UserShape<Plane>::create(device_, *p);
+        } else {
+            const auto& mesh = std::get<TriangleMesh>(obj.shape);
+            auto data = std::make_unique<MeshData>();
+            geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+            auto* vertices = static_cast<float*>(
+                rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                        3 * sizeof(float), mesh.positions.size()));
+            data->positions.reserve(mesh.positions.size());
+            for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+                const Vec3 v = to_float_precision(mesh.positions[i]);
+                data->positions.push_back(v);
+                vertices[3 * i] = static_cast<float>(v.x);
+                vertices[3 * i + 1] = static_cast<float>(v.y);
+                vertices[3 * i + 2] = static_cast<float>(v.z);
+            }
+            auto* indices = static_cast<unsigned*>(
+                rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                        3 * sizeof(unsigned), mesh.triangles.size()));
+            for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+                for (int k = 0; k < 3; ++k) indices[3 * t + k] = mesh.triangles[t][k];
+            }
+            meshes_[id] = std::move(data);
+        }
+        rtcCommitGeometry(geom);
+        rtcAttachGeometryByID(rtc_scene_, geom, static_cast<unsigned>(id));
+        rtcReleaseGeometry(geom);
+    }
+    rtcCommitScene(rtc_scene_);
+}
+
+EmbreeScene::~EmbreeScene() {
+    if (rtc_scene_) rtcReleaseScene(rtc_scene_);
+    if (device_) rtcReleaseDevice(device_);
+}
+
+namespace {
+
+RTCRay to_rtc(const Ray& ray, double t_min, double t_max) {
+    RTCRay r{};
+    r.org_x = static_cast<float>(ray.origin.x);
+    r.org_y = static_cast<float>(ray.origin.y);
+    r.org_z = static_cast<float>(ray.origin.z);
+    r.dir_x = static_cast<float>(ray.direction.x);
+    r.dir_y = static_cast<float>(ray.direction.y);
+    r.dir_z = static_cast<float>(ray.direction.z);
+    r.tnear = static_cast<float>(t_min);
+    r.tfar = std::isinf(t_max) ? INFINITY : static_cast<float>(t_max);
+    r.mask = 0xFFFFFFFFu;
+    r.flags = 0;
+    return r;
+}
+
+}  // namespace
+
+std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, double t_min, double t_max) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh{};
+    rh.ray = to_rtc(ray, t_min, t_max);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(rtc_scene_, &context, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+
+    SurfaceHit hit;
+    hit.object = static_cast<int>(rh.hit.geomID);
+    const Object& obj = scene_.objects[rh.hit.geomID];
+    const Vec3& o = ray.origin;
+    const Vec3& d = ray.direction;
+    // Refine in double. The float search and the double re-solve can disagree only within float
+    // rounding of the range ends; the float hit is kept then.
+    if (const auto* s = std::get_if<Sphere>(&obj.shape)) {
+        hit.t = intersect_sphere(*s, o, d, t_min, t_max).value_or(rh.ray.tfar);
+        hit.point = o + d * hit.t;
+        hit.normal = (hit.point - s->center) / s->radius;
+    } else if (const auto* p = std::get_if<Plane>(&obj.shape)) {
+        hit.t = intersect_plane(*p, o, d, t_min, t_max).value_or(rh.ray.tfar);
+        hit.point = o + d * hit.t;
+        hit.normal = p->normal;
+    } else {
+        const auto& mesh = std::get<TriangleMesh>(obj.shape);
+        const auto& tri = mesh.triangles[rh.hit.primID];
+        const auto& pos = meshes_[rh.hit.geomID]->positions;
+        const Vec3 &p0 = pos[tri[0]], &p1 = pos[tri[1]], &p2 = pos[tri[2]];
+        const auto th = triangle_plane_hit(p0, p1, p2, o, d);
+        const TriangleHit refined = th.value_or(TriangleHit{rh.ray.tfar, rh.hit.u, rh.hit.v});
+        hit.t = refined.t;
+        hit.point = o + d * hit.t;
+        const Vec3 geometric = normalize(cross(p1 - p0, p2 - p0));
+        if (mesh.normals.empty()) {
+            hit.normal = geometric;
+        } else {
+            // Smooth shading: normalize(b0·N0 + b1·N1 + b2·N2), true barycentrics (conventions
+            // §6, POV-Ray's Smooth_Mesh_Normal). A face whose three normals are equal is flat.
+            const Vec3 &n0 = mesh.normals[tri[0]], &n1 = mesh.normals[tri[1]],
+                       &n2 = mesh.normals[tri[2]];
+            if (n0 == n1 && n1 == n2) {
+                hit.normal = geometric;
+            } else {
+                const double b1 = refined.b1, b2 = refined.b2, b0 = 1 - b1 - b2;
+                const Vec3 n = n0 * b0 + n1 * b1 + n2 * b2;
+                const double len = length(n);
+                hit.normal = len > 0 ? n / len : geometric;
+            }
+        }
+    }
+    return hit;
+}
+
+bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
+    if (!(t_max > t_min)) return false;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay r = to_rtc(ray, t_min, t_max);
+    rtcOccluded1(rtc_scene_, &context, &r);
+    return r.tfar == -INFINITY;
+}
+
+}  // namespace cc

@@ -1,0 +1,51 @@
+// The scene's geometry in Embree 3: meshes as triangle geometry, spheres and planes as user
+// geometry with double-precision callbacks. Every ray query of the engine goes through here.
+#pragma once
+
+#include <embree3/rtcore.h>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "engine/ray.h"
+#include "engine/scene.h"
+
+namespace cc {
+
+struct SurfaceHit {
+    double t = 0;
+    Vec3 point;
+    Vec3 normal;  // unit shading normal (smooth where the mesh has normals), not yet faced
+    int object = -1;
+};
+
+struct EmbreeOptions {
+    // RTC_SCENE_FLAG_ROBUST: no arithmetic shortcuts, so rays through shared edges never leak.
+    bool robust = true;
+};
+
+class EmbreeScene {
+  public:
+    explicit EmbreeScene(const Scene& scene, const EmbreeOptions& options = {});
+    ~EmbreeScene();
+    EmbreeScene(const EmbreeScene&) = delete;
+    EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+    // Nearest hit with t in [t_min, t_max], refined in double precision.
+    std::optional<SurfaceHit> intersect(const Ray& ray, double t_min, double t_max) const;
+
+    // True if anything lies along the ray with t in (t_min, t_max).
+    bool occluded(const Ray& ray, double t_min, double t_max) const;
+
+  private:
+    struct MeshData;
+    const Scene& scene_;
+    RTCDevice device_ = nullptr;
+    RTCScene rtc_scene_ = nullptr;
+    // Float copies of mesh vertices: what Embree and the refinement both see (as POV-Ray, which
+    // stores mesh vertices in float32).
+    std::vector<std::unique_ptr<MeshData>> meshes_;
+};
+
+}  // namespace cc

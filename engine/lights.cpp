@@ -1,0 +1,102 @@
+#include "engine/lights.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace cc {
+
+double falloff_factor(const Falloff& falloff, double d) {
+    if (std::holds_alternative<InverseSquareFalloff>(falloff)) return 1.0 / (d * d);
+    if (const auto* fade = std::get_if<PovrayFade>(&falloff)) {
+        return 2.0 / (1.0 + std::pow(d / fade->distance, fade->power));
+    }
+    return 1.0;
+}
+
+double spot_factor(const SpotProfile& profile, const Vec3& axis, const Vec3& to_light) {
+    const auto& p = std::get<PovraySpotProfile>(profile);
+    const double c = -dot(to_light, axis);
+    if (c <= 0) return 0;
+    double f = p.tightness == 0 ? 1.0 : std::pow(c, p.tightness);
+    const double cos_radius = std::cos(p.radius_degrees * std::numbers::pi / 180);
+    const double cos_falloff = std::cos(p.falloff_degrees * std::numbers::pi / 180);
+    if (cos_radius > 0 && c < cos_radius) {
+        if (c < cos_falloff) return 0;
+        // radius == falloff leaves no transition band: the cone edge is a step.
+        const double t = (c - cos_falloff) / (cos_radius - cos_falloff);
+        f *= (3 - 2 * t) * t * t;
+    }
+    return f;
+}
+
+std::optional<LightArrival> light_arrival(const Light& light, const Vec3& p) {
+    auto positional = [&](const Vec3& position,
+                          const Falloff& falloff) -> std::optional<LightArrival> {
+        const Vec3 to = position - p;
+        const double d = length(to);
+        if (!(d > 0)) return std::nullopt;
+        return LightArrival{to / d, d, light.intensity * falloff_factor(falloff, d)};
+    };
+    return std::visit(
+        [&](const auto& k) -> std::optional<LightArrival> {
+            using T = std::decay_t<decltype(k)>;
+            if constexpr (std::is_same_v<T, PointLight>) {
+                return positional(k.position, k.falloff);
+            } else if constexpr (std::is_same_v<T, SpotLight>) {
+                auto a = positional(k.position, k.falloff);
+                if (!a) return a;
+                const double f =
+                    spot_factor(k.profile, normalize(k.point_at - k.position), a->to_light);
+                if (f == 0) return std::nullopt;
+                a->intensity = a->intensity * f;
+                return a;
+            } else if constexpr (std::is_same_v<T, DirectionalLight>) {
+                return LightArrival{-k.direction, std::numeric_limits<double>::infinity(),
+                                    light.intensity};
+            } else {
+                return positional(k.center, k.falloff);
+            }
+        },
+        light.kind);
+}
+
+namespace {
+
+void accumulate(int u1, int v1, int u2, int v2, double weight, std::vector<double>& w, int n1) {
+    if (u2 - u1 > 1 || v2 - v1 > 1) {
+        const int um0 = (u1 + u2) / 2, um1 = (u1 + u2 + 1) / 2;  // ⌊m⌋ and ⌈m⌉
+        const int vm0 = (v1 + v2) / 2, vm1 = (v1 + v2 + 1) / 2;
+        const double q = weight / 4;
+        accumulate(u1, v1, um0, vm0, q, w, n1);
+        accumulate(um1, v1, u2, vm0, q, w, n1);
+        accumulate(u1, vm1, um0, v2, q, w, n1);
+        accumulate(um1, vm1, u2, v2, q, w, n1);
+        return;
+    }
+    const double q = weight / 4;
+    w[v1 * n1 + u1] += q;
+    w[v1 * n1 + u2] += q;
+    w[v2 * n1 + u1] += q;
+    w[v2 * n1 + u2] += q;
+}
+
+}  // namespace
+
+std::vector<ShadowSample> grid_area_samples(const GridAreaLight& light) {
+    std::vector<double> weights(static_cast<std::size_t>(light.n1) * light.n2, 0.0);
+    accumulate(0, 0, light.n1 - 1, light.n2 - 1, 1.0, weights, light.n1);
+    std::vector<ShadowSample> samples;
+    samples.reserve(weights.size());
+    for (int v = 0; v < light.n2; ++v) {
+        for (int u = 0; u < light.n1; ++u) {
+            const double fu = light.n1 > 1 ? static_cast<double>(u) / (light.n1 - 1) - 0.5 : 0.0;
+            const double fv = light.n2 > 1 ? static_cast<double>(v) / (light.n2 - 1) - 0.5 : 0.0;
+            const double w = weights[static_cast<std::size_t>(v) * light.n1 + u];
+            if (w > 0) samples.push_back({light.center + light.axis1 * fu + light.axis2 * fv, w});
+        }
+    }
+    return samples;
+}
+
+}  // namespace cc

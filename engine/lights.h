@@ -1,0 +1,42 @@
+// What each light delivers at a surface point, before shadows: direction, distance for the
+// shadow ray and attenuated intensity. Formulas: povray-3.7-conventions.md §3 and the lecture's
+// light-source table (lighting-models.md).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "engine/scene.h"
+
+namespace cc {
+
+struct LightArrival {
+    Vec3 to_light;        // unit L, from the point towards the light
+    double distance = 0;  // length of the shadow ray; +inf for a directional light
+    Rgb intensity;        // I_l times every attenuation factor
+};
+
+// Distance attenuation at distance d:
+//   none: 1;  inverse-square (lecture): 1/d²;  POV-Ray fade: 2 / (1 + (d/fade_distance)^power).
+double falloff_factor(const Falloff& falloff, double d);
+
+// POV-Ray spotlight (conventions §3), c = −L·a with a = normalize(point_at − position):
+//   c ≤ 0 → 0; f = c^tightness; if cos(radius) > 0 and c < cos(radius):
+//   f *= smooth(cos(falloff), cos(radius), c), smooth = (3 − 2t)t², t = (c − lo)/(hi − lo).
+double spot_factor(const SpotProfile& profile, const Vec3& axis, const Vec3& to_light);
+
+// nullopt when the light sends nothing to p (outside a spot cone, or at the light itself).
+std::optional<LightArrival> light_arrival(const Light& light, const Vec3& p);
+
+struct ShadowSample {
+    Vec3 position;
+    double weight = 0;
+};
+
+// POV-Ray's grid area light samples: C + (u/(n1−1) − ½)·A1 + (v/(n2−1) − ½)·A2, with the
+// weights of its hierarchical averaging at the default `adaptive 100` (always fully subdivided):
+// rec(u1,v1,u2,v2) averages its 4 corners, or, while either side spans more than one cell, the 4
+// sub-rectangles [u1,⌊m⌋], [⌈m⌉,u2] (same in v). The weights sum to 1.
+std::vector<ShadowSample> grid_area_samples(const GridAreaLight& light);
+
+}  // namespace cc

@@ -1,0 +1,677 @@
+#include "engine/scene_loader.h"
+
+#include <tiny_obj_loader.h>
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "engine/sha256.h"
+#include "engine/transform.h"
+
+namespace cc {
+namespace {
+
+using json = nlohmann::json;
+
+std::string describe(const json& value) {
+    std::string text = value.dump();
+    if (text.size() > 80) text = text.substr(0, 77) + "...";
+    return text;
+}
+
+std::string escape_pointer_token(std::string_view key) {
+    std::string out;
+    for (char c : key) {
+        if (c == '~') {
+            out += "~0";
+        } else if (c == '/') {
+            out += "~1";
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
+std::string join(const std::vector<std::string>& items) {
+    std::string out;
+    for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+    return out;
+}
+
+// Shared state of one load: the file name for messages, the options, the scene's folder.
+struct Context {
+    std::string file;
+    std::filesystem::path dir;
+    LoadOptions options;
+    std::string extra_hash_input;  // bytes of referenced mesh files, for the inputs hash
+};
+
+// A JSON value with its pointer path: every accessor validates and throws SceneError.
+class Node {
+  public:
+    Node(const json& value, std::string path, Context& ctx)
+        : value_(value), path_(std::move(path)), ctx_(ctx) {}
+
+    const std::string& path() const { return path_; }
+    const json& raw() const { return value_; }
+
+    [[noreturn]] void fail(const std::string& expected) const {
+        throw SceneError(ctx_.file, path_, "got " + describe(value_) + ", expected " + expected);
+    }
+    [[noreturn]] void fail_here(const std::string& message) const {
+        throw SceneError(ctx_.file, path_, message);
+    }
+
+    // An object whose keys must all be in `allowed`.
+    const Node& object(std::initializer_list<std::string_view> allowed) const {
+        if (!value_.is_object()) fail("an object");
+        for (const auto& [key, _] : value_.items()) {
+            if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+                std::vector<std::string> names(allowed.begin(), allowed.end());
+                throw SceneError(ctx_.file, path_ + "/" + escape_pointer_token(key),
+                                 "unknown key \"" + key + "\", expected one of: " + join(names));
+            }
+        }
+        return *this;
+    }
+
+    bool has(std::string_view key) const { return value_.contains(key); }
+
+    Node operator[](std::string_view key) const {
+        const std::string sub = path_ + "/" + escape_pointer_token(key);
+        auto it = value_.find(key);
+        if (it == value_.end()) {
+            throw SceneError(ctx_.file, sub, "missing required key \"" + std::string(key) + "\"");
+        }
+        return Node(*it, sub, ctx_);
+    }
+
+    std::optional<Node> optional(std::string_view key) const {
+        if (!has(key)) return std::nullopt;
+        return (*this)[key];
+    }
+
+    std::vector<Node> array(std::size_t min_size = 0) const {
+        if (!value_.is_array()) fail("an array");
+        if (value_.size() < min_size) {
+            fail("an array of at least " + std::to_string(min_size) + " element(s)");
+        }
+        std::vector<Node> items;
+        items.reserve(value_.size());
+        for (std::size_t i = 0; i < value_.size(); ++i) {
+            items.emplace_back(value_[i], path_ + "/" + std::to_string(i), ctx_);
+        }
+        return items;
+    }
+
+    double number() const {
+        if (!value_.is_number()) fail("a number");
+        const double v = value_.get<double>();
+        if (!std::isfinite(v)) fail("a finite number");
+        return v;
+    }
+
+    double number_in(double lo, double hi, const char* expected) const {
+        const double v = number();
+        if (!(v >= lo && v <= hi)) fail(expected);
+        return v;
+    }
+
+    double positive() const {
+        const double v = number();
+        if (!(v > 0)) fail("a number > 0");
+        return v;
+    }
+
+    double non_negative() const {
+        const double v = number();
+        if (!(v >= 0)) fail("a number >= 0");
+        return v;
+    }
+
+    int integer(int lo, int hi) const {
+        const std::string expected =
+            "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        if (!value_.is_number_integer()) fail(expected);
+        const auto v = value_.get<long long>();
+        if (v < lo || v > hi) fail(expected);
+        return static_cast<int>(v);
+    }
+
+    bool boolean() const {
+        if (!value_.is_boolean()) fail("true or false");
+        return value_.get<bool>();
+    }
+
+    std::string string() const {
+        if (!value_.is_string()) fail("a string");
+        return value_.get<std::string>();
+    }
+
+    std::string non_empty_string() const {
+        std::string s = string();
+        if (s.empty()) fail("a non-empty string");
+        return s;
+    }
+
+    template <std::size_t N>
+    std::array<double, N> numbers(const char* expected) const {
+        if (!value_.is_array() || value_.size() != N) fail(expected);
+        std::array<double, N> out{};
+        for (std::size_t i = 0; i < N; ++i) {
+            const json& e = value_[i];
+            if (!e.is_number() || !std::isfinite(e.get<double>())) {
+                Node(e, path_ + "/" + std::to_string(i), ctx_).fail("a finite number");
+            }
+            out[i] = e.get<double>();
+        }
+        return out;
+    }
+
+    Vec3 vec3() const {
+        const auto a = numbers<3>("an array of 3 finite numbers [x, y, z]");
+        return {a[0], a[1], a[2]};
+    }
+
+    Vec3 direction() const {
+        const Vec3 v = vec3();
+        if (!(length(v) > 0) || !std::isfinite(length(v))) fail("a non-zero direction vector");
+        return v;
+    }
+
+    Rgb rgb(double hi = std::numeric_limits<double>::max()) const {
+        const auto a = numbers<3>("an array of 3 finite numbers [r, g, b]");
+        for (std::size_t i = 0; i < 3; ++i) {
+            if (!(a[i] >= 0 && a[i] <= hi)) {
+                Node(value_[i], path_ + "/" + std::to_string(i), ctx_)
+                    .fail(hi <= 1 ? "a number in [0, 1]" : "a number >= 0");
+            }
+        }
+        return {a[0], a[1], a[2]};
+    }
+
+    Rgb reflectance() const { return rgb(1.0); }
+
+    Context& ctx() const { return ctx_; }
+
+  private:
+    const json& value_;
+    std::string path_;
+    Context& ctx_;
+};
+
+ImageSettings parse_image(const Node& n) {
+    n.object({"width", "height", "supersampling"});
+    ImageSettings image;
+    image.width = n["width"].integer(1, 16384);
+    image.height = n["height"].integer(1, 16384);
+    if (auto ss = n.optional("supersampling")) image.supersampling = ss->integer(1, 16);
+    return image;
+}
+
+Camera parse_camera(const Node& n) {
+    const std::string type = n["type"].string();
+    auto frame = [&](Vec3& position, Vec3& look_at, Vec3& up) {
+        position = n["position"].vec3();
+        look_at = n["look_at"].vec3();
+        up = n["up"].direction();
+        const Vec3 forward = look_at - position;
+        if (!(length(forward) > 0)) n["look_at"].fail("a point different from the position");
+        if (!(length(cross(normalize(forward), normalize(up))) > 1e-9)) {
+            n["up"].fail("a vector not parallel to the viewing direction");
+        }
+    };
+    if (type == "perspective") {
+        n.object({"type", "position", "look_at", "up", "fov_degrees"});
+        PerspectiveCamera c;
+        frame(c.position, c.look_at, c.up);
+        const Node fov = n["fov_degrees"];
+        c.fov_degrees = fov.number();
+        if (!(c.fov_degrees > 0 && c.fov_degrees < 180)) fov.fail("a number in (0, 180)");
+        return c;
+    }
+    if (type == "orthographic") {
+        n.object({"type", "position", "look_at", "up", "view_width"});
+        OrthographicCamera c;
+        frame(c.position, c.look_at, c.up);
+        c.view_width = n["view_width"].positive();
+        return c;
+    }
+    n["type"].fail("\"perspective\" or \"orthographic\"");
+}
+
+Falloff parse_falloff(const Node& n) {
+    const std::string type = n["type"].string();
+    if (type == "none") {
+        n.object({"type"});
+        return NoFalloff{};
+    }
+    if (type == "inverse_square") {
+        n.object({"type"});
+        return InverseSquareFalloff{};
+    }
+    if (type == "povray_fade") {
+        n.object({"type", "distance", "power"});
+        return PovrayFade{n["distance"].positive(), n["power"].positive()};
+    }
+    n["type"].fail("\"none\", \"inverse_square\" or \"povray_fade\"");
+}
+
+SpotProfile parse_spot_profile(const Node& n) {
+    const std::string type = n["type"].string();
+    if (type == "povray") {
+        n.object({"type", "radius_degrees", "falloff_degrees", "tightness"});
+        PovraySpotProfile p;
+        p.falloff_degrees = n["falloff_degrees"].number_in(0, 179.999, "a number in [0, 180)");
+        p.radius_degrees =
+            n["radius_degrees"].number_in(0, p.falloff_degrees, "a number in [0, falloff_degrees]");
+        p.tightness = n["tightness"].non_negative();
+        return p;
+    }
+    n["type"].fail("\"povray\"");
+}
+
+Light parse_light(const Node& n) {
+    Light light;
+    const std::string type = n["type"].string();
+    if (type == "point") {
+        n.object({"name", "type", "intensity", "shadows", "position", "falloff"});
+        light.kind = PointLight{n["position"].vec3(), parse_falloff(n["falloff"])};
+    } else if (type == "spot") {
+        n.object(
+            {"name", "type", "intensity", "shadows", "position", "point_at", "falloff", "profile"});
+        SpotLight s;
+        s.position = n["position"].vec3();
+        s.point_at = n["point_at"].vec3();
+        if (!(length(s.point_at - s.position) > 0)) {
+            n["point_at"].fail("a point different from the position");
+        }
+        s.falloff = parse_falloff(n["falloff"]);
+        s.profile = parse_spot_profile(n["profile"]);
+        light.kind = s;
+    } else if (type == "directional") {
+        n.object({"name", "type", "intensity", "shadows", "direction"});
+        light.kind = DirectionalLight{normalize(n["direction"].direction())};
+    } else if (type == "grid_area") {
+        n.object({"name", "type", "intensity", "shadows", "center", "axis1", "axis2", "samples1",
+                  "samples2", "falloff"});
+        GridAreaLight a;
+        a.center = n["center"].vec3();
+        a.axis1 = n["axis1"].vec3();
+        a.axis2 = n["axis2"].vec3();
+        a.n1 = n["samples1"].integer(1, 64);
+        a.n2 = n["samples2"].integer(1, 64);
+        a.falloff = parse_falloff(n["falloff"]);
+        light.kind = a;
+    } else {
+        n["type"].fail("\"point\", \"spot\", \"directional\" or \"grid_area\"");
+    }
+    light.name = n["name"].non_empty_string();
+    light.intensity = n["intensity"].rgb();
+    light.shadows = n["shadows"].boolean();
+    return light;
+}
+
+Material parse_material(const std::string& name, const Node& n) {
+    n.object({"ambient", "diffuse", "highlight", "mirror"});
+    Material m;
+    m.name = name;
+    if (auto a = n.optional("ambient")) m.ambient = a->reflectance();
+    if (auto d = n.optional("diffuse")) m.diffuse = d->reflectance();
+    if (auto m_ = n.optional("mirror")) m.mirror = m_->reflectance();
+    if (auto h = n.optional("highlight")) {
+        h->object({"model", "weight", "exponent", "times_n_dot_l"});
+        Highlight hl;
+        const Node model = (*h)["model"];
+        const std::string model_name = model.string();
+        if (model_name == "phong") {
+            hl.model = HighlightModel::kPhong;
+        } else if (model_name == "blinn_phong") {
+            hl.model = HighlightModel::kBlinnPhong;
+        } else {
+            model.fail("\"phong\" or \"blinn_phong\"");
+        }
+        hl.weight = (*h)["weight"].reflectance();
+        hl.exponent = (*h)["exponent"].non_negative();
+        hl.times_n_dot_l = (*h)["times_n_dot_l"].boolean();
+        m.highlight = hl;
+    }
+    if (!m.ambient && !m.diffuse && !m.highlight && !m.mirror) {
+        n.fail_here("a material must use at least one of: ambient, diffuse, highlight, mirror");
+    }
+    return m;
+}
+
+Affine parse_transform(const Node& n) {
+    Affine total = Affine::identity();
+    for (const Node& step : n.array()) {
+        step.object({"translate", "scale", "rotate"});
+        if (step.raw().size() != 1) {
+            step.fail("an object with exactly one of \"translate\", \"scale\", \"rotate\"");
+        }
+        Affine a;
+        if (auto t = step.optional("translate")) {
+            a = Affine::translate(t->vec3());
+        } else if (auto s = step.optional("scale")) {
+            Vec3 f;
+            if (s->raw().is_number()) {
+                const double k = s->number();
+                f = {k, k, k};
+            } else {
+                f = s->vec3();
+            }
+            if (f.x == 0 || f.y == 0 || f.z == 0) s->fail("non-zero scale factors");
+            a = Affine::scale(f);
+        } else {
+            const Node r = step["rotate"];
+            r.object({"axis", "degrees"});
+            a = Affine::rotate(r["axis"].direction(), r["degrees"].number());
+        }
+        total = a * total;  // steps apply in the order written
+    }
+    return total;
+}
+
+std::filesystem::path resolve_mesh_path(const Node& n) {
+    const Context& ctx = n.ctx();
+    const std::filesystem::path given = n.non_empty_string();
+    const std::filesystem::path full = std::filesystem::weakly_canonical(ctx.dir / given);
+    if (!ctx.options.allow_paths_outside_scene_dir) {
+        const auto dir = std::filesystem::weakly_canonical(ctx.dir);
+        const auto rel = full.lexically_relative(dir);
+        if (rel.empty() || *rel.begin() == "..") {
+            n.fail("a path inside the scene's folder " + dir.string() +
+                   " (pass --allow-outside-paths to allow others)");
+        }
+    }
+    return full;
+}
+
+// Reads an OBJ file with tinyobjloader; faces are triangulated by the library.
+TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
+    std::string bytes;
+    try {
+        bytes = read_file_bytes(file);
+    } catch (const std::exception&) {
+        n.fail("a readable OBJ file (cannot read " + file.string() + ")");
+    }
+    n.ctx().extra_hash_input += file.filename().string() + '\0' + bytes + '\0';
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = true;
+    config.vertex_color = false;
+    config.mtl_search_path = "";
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromString(bytes, "", config)) {
+        n.fail("a valid OBJ file (" + file.string() + ": " + reader.Error() + ")");
+    }
+    const auto& attrib = reader.GetAttrib();
+    TriangleMesh mesh;
+    std::map<std::pair<int, int>, std::uint32_t> corner_index;
+    bool any_normals = false;
+    for (const auto& shape : reader.GetShapes()) {
+        for (const auto& idx : shape.mesh.indices) any_normals |= idx.normal_index >= 0;
+    }
+    for (const auto& shape : reader.GetShapes()) {
+        const auto& ix = shape.mesh.indices;
+        for (std::size_t f = 0; f + 2 < ix.size(); f += 3) {
+            std::array<std::uint32_t, 3> tri{};
+            for (std::size_t k = 0; k < 3; ++k) {
+                const auto& c = ix[f + k];
+                if (c.vertex_index < 0 ||
+                    static_cast<std::size_t>(c.vertex_index) * 3 + 2 >= attrib.vertices.size()) {
+                    n.fail("an OBJ file with valid vertex indices (" + file.string() + ")");
+                }
+                const int normal = any_normals ? c.normal_index : -1;
+                if (any_normals && (normal < 0 || static_cast<std::size_t>(normal) * 3 + 2 >=
+                                                      attrib.normals.size())) {
+                    n.fail("an OBJ file with a normal on every vertex or on none (" +
+                           file.string() + ")");
+                }
+                auto [it, inserted] = corner_index.try_emplace(
+                    {c.vertex_index, normal}, static_cast<std::uint32_t>(mesh.positions.size()));
+                if (inserted) {
+                    const auto v = static_cast<std::size_t>(c.vertex_index) * 3;
+                    mesh.positions.push_back(
+                        {attrib.vertices[v], attrib.vertices[v + 1], attrib.vertices[v + 2]});
+                    if (any_normals) {
+                        const auto q = static_cast<std::size_t>(normal) * 3;
+                        mesh.normals.push_back(
+                            {attrib.normals[q], attrib.normals[q + 1], attrib.normals[q + 2]});
+                    }
+                }
+                tri[k] = it->second;
+            }
+            mesh.triangles.push_back(tri);
+            if (mesh.triangles.size() > n.ctx().options.max_triangles) {
+                n.fail("a mesh of at most " + std::to_string(n.ctx().options.max_triangles) +
+                       " triangles");
+            }
+        }
+    }
+    if (mesh.triangles.empty())
+        n.fail("an OBJ file with at least one face (" + file.string() + ")");
+    return mesh;
+}
+
+TriangleMesh parse_inline_mesh(const Node& n) {
+    TriangleMesh mesh;
+    const auto positions = n["positions"].array(3);
+    const auto triangles = n["triangles"].array(1);
+    if (triangles.size() > n.ctx().options.max_triangles) {
+        n["triangles"].fail("at most " + std::to_string(n.ctx().options.max_triangles) +
+                            " triangles");
+    }
+    mesh.positions.reserve(positions.size());
+    for (const Node& p : positions) mesh.positions.push_back(p.vec3());
+    for (const Node& t : triangles) {
+        const char* expected = "3 vertex indices [i, j, k] into positions";
+        if (!t.raw().is_array() || t.raw().size() != 3) t.fail(expected);
+        std::array<std::uint32_t, 3> tri{};
+        for (std::size_t k = 0; k < 3; ++k) {
+            const Node index(t.raw()[k], t.path() + "/" + std::to_string(k), n.ctx());
+            tri[k] = static_cast<std::uint32_t>(
+                index.integer(0, static_cast<int>(mesh.positions.size()) - 1));
+        }
+        mesh.triangles.push_back(tri);
+    }
+    if (auto normals = n.optional("normals")) {
+        const auto items = normals->array();
+        if (items.size() != mesh.positions.size()) {
+            normals->fail("one normal per position (" + std::to_string(mesh.positions.size()) +
+                          ")");
+        }
+        for (const Node& v : items) mesh.normals.push_back(v.vec3());
+    }
+    return mesh;
+}
+
+Object parse_object(const Node& n, const std::map<std::string, int>& materials) {
+    Object obj;
+    const std::string type = n["type"].string();
+    Affine xf = Affine::identity();
+    if (auto t = n.optional("transform")) {
+        xf = parse_transform(*t);
+        if (!(std::abs(xf.determinant()) > 1e-300)) t->fail("an invertible transform");
+    }
+    if (type == "sphere") {
+        n.object({"name", "type", "material", "transform", "center", "radius"});
+        Sphere s{n["center"].vec3(), n["radius"].positive()};
+        if (n.has("transform")) {
+            const double k = xf.similarity_scale();
+            if (k == 0) {
+                n["transform"].fail(
+                    "rotations, translations and uniform scales only (a sphere must stay a "
+                    "sphere)");
+            }
+            s.center = xf.point(s.center);
+            s.radius *= k;
+        }
+        obj.shape = s;
+    } else if (type == "plane") {
+        n.object({"name", "type", "material", "transform", "normal", "offset"});
+        Plane p{normalize(n["normal"].direction()), n["offset"].number()};
+        if (n.has("transform")) {
+            const Vec3 on_plane = xf.point(p.normal * p.offset);
+            p.normal = normalize(xf.normal(p.normal));
+            p.offset = dot(p.normal, on_plane);
+        }
+        obj.shape = p;
+    } else if (type == "mesh") {
+        n.object(
+            {"name", "type", "material", "transform", "positions", "triangles", "normals", "file"});
+        TriangleMesh mesh;
+        if (n.has("file")) {
+            for (const char* k : {"positions", "triangles", "normals"}) {
+                if (n.has(k)) n[k].fail_here("\"file\" and inline arrays are exclusive");
+            }
+            mesh = read_obj(n["file"], resolve_mesh_path(n["file"]));
+        } else {
+            mesh = parse_inline_mesh(n);
+        }
+        for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
+            if (!(length(mesh.normals[i]) > 0)) {
+                n.fail_here("normal " + std::to_string(i) + " has zero length");
+            }
+        }
+        for (auto& p : mesh.positions) p = xf.point(p);
+        for (auto& v : mesh.normals) v = normalize(xf.normal(v));
+        obj.shape = std::move(mesh);
+    } else {
+        n["type"].fail("\"sphere\", \"plane\" or \"mesh\"");
+    }
+    obj.name = n["name"].non_empty_string();
+    const Node material = n["material"];
+    const auto it = materials.find(material.string());
+    if (it == materials.end()) {
+        std::vector<std::string> names;
+        for (const auto& [name, _] : materials) names.push_back("\"" + name + "\"");
+        material.fail("the name of a material (" + join(names) + ")");
+    }
+    obj.material = it->second;
+    return obj;
+}
+
+Tolerance parse_tolerance(const Node& n) {
+    n.object({"fail", "fail_percent", "hard_fail", "reason"});
+    Tolerance t;
+    t.fail = n["fail"].non_negative();
+    t.fail_percent = n["fail_percent"].number_in(0, 100, "a percentage in [0, 100]");
+    t.hard_fail = n["hard_fail"].non_negative();
+    t.reason = n["reason"].non_empty_string();
+    return t;
+}
+
+template <typename T>
+void require_unique_names(const Node& list, const std::vector<T>& items) {
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        if (!seen.insert(items[i].name).second) {
+            list.array()[i]["name"].fail("a name not used by another entry");
+        }
+    }
+}
+
+}  // namespace
+
+Scene parse_scene(std::string_view text, const std::filesystem::path& file,
+                  const LoadOptions& options) {
+    Context ctx{file.string(), file.parent_path(), options, {}};
+    if (ctx.dir.empty()) ctx.dir = ".";
+    json doc;
+    try {
+        doc = json::parse(text);
+    } catch (const json::parse_error& e) {
+        // Report the line and column of the byte offset nlohmann gives.
+        std::size_t line = 1, column = 1;
+        for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+            if (text[i] == '\n') {
+                ++line;
+                column = 1;
+            } else {
+                ++column;
+            }
+        }
+        std::string what = e.what();
+        const auto colon = what.find("syntax error");
+        throw SceneError(ctx.file, "",
+                         "malformed JSON at line " + std::to_string(line) + ", column " +
+                             std::to_string(column) + ": " +
+                             (colon == std::string::npos ? what : what.substr(colon)));
+    }
+
+    const Node root(doc, "", ctx);
+    root.object({"$schema", "crosscheck_scene", "meta", "image", "camera", "ambient_light",
+                 "background", "max_trace_level", "lights", "materials", "objects"});
+    const Node version = root["crosscheck_scene"];
+    if (version.integer(0, 1 << 30) != kSceneFormatVersion) {
+        version.fail("scene format version " + std::to_string(kSceneFormatVersion));
+    }
+    if (auto s = root.optional("$schema")) s->string();
+
+    Scene scene;
+    scene.source = file;
+    if (auto meta = root.optional("meta")) {
+        meta->object({"description", "tolerance"});
+        scene.meta.description = (*meta)["description"].string();
+        if (auto t = meta->optional("tolerance")) scene.meta.tolerance = parse_tolerance(*t);
+    }
+    scene.image = parse_image(root["image"]);
+    scene.camera = parse_camera(root["camera"]);
+    if (auto a = root.optional("ambient_light")) scene.ambient_light = a->rgb();
+    if (auto b = root.optional("background")) scene.background = b->rgb();
+
+    const Node lights = root["lights"];
+    for (const Node& l : lights.array()) scene.lights.push_back(parse_light(l));
+    require_unique_names(lights, scene.lights);
+
+    const Node materials = root["materials"];
+    std::map<std::string, int> material_index;
+    if (!materials.raw().is_object()) materials.fail("an object mapping names to materials");
+    for (const auto& [name, value] : materials.raw().items()) {
+        const Node m(value, materials.path() + "/" + escape_pointer_token(name), ctx);
+        material_index[name] = static_cast<int>(scene.materials.size());
+        scene.materials.push_back(parse_material(name, m));
+    }
+
+    const Node objects = root["objects"];
+    for (const Node& o : objects.array(1)) scene.objects.push_back(parse_object(o, material_index));
+    require_unique_names(objects, scene.objects);
+
+    // Consistency: a scene states what it uses, and uses what it states.
+    const bool any_mirror = std::any_of(scene.materials.begin(), scene.materials.end(),
+                                        [](const Material& m) { return m.mirror.has_value(); });
+    if (auto mtl = root.optional("max_trace_level")) {
+        scene.max_trace_level = mtl->integer(1, 256);
+    } else if (any_mirror) {
+        root["max_trace_level"];  // throws: a mirror needs a stated trace depth
+    }
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        if (scene.materials[i].ambient && !scene.ambient_light) {
+            throw SceneError(
+                ctx.file,
+                "/materials/" + escape_pointer_token(scene.materials[i].name) + "/ambient",
+                "the material uses ambient but the scene has no \"ambient_light\"");
+        }
+    }
+    scene.source_sha256 = sha256_hex(std::string(text) + '\0' + ctx.extra_hash_input);
+    return scene;
+}
+
+Scene load_scene(const std::filesystem::path& file, const LoadOptions& options) {
+    std::string text;
+    try {
+        text = read_file_bytes(file);
+    } catch (const std::exception& e) {
+        throw SceneError(file.string(), "", "cannot read the scene file");
+    }
+    return parse_scene(text, file, options);
+}
+
+}  // namespace cc

@@ -1,0 +1,39 @@
+// The local lighting model, one light at a time (the lecture's "Phong complet"; POV-Ray's finish,
+// conventions §2). N is the shading normal already facing the viewer (N·D ≤ 0), D the unit ray
+// direction (V = −D), L the unit vector to the light, I the light's attenuated intensity:
+//
+//   diffuse    ρd·⟨N·L⟩·I                                        (Lambert)
+//   Phong      ρs·⟨R·V⟩ⁿ·I,  R = 2(N·L)N − L  (≡ POV-Ray's (R_view·L)^n, R_view = D − 2(D·N)N)
+//   Blinn      ρs·⟨N·H⟩ⁿ·I,  H = normalize(L + V)               (POV-Ray `specular`, n =
+//   1/roughness) highlights are multiplied by ⟨N·L⟩ only when the material says so (the lecture's
+//   complete model does; POV-Ray never does).
+//
+// A light contributes only when it is on the front side, N·L ≥ 1e-10 (POV-Ray's test), so a
+// highlight never shows from a light behind the surface.
+#pragma once
+
+#include <cstdint>
+
+#include "engine/scene.h"
+
+namespace cc {
+
+// The terms of the model, for rendering one term at a time (error attribution).
+enum Term : std::uint8_t {
+    kTermAmbient = 1,
+    kTermDiffuse = 2,
+    kTermHighlight = 4,
+    kTermMirror = 8,
+    kAllTerms = 15,
+};
+
+inline constexpr double kFrontSideThreshold = 1e-10;
+
+// ρd·⟨N·L⟩·I + highlight, for one unshadowed light; zero when the light is behind the surface.
+Rgb direct_light(const Material& m, const Vec3& N, const Vec3& D, const Vec3& L, const Rgb& I,
+                 unsigned terms = kAllTerms);
+
+// The highlight factor alone (without ρs and I): ⟨R·V⟩ⁿ or ⟨N·H⟩ⁿ, times ⟨N·L⟩ if asked.
+double highlight_factor(const Highlight& h, const Vec3& N, const Vec3& D, const Vec3& L);
+
+}  // namespace cc

@@ -1,0 +1,37 @@
+// Closed-form ray–shape intersections in double precision. Embree's user-geometry callbacks call
+// these, and hits found by Embree are refined with them, so every hit the engine shades has a
+// double-precision distance, as in POV-Ray.
+#pragma once
+
+#include <optional>
+
+#include "engine/ray.h"
+#include "engine/scene.h"
+
+namespace cc {
+
+// Nearest root in [t_min, t_max]. Follows POV-Ray's sphere test (shapes/sphere.cpp): a ray that
+// starts outside and points away misses, and the half-chord² must exceed 1e-10, so an exactly
+// grazing ray misses.
+std::optional<double> intersect_sphere(const Sphere& s, const Vec3& origin, const Vec3& dir,
+                                       double t_min, double t_max);
+
+std::optional<double> intersect_plane(const Plane& p, const Vec3& origin, const Vec3& dir,
+                                      double t_min, double t_max);
+
+struct TriangleHit {
+    double t;
+    double b1, b2;  // barycentric weights of vertices 1 and 2; vertex 0 has 1 − b1 − b2
+};
+
+// Where the ray's line meets the triangle's plane, in Möller–Trumbore form, with no range checks
+// (used to refine a hit Embree has already found); nullopt only for a degenerate triangle.
+std::optional<TriangleHit> triangle_plane_hit(const Vec3& p0, const Vec3& p1, const Vec3& p2,
+                                              const Vec3& origin, const Vec3& dir);
+
+// Möller–Trumbore, double precision, no culling; degenerate triangles never hit.
+std::optional<TriangleHit> intersect_triangle(const Vec3& p0, const Vec3& p1, const Vec3& p2,
+                                              const Vec3& origin, const Vec3& dir, double t_min,
+                                              double t_max);
+
+}  // namespace cc

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs, only where missing, the Debian 12 packages crosscheck builds and runs with.
+# Idempotent and quiet when everything is present: `make test` and `make report` call it first.
+set -euo pipefail
+
+packages=(
+  # build
+  cmake g++ make pkg-config clang-format
+  # engine and harness libraries
+  libembree-dev libtbb-dev libopenimageio-dev openimageio-tools libopenexr-dev
+  nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libssl-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # reference renderers
+  povray blender
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done" >&2
