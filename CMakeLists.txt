@@ -38,9 +38,9 @@ find_package(GTest REQUIRED)
 add_compile_definitions(CROSSCHECK_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(engine)
-#add_subdirectory(exporters)
-#add_subdirectory(harness)
+add_subdirectory(exporters)
+add_subdirectory(harness)
 add_subdirectory(app)
 
 enable_testing()
-#add_subdirectory(tests)
+add_subdirectory(tests)

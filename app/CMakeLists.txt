@@ -1,5 +1,10 @@
 add_executable(crosscheck
+    check_command.cpp
+    compare_command.cpp
+    export_command.cpp
     main.cpp
+    print_compare.cpp
+    refs_command.cpp
     render_command.cpp
 )
-target_link_libraries(crosscheck PRIVATE crosscheck_engine CLI11::CLI11)
+target_link_libraries(crosscheck PRIVATE crosscheck_harness CLI11::CLI11)

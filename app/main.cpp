@@ -5,7 +5,11 @@
 #include <cstdio>
 #include <exception>
 
+#include "app/check_command.h"
+#include "app/compare_command.h"
 #include "app/exit_codes.h"
+#include "app/export_command.h"
+#include "app/refs_command.h"
 #include "app/render_command.h"
 #include "engine/scene_loader.h"
 
@@ -14,6 +18,10 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.set_version_flag("--version", CROSSCHECK_VERSION);
     cc::app::add_render_command(app);
+    cc::app::add_export_command(app);
+    cc::app::add_refs_command(app);
+    cc::app::add_compare_command(app);
+    cc::app::add_check_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,4 +1,5 @@
 add_library(crosscheck_engine
+    atomic_file.cpp
     camera.cpp
     embree_scene.cpp
     image_io.cpp

@@ -20,12 +20,20 @@ void report_error(void*, RTCError code, const char* message) {
                              (message ? message : ""));
 }
 
-// Analytic shapes as user geometry. The callbacks read the float ray Embree holds and solve in
-// double; EmbreeScene::intersect then re-solves with the double ray.
+// The double-precision ray travels with the query in an extended intersect context (Embree's
+// documented way to pass per-query data to callbacks), so analytic shapes are solved in double,
+// as POV-Ray does: a grazing shadow ray decides the same way in both.
+struct DoubleRayContext {
+    RTCIntersectContext base;
+    const Ray* ray;
+    double t_min, t_max;
+};
+
+// Analytic shapes as user geometry, solved in double precision.
 template <typename Shape>
 struct UserShape {
-    static std::optional<double> hit(const Shape& s, const Vec3& o, const Vec3& d, double t0,
-                                     double t1) {
+    static std::optional<double> solve(const Shape& s, const Vec3& o, const Vec3& d, double t0,
+                                       double t1) {
         if constexpr (std::is_same_v<Shape, Sphere>) {
             return intersect_sphere(s, o, d, t0, t1);
         } else {
@@ -71,14 +79,14 @@ struct UserShape {
         RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
         for (unsigned i = 0; i < args->N; ++i) {
             if (args->valid[i] != -1) continue;
-            const Vec3 d_raw{RTCRayN_dir_x(ray, args->N, i), RTCRayN_dir_y(ray, args->N, i),
-                             RTCRayN_dir_z(ray, args->N, i)};
-            const double scale = length(d_raw);  // Embree's t is in units of |dir|
-            const auto t = hit_of(s, origin(ray, args->N, i), d_raw / scale,
-                                  RTCRayN_tnear(ray, args->N, i) * scale,
-                                  RTCRayN_tfar(ray, args->N, i) * scale);
-            if (!t) continue;
-            RTCRayN_tfar(ray, args->N, i) = static_cast<float>(*t / scale);
+            const auto* ctx = reinterpret_cast<const DoubleRayContext*>(args->context);
+            // The far end shrinks as closer hits are found: take it from Embree's ray.
+            const double t_far = RTCRayN_tfar(ray, args->N, i);
+            const auto t = solve(s, ctx->ray->origin, ctx->ray->direction, ctx->t_min,
+                                 std::min(ctx->t_max, static_cast<double>(std::nextafter(
+                                                          static_cast<float>(t_far), INFINITY))));
+            if (!t || *t > t_far * (1 + 1e-6)) continue;
+            RTCRayN_tfar(ray, args->N, i) = static_cast<float>(*t);
             RTCHitN_Ng_x(hit, args->N, i) = 0;
             RTCHitN_Ng_y(hit, args->N, i) = 0;
             RTCHitN_Ng_z(hit, args->N, i) = 1;
@@ -94,23 +102,13 @@ struct UserShape {
         const Shape& s = *static_cast<const Shape*>(args->geometryUserPtr);
         for (unsigned i = 0; i < args->N; ++i) {
             if (args->valid[i] != -1) continue;
-            const Vec3 d_raw{RTCRayN_dir_x(args->ray, args->N, i),
-                             RTCRayN_dir_y(args->ray, args->N, i),
-                             RTCRayN_dir_z(args->ray, args->N, i)};
-            const double scale = length(d_raw);
-            const float tnear = RTCRayN_tnear(args->ray, args->N, i);
-            const float tfar = RTCRayN_tfar(args->ray, args->N, i);
-            // Open interval (tnear, tfar): POV-Ray's shadow test is strict on both sides.
-            const auto t = hit_of(s, origin(args->ray, args->N, i), d_raw / scale,
-                                  std::nextafter(tnear * scale, INFINITY),
-                                  std::nextafter(tfar * scale, -INFINITY));
+            const auto* ctx = reinterpret_cast<const DoubleRayContext*>(args->context);
+            // Open interval (t_min, t_max): POV-Ray's shadow test is strict on both sides.
+            const auto t =
+                solve(s, ctx->ray->origin, ctx->ray->direction,
+                      std::nextafter(ctx->t_min, INFINITY), std::nextafter(ctx->t_max, -INFINITY));
             if (t) RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
         }
-    }
-
-    static std::optional<double> hit_of(const Shape& s, const Vec3& o, const Vec3& d, double t0,
-                                        double t1) {
-        return hit(s, o, d, t0, t1);
     }
 
     static RTCGeometry create(RTCDevice device, const Shape& shape) {
@@ -201,13 +199,13 @@ RTCRay to_rtc(const Ray& ray, double t_min, double t_max) {
 }  // namespace
 
 std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, double t_min, double t_max) const {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+    DoubleRayContext context{{}, &ray, t_min, t_max};
+    rtcInitIntersectContext(&context.base);
     RTCRayHit rh{};
     rh.ray = to_rtc(ray, t_min, t_max);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(rtc_scene_, &context, &rh);
+    rtcIntersect1(rtc_scene_, &context.base, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
 
     SurfaceHit hit;
@@ -257,10 +255,10 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, double t_min, d
 
 bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
     if (!(t_max > t_min)) return false;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+    DoubleRayContext context{{}, &ray, t_min, t_max};
+    rtcInitIntersectContext(&context.base);
     RTCRay r = to_rtc(ray, t_min, t_max);
-    rtcOccluded1(rtc_scene_, &context, &r);
+    rtcOccluded1(rtc_scene_, &context.base, &r);
     return r.tfar == -INFINITY;
 }
 

@@ -1,30 +1,14 @@
 #include "engine/image_io.h"
 
+#include "engine/atomic_file.h"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <stdexcept>
 #include <system_error>
 
 namespace cc {
-
-std::filesystem::path temporary_sibling(const std::filesystem::path& file) {
-    static std::atomic<unsigned> counter{0};
-    const auto dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-    return dir / ("." + file.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                  std::to_string(counter++) + file.extension().string());
-}
-
-void commit_file(const std::filesystem::path& tmp, const std::filesystem::path& target) {
-    std::error_code ec;
-    std::filesystem::rename(tmp, target, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw std::runtime_error(target.string() + ": cannot replace the file: " + ec.message());
-    }
-}
 
 void write_image(const Image& image, const std::filesystem::path& file,
                  const ImageMetadata& metadata) {

@@ -22,11 +22,4 @@ void write_image(const Image& image, const std::filesystem::path& file,
 // [0, 1]; no transfer function is undone). Throws std::runtime_error naming the file on failure.
 Image read_image(const std::filesystem::path& file);
 
-// A name beside `file`, unique to this process, with the same extension (so OpenImageIO picks
-// the same format), for write-then-rename.
-std::filesystem::path temporary_sibling(const std::filesystem::path& file);
-
-// Renames `tmp` onto `target`; removes `tmp` and throws if that fails.
-void commit_file(const std::filesystem::path& tmp, const std::filesystem::path& target);
-
 }  // namespace cc

@@ -128,9 +128,9 @@ struct Object {
 
 // How closely the engine must agree with a reference, and why (idiff semantics, see compare.h).
 struct Tolerance {
-    double fail = 0;          // absolute per-channel threshold, in units of the image's maximum
-    double fail_percent = 0;  // % of pixels allowed over `fail`
-    double hard_fail = 0;     // no pixel may differ by more, in units of the image's maximum
+    double fail_steps = 0;    // per-channel threshold, in steps of the reference's encoding
+    double fail_percent = 0;  // % of pixels allowed over it
+    double hard_fail = 0;     // no pixel may differ by more, as a fraction of the image's maximum
     std::string reason;
 };
 

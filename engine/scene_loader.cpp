@@ -559,9 +559,9 @@ Object parse_object(const Node& n, const std::map<std::string, int>& materials) 
 }
 
 Tolerance parse_tolerance(const Node& n) {
-    n.object({"fail", "fail_percent", "hard_fail", "reason"});
+    n.object({"fail_steps", "fail_percent", "hard_fail", "reason"});
     Tolerance t;
-    t.fail = n["fail"].non_negative();
+    t.fail_steps = n["fail_steps"].non_negative();
     t.fail_percent = n["fail_percent"].number_in(0, 100, "a percentage in [0, 100]");
     t.hard_fail = n["hard_fail"].non_negative();
     t.reason = n["reason"].non_empty_string();

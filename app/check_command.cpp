@@ -1,0 +1,57 @@
+#include "app/check_command.h"
+
+#include <cstdio>
+#include <memory>
+
+#include "app/exit_codes.h"
+#include "app/print_compare.h"
+#include "engine/integrator.h"
+#include "engine/scene_loader.h"
+#include "harness/reference_store.h"
+#include "harness/scene_check.h"
+#include "harness/suite.h"
+
+namespace cc::app {
+namespace {
+
+struct CheckArgs {
+    std::string scene;
+    std::string renderer = "povray";
+    std::string references = "references";
+    std::string diff;
+};
+
+void run_check(const CheckArgs& args) {
+    const Scene scene = load_scene(args.scene);
+    const std::string name = scene_name(scene.source);
+    const auto reference = read_reference(reference_paths(args.references, args.renderer, name));
+    if (!reference) {
+        throw BadInput(name + ": no " + args.renderer + " reference in " + args.references +
+                       "; run: crosscheck refs --renderer " + args.renderer + " " + args.scene);
+    }
+    const Image engine = render(scene);
+    const SceneCheck c = check_against(scene, engine, *reference);
+    std::printf("%s vs %s (tolerance: %s)\n", name.c_str(), args.renderer.c_str(),
+                scene.meta.tolerance->reason.c_str());
+    print_compare(c.result, c.thresholds, engine, reference->image);
+    if (!args.diff.empty()) {
+        write_difference_map(engine, reference->image, c.thresholds.fail * 4, args.diff);
+    }
+    if (c.result.verdict == Verdict::kFail) throw ExitWith{kExitFailure};
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app) {
+    auto args = std::make_shared<CheckArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "check", "Render a scene and compare it with its reference under the scene's tolerance");
+    cmd->add_option("scene", args->scene, "Scene file")->required();
+    cmd->add_option("--renderer", args->renderer, "Reference renderer")
+        ->check(CLI::IsMember({"povray"}));
+    cmd->add_option("--references", args->references, "Folder of the references");
+    cmd->add_option("--diff", args->diff, "Write a heat map of |engine - reference|");
+    cmd->callback([args] { run_check(*args); });
+}
+
+}  // namespace cc::app

@@ -1,0 +1,50 @@
+#include "app/export_command.h"
+
+#include <cstdio>
+#include <memory>
+
+#include "app/exit_codes.h"
+#include "engine/atomic_file.h"
+#include "engine/scene_loader.h"
+#include "exporters/povray/povray_exporter.h"
+
+namespace cc::app {
+namespace {
+
+struct ExportArgs {
+    std::string scene;
+    std::string output;
+    double light_scale = 1;
+};
+
+void run_povray_export(const ExportArgs& args) {
+    const Scene scene = load_scene(args.scene);
+    PovrayExport result;
+    try {
+        result = export_povray(scene, {args.light_scale});
+    } catch (const UnsupportedFeature& e) {
+        throw BadInput(args.scene + ": cannot export to POV-Ray exactly: " + e.what());
+    }
+    write_text_file(args.output, result.text);
+    for (const auto& a : result.approximations) {
+        std::printf("approximation: %s; relative error <= %.3g\n", a.what.c_str(),
+                    a.relative_bound);
+    }
+}
+
+}  // namespace
+
+void add_export_command(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand("export", "Write a scene for a reference renderer");
+    cmd->require_subcommand(1);
+    auto args = std::make_shared<ExportArgs>();
+    CLI::App* pov = cmd->add_subcommand("povray", "Write an equivalent POV-Ray 3.7 scene");
+    pov->add_option("scene", args->scene, "Scene file")->required();
+    pov->add_option("-o,--output", args->output, "Output .pov file")->required();
+    pov->add_option("--light-scale", args->light_scale,
+                    "Multiply every light, the ambient light and the background by this")
+        ->check(CLI::PositiveNumber);
+    pov->callback([args] { run_povray_export(*args); });
+}
+
+}  // namespace cc::app

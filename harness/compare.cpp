@@ -1,0 +1,98 @@
+#include "harness/compare.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "engine/atomic_file.h"
+#include "engine/image_io.h"
+
+namespace cc {
+namespace {
+
+OIIO::ImageBuf wrap(const Image& image) {
+    OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT);
+    return OIIO::ImageBuf(spec, const_cast<float*>(image.pixels.data()));
+}
+
+}  // namespace
+
+const char* verdict_name(Verdict v) {
+    switch (v) {
+        case Verdict::kPass:
+            return "pass";
+        case Verdict::kWarn:
+            return "warn";
+        case Verdict::kFail:
+            return "fail";
+    }
+    return "?";
+}
+
+double max_value(const Image& image) {
+    double m = 0;
+    for (float v : image.pixels) m = std::max(m, static_cast<double>(v));
+    return m;
+}
+
+CompareResult compare_images(const Image& a, const Image& b, const CompareThresholds& t) {
+    if (a.width != b.width || a.height != b.height) {
+        throw std::invalid_argument("compare_images: images differ in size");
+    }
+    const OIIO::ImageBuf A = wrap(a), B = wrap(b);
+    // One call per threshold pair: compare() counts over `fail` and over `warn` in one pass.
+    const auto cr =
+        OIIO::ImageBufAlgo::compare(A, B, static_cast<float>(t.fail), static_cast<float>(t.warn));
+    CompareResult r;
+    r.mean_error = cr.meanerror;
+    r.rms_error = cr.rms_error;
+    r.psnr = cr.PSNR;
+    r.max_error = cr.maxerror;
+    r.max_x = cr.maxx;
+    r.max_y = cr.maxy;
+    r.max_channel = cr.maxc;
+    r.n_fail = static_cast<long long>(cr.nfail);
+    r.n_warn = static_cast<long long>(cr.nwarn);
+    r.n_pixels = static_cast<long long>(a.width) * a.height;
+    // Verdict order of idiff.cpp.
+    const double n = static_cast<double>(r.n_pixels);
+    if (r.n_fail <= t.allow_failures) {
+        r.verdict = Verdict::kPass;
+    } else if (static_cast<double>(r.n_fail) > t.fail_percent / 100 * n ||
+               r.max_error > t.hard_fail) {
+        r.verdict = Verdict::kFail;
+    } else if (static_cast<double>(r.n_warn) > t.warn_percent / 100 * n ||
+               r.max_error > t.hard_warn) {
+        r.verdict = Verdict::kWarn;
+    } else {
+        r.verdict = Verdict::kPass;
+    }
+    return r;
+}
+
+void write_difference_map(const Image& a, const Image& b, double full_scale,
+                          const std::filesystem::path& file) {
+    const OIIO::ImageBuf A = wrap(a), B = wrap(b);
+    OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(A, B);
+    OIIO::ImageBuf sum = OIIO::ImageBufAlgo::channel_sum(diff);
+    const float scale = full_scale > 0 ? static_cast<float>(1.0 / (3 * full_scale)) : 1.f;
+    OIIO::ImageBuf scaled = OIIO::ImageBufAlgo::mul(sum, scale);
+    OIIO::ImageBuf map = OIIO::ImageBufAlgo::color_map(scaled, 0, "inferno");
+    if (map.has_error()) throw std::runtime_error(file.string() + ": " + map.geterror());
+    Image out(a.width, a.height);
+    map.get_pixels(OIIO::ROI(0, a.width, 0, a.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
+                   out.pixels.data());
+    // color_map output is display-referred: write its values as stored, not sRGB-encoded again.
+    const auto tmp = temporary_sibling(file);
+    OIIO::ImageBuf buf(OIIO::ImageSpec(a.width, a.height, 3, OIIO::TypeDesc::FLOAT),
+                       out.pixels.data());
+    if (!buf.write(tmp.string(),
+                   file.extension() == ".exr" ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8)) {
+        throw std::runtime_error(file.string() + ": cannot write: " + buf.geterror());
+    }
+    commit_file(tmp, file);
+}
+
+}  // namespace cc

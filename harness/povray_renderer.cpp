@@ -1,0 +1,147 @@
+#include "harness/povray_renderer.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <regex>
+
+#include "engine/atomic_file.h"
+#include "engine/image_io.h"
+#include "exporters/povray/povray_exporter.h"
+#include "harness/compare.h"
+#include "harness/subprocess.h"
+#include "harness/work_dir.h"
+
+namespace cc {
+namespace {
+
+// POV-Ray may read and write only inside its work folder, and never shell out
+// (povray.conf [File I/O Security]); HOME points there so this user configuration is the one read.
+constexpr const char* kPovrayConf =
+    "[File I/O Security]\nrestricted\n[Shellout Security]\nforbidden\n"
+    "[Permitted Paths]\nread+write = .\n";
+
+struct PovrayRun {
+    Image image;
+    std::string command;
+};
+
+PovrayRun run_povray(const std::string& pov_text, int width, int height, bool exr,
+                     const PovrayOptions& options, const WorkDir& dir) {
+    write_text_file(dir.path() / "scene.pov", pov_text);
+    std::filesystem::create_directories(dir.path() / ".povray" / "3.7");
+    write_text_file(dir.path() / ".povray" / "3.7" / "povray.conf", kPovrayConf);
+    const std::string out = exr ? "out.exr" : "out.png";
+    std::vector<std::string> argv = {options.executable,
+                                     "+Iscene.pov",
+                                     "+O" + out,
+                                     "+W" + std::to_string(width),
+                                     "+H" + std::to_string(height),
+                                     "-D",
+                                     "-A",
+                                     "-J",
+                                     "-V",
+                                     "-GS",
+                                     "-GR"};
+    if (exr) {
+        argv.push_back("+FE");
+    } else {
+        argv.push_back("+FN16");
+        argv.push_back("File_Gamma=1.0");
+    }
+    if (options.threads > 0) argv.push_back("+WT" + std::to_string(options.threads));
+    ProcessSpec spec;
+    spec.argv = argv;
+    spec.working_directory = dir.path();
+    spec.env = {{"HOME", dir.path().string()}};
+    spec.timeout = options.timeout;
+    const ProcessResult r = run_process(spec);
+    if (!r.ok()) throw RendererFailure("povray " + r.describe());
+    if (!std::filesystem::exists(dir.path() / out)) {
+        throw RendererFailure("povray exited successfully but wrote no image; stderr:\n" +
+                              r.stderr_text);
+    }
+    return {read_image(dir.path() / out), shell_quote(argv)};
+}
+
+double next_power_of_two_at_least(double v) {
+    double k = 1;
+    while (k < v) k *= 2;
+    return k;
+}
+
+}  // namespace
+
+std::string povray_version(const PovrayOptions& options) {
+    ProcessSpec spec;
+    spec.argv = {options.executable, "--version"};
+    spec.timeout = std::chrono::seconds(30);
+    const WorkDir dir("povray-version");
+    spec.env = {{"HOME", dir.path().string()}};
+    const ProcessResult r = run_process(spec);
+    if (r.outcome != ProcessResult::Outcome::kExited) {
+        throw RendererFailure("povray " + r.describe());
+    }
+    static const std::regex version(R"(POV-Ray ([0-9]+\.[0-9]+\.[0-9]+(\.[0-9]+)?))");
+    std::smatch m;
+    const std::string text = r.stdout_text + r.stderr_text;
+    if (!std::regex_search(text, m, version)) {
+        throw RendererFailure("cannot read the POV-Ray version from: " + text.substr(0, 200));
+    }
+    return m[1];
+}
+
+Image box_filter(const Image& image, int n) {
+    if (n == 1) return image;
+    Image out(image.width / n, image.height / n);
+    const double inv = 1.0 / (n * n);
+    for (int y = 0; y < out.height; ++y) {
+        for (int x = 0; x < out.width; ++x) {
+            Rgb sum;
+            for (int j = 0; j < n; ++j) {
+                for (int i = 0; i < n; ++i) sum += image.at(x * n + i, y * n + j);
+            }
+            out.set(x, y, sum * inv);
+        }
+    }
+    return out;
+}
+
+Reference render_povray_reference(const Scene& scene, const PovrayOptions& options) {
+    const std::string version = povray_version(options);
+    const int n = scene.image.supersampling;
+    const int W = scene.image.width * n, H = scene.image.height * n;
+    const WorkDir dir("povray");
+
+    // Pre-pass in half-float EXR (unclamped) to find the image's maximum, then k.
+    const PovrayExport probe = export_povray(scene);
+    const PovrayRun pre = run_povray(probe.text, W, H, true, options, dir);
+    const double k = next_power_of_two_at_least(max_value(pre.image) * 1.01);
+
+    const PovrayExport scaled = export_povray(scene, {1.0 / k});
+    PovrayRun run = run_povray(scaled.text, W, H, false, options, dir);
+    for (float& v : run.image.pixels) v = static_cast<float>(v * k);
+
+    nlohmann::json approximations = nlohmann::json::array();
+    for (const auto& a : scaled.approximations) {
+        approximations.push_back({{"what", a.what}, {"relative_bound", a.relative_bound}});
+    }
+    nlohmann::json provenance = {
+        {"renderer", "povray"},
+        {"renderer_version", version},
+        {"scene", scene.source.filename().string()},
+        {"scene_sha256", scene.source_sha256},
+        {"exporter_version", kPovrayExporterVersion},
+        {"crosscheck_version", CROSSCHECK_VERSION},
+        {"commands", {pre.command, run.command}},
+        {"light_scale_k", k},
+        {"encoding", "16-bit linear PNG x k" +
+                         (n > 1 ? ", box-filtered " + std::to_string(n) + "x" + std::to_string(n)
+                                : std::string())},
+        {"encoding_step", k / 65535.0},
+        {"supersampling", n},
+        {"approximations", approximations},
+    };
+    return {box_filter(run.image, n), std::move(provenance)};
+}
+
+}  // namespace cc

@@ -1,0 +1,43 @@
+// Renders a scene with POV-Ray 3.7 as a per-pixel reference, at the best precision POV-Ray
+// offers: 16-bit linear PNG (`+FN16 File_Gamma=1.0`, 65536 levels over [0, 1]). Images brighter
+// than 1 are brought into range by scaling every light, the ambient light and the background by
+// 1/k (exact: the model is linear in them) and multiplying back; k is a power of two found from
+// a half-float OpenEXR pre-pass. Supersampled scenes render at N× the resolution without
+// anti-aliasing and are box-filtered (conventions §5, option c).
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "engine/image.h"
+#include "engine/scene.h"
+#include "harness/reference_store.h"
+
+namespace cc {
+
+struct PovrayOptions {
+    std::string executable = "povray";
+    std::chrono::seconds timeout{300};
+    int threads = 0;  // 0: POV-Ray's default (every core)
+};
+
+// Thrown when POV-Ray is missing, fails, crashes or hangs; the message carries its stderr.
+struct RendererFailure : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// "3.7.0.10" from `povray --version`; throws RendererFailure when POV-Ray cannot be run.
+std::string povray_version(const PovrayOptions& options);
+
+// Renders `scene` with POV-Ray. The provenance records the renderer version, the exact command
+// lines, the scene's inputs hash, the exporter version, the scale k, the encoding step (k/65535)
+// and every approximation bound. Throws UnsupportedFeature (from the exporter) or
+// RendererFailure.
+Reference render_povray_reference(const Scene& scene, const PovrayOptions& options);
+
+// Box-filters N×N blocks: the mean of the N² sub-pixel samples.
+Image box_filter(const Image& image, int n);
+
+}  // namespace cc

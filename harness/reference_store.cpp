@@ -1,0 +1,49 @@
+#include "harness/reference_store.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <stdexcept>
+
+#include "engine/atomic_file.h"
+#include "engine/image_io.h"
+
+namespace cc {
+
+ReferencePaths reference_paths(const std::filesystem::path& root, const std::string& renderer,
+                               const std::string& scene_name) {
+    const auto dir = root / renderer;
+    return {dir / (scene_name + ".exr"), dir / (scene_name + ".json")};
+}
+
+std::optional<nlohmann::json> read_provenance(const ReferencePaths& paths) {
+    if (!std::filesystem::exists(paths.image)) return std::nullopt;
+    auto in = OIIO::ImageInput::open(paths.image.string());
+    if (!in) {
+        throw std::runtime_error(paths.image.string() +
+                                 ": unreadable reference: " + OIIO::geterror());
+    }
+    const std::string text = in->spec().get_string_attribute("crosscheck:provenance");
+    if (text.empty()) {
+        throw std::runtime_error(paths.image.string() + ": reference has no provenance");
+    }
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(paths.image.string() + ": malformed provenance: " + e.what());
+    }
+}
+
+std::optional<Reference> read_reference(const ReferencePaths& paths) {
+    auto provenance = read_provenance(paths);
+    if (!provenance) return std::nullopt;
+    return Reference{read_image(paths.image), std::move(*provenance)};
+}
+
+void write_reference(const ReferencePaths& paths, const Reference& reference) {
+    std::filesystem::create_directories(paths.image.parent_path());
+    const std::string text = reference.provenance.dump(2) + "\n";
+    write_image(reference.image, paths.image, {{"crosscheck:provenance", text}});
+    write_text_file(paths.sidecar, text);
+}
+
+}  // namespace cc

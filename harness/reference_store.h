@@ -1,0 +1,38 @@
+// References on disk: references/<renderer>/<scene>.exr (linear float) with its provenance both
+// embedded in the EXR header (attribute "crosscheck:provenance") and in a readable sidecar
+// references/<renderer>/<scene>.json. The image is renamed into place in one step, so the
+// embedded provenance is always the image's own; the sidecar is written after it and, should
+// the two ever disagree (a kill between the two renames), the embedded copy wins.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "engine/image.h"
+
+namespace cc {
+
+struct Reference {
+    Image image;
+    nlohmann::json provenance;
+};
+
+struct ReferencePaths {
+    std::filesystem::path image;
+    std::filesystem::path sidecar;
+};
+
+ReferencePaths reference_paths(const std::filesystem::path& root, const std::string& renderer,
+                               const std::string& scene_name);
+
+// nullopt when no reference exists; throws std::runtime_error if one exists but is unreadable.
+std::optional<Reference> read_reference(const ReferencePaths& paths);
+
+// Reads only the provenance (embedded copy), or nullopt when there is no reference.
+std::optional<nlohmann::json> read_provenance(const ReferencePaths& paths);
+
+void write_reference(const ReferencePaths& paths, const Reference& reference);
+
+}  // namespace cc

@@ -1,0 +1,44 @@
+// Runs a reference renderer as a child process with a timeout, capturing its output, so that a
+// renderer that is missing, crashes or hangs is reported as such, with its stderr.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cc {
+
+struct ProcessSpec {
+    std::vector<std::string> argv;            // argv[0] is looked up on PATH if it has no '/'
+    std::filesystem::path working_directory;  // empty: inherit
+    std::map<std::string, std::string> env;   // variables set (or overridden) for the child
+    std::chrono::milliseconds timeout{600000};
+};
+
+struct ProcessResult {
+    enum class Outcome { kExited, kSignalled, kTimedOut, kNotFound };
+    Outcome outcome = Outcome::kExited;
+    int exit_code = 0;  // when kExited
+    int signal = 0;     // when kSignalled
+    std::string stdout_text;
+    std::string stderr_text;
+    double seconds = 0;
+
+    bool ok() const { return outcome == Outcome::kExited && exit_code == 0; }
+    // "exited with status 3", "killed by signal 11 (Segmentation fault)", "timed out after 5 s",
+    // "not found on PATH", followed by the last lines of stderr.
+    std::string describe() const;
+};
+
+ProcessResult run_process(const ProcessSpec& spec);
+
+// The full path of an executable found on PATH (or the given path if it contains '/').
+std::optional<std::filesystem::path> find_executable(const std::string& name);
+
+// argv joined with shell quoting, for provenance records and messages.
+std::string shell_quote(const std::vector<std::string>& argv);
+
+}  // namespace cc
