@@ -40,7 +40,7 @@ class Tracer {
             lights_.push_back(std::move(p));
         }
         if (scene.ambient_light && (terms_ & kTermAmbient)) ambient_light_ = *scene.ambient_light;
-        background_ = scene.background.value_or(Rgb{});
+        if (terms_ & kTermBackground) background_ = scene.background.value_or(Rgb{});
     }
 
     Rgb trace(const Ray& ray, int level, RayCounts& counts) const {

@@ -578,6 +578,27 @@ void require_unique_names(const Node& list, const std::vector<T>& items) {
     }
 }
 
+// "line L, column C" of the 1-based byte offset nlohmann reports.
+std::string line_and_column(std::string_view text, std::size_t byte) {
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// The part of nlohmann's message from `marker` on (dropping its "[json.exception...]" prefix).
+std::string after(const std::string& what, const std::string& marker) {
+    const auto at = what.find(marker);
+    if (at == std::string::npos) return what;
+    return what.substr(marker == "] " ? at + 2 : at);
+}
+
 }  // namespace
 
 Scene parse_scene(std::string_view text, const std::filesystem::path& file,
@@ -588,22 +609,19 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     try {
         doc = json::parse(text);
     } catch (const json::parse_error& e) {
-        // Report the line and column of the byte offset nlohmann gives.
-        std::size_t line = 1, column = 1;
-        for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-            if (text[i] == '\n') {
-                ++line;
-                column = 1;
-            } else {
-                ++column;
-            }
-        }
-        std::string what = e.what();
-        const auto colon = what.find("syntax error");
         throw SceneError(ctx.file, "",
-                         "malformed JSON at line " + std::to_string(line) + ", column " +
-                             std::to_string(column) + ": " +
-                             (colon == std::string::npos ? what : what.substr(colon)));
+                         "malformed JSON at " + line_and_column(text, e.byte) + ": " +
+                             after(e.what(), "syntax error"));
+    } catch (const json::exception& e) {
+        // e.g. out_of_range 406, a number that overflows a double: locate the offending token.
+        const std::string what = e.what();
+        const auto q1 = what.find('\''), q2 = what.rfind('\'');
+        std::string where;
+        if (q1 != std::string::npos && q2 > q1) {
+            const auto at = text.find(what.substr(q1 + 1, q2 - q1 - 1));
+            if (at != std::string_view::npos) where = " at " + line_and_column(text, at + 1);
+        }
+        throw SceneError(ctx.file, "", "malformed JSON" + where + ": " + after(what, "] "));
     }
 
     const Node root(doc, "", ctx);

@@ -24,7 +24,8 @@ enum Term : std::uint8_t {
     kTermDiffuse = 2,
     kTermHighlight = 4,
     kTermMirror = 8,
-    kAllTerms = 15,
+    kTermBackground = 16,  // what rays that hit nothing see
+    kAllTerms = 31,
 };
 
 inline constexpr double kFrontSideThreshold = 1e-10;

@@ -1,0 +1,11 @@
+include(GoogleTest)
+
+# Engine unit tests: one executable built from every tests/engine/*_test.cpp.
+file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp)
+add_executable(engine_tests ${ENGINE_TEST_SOURCES})
+target_link_libraries(engine_tests
+    PRIVATE crosscheck_engine GTest::gtest_main nlohmann_json::nlohmann_json)
+gtest_discover_tests(engine_tests PROPERTIES LABELS unit)
+
+# Further test executables (e.g. the harness tests) go below, each with its own
+# add_executable / target_link_libraries / gtest_discover_tests(... PROPERTIES LABELS ...).
