@@ -9,3 +9,6 @@ gtest_discover_tests(engine_tests PROPERTIES LABELS unit)
 
 # Further test executables (e.g. the harness tests) go below, each with its own
 # add_executable / target_link_libraries / gtest_discover_tests(... PROPERTIES LABELS ...).
+
+# One test per (canonical scene, reference renderer), labelled for CI sharding: see scenes.cmake.
+include(${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)

@@ -1,0 +1,16 @@
+# For every canonical scene in scenes/:
+#   povray.<scene>        the engine's render against the committed POV-Ray reference, under the
+#                         scene's tolerance (label povray; needs no POV-Ray)
+#   povray-drift.<scene>  POV-Ray re-renders the exported scene; it must reproduce the committed
+#                         reference to within one encoding step (label povray-drift)
+file(GLOB CANONICAL_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json)
+foreach(scene_file ${CANONICAL_SCENES})
+    get_filename_component(scene ${scene_file} NAME_WE)
+    add_test(NAME povray.${scene}
+        COMMAND crosscheck check ${scene_file} --references ${PROJECT_SOURCE_DIR}/references)
+    set_tests_properties(povray.${scene} PROPERTIES LABELS povray)
+    add_test(NAME povray-drift.${scene}
+        COMMAND crosscheck refs --check ${scene_file} --references ${PROJECT_SOURCE_DIR}/references)
+    # POV-Ray uses every core: one drift test at a time keeps the machine responsive.
+    set_tests_properties(povray-drift.${scene} PROPERTIES LABELS povray-drift RESOURCE_LOCK povray)
+endforeach()
