@@ -22,18 +22,19 @@ struct RayCounts {
 // Per-light data computed once per render, not per pixel.
 struct PreparedLight {
     const Light* light;
+    int index;
     std::vector<ShadowSample> area_samples;  // grid area lights only
 };
 
 class Tracer {
   public:
     Tracer(const Scene& scene, const EmbreeScene& geometry, const RenderOptions& options)
-        : scene_(scene), geometry_(geometry), terms_(options.terms) {
+        : scene_(scene), geometry_(geometry), terms_(options.terms), fault_(options.fault) {
         for (std::size_t i = 0; i < scene.lights.size(); ++i) {
             if (!options.lights.empty() && !(i < options.lights.size() && options.lights[i])) {
                 continue;
             }
-            PreparedLight p{&scene.lights[i], {}};
+            PreparedLight p{&scene.lights[i], static_cast<int>(i), {}};
             if (const auto* a = std::get_if<GridAreaLight>(&scene.lights[i].kind)) {
                 p.area_samples = grid_area_samples(*a);
             }
@@ -72,11 +73,33 @@ class Tracer {
                const Vec3& D, RayCounts& counts) const {
         const Light& light = *pl.light;
         const auto arrival = light_arrival(light, p);
-        if (!arrival || dot(N, arrival->to_light) < kFrontSideThreshold) return {};
+        if (!arrival) return {};
+        if (dot(N, arrival->to_light) < kFrontSideThreshold) {
+            if (fault_.kind == FaultInjection::Kind::kUnclampedNdotL && m.diffuse &&
+                (terms_ & kTermDiffuse)) {
+                return *m.diffuse * arrival->intensity * dot(N, arrival->to_light);
+            }
+            return {};
+        }
         double visibility = 1;
         if (light.shadows) visibility = this->visibility(pl, p, *arrival, counts);
         if (visibility == 0) return {};
+        if (fault_.kind == FaultInjection::Kind::kScaleTerm &&
+            (fault_.light < 0 || fault_.light == pl.index)) {
+            return faulty_direct(m, N, D, *arrival) * visibility;
+        }
         return direct_light(m, N, D, arrival->to_light, arrival->intensity, terms_) * visibility;
+    }
+
+    Rgb faulty_direct(const Material& m, const Vec3& N, const Vec3& D,
+                      const LightArrival& a) const {
+        Rgb c;
+        for (unsigned term : {unsigned{kTermDiffuse}, unsigned{kTermHighlight}}) {
+            if (!(terms_ & term)) continue;
+            const double f = (fault_.term & term) ? fault_.factor : 1.0;
+            c += direct_light(m, N, D, a.to_light, a.intensity, term) * f;
+        }
+        return c;
     }
 
     // POV-Ray's shadow rule (conventions §3): the ray starts at the point itself and an opaque
@@ -101,6 +124,7 @@ class Tracer {
     const Scene& scene_;
     const EmbreeScene& geometry_;
     unsigned terms_;
+    FaultInjection fault_;
     std::vector<PreparedLight> lights_;
     std::optional<Rgb> ambient_light_;
     Rgb background_;

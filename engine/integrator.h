@@ -13,12 +13,27 @@
 
 namespace cc {
 
+// A deliberate engine bug, for tests and the report's self-check only: proves that comparisons
+// and error attribution catch real faults. Never set in normal use.
+struct FaultInjection {
+    enum class Kind {
+        kNone,
+        kUnclampedNdotL,  // lights behind the surface subtract ρd·|N·L| (a dropped ⟨N·L⟩ clamp)
+        kScaleTerm,       // multiply `term` of light `light` (-1: every light) by `factor`
+    };
+    Kind kind = Kind::kNone;
+    unsigned term = 0;
+    int light = -1;
+    double factor = 1;
+};
+
 struct RenderOptions {
     int threads = 0;        // 0: every core
     int supersampling = 0;  // 0: the scene's; else N×N rays per pixel
     unsigned terms = kAllTerms;
     std::vector<bool> lights;  // empty: every light; else lights[i] enables light i
     EmbreeOptions embree;
+    FaultInjection fault;
 };
 
 struct RenderStats {

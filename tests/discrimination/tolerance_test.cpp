@@ -1,0 +1,137 @@
+// Tolerances must discriminate: a small change of one parameter of a canonical scene, or a
+// deliberate engine bug, makes its comparison with the committed POV-Ray reference fail, while
+// the unchanged scene passes. One case per shading term, plus light, camera and clamp faults.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "engine/integrator.h"
+#include "engine/scene_loader.h"
+#include "engine/sha256.h"
+#include "harness/reference_store.h"
+#include "harness/scene_check.h"
+
+namespace cc {
+namespace {
+
+using json = nlohmann::json;
+
+const std::filesystem::path kSource = CROSSCHECK_SOURCE_DIR;
+
+struct Case {
+    const char* name;
+    const char* scene;
+    std::function<void(json&)> edit;  // changes the scene; may be empty
+    FaultInjection fault;             // or breaks the engine
+};
+
+Verdict verdict_of(const Case& c) {
+    const auto file = kSource / "scenes" / (std::string(c.scene) + ".json");
+    json j = json::parse(read_file_bytes(file));
+    if (c.edit) c.edit(j);
+    const Scene scene = parse_scene(j.dump(), file);
+    const auto reference =
+        read_reference(reference_paths(kSource / "references", "povray", c.scene));
+    EXPECT_TRUE(reference.has_value()) << c.scene;
+    if (!reference) return Verdict::kFail;
+    RenderOptions options;
+    options.fault = c.fault;
+    return check_against(scene, render(scene, options), *reference).result.verdict;
+}
+
+// Moves a point away from `from` so that its distance grows by 1%.
+void move_one_percent(json& p, const Vec3& from) {
+    const Vec3 v{p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
+    const Vec3 moved = from + (v - from) * 1.01;
+    p = {moved.x, moved.y, moved.z};
+}
+
+class Discrimination : public testing::TestWithParam<Case> {};
+
+TEST_P(Discrimination, PerturbationFails) {
+    const Case& c = GetParam();
+    EXPECT_EQ(verdict_of({c.name, c.scene, {}, {}}), Verdict::kPass) << "unchanged " << c.scene;
+    EXPECT_EQ(verdict_of(c), Verdict::kFail) << c.name << " was not caught";
+}
+
+const Case kCases[] = {
+    {"ambient_rho_a_plus_1pct",
+     "ambient-only",
+     [](json& j) { j["materials"]["red"]["ambient"][0] = 0.9 * 1.01; },
+     {}},
+    {"diffuse_rho_d_plus_1pct",
+     "lambert-point",
+     [](json& j) {
+         j["materials"]["white"]["diffuse"] = {0.808, 0.808, 0.808};
+     },
+     {}},
+    {"phong_exponent_40_to_41",
+     "complete-colored",
+     [](json& j) { j["materials"]["plastic"]["highlight"]["exponent"] = 41; },
+     {}},
+    {"blinn_exponent_20_to_21",
+     "blinn-phong-ramp",
+     [](json& j) { j["materials"]["n20"]["highlight"]["exponent"] = 21; },
+     {}},
+    {"mirror_rho_m_plus_1pct",
+     "mirror-recursion",
+     [](json& j) {
+         j["materials"]["mirror"]["mirror"] = {0.808, 0.808, 0.808};
+     },
+     {}},
+    {"point_light_moved_1pct",
+     "lambert-point",
+     [](json& j) {
+         move_one_percent(j["lights"][0]["position"], {0, 1, 0});
+     },
+     {}},
+    {"spot_light_moved_1pct",
+     "lambert-spot",
+     [](json& j) {
+         move_one_percent(j["lights"][0]["position"], {0, 0, 0});
+     },
+     {}},
+    {"area_light_moved_1pct",
+     "area-light-soft-shadows",
+     [](json& j) {
+         move_one_percent(j["lights"][0]["center"], {0, 1, 0});
+     },
+     {}},
+    {"fade_distance_plus_1pct",
+     "fade-distances",
+     [](json& j) { j["lights"][0]["falloff"]["distance"] = 3.03; },
+     {}},
+    {"camera_half_pixel_shift",
+     "lambert-point",
+     [](json& j) {
+         // Half a pixel at the look-at distance, along the image's x axis (+x here).
+         const double d = std::hypot(2 - 0.8, 6.0);
+         const double pixel = 2 * d * std::tan(45.0 / 2 * std::numbers::pi / 180) / 160;
+         j["camera"]["position"][0] = 0.5 * pixel;
+         j["camera"]["look_at"][0] = 0.5 * pixel;
+     },
+     {}},
+    {"dropped_n_dot_l_clamp",
+     "lambert-directional",
+     {},
+     {FaultInjection::Kind::kUnclampedNdotL, 0, -1, 1}},
+    {"diffuse_of_one_light_plus_1pct",
+     "complete-colored",
+     {},
+     {FaultInjection::Kind::kScaleTerm, kTermDiffuse, 1, 1.01}},
+    {"highlight_of_one_light_plus_1pct",
+     "complete-colored",
+     {},
+     {FaultInjection::Kind::kScaleTerm, kTermHighlight, 2, 1.01}},
+};
+
+INSTANTIATE_TEST_SUITE_P(CanonicalScenes, Discrimination, testing::ValuesIn(kCases),
+                         [](const testing::TestParamInfo<Case>& param) {
+                             return param.param.name;
+                         });
+
+}  // namespace
+}  // namespace cc
