@@ -5,6 +5,7 @@ add_executable(crosscheck
     main.cpp
     print_compare.cpp
     refs_command.cpp
+    report_command.cpp
     render_command.cpp
 )
 target_link_libraries(crosscheck PRIVATE crosscheck_harness CLI11::CLI11)

@@ -11,6 +11,7 @@
 #include "app/export_command.h"
 #include "app/refs_command.h"
 #include "app/render_command.h"
+#include "app/report_command.h"
 #include "engine/scene_loader.h"
 
 int main(int argc, char** argv) {
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
     cc::app::add_refs_command(app);
     cc::app::add_compare_command(app);
     cc::app::add_check_command(app);
+    cc::app::add_report_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

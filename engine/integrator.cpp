@@ -22,7 +22,6 @@ struct RayCounts {
 // Per-light data computed once per render, not per pixel.
 struct PreparedLight {
     const Light* light;
-    int index;
     std::vector<ShadowSample> area_samples;  // grid area lights only
 };
 
@@ -34,7 +33,7 @@ class Tracer {
             if (!options.lights.empty() && !(i < options.lights.size() && options.lights[i])) {
                 continue;
             }
-            PreparedLight p{&scene.lights[i], static_cast<int>(i), {}};
+            PreparedLight p{&scene.lights[i], {}};
             if (const auto* a = std::get_if<GridAreaLight>(&scene.lights[i].kind)) {
                 p.area_samples = grid_area_samples(*a);
             }
@@ -85,7 +84,7 @@ class Tracer {
         if (light.shadows) visibility = this->visibility(pl, p, *arrival, counts);
         if (visibility == 0) return {};
         if (fault_.kind == FaultInjection::Kind::kScaleTerm &&
-            (fault_.light < 0 || fault_.light == pl.index)) {
+            (fault_.light.empty() || fault_.light == pl.light->name)) {
             return faulty_direct(m, N, D, *arrival) * visibility;
         }
         return direct_light(m, N, D, arrival->to_light, arrival->intensity, terms_) * visibility;

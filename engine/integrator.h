@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "engine/embree_scene.h"
@@ -19,11 +20,11 @@ struct FaultInjection {
     enum class Kind {
         kNone,
         kUnclampedNdotL,  // lights behind the surface subtract ρd·|N·L| (a dropped ⟨N·L⟩ clamp)
-        kScaleTerm,       // multiply `term` of light `light` (-1: every light) by `factor`
+        kScaleTerm,       // multiply `term` of the light named `light` (empty: every light)
     };
     Kind kind = Kind::kNone;
     unsigned term = 0;
-    int light = -1;
+    std::string light;  // by name, so the fault follows the light into scene variants
     double factor = 1;
 };
 

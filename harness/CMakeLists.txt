@@ -1,8 +1,14 @@
 add_library(crosscheck_harness
+    attribution.cpp
     compare.cpp
+    data_uri.cpp
+    edges.cpp
     povray_renderer.cpp
     progress.cpp
     reference_store.cpp
+    report_entry.cpp
+    report_runner.cpp
+    report_writer.cpp
     scene_check.cpp
     subprocess.cpp
     suite.cpp

@@ -72,19 +72,24 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareThresh
     return r;
 }
 
-void write_difference_map(const Image& a, const Image& b, double full_scale,
-                          const std::filesystem::path& file) {
+Image difference_map(const Image& a, const Image& b, double full_scale) {
     const OIIO::ImageBuf A = wrap(a), B = wrap(b);
     OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(A, B);
     OIIO::ImageBuf sum = OIIO::ImageBufAlgo::channel_sum(diff);
     const float scale = full_scale > 0 ? static_cast<float>(1.0 / (3 * full_scale)) : 1.f;
     OIIO::ImageBuf scaled = OIIO::ImageBufAlgo::mul(sum, scale);
     OIIO::ImageBuf map = OIIO::ImageBufAlgo::color_map(scaled, 0, "inferno");
-    if (map.has_error()) throw std::runtime_error(file.string() + ": " + map.geterror());
+    if (map.has_error()) throw std::runtime_error("difference map: " + map.geterror());
     Image out(a.width, a.height);
     map.get_pixels(OIIO::ROI(0, a.width, 0, a.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
                    out.pixels.data());
-    // color_map output is display-referred: write its values as stored, not sRGB-encoded again.
+    return out;
+}
+
+void write_difference_map(const Image& a, const Image& b, double full_scale,
+                          const std::filesystem::path& file) {
+    Image out = difference_map(a, b, full_scale);
+    // color_map output is display-referred: written as stored, not sRGB-encoded again.
     const auto tmp = temporary_sibling(file);
     OIIO::ImageBuf buf(OIIO::ImageSpec(a.width, a.height, 3, OIIO::TypeDesc::FLOAT),
                        out.pixels.data());

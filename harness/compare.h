@@ -41,8 +41,11 @@ const char* verdict_name(Verdict v);
 // Images must have the same size (the caller reports a mismatch, idiff's exit 3).
 CompareResult compare_images(const Image& a, const Image& b, const CompareThresholds& t);
 
-// Heat map of Σ_channels |A − B| through OpenImageIO's color_map ("inferno"), scaled so that
-// `full_scale` maps to the top of the colour map; written as 8-bit PNG (or EXR, by extension).
+// Heat map of the per-pixel mean over channels of |A − B| through OpenImageIO's color_map
+// ("inferno"), `full_scale` at the top of the colour map. Display-referred RGB in [0, 1].
+Image difference_map(const Image& a, const Image& b, double full_scale);
+
+// difference_map written as 8-bit PNG (or float EXR, by extension), atomically.
 void write_difference_map(const Image& a, const Image& b, double full_scale,
                           const std::filesystem::path& file);
 

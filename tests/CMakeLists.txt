@@ -12,3 +12,11 @@ gtest_discover_tests(engine_tests PROPERTIES LABELS unit)
 
 # One test per (canonical scene, reference renderer), labelled for CI sharding: see scenes.cmake.
 include(${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)
+
+# Harness and POV-Ray exporter unit tests: one executable built from every tests/harness/*_test.cpp
+# (the POV-Ray end-to-end cases skip themselves when povray is not on PATH).
+file(GLOB HARNESS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/*_test.cpp)
+add_executable(harness_tests ${HARNESS_TEST_SOURCES})
+target_link_libraries(harness_tests
+    PRIVATE crosscheck_harness GTest::gtest_main nlohmann_json::nlohmann_json)
+gtest_discover_tests(harness_tests PROPERTIES LABELS unit)

@@ -13,6 +13,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # reference renderers
   povray blender
+  # the report's browser test
+  chromium nodejs npm
 )
 
 missing=()

@@ -117,15 +117,15 @@ const Case kCases[] = {
     {"dropped_n_dot_l_clamp",
      "lambert-directional",
      {},
-     {FaultInjection::Kind::kUnclampedNdotL, 0, -1, 1}},
+     {FaultInjection::Kind::kUnclampedNdotL, 0, "", 1}},
     {"diffuse_of_one_light_plus_1pct",
      "complete-colored",
      {},
-     {FaultInjection::Kind::kScaleTerm, kTermDiffuse, 1, 1.01}},
+     {FaultInjection::Kind::kScaleTerm, kTermDiffuse, "green", 1.01}},
     {"highlight_of_one_light_plus_1pct",
      "complete-colored",
      {},
-     {FaultInjection::Kind::kScaleTerm, kTermHighlight, 2, 1.01}},
+     {FaultInjection::Kind::kScaleTerm, kTermHighlight, "blue", 1.01}},
 };
 
 INSTANTIATE_TEST_SUITE_P(CanonicalScenes, Discrimination, testing::ValuesIn(kCases),

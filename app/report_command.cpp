@@ -1,0 +1,126 @@
+#include "app/report_command.h"
+
+#include <cstdio>
+#include <memory>
+#include <regex>
+
+#include "app/exit_codes.h"
+#include "harness/report_runner.h"
+#include "harness/report_writer.h"
+
+namespace cc::app {
+namespace {
+
+struct ReportArgs {
+    std::string out = "out/report";
+    std::string junit;
+    std::string scenes = "*";
+    std::string renderers;
+    std::string shard;
+    std::vector<std::string> merge;
+    std::string scenes_dir = "scenes";
+    std::string references = "references";
+    std::string povray = "povray";
+    std::string fault;
+    bool no_attribution = false;
+};
+
+// "unclamped-n-dot-l" or "scale:TERM:LIGHT:FACTOR" with TERM diffuse|highlight, LIGHT a light's
+// name or * for every light.
+FaultInjection parse_fault(const std::string& spec) {
+    FaultInjection f;
+    if (spec.empty()) return f;
+    if (spec == "unclamped-n-dot-l") {
+        f.kind = FaultInjection::Kind::kUnclampedNdotL;
+        return f;
+    }
+    static const std::regex scale(R"(scale:(diffuse|highlight):([^:]+):([0-9.eE+-]+))");
+    std::smatch m;
+    if (!std::regex_match(spec, m, scale)) {
+        throw BadInput("--inject-fault " + spec +
+                       ": expected unclamped-n-dot-l or scale:TERM:LIGHT:FACTOR");
+    }
+    f.kind = FaultInjection::Kind::kScaleTerm;
+    f.term = m[1] == "diffuse" ? kTermDiffuse : kTermHighlight;
+    f.light = m[2] == "*" ? "" : std::string(m[2]);
+    f.factor = std::stod(m[3]);
+    return f;
+}
+
+void run_report_command(const ReportArgs& args) {
+    std::vector<ReportEntry> entries;
+    if (!args.merge.empty()) {
+        for (const auto& dir : args.merge) {
+            auto part = read_results_json(std::filesystem::path(dir) / "results.json");
+            entries.insert(entries.end(), part.begin(), part.end());
+        }
+    } else {
+        ReportOptions o;
+        o.scenes_dir = args.scenes_dir;
+        o.references = args.references;
+        o.scene_glob = args.scenes;
+        o.povray.executable = args.povray;
+        o.attribution = !args.no_attribution;
+        o.engine.fault = parse_fault(args.fault);
+        if (!args.renderers.empty()) {
+            std::stringstream list(args.renderers);
+            for (std::string r; std::getline(list, r, ',');) {
+                if (!r.empty()) o.renderers.push_back(r);
+            }
+        }
+        if (!args.shard.empty()) {
+            static const std::regex shard(R"(([0-9]+)/([0-9]+))");
+            std::smatch m;
+            if (!std::regex_match(args.shard, m, shard) || std::stoi(m[1]) < 1 ||
+                std::stoi(m[1]) > std::stoi(m[2])) {
+                throw BadInput("--shard " + args.shard + ": expected i/n with 1 <= i <= n");
+            }
+            o.shard_index = std::stoi(m[1]);
+            o.shard_count = std::stoi(m[2]);
+        }
+        entries = run_report(o);
+    }
+    sort_for_report(entries);
+    const std::filesystem::path out = args.out;
+    std::filesystem::create_directories(out);
+    write_results_json(entries, out / "results.json");
+    write_html(entries, out / "index.html");
+    write_junit(entries,
+                args.junit.empty() ? out / "junit.xml" : std::filesystem::path(args.junit));
+    const ReportSummary s = summarize(entries);
+    std::printf("report: %zu comparisons, %d fail, %d warn, %d pass -> %s\n", entries.size(),
+                s.fail, s.warn, s.pass, (out / "index.html").c_str());
+    for (const auto& e : entries) {
+        if (!e.failed()) continue;
+        std::printf("  FAIL %s vs %s: %s\n", e.scene.c_str(), e.renderer.c_str(),
+                    e.message.empty() ? e.attribution.c_str() : e.message.c_str());
+    }
+    if (s.fail > 0) throw ExitWith{kExitFailure};
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& app) {
+    auto args = std::make_shared<ReportArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "report", "Render the canonical suite, compare with the references, write the report");
+    cmd->add_option("--out", args->out, "Report folder (default out/report)");
+    cmd->add_option("--junit", args->junit, "JUnit XML file (default OUT/junit.xml)");
+    cmd->add_option("--scenes", args->scenes, "Glob on scene names (default *)");
+    cmd->add_option("--renderers", args->renderers,
+                    "Comma-separated reference renderers (default: every one with references)");
+    cmd->add_option("--shard", args->shard, "Render and compare slice i of n (i/n)");
+    cmd->add_option("--merge", args->merge, "Build one report from shards' report folders")
+        ->expected(1, -1);
+    cmd->add_option("--scenes-dir", args->scenes_dir, "Folder of the canonical scenes");
+    cmd->add_option("--references", args->references, "Folder of the references");
+    cmd->add_option("--povray", args->povray, "POV-Ray executable, for error attribution");
+    cmd->add_flag("--no-attribution", args->no_attribution,
+                  "Skip re-rendering failing scenes per light and per term");
+    cmd->add_option("--inject-fault", args->fault,
+                    "Testing aid: break the engine on purpose (unclamped-n-dot-l, or "
+                    "scale:diffuse|highlight:LIGHT:FACTOR) to see the report catch it");
+    cmd->callback([args] { run_report_command(*args); });
+}
+
+}  // namespace cc::app

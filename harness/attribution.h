@@ -1,0 +1,39 @@
+// Error attribution: which shading term and which light carry a difference between the engine
+// and a reference. Both are re-rendered one light at a time and one term at a time; the local
+// model is linear in the lights and a sum of its terms, so the parts' differences add up to the
+// whole difference (the lecture's linearity, I(a + b) = I(a) + I(b)).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/image.h"
+#include "engine/integrator.h"
+#include "engine/scene.h"
+
+namespace cc {
+
+struct Share {
+    std::string part;  // "light 'key'", "ambient", "background", "diffuse", "highlight", "mirror"
+    // Fraction, over the parts of its kind, of Σ max(0, |engine − reference| − noise): the
+    // reference's encoding noise is no one's share.
+    double share = 0;
+    double max_error = 0;
+};
+
+struct Attribution {
+    std::vector<Share> by_light;  // each light, plus "ambient" and "background" where used
+    std::vector<Share> by_term;   // ambient, diffuse, highlight, mirror, background where used
+    // "highlight of light 'blue' (93% of the difference by term, 97% by light)"
+    std::string summary() const;
+};
+
+using ReferenceRender = std::function<Image(const Scene&)>;
+
+// `engine` renders with the options under test (a deliberate fault included); `noise` is the
+// per-channel difference attributed to no one (a step of the reference's encoding).
+Attribution attribute(const Scene& scene, const RenderOptions& engine,
+                      const ReferenceRender& reference, double noise);
+
+}  // namespace cc

@@ -1,0 +1,123 @@
+#include "harness/report_runner.h"
+
+#include <fnmatch.h>
+
+#include <chrono>
+
+#include "engine/scene_loader.h"
+#include "exporters/povray/povray_exporter.h"
+#include "harness/attribution.h"
+#include "harness/data_uri.h"
+#include "harness/edges.h"
+#include "harness/progress.h"
+#include "harness/reference_store.h"
+#include "harness/scene_check.h"
+#include "harness/subprocess.h"
+#include "harness/suite.h"
+
+namespace cc {
+namespace {
+
+std::vector<std::string> available_renderers(const ReportOptions& o) {
+    if (!o.renderers.empty()) return o.renderers;
+    std::vector<std::string> found;
+    for (const char* r : {"povray", "blender"}) {
+        if (std::filesystem::is_directory(o.references / r)) found.emplace_back(r);
+    }
+    return found;
+}
+
+void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o, double noise) {
+    if (e.renderer != "povray") return;
+    if (!find_executable(o.povray.executable)) {
+        e.attribution = "attribution needs povray on PATH (tools/install-deps.sh installs it)";
+        return;
+    }
+    try {
+        const Attribution a = attribute(
+            scene, o.engine,
+            [&](const Scene& s) { return render_povray_reference(s, o.povray).image; }, noise);
+        e.attribution = a.summary();
+        auto shares = [](const std::vector<Share>& v) {
+            nlohmann::json out = nlohmann::json::array();
+            for (const auto& s : v) {
+                out.push_back({{"part", s.part}, {"share", s.share}, {"max_error", s.max_error}});
+            }
+            return out;
+        };
+        e.attribution_detail = {{"by_term", shares(a.by_term)}, {"by_light", shares(a.by_light)}};
+    } catch (const std::exception& ex) {
+        e.attribution = std::string("attribution failed: ") + ex.what();
+    }
+}
+
+ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine_seconds,
+                          const std::string& renderer, const ReportOptions& o) {
+    ReportEntry e;
+    e.scene = scene_name(scene.source);
+    e.scene_file = scene.source.string();
+    e.description = scene.meta.description;
+    e.renderer = renderer;
+    e.engine_seconds = engine_seconds;
+    e.image_width = engine.width;
+    e.images.engine = png_data_uri(engine);
+    try {
+        const auto ref = read_reference(reference_paths(o.references, renderer, e.scene));
+        if (!ref) {
+            e.status = "missing";
+            e.message = "no " + renderer + " reference; run: crosscheck refs --renderer " +
+                        renderer + " " + e.scene_file;
+            return e;
+        }
+        e.renderer_version = ref->provenance.value("renderer_version", "");
+        const SceneCheck c = check_against(scene, engine, *ref);
+        e.metrics = c.result;
+        e.thresholds = c.thresholds;
+        e.tolerance_reason = scene.meta.tolerance->reason;
+        e.reference_max = c.reference_max;
+        e.encoding_step = c.encoding_step;
+        e.status = verdict_name(c.result.verdict);
+        e.images.reference = png_data_uri(ref->image);
+        // Full scale of the heat map: 4× the fail threshold, so failing pixels stand out.
+        e.diff_full_scale = std::max(4 * c.thresholds.fail, 1e-12);
+        e.images.diff = display_png_data_uri(difference_map(engine, ref->image, e.diff_full_scale));
+        const EdgeSplit split = split_edges(engine, ref->image, c.thresholds.fail);
+        e.edge_pixels = split.edge_pixels;
+        e.shading_pixels = split.shading_pixels;
+        e.images.edges = display_png_data_uri(split.mask);
+        if (o.attribution && c.result.verdict != Verdict::kPass) {
+            attribute_entry(e, scene, o, c.thresholds.warn);
+        }
+    } catch (const std::exception& ex) {
+        e.status = "error";
+        e.message = ex.what();
+    }
+    return e;
+}
+
+}  // namespace
+
+std::vector<ReportEntry> run_report(const ReportOptions& o) {
+    std::vector<Scene> scenes;
+    int index = 0;
+    for (const auto& file : list_scenes(o.scenes_dir)) {
+        if (::fnmatch(o.scene_glob.c_str(), scene_name(file).c_str(), 0) != 0) continue;
+        if (index++ % o.shard_count != o.shard_index - 1) continue;
+        scenes.push_back(load_scene(file));
+    }
+    const auto renderers = available_renderers(o);
+    std::vector<ReportEntry> entries;
+    Progress progress(static_cast<int>(scenes.size()));
+    for (const Scene& scene : scenes) {
+        progress.step(scene_name(scene.source));
+        const auto t0 = std::chrono::steady_clock::now();
+        const Image engine = render(scene, o.engine);
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        for (const auto& r : renderers)
+            entries.push_back(compare_entry(scene, engine, seconds, r, o));
+    }
+    return entries;
+}
+
+}  // namespace cc

@@ -1,0 +1,30 @@
+// Renders every selected canonical scene with the engine and compares it with every available
+// reference: the rows of the report. Failing and warning rows get error attribution (which term,
+// which light) and an edge/shading split of the differing pixels.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/integrator.h"
+#include "harness/povray_renderer.h"
+#include "harness/report_entry.h"
+
+namespace cc {
+
+struct ReportOptions {
+    std::filesystem::path scenes_dir = "scenes";
+    std::filesystem::path references = "references";
+    std::string scene_glob = "*";          // on scene names (fnmatch)
+    std::vector<std::string> renderers;    // empty: every renderer with a references/ folder
+    int shard_index = 1, shard_count = 1;  // this shard takes scenes i, i+n, i+2n, … (1-based)
+    bool attribution = true;               // needs the reference renderer on PATH
+    PovrayOptions povray;
+    RenderOptions engine;  // a deliberate fault here shows what the report attributes
+};
+
+// Throws SceneError for a malformed scene (before rendering anything).
+std::vector<ReportEntry> run_report(const ReportOptions& options);
+
+}  // namespace cc

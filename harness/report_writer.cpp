@@ -1,0 +1,279 @@
+#include "harness/report_writer.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/atomic_file.h"
+#include "engine/sha256.h"
+#include "harness/compare.h"
+#include "harness/data_uri.h"
+
+namespace cc {
+namespace {
+
+int rank(const ReportEntry& e) {
+    return e.failed() ? 0 : (e.status == "warn" ? 1 : 2);
+}
+
+std::string fmt(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+std::string failure_text(const ReportEntry& e) {
+    if (!e.message.empty()) return e.message;
+    const auto& m = e.metrics;
+    std::string s = "max error " + fmt("%.4g", m.max_error) + " at (" + std::to_string(m.max_x) +
+                    ", " + std::to_string(m.max_y) + "); " + std::to_string(m.n_fail) +
+                    " pixels (" + fmt("%.3g", 100 * m.fail_fraction()) + "%) over " +
+                    fmt("%.4g", e.thresholds.fail) + "; mean " + fmt("%.3g", m.mean_error) +
+                    ", RMS " + fmt("%.3g", m.rms_error) + "; " + std::to_string(e.edge_pixels) +
+                    " edge and " + std::to_string(e.shading_pixels) + " shading pixels";
+    if (!e.attribution.empty()) s += "; " + e.attribution;
+    return s;
+}
+
+// The inferno colour scale of the heat maps, as a 256×1 image.
+std::string colour_scale_uri() {
+    Image ramp(256, 1), zero(256, 1);
+    for (int x = 0; x < 256; ++x) {
+        const double v = x / 255.0;
+        ramp.set(x, 0, {v, v, v});
+    }
+    return display_png_data_uri(difference_map(ramp, zero, 1.0));
+}
+
+constexpr const char* kStyle = R"(
+body{font-family:system-ui,sans-serif;margin:1.2em;color:#222;background:#fafafa}
+h1{margin:.2em 0}
+.summary span{display:inline-block;padding:.2em .6em;margin-right:.4em;border-radius:.3em;font-weight:600}
+.s-fail{background:#f8d7da;color:#721c24}.s-warn{background:#fff3cd;color:#856404}.s-pass{background:#d4edda;color:#155724}
+.banner{background:#f8d7da;border:1px solid #f5c6cb;padding:.6em;margin:.8em 0;border-radius:.3em}
+.banner code{display:block;margin-top:.3em;white-space:pre-wrap;word-break:break-all}
+.controls{margin:.8em 0}.controls>*{margin-right:1em}
+table{border-collapse:collapse;width:100%}
+th,td{border-bottom:1px solid #ddd;padding:.4em;vertical-align:top;text-align:left;font-size:.9em}
+tr.fail,tr.missing,tr.error{background:#fdecee}tr.warn{background:#fff9e6}
+img{image-rendering:pixelated;width:calc(var(--w)*2px);display:block;background:#000}
+body.zoom img.im{width:calc(var(--w)*4px)}
+img.swap{cursor:crosshair}
+.desc{color:#555;max-width:22em}.small{color:#666;font-size:.85em}
+.scale{display:flex;align-items:center;gap:.3em;font-size:.8em}.scale img{width:8em;height:.8em}
+.status{font-weight:700;text-transform:uppercase}
+ul.attr{margin:.2em 0;padding-left:1.1em}
+)";
+
+constexpr const char* kScript = R"(
+const rows=[...document.querySelectorAll('tbody tr')];
+function swap(img){const s=img.src;img.src=img.dataset.other;img.dataset.other=s;img.classList.toggle('swapped');}
+document.querySelectorAll('img.swap').forEach(i=>{i.addEventListener('mouseenter',()=>swap(i));i.addEventListener('mouseleave',()=>swap(i));});
+let held=false;
+document.addEventListener('keydown',e=>{if(e.key==='s'&&!held&&document.activeElement.id!=='filter'){held=true;document.querySelectorAll('img.swap').forEach(swap);}});
+document.addEventListener('keyup',e=>{if(e.key==='s'&&held){held=false;document.querySelectorAll('img.swap').forEach(swap);}});
+function applyFilter(){const t=document.getElementById('filter').value.toLowerCase();const st=document.getElementById('status').value;
+ let shown=0;rows.forEach(r=>{const ok=r.dataset.name.toLowerCase().includes(t)&&(st==='all'||r.dataset.group===st);r.style.display=ok?'':'none';if(ok)shown++;});
+ document.getElementById('shown').textContent=shown+' of '+rows.length+' shown';}
+document.getElementById('filter').addEventListener('input',applyFilter);
+document.getElementById('status').addEventListener('change',applyFilter);
+document.getElementById('zoom').addEventListener('change',e=>document.body.classList.toggle('zoom',e.target.checked));
+applyFilter();
+)";
+
+}  // namespace
+
+std::string html_escape(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        switch (c) {
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            case '\'':
+                out += "&#39;";
+                break;
+            default:
+                out += c;
+        }
+    }
+    return out;
+}
+
+ReportSummary summarize(const std::vector<ReportEntry>& entries) {
+    ReportSummary s;
+    for (const auto& e : entries) {
+        if (e.failed()) {
+            ++s.fail;
+        } else if (e.status == "warn") {
+            ++s.warn;
+        } else {
+            ++s.pass;
+        }
+    }
+    return s;
+}
+
+void sort_for_report(std::vector<ReportEntry>& entries) {
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const ReportEntry& a, const ReportEntry& b) {
+                         if (rank(a) != rank(b)) return rank(a) < rank(b);
+                         if (a.scene != b.scene) return a.scene < b.scene;
+                         return a.renderer < b.renderer;
+                     });
+}
+
+void write_results_json(const std::vector<ReportEntry>& entries,
+                        const std::filesystem::path& file) {
+    nlohmann::json j = {{"crosscheck_results", 1}, {"entries", nlohmann::json::array()}};
+    for (const auto& e : entries) j["entries"].push_back(to_json(e));
+    write_text_file(file, j.dump(1) + "\n");
+}
+
+std::vector<ReportEntry> read_results_json(const std::filesystem::path& file) {
+    try {
+        const auto j = nlohmann::json::parse(read_file_bytes(file));
+        std::vector<ReportEntry> entries;
+        for (const auto& e : j.at("entries")) entries.push_back(entry_from_json(e));
+        return entries;
+    } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(file.string() + ": not a crosscheck results file: " + e.what());
+    }
+}
+
+void write_junit(const std::vector<ReportEntry>& entries, const std::filesystem::path& file) {
+    const ReportSummary s = summarize(entries);
+    std::ostringstream x;
+    x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"crosscheck\" tests=\""
+      << entries.size() << "\" failures=\"" << s.fail << "\">\n  <testsuite name=\"crosscheck\" "
+      << "tests=\"" << entries.size() << "\" failures=\"" << s.fail << "\">\n";
+    for (const auto& e : entries) {
+        x << "    <testcase classname=\"crosscheck." << html_escape(e.renderer) << "\" name=\""
+          << html_escape(e.scene) << "\" time=\"" << fmt("%.4f", e.engine_seconds) << "\"";
+        if (e.failed()) {
+            x << ">\n      <failure type=\"" << html_escape(e.status) << "\" message=\""
+              << html_escape(failure_text(e)) << "\">" << html_escape(e.tolerance_reason)
+              << "</failure>\n    </testcase>\n";
+        } else if (e.status == "warn") {
+            x << ">\n      <system-out>WARNING: " << html_escape(failure_text(e))
+              << "</system-out>\n    </testcase>\n";
+        } else {
+            x << "/>\n";
+        }
+    }
+    x << "  </testsuite>\n</testsuites>\n";
+    write_text_file(file, x.str());
+}
+
+void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::path& file) {
+    const ReportSummary s = summarize(entries);
+    std::ostringstream h;
+    h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>crosscheck "
+         "report</title><style>"
+      << kStyle << "</style></head>\n<body>\n<h1>crosscheck report</h1>\n<div class=\"summary\">"
+      << entries.size() << " comparisons: <span class=\"s-fail\" id=\"n-fail\">" << s.fail
+      << " fail</span><span class=\"s-warn\" id=\"n-warn\">" << s.warn
+      << " warn</span><span class=\"s-pass\" id=\"n-pass\">" << s.pass << " pass</span></div>\n";
+
+    // The update command names only the failing scenes, per renderer.
+    std::map<std::string, std::vector<std::string>> failing;
+    for (const auto& e : entries) {
+        if (e.failed()) failing[e.renderer].push_back(e.scene_file);
+    }
+    if (!failing.empty()) {
+        h << "<div class=\"banner\" id=\"banner\"><b>Failing comparisons.</b> If the engine is "
+             "right and the references are stale, regenerate only the failing ones:";
+        for (const auto& [renderer, scenes] : failing) {
+            h << "<code>build/bin/crosscheck refs --renderer " << html_escape(renderer)
+              << " --force";
+            for (const auto& f : scenes) h << " " << html_escape(f);
+            h << "</code>";
+        }
+        h << "</div>\n";
+    }
+    h << "<div class=\"controls\"><input id=\"filter\" placeholder=\"filter by scene name\">"
+         "<select id=\"status\"><option value=\"all\">all</option><option value=\"fail\">"
+         "failures</option><option value=\"warn\">warnings</option><option value=\"pass\">"
+         "passes</option></select><label><input type=\"checkbox\" id=\"zoom\"> zoom 4x</label>"
+         "<span id=\"shown\"></span><span class=\"small\">Hover an image, or hold S, to swap "
+         "engine and reference.</span></div>\n"
+      << "<table><thead><tr><th>scene</th><th>engine</th><th>reference</th><th>|engine - "
+         "reference|</th><th>edges (yellow) / shading (red)</th><th>metrics</th><th>tolerance"
+         "</th><th>time</th></tr></thead>\n<tbody>\n";
+    const std::string scale = colour_scale_uri();
+    for (const auto& e : entries) {
+        const std::string group = e.failed() ? "fail" : e.status;
+        h << "<tr class=\"" << html_escape(e.status) << "\" data-name=\"" << html_escape(e.scene)
+          << "\" data-group=\"" << group << "\" data-renderer=\"" << html_escape(e.renderer)
+          << "\">\n<td><b>" << html_escape(e.scene) << "</b> <span class=\"status\">"
+          << html_escape(e.status) << "</span><div class=\"desc\">" << html_escape(e.description)
+          << "</div><div class=\"small\">" << html_escape(e.renderer) << " "
+          << html_escape(e.renderer_version) << "</div></td>\n";
+        auto img = [&](const std::string& src, const std::string& other, const std::string& alt) {
+            if (src.empty()) return std::string("<td>-</td>");
+            std::string t = "<td><img class=\"im" + std::string(other.empty() ? "" : " swap") +
+                            "\" style=\"--w:" + std::to_string(e.image_width) + "\" alt=\"" +
+                            html_escape(alt) + "\" src=\"" + src + "\"";
+            if (!other.empty()) t += " data-other=\"" + other + "\"";
+            return t + "></td>";
+        };
+        h << img(e.images.engine, e.images.reference, "engine " + e.scene)
+          << img(e.images.reference, e.images.engine, "reference " + e.scene);
+        if (e.images.diff.empty()) {
+            h << "<td>-</td>";
+        } else {
+            h << "<td><img class=\"im\" style=\"--w:" << e.image_width << "\" alt=\"difference "
+              << html_escape(e.scene) << "\" src=\"" << e.images.diff
+              << "\"><div class=\"scale\">0<img alt=\"colour scale\" src=\"" << scale << "\">"
+              << fmt("%.3g", e.diff_full_scale) << "</div></td>";
+        }
+        h << img(e.images.edges, "", "edges " + e.scene);
+        h << "<td>";
+        if (!e.message.empty()) {
+            h << html_escape(e.message);
+        } else {
+            const auto& m = e.metrics;
+            h << "max " << fmt("%.3g", m.max_error) << " @ (" << m.max_x << ", " << m.max_y
+              << ")<br>mean " << fmt("%.3g", m.mean_error) << ", RMS " << fmt("%.3g", m.rms_error)
+              << ", PSNR " << fmt("%.1f", m.psnr) << " dB<br>"
+              << fmt("%.3g", 100 * m.fail_fraction()) << "% over fail, "
+              << fmt("%.3g", 100 * m.warn_fraction()) << "% over warn<br>" << e.edge_pixels
+              << " edge, " << e.shading_pixels << " shading pixels";
+            if (!e.attribution.empty()) {
+                h << "<div class=\"attribution\"><b>carried by:</b> " << html_escape(e.attribution);
+                if (e.attribution_detail.contains("by_term")) {
+                    h << "<ul class=\"attr\">";
+                    for (const char* kind : {"by_term", "by_light"}) {
+                        for (const auto& sh : e.attribution_detail[kind]) {
+                            h << "<li>" << html_escape(sh["part"].get<std::string>()) << ": "
+                              << fmt("%.0f", 100 * sh["share"].get<double>()) << "%</li>";
+                        }
+                    }
+                    h << "</ul>";
+                }
+                h << "</div>";
+            }
+        }
+        h << "</td>\n<td>fail " << fmt("%.3g", e.thresholds.fail) << " ("
+          << fmt("%.3g", e.encoding_step > 0 ? e.thresholds.fail / e.encoding_step : 0)
+          << " steps), " << fmt("%.3g", e.thresholds.fail_percent) << "% allowed, hard "
+          << fmt("%.3g", e.thresholds.hard_fail) << "<div class=\"small\">"
+          << html_escape(e.tolerance_reason) << "</div></td>\n<td>engine "
+          << fmt("%.1f", 1000 * e.engine_seconds) << " ms</td>\n</tr>\n";
+    }
+    h << "</tbody></table>\n<script>" << kScript << "</script>\n</body></html>\n";
+    write_text_file(file, h.str());
+}
+
+}  // namespace cc

@@ -1,0 +1,31 @@
+// The report's outputs: a self-contained index.html (images inlined, no network), results.json
+// (the rows, mergeable across shards) and JUnit XML (one testcase per comparison).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "harness/report_entry.h"
+
+namespace cc {
+
+struct ReportSummary {
+    int pass = 0, warn = 0, fail = 0;  // missing and error count as fail
+};
+
+ReportSummary summarize(const std::vector<ReportEntry>& entries);
+
+// Failures first, then warnings, then passes; by scene name within each.
+void sort_for_report(std::vector<ReportEntry>& entries);
+
+void write_results_json(const std::vector<ReportEntry>& entries, const std::filesystem::path& file);
+std::vector<ReportEntry> read_results_json(const std::filesystem::path& file);
+
+void write_junit(const std::vector<ReportEntry>& entries, const std::filesystem::path& file);
+
+void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::path& file);
+
+std::string html_escape(const std::string& text);
+
+}  // namespace cc

@@ -1,0 +1,228 @@
+// run_process, find_executable and shell_quote, driven by /bin/sh -c scripts.
+#include "harness/subprocess.h"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <stdlib.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "temp_dir.h"
+
+namespace cc {
+namespace {
+
+using Outcome = ProcessResult::Outcome;
+
+ProcessSpec sh(const std::string& script) {
+    ProcessSpec spec;
+    spec.argv = {"/bin/sh", "-c", script};
+    spec.timeout = std::chrono::seconds(60);
+    return spec;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+// A process is gone once kill(pid, 0) fails with ESRCH, or it is a zombie waiting to be reaped
+// by whoever inherited it.
+bool process_gone(pid_t pid) {
+    if (::kill(pid, 0) != 0 && errno == ESRCH) return true;
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string line;
+    if (!std::getline(stat, line)) return true;
+    const auto close = line.rfind(')');
+    return close != std::string::npos && close + 2 < line.size() && line[close + 2] == 'Z';
+}
+
+TEST(SubprocessTest, ExitZeroCapturesStdout) {
+    const ProcessResult r = run_process(sh("printf 'hello\\nworld\\n'"));
+    EXPECT_EQ(r.outcome, Outcome::kExited);
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_TRUE(r.ok());
+    EXPECT_EQ(r.stdout_text, "hello\nworld\n");
+    EXPECT_EQ(r.stderr_text, "");
+    EXPECT_GE(r.seconds, 0);
+}
+
+TEST(SubprocessTest, LargeOutputIsCapturedCompletely) {
+    // More than a pipe's buffer on both streams, so the parent must read while the child writes.
+    const ProcessResult r = run_process(
+        sh("i=0; while [ $i -lt 20000 ]; do echo line$i; echo err$i >&2; i=$((i+1)); done"));
+    ASSERT_TRUE(r.ok()) << r.describe();
+    EXPECT_TRUE(contains(r.stdout_text, "line0\nline1\n"));
+    EXPECT_TRUE(contains(r.stdout_text, "line19999\n"));
+    EXPECT_TRUE(contains(r.stderr_text, "err19999\n"));
+    EXPECT_EQ(std::count(r.stdout_text.begin(), r.stdout_text.end(), '\n'), 20000);
+}
+
+TEST(SubprocessTest, NonZeroExitCapturesStderrAndDescribesIt) {
+    const ProcessResult r = run_process(sh("echo 'something broke' >&2; exit 3"));
+    EXPECT_EQ(r.outcome, Outcome::kExited);
+    EXPECT_EQ(r.exit_code, 3);
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.stderr_text, "something broke\n");
+    const std::string d = r.describe();
+    EXPECT_TRUE(contains(d, "status 3")) << d;
+    EXPECT_TRUE(contains(d, "something broke")) << d;
+}
+
+TEST(SubprocessTest, DescribeKeepsTheTailOfLongStderr) {
+    const ProcessResult r =
+        run_process(sh("i=0; while [ $i -lt 2000 ]; do echo noise$i >&2; i=$((i+1)); done; "
+                       "echo 'the real error' >&2; exit 1"));
+    const std::string d = r.describe();
+    EXPECT_TRUE(contains(d, "the real error")) << d.substr(0, 200);
+    EXPECT_LT(d.size(), r.stderr_text.size());
+}
+
+TEST(SubprocessTest, KilledBySignalIsReportedWithTheSignalName) {
+    const ProcessResult r = run_process(sh("echo dying >&2; kill -SEGV $$"));
+    EXPECT_EQ(r.outcome, Outcome::kSignalled);
+    EXPECT_EQ(r.signal, SIGSEGV);
+    EXPECT_FALSE(r.ok());
+    const std::string d = r.describe();
+    EXPECT_TRUE(contains(d, "signal 11")) << d;
+    EXPECT_TRUE(contains(d, "Segmentation fault")) << d;
+    EXPECT_TRUE(contains(d, "dying")) << d;
+}
+
+TEST(SubprocessTest, TimeoutKillsTheChildAndItsChildren) {
+    const testing::TempDir dir;
+    const auto pid_file = dir.path() / "grandchild.pid";
+    // The shell starts a grandchild, records its pid, then hangs as well.
+    ProcessSpec spec = sh("sleep 30 & echo $! > '" + pid_file.string() + "'; sleep 30; wait");
+    spec.timeout = std::chrono::milliseconds(300);
+    // Had run_process waited for the script instead of killing it, the outcome would be kExited.
+    const ProcessResult r = run_process(spec);
+    EXPECT_EQ(r.outcome, Outcome::kTimedOut);
+    EXPECT_FALSE(r.ok());
+    EXPECT_TRUE(contains(r.describe(), "timed out")) << r.describe();
+
+    std::ifstream in(pid_file);
+    pid_t grandchild = 0;
+    ASSERT_TRUE(in >> grandchild) << "the script did not record its child's pid";
+    ASSERT_GT(grandchild, 1);
+    // The grandchild was killed with the process group; give its new parent time to reap it.
+    bool gone = false;
+    for (int i = 0; i < 200 && !(gone = process_gone(grandchild)); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    }
+    EXPECT_TRUE(gone) << "the child's child " << grandchild << " survived the timeout";
+    if (!gone) ::kill(grandchild, SIGKILL);  // the test started it: do not leave it behind
+}
+
+TEST(SubprocessTest, MissingExecutableIsNotFound) {
+    ProcessSpec spec;
+    spec.argv = {"crosscheck-test-no-such-program-7f3a"};
+    ProcessResult r = run_process(spec);
+    EXPECT_EQ(r.outcome, Outcome::kNotFound);
+    EXPECT_FALSE(r.ok());
+    EXPECT_TRUE(contains(r.describe(), "not found")) << r.describe();
+
+    spec.argv = {"/nonexistent/bin/program"};
+    r = run_process(spec);
+    EXPECT_EQ(r.outcome, Outcome::kNotFound);
+}
+
+TEST(SubprocessTest, EmptyArgvIsRejected) {
+    EXPECT_THROW(run_process(ProcessSpec{}), std::invalid_argument);
+}
+
+TEST(SubprocessTest, EnvironmentOverrideIsVisibleToTheChild) {
+    ::setenv("CROSSCHECK_TEST_OVERRIDDEN", "parent", 1);
+    ::setenv("CROSSCHECK_TEST_INHERITED", "inherited", 1);
+    ProcessSpec spec =
+        sh("printf '%s|%s|%s|' \"$CROSSCHECK_TEST_OVERRIDDEN\" \"$CROSSCHECK_TEST_NEW\" "
+           "\"$CROSSCHECK_TEST_INHERITED\"; env | grep -c '^CROSSCHECK_TEST_OVERRIDDEN='");
+    spec.env = {{"CROSSCHECK_TEST_OVERRIDDEN", "child"}, {"CROSSCHECK_TEST_NEW", "a b=c"}};
+    const ProcessResult r = run_process(spec);
+    ::unsetenv("CROSSCHECK_TEST_OVERRIDDEN");
+    ::unsetenv("CROSSCHECK_TEST_INHERITED");
+    ASSERT_TRUE(r.ok()) << r.describe();
+    // Overridden exactly once, added, and the rest inherited.
+    EXPECT_EQ(r.stdout_text, "child|a b=c|inherited|1\n");
+}
+
+TEST(SubprocessTest, WorkingDirectoryIsHonoured) {
+    const testing::TempDir dir;
+    ProcessSpec spec = sh("pwd -P; echo x > made-here.txt");
+    spec.working_directory = dir.path();
+    const ProcessResult r = run_process(spec);
+    ASSERT_TRUE(r.ok()) << r.describe();
+    EXPECT_EQ(r.stdout_text, std::filesystem::canonical(dir.path()).string() + "\n");
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "made-here.txt"));
+}
+
+TEST(SubprocessTest, StdinIsEmpty) {
+    // The child must not wait on the test's terminal.
+    const ProcessResult r = run_process(sh("cat; echo done"));
+    ASSERT_TRUE(r.ok()) << r.describe();
+    EXPECT_EQ(r.stdout_text, "done\n");
+}
+
+TEST(SubprocessTest, FindExecutable) {
+    const auto sh_path = find_executable("sh");
+    ASSERT_TRUE(sh_path.has_value());
+    EXPECT_TRUE(sh_path->is_absolute());
+    EXPECT_EQ(sh_path->filename(), "sh");
+    EXPECT_EQ(find_executable("/bin/sh"), std::filesystem::path("/bin/sh"));
+    EXPECT_FALSE(find_executable("crosscheck-test-no-such-program-7f3a").has_value());
+    EXPECT_FALSE(find_executable("/nonexistent/sh").has_value());
+    EXPECT_FALSE(find_executable("/etc/passwd").has_value());  // not executable
+    EXPECT_FALSE(find_executable("/bin").has_value());         // a folder
+}
+
+TEST(SubprocessTest, ShellQuoteRoundTripsThroughTheShell) {
+    const std::vector<std::string> args = {"plain",
+                                           "with space",
+                                           "it's",
+                                           "\"double\"",
+                                           "",
+                                           "$HOME `id` $(id)",
+                                           "back\\slash",
+                                           "*",
+                                           "semi;colon&&|pipe",
+                                           "new\nline",
+                                           "'",
+                                           "''",
+                                           "tab\there",
+                                           "--flag=value",
+                                           "~user",
+                                           "#not-a-comment",
+                                           "!bang"};
+    for (const auto& a : args) {
+        const std::string quoted = shell_quote({a});
+        const ProcessResult r = run_process(sh("printf %s " + quoted));
+        ASSERT_TRUE(r.ok()) << quoted << ": " << r.describe();
+        EXPECT_EQ(r.stdout_text, a) << "quoted as " << quoted;
+    }
+    // All together: the shell sees exactly as many words, each intact.
+    const ProcessResult count = run_process(sh("set -- " + shell_quote(args) + "; echo $#"));
+    ASSERT_TRUE(count.ok()) << count.describe();
+    EXPECT_EQ(count.stdout_text, std::to_string(args.size()) + "\n");
+    const ProcessResult all =
+        run_process(sh("for a in " + shell_quote(args) + "; do printf '[%s]' \"$a\"; done"));
+    ASSERT_TRUE(all.ok()) << all.describe();
+    std::string want;
+    for (const auto& a : args) want += "[" + a + "]";
+    EXPECT_EQ(all.stdout_text, want);
+}
+
+TEST(SubprocessTest, ShellQuoteLeavesPlainWordsAlone) {
+    EXPECT_EQ(shell_quote({"povray", "+Iscene.pov", "+W8", "File_Gamma=1.0"}),
+              "povray +Iscene.pov +W8 File_Gamma=1.0");
+    EXPECT_EQ(shell_quote({"a b"}), "'a b'");
+    EXPECT_EQ(shell_quote({""}), "''");
+}
+
+}  // namespace
+}  // namespace cc
