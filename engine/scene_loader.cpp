@@ -19,8 +19,22 @@ namespace {
 
 using json = nlohmann::json;
 
+// The value as JSON text, nested at most 3 levels deep and cut to 80 characters, so quoting a
+// pathological value in a message costs nothing.
+std::string shallow_dump(const json& value, int depth) {
+    if (!value.is_structured()) return value.dump();
+    if (depth == 0 || value.empty()) return value.is_array() ? "[...]" : "{...}";
+    std::string out = value.is_array() ? "[" : "{";
+    for (auto it = value.begin(); it != value.end() && out.size() < 80; ++it) {
+        if (out.size() > 1) out += ", ";
+        if (value.is_object()) out += json(it.key()).dump() + ": ";
+        out += shallow_dump(*it, depth - 1);
+    }
+    return out + (value.is_array() ? "]" : "}");
+}
+
 std::string describe(const json& value) {
-    std::string text = value.dump();
+    std::string text = shallow_dump(value, 3);
     if (text.size() > 80) text = text.substr(0, 77) + "...";
     return text;
 }
@@ -67,6 +81,11 @@ class Node {
     }
     [[noreturn]] void fail_here(const std::string& message) const {
         throw SceneError(ctx_.file, path_, message);
+    }
+
+    const Node& require_object() const {
+        if (!value_.is_object()) fail("an object");
+        return *this;
     }
 
     // An object whose keys must all be in `allowed`.
@@ -217,6 +236,7 @@ ImageSettings parse_image(const Node& n) {
 }
 
 Camera parse_camera(const Node& n) {
+    n.require_object();
     const std::string type = n["type"].string();
     auto frame = [&](Vec3& position, Vec3& look_at, Vec3& up) {
         position = n["position"].vec3();
@@ -248,6 +268,7 @@ Camera parse_camera(const Node& n) {
 }
 
 Falloff parse_falloff(const Node& n) {
+    n.require_object();
     const std::string type = n["type"].string();
     if (type == "none") {
         n.object({"type"});
@@ -265,11 +286,15 @@ Falloff parse_falloff(const Node& n) {
 }
 
 SpotProfile parse_spot_profile(const Node& n) {
+    n.require_object();
     const std::string type = n["type"].string();
     if (type == "povray") {
         n.object({"type", "radius_degrees", "falloff_degrees", "tightness"});
         PovraySpotProfile p;
-        p.falloff_degrees = n["falloff_degrees"].number_in(0, 179.999, "a number in [0, 180)");
+        const Node falloff = n["falloff_degrees"];
+        p.falloff_degrees = falloff.number();
+        if (!(p.falloff_degrees >= 0 && p.falloff_degrees < 180))
+            falloff.fail("a number in [0, 180)");
         p.radius_degrees =
             n["radius_degrees"].number_in(0, p.falloff_degrees, "a number in [0, falloff_degrees]");
         p.tightness = n["tightness"].non_negative();
@@ -279,6 +304,7 @@ SpotProfile parse_spot_profile(const Node& n) {
 }
 
 Light parse_light(const Node& n) {
+    n.require_object();
     Light light;
     const std::string type = n["type"].string();
     if (type == "point") {
@@ -411,6 +437,15 @@ TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
     if (!reader.ParseFromString(bytes, "", config)) {
         n.fail("a valid OBJ file (" + file.string() + ": " + reader.Error() + ")");
     }
+    // tinyobjloader skips faces it cannot read (bad indices, fewer than 3 vertices) with a
+    // warning: a mesh must be read whole or not at all. Missing materials do not matter here.
+    std::istringstream warnings(reader.Warning());
+    for (std::string line; std::getline(warnings, line);) {
+        if (!line.empty() && line.find("aterial") == std::string::npos) {
+            n.fail("an OBJ file tinyobjloader reads without warnings (" + file.string() + ": " +
+                   line + ")");
+        }
+    }
     const auto& attrib = reader.GetAttrib();
     TriangleMesh mesh;
     std::map<std::pair<int, int>, std::uint32_t> corner_index;
@@ -493,6 +528,7 @@ TriangleMesh parse_inline_mesh(const Node& n) {
 }
 
 Object parse_object(const Node& n, const std::map<std::string, int>& materials) {
+    n.require_object();
     Object obj;
     const std::string type = n["type"].string();
     Affine xf = Affine::identity();
@@ -536,8 +572,9 @@ Object parse_object(const Node& n, const std::map<std::string, int>& materials) 
             mesh = parse_inline_mesh(n);
         }
         for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
-            if (!(length(mesh.normals[i]) > 0)) {
-                n.fail_here("normal " + std::to_string(i) + " has zero length");
+            const double len = length(mesh.normals[i]);
+            if (!(len > 0) || !std::isfinite(len)) {
+                n.fail_here("normal " + std::to_string(i) + " has zero or non-finite length");
             }
         }
         for (auto& p : mesh.positions) p = xf.point(p);
@@ -628,7 +665,8 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     root.object({"$schema", "crosscheck_scene", "meta", "image", "camera", "ambient_light",
                  "background", "max_trace_level", "lights", "materials", "objects"});
     const Node version = root["crosscheck_scene"];
-    if (version.integer(0, 1 << 30) != kSceneFormatVersion) {
+    if (!version.raw().is_number_integer() ||
+        version.raw().get<long long>() != kSceneFormatVersion) {
         version.fail("scene format version " + std::to_string(kSceneFormatVersion));
     }
     if (auto s = root.optional("$schema")) s->string();
@@ -653,6 +691,9 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     std::map<std::string, int> material_index;
     if (!materials.raw().is_object()) materials.fail("an object mapping names to materials");
     for (const auto& [name, value] : materials.raw().items()) {
+        if (name.empty()) {
+            throw SceneError(ctx.file, materials.path() + "/", "a material name must not be empty");
+        }
         const Node m(value, materials.path() + "/" + escape_pointer_token(name), ctx);
         material_index[name] = static_cast<int>(scene.materials.size());
         scene.materials.push_back(parse_material(name, m));

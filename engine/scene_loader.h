@@ -16,7 +16,8 @@ namespace cc {
 class SceneError : public std::runtime_error {
   public:
     SceneError(std::string file, std::string json_path, std::string what)
-        : std::runtime_error(file + ": " + (json_path.empty() ? std::string("/") : json_path) +
+        : std::runtime_error(file + ": " +
+                             (json_path.empty() ? std::string("(document root)") : json_path) +
                              ": " + what),
           file_(std::move(file)),
           json_path_(std::move(json_path)) {}

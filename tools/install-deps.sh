@@ -13,9 +13,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # reference renderers
   povray blender
-  # the report's browser test
-  chromium nodejs npm
+  # the report's browser test (Node.js and npm below, only if the machine has none)
+  chromium
 )
+# This machine image may ship its own Node.js and npm, which Debian's npm package conflicts with.
+if ! command -v npm >/dev/null 2>&1; then packages+=(nodejs npm); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -91,7 +91,8 @@ void expect_rejected_text(const std::string& text, const std::string& pointer,
         const std::string what = e.what();
         EXPECT_EQ(e.json_path(), pointer == "/" ? "" : pointer) << what;
         EXPECT_EQ(e.file(), file.string());
-        EXPECT_NE(what.find(file.string() + ": " + pointer + ": "), std::string::npos)
+        const std::string shown = pointer == "/" ? "(document root)" : pointer;
+        EXPECT_NE(what.find(file.string() + ": " + shown + ": "), std::string::npos)
             << "message does not name the file and " << pointer << ": " << what;
         EXPECT_NE(what.find(expected), std::string::npos)
             << "message does not say \"" << expected << "\": " << what;
