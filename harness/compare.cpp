@@ -4,6 +4,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "engine/atomic_file.h"
@@ -53,9 +54,24 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareThresh
     r.max_x = cr.maxx;
     r.max_y = cr.maxy;
     r.max_channel = cr.maxc;
-    r.n_fail = static_cast<long long>(cr.nfail);
-    r.n_warn = static_cast<long long>(cr.nwarn);
     r.n_pixels = static_cast<long long>(a.width) * a.height;
+    // Pixel counts are ours: OIIO 2.4.7.1 lets NaN pass (it skips the first non-finite value and
+    // gives later ones a relative error of 0). Here a value fails unless |A − B| <= threshold,
+    // so NaN always fails (unless both images hold NaN there); each pixel counts once.
+    const double fail = t.fail, warn = t.warn;
+    for (std::size_t p = 0; p < a.pixels.size(); p += 3) {
+        bool over_fail = false, over_warn = false;
+        for (std::size_t c = p; c < p + 3; ++c) {
+            const double va = a.pixels[c], vb = b.pixels[c];
+            if (std::isnan(va) && std::isnan(vb)) continue;
+            const double d = std::abs(va - vb);
+            over_fail |= !(d <= fail);
+            over_warn |= !(d <= warn);
+            if (std::isnan(d)) r.max_error = INFINITY;
+        }
+        r.n_fail += over_fail;
+        r.n_warn += over_warn;
+    }
     // Verdict order of idiff.cpp.
     const double n = static_cast<double>(r.n_pixels);
     if (r.n_fail <= t.allow_failures) {
@@ -75,7 +91,10 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareThresh
 Image difference_map(const Image& a, const Image& b, double full_scale) {
     const OIIO::ImageBuf A = wrap(a), B = wrap(b);
     OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(A, B);
-    OIIO::ImageBuf sum = OIIO::ImageBufAlgo::channel_sum(diff);
+    // Explicit weights: OIIO 2.4.7.1 pads the default weight only to the output's channel count
+    // and reads past it for the others.
+    const float ones[3] = {1.f, 1.f, 1.f};
+    OIIO::ImageBuf sum = OIIO::ImageBufAlgo::channel_sum(diff, ones);
     const float scale = full_scale > 0 ? static_cast<float>(1.0 / (3 * full_scale)) : 1.f;
     OIIO::ImageBuf scaled = OIIO::ImageBufAlgo::mul(sum, scale);
     OIIO::ImageBuf map = OIIO::ImageBufAlgo::color_map(scaled, 0, "inferno");

@@ -20,3 +20,4 @@ add_executable(harness_tests ${HARNESS_TEST_SOURCES})
 target_link_libraries(harness_tests
     PRIVATE crosscheck_harness GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(harness_tests PROPERTIES LABELS unit)
+include(${CMAKE_CURRENT_SOURCE_DIR}/browser.cmake)

@@ -11,6 +11,7 @@
 #include "engine/integrator.h"
 #include "engine/scene_loader.h"
 #include "engine/sha256.h"
+#include "harness/edges.h"
 #include "harness/reference_store.h"
 #include "harness/scene_check.h"
 
@@ -132,6 +133,51 @@ INSTANTIATE_TEST_SUITE_P(CanonicalScenes, Discrimination, testing::ValuesIn(kCas
                          [](const testing::TestParamInfo<Case>& param) {
                              return param.param.name;
                          });
+
+}  // namespace
+}  // namespace cc
+
+namespace cc {
+namespace {
+
+EdgeSplit split_for(const Case& c) {
+    const auto file = kSource / "scenes" / (std::string(c.scene) + ".json");
+    json j = json::parse(read_file_bytes(file));
+    if (c.edit) c.edit(j);
+    const Scene scene = parse_scene(j.dump(), file);
+    const auto reference =
+        read_reference(reference_paths(kSource / "references", "povray", c.scene));
+    RenderOptions options;
+    options.fault = c.fault;
+    const Image engine = render(scene, options);
+    return split_edges(engine, reference->image,
+                       thresholds_for(*scene.meta.tolerance, *reference).fail);
+}
+
+// A camera turned by half a pixel moves every edge and gradient by half a pixel: the report
+// must count that as edge differences. A 1 % diffuse error is shading.
+TEST(EdgeSplit, HalfPixelCameraTurnIsMostlyEdges) {
+    const EdgeSplit s =
+        split_for({"turn",
+                   "lambert-point",
+                   [](json& j) {
+                       const double d = std::hypot(2 - 0.8, 6.0);
+                       const double pixel =
+                           2 * d * std::tan(45.0 / 2 * std::numbers::pi / 180) / 160;
+                       j["camera"]["look_at"][0] = 0.5 * pixel;
+                   },
+                   {}});
+    EXPECT_GT(s.edge_pixels, 4 * s.shading_pixels)
+        << s.edge_pixels << " edge, " << s.shading_pixels;
+}
+
+TEST(EdgeSplit, DiffuseErrorIsMostlyShading) {
+    const EdgeSplit s = split_for({"fault",
+                                   "lambert-point",
+                                   {},
+                                   {FaultInjection::Kind::kScaleTerm, kTermDiffuse, "key", 1.01}});
+    EXPECT_GT(s.shading_pixels, s.edge_pixels) << s.edge_pixels << " edge, " << s.shading_pixels;
+}
 
 }  // namespace
 }  // namespace cc

@@ -311,6 +311,31 @@ TEST(CompareTest, DifferenceMapWeighsEveryChannelEqually) {
     EXPECT_GT(half.r + half.g + half.b, 0.3);  // inferno(0.5) is far from black
 }
 
+TEST(CompareTest, InMemoryDifferenceMapIsTheMeanOverChannels) {
+    const Image a = filled(4, 2, 0.5f);
+    Image b = a;
+    value(b, 0, 0, 0) = 0.8f;                              // mean 0.1 from R alone
+    value(b, 1, 0, 2) = 0.2f;                              // mean 0.1 from B alone
+    for (int c = 0; c < 3; ++c) value(b, 2, 0, c) = 0.6f;  // mean 0.1 spread
+    const Image map = difference_map(a, b, 0.1);
+    ASSERT_EQ(map.width, 4);
+    ASSERT_EQ(map.height, 2);
+    const Rgb top = map.at(2, 0), zero = map.at(3, 1);
+    for (int x = 0; x < 2; ++x) {
+        const Rgb p = map.at(x, 0);
+        EXPECT_NEAR(p.r, top.r, 1e-3) << "pixel " << x;
+        EXPECT_NEAR(p.g, top.g, 1e-3) << "pixel " << x;
+        EXPECT_NEAR(p.b, top.b, 1e-3) << "pixel " << x;
+    }
+    EXPECT_GT(top.r, 0.9);  // inferno's top: pale yellow
+    EXPECT_GT(top.g, 0.9);
+    EXPECT_LT(zero.r + zero.g + zero.b, 0.1);  // inferno's bottom: near black
+    for (float v : map.pixels) {
+        EXPECT_GE(v, 0);
+        EXPECT_LE(v, 1);
+    }
+}
+
 TEST(CompareTest, DifferenceMapCanBeWrittenAsExr) {
     const testing::TempDir dir;
     const Image a = filled(3, 2, 0.5f);

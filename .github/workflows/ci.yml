@@ -1,0 +1,55 @@
+# CI as a matrix of shards: each shard builds, runs the unit tests, and renders and compares its
+# slice of the canonical suite; a last job merges the shards' results into one report and keeps
+# the report and the JUnit XML as artifacts. The same commands run locally.
+name: crosscheck
+on: [push, pull_request]
+
+jobs:
+  shard:
+    runs-on: ubuntu-latest
+    container: debian:12
+    strategy:
+      fail-fast: false
+      matrix:
+        shard: [1, 2, 3, 4]
+    steps:
+      - run: apt-get update -qq && apt-get install -y -qq git make sudo
+      - uses: actions/checkout@v4
+      - name: Install, build
+        run: make build
+      - name: Unit tests
+        run: ctest --preset default -L unit --output-junit ${{ github.workspace }}/unit-${{ matrix.shard }}.xml
+        if: matrix.shard == 1
+      - name: Scene tests (this shard's slice)
+        run: ctest --preset default -L 'povray' -I ${{ matrix.shard }},,4 --output-junit ${{ github.workspace }}/povray-${{ matrix.shard }}.xml
+      - name: Report (this shard's slice)
+        run: build/bin/crosscheck report --shard ${{ matrix.shard }}/4 --out out/shard-${{ matrix.shard }}
+      - uses: actions/upload-artifact@v4
+        if: always()
+        with:
+          name: shard-${{ matrix.shard }}
+          path: |
+            out/shard-${{ matrix.shard }}
+            *.xml
+
+  merge:
+    needs: shard
+    if: always()
+    runs-on: ubuntu-latest
+    container: debian:12
+    steps:
+      - run: apt-get update -qq && apt-get install -y -qq git make sudo
+      - uses: actions/checkout@v4
+      - run: make build
+      - uses: actions/download-artifact@v4
+        with:
+          path: shards
+      - name: Merge the shards into one report
+        run: build/bin/crosscheck report --merge shards/shard-*/out/shard-* --out out/report --junit out/report/junit.xml
+      - name: Report in a real browser
+        run: node tests/browser/report_test.mjs out/report out/report/screenshot.png
+      - uses: actions/upload-artifact@v4
+        if: always()
+        with:
+          name: report
+          path: out/report
