@@ -6,7 +6,9 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <optional>
 
 #include "engine/camera.h"
@@ -102,10 +104,14 @@ class Tracer {
     }
 
     // POV-Ray's shadow rule (conventions §3): the ray starts at the point itself and an opaque
-    // hit blocks only if 1e-3 < t < d − 1e-3.
+    // hit blocks only if ε < t < d − ε with ε = 1e-3. Far from the origin Embree's float ray and
+    // triangles are coarser than 1e-3, so ε grows with the coordinates (1e-6 of the largest),
+    // which changes nothing within ±1000 units of the origin: no self-shadowing at any scale.
     bool blocked(const Vec3& p, const Vec3& dir, double distance, RayCounts& counts) const {
         ++counts.shadow;
-        return geometry_.occluded({p, dir}, kShadowTolerance, distance - kShadowTolerance);
+        const double magnitude = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+        const double epsilon = std::max(kShadowTolerance, 1e-6 * magnitude);
+        return geometry_.occluded({p, dir}, epsilon, distance - epsilon);
     }
 
     double visibility(const PreparedLight& pl, const Vec3& p, const LightArrival& a,

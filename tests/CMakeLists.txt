@@ -21,3 +21,9 @@ target_link_libraries(harness_tests
     PRIVATE crosscheck_harness GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(harness_tests PROPERTIES LABELS unit)
 include(${CMAKE_CURRENT_SOURCE_DIR}/browser.cmake)
+
+# Stability where methods fail (label stability): finite, bounded, continuous, deterministic.
+add_executable(stability_tests ${CMAKE_CURRENT_SOURCE_DIR}/stability/stability_test.cpp)
+target_link_libraries(stability_tests PRIVATE crosscheck_engine GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(stability_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(stability_tests PROPERTIES LABELS stability)
