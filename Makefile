@@ -4,7 +4,7 @@
 JOBS ?= $(shell nproc)
 BUILD := build
 
-.PHONY: deps build report test clean format
+.PHONY: deps build report test test-sanitizers clean format
 
 deps:
 	@bash tools/install-deps.sh
@@ -24,3 +24,12 @@ format:
 
 clean:
 	rm -rf $(BUILD) out
+
+# Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, and a short fuzz of the loader.
+test-sanitizers: deps
+	@cmake --preset asan >/dev/null
+	@cmake --build --preset asan -j $(JOBS) --target engine_tests harness_tests stability_tests
+	ctest --preset asan -j $(JOBS)
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz -j $(JOBS)
+	ctest --preset fuzz

@@ -100,6 +100,11 @@ void run_refs(const RefsArgs& args) {
                 }
                 continue;
             }
+            if (repair_sidecar(paths)) {
+                progress.done();
+                std::printf("%s: sidecar rewritten from the reference's embedded provenance\n",
+                            name.c_str());
+            }
             const auto old = read_provenance(paths);
             if (!args.force && old && unchanged(*old, key)) {
                 ++skipped;

@@ -6,6 +6,7 @@
 
 #include "engine/atomic_file.h"
 #include "engine/image_io.h"
+#include "engine/sha256.h"
 
 namespace cc {
 
@@ -44,6 +45,20 @@ void write_reference(const ReferencePaths& paths, const Reference& reference) {
     const std::string text = reference.provenance.dump(2) + "\n";
     write_image(reference.image, paths.image, {{"crosscheck:provenance", text}});
     write_text_file(paths.sidecar, text);
+}
+
+bool repair_sidecar(const ReferencePaths& paths) {
+    const auto embedded = read_provenance(paths);
+    if (!embedded) return false;
+    const std::string text = embedded->dump(2) + "\n";
+    std::string current;
+    try {
+        current = read_file_bytes(paths.sidecar);
+    } catch (const std::exception&) {
+    }
+    if (current == text) return false;
+    write_text_file(paths.sidecar, text);
+    return true;
 }
 
 }  // namespace cc

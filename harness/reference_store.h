@@ -35,4 +35,8 @@ std::optional<nlohmann::json> read_provenance(const ReferencePaths& paths);
 
 void write_reference(const ReferencePaths& paths, const Reference& reference);
 
+// Rewrites the sidecar from the embedded provenance if the two differ (after a kill between
+// the two renames of write_reference). Returns true if it rewrote it.
+bool repair_sidecar(const ReferencePaths& paths);
+
 }  // namespace cc

@@ -27,3 +27,12 @@ add_executable(stability_tests ${CMAKE_CURRENT_SOURCE_DIR}/stability/stability_t
 target_link_libraries(stability_tests PRIVATE crosscheck_engine GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(stability_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(stability_tests PROPERTIES LABELS stability)
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz.cmake)
+
+# Reference regeneration killed at random moments (label stability; runs POV-Ray).
+add_executable(kill_tests ${CMAKE_CURRENT_SOURCE_DIR}/stability/kill_test.cpp)
+target_link_libraries(kill_tests PRIVATE crosscheck_harness GTest::gtest_main)
+target_compile_definitions(kill_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                              CROSSCHECK_BINARY="$<TARGET_FILE:crosscheck>")
+add_dependencies(kill_tests crosscheck)
+gtest_discover_tests(kill_tests PROPERTIES LABELS stability RESOURCE_LOCK povray)

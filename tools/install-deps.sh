@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # build
   cmake g++ make pkg-config clang-format
+  # the scene loader's libFuzzer target and the sanitizer presets
+  clang libclang-rt-14-dev
   # engine and harness libraries
   libembree-dev libtbb-dev libopenimageio-dev openimageio-tools libopenexr-dev
   nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libssl-dev
