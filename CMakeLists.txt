@@ -20,6 +20,9 @@ endif()
 if(CROSSCHECK_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
     add_link_options(-fsanitize=address,undefined)
+    # GCC's -Wmaybe-uninitialized is unreliable under the sanitizers (false positives inside
+    # std::regex and std::function in GCC 12).
+    add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 
 find_package(embree 3 REQUIRED)

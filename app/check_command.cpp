@@ -24,13 +24,23 @@ struct CheckArgs {
 void run_check(const CheckArgs& args) {
     const Scene scene = load_scene(args.scene);
     const std::string name = scene_name(scene.source);
-    const auto reference = read_reference(reference_paths(args.references, args.renderer, name));
+    std::optional<Reference> reference;
+    try {
+        reference = read_reference(reference_paths(args.references, args.renderer, name));
+    } catch (const std::exception& e) {
+        throw BadInput(e.what());
+    }
     if (!reference) {
         throw BadInput(name + ": no " + args.renderer + " reference in " + args.references +
                        "; run: crosscheck refs --renderer " + args.renderer + " " + args.scene);
     }
     const Image engine = render(scene);
-    const SceneCheck c = check_against(scene, engine, *reference);
+    SceneCheck c;
+    try {
+        c = check_against(scene, engine, *reference);
+    } catch (const std::exception& e) {
+        throw BadInput(e.what());
+    }
     std::printf("%s vs %s (tolerance: %s)\n", name.c_str(), args.renderer.c_str(),
                 scene.meta.tolerance->reason.c_str());
     print_compare(c.result, c.thresholds, engine, reference->image);

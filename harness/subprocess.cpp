@@ -21,7 +21,8 @@ std::optional<std::filesystem::path> find_executable(const std::string& name) {
         return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(p.c_str(), X_OK) == 0;
     };
     if (name.find('/') != std::string::npos) {
-        if (executable(name)) return std::filesystem::path(name);
+        // Absolute, so that it still names the same file after the child changes directory.
+        if (executable(name)) return std::filesystem::absolute(name);
         return std::nullopt;
     }
     const char* path = std::getenv("PATH");
@@ -134,6 +135,8 @@ ProcessResult run_process(const ProcessSpec& spec) {
             ::_exit(127);
         }
         ::execve(exe->c_str(), argv.data(), envp.data());
+        const char msg[] = "crosscheck: exec failed\n";
+        [[maybe_unused]] const auto n = ::write(2, msg, sizeof msg - 1);
         ::_exit(127);
     }
     ::setpgid(pid, pid);

@@ -36,3 +36,9 @@ target_compile_definitions(kill_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_S
                                               CROSSCHECK_BINARY="$<TARGET_FILE:crosscheck>")
 add_dependencies(kill_tests crosscheck)
 gtest_discover_tests(kill_tests PROPERTIES LABELS stability RESOURCE_LOCK povray)
+
+# Bad input, clear errors: every input class of docs/bad-input.md, made on the fly (label unit).
+add_test(NAME bad_input.command_line
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/bad_input_test.sh $<TARGET_FILE:crosscheck>
+            ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(bad_input.command_line PROPERTIES LABELS unit)

@@ -574,3 +574,31 @@ TEST(SceneLoaderTest, MissingSceneFile) {
 
 }  // namespace
 }  // namespace cc
+
+namespace cc {
+namespace {
+
+// Enormous meshes are refused before they exhaust memory (the same check at 2^24 by default).
+TEST(SceneLoaderTest, MeshOverTheTriangleLimitIsRejected) {
+    const std::string text = R"({"crosscheck_scene": 1, "image": {"width": 2, "height": 2},
+      "camera": {"type": "orthographic", "position": [0, 0, 1], "look_at": [0, 0, 0],
+                 "up": [0, 1, 0], "view_width": 1},
+      "lights": [], "materials": {"m": {"diffuse": [1, 1, 1]}},
+      "objects": [{"name": "m", "type": "mesh", "material": "m",
+                   "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
+                   "triangles": [[0, 1, 2], [0, 1, 2], [0, 1, 2]]}]})";
+    LoadOptions options;
+    options.max_triangles = 2;
+    try {
+        (void)parse_scene(text, "/nonexistent/huge.json", options);
+        ADD_FAILURE() << "accepted";
+    } catch (const SceneError& e) {
+        EXPECT_EQ(e.json_path(), "/objects/0/triangles");
+        EXPECT_NE(std::string(e.what()).find("at most 2 triangles"), std::string::npos) << e.what();
+    }
+    options.max_triangles = 3;
+    EXPECT_NO_THROW((void)parse_scene(text, "/nonexistent/huge.json", options));
+}
+
+}  // namespace
+}  // namespace cc

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Bad input, clear errors: every input class of docs/bad-input.md is made here (none is in the
+# repository), run through the command line, and must exit with the documented code, name the
+# problem, and write nothing. Usage: bad_input_test.sh CROSSCHECK SCENES_DIR REFERENCES_DIR
+set -u
+B=$1 S=$2 R=$3
+dir=$(mktemp -d /tmp/crosscheck-bad-XXXXXX)
+trap 'rm -rf "$dir"' EXIT
+cd "$dir"
+passed=0 failed=0
+
+expect() {  # expect NAME CODE PATTERN -- command...
+  local name=$1 code=$2 pattern=$3; shift 4
+  "$@" > out.txt 2> err.txt
+  local got=$?
+  if [ "$got" -eq "$code" ] && grep -qE -- "$pattern" out.txt err.txt && [ ! -e x.exr ]; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "FAIL $name: exit $got (expected $code), looked for /$pattern/ in:"; cat out.txt err.txt
+  fi
+}
+
+edit() {  # edit OUT PYTHON-STATEMENT: a canonical scene with one change
+  python3 -c "import json,sys; j=json.load(open('$S/lambert-point.json')); $2; json.dump(j,open('$1','w'))"
+}
+
+printf '{"crosscheck_scene": 1,\n  "image": {"width": 8,,}' > malformed.json
+edit wrongtype.json "j['image']['width']='wide'"
+edit unknown.json "j['lights'][0]['colour']=[1,1,1]"
+edit missing.json "del j['camera']['up']"
+edit negradius.json "j['objects'][0]['radius']=-1"
+edit fov.json "j['camera']['fov_degrees']=180"
+edit zeroup.json "j['camera']['up']=[0,0,0]"
+edit exponent.json "j['materials']['white']['highlight']={'model':'phong','weight':[1,1,1],'exponent':-1,'times_n_dot_l':False}"
+edit missingmesh.json "j['objects']=[{'name':'m','type':'mesh','material':'white','file':'missing.obj'}]"
+edit brokenmesh.json "j['objects']=[{'name':'m','type':'mesh','material':'white','file':'broken.obj'}]"
+edit escape.json "j['objects']=[{'name':'m','type':'mesh','material':'white','file':'../../etc/passwd'}]"
+sed 's/"radius": 1/"radius": NaN/' "$S/lambert-point.json" > nan.json
+sed 's/"radius": 1/"radius": 1e999/' "$S/lambert-point.json" > inf.json
+: > empty.json
+printf 'v 0 0 0\nv 1 0 0\nf 1 2 9\n' > broken.obj
+: > empty.exr
+head -c 300 "$R/povray/lambert-point.exr" > truncated.exr
+cp "$R/povray/lambert-point.exr" corrupt.exr
+size=$(stat -c %s corrupt.exr)
+printf 'garbagegarbagegarbage' | dd of=corrupt.exr bs=1 seek=$((size - 2000)) conv=notrunc 2>/dev/null
+oiiotool "$R/povray/lambert-point.exr" --resize 80x60 -o small.exr
+printf '#!/bin/sh\necho "POV-Ray 3.7.0.10" >&2\n[ "$1" = --version ] && exit 0\necho "parser blew up" >&2\nkill -SEGV $$\n' > crashing-povray
+printf '#!/bin/sh\necho "POV-Ray 3.7.0.10" >&2\n[ "$1" = --version ] && exit 0\nsleep 60\n' > hanging-povray
+chmod +x crashing-povray hanging-povray
+
+expect "malformed JSON" 2 'malformed.json: \(document root\): malformed JSON at line 2, column 24' -- "$B" render malformed.json -o x.exr
+expect "empty file" 2 'malformed JSON at line 1' -- "$B" render empty.json -o x.exr
+expect "wrong type" 2 '/image/width: got "wide", expected an integer' -- "$B" render wrongtype.json -o x.exr
+expect "unknown key" 2 '/lights/0/colour: unknown key "colour"' -- "$B" render unknown.json -o x.exr
+expect "missing key" 2 '/camera/up: missing required key "up"' -- "$B" render missing.json -o x.exr
+expect "NaN" 2 'malformed JSON at line [0-9]+, column [0-9]+' -- "$B" render nan.json -o x.exr
+expect "number overflow" 2 "number overflow parsing '1e999'" -- "$B" render inf.json -o x.exr
+expect "negative radius" 2 '/objects/0/radius: got -1, expected a number > 0' -- "$B" render negradius.json -o x.exr
+expect "field of view" 2 '/camera/fov_degrees: got 180, expected a number in \(0, 180\)' -- "$B" render fov.json -o x.exr
+expect "zero-length up" 2 '/camera/up: got \[0, 0, 0\], expected a non-zero direction' -- "$B" render zeroup.json -o x.exr
+expect "negative exponent" 2 '/highlight/exponent: got -1, expected a number >= 0' -- "$B" render exponent.json -o x.exr
+expect "missing mesh file" 2 '/objects/0/file: .*cannot read' -- "$B" render missingmesh.json -o x.exr
+expect "malformed mesh file" 2 'Vertex indices out of bounds' -- "$B" render brokenmesh.json -o x.exr
+expect "mesh path escapes" 2 'expected a path inside the scene' -- "$B" render escape.json -o x.exr
+expect "missing scene" 2 'cannot read the scene file' -- "$B" render nothere.json -o x.exr
+expect "empty image" 4 'empty.exr: cannot read image' -- "$B" compare empty.exr "$R/povray/lambert-point.exr"
+expect "truncated image" 4 'truncated.exr: cannot read image' -- "$B" compare truncated.exr "$R/povray/lambert-point.exr"
+expect "corrupted image" 4 'corrupt.exr: cannot read image' -- "$B" compare corrupt.exr "$R/povray/lambert-point.exr"
+expect "wrong size" 3 'size mismatch: 80x60 vs 160x120' -- "$B" compare small.exr "$R/povray/lambert-point.exr"
+expect "povray missing" 1 'povray not found' -- "$B" refs --povray /nonexistent/povray --references refs "$S/lambert-point.json"
+expect "povray crashes" 1 'killed by signal 11.*' -- "$B" refs --povray ./crashing-povray --references refs "$S/lambert-point.json"
+expect "povray crash stderr" 1 'parser blew up' -- "$B" refs --povray ./crashing-povray --references refs "$S/lambert-point.json"
+expect "povray hangs" 1 'timed out after 2 s' -- "$B" refs --povray ./hanging-povray --timeout 2 --references refs "$S/lambert-point.json"
+expect "unwritable folder" 1 'cannot write' -- "$B" render "$S/lambert-point.json" -o /nonexistent-dir/x.exr
+expect "output under a file" 1 'Not a directory' -- "$B" render "$S/lambert-point.json" -o /etc/passwd/x.exr
+expect "bad option" 2 'spp' -- "$B" render "$S/lambert-point.json" -o x.exr --spp 0
+[ -z "$(ls refs/povray 2>/dev/null)" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL a failed refs run wrote files"; }
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
