@@ -5,11 +5,13 @@ add_library(crosscheck_engine
     image_io.cpp
     integrator.cpp
     lights.cpp
+    microfacet.cpp
     scene_loader.cpp
     sha256.cpp
     shading.cpp
     shapes.cpp
     transform.cpp
+    ward.cpp
 )
 target_include_directories(crosscheck_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crosscheck_engine

@@ -1,5 +1,6 @@
 #include "engine/embree_scene.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -23,10 +24,12 @@ void report_error(void*, RTCError code, const char* message) {
 // The double-precision ray travels with the query in an extended intersect context (Embree's
 // documented way to pass per-query data to callbacks), so analytic shapes are solved in double,
 // as POV-Ray does: a grazing shadow ray decides the same way in both.
+// Each Embree ray's `id` indexes `rays` and `intervals`, so a callback finds its ray whatever
+// packet width Embree calls it with.
 struct DoubleRayContext {
     RTCIntersectContext base;
-    const Ray* ray;
-    double t_min, t_max;
+    const Ray* rays;
+    const RayInterval* intervals;
 };
 
 // Analytic shapes as user geometry, solved in double precision.
@@ -80,11 +83,14 @@ struct UserShape {
         for (unsigned i = 0; i < args->N; ++i) {
             if (args->valid[i] != -1) continue;
             const auto* ctx = reinterpret_cast<const DoubleRayContext*>(args->context);
+            const unsigned id = RTCRayN_id(ray, args->N, i);
+            const Ray& r = ctx->rays[id];
             // The far end shrinks as closer hits are found: take it from Embree's ray.
             const double t_far = RTCRayN_tfar(ray, args->N, i);
-            const auto t = solve(s, ctx->ray->origin, ctx->ray->direction, ctx->t_min,
-                                 std::min(ctx->t_max, static_cast<double>(std::nextafter(
-                                                          static_cast<float>(t_far), INFINITY))));
+            const auto t = solve(s, r.origin, r.direction, ctx->intervals[id].t_min,
+                                 std::min(ctx->intervals[id].t_max,
+                                          static_cast<double>(std::nextafter(
+                                              static_cast<float>(t_far), INFINITY))));
             if (!t || *t > t_far * (1 + 1e-6)) continue;
             RTCRayN_tfar(ray, args->N, i) = static_cast<float>(*t);
             RTCHitN_Ng_x(hit, args->N, i) = 0;
@@ -103,10 +109,12 @@ struct UserShape {
         for (unsigned i = 0; i < args->N; ++i) {
             if (args->valid[i] != -1) continue;
             const auto* ctx = reinterpret_cast<const DoubleRayContext*>(args->context);
+            const unsigned id = RTCRayN_id(args->ray, args->N, i);
+            const Ray& r = ctx->rays[id];
             // Open interval (t_min, t_max): POV-Ray's shadow test is strict on both sides.
-            const auto t =
-                solve(s, ctx->ray->origin, ctx->ray->direction,
-                      std::nextafter(ctx->t_min, INFINITY), std::nextafter(ctx->t_max, -INFINITY));
+            const auto t = solve(s, r.origin, r.direction,
+                                 std::nextafter(ctx->intervals[id].t_min, INFINITY),
+                                 std::nextafter(ctx->intervals[id].t_max, -INFINITY));
             if (t) RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
         }
     }
@@ -181,7 +189,7 @@ EmbreeScene::~EmbreeScene() {
 
 namespace {
 
-RTCRay to_rtc(const Ray& ray, double t_min, double t_max) {
+RTCRay to_rtc(const Ray& ray, double t_min, double t_max, unsigned id) {
     RTCRay r{};
     r.org_x = static_cast<float>(ray.origin.x);
     r.org_y = static_cast<float>(ray.origin.y);
@@ -192,44 +200,38 @@ RTCRay to_rtc(const Ray& ray, double t_min, double t_max) {
     r.tnear = static_cast<float>(t_min);
     r.tfar = std::isinf(t_max) ? INFINITY : static_cast<float>(t_max);
     r.mask = 0xFFFFFFFFu;
+    r.id = id;
     r.flags = 0;
     return r;
 }
 
 }  // namespace
 
-std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, double t_min, double t_max) const {
-    DoubleRayContext context{{}, &ray, t_min, t_max};
-    rtcInitIntersectContext(&context.base);
-    RTCRayHit rh{};
-    rh.ray = to_rtc(ray, t_min, t_max);
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(rtc_scene_, &context.base, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-
+SurfaceHit EmbreeScene::refine(const Ray& ray, const RayInterval& range, unsigned geom_id,
+                               unsigned prim_id, float t, float u, float v) const {
+    const double t_min = range.t_min, t_max = range.t_max;
     SurfaceHit hit;
-    hit.object = static_cast<int>(rh.hit.geomID);
-    const Object& obj = scene_.objects[rh.hit.geomID];
+    hit.object = static_cast<int>(geom_id);
+    const Object& obj = scene_.objects[geom_id];
     const Vec3& o = ray.origin;
     const Vec3& d = ray.direction;
     // Refine in double. The float search and the double re-solve can disagree only within float
     // rounding of the range ends; the float hit is kept then.
     if (const auto* s = std::get_if<Sphere>(&obj.shape)) {
-        hit.t = intersect_sphere(*s, o, d, t_min, t_max).value_or(rh.ray.tfar);
+        hit.t = intersect_sphere(*s, o, d, t_min, t_max).value_or(t);
         hit.point = o + d * hit.t;
         hit.normal = (hit.point - s->center) / s->radius;
     } else if (const auto* p = std::get_if<Plane>(&obj.shape)) {
-        hit.t = intersect_plane(*p, o, d, t_min, t_max).value_or(rh.ray.tfar);
+        hit.t = intersect_plane(*p, o, d, t_min, t_max).value_or(t);
         hit.point = o + d * hit.t;
         hit.normal = p->normal;
     } else {
         const auto& mesh = std::get<TriangleMesh>(obj.shape);
-        const auto& tri = mesh.triangles[rh.hit.primID];
-        const auto& pos = meshes_[rh.hit.geomID]->positions;
+        const auto& tri = mesh.triangles[prim_id];
+        const auto& pos = meshes_[geom_id]->positions;
         const Vec3 &p0 = pos[tri[0]], &p1 = pos[tri[1]], &p2 = pos[tri[2]];
         const auto th = triangle_plane_hit(p0, p1, p2, o, d);
-        const TriangleHit refined = th.value_or(TriangleHit{rh.ray.tfar, rh.hit.u, rh.hit.v});
+        const TriangleHit refined = th.value_or(TriangleHit{t, u, v});
         hit.t = refined.t;
         hit.point = o + d * hit.t;
         const Vec3 geometric = normalize(cross(p1 - p0, p2 - p0));
@@ -253,11 +255,91 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, double t_min, d
     return hit;
 }
 
+std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, double t_min, double t_max) const {
+    const RayInterval range{t_min, t_max};
+    DoubleRayContext context{{}, &ray, &range};
+    rtcInitIntersectContext(&context.base);
+    RTCRayHit rh{};
+    rh.ray = to_rtc(ray, t_min, t_max, 0);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(rtc_scene_, &context.base, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    return refine(ray, range, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v);
+}
+
+void EmbreeScene::intersect16(const Ray* rays, int count, double t_min, double t_max,
+                              std::optional<SurfaceHit>* hits) const {
+    std::array<RayInterval, 16> ranges;
+    ranges.fill({t_min, t_max});
+    DoubleRayContext context{{}, rays, ranges.data()};
+    rtcInitIntersectContext(&context.base);
+    context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) RTCRayHit16 rh;
+    alignas(64) int valid[16];
+    for (int i = 0; i < 16; ++i) {
+        valid[i] = i < count ? -1 : 0;
+        const RTCRay r = to_rtc(rays[i < count ? i : 0], t_min, t_max, static_cast<unsigned>(i));
+        rh.ray.org_x[i] = r.org_x;
+        rh.ray.org_y[i] = r.org_y;
+        rh.ray.org_z[i] = r.org_z;
+        rh.ray.dir_x[i] = r.dir_x;
+        rh.ray.dir_y[i] = r.dir_y;
+        rh.ray.dir_z[i] = r.dir_z;
+        rh.ray.tnear[i] = r.tnear;
+        rh.ray.tfar[i] = r.tfar;
+        rh.ray.time[i] = 0;
+        rh.ray.mask[i] = r.mask;
+        rh.ray.id[i] = r.id;
+        rh.ray.flags[i] = 0;
+        rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, rtc_scene_, &context.base, &rh);
+    for (int i = 0; i < count; ++i) {
+        if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
+            hits[i].reset();
+        } else {
+            hits[i] = refine(rays[i], ranges[static_cast<std::size_t>(i)], rh.hit.geomID[i],
+                             rh.hit.primID[i], rh.ray.tfar[i], rh.hit.u[i], rh.hit.v[i]);
+        }
+    }
+}
+
+void EmbreeScene::occluded16(const Ray* rays, const RayInterval* ranges, const bool* active,
+                             int count, bool* blocked) const {
+    DoubleRayContext context{{}, rays, ranges};
+    rtcInitIntersectContext(&context.base);
+    alignas(64) RTCRay16 r16;
+    alignas(64) int valid[16];
+    for (int i = 0; i < 16; ++i) {
+        const bool on = i < count && active[i] && ranges[i].t_max > ranges[i].t_min;
+        valid[i] = on ? -1 : 0;
+        const int k = i < count ? i : 0;
+        const RTCRay r = to_rtc(rays[k], ranges[k].t_min, ranges[k].t_max, static_cast<unsigned>(i));
+        r16.org_x[i] = r.org_x;
+        r16.org_y[i] = r.org_y;
+        r16.org_z[i] = r.org_z;
+        r16.dir_x[i] = r.dir_x;
+        r16.dir_y[i] = r.dir_y;
+        r16.dir_z[i] = r.dir_z;
+        r16.tnear[i] = r.tnear;
+        r16.tfar[i] = r.tfar;
+        r16.time[i] = 0;
+        r16.mask[i] = r.mask;
+        r16.id[i] = r.id;
+        r16.flags[i] = 0;
+    }
+    rtcOccluded16(valid, rtc_scene_, &context.base, &r16);
+    for (int i = 0; i < count; ++i) blocked[i] = valid[i] == -1 && r16.tfar[i] == -INFINITY;
+}
+
 bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
     if (!(t_max > t_min)) return false;
-    DoubleRayContext context{{}, &ray, t_min, t_max};
+    const RayInterval range{t_min, t_max};
+    DoubleRayContext context{{}, &ray, &range};
     rtcInitIntersectContext(&context.base);
-    RTCRay r = to_rtc(ray, t_min, t_max);
+    RTCRay r = to_rtc(ray, t_min, t_max, 0);
     rtcOccluded1(rtc_scene_, &context.base, &r);
     return r.tfar == -INFINITY;
 }

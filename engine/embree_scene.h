@@ -20,6 +20,10 @@ struct SurfaceHit {
     int object = -1;
 };
 
+struct RayInterval {
+    double t_min, t_max;
+};
+
 struct EmbreeOptions {
     // RTC_SCENE_FLAG_ROBUST: no arithmetic shortcuts, so rays through shared edges never leak.
     bool robust = true;
@@ -38,7 +42,19 @@ class EmbreeScene {
     // True if anything lies along the ray with t in (t_min, t_max).
     bool occluded(const Ray& ray, double t_min, double t_max) const;
 
+    // Up to 16 coherent rays as one Embree packet (rtcIntersect16); hits[i] answers rays[i].
+    void intersect16(const Ray* rays, int count, double t_min, double t_max,
+                     std::optional<SurfaceHit>* hits) const;
+
+    // Up to 16 shadow rays as one packet (rtcOccluded16); blocked[i] answers rays[i] when
+    // active[i], else false.
+    void occluded16(const Ray* rays, const RayInterval* ranges, const bool* active, int count,
+                    bool* blocked) const;
+
   private:
+    SurfaceHit refine(const Ray& ray, const RayInterval& range, unsigned geom_id, unsigned prim_id,
+                      float t, float u, float v) const;
+
     struct MeshData;
     const Scene& scene_;
     RTCDevice device_ = nullptr;

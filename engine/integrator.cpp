@@ -7,6 +7,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -27,6 +28,8 @@ struct PreparedLight {
     std::vector<ShadowSample> area_samples;  // grid area lights only
 };
 
+// The shading of one hit, given each light's visibility there: shared by the single-ray path
+// (mirror recursion) and the packet path (primary rays), so both compute the same terms.
 class Tracer {
   public:
     Tracer(const Scene& scene, const EmbreeScene& geometry, const RenderOptions& options)
@@ -45,19 +48,69 @@ class Tracer {
         if (terms_ & kTermBackground) background_ = scene.background.value_or(Rgb{});
     }
 
+    std::size_t light_count() const { return lights_.size(); }
+
+    // One ray, traced alone (mirror recursion; single shadow rays).
     Rgb trace(const Ray& ray, int level, RayCounts& counts) const {
         const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
         if (!hit) return background_;
-        const Material& m = scene_.materials[scene_.objects[hit->object].material];
-        const Vec3& D = ray.direction;
-        // Shade with the normal facing the viewer (POV-Ray flips it when N·D > 0).
-        const Vec3 N = dot(hit->normal, D) > 0 ? -hit->normal : hit->normal;
-        const Vec3& p = hit->point;
+        const Vec3 N = facing(*hit, ray.direction);
+        return shade(*hit, N, ray.direction, level, counts,
+                     [&](std::size_t i, const LightArrival& a) {
+                         return visibility(lights_[i], hit->point, a, counts);
+                     });
+    }
 
+    // Up to 16 coherent primary rays: one intersection packet, then one shadow packet per light
+    // (per sub-light for area lights), then shading. `scratch` holds 16 × light_count() values.
+    void trace_packet(const Ray* rays, int count, Rgb* out, std::vector<double>& scratch,
+                      RayCounts& counts) const {
+        std::array<std::optional<SurfaceHit>, 16> hits;
+        geometry_.intersect16(rays, count, kMinHitDistance, kMaxDistance, hits.data());
+        std::array<Vec3, 16> normals;
+        for (int k = 0; k < count; ++k) {
+            if (hits[k]) normals[k] = facing(*hits[k], rays[k].direction);
+        }
+        const std::size_t L = lights_.size();
+        scratch.assign(16 * L, 1.0);
+        for (std::size_t i = 0; i < L; ++i) {
+            if (!lights_[i].light->shadows) continue;
+            packet_visibility(i, hits, normals, count, scratch, counts);
+        }
+        for (int k = 0; k < count; ++k) {
+            if (!hits[k]) {
+                out[k] = background_;
+                continue;
+            }
+            const double* vis = &scratch[static_cast<std::size_t>(k) * L];
+            out[k] = shade(*hits[k], normals[k], rays[k].direction, 1, counts,
+                           [vis](std::size_t i, const LightArrival&) { return vis[i]; });
+        }
+    }
+
+  private:
+    // The normal facing the viewer: POV-Ray flips it when N·D > 0.
+    static Vec3 facing(const SurfaceHit& hit, const Vec3& D) {
+        return dot(hit.normal, D) > 0 ? -hit.normal : hit.normal;
+    }
+
+    const Material& material(const SurfaceHit& hit) const {
+        return scene_.materials[scene_.objects[hit.object].material];
+    }
+
+    template <typename Visibility>
+    Rgb shade(const SurfaceHit& hit, const Vec3& N, const Vec3& D, int level, RayCounts& counts,
+              const Visibility& visibility_of) const {
+        const Material& m = material(hit);
+        const Vec3& p = hit.point;
         Rgb c;
         if (m.ambient && ambient_light_) c += *m.ambient * *ambient_light_;  // ρa·Ia
-        if (m.diffuse || m.highlight) {
-            for (const PreparedLight& pl : lights_) c += direct(m, pl, p, N, D, counts);
+        if (m.diffuse || m.highlight || m.glossy) {
+            for (std::size_t i = 0; i < lights_.size(); ++i) {
+                c += direct(m, lights_[i], p, N, D, [&](const LightArrival& a) {
+                    return visibility_of(i, a);
+                });
+            }
         }
         if (m.mirror && (terms_ & kTermMirror) && level < scene_.max_trace_level) {
             // Perfect mirror, no Fresnel: ρm·I(R), R = D − 2(D·N)N from the hit point itself
@@ -69,10 +122,32 @@ class Tracer {
         return c;
     }
 
-  private:
+    // Whether light `pl` needs a shadow test at p, and its arrival there.
+    std::optional<LightArrival> lit_side(const PreparedLight& pl, const Vec3& p,
+                                         const Vec3& N) const {
+        auto arrival = light_arrival(*pl.light, p);
+        if (!arrival || dot(N, arrival->to_light) < kFrontSideThreshold) return std::nullopt;
+        return arrival;
+    }
+
+    template <typename Visibility>
     Rgb direct(const Material& m, const PreparedLight& pl, const Vec3& p, const Vec3& N,
-               const Vec3& D, RayCounts& counts) const {
+               const Vec3& D, const Visibility& visibility_of) const {
         const Light& light = *pl.light;
+        if (const auto* rect = std::get_if<RectAreaLight>(&light.kind)) {
+            // Sampled area light: each stratum is a point light (lights.h rect_area_arrivals),
+            // with its own shadow ray (not counted in RenderStats).
+            Rgb sum;
+            for (const LightArrival& a : rect_area_arrivals(light, *rect, p)) {
+                if (dot(N, a.to_light) < kFrontSideThreshold) continue;
+                if (light.shadows) {
+                    const RayInterval range = shadow_interval(p, a.distance);
+                    if (geometry_.occluded({p, a.to_light}, range.t_min, range.t_max)) continue;
+                }
+                sum += direct_light(m, N, D, a.to_light, a.intensity, terms_);
+            }
+            return sum;
+        }
         const auto arrival = light_arrival(light, p);
         if (!arrival) return {};
         if (dot(N, arrival->to_light) < kFrontSideThreshold) {
@@ -82,11 +157,10 @@ class Tracer {
             }
             return {};
         }
-        double visibility = 1;
-        if (light.shadows) visibility = this->visibility(pl, p, *arrival, counts);
+        const double visibility = light.shadows ? visibility_of(*arrival) : 1.0;
         if (visibility == 0) return {};
         if (fault_.kind == FaultInjection::Kind::kScaleTerm &&
-            (fault_.light.empty() || fault_.light == pl.light->name)) {
+            (fault_.light.empty() || fault_.light == light.name)) {
             return faulty_direct(m, N, D, *arrival) * visibility;
         }
         return direct_light(m, N, D, arrival->to_light, arrival->intensity, terms_) * visibility;
@@ -107,11 +181,16 @@ class Tracer {
     // hit blocks only if ε < t < d − ε with ε = 1e-3. Far from the origin Embree's float ray and
     // triangles are coarser than 1e-3, so ε grows with the coordinates (1e-6 of the largest),
     // which changes nothing within ±1000 units of the origin: no self-shadowing at any scale.
-    bool blocked(const Vec3& p, const Vec3& dir, double distance, RayCounts& counts) const {
-        ++counts.shadow;
+    static RayInterval shadow_interval(const Vec3& p, double distance) {
         const double magnitude = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
         const double epsilon = std::max(kShadowTolerance, 1e-6 * magnitude);
-        return geometry_.occluded({p, dir}, epsilon, distance - epsilon);
+        return {epsilon, distance - epsilon};
+    }
+
+    bool blocked(const Vec3& p, const Vec3& dir, double distance, RayCounts& counts) const {
+        ++counts.shadow;
+        const RayInterval range = shadow_interval(p, distance);
+        return geometry_.occluded({p, dir}, range.t_min, range.t_max);
     }
 
     double visibility(const PreparedLight& pl, const Vec3& p, const LightArrival& a,
@@ -124,6 +203,61 @@ class Tracer {
             if (d > 0 && !blocked(p, to / d, d, counts)) v += s.weight;
         }
         return v;
+    }
+
+    // Light i's visibility for every lane of a packet, by packets of shadow rays: the same rays,
+    // tolerances and weights as visibility(), traced 16 at a time.
+    void packet_visibility(std::size_t i, const std::array<std::optional<SurfaceHit>, 16>& hits,
+                           const std::array<Vec3, 16>& normals, int count,
+                           std::vector<double>& vis, RayCounts& counts) const {
+        const PreparedLight& pl = lights_[i];
+        const std::size_t L = lights_.size();
+        std::array<std::optional<LightArrival>, 16> arrivals;
+        for (int k = 0; k < count; ++k) {
+            if (hits[k]) arrivals[k] = lit_side(pl, hits[k]->point, normals[k]);
+        }
+        std::array<Ray, 16> rays;
+        std::array<RayInterval, 16> ranges;
+        std::array<bool, 16> active{}, hit_blocked{};
+        auto run = [&] {
+            for (int k = 0; k < count; ++k) counts.shadow += active[k];
+            geometry_.occluded16(rays.data(), ranges.data(), active.data(), count,
+                                 hit_blocked.data());
+        };
+        if (pl.area_samples.empty()) {
+            for (int k = 0; k < count; ++k) {
+                active[k] = arrivals[k].has_value();
+                if (!active[k]) continue;
+                rays[k] = {hits[k]->point, arrivals[k]->to_light};
+                ranges[k] = shadow_interval(hits[k]->point, arrivals[k]->distance);
+            }
+            run();
+            for (int k = 0; k < count; ++k) {
+                if (active[k]) vis[static_cast<std::size_t>(k) * L + i] = hit_blocked[k] ? 0 : 1;
+            }
+            return;
+        }
+        for (int k = 0; k < count; ++k) {
+            if (arrivals[k]) vis[static_cast<std::size_t>(k) * L + i] = 0;
+        }
+        for (const ShadowSample& s : pl.area_samples) {
+            for (int k = 0; k < count; ++k) {
+                active[k] = false;
+                if (!arrivals[k]) continue;
+                const Vec3 to = s.position - hits[k]->point;
+                const double d = length(to);
+                if (!(d > 0)) continue;
+                active[k] = true;
+                rays[k] = {hits[k]->point, to / d};
+                ranges[k] = shadow_interval(hits[k]->point, d);
+            }
+            run();
+            for (int k = 0; k < count; ++k) {
+                if (active[k] && !hit_blocked[k]) {
+                    vis[static_cast<std::size_t>(k) * L + i] += s.weight;
+                }
+            }
+        }
     }
 
     const Scene& scene_;
@@ -154,6 +288,9 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     Image image(W, H);
     tbb::combinable<RayCounts> counts;
 
+    // Tiles of 16×16 pixels; within a tile, the N·16 × N·16 sub-pixel samples are traced as
+    // 4×4 packets, then each pixel averages its N² samples in a fixed order, so the image does
+    // not depend on the thread count.
     constexpr int kTile = 16;
     tbb::task_arena arena(threads);
     arena.execute([&] {
@@ -161,16 +298,35 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
             tbb::blocked_range2d<int>(0, H, kTile, 0, W, kTile),
             [&](const tbb::blocked_range2d<int>& r) {
                 RayCounts& local = counts.local();
-                for (int y = r.rows().begin(); y < r.rows().end(); ++y) {
-                    for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
-                        // N×N sub-pixel centres (k + 0.5)/N, equal weights.
+                const int x0 = r.cols().begin(), y0 = r.rows().begin();
+                const int sw = (r.cols().end() - x0) * N, sh = (r.rows().end() - y0) * N;
+                std::vector<Rgb> samples(static_cast<std::size_t>(sw) * sh);
+                std::vector<double> scratch;
+                scratch.reserve(16 * tracer.light_count());
+                std::array<Ray, 16> rays;
+                std::array<Rgb, 16> values;
+                std::array<int, 16> slot;
+                for (int by = 0; by < sh; by += 4) {
+                    for (int bx = 0; bx < sw; bx += 4) {
+                        int n = 0;
+                        for (int j = by; j < std::min(by + 4, sh); ++j) {
+                            for (int i = bx; i < std::min(bx + 4, sw); ++i) {
+                                // Sub-pixel centre (k + 0.5)/N of pixel (x0 + i/N, y0 + j/N).
+                                rays[n] = camera.primary(x0 + (i + 0.5) / N, y0 + (j + 0.5) / N);
+                                slot[n++] = j * sw + i;
+                            }
+                        }
+                        local.primary += static_cast<std::uint64_t>(n);
+                        tracer.trace_packet(rays.data(), n, values.data(), scratch, local);
+                        for (int k = 0; k < n; ++k) samples[slot[k]] = values[k];
+                    }
+                }
+                for (int y = y0; y < r.rows().end(); ++y) {
+                    for (int x = x0; x < r.cols().end(); ++x) {
                         Rgb sum;
                         for (int sy = 0; sy < N; ++sy) {
                             for (int sx = 0; sx < N; ++sx) {
-                                const Ray ray =
-                                    camera.primary(x + (sx + 0.5) / N, y + (sy + 0.5) / N);
-                                ++local.primary;
-                                sum += tracer.trace(ray, 1, local);
+                                sum += samples[((y - y0) * N + sy) * sw + (x - x0) * N + sx];
                             }
                         }
                         image.set(x, y, sum * (1.0 / (N * N)));

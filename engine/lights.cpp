@@ -1,6 +1,7 @@
 #include "engine/lights.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -15,8 +16,19 @@ double falloff_factor(const Falloff& falloff, double d) {
 }
 
 double spot_factor(const SpotProfile& profile, const Vec3& axis, const Vec3& to_light) {
-    const auto& p = std::get<PovraySpotProfile>(profile);
     const double c = -dot(to_light, axis);
+    if (const auto* b = std::get_if<BlenderSpotProfile>(&profile)) {
+        // Cycles 3.4 kernel/light/common.h spot_light_attenuation, times its cos α (light.h).
+        const double c0 = std::cos(b->spot_size_degrees * std::numbers::pi / 360);
+        if (c <= c0) return 0;
+        const double t = c - c0, w = (1 - c0) * b->blend;
+        if (t < w) {
+            const double x = t / w;
+            return c * x * x * (3 - 2 * x);
+        }
+        return c;
+    }
+    const auto& p = std::get<PovraySpotProfile>(profile);
     if (c <= 0) return 0;
     double f = p.tightness == 0 ? 1.0 : std::pow(c, p.tightness);
     const double cos_radius = std::cos(p.radius_degrees * std::numbers::pi / 180);
@@ -51,6 +63,8 @@ std::optional<LightArrival> light_arrival(const Light& light, const Vec3& p) {
                 if (f == 0) return std::nullopt;
                 a->intensity = a->intensity * f;
                 return a;
+            } else if constexpr (std::is_same_v<T, RectAreaLight>) {
+                return std::nullopt;  // sampled: rect_area_arrivals
             } else if constexpr (std::is_same_v<T, DirectionalLight>) {
                 return LightArrival{-k.direction, std::numeric_limits<double>::infinity(),
                                     light.intensity};
@@ -97,6 +111,54 @@ std::vector<ShadowSample> grid_area_samples(const GridAreaLight& light) {
         }
     }
     return samples;
+}
+
+double hash_uniform(std::uint64_t key) {
+    std::uint64_t z = key + 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+namespace {
+
+std::uint64_t bits(double v) {
+    std::uint64_t u = 0;
+    std::memcpy(&u, &v, sizeof u);
+    return u;
+}
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+    return (h ^ v) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL;
+}
+
+}  // namespace
+
+std::vector<LightArrival> rect_area_arrivals(const Light& light, const RectAreaLight& rect,
+                                             const Vec3& p) {
+    const int n = rect.samples;
+    const Vec3 normal = normalize(cross(rect.axis1, rect.axis2));
+    const double inv = 1.0 / (static_cast<double>(n) * n);
+    std::uint64_t key = mix(mix(mix(rect.seed, bits(p.x)), bits(p.y)), bits(p.z));
+    std::vector<LightArrival> out;
+    out.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+            const std::uint64_t k =
+                mix(key, static_cast<std::uint64_t>(j) * 65536u + static_cast<std::uint64_t>(i));
+            const double u = (i + hash_uniform(2 * k)) / n - 0.5;
+            const double v = (j + hash_uniform(2 * k + 1)) / n - 0.5;
+            const Vec3 to = rect.center + rect.axis1 * u + rect.axis2 * v - p;
+            const double d = length(to);
+            if (!(d > 0)) continue;
+            const Vec3 L = to / d;
+            const double cos_light = -dot(normal, L);
+            if (!(cos_light > 0)) continue;
+            out.push_back({L, d, light.intensity * (cos_light * inv / (d * d))});
+        }
+    }
+    return out;
 }
 
 }  // namespace cc

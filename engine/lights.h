@@ -23,9 +23,12 @@ double falloff_factor(const Falloff& falloff, double d);
 // POV-Ray spotlight (conventions §3), c = −L·a with a = normalize(point_at − position):
 //   c ≤ 0 → 0; f = c^tightness; if cos(radius) > 0 and c < cos(radius):
 //   f *= smooth(cos(falloff), cos(radius), c), smooth = (3 − 2t)t², t = (c − lo)/(hi − lo).
+// Blender spot (scene.h BlenderSpotProfile; Cycles 3.4 spot_light_attenuation): c = −L·a,
+//   c ≤ c0 = cos(size/2) → 0; x = (c − c0)/((1 − c0)·blend), f = c·(3x² − 2x³) for x < 1, else c.
 double spot_factor(const SpotProfile& profile, const Vec3& axis, const Vec3& to_light);
 
 // nullopt when the light sends nothing to p (outside a spot cone, or at the light itself).
+// Rectangular area lights have no single arrival (nullopt): use rect_area_arrivals.
 std::optional<LightArrival> light_arrival(const Light& light, const Vec3& p);
 
 struct ShadowSample {
@@ -38,5 +41,18 @@ struct ShadowSample {
 // rec(u1,v1,u2,v2) averages its 4 corners, or, while either side spans more than one cell, the 4
 // sub-rectangles [u1,⌊m⌋], [⌈m⌉,u2] (same in v). The weights sum to 1.
 std::vector<ShadowSample> grid_area_samples(const GridAreaLight& light);
+
+// The samples² arrivals of a rectangular area light at p (scene.h RectAreaLight): stratum
+// (i, j) at u = (i + ξ1)/n − ½, v = (j + ξ2)/n − ½, y = C + u·A1 + v·A2, ξ from a hash of
+// (seed, p, i, j). Each is a point light at y of intensity I·⟨n_l·(p − y)/|p − y|⟩/(n²·d²)
+// (Lambertian emitter of radiance π·I/A, one-sided towards n_l = normalize(A1 × A2)): the
+// Monte Carlo estimate of ∫ L cos θ' /d² dA over the rectangle, in the lecture's units.
+// Strata facing away from p are left out.
+std::vector<LightArrival> rect_area_arrivals(const Light& light, const RectAreaLight& rect,
+                                             const Vec3& p);
+
+// Deterministic uniform numbers in [0, 1) from a 64-bit key (splitmix64 finaliser,
+// Steele et al. 2014); used for the area-light jitter.
+double hash_uniform(std::uint64_t key);
 
 }  // namespace cc

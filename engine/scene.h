@@ -52,7 +52,16 @@ struct PovraySpotProfile {
     double falloff_degrees = 0;
     double tightness = 0;
 };
-using SpotProfile = std::variant<PovraySpotProfile>;
+// Blender's spot profile (blender-3.4-cycles-conventions.md §1, Cycles 3.4
+// kernel/light/common.h spot_light_attenuation): with c = cos α from the axis,
+// c0 = cos(spot_size/2), t = c − c0, w = (1 − c0)·blend:
+//   f = 0 for c ≤ c0; f = c·smoothstep(t/w) (3x² − 2x³) for t < w; else f = c.
+// The extra cos α is Cycles' own and part of the profile.
+struct BlenderSpotProfile {
+    double spot_size_degrees = 0;  // full cone angle, (0, 180]
+    double blend = 0;              // [0, 1]
+};
+using SpotProfile = std::variant<PovraySpotProfile, BlenderSpotProfile>;
 
 struct PointLight {
     Vec3 position;
@@ -78,11 +87,23 @@ struct GridAreaLight {
     Falloff falloff;
 };
 
+// A physical rectangle, one-sided Lambertian emitter: the parallelogram center ± axis1/2 ±
+// axis2/2 (axes perpendicular), emitting towards normalize(axis1 × axis2). The light's intensity
+// I is its lecture intensity seen face-on, so its radiance is L = π·I/A (docs/blender-mapping.md)
+// and a far point on the normal gets I/d², like a point light. Sampled per shading point on a
+// samples×samples stratified grid, each stratum jittered by a hash of (seed, point, stratum):
+// deterministic, independent of threads and of the pixel order.
+struct RectAreaLight {
+    Vec3 center, axis1, axis2;
+    int samples = 1;
+    std::uint64_t seed = 0;
+};
+
 struct Light {
     std::string name;
     Rgb intensity;
     bool shadows = false;
-    std::variant<PointLight, SpotLight, DirectionalLight, GridAreaLight> kind;
+    std::variant<PointLight, SpotLight, DirectionalLight, GridAreaLight, RectAreaLight> kind;
 };
 
 enum class HighlightModel { kPhong, kBlinnPhong };
@@ -95,11 +116,28 @@ struct Highlight {
         false;  // the lecture's complete model multiplies by ⟨N·L⟩; POV-Ray does not
 };
 
+// Physically based glossy lobes (engine/microfacet.h, engine/ward.h). The term a light adds is
+// weight ⊙ π·f_r(V, L)·⟨N·L⟩·I (docs/blender-mapping.md): in the lecture's units, π·f_r plays the
+// role of ρd for Lambert (whose f_r is ρd/π).
+enum class GlossyModel { kGgx, kBeckmann, kAshikhminShirley, kWard };
+
+struct Glossy {
+    GlossyModel model = GlossyModel::kGgx;
+    Rgb weight;
+    // Blender's roughness r when the scene gives one (isotropic, α = r², conventions §4).
+    std::optional<double> roughness;
+    double alpha_x = 0, alpha_y = 0;  // α along the tangent frame's X and Y
+    // World-space tangent T for anisotropic lobes: Y = normalize(N × T), X = Y × N (Cycles'
+    // make_orthonormals_tangent). Absent for isotropic lobes.
+    std::optional<Vec3> tangent;
+};
+
 struct Material {
     std::string name;
     std::optional<Rgb> ambient;  // ρa
     std::optional<Rgb> diffuse;  // ρd
     std::optional<Highlight> highlight;
+    std::optional<Glossy> glossy;
     std::optional<Rgb> mirror;  // ρm
 };
 

@@ -300,7 +300,17 @@ SpotProfile parse_spot_profile(const Node& n) {
         p.tightness = n["tightness"].non_negative();
         return p;
     }
-    n["type"].fail("\"povray\"");
+    if (type == "blender") {
+        n.object({"type", "spot_size_degrees", "blend"});
+        BlenderSpotProfile p;
+        const Node size = n["spot_size_degrees"];
+        p.spot_size_degrees = size.number();
+        if (!(p.spot_size_degrees > 0 && p.spot_size_degrees <= 180))
+            size.fail("a number in (0, 180]");
+        p.blend = n["blend"].number_in(0, 1, "a number in [0, 1]");
+        return p;
+    }
+    n["type"].fail("\"povray\" or \"blender\"");
 }
 
 Light parse_light(const Node& n) {
@@ -336,8 +346,21 @@ Light parse_light(const Node& n) {
         a.n2 = n["samples2"].integer(1, 64);
         a.falloff = parse_falloff(n["falloff"]);
         light.kind = a;
+    } else if (type == "rect_area") {
+        n.object({"name", "type", "intensity", "shadows", "center", "axis1", "axis2", "samples",
+                  "seed"});
+        RectAreaLight a;
+        a.center = n["center"].vec3();
+        a.axis1 = n["axis1"].direction();
+        a.axis2 = n["axis2"].direction();
+        if (std::abs(dot(a.axis1, a.axis2)) > 1e-9 * length(a.axis1) * length(a.axis2)) {
+            n["axis2"].fail("a vector perpendicular to axis1 (the light is a rectangle)");
+        }
+        a.samples = n["samples"].integer(1, 256);
+        a.seed = static_cast<std::uint64_t>(n["seed"].integer(0, 2147483647));
+        light.kind = a;
     } else {
-        n["type"].fail("\"point\", \"spot\", \"directional\" or \"grid_area\"");
+        n["type"].fail("\"point\", \"spot\", \"directional\", \"grid_area\" or \"rect_area\"");
     }
     light.name = n["name"].non_empty_string();
     light.intensity = n["intensity"].rgb();
@@ -345,8 +368,47 @@ Light parse_light(const Node& n) {
     return light;
 }
 
+// "glossy": {"model", "weight", and either "roughness" (isotropic, α = roughness²) or
+// "alpha_x", "alpha_y", "tangent"}; Ward takes only the latter.
+Glossy parse_glossy(const Node& n) {
+    n.object({"model", "weight", "roughness", "alpha_x", "alpha_y", "tangent"});
+    Glossy g;
+    const Node model = n["model"];
+    const std::string name = model.string();
+    if (name == "ggx") {
+        g.model = GlossyModel::kGgx;
+    } else if (name == "beckmann") {
+        g.model = GlossyModel::kBeckmann;
+    } else if (name == "ashikhmin_shirley") {
+        g.model = GlossyModel::kAshikhminShirley;
+    } else if (name == "ward") {
+        g.model = GlossyModel::kWard;
+    } else {
+        model.fail("\"ggx\", \"beckmann\", \"ashikhmin_shirley\" or \"ward\"");
+    }
+    g.weight = n["weight"].rgb();
+    if (auto r = n.optional("roughness")) {
+        for (const char* k : {"alpha_x", "alpha_y", "tangent"}) {
+            if (n.has(k))
+                n[k].fail_here(
+                    "\"roughness\" and \"alpha_x\"/\"alpha_y\"/\"tangent\" are exclusive");
+        }
+        if (g.model == GlossyModel::kWard) {
+            r->fail_here("Ward's model takes \"alpha_x\", \"alpha_y\" and \"tangent\"");
+        }
+        const double roughness = r->number_in(0, 1, "a number in [0, 1]");
+        g.roughness = roughness;
+        g.alpha_x = g.alpha_y = roughness * roughness;  // Cycles: α = roughness²
+    } else {
+        g.alpha_x = n["alpha_x"].number_in(1e-4, 1, "a number in [1e-4, 1]");
+        g.alpha_y = n["alpha_y"].number_in(1e-4, 1, "a number in [1e-4, 1]");
+        g.tangent = n["tangent"].direction();
+    }
+    return g;
+}
+
 Material parse_material(const std::string& name, const Node& n) {
-    n.object({"ambient", "diffuse", "highlight", "mirror"});
+    n.object({"ambient", "diffuse", "highlight", "glossy", "mirror"});
     Material m;
     m.name = name;
     if (auto a = n.optional("ambient")) m.ambient = a->reflectance();
@@ -369,8 +431,10 @@ Material parse_material(const std::string& name, const Node& n) {
         hl.times_n_dot_l = (*h)["times_n_dot_l"].boolean();
         m.highlight = hl;
     }
-    if (!m.ambient && !m.diffuse && !m.highlight && !m.mirror) {
-        n.fail_here("a material must use at least one of: ambient, diffuse, highlight, mirror");
+    if (auto g = n.optional("glossy")) m.glossy = parse_glossy(*g);
+    if (!m.ambient && !m.diffuse && !m.highlight && !m.glossy && !m.mirror) {
+        n.fail_here(
+            "a material must use at least one of: ambient, diffuse, highlight, glossy, mirror");
     }
     return m;
 }

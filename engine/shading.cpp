@@ -1,6 +1,9 @@
 #include "engine/shading.h"
 
 #include <cmath>
+#include <numbers>
+
+#include "engine/microfacet.h"
 
 namespace cc {
 
@@ -31,6 +34,9 @@ Rgb direct_light(const Material& m, const Vec3& N, const Vec3& D, const Vec3& L,
     if (m.diffuse && (terms & kTermDiffuse)) c += *m.diffuse * n_dot_l;
     if (m.highlight && (terms & kTermHighlight)) {
         c += m.highlight->weight * highlight_factor(*m.highlight, N, D, L);
+    }
+    if (m.glossy && (terms & kTermHighlight)) {
+        c += m.glossy->weight * (std::numbers::pi * glossy_eval(*m.glossy, N, -D, L));
     }
     return c * I;
 }

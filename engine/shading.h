@@ -8,6 +8,9 @@
 //   1/roughness) highlights are multiplied by ⟨N·L⟩ only when the material says so (the lecture's
 //   complete model does; POV-Ray never does).
 //
+//   glossy     weight·π·f_r(V, L)·⟨N·L⟩·I  (micro-facet or Ward lobe, engine/microfacet.h;
+//              π·f_r in the lecture's units, docs/blender-mapping.md); part of kTermHighlight
+//
 // A light contributes only when it is on the front side, N·L ≥ 1e-10 (POV-Ray's test), so a
 // highlight never shows from a light behind the surface.
 #pragma once
@@ -22,7 +25,7 @@ namespace cc {
 enum Term : std::uint8_t {
     kTermAmbient = 1,
     kTermDiffuse = 2,
-    kTermHighlight = 4,
+    kTermHighlight = 4,  // Phong/Blinn highlights and glossy lobes
     kTermMirror = 8,
     kTermBackground = 16,  // what rays that hit nothing see
     kAllTerms = 31,

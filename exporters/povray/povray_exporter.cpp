@@ -174,6 +174,11 @@ class Writer {
                             ": a spot light without shadows (POV-Ray's shadowless turns a "
                             "spotlight into an omni fill light)");
                     }
+                    if (std::holds_alternative<BlenderSpotProfile>(k.profile)) {
+                        throw UnsupportedFeature("light " + quoted(l.name) +
+                                                 ": a Blender spot profile (POV-Ray's spotlight "
+                                                 "has its own radius/falloff/tightness profile)");
+                    }
                     const auto& p = std::get<PovraySpotProfile>(k.profile);
                     position = k.position;
                     factor = falloff(k.falloff, k.position, l, fade);
@@ -191,6 +196,10 @@ class Writer {
                              ": directional light as a parallel light at distance 1e6 (occluders "
                              "farther along the light are ignored)",
                          0.0});
+                } else if constexpr (std::is_same_v<T, RectAreaLight>) {
+                    throw UnsupportedFeature("light " + quoted(l.name) +
+                                             ": a physical rectangular area light (rect_area; "
+                                             "POV-Ray has grid area lights only)");
                 } else {
                     position = k.center;
                     factor = falloff(k.falloff, k.center, l, fade);
@@ -229,6 +238,11 @@ class Writer {
             ambient = {pigment.r > 0 ? ambient.r / pigment.r : 0,
                        pigment.g > 0 ? ambient.g / pigment.g : 0,
                        pigment.b > 0 ? ambient.b / pigment.b : 0};
+        }
+        if (m.glossy) {
+            throw UnsupportedFeature(who +
+                                     ": a glossy micro-facet or Ward lobe (POV-Ray has only "
+                                     "phong and specular highlights)");
         }
         std::ostringstream f;
         f << "  pigment { " << rgb(pigment) << " }\n  finish {\n    ambient " << rgb(ambient)

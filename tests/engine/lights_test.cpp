@@ -345,3 +345,69 @@ TEST(LightArrivalTest, AreaLightShadesFromItsCentre) {
 
 }  // namespace
 }  // namespace cc
+
+// ---------------------------------------------------------------------------------------------
+// Blender spot profile and the physical rectangular area light.
+namespace cc {
+namespace {
+
+TEST(BlenderSpot, CosineTimesSmoothstepInsideTheCone) {
+    const Vec3 axis{0, -1, 0};
+    const BlenderSpotProfile p{60, 0.5};  // c0 = cos 30°
+    const double c0 = std::cos(radians(30));
+    EXPECT_NEAR(spot_factor(p, axis, to_light_at(axis, 0)), 1.0, kEps);
+    EXPECT_EQ(spot_factor(p, axis, to_light_at(axis, 31)), 0.0);
+    const double c = std::cos(radians(25));
+    const double x = (c - c0) / ((1 - c0) * 0.5);
+    ASSERT_LT(x, 1);
+    EXPECT_NEAR(spot_factor(p, axis, to_light_at(axis, 25)), c * (3 * x * x - 2 * x * x * x),
+                1e-12);
+    const double c10 = std::cos(radians(10));
+    EXPECT_NEAR(spot_factor(p, axis, to_light_at(axis, 10)), c10, 1e-12);  // x ≥ 1: cos α only
+    EXPECT_NEAR(spot_factor(BlenderSpotProfile{60, 0}, axis, to_light_at(axis, 29)),
+                std::cos(radians(29)), 1e-12);  // blend 0: a hard edge
+}
+
+// On-axis irradiance from a square of radiance L (half side s, height h), sum over its four
+// corner rectangles: E = 4L·X/√(1+X²)·atan(X/√(1+X²)), X = s/h; the engine's Lambert value for
+// ρd = 1 is E/π with L = π·I/A.
+TEST(RectAreaLight, ConvergesToTheSquareFormFactor) {
+    const double s = 0.5, h = 0.8;
+    Light light;
+    light.intensity = {1, 1, 1};
+    const RectAreaLight rect{{0, h, 0}, {2 * s, 0, 0}, {0, 0, -2 * s}, 64, 7};
+    light.kind = rect;
+    // axis1 × axis2 = (2s,0,0)×(0,0,−2s) = (0, 4s², 0): emits up, away from the point.
+    EXPECT_TRUE(rect_area_arrivals(light, rect, {0, 0, 0}).empty());
+    const RectAreaLight down{{0, h, 0}, {0, 0, -2 * s}, {2 * s, 0, 0}, 64, 7};
+    light.kind = down;
+    double sum = 0;
+    for (const auto& a : rect_area_arrivals(light, down, {0, 0, 0})) {
+        sum += a.intensity.r * a.to_light.y;
+    }
+    const double X = s / h, q = X / std::sqrt(1 + X * X);
+    const double A = 4 * s * s;
+    const double expected = 4 * (std::numbers::pi / A) * q * std::atan(q) / std::numbers::pi;
+    EXPECT_NEAR(sum / expected, 1.0, 1e-4);
+    // Far away it is a point light of intensity I times cos θ' (a Lambertian emitter).
+    double far = 0;
+    for (const auto& a : rect_area_arrivals(light, down, {0, h - 1000, 0})) far += a.intensity.r;
+    EXPECT_NEAR(far * 1000 * 1000, 1.0, 1e-5);
+}
+
+TEST(RectAreaLight, DeterministicAndSeedDependent) {
+    Light light;
+    light.intensity = {1, 1, 1};
+    const RectAreaLight a{{0, 1, 0}, {0, 0, -1}, {1, 0, 0}, 3, 1};
+    RectAreaLight b = a;
+    b.seed = 2;
+    const auto x = rect_area_arrivals(light, a, {0.1, 0, 0.2});
+    const auto y = rect_area_arrivals(light, a, {0.1, 0, 0.2});
+    const auto z = rect_area_arrivals(light, b, {0.1, 0, 0.2});
+    ASSERT_EQ(x.size(), 9u);
+    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_EQ(x[i].distance, y[i].distance);
+    EXPECT_NE(x[0].distance, z[0].distance);
+}
+
+}  // namespace
+}  // namespace cc

@@ -351,7 +351,8 @@ TEST(SceneLoaderTest, WrongFormatVersion) {
 TEST(SceneLoaderTest, MaterialWithoutTerms) {
     json j = base_scene();
     j["materials"]["floor"] = json::object();
-    expect_rejected(j, "/materials/floor", "at least one of: ambient, diffuse, highlight, mirror");
+    expect_rejected(j, "/materials/floor",
+                    "at least one of: ambient, diffuse, highlight, glossy, mirror");
 }
 
 TEST(SceneLoaderTest, PointerTokensAreEscaped) {
@@ -367,7 +368,8 @@ TEST(SceneLoaderTest, UnknownEnumValues) {
     expect_rejected(j, "/camera/type", "expected \"perspective\" or \"orthographic\"");
     j = base_scene();
     j["lights"][0]["type"] = "laser";
-    expect_rejected(j, "/lights/0/type", "\"point\", \"spot\", \"directional\" or \"grid_area\"");
+    expect_rejected(j, "/lights/0/type",
+                    "\"point\", \"spot\", \"directional\", \"grid_area\" or \"rect_area\"");
     j = base_scene();
     j["materials"]["red"]["highlight"]["model"] = "cook_torrance";
     expect_rejected(j, "/materials/red/highlight/model", "\"phong\" or \"blinn_phong\"");

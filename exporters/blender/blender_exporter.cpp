@@ -1,0 +1,297 @@
+#include "exporters/blender/blender_exporter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace cc {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::string quoted(const std::string& name) {
+    return "'" + name + "'";
+}
+
+nlohmann::json arr(const Vec3& v) {
+    return {v.x, v.y, v.z};
+}
+nlohmann::json bl(const Vec3& v) {
+    return arr(to_blender(v));
+}
+
+double max_channel(const Rgb& c) {
+    return std::max({c.r, c.g, c.b});
+}
+
+// Anisotropic BSDF parameters for (αx, αy): conventions §4, for a ≥ 0 αx = r²(1−a),
+// αy = r²/(1−a); for a < 0 αx = r²/(1+a), αy = r²(1+a). So r² = √(αx·αy) and
+// a = 1 − √(αx/αy) when αx ≤ αy, else a = √(αy/αx) − 1; Cycles clamps a to ±0.99.
+std::pair<double, double> roughness_anisotropy(const Glossy& g, const std::string& who) {
+    const double r2 = std::sqrt(g.alpha_x * g.alpha_y);
+    const double a = g.alpha_x <= g.alpha_y ? 1 - std::sqrt(g.alpha_x / g.alpha_y)
+                                            : std::sqrt(g.alpha_y / g.alpha_x) - 1;
+    if (std::abs(a) > 0.99) {
+        throw UnsupportedFeature(who +
+                                 ": an anisotropy ratio alpha_x/alpha_y beyond Cycles' clamp "
+                                 "(|anisotropy| <= 0.99, ratio within [1e-4, 1e4])");
+    }
+    return {std::sqrt(r2), a};
+}
+
+class Writer {
+  public:
+    Writer(const Scene& scene, const BlenderExportOptions& options)
+        : scene_(scene), options_(options) {}
+
+    nlohmann::json run() {
+        refuse_scene_features();
+        nlohmann::json out;
+        out["format"] = "crosscheck-blender";
+        out["exporter_version"] = kBlenderExporterVersion;
+        out["image"] = {{"width", scene_.image.width}, {"height", scene_.image.height}};
+        out["samples"] = options_.samples;
+        out["seed"] = options_.seed;
+        // A mirror needs one Cycles bounce per reflection (max_trace_level − 1); diffuse
+        // continuation rays never reach a second NEE (diffuse_bounces 0, conventions §2).
+        const bool mirror = any([](const Material& m) { return m.mirror.has_value(); });
+        out["glossy_bounces"] = mirror ? scene_.max_trace_level - 1 : 0;
+        out["camera"] = camera();
+        nlohmann::json materials = nlohmann::json::array();
+        for (const Material& m : scene_.materials) materials.push_back(material(m));
+        out["materials"] = materials;
+        nlohmann::json objects = nlohmann::json::array();
+        for (const Object& o : scene_.objects) objects.push_back(object(o));
+        out["objects"] = objects;
+        nlohmann::json lights = nlohmann::json::array();
+        for (const Light& l : scene_.lights) lights.push_back(light(l));
+        out["lights"] = lights;
+        return out;
+    }
+
+  private:
+    template <typename F>
+    bool any(F f) const {
+        return std::any_of(scene_.materials.begin(), scene_.materials.end(), f);
+    }
+
+    void refuse_scene_features() const {
+        if (scene_.ambient_light || any([](const Material& m) { return m.ambient.has_value(); })) {
+            throw UnsupportedFeature(
+                "the ambient term (ambient_light / material ambient): Cycles has no shadow-free "
+                "constant light");
+        }
+        if (scene_.background && max_channel(*scene_.background) > 0) {
+            throw UnsupportedFeature(
+                "a non-black background: Cycles' world colour also lights every surface");
+        }
+        if (scene_.image.supersampling > 1) {
+            throw UnsupportedFeature(
+                "image.supersampling > 1: the Blender reference samples pixel centres only");
+        }
+        const bool mirror = any([](const Material& m) { return m.mirror.has_value(); });
+        if (mirror && scene_.max_trace_level > 1 &&
+            any([](const Material& m) { return m.glossy.has_value(); })) {
+            throw UnsupportedFeature(
+                "glossy lobes in a scene with mirror reflections: Cycles' glossy bounces would "
+                "add indirect glossy light the local model leaves out");
+        }
+        if (mirror && std::any_of(scene_.lights.begin(), scene_.lights.end(), [](const Light& l) {
+                return std::holds_alternative<RectAreaLight>(l.kind);
+            })) {
+            throw UnsupportedFeature(
+                "a rect_area light in a scene with mirrors: Cycles shows the emitter in the "
+                "mirror, the engine does not");
+        }
+    }
+
+    nlohmann::json camera() const {
+        if (std::holds_alternative<OrthographicCamera>(scene_.camera)) {
+            throw UnsupportedFeature(
+                "an orthographic camera (its Blender mapping is not verified: refused)");
+        }
+        const auto& c = std::get<PerspectiveCamera>(scene_.camera);
+        if (scene_.image.height > scene_.image.width) {
+            throw UnsupportedFeature(
+                "a portrait image (height > width): only landscape and square images are "
+                "verified for Blender's horizontal sensor fit");
+        }
+        // Engine (POV-Ray's mapping): tan of the horizontal half-angle = tan(fov/2) at the image
+        // edge, square pixels; Blender with sensor_fit HORIZONTAL and angle = fov is the same
+        // (conventions §2, camera model).
+        return {{"position", bl(c.position)},
+                {"look_at", bl(c.look_at)},
+                {"up", bl(c.up)},
+                {"hfov_degrees", c.fov_degrees},
+                {"clip_start", 1e-4}};
+    }
+
+    nlohmann::json material(const Material& m) const {
+        const std::string who = "material " + quoted(m.name);
+        if (m.highlight) {
+            throw UnsupportedFeature(who +
+                                     ": a Phong/Blinn-Phong highlight (Cycles has micro-facet "
+                                     "lobes only; use \"glossy\")");
+        }
+        nlohmann::json out = {{"name", m.name}};
+        if (m.mirror) {
+            if (m.diffuse || m.glossy) {
+                throw UnsupportedFeature(who +
+                                         ": a mirror combined with other terms (Cycles picks one "
+                                         "closure per continuation ray: noisy at 1 sample)");
+            }
+            out["mirror"] = arr({m.mirror->r, m.mirror->g, m.mirror->b});
+        }
+        if (m.diffuse) out["diffuse"] = arr({m.diffuse->r, m.diffuse->g, m.diffuse->b});
+        if (m.glossy) {
+            const Glossy& g = *m.glossy;
+            nlohmann::json lobe = {{"color", arr({g.weight.r, g.weight.g, g.weight.b})}};
+            switch (g.model) {
+                case GlossyModel::kGgx:
+                    lobe["distribution"] = "GGX";
+                    break;
+                case GlossyModel::kBeckmann:
+                    lobe["distribution"] = "BECKMANN";
+                    break;
+                case GlossyModel::kAshikhminShirley:
+                    lobe["distribution"] = "ASHIKHMIN_SHIRLEY";
+                    break;
+                case GlossyModel::kWard:
+                    throw UnsupportedFeature(who + ": Ward's model (Cycles has no Ward BSDF)");
+            }
+            if (g.tangent) {
+                const auto [r, a] = roughness_anisotropy(g, who);
+                lobe["roughness"] = r;
+                lobe["anisotropy"] = a;
+                lobe["tangent"] = bl(*g.tangent);
+            } else {
+                lobe["roughness"] = g.roughness.value_or(std::sqrt(g.alpha_x));
+            }
+            out["glossy"] = lobe;
+        }
+        return out;
+    }
+
+    nlohmann::json object(const Object& o) const {
+        nlohmann::json out = {{"name", o.name}, {"material", o.material}};
+        if (const auto* s = std::get_if<Sphere>(&o.shape)) {
+            // Cycles point-cloud points are analytic spheres (conventions §5).
+            out["type"] = "sphere";
+            out["center"] = bl(s->center);
+            out["radius"] = s->radius;
+        } else if (std::holds_alternative<Plane>(o.shape)) {
+            throw UnsupportedFeature("object " + quoted(o.name) +
+                                     ": an infinite plane (Cycles has no infinite primitive; "
+                                     "use a mesh)");
+        } else {
+            const auto& mesh = std::get<TriangleMesh>(o.shape);
+            out["type"] = "mesh";
+            nlohmann::json p = nlohmann::json::array(), t = nlohmann::json::array();
+            for (const Vec3& v : mesh.positions) p.push_back(bl(v));
+            for (const auto& tri : mesh.triangles) t.push_back({tri[0], tri[1], tri[2]});
+            out["positions"] = p;
+            out["triangles"] = t;
+            if (!mesh.normals.empty()) {
+                nlohmann::json n = nlohmann::json::array();
+                for (const Vec3& v : mesh.normals) n.push_back(bl(v));
+                out["normals"] = n;
+            }
+        }
+        return out;
+    }
+
+    nlohmann::json light(const Light& l) const {
+        const std::string who = "light " + quoted(l.name);
+        const double s = max_channel(l.intensity);
+        const Rgb color = s > 0 ? l.intensity * (1 / s) : Rgb{};
+        nlohmann::json out = {{"name", l.name},
+                              {"color", arr({color.r, color.g, color.b})},
+                              {"cast_shadow", l.shadows}};
+        auto inverse_square = [&](const Falloff& f) {
+            if (!std::holds_alternative<InverseSquareFalloff>(f)) {
+                throw UnsupportedFeature(
+                    who + ": a falloff other than inverse_square (Cycles' lights fall off as "
+                          "1/d² only; no fade, no constant intensity)");
+            }
+        };
+        std::visit(
+            [&](const auto& k) {
+                using T = std::decay_t<decltype(k)>;
+                if constexpr (std::is_same_v<T, PointLight>) {
+                    inverse_square(k.falloff);
+                    out["type"] = "POINT";
+                    out["position"] = bl(k.position);
+                    out["energy"] = blender_point_power(s);
+                } else if constexpr (std::is_same_v<T, SpotLight>) {
+                    inverse_square(k.falloff);
+                    const auto* p = std::get_if<BlenderSpotProfile>(&k.profile);
+                    if (!p) {
+                        throw UnsupportedFeature(who +
+                                                 ": POV-Ray's spot profile (Cycles has its own: "
+                                                 "use \"profile\": {\"type\": \"blender\"})");
+                    }
+                    out["type"] = "SPOT";
+                    out["position"] = bl(k.position);
+                    out["direction"] = bl(normalize(k.point_at - k.position));
+                    out["energy"] = blender_point_power(s);
+                    out["spot_size_degrees"] = p->spot_size_degrees;
+                    out["spot_blend"] = p->blend;
+                } else if constexpr (std::is_same_v<T, DirectionalLight>) {
+                    out["type"] = "SUN";
+                    out["direction"] = bl(k.direction);
+                    out["energy"] = blender_sun_strength(s);
+                } else if constexpr (std::is_same_v<T, GridAreaLight>) {
+                    throw UnsupportedFeature(who +
+                                             ": a POV-Ray grid area light (use rect_area for a "
+                                             "physical area light)");
+                } else {
+                    // Blender's area light emits along its local −Z with size along X and
+                    // size_y along Y: X = axis2, Y = axis1 gives −Z = normalize(axis1 × axis2).
+                    out["type"] = "AREA";
+                    out["position"] = bl(k.center);
+                    out["x_axis"] = bl(normalize(k.axis2));
+                    out["y_axis"] = bl(normalize(k.axis1));
+                    out["size"] = length(k.axis2);
+                    out["size_y"] = length(k.axis1);
+                    out["energy"] = blender_area_power(s);
+                }
+            },
+            l.kind);
+        return out;
+    }
+
+    const Scene& scene_;
+    BlenderExportOptions options_;
+};
+
+}  // namespace
+
+Vec3 to_blender(const Vec3& v) {
+    return {v.x, -v.z, v.y};
+}
+
+// Cycles point light: I_cycles = P/(4π) W/sr per unit colour, and the Diffuse BSDF is ρ/π, so
+// the pixel is ρ/π·P/(4π)·cos/d²; the engine's ρ·I·cos/d² needs P = 4π²·I (conventions §1).
+double blender_point_power(double intensity) {
+    return 4 * kPi * kPi * intensity;
+}
+// Cycles sun: strength S is the irradiance, pixel ρ/π·S·cos; the engine's ρ·E·cos needs S = πE.
+double blender_sun_strength(double irradiance) {
+    return kPi * irradiance;
+}
+// Cycles area light: radiance P/(4A); the engine's rectangle has radiance π·I/A, so P = 4π·I.
+double blender_area_power(double intensity) {
+    return 4 * kPi * intensity;
+}
+
+bool has_sampled_lights(const Scene& scene) {
+    return std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) {
+        return std::holds_alternative<RectAreaLight>(l.kind);
+    });
+}
+
+nlohmann::json export_blender(const Scene& scene, const BlenderExportOptions& options) {
+    return Writer(scene, options).run();
+}
+
+}  // namespace cc

@@ -1,0 +1,42 @@
+// Converts a scene into data for Blender 3.4 Cycles (blender-3.4-cycles-conventions.md), read by
+// the one fixed script exporters/blender/render_scene.py: no scene string ever becomes Python
+// code. The data is JSON in Blender's frame (+z up: (x, y, z) → (x, −z, y)) and units
+// (docs/blender-mapping.md):
+//   point and spot power P = 4π²·I, sun strength π·E, rectangle power 4π·I (radiance π·I/A);
+//   Lambert ρd → Diffuse BSDF ρd; glossy lobe weight w → Glossy / Anisotropic BSDF colour w
+//   (the engine's π·f_r·cos θi·I/d² is then Cycles' pixel exactly); mirror ρm → Sharp glossy.
+// What Cycles cannot reproduce exactly is refused with UnsupportedFeature naming the feature.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "engine/scene.h"
+#include "exporters/povray/povray_exporter.h"  // UnsupportedFeature
+
+namespace cc {
+
+inline constexpr const char* kBlenderExporterVersion = "1";
+
+// Right-handed +y up → Blender's right-handed +z up (a rotation by +90° about x).
+Vec3 to_blender(const Vec3& v);
+
+// Blender light energy for the engine's intensity scale s (the largest channel of I):
+// POINT and SPOT 4π²·s, SUN π·s, AREA 4π·s.
+double blender_point_power(double intensity);
+double blender_sun_strength(double irradiance);
+double blender_area_power(double intensity);
+
+// True when the scene has a sampled light (rect_area): its reference needs many samples.
+bool has_sampled_lights(const Scene& scene);
+
+struct BlenderExportOptions {
+    int samples = 1;  // Cycles samples per pixel (1 for delta lights: conventions §2)
+    int seed = 0;
+};
+
+// The whole scene as data (every light; the script renders one light per run, chosen by index).
+nlohmann::json export_blender(const Scene& scene, const BlenderExportOptions& options = {});
+
+}  // namespace cc

@@ -1,0 +1,301 @@
+"""Renders crosscheck's Blender data with Cycles 3.4 (blender-3.4-cycles-conventions.md).
+
+Run as:  blender -b --factory-startup --python-exit-code 1 -P render_scene.py -- DATA OUT.exr [LIGHT]
+
+DATA is the JSON written by `crosscheck export blender` (Blender frame, +z up, Blender units).
+The script only reads values from it: no string from the data is ever evaluated. LIGHT is the
+index of the one light to render (Cycles samples one light per sample, so crosscheck renders
+each light alone and adds the images); without it the data must have exactly one light.
+Any error raises, and --python-exit-code 1 turns it into exit status 1.
+"""
+import json
+import math
+import sys
+
+import bpy
+from mathutils import Matrix, Vector
+
+FORMAT = "crosscheck-blender"
+
+
+def fail(message):
+    raise SystemExit("render_scene.py: " + message)
+
+
+def args():
+    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    if len(argv) not in (2, 3):
+        fail("usage: -- DATA OUT.exr [LIGHT_INDEX]")
+    return argv
+
+
+def number(v):
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        fail("expected a finite number, got %r" % (v,))
+    return float(v)
+
+
+def vec(v):
+    if not isinstance(v, list) or len(v) != 3:
+        fail("expected 3 numbers, got %r" % (v,))
+    return Vector([number(x) for x in v])
+
+
+def settings(scene, data):
+    scene.render.engine = "CYCLES"
+    c = scene.cycles
+    c.device = "CPU"
+    c.samples = int(data["samples"])
+    c.seed = int(data["seed"])
+    c.use_animated_seed = False
+    c.use_adaptive_sampling = False
+    c.use_denoising = False
+    glossy = int(data["glossy_bounces"])
+    c.max_bounces = glossy
+    c.glossy_bounces = glossy
+    c.diffuse_bounces = 0
+    c.transmission_bounces = 0
+    c.transparent_max_bounces = 0
+    c.volume_bounces = 0
+    c.light_sampling_threshold = 0.0
+    c.sample_clamp_direct = 0.0
+    c.sample_clamp_indirect = 0.0
+    c.blur_glossy = 0.0
+    c.caustics_reflective = False
+    c.caustics_refractive = False
+    c.use_guiding = False
+    c.use_fast_gi = False
+    c.pixel_filter_type = "BLACKMAN_HARRIS"
+    c.filter_width = 0.01
+    c.film_exposure = 1.0
+    r = scene.render
+    r.resolution_x = int(data["image"]["width"])
+    r.resolution_y = int(data["image"]["height"])
+    r.resolution_percentage = 100
+    r.use_compositing = False
+    r.use_sequencer = False
+    r.dither_intensity = 0.0
+    r.film_transparent = False
+    im = r.image_settings
+    im.file_format = "OPEN_EXR"
+    im.color_depth = "32"
+    im.color_mode = "RGB"
+    im.exr_codec = "ZIP"
+    v = scene.view_settings
+    v.view_transform = "Standard"
+    v.look = "None"
+    v.exposure = 0.0
+    v.gamma = 1.0
+    world = bpy.data.worlds.new("black")
+    world.use_nodes = False
+    world.color = (0.0, 0.0, 0.0)
+    scene.world = world
+
+
+def frame(position, forward, up_hint):
+    """World matrix whose local -Z is `forward` and local +Y is as close to `up_hint` as can be."""
+    f = forward.normalized()
+    right = f.cross(up_hint)
+    if right.length < 1e-9:
+        right = f.cross(Vector((1.0, 0.0, 0.0)) if abs(f.x) < 0.9 else Vector((0.0, 1.0, 0.0)))
+    right.normalize()
+    up = right.cross(f)
+    m = Matrix.Identity(4)
+    for i in range(3):
+        m[i][0], m[i][1], m[i][2], m[i][3] = right[i], up[i], -f[i], position[i]
+    return m
+
+
+def camera(scene, data):
+    cd = bpy.data.cameras.new("camera")
+    cd.type = "PERSP"
+    cd.sensor_fit = "HORIZONTAL"
+    cd.angle = math.radians(number(data["hfov_degrees"]))
+    cd.clip_start = number(data["clip_start"])
+    cd.clip_end = 1e7
+    co = bpy.data.objects.new("camera", cd)
+    eye = vec(data["position"])
+    co.matrix_world = frame(eye, vec(data["look_at"]) - eye, vec(data["up"]))
+    scene.collection.objects.link(co)
+    scene.camera = co
+
+
+def material(index, data):
+    mat = bpy.data.materials.new("material%d" % index)
+    mat.use_nodes = True
+    nt = mat.node_tree
+    nt.nodes.clear()
+    out = nt.nodes.new("ShaderNodeOutputMaterial")
+    closures = []
+    if "diffuse" in data:
+        d = nt.nodes.new("ShaderNodeBsdfDiffuse")
+        d.inputs["Color"].default_value = tuple(vec(data["diffuse"])) + (1.0,)
+        d.inputs["Roughness"].default_value = 0.0  # Lambert (roughness > 0 is Oren-Nayar)
+        closures.append(d.outputs[0])
+    if "glossy" in data:
+        g = data["glossy"]
+        distribution = g["distribution"]
+        if distribution not in ("GGX", "BECKMANN", "ASHIKHMIN_SHIRLEY"):
+            fail("unknown glossy distribution")
+        if "tangent" in g:
+            node = nt.nodes.new("ShaderNodeBsdfAnisotropic")
+            node.distribution = distribution
+            node.inputs["Anisotropy"].default_value = number(g["anisotropy"])
+            node.inputs["Rotation"].default_value = 0.0
+            t = nt.nodes.new("ShaderNodeCombineXYZ")
+            tv = vec(g["tangent"])
+            for i, axis in enumerate("XYZ"):
+                t.inputs[axis].default_value = tv[i]
+            nt.links.new(t.outputs[0], node.inputs["Tangent"])
+        else:
+            node = nt.nodes.new("ShaderNodeBsdfGlossy")
+            node.distribution = distribution
+        node.inputs["Color"].default_value = tuple(vec(g["color"])) + (1.0,)
+        node.inputs["Roughness"].default_value = number(g["roughness"])
+        closures.append(node.outputs[0])
+    if "mirror" in data:
+        m = nt.nodes.new("ShaderNodeBsdfGlossy")
+        m.distribution = "SHARP"
+        m.inputs["Color"].default_value = tuple(vec(data["mirror"])) + (1.0,)
+        closures.append(m.outputs[0])
+    if not closures:
+        fail("a material without closures")
+    shader = closures[0]
+    for other in closures[1:]:
+        add = nt.nodes.new("ShaderNodeAddShader")
+        nt.links.new(shader, add.inputs[0])
+        nt.links.new(other, add.inputs[1])
+        shader = add.outputs[0]
+    nt.links.new(shader, out.inputs["Surface"])
+    return mat
+
+
+def no_terminator_offsets(ob):
+    ob.cycles.shadow_terminator_offset = 0.0
+    ob.cycles.shadow_terminator_geometry_offset = 0.0
+
+
+def sphere(scene, index, data, mat):
+    """An analytic sphere: one vertex turned into a point-cloud point (conventions §5)."""
+    me = bpy.data.meshes.new("sphere%d" % index)
+    me.from_pydata([tuple(vec(data["center"]))], [], [])
+    ob = bpy.data.objects.new("sphere%d" % index, me)
+    ng = bpy.data.node_groups.new("points%d" % index, "GeometryNodeTree")
+    ng.inputs.new("NodeSocketGeometry", "Geometry")
+    ng.outputs.new("NodeSocketGeometry", "Geometry")
+    gi = ng.nodes.new("NodeGroupInput")
+    go = ng.nodes.new("NodeGroupOutput")
+    mp = ng.nodes.new("GeometryNodeMeshToPoints")
+    mp.mode = "VERTICES"
+    mp.inputs["Radius"].default_value = number(data["radius"])
+    sm = ng.nodes.new("GeometryNodeSetMaterial")
+    sm.inputs["Material"].default_value = mat  # Mesh to Points drops the mesh material
+    ng.links.new(gi.outputs[0], mp.inputs["Mesh"])
+    ng.links.new(mp.outputs["Points"], sm.inputs["Geometry"])
+    ng.links.new(sm.outputs["Geometry"], go.inputs[0])
+    mod = ob.modifiers.new("points", "NODES")
+    mod.node_group = ng
+    no_terminator_offsets(ob)
+    scene.collection.objects.link(ob)
+
+
+def mesh(scene, index, data, mat):
+    me = bpy.data.meshes.new("mesh%d" % index)
+    positions = [tuple(vec(p)) for p in data["positions"]]
+    n = len(positions)
+    triangles = []
+    for t in data["triangles"]:
+        if not isinstance(t, list) or len(t) != 3 or not all(
+                isinstance(i, int) and not isinstance(i, bool) and 0 <= i < n for i in t):
+            fail("bad triangle")
+        triangles.append(tuple(t))
+    me.from_pydata(positions, [], triangles)
+    me.materials.append(mat)
+    smooth = "normals" in data
+    for p in me.polygons:
+        p.use_smooth = smooth
+    if smooth:
+        normals = [tuple(vec(v).normalized()) for v in data["normals"]]
+        if len(normals) != n:
+            fail("one normal per position")
+        me.use_auto_smooth = True
+        me.normals_split_custom_set_from_vertices(normals)
+    me.validate(clean_customdata=False)
+    ob = bpy.data.objects.new("mesh%d" % index, me)
+    no_terminator_offsets(ob)
+    scene.collection.objects.link(ob)
+
+
+def light(scene, data):
+    kind = data["type"]
+    if kind not in ("POINT", "SPOT", "SUN", "AREA"):
+        fail("unknown light type")
+    ld = bpy.data.lights.new("light", kind)
+    ld.color = tuple(vec(data["color"]))
+    ld.energy = number(data["energy"])
+    ld.cycles.cast_shadow = bool(data["cast_shadow"])
+    ld.use_shadow = bool(data["cast_shadow"])
+    if kind in ("POINT", "SPOT"):
+        ld.shadow_soft_size = 0.0
+    ob = bpy.data.objects.new("light", ld)
+    if kind == "POINT":
+        ob.location = vec(data["position"])
+    elif kind == "SPOT":
+        ld.spot_size = math.radians(number(data["spot_size_degrees"]))
+        ld.spot_blend = number(data["spot_blend"])
+        ob.matrix_world = frame(vec(data["position"]), vec(data["direction"]),
+                                Vector((0.0, 0.0, 1.0)))
+    elif kind == "SUN":
+        ld.angle = 0.0
+        ob.matrix_world = frame(Vector((0.0, 0.0, 0.0)), vec(data["direction"]),
+                                Vector((0.0, 0.0, 1.0)))
+    else:
+        ld.shape = "RECTANGLE"
+        ld.size = number(data["size"])
+        ld.size_y = number(data["size_y"])
+        x, y = vec(data["x_axis"]).normalized(), vec(data["y_axis"]).normalized()
+        z = x.cross(y)
+        m = Matrix.Identity(4)
+        p = vec(data["position"])
+        for i in range(3):
+            m[i][0], m[i][1], m[i][2], m[i][3] = x[i], y[i], z[i], p[i]
+        ob.matrix_world = m
+        ob.visible_camera = False  # the engine never shows the emitter itself
+    scene.collection.objects.link(ob)
+
+
+def main():
+    argv = args()
+    with open(argv[0], "r", encoding="utf-8") as f:
+        data = json.load(f)
+    if data.get("format") != FORMAT:
+        fail("not crosscheck Blender data")
+    lights = data["lights"]
+    if len(argv) == 3:
+        index = int(argv[2])
+        if not 0 <= index < len(lights):
+            fail("light index out of range")
+        lights = [lights[index]]
+    elif len(lights) != 1:
+        fail("%d lights: pass the index of the one to render" % len(lights))
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    scene = bpy.context.scene
+    settings(scene, data)
+    camera(scene, data["camera"])
+    materials = [material(i, m) for i, m in enumerate(data["materials"])]
+    for i, o in enumerate(data["objects"]):
+        mat = materials[int(o["material"])]
+        if o["type"] == "sphere":
+            sphere(scene, i, o, mat)
+        elif o["type"] == "mesh":
+            mesh(scene, i, o, mat)
+        else:
+            fail("unknown object type")
+    for l in lights:
+        light(scene, l)
+    scene.render.filepath = argv[1]
+    scene.render.use_file_extension = False
+    bpy.ops.render.render(write_still=True)
+
+
+main()
