@@ -6,6 +6,7 @@
 #include "app/exit_codes.h"
 #include "engine/atomic_file.h"
 #include "engine/scene_loader.h"
+#include "exporters/blender/blender_exporter.h"
 #include "exporters/povray/povray_exporter.h"
 
 namespace cc::app {
@@ -15,7 +16,20 @@ struct ExportArgs {
     std::string scene;
     std::string output;
     double light_scale = 1;
+    int samples = 1;
+    int seed = 0;
 };
+
+void run_blender_export(const ExportArgs& args) {
+    const Scene scene = load_scene(args.scene);
+    nlohmann::json data;
+    try {
+        data = export_blender(scene, {args.samples, args.seed});
+    } catch (const UnsupportedFeature& e) {
+        throw BadInput(args.scene + ": cannot export to Blender exactly: " + e.what());
+    }
+    write_text_file(args.output, data.dump(1) + "\n");
+}
 
 void run_povray_export(const ExportArgs& args) {
     const Scene scene = load_scene(args.scene);
@@ -45,6 +59,16 @@ void add_export_command(CLI::App& app) {
                     "Multiply every light, the ambient light and the background by this")
         ->check(CLI::PositiveNumber);
     pov->callback([args] { run_povray_export(*args); });
+    CLI::App* blender = cmd->add_subcommand(
+        "blender",
+        "Write the scene as data for exporters/blender/render_scene.py (Blender 3.4 Cycles)");
+    blender->add_option("scene", args->scene, "Scene file")->required();
+    blender->add_option("-o,--output", args->output, "Output .json data file")->required();
+    blender->add_option("--samples", args->samples, "Cycles samples per pixel (default 1)")
+        ->check(CLI::PositiveNumber);
+    blender->add_option("--seed", args->seed, "Cycles seed (default 0)")
+        ->check(CLI::NonNegativeNumber);
+    blender->callback([args] { run_blender_export(*args); });
 }
 
 }  // namespace cc::app

@@ -5,7 +5,9 @@
 
 #include "app/exit_codes.h"
 #include "engine/scene_loader.h"
+#include "exporters/blender/blender_exporter.h"
 #include "exporters/povray/povray_exporter.h"
+#include "harness/blender_renderer.h"
 #include "harness/compare.h"
 #include "harness/povray_renderer.h"
 #include "harness/progress.h"
@@ -21,6 +23,7 @@ struct RefsArgs {
     std::string scenes_dir = "scenes";
     std::string references = "references";
     std::string povray = "povray";
+    std::string blender = "blender";
     int timeout = 300;
     bool check = false;
     bool force = false;
@@ -34,11 +37,9 @@ bool unchanged(const nlohmann::json& old, const nlohmann::json& fresh_key) {
     return true;
 }
 
+void run_blender_refs(const RefsArgs& args, const std::vector<Scene>& scenes);
+
 void run_refs(const RefsArgs& args) {
-    if (args.renderer != "povray") {
-        throw BadInput("--renderer " + args.renderer +
-                       ": not available yet (this build has: povray)");
-    }
     std::vector<std::filesystem::path> files;
     if (args.scenes.empty()) {
         files = list_scenes(args.scenes_dir);
@@ -48,6 +49,10 @@ void run_refs(const RefsArgs& args) {
     // Validate every scene before rendering anything: bad input fails fast and writes nothing.
     std::vector<Scene> scenes;
     for (const auto& f : files) scenes.push_back(load_scene(f));
+    if (args.renderer == "blender") {
+        run_blender_refs(args, scenes);
+        return;
+    }
 
     PovrayOptions options;
     options.executable = args.povray;
@@ -135,6 +140,104 @@ void run_refs(const RefsArgs& args) {
     if (drifted > 0 || failed > 0) throw ExitWith{kExitFailure};
 }
 
+// The Blender references: same rules as POV-Ray's (skip when the inputs are unchanged, --check
+// re-renders into a temporary folder), the inputs including the render script's hash. A scene
+// Blender cannot reproduce exactly is reported when named explicitly, and skipped silently when
+// the whole folder is processed (it is a POV-Ray-only scene).
+void run_blender_refs(const RefsArgs& args, const std::vector<Scene>& scenes) {
+    BlenderOptions options;
+    options.executable = args.blender;
+    options.timeout = std::chrono::seconds(args.timeout);
+    const std::string version = blender_version(options);
+    const std::string script = blender_script_sha256(options);
+    Progress progress(static_cast<int>(scenes.size()));
+    int written = 0, skipped = 0, drifted = 0, failed = 0, refused = 0;
+    for (const Scene& scene : scenes) {
+        const std::string name = scene_name(scene.source);
+        const ReferencePaths paths = reference_paths(args.references, "blender", name);
+        try {
+            export_blender(scene);
+        } catch (const UnsupportedFeature& e) {
+            if (!args.scenes.empty()) {
+                progress.done();
+                std::fprintf(stderr, "%s: cannot export to Blender exactly: %s\n", name.c_str(),
+                             e.what());
+                ++failed;
+            } else {
+                ++refused;
+            }
+            continue;
+        }
+        progress.step(name + ": blender");
+        const nlohmann::json key = {{"renderer_version", version},
+                                    {"scene_sha256", scene.source_sha256},
+                                    {"exporter_version", kBlenderExporterVersion},
+                                    {"script_sha256", script}};
+        try {
+            if (args.check) {
+                const auto committed = read_reference(paths);
+                if (!committed) {
+                    progress.done();
+                    std::printf("%s: no committed reference at %s\n", name.c_str(),
+                                paths.image.c_str());
+                    ++failed;
+                    continue;
+                }
+                const BlenderReference fresh = render_blender_reference(scene, options);
+                // Cycles is deterministic for a given seed (conventions §2): a re-render must
+                // reproduce the committed image to within float rounding of the sum, 1e-6 of
+                // the maximum, far below the encoding step.
+                const double bound = 1e-6 * max_value(committed->image);
+                CompareThresholds t;
+                t.fail = bound;
+                t.warn = bound;
+                const bool same_size = fresh.reference.image.width == committed->image.width &&
+                                       fresh.reference.image.height == committed->image.height;
+                const CompareResult r =
+                    same_size ? compare_images(fresh.reference.image, committed->image, t)
+                              : CompareResult{};
+                progress.done();
+                if (!same_size || r.n_fail > 0) {
+                    std::printf("%s: DRIFT: max difference %.3g, %lld pixels over %.3g\n",
+                                name.c_str(), r.max_error, r.n_fail, bound);
+                    ++drifted;
+                } else {
+                    std::printf("%s: reproduced (max difference %.3g, bound %.3g)\n", name.c_str(),
+                                r.max_error, bound);
+                }
+                continue;
+            }
+            if (repair_sidecar(paths)) {
+                progress.done();
+                std::printf("%s: sidecar rewritten from the reference's embedded provenance\n",
+                            name.c_str());
+            }
+            const auto old = read_provenance(paths);
+            if (!args.force && old && unchanged(*old, key)) {
+                ++skipped;
+                continue;
+            }
+            write_blender_reference(paths, render_blender_reference(scene, options));
+            ++written;
+        } catch (const RendererFailure& e) {
+            progress.done();
+            std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
+            ++failed;
+        }
+    }
+    progress.done();
+    if (args.check) {
+        std::printf("refs --check --renderer blender: %zu scene(s), %d drifted, %d failed\n",
+                    scenes.size() - static_cast<std::size_t>(refused), drifted, failed);
+    } else {
+        std::printf(
+            "refs: %d written, %d unchanged, %d failed, %d not expressible in Blender "
+            "(references in %s/blender)\n",
+            written, skipped, failed, refused, args.references.c_str());
+    }
+    if (drifted > 0 || failed > 0) throw ExitWith{kExitFailure};
+}
+
 }  // namespace
 
 void add_refs_command(CLI::App& app) {
@@ -142,10 +245,11 @@ void add_refs_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("refs", "Regenerate or check reference renders");
     cmd->add_option("scenes", args->scenes, "Scene files (default: every scene in --scenes-dir)");
     cmd->add_option("--renderer", args->renderer, "Reference renderer")
-        ->check(CLI::IsMember({"povray"}));
+        ->check(CLI::IsMember({"povray", "blender"}));
     cmd->add_option("--scenes-dir", args->scenes_dir, "Folder of the canonical scenes");
     cmd->add_option("--references", args->references, "Folder of the references");
     cmd->add_option("--povray", args->povray, "POV-Ray executable (default: povray on PATH)");
+    cmd->add_option("--blender", args->blender, "Blender executable (default: blender on PATH)");
     cmd->add_option("--timeout", args->timeout, "Seconds before a renderer is killed")
         ->check(CLI::PositiveNumber);
     cmd->add_flag("--check", args->check,

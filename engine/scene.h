@@ -137,8 +137,8 @@ struct Material {
     std::optional<Rgb> ambient;  // ρa
     std::optional<Rgb> diffuse;  // ρd
     std::optional<Highlight> highlight;
-    std::optional<Glossy> glossy;
-    std::optional<Rgb> mirror;  // ρm
+    std::optional<Rgb> mirror;                    // ρm
+    std::optional<Glossy> glossy = std::nullopt;  // last: aggregate initialisers may omit it
 };
 
 struct Sphere {

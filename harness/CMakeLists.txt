@@ -1,5 +1,6 @@
 add_library(crosscheck_harness
     attribution.cpp
+    blender_renderer.cpp
     compare.cpp
     data_uri.cpp
     edges.cpp
@@ -10,9 +11,12 @@ add_library(crosscheck_harness
     report_runner.cpp
     report_writer.cpp
     scene_check.cpp
+    statistical.cpp
     subprocess.cpp
     suite.cpp
     work_dir.cpp
 )
 target_link_libraries(crosscheck_harness
     PUBLIC crosscheck_exporters crosscheck_engine nlohmann_json::nlohmann_json)
+target_compile_definitions(crosscheck_harness
+    PUBLIC CROSSCHECK_BLENDER_SCRIPT="${PROJECT_SOURCE_DIR}/exporters/blender/render_scene.py")

@@ -210,8 +210,9 @@ class Writer {
         auto inverse_square = [&](const Falloff& f) {
             if (!std::holds_alternative<InverseSquareFalloff>(f)) {
                 throw UnsupportedFeature(
-                    who + ": a falloff other than inverse_square (Cycles' lights fall off as "
-                          "1/d² only; no fade, no constant intensity)");
+                    who +
+                    ": a falloff other than inverse_square (Cycles' lights fall off as "
+                    "1/d² only; no fade, no constant intensity)");
             }
         };
         std::visit(

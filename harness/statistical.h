@@ -1,0 +1,51 @@
+// Statistical comparison of a sampled render with a sampled reference, after Mitsuba 3's render
+// tests (harness-anchors.md §3): a per-pixel, per-channel Z-test with a Šidák correction, plus a
+// global Z-test on the image sum that catches a bias too small to show in any single pixel.
+//
+//   per value:  z = |a − b| / √(σa² + σb²),  p = 2(1 − Φ(z)) = erfc(z/√2)
+//   σ² are variances of the two means, each pooled over the 3×3 neighbourhood (a 9× better
+//   variance estimate than one pixel's few runs; the noise varies slowly across the image),
+//   floored at (variance_floor_relative · max)² so exact zeros stay comparable.
+//   Šidák: α_value = 1 − (1 − α/2)^(1/values); a value fails when p ≤ α_value.
+//   Pass (per pixel): at least min_pass_fraction (Mitsuba: 99.75 %) of the pixels have no
+//   failing channel.
+//   Global: Z = Σ(a − b)/√Σ(σa² + σb²) over every value, p = erfc(|Z|/√2) > 1 − (1 − α)^(1/2)
+//   (the two tests share α by Šidák).
+#pragma once
+
+#include <string>
+
+#include "engine/image.h"
+
+namespace cc {
+
+struct ZTestOptions {
+    double alpha = 0.01;
+    double min_pass_fraction = 0.9975;
+    double variance_floor_relative = 1e-5;
+    int pool_radius = 1;
+};
+
+struct ZTestResult {
+    long long pixels = 0;
+    long long failing_pixels = 0;
+    double alpha_value = 0;
+    double min_p = 1;
+    int worst_x = 0, worst_y = 0;
+    double global_z = 0, global_p = 1, alpha_global = 0;
+    bool pixels_pass = true, global_pass = true;
+    bool pass() const { return pixels_pass && global_pass; }
+    std::string summary() const;
+};
+
+// a, b: the two means; var_a, var_b: the variances of those means (same sizes).
+ZTestResult z_test(const Image& a, const Image& var_a, const Image& b, const Image& var_b,
+                   const ZTestOptions& options = {});
+
+// Mean and variance of the mean of several renders (sample variance / count).
+struct MeanVariance {
+    Image mean, variance;
+};
+MeanVariance mean_and_variance(const std::vector<Image>& renders);
+
+}  // namespace cc
