@@ -1,4 +1,5 @@
 add_executable(crosscheck
+    bench_command.cpp
     check_command.cpp
     compare_command.cpp
     export_command.cpp

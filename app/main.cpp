@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "app/bench_command.h"
 #include "app/check_command.h"
 #include "app/compare_command.h"
 #include "app/exit_codes.h"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
     cc::app::add_compare_command(app);
     cc::app::add_check_command(app);
     cc::app::add_report_command(app);
+    cc::app::add_bench_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -87,10 +87,10 @@ struct UserShape {
             const Ray& r = ctx->rays[id];
             // The far end shrinks as closer hits are found: take it from Embree's ray.
             const double t_far = RTCRayN_tfar(ray, args->N, i);
-            const auto t = solve(s, r.origin, r.direction, ctx->intervals[id].t_min,
-                                 std::min(ctx->intervals[id].t_max,
-                                          static_cast<double>(std::nextafter(
-                                              static_cast<float>(t_far), INFINITY))));
+            const auto t = solve(
+                s, r.origin, r.direction, ctx->intervals[id].t_min,
+                std::min(ctx->intervals[id].t_max,
+                         static_cast<double>(std::nextafter(static_cast<float>(t_far), INFINITY))));
             if (!t || *t > t_far * (1 + 1e-6)) continue;
             RTCRayN_tfar(ray, args->N, i) = static_cast<float>(*t);
             RTCHitN_Ng_x(hit, args->N, i) = 0;
@@ -112,9 +112,9 @@ struct UserShape {
             const unsigned id = RTCRayN_id(args->ray, args->N, i);
             const Ray& r = ctx->rays[id];
             // Open interval (t_min, t_max): POV-Ray's shadow test is strict on both sides.
-            const auto t = solve(s, r.origin, r.direction,
-                                 std::nextafter(ctx->intervals[id].t_min, INFINITY),
-                                 std::nextafter(ctx->intervals[id].t_max, -INFINITY));
+            const auto t =
+                solve(s, r.origin, r.direction, std::nextafter(ctx->intervals[id].t_min, INFINITY),
+                      std::nextafter(ctx->intervals[id].t_max, -INFINITY));
             if (t) RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
         }
     }
@@ -205,6 +205,22 @@ RTCRay to_rtc(const Ray& ray, double t_min, double t_max, unsigned id) {
     return r;
 }
 
+// Lane i of a 16-wide packet.
+void set_lane(RTCRay16& p, int i, const RTCRay& r) {
+    p.org_x[i] = r.org_x;
+    p.org_y[i] = r.org_y;
+    p.org_z[i] = r.org_z;
+    p.dir_x[i] = r.dir_x;
+    p.dir_y[i] = r.dir_y;
+    p.dir_z[i] = r.dir_z;
+    p.tnear[i] = r.tnear;
+    p.tfar[i] = r.tfar;
+    p.time[i] = 0;
+    p.mask[i] = r.mask;
+    p.id[i] = r.id;
+    p.flags[i] = 0;
+}
+
 }  // namespace
 
 SurfaceHit EmbreeScene::refine(const Ray& ray, const RayInterval& range, unsigned geom_id,
@@ -280,18 +296,7 @@ void EmbreeScene::intersect16(const Ray* rays, int count, double t_min, double t
     for (int i = 0; i < 16; ++i) {
         valid[i] = i < count ? -1 : 0;
         const RTCRay r = to_rtc(rays[i < count ? i : 0], t_min, t_max, static_cast<unsigned>(i));
-        rh.ray.org_x[i] = r.org_x;
-        rh.ray.org_y[i] = r.org_y;
-        rh.ray.org_z[i] = r.org_z;
-        rh.ray.dir_x[i] = r.dir_x;
-        rh.ray.dir_y[i] = r.dir_y;
-        rh.ray.dir_z[i] = r.dir_z;
-        rh.ray.tnear[i] = r.tnear;
-        rh.ray.tfar[i] = r.tfar;
-        rh.ray.time[i] = 0;
-        rh.ray.mask[i] = r.mask;
-        rh.ray.id[i] = r.id;
-        rh.ray.flags[i] = 0;
+        set_lane(rh.ray, i, r);
         rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
     }
@@ -306,6 +311,27 @@ void EmbreeScene::intersect16(const Ray* rays, int count, double t_min, double t
     }
 }
 
+int EmbreeScene::count_hits16(const Ray* rays, int count) const {
+    std::array<RayInterval, 16> ranges;
+    ranges.fill({kMinHitDistance, kMaxDistance});
+    DoubleRayContext context{{}, rays, ranges.data()};
+    rtcInitIntersectContext(&context.base);
+    context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) RTCRayHit16 rh;
+    alignas(64) int valid[16];
+    for (int i = 0; i < 16; ++i) {
+        valid[i] = i < count ? -1 : 0;
+        const RTCRay r = to_rtc(rays[i < count ? i : 0], kMinHitDistance, kMaxDistance,
+                                static_cast<unsigned>(i));
+        set_lane(rh.ray, i, r);
+        rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, rtc_scene_, &context.base, &rh);
+    int hits = 0;
+    for (int i = 0; i < count; ++i) hits += rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    return hits;
+}
+
 void EmbreeScene::occluded16(const Ray* rays, const RayInterval* ranges, const bool* active,
                              int count, bool* blocked) const {
     DoubleRayContext context{{}, rays, ranges};
@@ -316,19 +342,9 @@ void EmbreeScene::occluded16(const Ray* rays, const RayInterval* ranges, const b
         const bool on = i < count && active[i] && ranges[i].t_max > ranges[i].t_min;
         valid[i] = on ? -1 : 0;
         const int k = i < count ? i : 0;
-        const RTCRay r = to_rtc(rays[k], ranges[k].t_min, ranges[k].t_max, static_cast<unsigned>(i));
-        r16.org_x[i] = r.org_x;
-        r16.org_y[i] = r.org_y;
-        r16.org_z[i] = r.org_z;
-        r16.dir_x[i] = r.dir_x;
-        r16.dir_y[i] = r.dir_y;
-        r16.dir_z[i] = r.dir_z;
-        r16.tnear[i] = r.tnear;
-        r16.tfar[i] = r.tfar;
-        r16.time[i] = 0;
-        r16.mask[i] = r.mask;
-        r16.id[i] = r.id;
-        r16.flags[i] = 0;
+        const RTCRay r =
+            to_rtc(rays[k], ranges[k].t_min, ranges[k].t_max, static_cast<unsigned>(i));
+        set_lane(r16, i, r);
     }
     rtcOccluded16(valid, rtc_scene_, &context.base, &r16);
     for (int i = 0; i < count; ++i) blocked[i] = valid[i] == -1 && r16.tfar[i] == -INFINITY;

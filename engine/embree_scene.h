@@ -51,6 +51,10 @@ class EmbreeScene {
     void occluded16(const Ray* rays, const RayInterval* ranges, const bool* active, int count,
                     bool* blocked) const;
 
+    // The bare ray-tracing limit, for the bench: rtcIntersect16 on up to 16 rays with no
+    // refinement and no shading; returns how many hit.
+    int count_hits16(const Ray* rays, int count) const;
+
   private:
     SurfaceHit refine(const Ray& ray, const RayInterval& range, unsigned geom_id, unsigned prim_id,
                       float t, float u, float v) const;

@@ -1,5 +1,7 @@
 add_library(crosscheck_harness
     attribution.cpp
+    bench.cpp
+    bench_scenes.cpp
     blender_renderer.cpp
     compare.cpp
     data_uri.cpp

@@ -23,10 +23,13 @@ constexpr const char* kPovrayConf =
 struct PovrayRun {
     Image image;
     std::string command;
+    double seconds = 0;
 };
 
+// `antialias`: POV-Ray's anti-aliasing options; empty means -A (one ray at each pixel centre).
 PovrayRun run_povray(const std::string& pov_text, int width, int height, bool exr,
-                     const PovrayOptions& options, const WorkDir& dir) {
+                     const PovrayOptions& options, const WorkDir& dir,
+                     const std::vector<std::string>& antialias = {}) {
     write_text_file(dir.path() / "scene.pov", pov_text);
     std::filesystem::create_directories(dir.path() / ".povray" / "3.7");
     write_text_file(dir.path() / ".povray" / "3.7" / "povray.conf", kPovrayConf);
@@ -37,11 +40,14 @@ PovrayRun run_povray(const std::string& pov_text, int width, int height, bool ex
                                      "+W" + std::to_string(width),
                                      "+H" + std::to_string(height),
                                      "-D",
-                                     "-A",
-                                     "-J",
                                      "-V",
                                      "-GS",
                                      "-GR"};
+    if (antialias.empty()) {
+        argv.insert(argv.end(), {"-A", "-J"});
+    } else {
+        argv.insert(argv.end(), antialias.begin(), antialias.end());
+    }
     if (exr) {
         argv.push_back("+FE");
     } else {
@@ -60,7 +66,7 @@ PovrayRun run_povray(const std::string& pov_text, int width, int height, bool ex
         throw RendererFailure("povray exited successfully but wrote no image; stderr:\n" +
                               r.stderr_text);
     }
-    return {read_image(dir.path() / out), shell_quote(argv)};
+    return {read_image(dir.path() / out), shell_quote(argv), r.seconds};
 }
 
 double next_power_of_two_at_least(double v) {
@@ -104,6 +110,21 @@ Image box_filter(const Image& image, int n) {
         }
     }
     return out;
+}
+
+PovrayImage render_povray_image(const Scene& scene, int width, int height,
+                                const std::vector<std::string>& antialias,
+                                const PovrayOptions& options, double k) {
+    const WorkDir dir("povray");
+    if (!(k > 0)) {
+        const PovrayRun pre =
+            run_povray(export_povray(scene).text, width, height, true, options, dir);
+        k = next_power_of_two_at_least(max_value(pre.image) * 1.01);
+    }
+    PovrayRun run = run_povray(export_povray(scene, {1.0 / k}).text, width, height, false, options,
+                               dir, antialias);
+    for (float& v : run.image.pixels) v = static_cast<float>(v * k);
+    return {std::move(run.image), run.seconds, run.command, k};
 }
 
 Reference render_povray_reference(const Scene& scene, const PovrayOptions& options) {

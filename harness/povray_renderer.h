@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "engine/image.h"
 #include "engine/scene.h"
@@ -36,6 +37,20 @@ std::string povray_version(const PovrayOptions& options);
 // and every approximation bound. Throws UnsupportedFeature (from the exporter) or
 // RendererFailure.
 Reference render_povray_reference(const Scene& scene, const PovrayOptions& options);
+
+struct PovrayImage {
+    Image image;
+    double seconds = 0;  // wall time of the final POV-Ray run (parse, build and render)
+    std::string command;
+    double k = 1;  // the light scale used (see above)
+};
+
+// One POV-Ray render at width×height with the given anti-aliasing options (empty: -A), at the
+// same 16-bit precision as the references. For the bench: POV-Ray's own speed/accuracy knobs.
+PovrayImage render_povray_image(const Scene& scene, int width, int height,
+                                const std::vector<std::string>& antialias,
+                                const PovrayOptions& options, double k = 0);
+// (k = 0: found by a half-float pre-pass, as for references.)
 
 // Box-filters N×N blocks: the mean of the N² sub-pixel samples.
 Image box_filter(const Image& image, int n);

@@ -11,8 +11,8 @@ packages=(
   # engine and harness libraries
   libembree-dev libtbb-dev libopenimageio-dev openimageio-tools libopenexr-dev
   nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libssl-dev
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks (gnuplot draws the bench's charts as SVG)
+  libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
   # reference renderers
   povray blender
   # the report's browser test (Node.js and npm below, only if the machine has none)

@@ -1,0 +1,412 @@
+#include "harness/bench.h"
+
+#include <fnmatch.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "engine/atomic_file.h"
+#include "engine/camera.h"
+#include "engine/embree_scene.h"
+#include "engine/integrator.h"
+#include "engine/scene_loader.h"
+#include "engine/sha256.h"
+#include "harness/bench_scenes.h"
+#include "harness/compare.h"
+#include "harness/progress.h"
+#include "harness/report_writer.h"
+#include "harness/subprocess.h"
+#include "harness/suite.h"
+#include "harness/work_dir.h"
+
+namespace cc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Timing {
+    double median = 0, min = 0, max = 0;
+};
+
+template <typename F>
+Timing time_runs(int runs, F&& f) {
+    std::vector<double> t;
+    for (int i = 0; i < runs; ++i) {
+        const auto t0 = Clock::now();
+        f();
+        t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    }
+    std::sort(t.begin(), t.end());
+    return {t[t.size() / 2], t.front(), t.back()};
+}
+
+double rms(const Image& a, const Image& b, double* max_error) {
+    double s = 0, m = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        const double d = double(a.pixels[i]) - double(b.pixels[i]);
+        s += d * d;
+        m = std::max(m, std::abs(d));
+    }
+    if (max_error) *max_error = m;
+    return std::sqrt(s / double(a.pixels.size()));
+}
+
+bool has_area_light(const Scene& s) {
+    return std::any_of(s.lights.begin(), s.lights.end(), [](const Light& l) {
+        return std::holds_alternative<GridAreaLight>(l.kind);
+    });
+}
+
+Scene with_area_samples(Scene s, int n) {
+    for (auto& l : s.lights) {
+        if (auto* a = std::get_if<GridAreaLight>(&l.kind)) a->n1 = a->n2 = n;
+    }
+    return s;
+}
+
+// The converged reference: POV-Ray at 8× the resolution, box-filtered 8×8 (conventions §5 c).
+Image converged(const Scene& scene, const BenchOptions& o) {
+    const Scene s = has_area_light(scene) ? with_area_samples(scene, 17) : scene;
+    constexpr int kN = 8;
+    const PovrayImage big =
+        render_povray_image(s, s.image.width * kN, s.image.height * kN, {}, o.povray_options);
+    return box_filter(big.image, kN);
+}
+
+void mark_pareto(std::vector<BenchPoint>& points, std::size_t from) {
+    for (std::size_t i = from; i < points.size(); ++i) {
+        points[i].pareto = true;
+        for (std::size_t j = from; j < points.size(); ++j) {
+            const bool faster = points[j].median_seconds <= points[i].median_seconds;
+            const bool better = points[j].rms_error <= points[i].rms_error;
+            const bool strictly = points[j].median_seconds < points[i].median_seconds ||
+                                  points[j].rms_error < points[i].rms_error;
+            if (j != i && faster && better && strictly) points[i].pareto = false;
+        }
+    }
+}
+
+void sweep_scene(const Scene& scene, const BenchOptions& o, BenchResult& result, Progress& p) {
+    const std::string name = scene_name(scene.source);
+    p.step(name + ": converged POV-Ray reference");
+    const Image reference = converged(scene, o);
+    const std::size_t first = result.points.size();
+    auto add = [&](const std::string& method, const std::string& config, const Timing& t,
+                   const Image& image) {
+        BenchPoint b{name, method, config, t.median, t.min, t.max, 0, 0, false};
+        b.rms_error = rms(image, reference, &b.max_error);
+        result.points.push_back(b);
+    };
+    std::vector<Scene> variants = {scene};
+    std::vector<std::string> variant_names = {""};
+    if (has_area_light(scene)) {
+        variants.clear();
+        variant_names.clear();
+        for (int n : {2, 3, 5, 9, 17}) {
+            variants.push_back(with_area_samples(scene, n));
+            variant_names.push_back(", area " + std::to_string(n) + "x" + std::to_string(n));
+        }
+    }
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        for (int spp : {1, 2, 4, 8}) {
+            for (bool robust : {true, false}) {
+                p.step(name + ": engine spp " + std::to_string(spp));
+                RenderOptions ro;
+                ro.supersampling = spp;
+                ro.threads = o.threads;
+                ro.embree.robust = robust;
+                Image image;
+                const Timing t = time_runs(o.runs, [&] { image = render(variants[v], ro); });
+                add("engine",
+                    "spp " + std::to_string(spp) + "x" + std::to_string(spp) + ", robust " +
+                        (robust ? "on" : "off") + variant_names[v],
+                    t, image);
+            }
+        }
+    }
+    if (o.povray) {
+        const std::vector<std::pair<std::string, std::vector<std::string>>> modes = {
+            {"-A (1 ray)", {"-A", "-J"}},
+            {"+AM1 +A0.0 +R2 (2x2+1)", {"+AM1", "+A0.0", "+R2", "-J"}},
+            {"+AM1 +A0.0 +R3 (3x3+1)", {"+AM1", "+A0.0", "+R3", "-J"}},
+            {"+AM2 +A0.0 +R3 (5x5 corners)", {"+AM2", "+A0.0", "+R3", "-J"}},
+        };
+        PovrayOptions po = o.povray_options;
+        po.threads = o.threads;
+        const double k = render_povray_image(scene, 8, 8, {}, po).k;  // scale for the image
+        for (const auto& [label, args] : modes) {
+            p.step(name + ": povray " + label);
+            std::vector<double> t;
+            PovrayImage last;
+            for (int r = 0; r < o.runs; ++r) {
+                last = render_povray_image(scene, scene.image.width, scene.image.height, args, po,
+                                           std::max(k, 1.0) * 2);
+                t.push_back(last.seconds);
+            }
+            std::sort(t.begin(), t.end());
+            add("povray", label, {t[t.size() / 2], t.front(), t.back()}, last.image);
+        }
+    }
+    mark_pareto(result.points, first);
+}
+
+// Engine wall time (build + render) for a scene, median of runs.
+Timing engine_time(const Scene& s, const BenchOptions& o, RenderStats* stats = nullptr,
+                   Image* image = nullptr) {
+    RenderOptions ro;
+    ro.threads = o.threads;
+    return time_runs(o.runs, [&] {
+        Image i = render(s, ro, stats);
+        if (image) *image = std::move(i);
+    });
+}
+
+// Runs body(y0, y1) over bands of 16 rows on `threads` threads (0: every core).
+template <typename F>
+void parallel_rows(int height, int threads, const F& body) {
+    tbb::task_arena arena(threads > 0 ? threads : tbb::info::default_concurrency());
+    arena.execute([&] {
+        tbb::parallel_for(
+            tbb::blocked_range<int>(0, height, 16),
+            [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); },
+            tbb::simple_partitioner());
+    });
+}
+
+// Bare Embree on the engine's primary rays: rtcIntersect16 over the same 4×4 blocks, no
+// refinement, no shading, same thread count.
+double bare_embree_seconds(const Scene& s, const BenchOptions& o) {
+    const EmbreeScene g(s);
+    const CameraModel camera(s.camera, s.image.width, s.image.height);
+    return time_runs(o.runs,
+                     [&] {
+                         parallel_rows(s.image.height, o.threads, [&](int y0, int y1) {
+                             std::array<Ray, 16> rays;
+                             volatile int hits = 0;
+                             for (int y = y0; y < y1; y += 4) {
+                                 for (int x = 0; x < s.image.width; x += 4) {
+                                     int n = 0;
+                                     for (int j = y; j < std::min(y + 4, y1); ++j) {
+                                         for (int i = x; i < std::min(x + 4, s.image.width); ++i) {
+                                             rays[n++] = camera.primary(i + 0.5, j + 0.5);
+                                         }
+                                     }
+                                     hits = hits + g.count_hits16(rays.data(), n);
+                                 }
+                             }
+                         });
+                     })
+        .median;
+}
+
+void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
+    PovrayOptions po = o.povray_options;
+    po.threads = o.threads;
+    // Engine vs POV-Ray, same image at 1024².
+    std::vector<Scene> scenes;
+    {
+        Scene s = load_scene(o.scenes_dir / "complete-colored.json");
+        s.image = {1024, 1024, 1};
+        scenes.push_back(s);
+        scenes.push_back(make_bench_scene(1000000, 16, 1024, 1024));
+    }
+    for (const Scene& s : scenes) {
+        const std::string name = scene_name(s.source);
+        p.step("perf: engine vs POV-Ray, " + name);
+        Image engine;
+        const Timing te = engine_time(s, o, nullptr, &engine);
+        double pov_seconds = 0;
+        std::string note;
+        if (o.povray) {
+            const PovrayImage pov = render_povray_image(s, 1024, 1024, {}, po);
+            pov_seconds = pov.seconds;
+            double max_error = 0;
+            (void)rms(engine, pov.image, &max_error);
+            CompareThresholds t;
+            t.fail = 2 * pov.k / 65535;
+            const CompareResult c = compare_images(engine, pov.image, t);
+            char buf[160];
+            std::snprintf(buf, sizeof buf,
+                          "same image: max error %.3g, %.3g%% of pixels over 2 steps", max_error,
+                          100 * c.fail_fraction());
+            note = buf;
+        }
+        result.perf.push_back({"engine vs POV-Ray (1024x1024, same image)", name, te.median,
+                               pov_seconds, pov_seconds > 0 ? pov_seconds / te.median : 0, note});
+        p.step("perf: engine vs bare Embree, " + name);
+        RenderStats stats;
+        RenderOptions ro;
+        ro.threads = o.threads;
+        const Timing render_only = time_runs(o.runs, [&] { (void)render(s, ro, &stats); });
+        (void)render_only;
+        const double bare = bare_embree_seconds(s, o);
+        const double engine_rays_per_s = double(stats.total_rays()) / stats.seconds;
+        const double bare_rays_per_s = double(s.image.width) * s.image.height / bare;
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "engine %.1f Mrays/s (all %llu rays, shaded) vs bare rtcIntersect16 %.1f "
+                      "Mrays/s (primary rays only)",
+                      engine_rays_per_s / 1e6, static_cast<unsigned long long>(stats.total_rays()),
+                      bare_rays_per_s / 1e6);
+        result.perf.push_back({"engine vs bare Embree (throughput)", name, stats.seconds, bare,
+                               engine_rays_per_s / bare_rays_per_s, buf});
+    }
+    // Scaling.
+    Scene base = load_scene(o.scenes_dir / "complete-colored.json");
+    for (int size : {256, 512, 1024, 2048}) {
+        p.step("perf: pixels " + std::to_string(size));
+        base.image = {size, size, 1};
+        const Timing t = engine_time(base, o);
+        result.perf.push_back({"scaling: pixels", std::to_string(size) + "x" + std::to_string(size),
+                               t.median, 0, t.median / (double(size) * size) * 1e9,
+                               "ns per pixel"});
+    }
+    for (int tris : {1000, 10000, 100000, 1000000}) {
+        p.step("perf: triangles " + std::to_string(tris));
+        const Timing t = engine_time(make_bench_scene(tris, 1, 512, 512), o);
+        result.perf.push_back({"scaling: triangles (512x512, 1 light)", std::to_string(tris),
+                               t.median, 0, 0, "build + render"});
+    }
+    for (int lights : {1, 2, 4, 8, 16, 32, 64}) {
+        p.step("perf: lights " + std::to_string(lights));
+        const Timing t = engine_time(make_bench_scene(10000, lights, 512, 512), o);
+        result.perf.push_back({"scaling: lights (512x512, 10^4 triangles)", std::to_string(lights),
+                               t.median, 0, t.median / lights, "s per light"});
+    }
+    // Ratios within groups: time relative to the first entry.
+    for (auto& f : result.perf) {
+        if (f.group.rfind("scaling: triangles", 0) == 0) {
+            const auto first = std::find_if(result.perf.begin(), result.perf.end(),
+                                            [&](auto& g) { return g.group == f.group; });
+            f.ratio = f.engine_seconds / first->engine_seconds;
+            f.note = "time relative to 10^3 triangles";
+        }
+    }
+}
+
+std::string svg_chart(const std::string& scene, const std::vector<BenchPoint>& points) {
+    if (!find_executable("gnuplot")) return "<p>gnuplot not found: no chart</p>";
+    const WorkDir dir("chart");
+    std::ofstream engine(dir.path() / "engine.dat"), pov(dir.path() / "povray.dat"),
+        front(dir.path() / "front.dat");
+    std::vector<BenchPoint> f;
+    for (const auto& b : points) {
+        if (b.scene != scene) continue;
+        const double err = std::max(b.rms_error, 1e-9);
+        (b.method == "engine" ? engine : pov) << b.median_seconds << " " << err << "\n";
+        if (b.pareto) f.push_back(b);
+    }
+    std::sort(f.begin(), f.end(), [](const BenchPoint& a, const BenchPoint& b) {
+        return a.median_seconds < b.median_seconds;
+    });
+    for (const auto& b : f) front << b.median_seconds << " " << std::max(b.rms_error, 1e-9) << "\n";
+    engine.close();
+    pov.close();
+    front.close();
+    std::ofstream plot(dir.path() / "plot.gp");
+    plot << "set terminal svg size 520,360 font 'sans,10'\nset output 'chart.svg'\n"
+         << "set logscale xy\nset xlabel 'time (s, median)'\nset ylabel 'RMS error vs converged'\n"
+         << "set title '" << scene << "' noenhanced\nset key bottom left\nset grid\n"
+         << "plot 'front.dat' with lines lw 2 lc rgb '#999999' title 'Pareto front', "
+         << "'engine.dat' with points pt 7 ps 0.8 lc rgb '#1f77b4' title 'engine', "
+         << "'povray.dat' with points pt 5 ps 0.9 lc rgb '#d62728' title 'POV-Ray'\n";
+    plot.close();
+    ProcessSpec spec;
+    spec.argv = {"gnuplot", "plot.gp"};
+    spec.working_directory = dir.path();
+    spec.timeout = std::chrono::seconds(30);
+    const ProcessResult r = run_process(spec);
+    if (!r.ok()) return "<p>gnuplot failed: " + html_escape(r.describe()) + "</p>";
+    std::string svg = read_file_bytes(dir.path() / "chart.svg");
+    const auto start = svg.find("<svg");
+    return start == std::string::npos ? svg : svg.substr(start);
+}
+
+}  // namespace
+
+BenchResult run_bench(const BenchOptions& o) {
+    BenchResult result;
+    std::vector<Scene> scenes;
+    for (const auto& f : list_scenes(o.scenes_dir)) {
+        if (::fnmatch(o.scene_glob.c_str(), scene_name(f).c_str(), 0) == 0) {
+            scenes.push_back(load_scene(f));
+        }
+    }
+    Progress p(static_cast<int>(scenes.size() * 40 + (o.perf ? 20 : 0)));
+    for (const Scene& s : scenes) sweep_scene(s, o, result, p);
+    if (o.perf) perf_figures(o, result, p);
+    return result;
+}
+
+void write_bench(const BenchResult& r, const std::filesystem::path& out) {
+    std::filesystem::create_directories(out);
+    std::ostringstream csv;
+    csv << "scene,method,config,median_s,min_s,max_s,rms_error,max_error,pareto\n";
+    nlohmann::json j = {{"points", nlohmann::json::array()}, {"perf", nlohmann::json::array()}};
+    for (const auto& b : r.points) {
+        csv << b.scene << "," << b.method << ",\"" << b.config << "\"," << b.median_seconds << ","
+            << b.min_seconds << "," << b.max_seconds << "," << b.rms_error << "," << b.max_error
+            << "," << (b.pareto ? 1 : 0) << "\n";
+        j["points"].push_back({{"scene", b.scene},
+                               {"method", b.method},
+                               {"config", b.config},
+                               {"median_s", b.median_seconds},
+                               {"min_s", b.min_seconds},
+                               {"max_s", b.max_seconds},
+                               {"rms_error", b.rms_error},
+                               {"max_error", b.max_error},
+                               {"pareto", b.pareto}});
+    }
+    for (const auto& f : r.perf) {
+        j["perf"].push_back({{"group", f.group},
+                             {"what", f.what},
+                             {"engine_s", f.engine_seconds},
+                             {"other_s", f.other_seconds},
+                             {"ratio", f.ratio},
+                             {"note", f.note}});
+        std::printf("%-45s %-28s engine %9.4f s  other %9.4f s  ratio %9.3g  %s\n", f.group.c_str(),
+                    f.what.c_str(), f.engine_seconds, f.other_seconds, f.ratio, f.note.c_str());
+    }
+    write_text_file(out / "bench.csv", csv.str());
+    write_text_file(out / "bench.json", j.dump(1) + "\n");
+
+    std::ostringstream h;
+    h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>crosscheck "
+         "bench</title><style>body{font-family:system-ui,sans-serif;margin:1.2em}"
+         ".charts{display:flex;flex-wrap:wrap;gap:1em}table{border-collapse:collapse}"
+         "td,th{border-bottom:1px solid #ddd;padding:.3em .6em;font-size:.9em;text-align:left}"
+         "</style></head><body>\n<h1>crosscheck bench: speed against accuracy</h1>\n"
+         "<p>Error (RMS against POV-Ray supersampled 8x8) against time (median of the runs), "
+         "log-log; the grey line is the Pareto front.</p>\n<div class=\"charts\">";
+    std::vector<std::string> scenes;
+    for (const auto& b : r.points) {
+        if (std::find(scenes.begin(), scenes.end(), b.scene) == scenes.end())
+            scenes.push_back(b.scene);
+    }
+    for (const auto& s : scenes) h << "<div>" << svg_chart(s, r.points) << "</div>\n";
+    h << "</div>\n";
+    if (!r.perf.empty()) {
+        h << "<h2>Side by side (crosscheck bench --perf)</h2>\n<table><tr><th>figure</th><th>what"
+             "</th><th>engine s</th><th>other s</th><th>ratio</th><th>note</th></tr>\n";
+        for (const auto& f : r.perf) {
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "<td>%.4f</td><td>%.4f</td><td>%.3g</td>",
+                          f.engine_seconds, f.other_seconds, f.ratio);
+            h << "<tr><td>" << html_escape(f.group) << "</td><td>" << html_escape(f.what) << "</td>"
+              << buf << "<td>" << html_escape(f.note) << "</td></tr>\n";
+        }
+        h << "</table>\n";
+    }
+    h << "</body></html>\n";
+    write_text_file(out / "index.html", h.str());
+}
+
+}  // namespace cc
