@@ -45,6 +45,7 @@ add_subdirectory(engine)
 add_subdirectory(exporters)
 add_subdirectory(harness)
 add_subdirectory(app)
+add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,0 +1,4 @@
+# Micro-benchmarks (Google Benchmark); not tests: they print figures and assert nothing.
+find_package(benchmark REQUIRED)
+add_executable(micro_benchmarks micro_benchmarks.cpp)
+target_link_libraries(micro_benchmarks PRIVATE crosscheck_harness benchmark::benchmark)

@@ -1,0 +1,110 @@
+// Google Benchmark micro-benchmarks: primary rays, shadow rays, shading per model, image
+// comparison. Run: build/bin/micro_benchmarks (not part of the tests: no timing is asserted).
+#include <benchmark/benchmark.h>
+
+#include <array>
+
+#include "engine/camera.h"
+#include "engine/embree_scene.h"
+#include "engine/integrator.h"
+#include "engine/shading.h"
+#include "harness/bench_scenes.h"
+#include "harness/compare.h"
+
+namespace cc {
+namespace {
+
+const Scene& bench_scene() {
+    static const Scene s = make_bench_scene(100000, 4, 512, 512);
+    return s;
+}
+
+// 16 coherent primary rays per packet, one 4×4 block after another.
+void BM_PrimaryRaysPacket16(benchmark::State& state) {
+    const Scene& s = bench_scene();
+    const EmbreeScene g(s);
+    const CameraModel camera(s.camera, s.image.width, s.image.height);
+    std::array<Ray, 16> rays;
+    std::array<std::optional<SurfaceHit>, 16> hits;
+    int bx = 0, by = 0;
+    for (auto _ : state) {
+        for (int k = 0; k < 16; ++k) rays[k] = camera.primary(bx + k % 4 + 0.5, by + k / 4 + 0.5);
+        g.intersect16(rays.data(), 16, kMinHitDistance, kMaxDistance, hits.data());
+        benchmark::DoNotOptimize(hits);
+        bx = (bx + 4) % s.image.width;
+        if (bx == 0) by = (by + 4) % s.image.height;
+    }
+    state.SetItemsProcessed(state.iterations() * 16);
+}
+BENCHMARK(BM_PrimaryRaysPacket16);
+
+void BM_PrimaryRaysSingle(benchmark::State& state) {
+    const Scene& s = bench_scene();
+    const EmbreeScene g(s);
+    const CameraModel camera(s.camera, s.image.width, s.image.height);
+    int i = 0;
+    for (auto _ : state) {
+        const Ray r =
+            camera.primary(i % s.image.width + 0.5, (i / s.image.width) % s.image.height + 0.5);
+        benchmark::DoNotOptimize(g.intersect(r, kMinHitDistance, kMaxDistance));
+        ++i;
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PrimaryRaysSingle);
+
+void BM_ShadowRaysPacket16(benchmark::State& state) {
+    const Scene& s = bench_scene();
+    const EmbreeScene g(s);
+    std::array<Ray, 16> rays;
+    std::array<RayInterval, 16> ranges;
+    std::array<bool, 16> active, blocked;
+    for (int k = 0; k < 16; ++k) {
+        const Vec3 p{-1 + 0.125 * k, 0, 0.5};
+        const Vec3 to = Vec3{4, 4, 0} - p;
+        rays[k] = {p, normalize(to)};
+        ranges[k] = {1e-3, length(to) - 1e-3};
+        active[k] = true;
+    }
+    for (auto _ : state) {
+        g.occluded16(rays.data(), ranges.data(), active.data(), 16, blocked.data());
+        benchmark::DoNotOptimize(blocked);
+    }
+    state.SetItemsProcessed(state.iterations() * 16);
+}
+BENCHMARK(BM_ShadowRaysPacket16);
+
+void BM_Shading(benchmark::State& state) {
+    Material m;
+    m.diffuse = Rgb{0.5, 0.5, 0.5};
+    if (state.range(0) > 0) {
+        m.highlight =
+            Highlight{state.range(0) == 1 ? HighlightModel::kPhong : HighlightModel::kBlinnPhong,
+                      {0.5, 0.5, 0.5},
+                      40,
+                      false};
+    }
+    const Vec3 N{0, 0, 1}, D = normalize(Vec3{0.1, 0.2, -1}), L = normalize(Vec3{0.3, 0.1, 1});
+    for (auto _ : state) benchmark::DoNotOptimize(direct_light(m, N, D, L, {1, 1, 1}));
+    state.SetLabel(state.range(0) == 0 ? "lambert"
+                                       : (state.range(0) == 1 ? "phong" : "blinn-phong"));
+}
+BENCHMARK(BM_Shading)->Arg(0)->Arg(1)->Arg(2);
+
+void BM_CompareImages512(benchmark::State& state) {
+    Image a(512, 512), b(512, 512);
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        a.pixels[i] = static_cast<float>(i % 97) / 97.f;
+        b.pixels[i] = a.pixels[i] + (i % 1013 == 0 ? 1e-3f : 0.f);
+    }
+    CompareThresholds t;
+    t.fail = 1e-4;
+    for (auto _ : state) benchmark::DoNotOptimize(compare_images(a, b, t));
+    state.SetItemsProcessed(state.iterations() * 512 * 512);
+}
+BENCHMARK(BM_CompareImages512);
+
+}  // namespace
+}  // namespace cc
+
+BENCHMARK_MAIN();
