@@ -284,23 +284,29 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, double t_min, d
     return refine(ray, range, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v);
 }
 
-void EmbreeScene::intersect16(const Ray* rays, int count, double t_min, double t_max,
-                              std::optional<SurfaceHit>* hits) const {
-    std::array<RayInterval, 16> ranges;
-    ranges.fill({t_min, t_max});
-    DoubleRayContext context{{}, rays, ranges.data()};
+void EmbreeScene::trace16(const Ray* rays, int count, const RayInterval* ranges,
+                          RTCRayHit16& rh) const {
+    DoubleRayContext context{{}, rays, ranges};
     rtcInitIntersectContext(&context.base);
     context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    alignas(64) RTCRayHit16 rh;
     alignas(64) int valid[16];
     for (int i = 0; i < 16; ++i) {
         valid[i] = i < count ? -1 : 0;
-        const RTCRay r = to_rtc(rays[i < count ? i : 0], t_min, t_max, static_cast<unsigned>(i));
-        set_lane(rh.ray, i, r);
+        const int k = i < count ? i : 0;
+        set_lane(rh.ray, i,
+                 to_rtc(rays[k], ranges[k].t_min, ranges[k].t_max, static_cast<unsigned>(i)));
         rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
     }
     rtcIntersect16(valid, rtc_scene_, &context.base, &rh);
+}
+
+void EmbreeScene::intersect16(const Ray* rays, int count, double t_min, double t_max,
+                              std::optional<SurfaceHit>* hits) const {
+    std::array<RayInterval, 16> ranges;
+    ranges.fill({t_min, t_max});
+    alignas(64) RTCRayHit16 rh;
+    trace16(rays, count, ranges.data(), rh);
     for (int i = 0; i < count; ++i) {
         if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
             hits[i].reset();
@@ -314,19 +320,8 @@ void EmbreeScene::intersect16(const Ray* rays, int count, double t_min, double t
 int EmbreeScene::count_hits16(const Ray* rays, int count) const {
     std::array<RayInterval, 16> ranges;
     ranges.fill({kMinHitDistance, kMaxDistance});
-    DoubleRayContext context{{}, rays, ranges.data()};
-    rtcInitIntersectContext(&context.base);
-    context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) RTCRayHit16 rh;
-    alignas(64) int valid[16];
-    for (int i = 0; i < 16; ++i) {
-        valid[i] = i < count ? -1 : 0;
-        const RTCRay r = to_rtc(rays[i < count ? i : 0], kMinHitDistance, kMaxDistance,
-                                static_cast<unsigned>(i));
-        set_lane(rh.ray, i, r);
-        rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    }
-    rtcIntersect16(valid, rtc_scene_, &context.base, &rh);
+    trace16(rays, count, ranges.data(), rh);
     int hits = 0;
     for (int i = 0; i < count; ++i) hits += rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
     return hits;

@@ -56,6 +56,7 @@ class EmbreeScene {
     int count_hits16(const Ray* rays, int count) const;
 
   private:
+    void trace16(const Ray* rays, int count, const RayInterval* ranges, RTCRayHit16& rh) const;
     SurfaceHit refine(const Ray& ray, const RayInterval& range, unsigned geom_id, unsigned prim_id,
                       float t, float u, float v) const;
 
