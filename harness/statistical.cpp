@@ -63,12 +63,13 @@ ZTestResult z_test(const Image& a, const Image& var_a, const Image& b, const Ima
     for (int y = 0; y < a.height; ++y) {
         for (int x = 0; x < a.width; ++x) {
             bool fails = false;
+            double pixel_diff = 0, pixel_sd = 0;
             for (int c = 0; c < 3; ++c) {
                 const std::size_t i = a.index(x, y) + static_cast<std::size_t>(c);
                 const double d = static_cast<double>(a.pixels[i]) - b.pixels[i];
                 const double var = std::max(va[i] + vb[i], floor);
-                sum_diff += d;
-                sum_var += var;
+                pixel_diff += d;
+                pixel_sd += std::sqrt(var);
                 const double p = std::erfc(std::abs(d) / std::sqrt(2 * var));
                 if (p < r.min_p) {
                     r.min_p = p;
@@ -77,6 +78,10 @@ ZTestResult z_test(const Image& a, const Image& var_a, const Image& b, const Ima
                 }
                 fails |= p <= r.alpha_value;
             }
+            // A pixel's channels share their samples: the variance of their sum is bounded by
+            // (σr + σg + σb)² (Cauchy–Schwarz), used as is; pixels are independent.
+            sum_diff += pixel_diff;
+            sum_var += pixel_sd * pixel_sd;
             r.failing_pixels += fails;
         }
     }

@@ -9,8 +9,10 @@
 //   Šidák: α_value = 1 − (1 − α/2)^(1/values); a value fails when p ≤ α_value.
 //   Pass (per pixel): at least min_pass_fraction (Mitsuba: 99.75 %) of the pixels have no
 //   failing channel.
-//   Global: Z = Σ(a − b)/√Σ(σa² + σb²) over every value, p = erfc(|Z|/√2) > 1 − (1 − α)^(1/2)
-//   (the two tests share α by Šidák).
+//   Global: Z = Σ_pixels Σ_c (a − b) / √(Σ_pixels (Σ_c σ_c)²), σ_c² = σa² + σb² per channel
+//   (a pixel's channels come from the same samples, so their sum's variance is bounded by
+//   (Σ_c σ_c)²; pixels are independent), p = erfc(|Z|/√2) > 1 − (1 − α)^(1/2) (the two tests
+//   share α by Šidák).
 #pragma once
 
 #include <string>

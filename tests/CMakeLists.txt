@@ -42,3 +42,10 @@ add_test(NAME bad_input.command_line
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/bad_input_test.sh $<TARGET_FILE:crosscheck>
             ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/references)
 set_tests_properties(bad_input.command_line PROPERTIES LABELS unit)
+
+# The statistical comparison of sampled (area-light) scenes against committed Cycles references
+# neither flakes nor hides a 1 % bias (label blender: needs the references, not Blender).
+add_executable(statistical_tests ${CMAKE_CURRENT_SOURCE_DIR}/statistical/area_light_test.cpp)
+target_link_libraries(statistical_tests PRIVATE crosscheck_harness GTest::gtest_main)
+target_compile_definitions(statistical_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(statistical_tests PROPERTIES LABELS blender)
