@@ -1,0 +1,223 @@
+// The Blender exporter (exporters/blender, docs/blender-mapping.md): the radiometric mapping
+// between the engine's lecture units and Cycles' (tested against Cycles' formulas from
+// blender-3.4-cycles-conventions.md §1 and §4), the frame change, and one refusal per feature
+// Cycles cannot reproduce exactly; the POV-Ray exporter's refusals of the Blender-only features.
+#include "exporters/blender/blender_exporter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+
+#include "engine/lights.h"
+#include "engine/microfacet.h"
+#include "engine/scene_loader.h"
+#include "engine/shading.h"
+
+namespace cc {
+namespace {
+
+using json = nlohmann::json;
+constexpr double kPi = std::numbers::pi;
+
+json base() {
+    return json::parse(R"({
+      "crosscheck_scene": 1,
+      "image": {"width": 8, "height": 6},
+      "camera": {"type": "perspective", "position": [0, 2, 6], "look_at": [0, 0.8, 0],
+                 "up": [0, 1, 0], "fov_degrees": 45},
+      "lights": [{"name": "key", "type": "point", "position": [3, 4, 4], "intensity": [2, 1, 1],
+                  "falloff": {"type": "inverse_square"}, "shadows": true}],
+      "materials": {"white": {"diffuse": [0.8, 0.8, 0.8]}},
+      "objects": [{"name": "ball", "type": "sphere", "center": [0, 1, 0], "radius": 1,
+                   "material": "white"}]
+    })");
+}
+
+Scene scene_from(const json& j) {
+    return parse_scene(j.dump(), "/nonexistent/blender_exporter_test.json");
+}
+
+void expect_refused(const json& j, const std::string& feature) {
+    try {
+        export_blender(scene_from(j));
+        FAIL() << "exported a scene with " << feature;
+    } catch (const UnsupportedFeature& e) {
+        EXPECT_NE(std::string(e.what()).find(feature), std::string::npos) << e.what();
+    }
+}
+
+TEST(BlenderMapping, PointLightPixelEqualsTheEngines) {
+    // Cycles: pixel = ρ/π · P/(4π) · cos/d² (conventions §1). Engine: ρ·I·cos/d².
+    const double I = 3.5, rho = 0.8, d = 2.5, cosine = 0.6;
+    const double cycles = rho / kPi * blender_point_power(I) / (4 * kPi) * cosine / (d * d);
+    EXPECT_NEAR(cycles, rho * I * cosine / (d * d), 1e-12);
+}
+
+TEST(BlenderMapping, SunAndAreaLight) {
+    const double E = 0.7, rho = 0.5, cosine = 0.3;
+    EXPECT_NEAR(rho / kPi * blender_sun_strength(E) * cosine, rho * E * cosine, 1e-12);
+    // Cycles' rectangle radiance P/(4A) equals the engine's π·I/A.
+    const double I = 8, A = 3;
+    EXPECT_NEAR(blender_area_power(I) / (4 * A), kPi * I / A, 1e-12);
+}
+
+TEST(BlenderMapping, GlossyLobeUnderAPointLightEqualsTheEngines) {
+    // Cycles: pixel = c·eval·P/(4π)/d²; the engine's glossy term is w·π·eval·I/d² (shading.h).
+    Material m;
+    Glossy g;
+    g.model = GlossyModel::kGgx;
+    g.weight = {0.7, 0.7, 0.7};
+    g.alpha_x = g.alpha_y = 0.09;
+    m.glossy = g;
+    const Vec3 N{0, 1, 0}, D = normalize(Vec3{0.3, -1, 0.2}), L = normalize(Vec3{-0.2, 1, -0.1});
+    const double I = 5, d = 2;
+    const Rgb engine = direct_light(m, N, D, L, Rgb{I, I, I} * (1 / (d * d)));
+    const double cycles =
+        0.7 * glossy_eval(g, N, -D, L) * blender_point_power(I) / (4 * kPi) / (d * d);
+    EXPECT_NEAR(engine.r, cycles, 1e-12 * cycles);
+}
+
+TEST(BlenderMapping, SpotProfileIsCyclesSpotAttenuationTimesCos) {
+    // Cycles: I(α) = P/(4π)·cos α·smoothstep; the engine's profile carries the same factor.
+    const Vec3 axis{0, -1, 0};
+    const double c = std::cos(0.2), c0 = std::cos(25 * kPi / 180);
+    const double x = std::min(1.0, (c - c0) / ((1 - c0) * 0.3));
+    const Vec3 to_light = normalize(Vec3{std::sin(0.2), std::cos(0.2), 0});
+    EXPECT_NEAR(spot_factor(BlenderSpotProfile{50, 0.3}, axis, to_light),
+                c * (3 * x * x - 2 * x * x * x), 1e-12);
+}
+
+TEST(BlenderExport, FrameEnergiesAndPointCloudSpheres) {
+    const json data = export_blender(scene_from(base()));
+    EXPECT_EQ(data["camera"]["position"], json({0.0, -6.0, 2.0}));  // (x, −z, y)
+    EXPECT_EQ(data["lights"][0]["type"], "POINT");
+    EXPECT_NEAR(data["lights"][0]["energy"].get<double>(), 4 * kPi * kPi * 2, 1e-9);
+    EXPECT_EQ(data["lights"][0]["color"], json({1.0, 0.5, 0.5}));
+    EXPECT_EQ(data["objects"][0]["type"], "sphere");
+    EXPECT_EQ(data["glossy_bounces"], 0);
+}
+
+TEST(BlenderExport, AnisotropyFromAlphas) {
+    json j = base();
+    j["materials"]["white"]["glossy"] = {{"model", "ggx"},
+                                         {"weight", {1, 1, 1}},
+                                         {"alpha_x", 0.06},
+                                         {"alpha_y", 0.3},
+                                         {"tangent", {1, 0, 0}}};
+    const json g = export_blender(scene_from(j))["materials"][0]["glossy"];
+    const double r = g["roughness"], a = g["anisotropy"];
+    EXPECT_NEAR(r * r * (1 - a), 0.06, 1e-12);  // conventions §4, a ≥ 0
+    EXPECT_NEAR(r * r / (1 - a), 0.3, 1e-12);
+}
+
+TEST(BlenderExport, RefusesWhatCyclesCannotReproduce) {
+    json j = base();
+    j["ambient_light"] = {0.1, 0.1, 0.1};
+    expect_refused(j, "ambient");
+    j = base();
+    j["background"] = {0.1, 0.1, 0.1};
+    expect_refused(j, "background");
+    j = base();
+    j["lights"][0]["falloff"] = {{"type", "none"}};
+    expect_refused(j, "falloff other than inverse_square");
+    j = base();
+    j["lights"][0]["falloff"] = {{"type", "povray_fade"}, {"distance", 2}, {"power", 2}};
+    expect_refused(j, "falloff other than inverse_square");
+    j = base();
+    j["materials"]["white"]["highlight"] = {{"model", "phong"},
+                                            {"weight", {0.5, 0.5, 0.5}},
+                                            {"exponent", 20},
+                                            {"times_n_dot_l", false}};
+    expect_refused(j, "Phong/Blinn-Phong highlight");
+    j = base();
+    j["materials"]["white"]["glossy"] = {{"model", "ward"},
+                                         {"weight", {1, 1, 1}},
+                                         {"alpha_x", 0.1},
+                                         {"alpha_y", 0.2},
+                                         {"tangent", {1, 0, 0}}};
+    expect_refused(j, "Ward");
+    j = base();
+    j["objects"].push_back({{"name", "g"},
+                            {"type", "plane"},
+                            {"normal", {0, 1, 0}},
+                            {"offset", 0},
+                            {"material", "white"}});
+    expect_refused(j, "infinite plane");
+    j = base();
+    j["lights"][0] = {
+        {"name", "s"},
+        {"type", "spot"},
+        {"position", {0, 4, 0}},
+        {"point_at", {0, 0, 0}},
+        {"intensity", {1, 1, 1}},
+        {"falloff", {{"type", "inverse_square"}}},
+        {"profile",
+         {{"type", "povray"}, {"radius_degrees", 10}, {"falloff_degrees", 20}, {"tightness", 0}}},
+        {"shadows", true}};
+    expect_refused(j, "POV-Ray's spot profile");
+    j = base();
+    j["lights"][0] = {{"name", "g"},         {"type", "grid_area"},
+                      {"center", {0, 4, 0}}, {"axis1", {1, 0, 0}},
+                      {"axis2", {0, 0, 1}},  {"samples1", 2},
+                      {"samples2", 2},       {"intensity", {1, 1, 1}},
+                      {"shadows", true},     {"falloff", {{"type", "inverse_square"}}}};
+    expect_refused(j, "grid area light");
+    j = base();
+    j["image"]["supersampling"] = 2;
+    expect_refused(j, "supersampling");
+    j = base();
+    j["camera"] = {{"type", "orthographic"},
+                   {"position", {0, 2, 6}},
+                   {"look_at", {0, 0.8, 0}},
+                   {"up", {0, 1, 0}},
+                   {"view_width", 4}};
+    expect_refused(j, "orthographic");
+    j = base();
+    j["materials"]["white"]["mirror"] = {0.5, 0.5, 0.5};
+    j["max_trace_level"] = 2;
+    expect_refused(j, "mirror combined with other terms");
+}
+
+TEST(PovrayExport, RefusesTheBlenderOnlyFeatures) {
+    json j = base();
+    j["lights"][0]["falloff"] = {{"type", "none"}};
+    j["materials"]["white"]["glossy"] = {
+        {"model", "ggx"}, {"weight", {1, 1, 1}}, {"roughness", 0.3}};
+    try {
+        export_povray(scene_from(j));
+        FAIL();
+    } catch (const UnsupportedFeature& e) {
+        EXPECT_NE(std::string(e.what()).find("glossy"), std::string::npos) << e.what();
+    }
+    j = base();
+    j["lights"][0] = {{"name", "s"},
+                      {"type", "spot"},
+                      {"position", {0, 4, 0}},
+                      {"point_at", {0, 0, 0}},
+                      {"intensity", {1, 1, 1}},
+                      {"falloff", {{"type", "none"}}},
+                      {"profile", {{"type", "blender"}, {"spot_size_degrees", 40}, {"blend", 0.2}}},
+                      {"shadows", true}};
+    try {
+        export_povray(scene_from(j));
+        FAIL();
+    } catch (const UnsupportedFeature& e) {
+        EXPECT_NE(std::string(e.what()).find("Blender spot profile"), std::string::npos);
+    }
+    j = base();
+    j["lights"][0] = {{"name", "r"},        {"type", "rect_area"},    {"center", {0, 4, 0}},
+                      {"axis1", {1, 0, 0}}, {"axis2", {0, 0, 1}},     {"samples", 4},
+                      {"seed", 1},          {"intensity", {1, 1, 1}}, {"shadows", true}};
+    try {
+        export_povray(scene_from(j));
+        FAIL();
+    } catch (const UnsupportedFeature& e) {
+        EXPECT_NE(std::string(e.what()).find("rect_area"), std::string::npos);
+    }
+}
+
+}  // namespace
+}  // namespace cc
