@@ -142,7 +142,9 @@ EmbreeScene::EmbreeScene(const Scene& scene, const EmbreeOptions& options) : sce
     rtcSetDeviceErrorFunction(device_, &report_error, nullptr);
     rtc_scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(rtc_scene_, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
-    rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
+    // MEDIUM (Embree's default): a 10^6-triangle mesh builds ~3x faster than with HIGH, for a
+    // few percent slower traversal; a frame is build plus render.
+    rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_MEDIUM);
 
     meshes_.resize(scene.objects.size());
     for (std::size_t id = 0; id < scene.objects.size(); ++id) {
