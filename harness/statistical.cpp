@@ -59,7 +59,7 @@ ZTestResult z_test(const Image& a, const Image& var_a, const Image& b, const Ima
     const double values = static_cast<double>(r.pixels) * 3;
     r.alpha_global = 1 - std::pow(1 - o.alpha, 0.5);
     r.alpha_value = 1 - std::pow(1 - o.alpha / 2, 1 / values);
-    double sum_diff = 0, sum_var = 0;
+    double sum_diff = 0, sum_var = 0, sum_b = 0;
     for (int y = 0; y < a.height; ++y) {
         for (int x = 0; x < a.width; ++x) {
             bool fails = false;
@@ -69,6 +69,7 @@ ZTestResult z_test(const Image& a, const Image& var_a, const Image& b, const Ima
                 const double d = static_cast<double>(a.pixels[i]) - b.pixels[i];
                 const double var = std::max(va[i] + vb[i], floor);
                 pixel_diff += d;
+                sum_b += b.pixels[i];
                 pixel_sd += std::sqrt(var);
                 const double p = std::erfc(std::abs(d) / std::sqrt(2 * var));
                 if (p < r.min_p) {
@@ -87,6 +88,7 @@ ZTestResult z_test(const Image& a, const Image& var_a, const Image& b, const Ima
     }
     r.pixels_pass = static_cast<double>(r.pixels - r.failing_pixels) >=
                     o.min_pass_fraction * static_cast<double>(r.pixels);
+    sum_var += std::pow(o.systematic_relative * sum_b, 2);
     r.global_z = sum_var > 0 ? sum_diff / std::sqrt(sum_var) : 0;
     r.global_p = std::erfc(std::abs(r.global_z) / std::sqrt(2.0));
     r.global_pass = r.global_p > r.alpha_global;

@@ -12,7 +12,11 @@
 //   Global: Z = Σ_pixels Σ_c (a − b) / √(Σ_pixels (Σ_c σ_c)²), σ_c² = σa² + σb² per channel
 //   (a pixel's channels come from the same samples, so their sum's variance is bounded by
 //   (Σ_c σ_c)²; pixels are independent), p = erfc(|Z|/√2) > 1 − (1 − α)^(1/2) (the two tests
-//   share α by Šidák).
+//   share α by Šidák). The global variance also carries a systematic term
+//   (systematic_relative · Σ b)²: a reference renderer's deterministic error that no sample
+//   count removes (Cycles computes in float32; its delta-light scenes deviate from the exact
+//   models by up to ~3e-5 of the maximum, docs/blender-mapping.md §4). Without it the global test
+//   would, with enough samples, reject any reference for its float rounding.
 #pragma once
 
 #include <string>
@@ -26,6 +30,7 @@ struct ZTestOptions {
     double min_pass_fraction = 0.9975;
     double variance_floor_relative = 1e-5;
     int pool_radius = 1;
+    double systematic_relative = 1e-4;  // of the reference's image sum, global test only
 };
 
 struct ZTestResult {
