@@ -5,13 +5,16 @@
 #include <chrono>
 
 #include "engine/scene_loader.h"
+#include "exporters/blender/blender_exporter.h"
 #include "exporters/povray/povray_exporter.h"
 #include "harness/attribution.h"
+#include "harness/blender_renderer.h"
 #include "harness/data_uri.h"
 #include "harness/edges.h"
 #include "harness/progress.h"
 #include "harness/reference_store.h"
 #include "harness/scene_check.h"
+#include "harness/statistical.h"
 #include "harness/subprocess.h"
 #include "harness/suite.h"
 
@@ -51,6 +54,38 @@ void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o,
     }
 }
 
+bool expressible(const Scene& scene, const std::string& renderer) {
+    try {
+        if (renderer == "povray") export_povray(scene);
+        if (renderer == "blender") export_blender(scene);
+    } catch (const UnsupportedFeature&) {
+        return false;
+    }
+    return true;
+}
+
+// A sampled reference is judged by the statistical test (harness/statistical.h), as
+// `crosscheck check` does: the engine's mean over 8 seeds against the reference and its variance.
+void statistical_entry(ReportEntry& e, const Scene& scene, const Reference& ref,
+                       const ReportOptions& o) {
+    const Image variance =
+        read_variance(reference_paths(o.references, e.renderer, e.scene), ref.provenance);
+    std::vector<Image> renders;
+    for (unsigned run = 0; run < 8; ++run) {
+        Scene s = scene;
+        for (Light& l : s.lights) {
+            if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->seed += run;
+        }
+        renders.push_back(render(s, o.engine));
+    }
+    const MeanVariance m = mean_and_variance(renders);
+    const ZTestResult z = z_test(m.mean, m.variance, ref.image, variance);
+    e.status = z.pass() ? "pass" : "fail";
+    e.message = z.summary();
+    e.tolerance_reason = "statistical z-test with Sidak correction (harness/statistical.h)";
+    e.images.reference = png_data_uri(ref.image);
+}
+
 ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine_seconds,
                           const std::string& renderer, const ReportOptions& o) {
     ReportEntry e;
@@ -70,6 +105,10 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
             return e;
         }
         e.renderer_version = ref->provenance.value("renderer_version", "");
+        if (ref->provenance.value("statistical", false)) {
+            statistical_entry(e, scene, *ref, o);
+            return e;
+        }
         const SceneCheck c = check_against(scene, engine, *ref);
         e.metrics = c.result;
         e.thresholds = c.thresholds;
@@ -114,8 +153,11 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
         const Image engine = render(scene, o.engine);
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        for (const auto& r : renderers)
+        for (const auto& r : renderers) {
+            // A scene the renderer cannot express exactly has no reference there by design.
+            if (!expressible(scene, r)) continue;
             entries.push_back(compare_entry(scene, engine, seconds, r, o));
+        }
     }
     return entries;
 }
