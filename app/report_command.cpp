@@ -23,6 +23,7 @@ struct ReportArgs {
     std::string povray = "povray";
     std::string fault;
     bool no_attribution = false;
+    bool no_stability = false;
 };
 
 // "unclamped-n-dot-l" or "scale:TERM:LIGHT:FACTOR" with TERM diffuse|highlight, LIGHT a light's
@@ -84,7 +85,8 @@ void run_report_command(const ReportArgs& args) {
     const std::filesystem::path out = args.out;
     std::filesystem::create_directories(out);
     write_results_json(entries, out / "results.json");
-    write_html(entries, out / "index.html");
+    write_html(entries, out / "index.html",
+               args.no_stability ? std::vector<StabilitySeries>{} : run_stability_series());
     write_junit(entries,
                 args.junit.empty() ? out / "junit.xml" : std::filesystem::path(args.junit));
     const ReportSummary s = summarize(entries);
@@ -117,6 +119,8 @@ void add_report_command(CLI::App& app) {
     cmd->add_option("--povray", args->povray, "POV-Ray executable, for error attribution");
     cmd->add_flag("--no-attribution", args->no_attribution,
                   "Skip re-rendering failing scenes per light and per term");
+    cmd->add_flag("--no-stability", args->no_stability,
+                  "Leave out the stability section (its charts render a few small scenes)");
     cmd->add_option("--inject-fault", args->fault,
                     "Testing aid: break the engine on purpose (unclamped-n-dot-l, or "
                     "scale:diffuse|highlight:LIGHT:FACTOR) to see the report catch it");

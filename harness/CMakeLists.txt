@@ -13,6 +13,7 @@ add_library(crosscheck_harness
     report_runner.cpp
     report_writer.cpp
     scene_check.cpp
+    stability_charts.cpp
     statistical.cpp
     subprocess.cpp
     suite.cpp

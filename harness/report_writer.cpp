@@ -176,7 +176,8 @@ void write_junit(const std::vector<ReportEntry>& entries, const std::filesystem:
     write_text_file(file, x.str());
 }
 
-void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::path& file) {
+void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::path& file,
+                const std::vector<StabilitySeries>& stability) {
     const ReportSummary s = summarize(entries);
     std::ostringstream h;
     h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>crosscheck "
@@ -272,7 +273,19 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
           << html_escape(e.tolerance_reason) << "</div></td>\n<td>engine "
           << fmt("%.1f", 1000 * e.engine_seconds) << " ms</td>\n</tr>\n";
     }
-    h << "</tbody></table>\n<script>" << kScript << "</script>\n</body></html>\n";
+    h << "</tbody></table>\n";
+    if (!stability.empty()) {
+        h << "<h2 id=\"stability\">Stability where methods fail</h2>\n<p class=\"small\">Each "
+             "regime measured on the engine; a dashed red line marks where the method breaks. "
+             "The assertions are in the <code>stability</code> tests.</p>\n<div "
+             "style=\"display:flex;flex-wrap:wrap;gap:1em\">";
+        for (const auto& series : stability) {
+            h << "<figure style=\"margin:0\">" << stability_chart_svg(series) << "<figcaption "
+              << "class=\"small\">" << html_escape(series.verdict) << "</figcaption></figure>\n";
+        }
+        h << "</div>\n";
+    }
+    h << "<script>" << kScript << "</script>\n</body></html>\n";
     write_text_file(file, h.str());
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "harness/report_entry.h"
+#include "harness/stability_charts.h"
 
 namespace cc {
 
@@ -24,7 +25,9 @@ std::vector<ReportEntry> read_results_json(const std::filesystem::path& file);
 
 void write_junit(const std::vector<ReportEntry>& entries, const std::filesystem::path& file);
 
-void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::path& file);
+// `stability`: the stability section's series (stability_charts.h), charted after the table.
+void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::path& file,
+                const std::vector<StabilitySeries>& stability = {});
 
 std::string html_escape(const std::string& text);
 

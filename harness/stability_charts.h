@@ -1,0 +1,26 @@
+// The report's stability section: for each regime where a lighting model or a ray-casting
+// method is known to fail, a measurement of the engine against a parameter, charted, with the
+// point where the method breaks marked. Engine-only, small images: a few seconds in all.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace cc {
+
+struct StabilitySeries {
+    std::string regime;  // e.g. "Phong exponent"
+    std::string x_label, y_label;
+    bool log_x = false, log_y = false;
+    std::vector<double> x, y;
+    double break_x = 0;       // where the method breaks (0: it does not, in this range)
+    std::string break_label;  // what happens there
+    std::string verdict;      // one line: what the test suite asserts there
+};
+
+std::vector<StabilitySeries> run_stability_series();
+
+// One SVG (gnuplot) per series, with the break marked; a note if gnuplot is missing.
+std::string stability_chart_svg(const StabilitySeries& s);
+
+}  // namespace cc
