@@ -29,6 +29,9 @@ struct Case {
     FaultInjection fault;             // or breaks the engine
 };
 
+// Test names and CTest names show the case's name, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 Verdict verdict_of(const Case& c) {
     const auto file = kSource / "scenes" / (std::string(c.scene) + ".json");
     json j = json::parse(read_file_bytes(file));
