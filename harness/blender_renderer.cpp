@@ -25,9 +25,19 @@ BlenderRun run_blender(const nlohmann::json& data, std::size_t light, const Blen
     write_text_file(dir.path() / "data.json", data.dump() + "\n");
     std::filesystem::remove(dir.path() / "out.exr");
     const std::vector<std::string> argv = {
-        o.executable, "-b",      "--factory-startup",  "--python-exit-code",
-        "1",          "-P",      o.script.string(),    "--",
-        "data.json",  "out.exr", std::to_string(light)};
+        // --disable-autoexec: no Python embedded in any .blend may run (Blender's default).
+        o.executable,
+        "-b",
+        "--factory-startup",
+        "--disable-autoexec",
+        "--python-exit-code",
+        "1",
+        "-P",
+        o.script.string(),
+        "--",
+        "data.json",
+        "out.exr",
+        std::to_string(light)};
     ProcessSpec spec;
     spec.argv = argv;
     spec.working_directory = dir.path();

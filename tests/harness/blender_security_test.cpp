@@ -1,0 +1,35 @@
+// Scene strings never become Python code: the Blender exporter writes data, and the one fixed
+// script that reads it evaluates none of it.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/scene_loader.h"
+#include "engine/sha256.h"
+#include "exporters/blender/blender_exporter.h"
+
+namespace cc {
+namespace {
+
+TEST(BlenderSecurity, TheScriptEvaluatesNothing) {
+    const std::string script = read_file_bytes(CROSSCHECK_BLENDER_SCRIPT);
+    for (const char* forbidden :
+         {"eval(", "exec(", "compile(", "__import__", "os.system", "subprocess", "pickle"}) {
+        EXPECT_EQ(script.find(forbidden), std::string::npos) << forbidden;
+    }
+}
+
+TEST(BlenderSecurity, HostileNamesStayData) {
+    const std::string hostile = "x\"); import os; os.system('touch /tmp/pwned') #\n'''";
+    nlohmann::json j = nlohmann::json::parse(read_file_bytes(
+        std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" / "blender-lambert-point.json"));
+    j["lights"][0]["name"] = hostile;
+    j["objects"][0]["name"] = hostile + "2";
+    const Scene scene = parse_scene(j.dump(), "/nonexistent/hostile.json");
+    const nlohmann::json data = export_blender(scene);
+    // The export is JSON: its text parses back to the same value, names and all.
+    EXPECT_EQ(nlohmann::json::parse(data.dump()), data);
+}
+
+}  // namespace
+}  // namespace cc
