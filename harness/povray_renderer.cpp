@@ -112,6 +112,12 @@ Image box_filter(const Image& image, int n) {
     return out;
 }
 
+Image render_pov_text(const std::string& pov_text, int width, int height,
+                      const PovrayOptions& options) {
+    const WorkDir dir("povray");
+    return run_povray(pov_text, width, height, false, options, dir).image;
+}
+
 PovrayImage render_povray_image(const Scene& scene, int width, int height,
                                 const std::vector<std::string>& antialias,
                                 const PovrayOptions& options, double k) {

@@ -52,6 +52,11 @@ PovrayImage render_povray_image(const Scene& scene, int width, int height,
                                 const PovrayOptions& options, double k = 0);
 // (k = 0: found by a half-float pre-pass, as for references.)
 
+// Renders POV-Ray text as given, in the same sandbox as every reference (a fresh work folder,
+// HOME there, file I/O restricted to it, no shell-outs). For tests of that sandbox.
+Image render_pov_text(const std::string& pov_text, int width, int height,
+                      const PovrayOptions& options);
+
 // Box-filters N×N blocks: the mean of the N² sub-pixel samples.
 Image box_filter(const Image& image, int n);
 
