@@ -107,9 +107,8 @@ class Tracer {
         if (m.ambient && ambient_light_) c += *m.ambient * *ambient_light_;  // ρa·Ia
         if (m.diffuse || m.highlight || m.glossy) {
             for (std::size_t i = 0; i < lights_.size(); ++i) {
-                c += direct(m, lights_[i], p, N, D, [&](const LightArrival& a) {
-                    return visibility_of(i, a);
-                });
+                c += direct(m, lights_[i], p, N, D,
+                            [&](const LightArrival& a) { return visibility_of(i, a); });
             }
         }
         if (m.mirror && (terms_ & kTermMirror) && level < scene_.max_trace_level) {
@@ -208,8 +207,8 @@ class Tracer {
     // Light i's visibility for every lane of a packet, by packets of shadow rays: the same rays,
     // tolerances and weights as visibility(), traced 16 at a time.
     void packet_visibility(std::size_t i, const std::array<std::optional<SurfaceHit>, 16>& hits,
-                           const std::array<Vec3, 16>& normals, int count,
-                           std::vector<double>& vis, RayCounts& counts) const {
+                           const std::array<Vec3, 16>& normals, int count, std::vector<double>& vis,
+                           RayCounts& counts) const {
         const PreparedLight& pl = lights_[i];
         const std::size_t L = lights_.size();
         std::array<std::optional<LightArrival>, 16> arrivals;

@@ -33,14 +33,23 @@ Scene make_bench_scene(int triangles, int lights, int width, int height) {
     }
     // nu × nv grid: 2·nu·(nv − 1) triangles with nv = nu / 2.
     const int nu = std::max(4, static_cast<int>(std::sqrt(triangles)));
+    TriangleMesh mesh = uv_sphere(nu, {0, 1, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1});
+    s.objects.push_back(Object{"sphere", 0, std::move(mesh)});
+    s.objects.push_back(Object{"ground", 1, Plane{{0, 1, 0}, 0}});
+    return s;
+}
+
+TriangleMesh uv_sphere(int nu, const Vec3& center, const Vec3& e1, const Vec3& pole,
+                       const Vec3& e2) {
     const int nv = std::max(2, nu / 2);
     TriangleMesh mesh;
     for (int j = 0; j <= nv; ++j) {
         const double th = std::numbers::pi * j / nv;
         for (int i = 0; i < nu; ++i) {
             const double ph = 2 * std::numbers::pi * i / nu;
-            const Vec3 n{std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)};
-            mesh.positions.push_back(n + Vec3{0, 1, 0});
+            const Vec3 n = e1 * (std::sin(th) * std::cos(ph)) + pole * std::cos(th) +
+                           e2 * (std::sin(th) * std::sin(ph));
+            mesh.positions.push_back(center + n);
             mesh.normals.push_back(n);
         }
     }
@@ -48,13 +57,12 @@ Scene make_bench_scene(int triangles, int lights, int width, int height) {
     for (int j = 0; j < nv; ++j) {
         for (int i = 0; i < nu; ++i) {
             if (j != 0) mesh.triangles.push_back({idx(i, j), idx(i + 1, j), idx(i + 1, j + 1)});
-            if (j != nv - 1)
+            if (j != nv - 1) {
                 mesh.triangles.push_back({idx(i, j), idx(i + 1, j + 1), idx(i, j + 1)});
+            }
         }
     }
-    s.objects.push_back(Object{"sphere", 0, std::move(mesh)});
-    s.objects.push_back(Object{"ground", 1, Plane{{0, 1, 0}, 0}});
-    return s;
+    return mesh;
 }
 
 }  // namespace cc

@@ -6,7 +6,6 @@
 
 #include "engine/scene_loader.h"
 #include "exporters/blender/blender_exporter.h"
-#include "exporters/blender/blender_exporter.h"
 #include "exporters/povray/povray_exporter.h"
 #include "harness/attribution.h"
 #include "harness/blender_renderer.h"

@@ -7,6 +7,7 @@
 
 #include "engine/integrator.h"
 #include "engine/sha256.h"
+#include "harness/bench_scenes.h"
 #include "harness/compare.h"
 #include "harness/report_writer.h"
 #include "harness/subprocess.h"
@@ -174,26 +175,7 @@ StabilitySeries terminator() {
     ref.objects = {Object{"ball", 0, Sphere{{0, 0, 0}, 1}}};
     const Image exact = render(ref);
     for (int nu : {8, 16, 32, 64, 128, 256}) {
-        const int nv = nu / 2;
-        TriangleMesh mesh;
-        for (int j = 0; j <= nv; ++j) {
-            const double th = std::numbers::pi * j / nv;
-            for (int i = 0; i < nu; ++i) {
-                const double ph = 2 * std::numbers::pi * i / nu;
-                const Vec3 n{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph),
-                             std::cos(th)};
-                mesh.positions.push_back(n);
-                mesh.normals.push_back(n);
-            }
-        }
-        auto idx = [&](int i, int j) { return static_cast<std::uint32_t>(j * nu + (i % nu)); };
-        for (int j = 0; j < nv; ++j) {
-            for (int i = 0; i < nu; ++i) {
-                if (j != 0) mesh.triangles.push_back({idx(i, j), idx(i + 1, j), idx(i + 1, j + 1)});
-                if (j != nv - 1)
-                    mesh.triangles.push_back({idx(i, j), idx(i + 1, j + 1), idx(i, j + 1)});
-            }
-        }
+        TriangleMesh mesh = uv_sphere(nu, {0, 0, 0}, {1, 0, 0}, {0, 0, 1}, {0, 1, 0});
         Scene sc = ref;
         sc.objects = {Object{"ball", 0, std::move(mesh)}};
         const Image img = render(sc);

@@ -30,7 +30,9 @@ struct Case {
 };
 
 // Test names and CTest names show the case's name, not its bytes.
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const Case& c, std::ostream* os) {
+    *os << c.name;
+}
 
 Verdict verdict_of(const Case& c) {
     const auto file = kSource / "scenes" / (std::string(c.scene) + ".json");
