@@ -82,7 +82,9 @@ class Tracer {
                 out[k] = background_;
                 continue;
             }
-            const double* vis = &scratch[static_cast<std::size_t>(k) * L];
+            // data() + offset: with no lights the vector is empty and [0] would bind a null
+            // reference.
+            const double* vis = scratch.data() + static_cast<std::size_t>(k) * L;
             out[k] = shade(*hits[k], normals[k], rays[k].direction, 1, counts,
                            [vis](std::size_t i, const LightArrival&) { return vis[i]; });
         }
