@@ -6,6 +6,7 @@ add_library(crosscheck_harness
     compare.cpp
     data_uri.cpp
     edges.cpp
+    gnuplot.cpp
     povray_renderer.cpp
     progress.cpp
     reference_store.cpp

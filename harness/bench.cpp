@@ -21,6 +21,7 @@
 #include "engine/sha256.h"
 #include "harness/bench_scenes.h"
 #include "harness/compare.h"
+#include "harness/gnuplot.h"
 #include "harness/progress.h"
 #include "harness/report_writer.h"
 #include "harness/subprocess.h"
@@ -293,7 +294,7 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
 }
 
 std::string svg_chart(const std::string& scene, const std::vector<BenchPoint>& points) {
-    if (!find_executable("gnuplot")) return "<p>gnuplot not found: no chart</p>";
+    if (!gnuplot_available()) return "<p>gnuplot not found: no chart</p>";
     const WorkDir dir("chart");
     std::ofstream engine(dir.path() / "engine.dat"), pov(dir.path() / "povray.dat"),
         front(dir.path() / "front.dat");
@@ -319,15 +320,7 @@ std::string svg_chart(const std::string& scene, const std::vector<BenchPoint>& p
          << "'engine.dat' with points pt 7 ps 0.8 lc rgb '#1f77b4' title 'engine', "
          << "'povray.dat' with points pt 5 ps 0.9 lc rgb '#d62728' title 'POV-Ray'\n";
     plot.close();
-    ProcessSpec spec;
-    spec.argv = {"gnuplot", "plot.gp"};
-    spec.working_directory = dir.path();
-    spec.timeout = std::chrono::seconds(30);
-    const ProcessResult r = run_process(spec);
-    if (!r.ok()) return "<p>gnuplot failed: " + html_escape(r.describe()) + "</p>";
-    std::string svg = read_file_bytes(dir.path() / "chart.svg");
-    const auto start = svg.find("<svg");
-    return start == std::string::npos ? svg : svg.substr(start);
+    return run_gnuplot_svg(dir.path());
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "engine/sha256.h"
 #include "harness/bench_scenes.h"
 #include "harness/compare.h"
+#include "harness/gnuplot.h"
 #include "harness/report_writer.h"
 #include "harness/subprocess.h"
 #include "harness/work_dir.h"
@@ -202,7 +203,7 @@ std::vector<StabilitySeries> run_stability_series() {
 }
 
 std::string stability_chart_svg(const StabilitySeries& s) {
-    if (!find_executable("gnuplot")) return "<p>gnuplot not found: no chart</p>";
+    if (!gnuplot_available()) return "<p>gnuplot not found: no chart</p>";
     const WorkDir dir("stability");
     {
         std::ofstream data(dir.path() / "data.dat");
@@ -221,15 +222,7 @@ std::string stability_chart_svg(const StabilitySeries& s) {
         }
         plot << "plot 'data.dat' with linespoints pt 7 ps 0.6 lc rgb '#1f77b4'\n";
     }
-    ProcessSpec spec;
-    spec.argv = {"gnuplot", "plot.gp"};
-    spec.working_directory = dir.path();
-    spec.timeout = std::chrono::seconds(30);
-    const ProcessResult r = run_process(spec);
-    if (!r.ok()) return "<p>gnuplot failed: " + html_escape(r.describe()) + "</p>";
-    const std::string svg = read_file_bytes(dir.path() / "chart.svg");
-    const auto start = svg.find("<svg");
-    return start == std::string::npos ? svg : svg.substr(start);
+    return run_gnuplot_svg(dir.path());
 }
 
 }  // namespace cc

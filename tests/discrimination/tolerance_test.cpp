@@ -34,18 +34,30 @@ void PrintTo(const Case& c, std::ostream* os) {
     *os << c.name;
 }
 
-Verdict verdict_of(const Case& c) {
+// The case's scene (edited), its committed POV-Ray reference and the engine's render of it
+// (with the case's fault).
+struct Rendered {
+    Scene scene;
+    Reference reference;
+    Image engine;
+};
+
+Rendered render_case(const Case& c) {
     const auto file = kSource / "scenes" / (std::string(c.scene) + ".json");
     json j = json::parse(read_file_bytes(file));
     if (c.edit) c.edit(j);
-    const Scene scene = parse_scene(j.dump(), file);
-    const auto reference =
-        read_reference(reference_paths(kSource / "references", "povray", c.scene));
-    EXPECT_TRUE(reference.has_value()) << c.scene;
-    if (!reference) return Verdict::kFail;
+    Scene scene = parse_scene(j.dump(), file);
+    auto reference = read_reference(reference_paths(kSource / "references", "povray", c.scene));
+    if (!reference) throw std::runtime_error(std::string("no POV-Ray reference for ") + c.scene);
     RenderOptions options;
     options.fault = c.fault;
-    return check_against(scene, render(scene, options), *reference).result.verdict;
+    Image engine = render(scene, options);
+    return {std::move(scene), std::move(*reference), std::move(engine)};
+}
+
+Verdict verdict_of(const Case& c) {
+    const Rendered r = render_case(c);
+    return check_against(r.scene, r.engine, r.reference).result.verdict;
 }
 
 // Moves a point away from `from` so that its distance grows by 1%.
@@ -146,17 +158,9 @@ namespace cc {
 namespace {
 
 EdgeSplit split_for(const Case& c) {
-    const auto file = kSource / "scenes" / (std::string(c.scene) + ".json");
-    json j = json::parse(read_file_bytes(file));
-    if (c.edit) c.edit(j);
-    const Scene scene = parse_scene(j.dump(), file);
-    const auto reference =
-        read_reference(reference_paths(kSource / "references", "povray", c.scene));
-    RenderOptions options;
-    options.fault = c.fault;
-    const Image engine = render(scene, options);
-    return split_edges(engine, reference->image,
-                       thresholds_for(*scene.meta.tolerance, *reference).fail);
+    const Rendered r = render_case(c);
+    return split_edges(r.engine, r.reference.image,
+                       thresholds_for(*r.scene.meta.tolerance, r.reference).fail);
 }
 
 // A camera turned by half a pixel moves every edge and gradient by half a pixel: the report

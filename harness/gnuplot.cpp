@@ -1,0 +1,27 @@
+#include "harness/gnuplot.h"
+
+#include <chrono>
+
+#include "engine/sha256.h"
+#include "harness/report_writer.h"
+#include "harness/subprocess.h"
+
+namespace cc {
+
+bool gnuplot_available() {
+    return find_executable("gnuplot").has_value();
+}
+
+std::string run_gnuplot_svg(const std::filesystem::path& dir) {
+    ProcessSpec spec;
+    spec.argv = {"gnuplot", "plot.gp"};
+    spec.working_directory = dir;
+    spec.timeout = std::chrono::seconds(30);
+    const ProcessResult r = run_process(spec);
+    if (!r.ok()) return "<p>gnuplot failed: " + html_escape(r.describe()) + "</p>";
+    const std::string svg = read_file_bytes(dir / "chart.svg");
+    const auto start = svg.find("<svg");
+    return start == std::string::npos ? svg : svg.substr(start);
+}
+
+}  // namespace cc
