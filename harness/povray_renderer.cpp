@@ -14,8 +14,12 @@
 namespace cc {
 namespace {
 
-// POV-Ray may read and write only inside its work folder, and never shell out
-// (povray.conf [File I/O Security]); HOME points there so this user configuration is the one read.
+// POV-Ray never shells out: [Shellout Security] in the user povray.conf (HOME points at the work
+// folder, so this is the one read). Its [File I/O Security] setting is asked for too, but has no
+// effect in POV-Ray 3.7.0.10: with `restricted` in both the system and the user configuration a
+// scene still writes to /tmp and /root and reads /etc/passwd (measured; the 3.7 Unix parser's
+// io_settings loop compares with != and never matches). So writes are confined by the OS
+// instead: POV-Ray runs with every mount read-only except its work folder (ProcessSpec).
 constexpr const char* kPovrayConf =
     "[File I/O Security]\nrestricted\n[Shellout Security]\nforbidden\n"
     "[Permitted Paths]\nread+write = .\n";
@@ -59,6 +63,7 @@ PovrayRun run_povray(const std::string& pov_text, int width, int height, bool ex
     spec.argv = argv;
     spec.working_directory = dir.path();
     spec.env = {{"HOME", dir.path().string()}};
+    spec.writable_only_under = dir.path();
     spec.timeout = options.timeout;
     const ProcessResult r = run_process(spec);
     if (!r.ok()) throw RendererFailure("povray " + r.describe());

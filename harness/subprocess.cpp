@@ -1,8 +1,11 @@
 #include "harness/subprocess.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
+#include <sys/mount.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +13,8 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -93,6 +98,100 @@ void drain(int fd, std::string& into) {
     }
 }
 
+// The mount points of this process (field 5 of /proc/self/mountinfo, octal escapes decoded),
+// each with the flags a read-only remount must keep: a user namespace may not drop them.
+struct MountPoint {
+    std::string path;
+    unsigned long keep_flags = 0;
+};
+
+std::vector<MountPoint> read_mount_points() {
+    std::ifstream in("/proc/self/mountinfo");
+    if (!in) throw std::runtime_error("cannot read /proc/self/mountinfo");
+    std::set<std::string> paths;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream fields(line);
+        std::string id, parent, dev, root, mount_point;
+        fields >> id >> parent >> dev >> root >> mount_point;
+        std::string decoded;
+        for (std::size_t i = 0; i < mount_point.size(); ++i) {
+            if (mount_point[i] == '\\' && i + 3 < mount_point.size()) {
+                decoded += static_cast<char>(std::stoi(mount_point.substr(i + 1, 3), nullptr, 8));
+                i += 3;
+            } else {
+                decoded += mount_point[i];
+            }
+        }
+        paths.insert(decoded);
+    }
+    std::vector<MountPoint> points;
+    for (const auto& p : paths) {
+        struct statvfs st {};
+        if (::statvfs(p.c_str(), &st) != 0) continue;  // hidden under another mount
+        unsigned long keep = 0;
+        if (st.f_flag & ST_NOSUID) keep |= MS_NOSUID;
+        if (st.f_flag & ST_NODEV) keep |= MS_NODEV;
+        if (st.f_flag & ST_NOEXEC) keep |= MS_NOEXEC;
+        if (st.f_flag & ST_NOATIME) keep |= MS_NOATIME;
+        if (st.f_flag & ST_NODIRATIME) keep |= MS_NODIRATIME;
+        if (st.f_flag & ST_RELATIME) keep |= MS_RELATIME;
+        points.push_back({p, keep});
+    }
+    return points;
+}
+
+// In the forked child, only async-signal-safe calls from here on.
+[[noreturn]] void child_fail(const char* step) {
+    const char* reason = std::strerror(errno);
+    const char prefix[] = "crosscheck: cannot confine the renderer's writes: ";
+    [[maybe_unused]] auto n = ::write(2, prefix, sizeof prefix - 1);
+    n = ::write(2, step, std::strlen(step));
+    n = ::write(2, ": ", 2);
+    n = ::write(2, reason, std::strlen(reason));
+    n = ::write(2, "\n", 1);
+    ::_exit(kConfinementFailed);
+}
+
+void child_write(const char* path, const std::string& text) {
+    const int fd = ::open(path, O_WRONLY | O_CLOEXEC);
+    if (fd < 0 || ::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size())) {
+        child_fail(path);
+    }
+    ::close(fd);
+}
+
+struct Confinement {
+    std::string writable;  // canonical
+    std::vector<MountPoint> mounts;
+    bool as_root = false;
+    std::string uid_map, gid_map;
+};
+
+void child_confine(const Confinement& c) {
+    if (c.as_root) {
+        if (::unshare(CLONE_NEWNS) != 0) child_fail("unshare(CLONE_NEWNS)");
+    } else {
+        if (::unshare(CLONE_NEWUSER | CLONE_NEWNS) != 0) child_fail("unshare(CLONE_NEWUSER)");
+        child_write("/proc/self/setgroups", "deny");
+        child_write("/proc/self/uid_map", c.uid_map);
+        child_write("/proc/self/gid_map", c.gid_map);
+    }
+    if (::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) {
+        child_fail("mount --make-rprivate /");
+    }
+    // The writable folder first, as a mount of its own, so that the remounts below skip it.
+    if (::mount(c.writable.c_str(), c.writable.c_str(), nullptr, MS_BIND, nullptr) != 0) {
+        child_fail(c.writable.c_str());
+    }
+    for (const auto& m : c.mounts) {
+        const unsigned long flags = MS_REMOUNT | MS_BIND | MS_RDONLY | m.keep_flags;
+        if (::mount(nullptr, m.path.c_str(), nullptr, flags, nullptr) != 0) {
+            child_fail(m.path.c_str());
+        }
+    }
+}
+
 }  // namespace
 
 ProcessResult run_process(const ProcessSpec& spec) {
@@ -122,6 +221,16 @@ ProcessResult run_process(const ProcessSpec& spec) {
     for (auto& s : args) argv.push_back(s.data());
     argv.push_back(nullptr);
 
+    // Prepared before fork: the child may not allocate.
+    Confinement confinement;
+    if (spec.writable_only_under) {
+        confinement.writable = std::filesystem::canonical(*spec.writable_only_under).string();
+        confinement.mounts = read_mount_points();
+        confinement.as_root = ::geteuid() == 0;
+        confinement.uid_map = "0 " + std::to_string(::geteuid()) + " 1\n";
+        confinement.gid_map = "0 " + std::to_string(::getegid()) + " 1\n";
+    }
+
     const auto start = std::chrono::steady_clock::now();
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
@@ -131,6 +240,9 @@ ProcessResult run_process(const ProcessSpec& spec) {
         ::dup2(err_pipe[1], 2);
         const int devnull = ::open("/dev/null", O_RDONLY);
         if (devnull >= 0) ::dup2(devnull, 0);
+        // Confined first: a working directory entered before the bind mount would stay on the
+        // read-only mount beneath it.
+        if (spec.writable_only_under) child_confine(confinement);
         if (!spec.working_directory.empty() && ::chdir(spec.working_directory.c_str()) != 0) {
             ::_exit(127);
         }

@@ -16,7 +16,16 @@ struct ProcessSpec {
     std::filesystem::path working_directory;  // empty: inherit
     std::map<std::string, std::string> env;   // variables set (or overridden) for the child
     std::chrono::milliseconds timeout{600000};
+    // When set, the child can write only inside this folder: it runs in a private mount
+    // namespace (inside a user namespace that maps it to root when crosscheck is not root, as
+    // bubblewrap does) where every mount is read-only except a bind mount of this folder. If
+    // that cannot be set up, the child exits with kConfinementFailed and says why on stderr; it
+    // never runs unconfined.
+    std::optional<std::filesystem::path> writable_only_under;
 };
+
+// The child's exit status when `writable_only_under` could not be set up.
+inline constexpr int kConfinementFailed = 125;
 
 struct ProcessResult {
     enum class Outcome { kExited, kSignalled, kTimedOut, kNotFound };

@@ -1,7 +1,7 @@
-// POV-Ray runs sandboxed: file I/O is restricted to its fresh work folder and shell-outs are
-// forbidden (povray.conf written there, HOME pointing there), so even a hostile .pov file could
-// not write elsewhere. The exporter never writes directives; this tests the second line of
-// defence.
+// POV-Ray runs sandboxed: it can write only inside its fresh work folder (every other mount is
+// read-only in its private mount namespace) and shell-outs are forbidden (povray.conf), so even
+// a hostile .pov file could not write elsewhere. The exporter never writes directives; this
+// tests the second line of defence.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -13,11 +13,8 @@
 namespace cc {
 namespace {
 
-// DISABLED: it fails on Debian 12. /etc/povray/3.7/povray.conf permits read+write in /tmp, and
-// a user-level povray.conf cannot take a permitted path away, so a .pov file could write
-// to /tmp. Run it with --gtest_also_run_disabled_tests. The exporter never writes directives
-// (PovrayExporterTest.HostileNamesNeverReachTheOutput), so no scene can reach this.
-TEST(PovraySandbox, DISABLED_WritesOutsideTheWorkFolderAreRefused) {
+// POV-Ray's own povray.conf restriction lets both of these through (see povray_renderer.cpp).
+TEST(PovraySandbox, WritesOutsideTheWorkFolderAreRefused) {
     if (!find_executable("povray")) GTEST_SKIP() << "povray not installed";
     const auto target = std::filesystem::temp_directory_path() /
                         ("crosscheck-escape-" + std::to_string(::getpid()) + ".txt");
@@ -27,6 +24,19 @@ TEST(PovraySandbox, DISABLED_WritesOutsideTheWorkFolderAreRefused) {
                             "background { rgb 0 }\n";
     EXPECT_THROW((void)render_pov_text(pov, 4, 4, {}), RendererFailure);
     EXPECT_FALSE(std::filesystem::exists(target)) << "POV-Ray wrote outside its work folder";
+    std::filesystem::remove(target);
+}
+
+TEST(PovraySandbox, WritesBesideTheWorkFolderAreRefused) {
+    if (!find_executable("povray")) GTEST_SKIP() << "povray not installed";
+    // "../" from the work folder: its parent, the system's temporary directory.
+    const std::string name = "crosscheck-beside-" + std::to_string(::getpid()) + ".txt";
+    const auto target = std::filesystem::temp_directory_path() / name;
+    std::filesystem::remove(target);
+    const std::string pov =
+        "#version 3.7;\n#fopen Out \"../" + name + "\" write\n#fclose Out\nbackground { rgb 0 }\n";
+    EXPECT_THROW((void)render_pov_text(pov, 4, 4, {}), RendererFailure);
+    EXPECT_FALSE(std::filesystem::exists(target)) << "POV-Ray wrote beside its work folder";
     std::filesystem::remove(target);
 }
 

@@ -162,6 +162,31 @@ TEST(SubprocessTest, WorkingDirectoryIsHonoured) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "made-here.txt"));
 }
 
+TEST(SubprocessTest, ConfinedChildWritesOnlyInsideItsFolder) {
+    const testing::TempDir allowed, other;
+    ProcessSpec spec =
+        sh("echo in > in.txt && echo out > '" + (other.path() / "out.txt").string() + "'");
+    spec.working_directory = allowed.path();
+    spec.writable_only_under = allowed.path();
+    const ProcessResult r = run_process(spec);
+    EXPECT_FALSE(r.ok());
+    EXPECT_TRUE(contains(r.stderr_text, "Read-only file system")) << r.describe();
+    EXPECT_TRUE(std::filesystem::exists(allowed.path() / "in.txt")) << r.describe();
+    EXPECT_FALSE(std::filesystem::exists(other.path() / "out.txt"));
+    // The read-only view was the child's alone.
+    std::ofstream(other.path() / "parent.txt") << "still writable";
+    EXPECT_TRUE(std::filesystem::exists(other.path() / "parent.txt"));
+}
+
+TEST(SubprocessTest, ConfinedChildCanStillReadAndUseDevNull) {
+    const testing::TempDir allowed;
+    ProcessSpec spec = sh("head -c 4 /etc/hostname > /dev/null && echo ok");
+    spec.writable_only_under = allowed.path();
+    const ProcessResult r = run_process(spec);
+    ASSERT_TRUE(r.ok()) << r.describe();
+    EXPECT_EQ(r.stdout_text, "ok\n");
+}
+
 TEST(SubprocessTest, StdinIsEmpty) {
     // The child must not wait on the test's terminal.
     const ProcessResult r = run_process(sh("cat; echo done"));
