@@ -7,6 +7,7 @@
 #include "engine/camera.h"
 #include "engine/embree_scene.h"
 #include "engine/integrator.h"
+#include "engine/scene_loader.h"
 #include "engine/shading.h"
 #include "harness/bench_scenes.h"
 #include "harness/compare.h"
@@ -103,6 +104,21 @@ void BM_CompareImages512(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * 512 * 512);
 }
 BENCHMARK(BM_CompareImages512);
+
+// A whole frame at 1024², build + render on every core: the canonical complete-colored scene
+// (three spheres, three shadowed point lights) and the 10⁶-triangle, 16-light bench scene.
+void BM_RenderFrame(benchmark::State& state) {
+    static const Scene canonical = [] {
+        Scene s = load_scene(CROSSCHECK_SCENES_DIR "/complete-colored.json");
+        s.image = {1024, 1024, 1};
+        return s;
+    }();
+    static const Scene large = make_bench_scene(1000000, 16, 1024, 1024);
+    const Scene& s = state.range(0) == 0 ? canonical : large;
+    for (auto _ : state) benchmark::DoNotOptimize(render(s, {}));
+    state.SetLabel(state.range(0) == 0 ? "complete-colored" : "1M triangles, 16 lights");
+}
+BENCHMARK(BM_RenderFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace cc

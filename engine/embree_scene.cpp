@@ -8,11 +8,10 @@
 
 #include "engine/shapes.h"
 
-namespace cc {
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
-struct EmbreeScene::MeshData {
-    std::vector<Vec3> positions;  // float-rounded positions, in double
-};
+namespace cc {
 
 namespace {
 
@@ -130,8 +129,9 @@ struct UserShape {
     }
 };
 
-Vec3 to_float_precision(const Vec3& v) {
-    return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+Vec3 vertex(const float* vertices, std::uint32_t i) {
+    const float* v = vertices + 3 * static_cast<std::size_t>(i);
+    return {v[0], v[1], v[2]};
 }
 
 }  // namespace
@@ -146,7 +146,7 @@ EmbreeScene::EmbreeScene(const Scene& scene, const EmbreeOptions& options) : sce
     // few percent slower traversal; a frame is build plus render.
     rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_MEDIUM);
 
-    meshes_.resize(scene.objects.size());
+    vertices_.assign(scene.objects.size(), nullptr);
     for (std::size_t id = 0; id < scene.objects.size(); ++id) {
         const Object& obj = scene.objects[id];
         RTCGeometry geom = nullptr;
@@ -156,26 +156,25 @@ EmbreeScene::EmbreeScene(const Scene& scene, const EmbreeOptions& options) : sce
             geom = UserShape<Plane>::create(device_, *p);
         } else {
             const auto& mesh = std::get<TriangleMesh>(obj.shape);
-            auto data = std::make_unique<MeshData>();
             geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
             auto* vertices = static_cast<float*>(
                 rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                         3 * sizeof(float), mesh.positions.size()));
-            data->positions.reserve(mesh.positions.size());
-            for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-                const Vec3 v = to_float_precision(mesh.positions[i]);
-                data->positions.push_back(v);
-                vertices[3 * i] = static_cast<float>(v.x);
-                vertices[3 * i + 1] = static_cast<float>(v.y);
-                vertices[3 * i + 2] = static_cast<float>(v.z);
-            }
-            auto* indices = static_cast<unsigned*>(
-                rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                        3 * sizeof(unsigned), mesh.triangles.size()));
-            for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-                for (int k = 0; k < 3; ++k) indices[3 * t + k] = mesh.triangles[t][k];
-            }
-            meshes_[id] = std::move(data);
+            const auto& positions = mesh.positions;
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, positions.size(), 1 << 14),
+                              [&](const tbb::blocked_range<std::size_t>& r) {
+                                  for (std::size_t i = r.begin(); i < r.end(); ++i) {
+                                      vertices[3 * i] = static_cast<float>(positions[i].x);
+                                      vertices[3 * i + 1] = static_cast<float>(positions[i].y);
+                                      vertices[3 * i + 2] = static_cast<float>(positions[i].z);
+                                  }
+                              });
+            // The scene's index triples, shared rather than copied (the scene outlives this).
+            static_assert(sizeof(mesh.triangles[0]) == 3 * sizeof(unsigned));
+            rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                       mesh.triangles.data(), 0, 3 * sizeof(unsigned),
+                                       mesh.triangles.size());
+            vertices_[id] = vertices;
         }
         rtcCommitGeometry(geom);
         rtcAttachGeometryByID(rtc_scene_, geom, static_cast<unsigned>(id));
@@ -246,8 +245,9 @@ SurfaceHit EmbreeScene::refine(const Ray& ray, const RayInterval& range, unsigne
     } else {
         const auto& mesh = std::get<TriangleMesh>(obj.shape);
         const auto& tri = mesh.triangles[prim_id];
-        const auto& pos = meshes_[geom_id]->positions;
-        const Vec3 &p0 = pos[tri[0]], &p1 = pos[tri[1]], &p2 = pos[tri[2]];
+        const float* vertices = vertices_[geom_id];
+        const Vec3 p0 = vertex(vertices, tri[0]), p1 = vertex(vertices, tri[1]),
+                   p2 = vertex(vertices, tri[2]);
         const auto th = triangle_plane_hit(p0, p1, p2, o, d);
         const TriangleHit refined = th.value_or(TriangleHit{t, u, v});
         hit.t = refined.t;

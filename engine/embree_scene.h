@@ -60,13 +60,13 @@ class EmbreeScene {
     SurfaceHit refine(const Ray& ray, const RayInterval& range, unsigned geom_id, unsigned prim_id,
                       float t, float u, float v) const;
 
-    struct MeshData;
     const Scene& scene_;
     RTCDevice device_ = nullptr;
     RTCScene rtc_scene_ = nullptr;
-    // Float copies of mesh vertices: what Embree and the refinement both see (as POV-Ray, which
-    // stores mesh vertices in float32).
-    std::vector<std::unique_ptr<MeshData>> meshes_;
+    // Per object, its mesh's float vertices (x, y, z per vertex) in Embree's own buffer: what
+    // Embree and the refinement both see, as POV-Ray stores mesh vertices in float32. Null for
+    // analytic shapes.
+    std::vector<const float*> vertices_;
 };
 
 }  // namespace cc
