@@ -18,7 +18,16 @@ namespace {
 struct BlenderRun {
     Image image;
     std::string command;
+    std::string log;  // Blender's stdout
 };
+
+// Blender's own frame time, " Time: MM:SS.ss (Saving: …)" on stdout; 0 when absent.
+double reported_frame_seconds(const std::string& log) {
+    static const std::regex time(R"( Time: ([0-9]+):([0-9]+\.[0-9]+) \(Saving)");
+    std::smatch m;
+    if (!std::regex_search(log, m, time)) return 0;
+    return 60 * std::stod(m[1]) + std::stod(m[2]);
+}
 
 BlenderRun run_blender(const nlohmann::json& data, std::size_t light, const BlenderOptions& o,
                        const WorkDir& dir) {
@@ -49,7 +58,7 @@ BlenderRun run_blender(const nlohmann::json& data, std::size_t light, const Blen
         throw RendererFailure("blender exited successfully but wrote no image; stderr:\n" +
                               r.stderr_text);
     }
-    return {read_image(dir.path() / "out.exr"), shell_quote(argv)};
+    return {read_image(dir.path() / "out.exr"), shell_quote(argv), r.stdout_text};
 }
 
 }  // namespace
@@ -156,6 +165,28 @@ BlenderReference render_blender_reference(const Scene& scene, const BlenderOptio
         provenance["encoding_step"] = kBlenderDeltaStep * max;
     }
     out.reference.provenance = std::move(provenance);
+    return out;
+}
+
+CyclesImage render_cycles_image(const Scene& scene, const BlenderExportOptions& export_options,
+                                const BlenderOptions& options) {
+    const nlohmann::json data = export_blender(scene, export_options);  // refuses first
+    const WorkDir dir("cycles");
+    CyclesImage out;
+    out.image = Image(scene.image.width, scene.image.height);
+    std::vector<double> sum(out.image.pixels.size(), 0.0);
+    for (std::size_t light = 0; light < scene.lights.size(); ++light) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const BlenderRun r = run_blender(data, light, options, dir);
+        out.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        out.frame_seconds += reported_frame_seconds(r.log);
+        ++out.blender_runs;
+        if (r.image.pixels.size() != sum.size()) {
+            throw RendererFailure("blender wrote an image of the wrong size");
+        }
+        for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += r.image.pixels[i];
+    }
+    for (std::size_t i = 0; i < sum.size(); ++i) out.image.pixels[i] = static_cast<float>(sum[i]);
     return out;
 }
 

@@ -21,6 +21,7 @@
 
 #include "engine/image.h"
 #include "engine/scene.h"
+#include "exporters/blender/blender_exporter.h"
 #include "harness/reference_store.h"
 
 namespace cc {
@@ -48,6 +49,20 @@ struct BlenderReference {
 
 // Throws UnsupportedFeature (from the exporter) or RendererFailure.
 BlenderReference render_blender_reference(const Scene& scene, const BlenderOptions& options);
+
+// One Cycles image of the scene at the export options' samples, seed and pixel filter: every
+// light in its own Blender run, the runs added (as for the references). For the bench's Cycles
+// points: `seconds` is the wall time of those runs, Blender's start-up included;
+// `frame_seconds` the frame times Blender itself reports (render and saving only). Throws
+// UnsupportedFeature (from the exporter) or RendererFailure.
+struct CyclesImage {
+    Image image;
+    double seconds = 0;
+    double frame_seconds = 0;
+    int blender_runs = 0;
+};
+CyclesImage render_cycles_image(const Scene& scene, const BlenderExportOptions& export_options,
+                                const BlenderOptions& options);
 
 // references/blender/<scene>.variance.exr beside the reference image.
 std::filesystem::path variance_path(const ReferencePaths& paths);

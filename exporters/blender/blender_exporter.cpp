@@ -52,6 +52,9 @@ class Writer {
         out["image"] = {{"width", scene_.image.width}, {"height", scene_.image.height}};
         out["samples"] = options_.samples;
         out["seed"] = options_.seed;
+        out["pixel_filter"] = {
+            {"type", options_.filter == BlenderPixelFilter::kBox ? "BOX" : "BLACKMAN_HARRIS"},
+            {"width", options_.filter_width}};
         // A mirror needs one Cycles bounce per reflection (max_trace_level − 1); diffuse
         // continuation rays never reach a second NEE (diffuse_bounces 0, conventions §2).
         const bool mirror = any([](const Material& m) { return m.mirror.has_value(); });

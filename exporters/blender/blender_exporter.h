@@ -31,9 +31,16 @@ double blender_area_power(double intensity);
 // True when the scene has a sampled light (rect_area): its reference needs many samples.
 bool has_sampled_lights(const Scene& scene);
 
+// Cycles' pixel filter. The references sample pixel centres (BLACKMAN_HARRIS of width 0.01,
+// conventions §2); a BOX of width 1 averages each sample over the pixel, which is the engine's
+// supersampling in the limit: Cycles' own anti-aliasing, for the bench.
+enum class BlenderPixelFilter { kBlackmanHarris, kBox };
+
 struct BlenderExportOptions {
     int samples = 1;  // Cycles samples per pixel (1 for delta lights: conventions §2)
     int seed = 0;
+    BlenderPixelFilter filter = BlenderPixelFilter::kBlackmanHarris;
+    double filter_width = 0.01;  // pixels
 };
 
 // The whole scene as data (every light; the script renders one light per run, chosen by index).

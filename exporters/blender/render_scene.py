@@ -65,8 +65,11 @@ def settings(scene, data):
     c.caustics_refractive = False
     c.use_guiding = False
     c.use_fast_gi = False
-    c.pixel_filter_type = "BLACKMAN_HARRIS"
-    c.filter_width = 0.01
+    pixel_filter = data["pixel_filter"]
+    if pixel_filter["type"] not in ("BLACKMAN_HARRIS", "BOX"):
+        fail("unknown pixel filter")
+    c.pixel_filter_type = pixel_filter["type"]
+    c.filter_width = number(pixel_filter["width"])
     c.film_exposure = 1.0
     r = scene.render
     r.resolution_x = int(data["image"]["width"])

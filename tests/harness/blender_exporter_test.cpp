@@ -100,6 +100,19 @@ TEST(BlenderExport, FrameEnergiesAndPointCloudSpheres) {
     EXPECT_EQ(data["glossy_bounces"], 0);
 }
 
+TEST(BlenderExport, PixelFilter) {
+    // References sample pixel centres (conventions §2); the bench asks for a 1-pixel box.
+    const json centre = export_blender(scene_from(base()));
+    EXPECT_EQ(centre["pixel_filter"], json({{"type", "BLACKMAN_HARRIS"}, {"width", 0.01}}));
+    BlenderExportOptions o;
+    o.samples = 16;
+    o.filter = BlenderPixelFilter::kBox;
+    o.filter_width = 1;
+    const json box = export_blender(scene_from(base()), o);
+    EXPECT_EQ(box["pixel_filter"], json({{"type", "BOX"}, {"width", 1.0}}));
+    EXPECT_EQ(box["samples"], 16);
+}
+
 TEST(BlenderExport, AnisotropyFromAlphas) {
     json j = base();
     j["materials"]["white"]["glossy"] = {{"model", "ggx"},
