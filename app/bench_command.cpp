@@ -15,7 +15,8 @@ void add_bench_command(CLI::App& app) {
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand(
-        "bench", "Speed against accuracy: sweep the engine's and POV-Ray's knobs, chart them");
+        "bench",
+        "Speed against accuracy: sweep the engine's, POV-Ray's and Cycles' knobs, chart them");
     cmd->add_option("--out", args->out, "Output folder (default out/bench)");
     cmd->add_option("--scenes", args->options.scene_glob, "Glob on scene names (default *)");
     cmd->add_option("--scenes-dir", args->scenes_dir, "Folder of the canonical scenes");
@@ -26,13 +27,27 @@ void add_bench_command(CLI::App& app) {
                   "Also the side-by-side figures: vs POV-Ray, vs bare Embree, scaling");
     cmd->add_flag(
         "--no-povray", [args](std::int64_t) { args->options.povray = false; },
-        "Skip POV-Ray (no converged references, no POV-Ray points)");
+        "Skip POV-Ray (no POV-Ray points or references: Cycles', else the engine's own 8x8)");
+    cmd->add_flag(
+        "--no-blender", [args](std::int64_t) { args->options.blender = false; },
+        "Skip Blender (no Cycles points or references)");
+    cmd->add_option("--cycles-samples", args->options.cycles.samples,
+                    "Cycles sample counts, one point each (default 1 16 256)")
+        ->expected(1, 16)
+        ->check(CLI::Range(1, 65536));
+    cmd->add_option("--cycles-runs", args->options.cycles.runs,
+                    "Timed runs per Cycles point (default 1: Blender starts once per light)")
+        ->check(CLI::Range(1, 100));
     cmd->callback([args] {
         args->options.scenes_dir = args->scenes_dir;
         const BenchResult r = run_bench(args->options);
         write_bench(r, args->out);
-        std::printf("bench: %zu points -> %s/index.html (bench.csv, bench.json)\n", r.points.size(),
-                    args->out.c_str());
+        for (const auto& k : r.skips) {
+            std::printf("bench: %s: no %s points: %s\n", k.scene.c_str(), k.method.c_str(),
+                        k.reason.c_str());
+        }
+        std::printf("bench: %zu points -> %s/index.html (bench.csv, bench-skips.csv, bench.json)\n",
+                    r.points.size(), args->out.c_str());
     });
 }
 

@@ -1,7 +1,11 @@
 add_library(crosscheck_harness
     attribution.cpp
     bench.cpp
+    bench_cycles.cpp
+    bench_measure.cpp
+    bench_plan.cpp
     bench_scenes.cpp
+    bench_tessellation.cpp
     blender_renderer.cpp
     compare.cpp
     data_uri.cpp

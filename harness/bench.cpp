@@ -9,7 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -19,7 +19,10 @@
 #include "engine/integrator.h"
 #include "engine/scene_loader.h"
 #include "engine/sha256.h"
+#include "harness/bench_measure.h"
+#include "harness/bench_plan.h"
 #include "harness/bench_scenes.h"
+#include "harness/bench_tessellation.h"
 #include "harness/compare.h"
 #include "harness/gnuplot.h"
 #include "harness/progress.h"
@@ -31,55 +34,42 @@
 namespace cc {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-struct Timing {
-    double median = 0, min = 0, max = 0;
-};
-
-template <typename F>
-Timing time_runs(int runs, F&& f) {
-    std::vector<double> t;
-    for (int i = 0; i < runs; ++i) {
-        const auto t0 = Clock::now();
-        f();
-        t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
-    }
-    std::sort(t.begin(), t.end());
-    return {t[t.size() / 2], t.front(), t.back()};
-}
-
-double rms(const Image& a, const Image& b, double* max_error) {
-    double s = 0, m = 0;
-    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-        const double d = double(a.pixels[i]) - double(b.pixels[i]);
-        s += d * d;
-        m = std::max(m, std::abs(d));
-    }
-    if (max_error) *max_error = m;
-    return std::sqrt(s / double(a.pixels.size()));
-}
-
 bool has_area_light(const Scene& s) {
     return std::any_of(s.lights.begin(), s.lights.end(), [](const Light& l) {
-        return std::holds_alternative<GridAreaLight>(l.kind);
+        return std::holds_alternative<GridAreaLight>(l.kind) ||
+               std::holds_alternative<RectAreaLight>(l.kind);
     });
 }
 
+// n×n sub-lights (grid area lights) or n×n stratified samples (rect_area lights).
 Scene with_area_samples(Scene s, int n) {
     for (auto& l : s.lights) {
         if (auto* a = std::get_if<GridAreaLight>(&l.kind)) a->n1 = a->n2 = n;
+        if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->samples = n;
     }
     return s;
 }
 
-// The converged reference: POV-Ray at 8× the resolution, box-filtered 8×8 (conventions §5 c).
-Image converged(const Scene& scene, const BenchOptions& o) {
+// The converged reference (conventions §5 c): POV-Ray at 8× the resolution, box-filtered 8×8,
+// with 17×17 sub-lights; or Cycles the same way; or the engine's own 8×8 with 17×17.
+Image converged(const Scene& scene, BenchReference kind, const BenchOptions& o) {
     const Scene s = has_area_light(scene) ? with_area_samples(scene, 17) : scene;
     constexpr int kN = 8;
-    const PovrayImage big =
-        render_povray_image(s, s.image.width * kN, s.image.height * kN, {}, o.povray_options);
-    return box_filter(big.image, kN);
+    switch (kind) {
+        case BenchReference::kPovray:
+            return box_filter(render_povray_image(s, s.image.width * kN, s.image.height * kN, {},
+                                                  o.povray_options)
+                                  .image,
+                              kN);
+        case BenchReference::kCycles:
+            return cycles_converged(scene, o.cycles);
+        case BenchReference::kEngine:
+            break;
+    }
+    RenderOptions ro;
+    ro.supersampling = kN;
+    ro.threads = o.threads;
+    return render(s, ro);
 }
 
 void mark_pareto(std::vector<BenchPoint>& points, std::size_t from) {
@@ -97,14 +87,16 @@ void mark_pareto(std::vector<BenchPoint>& points, std::size_t from) {
 
 void sweep_scene(const Scene& scene, const BenchOptions& o, BenchResult& result, Progress& p) {
     const std::string name = scene_name(scene.source);
-    p.step(name + ": converged POV-Ray reference");
-    const Image reference = converged(scene, o);
+    const BenchPlan plan = plan_bench_scene(scene, name, o.povray, o.blender);
+    result.skips.insert(result.skips.end(), plan.skips.begin(), plan.skips.end());
+    const std::string ref_label = reference_label(plan.reference);
+    p.step(name + ": converged reference, " + ref_label);
+    const Image reference = converged(scene, plan.reference, o);
     const std::size_t first = result.points.size();
-    auto add = [&](const std::string& method, const std::string& config, const Timing& t,
+    auto add = [&](const std::string& method, const std::string& config, int runs, const Timing& t,
                    const Image& image) {
-        BenchPoint b{name, method, config, t.median, t.min, t.max, 0, 0, false};
-        b.rms_error = rms(image, reference, &b.max_error);
-        result.points.push_back(b);
+        result.points.push_back(
+            measured_point(name, method, config, ref_label, runs, t, image, reference));
     };
     std::vector<Scene> variants = {scene};
     std::vector<std::string> variant_names = {""};
@@ -129,11 +121,19 @@ void sweep_scene(const Scene& scene, const BenchOptions& o, BenchResult& result,
                 add("engine",
                     "spp " + std::to_string(spp) + "x" + std::to_string(spp) + ", robust " +
                         (robust ? "on" : "off") + variant_names[v],
-                    t, image);
+                    o.runs, t, image);
             }
         }
     }
-    if (o.povray) {
+    if (name == kTessellationSceneName) {
+        TessellationSweep ts;
+        ts.runs = o.runs;
+        ts.threads = o.threads;
+        const auto points =
+            tessellation_points(scene.image.width, scene.image.height, reference, ref_label, ts, p);
+        result.points.insert(result.points.end(), points.begin(), points.end());
+    }
+    if (plan.povray_points) {
         const std::vector<std::pair<std::string, std::vector<std::string>>> modes = {
             {"-A (1 ray)", {"-A", "-J"}},
             {"+AM1 +A0.0 +R2 (2x2+1)", {"+AM1", "+A0.0", "+R2", "-J"}},
@@ -152,9 +152,12 @@ void sweep_scene(const Scene& scene, const BenchOptions& o, BenchResult& result,
                                            std::max(k, 1.0) * 2);
                 t.push_back(last.seconds);
             }
-            std::sort(t.begin(), t.end());
-            add("povray", label, {t[t.size() / 2], t.front(), t.back()}, last.image);
+            add("povray", label, o.runs, summarize_seconds(t), last.image);
         }
+    }
+    if (plan.cycles_points) {
+        const auto points = cycles_points(scene, name, reference, ref_label, o.cycles, p);
+        result.points.insert(result.points.end(), points.begin(), points.end());
     }
     mark_pareto(result.points, first);
 }
@@ -230,7 +233,7 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
             const PovrayImage pov = render_povray_image(s, 1024, 1024, {}, po);
             pov_seconds = pov.seconds;
             double max_error = 0;
-            (void)rms(engine, pov.image, &max_error);
+            (void)rms_error(engine, pov.image, &max_error);
             CompareThresholds t;
             t.fail = 2 * pov.k / 65535;
             const CompareResult c = compare_images(engine, pov.image, t);
@@ -293,34 +296,59 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
     }
 }
 
+struct MethodStyle {
+    const char* method;
+    const char* title;
+    const char* style;
+};
+
+constexpr MethodStyle kMethodStyles[] = {
+    {"engine", "engine", "pt 7 ps 0.8 lc rgb '#1f77b4'"},
+    {"engine-tessellation", "engine, meshed sphere", "pt 9 ps 0.9 lc rgb '#2ca02c'"},
+    {"povray", "POV-Ray", "pt 5 ps 0.9 lc rgb '#d62728'"},
+    {"cycles", "Cycles", "pt 13 ps 1.0 lc rgb '#ff7f0e'"},
+};
+
 std::string svg_chart(const std::string& scene, const std::vector<BenchPoint>& points) {
     if (!gnuplot_available()) return "<p>gnuplot not found: no chart</p>";
     const WorkDir dir("chart");
-    std::ofstream engine(dir.path() / "engine.dat"), pov(dir.path() / "povray.dat"),
-        front(dir.path() / "front.dat");
     std::vector<BenchPoint> f;
+    std::map<std::string, std::ostringstream> data;
+    std::string reference;
     for (const auto& b : points) {
         if (b.scene != scene) continue;
-        const double err = std::max(b.rms_error, 1e-9);
-        (b.method == "engine" ? engine : pov) << b.median_seconds << " " << err << "\n";
+        data[b.method] << b.median_seconds << " " << std::max(b.rms_error, 1e-9) << "\n";
+        reference = b.reference;
         if (b.pareto) f.push_back(b);
     }
     std::sort(f.begin(), f.end(), [](const BenchPoint& a, const BenchPoint& b) {
         return a.median_seconds < b.median_seconds;
     });
+    std::ostringstream front;
     for (const auto& b : f) front << b.median_seconds << " " << std::max(b.rms_error, 1e-9) << "\n";
-    engine.close();
-    pov.close();
-    front.close();
-    std::ofstream plot(dir.path() / "plot.gp");
+    write_text_file(dir.path() / "front.dat", front.str());
+    std::ostringstream plot;
     plot << "set terminal svg size 520,360 font 'sans,10'\nset output 'chart.svg'\n"
-         << "set logscale xy\nset xlabel 'time (s, median)'\nset ylabel 'RMS error vs converged'\n"
+         << "set logscale xy\nset xlabel 'time (s, median)'\nset ylabel 'RMS error vs " << reference
+         << "' noenhanced\n"
          << "set title '" << scene << "' noenhanced\nset key bottom left\nset grid\n"
-         << "plot 'front.dat' with lines lw 2 lc rgb '#999999' title 'Pareto front', "
-         << "'engine.dat' with points pt 7 ps 0.8 lc rgb '#1f77b4' title 'engine', "
-         << "'povray.dat' with points pt 5 ps 0.9 lc rgb '#d62728' title 'POV-Ray'\n";
-    plot.close();
+         << "plot 'front.dat' with lines lw 2 lc rgb '#999999' title 'Pareto front'";
+    for (const MethodStyle& m : kMethodStyles) {
+        const auto it = data.find(m.method);
+        if (it == data.end()) continue;
+        const std::string file = std::string(m.method) + ".dat";
+        write_text_file(dir.path() / file, it->second.str());
+        plot << ", '" << file << "' with points " << m.style << " title '" << m.title << "'";
+    }
+    plot << "\n";
+    write_text_file(dir.path() / "plot.gp", plot.str());
     return run_gnuplot_svg(dir.path());
+}
+
+std::string csv_field(const std::string& s) {
+    std::string out = "\"";
+    for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
 }
 
 }  // namespace
@@ -333,7 +361,12 @@ BenchResult run_bench(const BenchOptions& o) {
             scenes.push_back(load_scene(f));
         }
     }
-    Progress p(static_cast<int>(scenes.size() * 40 + (o.perf ? 20 : 0)));
+    // The generated tessellation scene: its analytic sphere is swept like any scene, and its
+    // meshed spheres are added (harness/bench_tessellation.h).
+    if (::fnmatch(o.scene_glob.c_str(), kTessellationSceneName, 0) == 0) {
+        scenes.push_back(make_tessellation_scene(0, 160, 120));
+    }
+    Progress p(static_cast<int>(scenes.size() * 45 + (o.perf ? 20 : 0)));
     for (const Scene& s : scenes) sweep_scene(s, o, result, p);
     if (o.perf) perf_figures(o, result, p);
     return result;
@@ -342,21 +375,34 @@ BenchResult run_bench(const BenchOptions& o) {
 void write_bench(const BenchResult& r, const std::filesystem::path& out) {
     std::filesystem::create_directories(out);
     std::ostringstream csv;
-    csv << "scene,method,config,median_s,min_s,max_s,rms_error,max_error,pareto\n";
-    nlohmann::json j = {{"points", nlohmann::json::array()}, {"perf", nlohmann::json::array()}};
+    csv << "scene,method,config,reference,runs,median_s,min_s,max_s,rms_error,max_error,pareto,"
+           "note\n";
+    nlohmann::json j = {{"points", nlohmann::json::array()},
+                        {"skips", nlohmann::json::array()},
+                        {"perf", nlohmann::json::array()}};
     for (const auto& b : r.points) {
-        csv << b.scene << "," << b.method << ",\"" << b.config << "\"," << b.median_seconds << ","
+        csv << b.scene << "," << b.method << "," << csv_field(b.config) << ","
+            << csv_field(b.reference) << "," << b.runs << "," << b.median_seconds << ","
             << b.min_seconds << "," << b.max_seconds << "," << b.rms_error << "," << b.max_error
-            << "," << (b.pareto ? 1 : 0) << "\n";
+            << "," << (b.pareto ? 1 : 0) << "," << csv_field(b.note) << "\n";
         j["points"].push_back({{"scene", b.scene},
                                {"method", b.method},
                                {"config", b.config},
+                               {"reference", b.reference},
+                               {"runs", b.runs},
                                {"median_s", b.median_seconds},
                                {"min_s", b.min_seconds},
                                {"max_s", b.max_seconds},
                                {"rms_error", b.rms_error},
                                {"max_error", b.max_error},
-                               {"pareto", b.pareto}});
+                               {"pareto", b.pareto},
+                               {"note", b.note}});
+    }
+    std::ostringstream skips_csv;
+    skips_csv << "scene,method,reason\n";
+    for (const auto& k : r.skips) {
+        skips_csv << k.scene << "," << k.method << "," << csv_field(k.reason) << "\n";
+        j["skips"].push_back({{"scene", k.scene}, {"method", k.method}, {"reason", k.reason}});
     }
     for (const auto& f : r.perf) {
         j["perf"].push_back({{"group", f.group},
@@ -369,6 +415,7 @@ void write_bench(const BenchResult& r, const std::filesystem::path& out) {
                     f.what.c_str(), f.engine_seconds, f.other_seconds, f.ratio, f.note.c_str());
     }
     write_text_file(out / "bench.csv", csv.str());
+    write_text_file(out / "bench-skips.csv", skips_csv.str());
     write_text_file(out / "bench.json", j.dump(1) + "\n");
 
     std::ostringstream h;
@@ -377,8 +424,11 @@ void write_bench(const BenchResult& r, const std::filesystem::path& out) {
          ".charts{display:flex;flex-wrap:wrap;gap:1em}table{border-collapse:collapse}"
          "td,th{border-bottom:1px solid #ddd;padding:.3em .6em;font-size:.9em;text-align:left}"
          "</style></head><body>\n<h1>crosscheck bench: speed against accuracy</h1>\n"
-         "<p>Error (RMS against POV-Ray supersampled 8x8) against time (median of the runs), "
-         "log-log; the grey line is the Pareto front.</p>\n<div class=\"charts\">";
+         "<p>Error (RMS against the scene's converged reference, named on each chart: POV-Ray "
+         "supersampled 8x8, else Cycles 8x8, else the engine's own 8x8) against time (median of "
+         "the runs: see the runs column of bench.csv; Cycles points are timed over fewer runs, "
+         "Blender starting once per light), log-log; the grey line is the Pareto front.</p>\n"
+         "<div class=\"charts\">";
     std::vector<std::string> scenes;
     for (const auto& b : r.points) {
         if (std::find(scenes.begin(), scenes.end(), b.scene) == scenes.end())
@@ -386,6 +436,15 @@ void write_bench(const BenchResult& r, const std::filesystem::path& out) {
     }
     for (const auto& s : scenes) h << "<div>" << svg_chart(s, r.points) << "</div>\n";
     h << "</div>\n";
+    if (!r.skips.empty()) {
+        h << "<h2>Renderers left out</h2>\n<table><tr><th>scene</th><th>method</th><th>reason"
+             "</th></tr>\n";
+        for (const auto& k : r.skips) {
+            h << "<tr><td>" << html_escape(k.scene) << "</td><td>" << html_escape(k.method)
+              << "</td><td>" << html_escape(k.reason) << "</td></tr>\n";
+        }
+        h << "</table>\n";
+    }
     if (!r.perf.empty()) {
         h << "<h2>Side by side (crosscheck bench --perf)</h2>\n<table><tr><th>figure</th><th>what"
              "</th><th>engine s</th><th>other s</th><th>ratio</th><th>note</th></tr>\n";

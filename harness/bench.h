@@ -1,15 +1,20 @@
-// Speed against accuracy. For each canonical scene, the engine's accuracy knobs (supersampling,
-// area-light samples, Embree's ROBUST flag) and POV-Ray's own (its anti-aliasing modes) are
-// timed (median, min, max of several runs) and measured against a converged reference: POV-Ray
-// supersampled 8×8 (box-filtered), with 17×17 sub-lights for grid area lights. `--perf` adds
-// side-by-side figures: engine vs POV-Ray on the same image, engine vs bare Embree on the same
-// rays, and scaling in pixels, triangles and lights.
+// Speed against accuracy. For each canonical scene (and the generated tessellation scene), the
+// engine's accuracy knobs (supersampling, area-light samples, Embree's ROBUST flag, and on the
+// tessellation scene the sphere's mesh level), POV-Ray's (its anti-aliasing modes) and Cycles'
+// (sample counts with a box pixel filter) are timed (median, min, max of several runs) and
+// measured against a converged reference: POV-Ray supersampled 8×8 (box-filtered), with 17×17
+// sub-lights for grid area lights; Cycles 8×8 where POV-Ray cannot express the scene; the
+// engine's own 8×8 where neither can (harness/bench_plan.h). A renderer that refuses a scene is
+// recorded with its reason. `--perf` adds side-by-side figures: engine vs POV-Ray on the same
+// image, engine vs bare Embree on the same rays, and scaling in pixels, triangles and lights.
 #pragma once
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "harness/bench_cycles.h"
+#include "harness/bench_point.h"
 #include "harness/povray_renderer.h"
 
 namespace cc {
@@ -18,19 +23,12 @@ struct BenchOptions {
     std::filesystem::path scenes_dir = "scenes";
     std::string scene_glob = "*";
     int runs = 5;
-    int threads = 0;     // engine and POV-Ray alike; 0: every core
-    bool povray = true;  // POV-Ray's points and the converged references
+    int threads = 0;      // engine and POV-Ray alike; 0: every core
+    bool povray = true;   // POV-Ray's points and the converged references
+    bool blender = true;  // Cycles' points, and its converged references where POV-Ray refuses
     bool perf = false;
     PovrayOptions povray_options;
-};
-
-struct BenchPoint {
-    std::string scene;
-    std::string method;  // "engine" or "povray"
-    std::string config;  // e.g. "spp 4, robust on" or "+AM1 +R3"
-    double median_seconds = 0, min_seconds = 0, max_seconds = 0;
-    double rms_error = 0, max_error = 0;  // against the converged reference
-    bool pareto = false;                  // on the scene's front: no point faster and better
+    CyclesSweep cycles;  // its runs are separate from `runs`: Blender starts for every light
 };
 
 struct PerfFigure {
@@ -44,13 +42,14 @@ struct PerfFigure {
 
 struct BenchResult {
     std::vector<BenchPoint> points;
+    std::vector<BenchSkip> skips;
     std::vector<PerfFigure> perf;
 };
 
 BenchResult run_bench(const BenchOptions& options);
 
-// bench.csv, bench.json, one SVG chart per scene (gnuplot), index.html with the charts and the
-// perf table. Prints the perf figures to stdout.
+// bench.csv, bench-skips.csv, bench.json, one SVG chart per scene (gnuplot), index.html with the
+// charts and the perf table. Prints the perf figures to stdout.
 void write_bench(const BenchResult& result, const std::filesystem::path& out);
 
 }  // namespace cc

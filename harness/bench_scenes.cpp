@@ -39,6 +39,31 @@ Scene make_bench_scene(int triangles, int lights, int width, int height) {
     return s;
 }
 
+Scene make_tessellation_scene(int segments, int width, int height) {
+    Scene s;
+    s.source = std::string(kTessellationSceneName) + ".json";
+    s.meta.description = "generated bench scene: analytic or UV-tessellated sphere";
+    s.image = {width, height, 1};
+    s.camera = PerspectiveCamera{{0, 1.6, 4.5}, {0, 0.9, 0}, {0, 1, 0}, 40};
+    Material plastic, floor;
+    plastic.name = "plastic";
+    plastic.diffuse = Rgb{0.6, 0.5, 0.4};
+    plastic.highlight = Highlight{HighlightModel::kPhong, {0.5, 0.5, 0.5}, 40, false};
+    floor.name = "floor";
+    floor.diffuse = Rgb{0.5, 0.5, 0.5};
+    s.materials = {plastic, floor};
+    s.lights.push_back(Light{"key", {1, 1, 1}, true, PointLight{{-3, 4, 3}, NoFalloff{}}});
+    const Vec3 center{0, 1, 0};
+    if (segments == 0) {
+        s.objects.push_back(Object{"sphere", 0, Sphere{center, 1}});
+    } else {
+        s.objects.push_back(
+            Object{"sphere", 0, uv_sphere(segments, center, {1, 0, 0}, {0, 1, 0}, {0, 0, 1})});
+    }
+    s.objects.push_back(Object{"ground", 1, Plane{{0, 1, 0}, 0}});
+    return s;
+}
+
 TriangleMesh uv_sphere(int nu, const Vec3& center, const Vec3& e1, const Vec3& pole,
                        const Vec3& e2) {
     const int nv = std::max(2, nu / 2);

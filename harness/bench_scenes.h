@@ -10,6 +10,12 @@ namespace cc {
 // `lights` coloured point lights with shadows, Lambert + Phong, at width×height.
 Scene make_bench_scene(int triangles, int lights, int width, int height);
 
+// The tessellation bench scene "tessellated-sphere": a unit sphere on a plane under one point
+// light with shadows, Lambert + Phong, at width×height. segments 0: the analytic sphere (the
+// closed form); else uv_sphere(segments) with smooth normals, the same surface meshed.
+inline constexpr const char* kTessellationSceneName = "tessellated-sphere";
+Scene make_tessellation_scene(int segments, int width, int height);
+
 // A unit UV sphere around `center`, nu segments around and nu/2 along the `pole` axis (e1, pole,
 // e2 orthonormal), with exact per-vertex normals: 2·nu·(nu/2 − 1) triangles.
 TriangleMesh uv_sphere(int nu, const Vec3& center, const Vec3& e1, const Vec3& pole,

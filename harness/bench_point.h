@@ -1,0 +1,27 @@
+// One point of the bench's speed-against-accuracy charts, and a method the bench could not run
+// on a scene (with the renderer's or exporter's own reason).
+#pragma once
+
+#include <string>
+
+namespace cc {
+
+struct BenchPoint {
+    std::string scene;
+    std::string method;     // "engine", "engine-tessellation", "povray" or "cycles"
+    std::string config;     // e.g. "spp 4, robust on", "+AM1 +R3", "64 samples, box 1 px"
+    std::string reference;  // what the error is measured against, e.g. "POV-Ray 8x8"
+    int runs = 0;           // timed runs behind the median, min and max
+    double median_seconds = 0, min_seconds = 0, max_seconds = 0;
+    double rms_error = 0, max_error = 0;  // against the converged reference
+    bool pareto = false;                  // on the scene's front: no point faster and better
+    std::string note;                     // e.g. Blender's own frame time within the wall time
+};
+
+struct BenchSkip {
+    std::string scene;
+    std::string method;  // "povray", "cycles", or "scene" when no reference could be made
+    std::string reason;  // the exporter's refusal, or why the method was not run
+};
+
+}  // namespace cc
