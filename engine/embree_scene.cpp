@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/next_double.h"
 #include "engine/shapes.h"
 
 #include <tbb/blocked_range.h>
@@ -110,10 +111,9 @@ struct UserShape {
             const auto* ctx = reinterpret_cast<const DoubleRayContext*>(args->context);
             const unsigned id = RTCRayN_id(args->ray, args->N, i);
             const Ray& r = ctx->rays[id];
-            // Open interval (t_min, t_max): POV-Ray's shadow test is strict on both sides.
+            // The interval is already the open one (open_interval): strict on both sides.
             const auto t =
-                solve(s, r.origin, r.direction, std::nextafter(ctx->intervals[id].t_min, INFINITY),
-                      std::nextafter(ctx->intervals[id].t_max, -INFINITY));
+                solve(s, r.origin, r.direction, ctx->intervals[id].t_min, ctx->intervals[id].t_max);
             if (t) RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
         }
     }
@@ -128,6 +128,12 @@ struct UserShape {
         return g;
     }
 };
+
+// POV-Ray's shadow test is strict on both sides: t_min < t < t_max. As a closed interval for
+// the solvers, once per ray rather than in every callback.
+RayInterval open_interval(const RayInterval& r) {
+    return {next_double_up(r.t_min), next_double_down(r.t_max)};
+}
 
 Vec3 vertex(const float* vertices, std::uint32_t i) {
     const float* v = vertices + 3 * static_cast<std::size_t>(i);
@@ -331,7 +337,9 @@ int EmbreeScene::count_hits16(const Ray* rays, int count) const {
 
 void EmbreeScene::occluded16(const Ray* rays, const RayInterval* ranges, const bool* active,
                              int count, bool* blocked) const {
-    DoubleRayContext context{{}, rays, ranges};
+    std::array<RayInterval, 16> open;
+    for (int i = 0; i < count; ++i) open[static_cast<std::size_t>(i)] = open_interval(ranges[i]);
+    DoubleRayContext context{{}, rays, open.data()};
     rtcInitIntersectContext(&context.base);
     alignas(64) RTCRay16 r16;
     alignas(64) int valid[16];
@@ -349,8 +357,8 @@ void EmbreeScene::occluded16(const Ray* rays, const RayInterval* ranges, const b
 
 bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
     if (!(t_max > t_min)) return false;
-    const RayInterval range{t_min, t_max};
-    DoubleRayContext context{{}, &ray, &range};
+    const RayInterval open = open_interval({t_min, t_max});
+    DoubleRayContext context{{}, &ray, &open};
     rtcInitIntersectContext(&context.base);
     RTCRay r = to_rtc(ray, t_min, t_max, 0);
     rtcOccluded1(rtc_scene_, &context.base, &r);

@@ -28,6 +28,14 @@ struct PreparedLight {
     std::vector<ShadowSample> area_samples;  // grid area lights only
 };
 
+// Per-tile working memory of the packet path, reused from packet to packet: no allocation per
+// pixel. Entry k·L + i is lane k's value for light i.
+struct PacketScratch {
+    std::vector<LightArrival> arrival;
+    std::vector<unsigned char> arrives;  // light_arrival gave a value (the light reaches p)
+    std::vector<double> visibility;
+};
+
 // The shading of one hit, given each light's visibility there: shared by the single-ray path
 // (mirror recursion) and the packet path (primary rays), so both compute the same terms.
 class Tracer {
@@ -55,15 +63,22 @@ class Tracer {
         const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
         if (!hit) return background_;
         const Vec3 N = facing(*hit, ray.direction);
-        return shade(*hit, N, ray.direction, level, counts,
-                     [&](std::size_t i, const LightArrival& a) {
-                         return visibility(lights_[i], hit->point, a, counts);
-                     });
+        std::optional<LightArrival> arrival;
+        return shade(
+            *hit, N, ray.direction, level, counts,
+            [&](std::size_t i) -> const LightArrival* {
+                arrival = light_arrival(*lights_[i].light, hit->point);
+                return arrival ? &*arrival : nullptr;
+            },
+            [&](std::size_t i, const LightArrival& a) {
+                return visibility(lights_[i], hit->point, a, counts);
+            });
     }
 
-    // Up to 16 coherent primary rays: one intersection packet, then one shadow packet per light
-    // (per sub-light for area lights), then shading. `scratch` holds 16 × light_count() values.
-    void trace_packet(const Ray* rays, int count, Rgb* out, std::vector<double>& scratch,
+    // Up to 16 coherent primary rays: one intersection packet, then each light's arrival at
+    // every hit (computed once, for both the shadow rays and the shading), one shadow packet per
+    // light (per sub-light for area lights), then shading.
+    void trace_packet(const Ray* rays, int count, Rgb* out, PacketScratch& scratch,
                       RayCounts& counts) const {
         std::array<std::optional<SurfaceHit>, 16> hits;
         geometry_.intersect16(rays, count, kMinHitDistance, kMaxDistance, hits.data());
@@ -72,7 +87,20 @@ class Tracer {
             if (hits[k]) normals[k] = facing(*hits[k], rays[k].direction);
         }
         const std::size_t L = lights_.size();
-        scratch.assign(16 * L, 1.0);
+        scratch.arrival.resize(16 * L);
+        scratch.arrives.assign(16 * L, 0);
+        scratch.visibility.assign(16 * L, 1.0);
+        for (int k = 0; k < count; ++k) {
+            if (!hits[k]) continue;
+            for (std::size_t i = 0; i < L; ++i) {
+                if (std::holds_alternative<RectAreaLight>(lights_[i].light->kind)) continue;
+                const std::size_t at = static_cast<std::size_t>(k) * L + i;
+                if (auto a = light_arrival(*lights_[i].light, hits[k]->point)) {
+                    scratch.arrival[at] = *a;
+                    scratch.arrives[at] = 1;
+                }
+            }
+        }
         for (std::size_t i = 0; i < L; ++i) {
             if (!lights_[i].light->shadows) continue;
             packet_visibility(i, hits, normals, count, scratch, counts);
@@ -82,11 +110,16 @@ class Tracer {
                 out[k] = background_;
                 continue;
             }
-            // data() + offset: with no lights the vector is empty and [0] would bind a null
+            // data() + offset: with no lights the vectors are empty and [0] would bind a null
             // reference.
-            const double* vis = scratch.data() + static_cast<std::size_t>(k) * L;
-            out[k] = shade(*hits[k], normals[k], rays[k].direction, 1, counts,
-                           [vis](std::size_t i, const LightArrival&) { return vis[i]; });
+            const std::size_t row = static_cast<std::size_t>(k) * L;
+            const LightArrival* arrival = scratch.arrival.data() + row;
+            const unsigned char* arrives = scratch.arrives.data() + row;
+            const double* vis = scratch.visibility.data() + row;
+            out[k] = shade(
+                *hits[k], normals[k], rays[k].direction, 1, counts,
+                [=](std::size_t i) { return arrives[i] ? arrival + i : nullptr; },
+                [vis](std::size_t i, const LightArrival&) { return vis[i]; });
         }
     }
 
@@ -100,17 +133,20 @@ class Tracer {
         return scene_.materials[scene_.objects[hit.object].material];
     }
 
-    template <typename Visibility>
+    // arrival_of(i): light i's arrival at the hit, or null where it does not reach it;
+    // visibility_of(i, arrival): the fraction of light i that is not shadowed.
+    template <typename Arrival, typename Visibility>
     Rgb shade(const SurfaceHit& hit, const Vec3& N, const Vec3& D, int level, RayCounts& counts,
-              const Visibility& visibility_of) const {
+              const Arrival& arrival_of, const Visibility& visibility_of) const {
         const Material& m = material(hit);
         const Vec3& p = hit.point;
         Rgb c;
         if (m.ambient && ambient_light_) c += *m.ambient * *ambient_light_;  // ρa·Ia
         if (m.diffuse || m.highlight || m.glossy) {
             for (std::size_t i = 0; i < lights_.size(); ++i) {
-                c += direct(m, lights_[i], p, N, D,
-                            [&](const LightArrival& a) { return visibility_of(i, a); });
+                c += direct(
+                    m, lights_[i], p, N, D, [&] { return arrival_of(i); },
+                    [&](const LightArrival& a) { return visibility_of(i, a); });
             }
         }
         if (m.mirror && (terms_ & kTermMirror) && level < scene_.max_trace_level) {
@@ -123,17 +159,9 @@ class Tracer {
         return c;
     }
 
-    // Whether light `pl` needs a shadow test at p, and its arrival there.
-    std::optional<LightArrival> lit_side(const PreparedLight& pl, const Vec3& p,
-                                         const Vec3& N) const {
-        auto arrival = light_arrival(*pl.light, p);
-        if (!arrival || dot(N, arrival->to_light) < kFrontSideThreshold) return std::nullopt;
-        return arrival;
-    }
-
-    template <typename Visibility>
+    template <typename Arrival, typename Visibility>
     Rgb direct(const Material& m, const PreparedLight& pl, const Vec3& p, const Vec3& N,
-               const Vec3& D, const Visibility& visibility_of) const {
+               const Vec3& D, const Arrival& arrival_of, const Visibility& visibility_of) const {
         const Light& light = *pl.light;
         if (const auto* rect = std::get_if<RectAreaLight>(&light.kind)) {
             // Sampled area light: each stratum is a point light (lights.h rect_area_arrivals),
@@ -149,7 +177,7 @@ class Tracer {
             }
             return sum;
         }
-        const auto arrival = light_arrival(light, p);
+        const LightArrival* arrival = arrival_of();
         if (!arrival) return {};
         if (dot(N, arrival->to_light) < kFrontSideThreshold) {
             if (fault_.kind == FaultInjection::Kind::kUnclampedNdotL && m.diffuse &&
@@ -209,13 +237,19 @@ class Tracer {
     // Light i's visibility for every lane of a packet, by packets of shadow rays: the same rays,
     // tolerances and weights as visibility(), traced 16 at a time.
     void packet_visibility(std::size_t i, const std::array<std::optional<SurfaceHit>, 16>& hits,
-                           const std::array<Vec3, 16>& normals, int count, std::vector<double>& vis,
+                           const std::array<Vec3, 16>& normals, int count, PacketScratch& scratch,
                            RayCounts& counts) const {
         const PreparedLight& pl = lights_[i];
         const std::size_t L = lights_.size();
-        std::array<std::optional<LightArrival>, 16> arrivals;
+        std::vector<double>& vis = scratch.visibility;
+        // Lanes where light i reaches the front side of the hit: only those need a shadow test.
+        std::array<bool, 16> lit{};
+        std::array<const LightArrival*, 16> arrivals{};
         for (int k = 0; k < count; ++k) {
-            if (hits[k]) arrivals[k] = lit_side(pl, hits[k]->point, normals[k]);
+            const std::size_t at = static_cast<std::size_t>(k) * L + i;
+            if (!scratch.arrives[at]) continue;
+            arrivals[k] = &scratch.arrival[at];
+            lit[k] = dot(normals[k], arrivals[k]->to_light) >= kFrontSideThreshold;
         }
         std::array<Ray, 16> rays;
         std::array<RayInterval, 16> ranges;
@@ -227,7 +261,7 @@ class Tracer {
         };
         if (pl.area_samples.empty()) {
             for (int k = 0; k < count; ++k) {
-                active[k] = arrivals[k].has_value();
+                active[k] = lit[k];
                 if (!active[k]) continue;
                 rays[k] = {hits[k]->point, arrivals[k]->to_light};
                 ranges[k] = shadow_interval(hits[k]->point, arrivals[k]->distance);
@@ -239,12 +273,12 @@ class Tracer {
             return;
         }
         for (int k = 0; k < count; ++k) {
-            if (arrivals[k]) vis[static_cast<std::size_t>(k) * L + i] = 0;
+            if (lit[k]) vis[static_cast<std::size_t>(k) * L + i] = 0;
         }
         for (const ShadowSample& s : pl.area_samples) {
             for (int k = 0; k < count; ++k) {
                 active[k] = false;
-                if (!arrivals[k]) continue;
+                if (!lit[k]) continue;
                 const Vec3 to = s.position - hits[k]->point;
                 const double d = length(to);
                 if (!(d > 0)) continue;
@@ -302,8 +336,7 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
                 const int x0 = r.cols().begin(), y0 = r.rows().begin();
                 const int sw = (r.cols().end() - x0) * N, sh = (r.rows().end() - y0) * N;
                 std::vector<Rgb> samples(static_cast<std::size_t>(sw) * sh);
-                std::vector<double> scratch;
-                scratch.reserve(16 * tracer.light_count());
+                PacketScratch scratch;
                 std::array<Ray, 16> rays;
                 std::array<Rgb, 16> values;
                 std::array<int, 16> slot;
