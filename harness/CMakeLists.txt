@@ -19,6 +19,8 @@ add_library(crosscheck_harness
     report_writer.cpp
     scene_check.cpp
     stability_charts.cpp
+    stability_geometry.cpp
+    stability_lighting.cpp
     statistical.cpp
     subprocess.cpp
     suite.cpp

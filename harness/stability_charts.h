@@ -3,6 +3,7 @@
 // point where the method breaks marked. Engine-only, small images: a few seconds in all.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,11 +14,15 @@ struct StabilitySeries {
     std::string x_label, y_label;
     bool log_x = false, log_y = false;
     std::vector<double> x, y;
-    double break_x = 0;       // where the method breaks (0: it does not, in this range)
-    std::string break_label;  // what happens there
-    std::string verdict;      // one line: what the test suite asserts there
+    std::string key;                // legend of y, shown when there is a y2
+    std::vector<double> y2;         // optional second curve on the same axes (empty: none)
+    std::string key2;               // legend of y2
+    std::optional<double> break_x;  // where the method breaks (none in this range: nullopt)
+    std::string break_label;        // what happens there
+    std::string verdict;            // one line: what the test suite asserts there
 };
 
+// One series per regime of the stability tests (tests/stability/stability_test.cpp).
 std::vector<StabilitySeries> run_stability_series();
 
 // One SVG (gnuplot) per series, with the break marked; a note if gnuplot is missing.
