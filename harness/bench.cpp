@@ -9,7 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
+#include <ctime>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -19,17 +19,16 @@
 #include "engine/integrator.h"
 #include "engine/scene_loader.h"
 #include "engine/sha256.h"
+#include "harness/bench_chart.h"
 #include "harness/bench_measure.h"
 #include "harness/bench_plan.h"
 #include "harness/bench_scenes.h"
 #include "harness/bench_tessellation.h"
 #include "harness/compare.h"
-#include "harness/gnuplot.h"
 #include "harness/progress.h"
 #include "harness/report_writer.h"
 #include "harness/subprocess.h"
 #include "harness/suite.h"
-#include "harness/work_dir.h"
 
 namespace cc {
 namespace {
@@ -273,11 +272,17 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
                                t.median, 0, t.median / (double(size) * size) * 1e9,
                                "ns per pixel"});
     }
+    // At 1024², the size of the POV-Ray comparison; the note splits the BVH build from the
+    // render, since the build is what grows with the triangle count.
     for (int tris : {1000, 10000, 100000, 1000000}) {
         p.step("perf: triangles " + std::to_string(tris));
-        const Timing t = engine_time(make_bench_scene(tris, 1, 512, 512), o);
-        result.perf.push_back({"scaling: triangles (512x512, 1 light)", std::to_string(tris),
-                               t.median, 0, 0, "build + render"});
+        RenderStats stats;
+        const Timing t = engine_time(make_bench_scene(tris, 1, 1024, 1024), o, &stats);
+        char split[96];
+        std::snprintf(split, sizeof split, "build %.3f s + render %.3f s (last run)",
+                      stats.build_seconds, stats.seconds);
+        result.perf.push_back({"scaling: triangles (1024x1024, 1 light)", std::to_string(tris),
+                               t.median, 0, 0, split});
     }
     for (int lights : {1, 2, 4, 8, 16, 32, 64}) {
         p.step("perf: lights " + std::to_string(lights));
@@ -291,58 +296,18 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
             const auto first = std::find_if(result.perf.begin(), result.perf.end(),
                                             [&](auto& g) { return g.group == f.group; });
             f.ratio = f.engine_seconds / first->engine_seconds;
-            f.note = "time relative to 10^3 triangles";
+            f.note += "; ratio: time relative to 10^3 triangles";
         }
     }
 }
 
-struct MethodStyle {
-    const char* method;
-    const char* title;
-    const char* style;
-};
-
-constexpr MethodStyle kMethodStyles[] = {
-    {"engine", "engine", "pt 7 ps 0.8 lc rgb '#1f77b4'"},
-    {"engine-tessellation", "engine, meshed sphere", "pt 9 ps 0.9 lc rgb '#2ca02c'"},
-    {"povray", "POV-Ray", "pt 5 ps 0.9 lc rgb '#d62728'"},
-    {"cycles", "Cycles", "pt 13 ps 1.0 lc rgb '#ff7f0e'"},
-};
-
-std::string svg_chart(const std::string& scene, const std::vector<BenchPoint>& points) {
-    if (!gnuplot_available()) return "<p>gnuplot not found: no chart</p>";
-    const WorkDir dir("chart");
-    std::vector<BenchPoint> f;
-    std::map<std::string, std::ostringstream> data;
-    std::string reference;
-    for (const auto& b : points) {
-        if (b.scene != scene) continue;
-        data[b.method] << b.median_seconds << " " << std::max(b.rms_error, 1e-9) << "\n";
-        reference = b.reference;
-        if (b.pareto) f.push_back(b);
-    }
-    std::sort(f.begin(), f.end(), [](const BenchPoint& a, const BenchPoint& b) {
-        return a.median_seconds < b.median_seconds;
-    });
-    std::ostringstream front;
-    for (const auto& b : f) front << b.median_seconds << " " << std::max(b.rms_error, 1e-9) << "\n";
-    write_text_file(dir.path() / "front.dat", front.str());
-    std::ostringstream plot;
-    plot << "set terminal svg size 520,360 font 'sans,10'\nset output 'chart.svg'\n"
-         << "set logscale xy\nset xlabel 'time (s, median)'\nset ylabel 'RMS error vs " << reference
-         << "' noenhanced\n"
-         << "set title '" << scene << "' noenhanced\nset key bottom left\nset grid\n"
-         << "plot 'front.dat' with lines lw 2 lc rgb '#999999' title 'Pareto front'";
-    for (const MethodStyle& m : kMethodStyles) {
-        const auto it = data.find(m.method);
-        if (it == data.end()) continue;
-        const std::string file = std::string(m.method) + ".dat";
-        write_text_file(dir.path() / file, it->second.str());
-        plot << ", '" << file << "' with points " << m.style << " title '" << m.title << "'";
-    }
-    plot << "\n";
-    write_text_file(dir.path() / "plot.gp", plot.str());
-    return run_gnuplot_svg(dir.path());
+std::string utc_now_iso8601() {
+    const std::time_t now = std::time(nullptr);
+    std::tm tm{};
+    ::gmtime_r(&now, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buf;
 }
 
 std::string csv_field(const std::string& s) {
@@ -369,6 +334,9 @@ BenchResult run_bench(const BenchOptions& o) {
     Progress p(static_cast<int>(scenes.size() * 45 + (o.perf ? 20 : 0)));
     for (const Scene& s : scenes) sweep_scene(s, o, result, p);
     if (o.perf) perf_figures(o, result, p);
+    result.provenance = {utc_now_iso8601(), "",
+                         o.threads > 0 ? o.threads : tbb::info::default_concurrency(), o.runs,
+                         CROSSCHECK_VERSION};
     return result;
 }
 
@@ -377,7 +345,15 @@ void write_bench(const BenchResult& r, const std::filesystem::path& out) {
     std::ostringstream csv;
     csv << "scene,method,config,reference,runs,median_s,min_s,max_s,rms_error,max_error,pareto,"
            "note\n";
-    nlohmann::json j = {{"points", nlohmann::json::array()},
+    const BenchProvenance& pv = r.provenance;
+    nlohmann::json j = {{"crosscheck_bench", 1},
+                        {"provenance",
+                         {{"date", pv.date},
+                          {"command", pv.command},
+                          {"threads", pv.threads},
+                          {"runs", pv.runs},
+                          {"crosscheck_version", pv.crosscheck_version}}},
+                        {"points", nlohmann::json::array()},
                         {"skips", nlohmann::json::array()},
                         {"perf", nlohmann::json::array()}};
     for (const auto& b : r.points) {
@@ -429,12 +405,9 @@ void write_bench(const BenchResult& r, const std::filesystem::path& out) {
          "the runs: see the runs column of bench.csv; Cycles points are timed over fewer runs, "
          "Blender starting once per light), log-log; the grey line is the Pareto front.</p>\n"
          "<div class=\"charts\">";
-    std::vector<std::string> scenes;
-    for (const auto& b : r.points) {
-        if (std::find(scenes.begin(), scenes.end(), b.scene) == scenes.end())
-            scenes.push_back(b.scene);
+    for (const auto& s : bench_chart_scenes(r.points)) {
+        h << "<div>" << bench_chart_svg(s, r.points) << "</div>\n";
     }
-    for (const auto& s : scenes) h << "<div>" << svg_chart(s, r.points) << "</div>\n";
     h << "</div>\n";
     if (!r.skips.empty()) {
         h << "<h2>Renderers left out</h2>\n<table><tr><th>scene</th><th>method</th><th>reason"
