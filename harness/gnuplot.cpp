@@ -12,6 +12,18 @@ bool gnuplot_available() {
     return find_executable("gnuplot").has_value();
 }
 
+std::string gnuplot_quoted(const std::string& text) {
+    std::string q = "'";
+    for (const char c : text) {
+        if (c == '\'') {
+            q += "''";
+        } else {
+            q += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
+        }
+    }
+    return q + "'";
+}
+
 std::string run_gnuplot_svg(const std::filesystem::path& dir) {
     ProcessSpec spec;
     spec.argv = {"gnuplot", "plot.gp"};

@@ -9,16 +9,6 @@
 #include "harness/work_dir.h"
 
 namespace cc {
-namespace {
-
-// A gnuplot single-quoted string: a quote inside is written twice.
-std::string quoted(const std::string& text) {
-    std::string q = "'";
-    for (char c : text) q += c == '\'' ? std::string("''") : std::string(1, c);
-    return q + "'";
-}
-
-}  // namespace
 
 std::vector<StabilitySeries> run_stability_series() {
     using namespace stability;
@@ -47,8 +37,8 @@ std::string stability_chart_svg(const StabilitySeries& s) {
              // gnuplot's default log tics can print 0.00000001: %g prints 1e-08.
              << (s.log_x ? "set logscale x\nset format x '%g'\n" : "")
              << (s.log_y ? "set logscale y\nset format y '%g'\n" : "") << "set xlabel "
-             << quoted(s.x_label) << " noenhanced\nset ylabel " << quoted(s.y_label)
-             << " noenhanced\nset title " << quoted(s.regime) << " noenhanced\nset grid\n"
+             << gnuplot_quoted(s.x_label) << " noenhanced\nset ylabel " << gnuplot_quoted(s.y_label)
+             << " noenhanced\nset title " << gnuplot_quoted(s.regime) << " noenhanced\nset grid\n"
              << (two ? "set key below noenhanced\n" : "unset key\n");
         if (s.break_x) {
             // A break in the right half of the x range gets its label on its left.
@@ -56,16 +46,16 @@ std::string stability_chart_svg(const StabilitySeries& s) {
             auto at = [&](double v) { return s.log_x ? std::log(v) : v; };
             const bool right = at(*s.break_x) > (at(*lo) + at(*hi)) / 2;
             plot << "set arrow from " << *s.break_x << ", graph 0 to " << *s.break_x
-                 << ", graph 1 nohead lc rgb '#d62728' dt 2\nset label " << quoted(s.break_label)
-                 << " at " << *s.break_x << ", graph 0.92 "
+                 << ", graph 1 nohead lc rgb '#d62728' dt 2\nset label "
+                 << gnuplot_quoted(s.break_label) << " at " << *s.break_x << ", graph 0.92 "
                  << (right ? "right offset -0.5,0 " : "offset 0.5,0 ")
                  << "tc rgb '#d62728' noenhanced\n";
         }
         plot << "plot 'data.dat' using 1:2 with linespoints pt 7 ps 0.6 lc rgb '#1f77b4'"
-             << (two ? " title " + quoted(s.key) : "");
+             << (two ? " title " + gnuplot_quoted(s.key) : "");
         if (two) {
             plot << ", '' using 1:3 with linespoints pt 5 ps 0.5 dt 2 lc rgb '#ff7f0e' title "
-                 << quoted(s.key2);
+                 << gnuplot_quoted(s.key2);
         }
         plot << "\n";
     }
