@@ -2,10 +2,35 @@
 
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "harness/bench.h"
 
 namespace cc::app {
+namespace {
+
+// The command line that reproduces a run: every option that differs from its default.
+std::string command_line(const BenchOptions& o, const std::string& out,
+                         const std::string& scenes_dir) {
+    const BenchOptions d;
+    std::string c = "crosscheck bench";
+    if (out != "out/bench") c += " --out '" + out + "'";
+    if (o.scene_glob != d.scene_glob) c += " --scenes '" + o.scene_glob + "'";
+    if (scenes_dir != "scenes") c += " --scenes-dir '" + scenes_dir + "'";
+    if (o.runs != d.runs) c += " --runs " + std::to_string(o.runs);
+    if (o.threads != d.threads) c += " --threads " + std::to_string(o.threads);
+    if (o.perf) c += " --perf";
+    if (!o.povray) c += " --no-povray";
+    if (!o.blender) c += " --no-blender";
+    if (o.cycles.samples != d.cycles.samples) {
+        c += " --cycles-samples";
+        for (const int n : o.cycles.samples) c += " " + std::to_string(n);
+    }
+    if (o.cycles.runs != d.cycles.runs) c += " --cycles-runs " + std::to_string(o.cycles.runs);
+    return c;
+}
+
+}  // namespace
 
 void add_bench_command(CLI::App& app) {
     struct Args {
@@ -40,7 +65,8 @@ void add_bench_command(CLI::App& app) {
         ->check(CLI::Range(1, 100));
     cmd->callback([args] {
         args->options.scenes_dir = args->scenes_dir;
-        const BenchResult r = run_bench(args->options);
+        BenchResult r = run_bench(args->options);
+        r.provenance.command = command_line(args->options, args->out, args->scenes_dir);
         write_bench(r, args->out);
         for (const auto& k : r.skips) {
             std::printf("bench: %s: no %s points: %s\n", k.scene.c_str(), k.method.c_str(),

@@ -40,7 +40,17 @@ struct PerfFigure {
     std::string note;
 };
 
+// When and how a bench ran, recorded in bench.json so that a report embedding it can say so.
+struct BenchProvenance {
+    std::string date;     // UTC, ISO 8601, when the run finished
+    std::string command;  // the command line that reproduces it
+    int threads = 0;      // the thread count used (resolved: never 0)
+    int runs = 0;         // timed runs per engine and POV-Ray point
+    std::string crosscheck_version;
+};
+
 struct BenchResult {
+    BenchProvenance provenance;
     std::vector<BenchPoint> points;
     std::vector<BenchSkip> skips;
     std::vector<PerfFigure> perf;
@@ -48,8 +58,8 @@ struct BenchResult {
 
 BenchResult run_bench(const BenchOptions& options);
 
-// bench.csv, bench-skips.csv, bench.json, one SVG chart per scene (gnuplot), index.html with the
-// charts and the perf table. Prints the perf figures to stdout.
+// bench.csv, bench-skips.csv, bench.json (format: harness/bench_results.h, which reads it back),
+// index.html with one SVG chart per scene (gnuplot) and the perf table. Prints the perf figures.
 void write_bench(const BenchResult& result, const std::filesystem::path& out);
 
 }  // namespace cc
