@@ -2,9 +2,12 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <regex>
 
 #include "app/exit_codes.h"
+#include "harness/bench_results.h"
+#include "harness/report_bench_section.h"
 #include "harness/report_runner.h"
 #include "harness/report_writer.h"
 
@@ -22,6 +25,7 @@ struct ReportArgs {
     std::string references = "references";
     std::string povray = "povray";
     std::string fault;
+    std::string bench = "out/bench";  // bench's own default --out, relative to the same folder
     bool no_attribution = false;
     bool no_stability = false;
 };
@@ -49,6 +53,8 @@ FaultInjection parse_fault(const std::string& spec) {
 }
 
 void run_report_command(const ReportArgs& args) {
+    // Read before rendering anything: a malformed bench.json fails the report at once (exit 2).
+    const std::optional<BenchRecord> bench_record = read_bench_results(args.bench);
     std::vector<ReportEntry> entries;
     if (!args.merge.empty()) {
         for (const auto& dir : args.merge) {
@@ -82,11 +88,12 @@ void run_report_command(const ReportArgs& args) {
         entries = run_report(o);
     }
     sort_for_report(entries);
+    const std::string bench = bench_section_html(bench_record, args.bench);
     const std::filesystem::path out = args.out;
     std::filesystem::create_directories(out);
     write_results_json(entries, out / "results.json");
     write_html(entries, out / "index.html",
-               args.no_stability ? std::vector<StabilitySeries>{} : run_stability_series());
+               args.no_stability ? std::vector<StabilitySeries>{} : run_stability_series(), bench);
     write_junit(entries,
                 args.junit.empty() ? out / "junit.xml" : std::filesystem::path(args.junit));
     const ReportSummary s = summarize(entries);
@@ -119,6 +126,9 @@ void add_report_command(CLI::App& app) {
     cmd->add_option("--povray", args->povray, "POV-Ray executable, for error attribution");
     cmd->add_flag("--no-attribution", args->no_attribution,
                   "Skip re-rendering failing scenes per light and per term");
+    cmd->add_option("--bench", args->bench,
+                    "Folder of the latest `crosscheck bench` run, embedded when its bench.json "
+                    "exists (default out/bench; the bench is not re-run)");
     cmd->add_flag("--no-stability", args->no_stability,
                   "Leave out the stability section (its charts render a few small scenes)");
     cmd->add_option("--inject-fault", args->fault,

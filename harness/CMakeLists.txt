@@ -5,6 +5,7 @@ add_library(crosscheck_harness
     bench_cycles.cpp
     bench_measure.cpp
     bench_plan.cpp
+    bench_results.cpp
     bench_scenes.cpp
     bench_tessellation.cpp
     blender_renderer.cpp
@@ -15,6 +16,7 @@ add_library(crosscheck_harness
     povray_renderer.cpp
     progress.cpp
     reference_store.cpp
+    report_bench_section.cpp
     report_entry.cpp
     report_runner.cpp
     report_writer.cpp

@@ -65,10 +65,12 @@ img.swap{cursor:crosshair}
 .scale{display:flex;align-items:center;gap:.3em;font-size:.8em}.scale img{width:8em;height:.8em}
 .status{font-weight:700;text-transform:uppercase}
 ul.attr{margin:.2em 0;padding-left:1.1em}
+.charts{display:flex;flex-wrap:wrap;gap:1em}.charts figure{margin:0}
+img.chart{width:520px;image-rendering:auto;background:#fff}
 )";
 
 constexpr const char* kScript = R"(
-const rows=[...document.querySelectorAll('tbody tr')];
+const rows=[...document.querySelectorAll('#results tbody tr')];
 function swap(img){const s=img.src;img.src=img.dataset.other;img.dataset.other=s;img.classList.toggle('swapped');}
 document.querySelectorAll('img.swap').forEach(i=>{i.addEventListener('mouseenter',()=>swap(i));i.addEventListener('mouseleave',()=>swap(i));});
 let held=false;
@@ -177,7 +179,7 @@ void write_junit(const std::vector<ReportEntry>& entries, const std::filesystem:
 }
 
 void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::path& file,
-                const std::vector<StabilitySeries>& stability) {
+                const std::vector<StabilitySeries>& stability, const std::string& bench) {
     const ReportSummary s = summarize(entries);
     std::ostringstream h;
     h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>crosscheck "
@@ -209,7 +211,8 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
          "passes</option></select><label><input type=\"checkbox\" id=\"zoom\"> zoom 4x</label>"
          "<span id=\"shown\"></span><span class=\"small\">Hover an image, or hold S, to swap "
          "engine and reference.</span></div>\n"
-      << "<table><thead><tr><th>scene</th><th>engine</th><th>reference</th><th>|engine - "
+      << "<table "
+         "id=\"results\"><thead><tr><th>scene</th><th>engine</th><th>reference</th><th>|engine - "
          "reference|</th><th>edges (yellow) / shading (red)</th><th>metrics</th><th>tolerance"
          "</th><th>time</th></tr></thead>\n<tbody>\n";
     const std::string scale = colour_scale_uri();
@@ -285,7 +288,7 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
         }
         h << "</div>\n";
     }
-    h << "<script>" << kScript << "</script>\n</body></html>\n";
+    h << bench << "<script>" << kScript << "</script>\n</body></html>\n";
     write_text_file(file, h.str());
 }
 

@@ -26,8 +26,9 @@ std::vector<ReportEntry> read_results_json(const std::filesystem::path& file);
 void write_junit(const std::vector<ReportEntry>& entries, const std::filesystem::path& file);
 
 // `stability`: the stability section's series (stability_charts.h), charted after the table.
+// `bench`: the speed-against-accuracy section's HTML (report_bench_section.h), after that.
 void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::path& file,
-                const std::vector<StabilitySeries>& stability = {});
+                const std::vector<StabilitySeries>& stability = {}, const std::string& bench = "");
 
 std::string html_escape(const std::string& text);
 

@@ -31,7 +31,7 @@ try {
   page.on('request', r => { if (!r.url().startsWith('file:') && !r.url().startsWith('data:')) errors.push('network request: ' + r.url()); });
   await page.goto(url, { waitUntil: 'load' });
 
-  const rows = await page.locator('tbody tr').count();
+  const rows = await page.locator('#results tbody tr').count();
   check('report has rows', rows > 0, `(${rows})`);
 
   const images = await page.$$eval('img', imgs => imgs.map(i => ({ ok: i.complete && i.naturalWidth > 0, alt: i.alt })));
@@ -61,23 +61,28 @@ try {
   check('releasing S restores', await restored());
 
   // Name filter.
-  const name = await page.locator('tbody tr').first().getAttribute('data-name');
+  const name = await page.locator('#results tbody tr').first().getAttribute('data-name');
   await page.fill('#filter', name);
-  const visible = await page.$$eval('tbody tr', rs => rs.filter(r => r.style.display !== 'none').map(r => r.dataset.name));
+  const visible = await page.$$eval('#results tbody tr', rs => rs.filter(r => r.style.display !== 'none').map(r => r.dataset.name));
   check('name filter keeps the matching rows only', visible.length >= 1 && visible.every(n => n.includes(name)), JSON.stringify(visible));
   await page.fill('#filter', '');
 
   // Status filter: "failures" shows exactly the failing rows.
-  const failing = await page.$$eval('tbody tr', rs => rs.filter(r => r.dataset.group === 'fail').length);
+  const failing = await page.$$eval('#results tbody tr', rs => rs.filter(r => r.dataset.group === 'fail').length);
   await page.selectOption('#status', 'fail');
-  const shown = await page.$$eval('tbody tr', rs => rs.filter(r => r.style.display !== 'none').length);
+  const shown = await page.$$eval('#results tbody tr', rs => rs.filter(r => r.style.display !== 'none').length);
   check('status filter shows the failures', shown === failing, `(${shown} shown, ${failing} failing)`);
   await page.selectOption('#status', 'all');
 
   // Failures come first.
-  const groups = await page.$$eval('tbody tr', rs => rs.map(r => r.dataset.group));
+  const groups = await page.$$eval('#results tbody tr', rs => rs.map(r => r.dataset.group));
   const order = { fail: 0, warn: 1, pass: 2 };
   check('failures first', groups.every((g, i) => i === 0 || order[groups[i - 1]] <= order[g]));
+
+  // The speed-against-accuracy section: the latest bench's figures, or one line saying how to
+  // make them (its charts are images, checked above).
+  const bench = await page.$$eval('#bench-provenance, #bench-missing', ps => ps.length);
+  check('bench section present', bench === 1, `(${bench} of #bench-provenance, #bench-missing)`);
 
   await page.screenshot({ path: screenshot, fullPage: false });
   check('no console errors', errors.length === 0, errors.join(' | '));
