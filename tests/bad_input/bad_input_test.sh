@@ -49,6 +49,8 @@ oiiotool "$R/povray/lambert-point.exr" --resize 80x60 -o small.exr
 printf '#!/bin/sh\necho "POV-Ray 3.7.0.10" >&2\n[ "$1" = --version ] && exit 0\necho "parser blew up" >&2\nkill -SEGV $$\n' > crashing-povray
 printf '#!/bin/sh\necho "POV-Ray 3.7.0.10" >&2\n[ "$1" = --version ] && exit 0\nsleep 60\n' > hanging-povray
 chmod +x crashing-povray hanging-povray
+mkdir badbench
+printf '{"points": [{"scene": "s", "method": "engine", "config": "c", "median_s": "fast", "rms_error": 0}], "perf": []}' > badbench/bench.json
 
 expect "malformed JSON" 2 'malformed.json: \(document root\): malformed JSON at line 2, column 24' -- "$B" render malformed.json -o x.exr
 expect "empty file" 2 'malformed JSON at line 1' -- "$B" render empty.json -o x.exr
@@ -75,6 +77,7 @@ expect "povray crash stderr" 1 'parser blew up' -- "$B" refs --povray ./crashing
 expect "povray hangs" 1 'timed out after 2 s' -- "$B" refs --povray ./hanging-povray --timeout 2 --references refs "$S/lambert-point.json"
 expect "unwritable folder" 1 'cannot write' -- "$B" render "$S/lambert-point.json" -o /nonexistent-dir/x.exr
 expect "output under a file" 1 'Not a directory' -- "$B" render "$S/lambert-point.json" -o /etc/passwd/x.exr
+expect "malformed bench.json" 2 'badbench/bench.json: /points/0/median_s: got "fast", expected a number' -- "$B" report --bench badbench --out x.exr --scenes lambert-point --scenes-dir "$S" --references "$R" --no-attribution --no-stability
 expect "bad option" 2 'spp' -- "$B" render "$S/lambert-point.json" -o x.exr --spp 0
 [ -z "$(ls refs/povray 2>/dev/null)" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL a failed refs run wrote files"; }
 echo "$passed passed, $failed failed"
