@@ -169,10 +169,13 @@ struct Confinement {
 };
 
 void child_confine(const Confinement& c) {
-    if (c.as_root) {
-        if (::unshare(CLONE_NEWNS) != 0) child_fail("unshare(CLONE_NEWNS)");
-    } else {
-        if (::unshare(CLONE_NEWUSER | CLONE_NEWNS) != 0) child_fail("unshare(CLONE_NEWUSER)");
+    // Root with CAP_SYS_ADMIN needs only the mount namespace. Anyone else (a user, or root in a
+    // container without CAP_SYS_ADMIN) gets it inside a user namespace of its own.
+    const bool mount_namespace_only = c.as_root && ::unshare(CLONE_NEWNS) == 0;
+    if (!mount_namespace_only) {
+        if (::unshare(CLONE_NEWUSER | CLONE_NEWNS) != 0) {
+            child_fail("unshare(CLONE_NEWUSER | CLONE_NEWNS)");
+        }
         child_write("/proc/self/setgroups", "deny");
         child_write("/proc/self/uid_map", c.uid_map);
         child_write("/proc/self/gid_map", c.gid_map);

@@ -7,7 +7,11 @@ on: [push, pull_request]
 jobs:
   shard:
     runs-on: ubuntu-latest
-    container: debian:12
+    # POV-Ray runs in a private mount namespace (its writes confined to its work folder), which
+    # Docker's default seccomp and AppArmor profiles forbid inside a container.
+    container:
+      image: debian:12
+      options: --cap-add SYS_ADMIN --security-opt seccomp=unconfined --security-opt apparmor=unconfined
     strategy:
       fail-fast: false
       matrix:
