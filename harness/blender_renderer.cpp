@@ -50,7 +50,9 @@ BlenderRun run_blender(const nlohmann::json& data, std::size_t light, const Blen
     ProcessSpec spec;
     spec.argv = argv;
     spec.working_directory = dir.path();
-    spec.env = {{"HOME", dir.path().string()}};
+    // As POV-Ray: Blender may write only inside its work folder (its temporary files too).
+    spec.env = {{"HOME", dir.path().string()}, {"TMPDIR", dir.path().string()}};
+    spec.writable_only_under = dir.path();
     spec.timeout = o.timeout;
     const ProcessResult r = run_process(spec);
     if (!r.ok()) throw RendererFailure("blender " + r.describe());
