@@ -4,6 +4,7 @@ add_library(crosscheck_engine
     embree_scene.cpp
     image_io.cpp
     integrator.cpp
+    json_node.cpp
     lights.cpp
     microfacet.cpp
     scene_loader.cpp
@@ -15,5 +16,6 @@ add_library(crosscheck_engine
 )
 target_include_directories(crosscheck_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crosscheck_engine
-    PUBLIC embree TBB::tbb OpenImageIO::OpenImageIO
-    PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader crypto)
+    # nlohmann: json_node.h, the reader of the project's JSON inputs, is part of the interface.
+    PUBLIC embree TBB::tbb OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+    PRIVATE tinyobjloader::tinyobjloader crypto)

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "engine/json_node.h"
 #include "engine/sha256.h"
 #include "engine/transform.h"
 
@@ -18,46 +19,6 @@ namespace cc {
 namespace {
 
 using json = nlohmann::json;
-
-// The value as JSON text, nested at most 3 levels deep and cut to 80 characters, so quoting a
-// pathological value in a message costs nothing.
-std::string shallow_dump(const json& value, int depth) {
-    if (!value.is_structured()) return value.dump();
-    if (depth == 0 || value.empty()) return value.is_array() ? "[...]" : "{...}";
-    std::string out = value.is_array() ? "[" : "{";
-    for (auto it = value.begin(); it != value.end() && out.size() < 80; ++it) {
-        if (out.size() > 1) out += ", ";
-        if (value.is_object()) out += json(it.key()).dump() + ": ";
-        out += shallow_dump(*it, depth - 1);
-    }
-    return out + (value.is_array() ? "]" : "}");
-}
-
-std::string describe(const json& value) {
-    std::string text = shallow_dump(value, 3);
-    if (text.size() > 80) text = text.substr(0, 77) + "...";
-    return text;
-}
-
-std::string escape_pointer_token(std::string_view key) {
-    std::string out;
-    for (char c : key) {
-        if (c == '~') {
-            out += "~0";
-        } else if (c == '/') {
-            out += "~1";
-        } else {
-            out += c;
-        }
-    }
-    return out;
-}
-
-std::string join(const std::vector<std::string>& items) {
-    std::string out;
-    for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
-    return out;
-}
 
 // Shared state of one load: the file name for messages, the options, the scene's folder.
 struct Context {
@@ -67,164 +28,7 @@ struct Context {
     std::string extra_hash_input;  // bytes of referenced mesh files, for the inputs hash
 };
 
-// A JSON value with its pointer path: every accessor validates and throws SceneError.
-class Node {
-  public:
-    Node(const json& value, std::string path, Context& ctx)
-        : value_(value), path_(std::move(path)), ctx_(ctx) {}
-
-    const std::string& path() const { return path_; }
-    const json& raw() const { return value_; }
-
-    [[noreturn]] void fail(const std::string& expected) const {
-        throw SceneError(ctx_.file, path_, "got " + describe(value_) + ", expected " + expected);
-    }
-    [[noreturn]] void fail_here(const std::string& message) const {
-        throw SceneError(ctx_.file, path_, message);
-    }
-
-    const Node& require_object() const {
-        if (!value_.is_object()) fail("an object");
-        return *this;
-    }
-
-    // An object whose keys must all be in `allowed`.
-    const Node& object(std::initializer_list<std::string_view> allowed) const {
-        if (!value_.is_object()) fail("an object");
-        for (const auto& [key, _] : value_.items()) {
-            if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-                std::vector<std::string> names(allowed.begin(), allowed.end());
-                throw SceneError(ctx_.file, path_ + "/" + escape_pointer_token(key),
-                                 "unknown key \"" + key + "\", expected one of: " + join(names));
-            }
-        }
-        return *this;
-    }
-
-    bool has(std::string_view key) const { return value_.contains(key); }
-
-    Node operator[](std::string_view key) const {
-        const std::string sub = path_ + "/" + escape_pointer_token(key);
-        auto it = value_.find(key);
-        if (it == value_.end()) {
-            throw SceneError(ctx_.file, sub, "missing required key \"" + std::string(key) + "\"");
-        }
-        return Node(*it, sub, ctx_);
-    }
-
-    std::optional<Node> optional(std::string_view key) const {
-        if (!has(key)) return std::nullopt;
-        return (*this)[key];
-    }
-
-    std::vector<Node> array(std::size_t min_size = 0) const {
-        if (!value_.is_array()) fail("an array");
-        if (value_.size() < min_size) {
-            fail("an array of at least " + std::to_string(min_size) + " element(s)");
-        }
-        std::vector<Node> items;
-        items.reserve(value_.size());
-        for (std::size_t i = 0; i < value_.size(); ++i) {
-            items.emplace_back(value_[i], path_ + "/" + std::to_string(i), ctx_);
-        }
-        return items;
-    }
-
-    double number() const {
-        if (!value_.is_number()) fail("a number");
-        const double v = value_.get<double>();
-        if (!std::isfinite(v)) fail("a finite number");
-        return v;
-    }
-
-    double number_in(double lo, double hi, const char* expected) const {
-        const double v = number();
-        if (!(v >= lo && v <= hi)) fail(expected);
-        return v;
-    }
-
-    double positive() const {
-        const double v = number();
-        if (!(v > 0)) fail("a number > 0");
-        return v;
-    }
-
-    double non_negative() const {
-        const double v = number();
-        if (!(v >= 0)) fail("a number >= 0");
-        return v;
-    }
-
-    int integer(int lo, int hi) const {
-        const std::string expected =
-            "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-        if (!value_.is_number_integer()) fail(expected);
-        const auto v = value_.get<long long>();
-        if (v < lo || v > hi) fail(expected);
-        return static_cast<int>(v);
-    }
-
-    bool boolean() const {
-        if (!value_.is_boolean()) fail("true or false");
-        return value_.get<bool>();
-    }
-
-    std::string string() const {
-        if (!value_.is_string()) fail("a string");
-        return value_.get<std::string>();
-    }
-
-    std::string non_empty_string() const {
-        std::string s = string();
-        if (s.empty()) fail("a non-empty string");
-        return s;
-    }
-
-    template <std::size_t N>
-    std::array<double, N> numbers(const char* expected) const {
-        if (!value_.is_array() || value_.size() != N) fail(expected);
-        std::array<double, N> out{};
-        for (std::size_t i = 0; i < N; ++i) {
-            const json& e = value_[i];
-            if (!e.is_number() || !std::isfinite(e.get<double>())) {
-                Node(e, path_ + "/" + std::to_string(i), ctx_).fail("a finite number");
-            }
-            out[i] = e.get<double>();
-        }
-        return out;
-    }
-
-    Vec3 vec3() const {
-        const auto a = numbers<3>("an array of 3 finite numbers [x, y, z]");
-        return {a[0], a[1], a[2]};
-    }
-
-    Vec3 direction() const {
-        const Vec3 v = vec3();
-        if (!(length(v) > 0) || !std::isfinite(length(v))) fail("a non-zero direction vector");
-        return v;
-    }
-
-    Rgb rgb(double hi = std::numeric_limits<double>::max()) const {
-        const auto a = numbers<3>("an array of 3 finite numbers [r, g, b]");
-        for (std::size_t i = 0; i < 3; ++i) {
-            if (!(a[i] >= 0 && a[i] <= hi)) {
-                Node(value_[i], path_ + "/" + std::to_string(i), ctx_)
-                    .fail(hi <= 1 ? "a number in [0, 1]" : "a number >= 0");
-            }
-        }
-        return {a[0], a[1], a[2]};
-    }
-
-    Rgb reflectance() const { return rgb(1.0); }
-
-    Context& ctx() const { return ctx_; }
-
-  private:
-    const json& value_;
-    std::string path_;
-    Context& ctx_;
-};
+using Node = JsonNode<Context>;
 
 ImageSettings parse_image(const Node& n) {
     n.object({"width", "height", "supersampling"});
@@ -653,7 +457,7 @@ Object parse_object(const Node& n, const std::map<std::string, int>& materials) 
     if (it == materials.end()) {
         std::vector<std::string> names;
         for (const auto& [name, _] : materials) names.push_back("\"" + name + "\"");
-        material.fail("the name of a material (" + join(names) + ")");
+        material.fail("the name of a material (" + join_names(names) + ")");
     }
     obj.material = it->second;
     return obj;
@@ -679,51 +483,13 @@ void require_unique_names(const Node& list, const std::vector<T>& items) {
     }
 }
 
-// "line L, column C" of the 1-based byte offset nlohmann reports.
-std::string line_and_column(std::string_view text, std::size_t byte) {
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
-    }
-    return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
-
-// The part of nlohmann's message from `marker` on (dropping its "[json.exception...]" prefix).
-std::string after(const std::string& what, const std::string& marker) {
-    const auto at = what.find(marker);
-    if (at == std::string::npos) return what;
-    return what.substr(marker == "] " ? at + 2 : at);
-}
-
 }  // namespace
 
 Scene parse_scene(std::string_view text, const std::filesystem::path& file,
                   const LoadOptions& options) {
     Context ctx{file.string(), file.parent_path(), options, {}};
     if (ctx.dir.empty()) ctx.dir = ".";
-    json doc;
-    try {
-        doc = json::parse(text);
-    } catch (const json::parse_error& e) {
-        throw SceneError(ctx.file, "",
-                         "malformed JSON at " + line_and_column(text, e.byte) + ": " +
-                             after(e.what(), "syntax error"));
-    } catch (const json::exception& e) {
-        // e.g. out_of_range 406, a number that overflows a double: locate the offending token.
-        const std::string what = e.what();
-        const auto q1 = what.find('\''), q2 = what.rfind('\'');
-        std::string where;
-        if (q1 != std::string::npos && q2 > q1) {
-            const auto at = text.find(what.substr(q1 + 1, q2 - q1 - 1));
-            if (at != std::string_view::npos) where = " at " + line_and_column(text, at + 1);
-        }
-        throw SceneError(ctx.file, "", "malformed JSON" + where + ": " + after(what, "] "));
-    }
+    const json doc = parse_json_document(text, ctx.file);
 
     const Node root(doc, "", ctx);
     root.object({"$schema", "crosscheck_scene", "meta", "image", "camera", "ambient_light",

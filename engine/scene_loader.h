@@ -10,25 +10,9 @@
 #include <string_view>
 
 #include "engine/scene.h"
+#include "engine/scene_error.h"
 
 namespace cc {
-
-class SceneError : public std::runtime_error {
-  public:
-    SceneError(std::string file, std::string json_path, std::string what)
-        : std::runtime_error(file + ": " +
-                             (json_path.empty() ? std::string("(document root)") : json_path) +
-                             ": " + what),
-          file_(std::move(file)),
-          json_path_(std::move(json_path)) {}
-
-    const std::string& file() const { return file_; }
-    const std::string& json_path() const { return json_path_; }
-
-  private:
-    std::string file_;
-    std::string json_path_;
-};
 
 struct LoadOptions {
     // Mesh files must lie inside the scene file's folder unless this is set.
