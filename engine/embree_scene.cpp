@@ -1,5 +1,8 @@
 #include "engine/embree_scene.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <array>
 #include <cmath>
 #include <limits>
@@ -8,9 +11,6 @@
 
 #include "engine/next_double.h"
 #include "engine/shapes.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 namespace cc {
 
@@ -66,14 +66,6 @@ struct UserShape {
             b->lower_x = b->lower_y = b->lower_z = -m;
             b->upper_x = b->upper_y = b->upper_z = m;
         }
-    }
-
-    static Vec3 origin(RTCRayN* r, unsigned N, unsigned i) {
-        return {RTCRayN_org_x(r, N, i), RTCRayN_org_y(r, N, i), RTCRayN_org_z(r, N, i)};
-    }
-    static Vec3 direction(RTCRayN* r, unsigned N, unsigned i) {
-        return normalize(
-            Vec3{RTCRayN_dir_x(r, N, i), RTCRayN_dir_y(r, N, i), RTCRayN_dir_z(r, N, i)});
     }
 
     static void intersect(const RTCIntersectFunctionNArguments* args) {

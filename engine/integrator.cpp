@@ -92,7 +92,7 @@ class Tracer {
         for (int k = 0; k < count; ++k) {
             if (!hits[k]) continue;
             for (std::size_t i = 0; i < L; ++i) {
-                if (std::holds_alternative<RectAreaLight>(lights_[i].light->kind)) continue;
+                // Empty for rect area lights: direct() samples those itself.
                 // Built in place (guaranteed elision), not copied: a copy of the freshly written
                 // result cost a tenth of the frame in store-forwarding stalls.
                 auto* slot = &scratch.arrival[static_cast<std::size_t>(k) * L + i];
