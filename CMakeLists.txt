@@ -25,6 +25,16 @@ if(CROSSCHECK_SANITIZE)
     add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 
+# Link-time optimisation in optimised builds: the integrator, the light and shape solvers and
+# Embree's callbacks live in separate files, and inlining across them takes a quarter off a
+# 1024^2 frame (crosscheck bench --perf).
+include(CheckIPOSupported)
+check_ipo_supported(RESULT CROSSCHECK_IPO OUTPUT _ipo_error LANGUAGES CXX)
+if(CROSSCHECK_IPO AND NOT CROSSCHECK_SANITIZE AND NOT CROSSCHECK_FUZZ)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELWITHDEBINFO ON)
+endif()
+
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenImageIO REQUIRED)

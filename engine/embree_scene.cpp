@@ -4,7 +4,9 @@
 #include <tbb/parallel_for.h>
 
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -25,11 +27,13 @@ void report_error(void*, RTCError code, const char* message) {
 // documented way to pass per-query data to callbacks), so analytic shapes are solved in double,
 // as POV-Ray does: a grazing shadow ray decides the same way in both.
 // Each Embree ray's `id` indexes `rays` and `intervals`, so a callback finds its ray whatever
-// packet width Embree calls it with.
+// packet width Embree calls it with. For nearest-hit queries, `hit_t[id]` receives the double t
+// of the analytic hit a callback accepted last, so the hit is not solved a second time.
 struct DoubleRayContext {
     RTCIntersectContext base;
     const Ray* rays;
     const RayInterval* intervals;
+    double* hit_t = nullptr;
 };
 
 // Analytic shapes as user geometry, solved in double precision.
@@ -84,6 +88,7 @@ struct UserShape {
                 std::min(ctx->intervals[id].t_max,
                          static_cast<double>(std::nextafter(static_cast<float>(t_far), INFINITY))));
             if (!t || *t > t_far * (1 + 1e-6)) continue;
+            ctx->hit_t[id] = *t;
             RTCRayN_tfar(ray, args->N, i) = static_cast<float>(*t);
             RTCHitN_Ng_x(hit, args->N, i) = 0;
             RTCHitN_Ng_y(hit, args->N, i) = 0;
@@ -124,6 +129,12 @@ struct UserShape {
 // POV-Ray's shadow test is strict on both sides: t_min < t < t_max. As a closed interval for
 // the solvers, once per ray rather than in every callback.
 RayInterval open_interval(const RayInterval& r) {
+    // Shadow rays have 0 < t_min < t_max <= +inf: each neighbour is one bit pattern away (the
+    // one below +inf is the largest double), with none of next_double's edge cases.
+    if (r.t_min > 0 && r.t_max > r.t_min) {
+        return {std::bit_cast<double>(std::bit_cast<std::uint64_t>(r.t_min) + 1),
+                std::bit_cast<double>(std::bit_cast<std::uint64_t>(r.t_max) - 1)};
+    }
     return {next_double_up(r.t_min), next_double_down(r.t_max)};
 }
 
@@ -145,6 +156,8 @@ EmbreeScene::EmbreeScene(const Scene& scene, const EmbreeOptions& options) : sce
     rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_MEDIUM);
 
     vertices_.assign(scene.objects.size(), nullptr);
+    self_mask_.assign(scene.objects.size(), 0);
+    unsigned next_bit = 1;
     for (std::size_t id = 0; id < scene.objects.size(); ++id) {
         const Object& obj = scene.objects[id];
         RTCGeometry geom = nullptr;
@@ -174,6 +187,15 @@ EmbreeScene::EmbreeScene(const Scene& scene, const EmbreeOptions& options) : sce
                                        mesh.triangles.size());
             vertices_[id] = vertices;
         }
+        // Ray masks (Embree's rtcSetGeometryMask): the first 31 spheres and planes get a bit of
+        // their own, so a shadow ray can leave out the shape it starts on (skip_mask); every
+        // other geometry shares bit 0, which no ray leaves out.
+        unsigned mask = kSharedMask;
+        if (!std::holds_alternative<TriangleMesh>(obj.shape) && next_bit < 32) {
+            mask = 1u << next_bit++;
+            self_mask_[id] = mask;
+        }
+        rtcSetGeometryMask(geom, mask);
         rtcCommitGeometry(geom);
         rtcAttachGeometryByID(rtc_scene_, geom, static_cast<unsigned>(id));
         rtcReleaseGeometry(geom);
@@ -188,7 +210,8 @@ EmbreeScene::~EmbreeScene() {
 
 namespace {
 
-RTCRay to_rtc(const Ray& ray, double t_min, double t_max, unsigned id) {
+RTCRay to_rtc(const Ray& ray, double t_min, double t_max, unsigned id,
+              unsigned mask = 0xFFFFFFFFu) {
     RTCRay r{};
     r.org_x = static_cast<float>(ray.origin.x);
     r.org_y = static_cast<float>(ray.origin.y);
@@ -198,7 +221,7 @@ RTCRay to_rtc(const Ray& ray, double t_min, double t_max, unsigned id) {
     r.dir_z = static_cast<float>(ray.direction.z);
     r.tnear = static_cast<float>(t_min);
     r.tfar = std::isinf(t_max) ? INFINITY : static_cast<float>(t_max);
-    r.mask = 0xFFFFFFFFu;
+    r.mask = mask;
     r.id = id;
     r.flags = 0;
     return r;
@@ -222,22 +245,21 @@ void set_lane(RTCRay16& p, int i, const RTCRay& r) {
 
 }  // namespace
 
-SurfaceHit EmbreeScene::refine(const Ray& ray, const RayInterval& range, unsigned geom_id,
-                               unsigned prim_id, float t, float u, float v) const {
-    const double t_min = range.t_min, t_max = range.t_max;
+SurfaceHit EmbreeScene::refine(const Ray& ray, unsigned geom_id, unsigned prim_id, float t, float u,
+                               float v, double analytic_t) const {
     SurfaceHit hit;
     hit.object = static_cast<int>(geom_id);
     const Object& obj = scene_.objects[geom_id];
     const Vec3& o = ray.origin;
     const Vec3& d = ray.direction;
-    // Refine in double. The float search and the double re-solve can disagree only within float
-    // rounding of the range ends; the float hit is kept then.
+    // Analytic shapes were solved in double by the callback that accepted the hit
+    // (`analytic_t`); triangles are re-solved in double below.
     if (const auto* s = std::get_if<Sphere>(&obj.shape)) {
-        hit.t = intersect_sphere(*s, o, d, t_min, t_max).value_or(t);
+        hit.t = analytic_t;
         hit.point = o + d * hit.t;
         hit.normal = (hit.point - s->center) / s->radius;
     } else if (const auto* p = std::get_if<Plane>(&obj.shape)) {
-        hit.t = intersect_plane(*p, o, d, t_min, t_max).value_or(t);
+        hit.t = analytic_t;
         hit.point = o + d * hit.t;
         hit.normal = p->normal;
     } else {
@@ -273,7 +295,8 @@ SurfaceHit EmbreeScene::refine(const Ray& ray, const RayInterval& range, unsigne
 
 std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, double t_min, double t_max) const {
     const RayInterval range{t_min, t_max};
-    DoubleRayContext context{{}, &ray, &range};
+    double hit_t = 0;
+    DoubleRayContext context{{}, &ray, &range, &hit_t};
     rtcInitIntersectContext(&context.base);
     RTCRayHit rh{};
     rh.ray = to_rtc(ray, t_min, t_max, 0);
@@ -281,12 +304,12 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, double t_min, d
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(rtc_scene_, &context.base, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    return refine(ray, range, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v);
+    return refine(ray, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v, hit_t);
 }
 
-void EmbreeScene::trace16(const Ray* rays, int count, const RayInterval* ranges,
-                          RTCRayHit16& rh) const {
-    DoubleRayContext context{{}, rays, ranges};
+void EmbreeScene::trace16(const Ray* rays, int count, const RayInterval* ranges, RTCRayHit16& rh,
+                          double* hit_t) const {
+    DoubleRayContext context{{}, rays, ranges, hit_t};
     rtcInitIntersectContext(&context.base);
     context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[16];
@@ -305,14 +328,15 @@ void EmbreeScene::intersect16(const Ray* rays, int count, double t_min, double t
                               std::optional<SurfaceHit>* hits) const {
     std::array<RayInterval, 16> ranges;
     ranges.fill({t_min, t_max});
+    std::array<double, 16> hit_t;
     alignas(64) RTCRayHit16 rh;
-    trace16(rays, count, ranges.data(), rh);
+    trace16(rays, count, ranges.data(), rh, hit_t.data());
     for (int i = 0; i < count; ++i) {
         if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
             hits[i].reset();
         } else {
-            hits[i] = refine(rays[i], ranges[static_cast<std::size_t>(i)], rh.hit.geomID[i],
-                             rh.hit.primID[i], rh.ray.tfar[i], rh.hit.u[i], rh.hit.v[i]);
+            hits[i] = refine(rays[i], rh.hit.geomID[i], rh.hit.primID[i], rh.ray.tfar[i],
+                             rh.hit.u[i], rh.hit.v[i], hit_t[static_cast<std::size_t>(i)]);
         }
     }
 }
@@ -320,39 +344,61 @@ void EmbreeScene::intersect16(const Ray* rays, int count, double t_min, double t
 int EmbreeScene::count_hits16(const Ray* rays, int count) const {
     std::array<RayInterval, 16> ranges;
     ranges.fill({kMinHitDistance, kMaxDistance});
+    std::array<double, 16> hit_t;
     alignas(64) RTCRayHit16 rh;
-    trace16(rays, count, ranges.data(), rh);
+    trace16(rays, count, ranges.data(), rh, hit_t.data());
     int hits = 0;
     for (int i = 0; i < count; ++i) hits += rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
     return hits;
 }
 
+unsigned EmbreeScene::skip_mask(int from_object, const Ray& ray) const {
+    if (from_object < 0) return 0;
+    const auto id = static_cast<std::size_t>(from_object);
+    if (id >= self_mask_.size() || self_mask_[id] == 0) return 0;
+    const auto& shape = scene_.objects[id].shape;
+    // A ray that leaves a plane never meets it again. A ray that leaves a sphere outward,
+    // (o − c)·d > 0, has both roots at t <= 0 (o on the sphere: t = 0 and t = −2(o − c)·d); a
+    // ray into the sphere meets its far side and must be tested.
+    if (std::holds_alternative<Plane>(shape)) return self_mask_[id];
+    if (const auto* s = std::get_if<Sphere>(&shape)) {
+        if (dot(ray.origin - s->center, ray.direction) > 0) return self_mask_[id];
+    }
+    return 0;
+}
+
 void EmbreeScene::occluded16(const Ray* rays, const RayInterval* ranges, const bool* active,
-                             int count, bool* blocked) const {
+                             int count, bool* blocked, const int* from_object) const {
     std::array<RayInterval, 16> open;
-    for (int i = 0; i < count; ++i) open[static_cast<std::size_t>(i)] = open_interval(ranges[i]);
     DoubleRayContext context{{}, rays, open.data()};
     rtcInitIntersectContext(&context.base);
     alignas(64) RTCRay16 r16;
     alignas(64) int valid[16];
+    // Lanes that do not trace get an empty ray; only active lanes' data is read.
+    static const RTCRay kIdle = to_rtc({{0, 0, 0}, {0, 0, 1}}, 0, 0, 0);
     for (int i = 0; i < 16; ++i) {
         const bool on = i < count && active[i] && ranges[i].t_max > ranges[i].t_min;
         valid[i] = on ? -1 : 0;
-        const int k = i < count ? i : 0;
-        const RTCRay r =
-            to_rtc(rays[k], ranges[k].t_min, ranges[k].t_max, static_cast<unsigned>(i));
-        set_lane(r16, i, r);
+        if (!on) {
+            set_lane(r16, i, kIdle);
+            continue;
+        }
+        open[static_cast<std::size_t>(i)] = open_interval(ranges[i]);
+        const unsigned skip = from_object ? skip_mask(from_object[i], rays[i]) : 0;
+        set_lane(
+            r16, i,
+            to_rtc(rays[i], ranges[i].t_min, ranges[i].t_max, static_cast<unsigned>(i), ~skip));
     }
     rtcOccluded16(valid, rtc_scene_, &context.base, &r16);
     for (int i = 0; i < count; ++i) blocked[i] = valid[i] == -1 && r16.tfar[i] == -INFINITY;
 }
 
-bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
+bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max, int from_object) const {
     if (!(t_max > t_min)) return false;
     const RayInterval open = open_interval({t_min, t_max});
     DoubleRayContext context{{}, &ray, &open};
     rtcInitIntersectContext(&context.base);
-    RTCRay r = to_rtc(ray, t_min, t_max, 0);
+    RTCRay r = to_rtc(ray, t_min, t_max, 0, ~skip_mask(from_object, ray));
     rtcOccluded1(rtc_scene_, &context.base, &r);
     return r.tfar == -INFINITY;
 }

@@ -39,26 +39,36 @@ class EmbreeScene {
     // Nearest hit with t in [t_min, t_max], refined in double precision.
     std::optional<SurfaceHit> intersect(const Ray& ray, double t_min, double t_max) const;
 
-    // True if anything lies along the ray with t in (t_min, t_max).
-    bool occluded(const Ray& ray, double t_min, double t_max) const;
+    // True if anything lies along the ray with t in (t_min, t_max). `from_object`: the object
+    // the ray starts on, or -1. A sphere or plane the ray leaves outward cannot block it (it is
+    // convex), so it is not tested: exact, and no self-shadowing from rounding at any scale.
+    bool occluded(const Ray& ray, double t_min, double t_max, int from_object = -1) const;
 
     // Up to 16 coherent rays as one Embree packet (rtcIntersect16); hits[i] answers rays[i].
     void intersect16(const Ray* rays, int count, double t_min, double t_max,
                      std::optional<SurfaceHit>* hits) const;
 
     // Up to 16 shadow rays as one packet (rtcOccluded16); blocked[i] answers rays[i] when
-    // active[i], else false.
+    // active[i], else false. from_object[i] as for occluded(); null: none.
     void occluded16(const Ray* rays, const RayInterval* ranges, const bool* active, int count,
-                    bool* blocked) const;
+                    bool* blocked, const int* from_object = nullptr) const;
 
     // The bare ray-tracing limit, for the bench: rtcIntersect16 on up to 16 rays with no
     // refinement and no shading; returns how many hit.
     int count_hits16(const Ray* rays, int count) const;
 
   private:
-    void trace16(const Ray* rays, int count, const RayInterval* ranges, RTCRayHit16& rh) const;
-    SurfaceHit refine(const Ray& ray, const RayInterval& range, unsigned geom_id, unsigned prim_id,
-                      float t, float u, float v) const;
+    void trace16(const Ray* rays, int count, const RayInterval* ranges, RTCRayHit16& rh,
+                 double* hit_t) const;
+    // The hit Embree found, in double: `analytic_t` is the callback's t for a sphere or plane;
+    // a triangle is re-solved from its float vertices.
+    SurfaceHit refine(const Ray& ray, unsigned geom_id, unsigned prim_id, float t, float u, float v,
+                      double analytic_t) const;
+
+    // The ray-mask bit to leave out of a ray from `from_object`, or 0 (see occluded()).
+    unsigned skip_mask(int from_object, const Ray& ray) const;
+
+    static constexpr unsigned kSharedMask = 1;
 
     const Scene& scene_;
     RTCDevice device_ = nullptr;
@@ -67,6 +77,8 @@ class EmbreeScene {
     // Embree and the refinement both see, as POV-Ray stores mesh vertices in float32. Null for
     // analytic shapes.
     std::vector<const float*> vertices_;
+    // Per object, its own ray-mask bit (a sphere or plane among the first 31), else 0.
+    std::vector<unsigned> self_mask_;
 };
 
 }  // namespace cc

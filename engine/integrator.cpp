@@ -12,6 +12,7 @@
 #include <cmath>
 #include <new>
 #include <optional>
+#include <type_traits>
 
 #include "engine/camera.h"
 #include "engine/lights.h"
@@ -29,11 +30,17 @@ struct PreparedLight {
     std::vector<ShadowSample> area_samples;  // grid area lights only
 };
 
-// Per-tile working memory of the packet path, reused from packet to packet: no allocation per
-// pixel. Entry k·L + i is lane k's value for light i.
+// Per-tile working memory of the packet path, reused from packet to packet: no allocation or
+// clearing per pixel. Entry k·L + i is lane k's value for light i.
+static_assert(std::is_trivially_destructible_v<std::optional<LightArrival>>);
 struct PacketScratch {
+    explicit PacketScratch(std::size_t lights) : arrival(16 * lights), visibility(16 * lights) {}
     std::vector<std::optional<LightArrival>> arrival;  // empty where the light does not reach p
     std::vector<double> visibility;
+    // One shadow packet: ray, open interval, whether the lane traces, and its answer.
+    std::array<Ray, 16> shadow_rays;
+    std::array<RayInterval, 16> shadow_ranges;
+    std::array<bool, 16> shadow_active{}, shadow_blocked{};
 };
 
 // The shading of one hit, given each light's visibility there: shared by the single-ray path
@@ -71,7 +78,7 @@ class Tracer {
                 return arrival ? &*arrival : nullptr;
             },
             [&](std::size_t i, const LightArrival& a) {
-                return visibility(lights_[i], hit->point, a, counts);
+                return visibility(lights_[i], *hit, a, counts);
             });
     }
 
@@ -87,17 +94,17 @@ class Tracer {
             if (hits[k]) normals[k] = facing(*hits[k], rays[k].direction);
         }
         const std::size_t L = lights_.size();
-        scratch.arrival.assign(16 * L, std::nullopt);
-        scratch.visibility.assign(16 * L, 1.0);
         for (int k = 0; k < count; ++k) {
             if (!hits[k]) continue;
             for (std::size_t i = 0; i < L; ++i) {
                 // Empty for rect area lights: direct() samples those itself.
                 // Built in place (guaranteed elision), not copied: a copy of the freshly written
-                // result cost a tenth of the frame in store-forwarding stalls.
-                auto* slot = &scratch.arrival[static_cast<std::size_t>(k) * L + i];
-                ::new (slot)
+                // result cost a tenth of the frame in store-forwarding stalls. LightArrival is
+                // trivially destructible, so the slot's previous value needs no destruction.
+                const std::size_t at = static_cast<std::size_t>(k) * L + i;
+                ::new (&scratch.arrival[at])
                     std::optional<LightArrival>(light_arrival(*lights_[i].light, hits[k]->point));
+                scratch.visibility[at] = 1.0;
             }
         }
         for (std::size_t i = 0; i < L; ++i) {
@@ -143,7 +150,7 @@ class Tracer {
         if (m.diffuse || m.highlight || m.glossy) {
             for (std::size_t i = 0; i < lights_.size(); ++i) {
                 c += direct(
-                    m, lights_[i], p, N, D, [&] { return arrival_of(i); },
+                    m, lights_[i], hit, N, D, [&] { return arrival_of(i); },
                     [&](const LightArrival& a) { return visibility_of(i, a); });
             }
         }
@@ -158,9 +165,10 @@ class Tracer {
     }
 
     template <typename Arrival, typename Visibility>
-    Rgb direct(const Material& m, const PreparedLight& pl, const Vec3& p, const Vec3& N,
+    Rgb direct(const Material& m, const PreparedLight& pl, const SurfaceHit& hit, const Vec3& N,
                const Vec3& D, const Arrival& arrival_of, const Visibility& visibility_of) const {
         const Light& light = *pl.light;
+        const Vec3& p = hit.point;
         if (const auto* rect = std::get_if<RectAreaLight>(&light.kind)) {
             // Sampled area light: each stratum is a point light (lights.h rect_area_arrivals),
             // with its own shadow ray (not counted in RenderStats).
@@ -169,7 +177,9 @@ class Tracer {
                 if (dot(N, a.to_light) < kFrontSideThreshold) continue;
                 if (light.shadows) {
                     const RayInterval range = shadow_interval(p, a.distance);
-                    if (geometry_.occluded({p, a.to_light}, range.t_min, range.t_max)) continue;
+                    if (geometry_.occluded({p, a.to_light}, range.t_min, range.t_max, hit.object)) {
+                        continue;
+                    }
                 }
                 sum += direct_light(m, N, D, a.to_light, a.intensity, terms_);
             }
@@ -214,20 +224,21 @@ class Tracer {
         return {epsilon, distance - epsilon};
     }
 
-    bool blocked(const Vec3& p, const Vec3& dir, double distance, RayCounts& counts) const {
+    bool blocked(const SurfaceHit& from, const Vec3& dir, double distance,
+                 RayCounts& counts) const {
         ++counts.shadow;
-        const RayInterval range = shadow_interval(p, distance);
-        return geometry_.occluded({p, dir}, range.t_min, range.t_max);
+        const RayInterval range = shadow_interval(from.point, distance);
+        return geometry_.occluded({from.point, dir}, range.t_min, range.t_max, from.object);
     }
 
-    double visibility(const PreparedLight& pl, const Vec3& p, const LightArrival& a,
+    double visibility(const PreparedLight& pl, const SurfaceHit& from, const LightArrival& a,
                       RayCounts& counts) const {
-        if (pl.area_samples.empty()) return blocked(p, a.to_light, a.distance, counts) ? 0 : 1;
+        if (pl.area_samples.empty()) return blocked(from, a.to_light, a.distance, counts) ? 0 : 1;
         double v = 0;
         for (const ShadowSample& s : pl.area_samples) {
-            const Vec3 to = s.position - p;
+            const Vec3 to = s.position - from.point;
             const double d = length(to);
-            if (d > 0 && !blocked(p, to / d, d, counts)) v += s.weight;
+            if (d > 0 && !blocked(from, to / d, d, counts)) v += s.weight;
         }
         return v;
     }
@@ -245,17 +256,21 @@ class Tracer {
         std::array<const LightArrival*, 16> arrivals{};
         for (int k = 0; k < count; ++k) {
             const std::size_t at = static_cast<std::size_t>(k) * L + i;
-            if (!scratch.arrival[at]) continue;
+            // A lane without a hit keeps a previous packet's arrival: not read.
+            if (!hits[k] || !scratch.arrival[at]) continue;
             arrivals[k] = &*scratch.arrival[at];
             lit[k] = dot(normals[k], arrivals[k]->to_light) >= kFrontSideThreshold;
         }
-        std::array<Ray, 16> rays;
-        std::array<RayInterval, 16> ranges;
-        std::array<bool, 16> active{}, hit_blocked{};
+        std::array<Ray, 16>& rays = scratch.shadow_rays;
+        std::array<RayInterval, 16>& ranges = scratch.shadow_ranges;
+        std::array<bool, 16>& active = scratch.shadow_active;
+        std::array<bool, 16>& hit_blocked = scratch.shadow_blocked;
+        std::array<int, 16> from;
+        for (int k = 0; k < count; ++k) from[k] = hits[k] ? hits[k]->object : -1;
         auto run = [&] {
             for (int k = 0; k < count; ++k) counts.shadow += active[k];
             geometry_.occluded16(rays.data(), ranges.data(), active.data(), count,
-                                 hit_blocked.data());
+                                 hit_blocked.data(), from.data());
         };
         if (pl.area_samples.empty()) {
             for (int k = 0; k < count; ++k) {
@@ -334,7 +349,7 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
                 const int x0 = r.cols().begin(), y0 = r.rows().begin();
                 const int sw = (r.cols().end() - x0) * N, sh = (r.rows().end() - y0) * N;
                 std::vector<Rgb> samples(static_cast<std::size_t>(sw) * sh);
-                PacketScratch scratch;
+                PacketScratch scratch(tracer.light_count());
                 std::array<Ray, 16> rays;
                 std::array<Rgb, 16> values;
                 std::array<int, 16> slot;

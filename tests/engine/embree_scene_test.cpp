@@ -1,0 +1,133 @@
+// EmbreeScene's ray queries against closed forms: nearest hits in double precision, shadow
+// rays, the self-skip of convex analytic shapes, and the packet queries agreeing with the
+// single-ray ones.
+#include "engine/embree_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+
+namespace cc {
+namespace {
+
+Scene two_spheres_over_a_plane() {
+    Scene s;
+    s.materials.push_back(Material{});
+    s.objects.push_back(Object{"big", 0, Sphere{{0, 1, 0}, 1}});
+    s.objects.push_back(Object{"small", 0, Sphere{{3, 0.5, 0}, 0.5}});
+    s.objects.push_back(Object{"ground", 0, Plane{{0, 1, 0}, 0}});
+    return s;
+}
+
+TEST(EmbreeSceneTest, NearestHitIsTheDoubleSolution) {
+    const Scene s = two_spheres_over_a_plane();
+    const EmbreeScene g(s);
+    // Down the y axis from y = 5: the big sphere's top at t = 3, exactly.
+    const auto top = g.intersect({{0, 5, 0}, {0, -1, 0}}, kMinHitDistance, kMaxDistance);
+    ASSERT_TRUE(top);
+    EXPECT_EQ(top->object, 0);
+    EXPECT_EQ(top->t, 3.0);
+    EXPECT_EQ(top->normal, (Vec3{0, 1, 0}));
+    // Beside both spheres: the plane at t = 5.
+    const auto ground = g.intersect({{-2, 5, 0}, {0, -1, 0}}, kMinHitDistance, kMaxDistance);
+    ASSERT_TRUE(ground);
+    EXPECT_EQ(ground->object, 2);
+    EXPECT_EQ(ground->t, 5.0);
+    // Along x at y = 0.5 from x = -5: the big sphere's near side, t = 5 − √0.75.
+    const auto side = g.intersect({{-5, 0.5, 0}, {1, 0, 0}}, kMinHitDistance, kMaxDistance);
+    ASSERT_TRUE(side);
+    EXPECT_EQ(side->object, 0);
+    EXPECT_EQ(side->t, 5 - std::sqrt(0.75));
+}
+
+TEST(EmbreeSceneTest, AShapeTheRayLeavesOutwardIsNotTested) {
+    const Scene s = two_spheres_over_a_plane();
+    const EmbreeScene g(s);
+    // From the big sphere's top, up: nothing above.
+    const Ray up{{0, 2, 0}, {0, 1, 0}};
+    EXPECT_FALSE(g.occluded(up, kShadowTolerance, 10, 0));
+    // From the sphere's bottom into it (leaving the ground upward): the sphere's far side
+    // at t = 2 blocks, whether or not the ray names the ground or the sphere it enters.
+    const Ray into{{0, 0, 0}, {0, 1, 0}};
+    EXPECT_TRUE(g.occluded(into, kShadowTolerance, 10, 2));
+    EXPECT_TRUE(g.occluded(into, kShadowTolerance, 10, -1));
+    // A ray from a point on the big sphere's surface that goes inward meets the far side
+    // (t = 2): leaving the sphere inward must still be tested.
+    const Ray inward{{0, 2, 0}, {0, -1, 0}};
+    EXPECT_TRUE(g.occluded(inward, kShadowTolerance, 1.5 + 1, 0));
+    // From the ground towards the small sphere: blocked; the ground itself never blocks a ray
+    // that leaves it.
+    const Vec3 p{5, 0, 0};
+    const Vec3 to_small = normalize(Vec3{3, 0.5, 0} - p);
+    EXPECT_TRUE(g.occluded({p, to_small}, kShadowTolerance, 10, 2));
+    EXPECT_FALSE(g.occluded({p, {0, 1, 0}}, kShadowTolerance, 10, 2));
+}
+
+// A point on a tilted plane far from the origin is off the plane by rounding; a shadow ray
+// that grazes the plane then meets it again at a t beyond the tolerance, unless the plane it
+// leaves is left out.
+TEST(EmbreeSceneTest, APlaneNeverShadowsThePointsOnIt) {
+    Scene s;
+    s.materials.push_back(Material{});
+    const Vec3 n = normalize(Vec3{0.3, 1, 0.2});
+    s.objects.push_back(Object{"ground", 0, Plane{n, 0}});
+    const EmbreeScene g(s);
+    const Vec3 along = normalize(cross(n, Vec3{0, 0, 1}));
+    int self_shadowed_without_skip = 0;
+    for (int i = 1; i <= 64; ++i) {
+        const Vec3 p = along * (1000.0 + 7.3 * i);  // on the plane, up to rounding
+        const Vec3 grazing = normalize(along + n * 1e-12);
+        EXPECT_FALSE(g.occluded({p, grazing}, kShadowTolerance, 1e6, 0)) << i;
+        self_shadowed_without_skip += g.occluded({p, grazing}, kShadowTolerance, 1e6, -1);
+    }
+    EXPECT_GT(self_shadowed_without_skip, 0) << "the case no longer exercises the skip";
+}
+
+TEST(EmbreeSceneTest, PacketShadowQueriesAnswerLikeSingleRays) {
+    const Scene s = two_spheres_over_a_plane();
+    const EmbreeScene g(s);
+    std::array<Ray, 16> rays;
+    std::array<RayInterval, 16> ranges;
+    std::array<bool, 16> active;
+    std::array<int, 16> from;
+    for (int k = 0; k < 16; ++k) {
+        const double x = -4 + 0.5 * k;
+        rays[k] = {{x, 0, 0.1}, normalize(Vec3{3 - x, 4, -0.1})};
+        ranges[k] = {kShadowTolerance, 6};
+        active[k] = k % 5 != 3;
+        from[k] = k % 2 ? 2 : -1;
+    }
+    std::array<bool, 16> blocked;
+    g.occluded16(rays.data(), ranges.data(), active.data(), 13, blocked.data(), from.data());
+    int blocked_count = 0;
+    for (int k = 0; k < 13; ++k) {
+        const bool single =
+            active[k] && g.occluded(rays[k], ranges[k].t_min, ranges[k].t_max, from[k]);
+        EXPECT_EQ(blocked[k], single) << "lane " << k;
+        blocked_count += blocked[k];
+    }
+    EXPECT_GT(blocked_count, 0);
+    EXPECT_LT(blocked_count, 13);
+}
+
+TEST(EmbreeSceneTest, PacketHitsEqualSingleRayHits) {
+    const Scene s = two_spheres_over_a_plane();
+    const EmbreeScene g(s);
+    std::array<Ray, 16> rays;
+    for (int k = 0; k < 16; ++k) {
+        rays[k] = {{0.3 * k - 1, 4, 5}, normalize(Vec3{0.1 * k, -4, -5})};
+    }
+    std::array<std::optional<SurfaceHit>, 16> hits;
+    g.intersect16(rays.data(), 16, kMinHitDistance, kMaxDistance, hits.data());
+    for (int k = 0; k < 16; ++k) {
+        const auto single = g.intersect(rays[k], kMinHitDistance, kMaxDistance);
+        ASSERT_EQ(hits[k].has_value(), single.has_value()) << k;
+        if (!single) continue;
+        EXPECT_EQ(hits[k]->object, single->object) << k;
+        EXPECT_EQ(hits[k]->t, single->t) << k;
+        EXPECT_EQ(hits[k]->point, single->point) << k;
+    }
+}
+
+}  // namespace
+}  // namespace cc
