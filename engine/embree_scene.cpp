@@ -151,12 +151,14 @@ EmbreeScene::EmbreeScene(const Scene& scene, const EmbreeOptions& options) : sce
     rtcSetDeviceErrorFunction(device_, &report_error, nullptr);
     rtc_scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(rtc_scene_, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
-    // MEDIUM (Embree's default): a 10^6-triangle mesh builds ~3x faster than with HIGH, for a
-    // few percent slower traversal; a frame is build plus render.
-    rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_MEDIUM);
+    // LOW, for the scene and for each mesh (the mesh's own quality decides its builder; the
+    // scene's alone changes nothing): Embree's fast builder takes a 10^6-triangle mesh in about
+    // 45 ms on 2 cores against about 145 ms for MEDIUM, for about 5 % slower tracing. A frame
+    // is build plus render, so LOW wins up to many frames per build.
+    rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_LOW);
 
     vertices_.assign(scene.objects.size(), nullptr);
-    self_mask_.assign(scene.objects.size(), 0);
+    self_skip_.assign(scene.objects.size(), {});
     unsigned next_bit = 1;
     for (std::size_t id = 0; id < scene.objects.size(); ++id) {
         const Object& obj = scene.objects[id];
@@ -168,6 +170,7 @@ EmbreeScene::EmbreeScene(const Scene& scene, const EmbreeOptions& options) : sce
         } else {
             const auto& mesh = std::get<TriangleMesh>(obj.shape);
             geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+            rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_LOW);
             auto* vertices = static_cast<float*>(
                 rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                         3 * sizeof(float), mesh.positions.size()));
@@ -193,7 +196,8 @@ EmbreeScene::EmbreeScene(const Scene& scene, const EmbreeOptions& options) : sce
         unsigned mask = kSharedMask;
         if (!std::holds_alternative<TriangleMesh>(obj.shape) && next_bit < 32) {
             mask = 1u << next_bit++;
-            self_mask_[id] = mask;
+            const auto* sphere = std::get_if<Sphere>(&obj.shape);
+            self_skip_[id] = {mask, sphere != nullptr, sphere ? sphere->center : Vec3{}};
         }
         rtcSetGeometryMask(geom, mask);
         rtcCommitGeometry(geom);
@@ -353,18 +357,13 @@ int EmbreeScene::count_hits16(const Ray* rays, int count) const {
 }
 
 unsigned EmbreeScene::skip_mask(int from_object, const Ray& ray) const {
-    if (from_object < 0) return 0;
-    const auto id = static_cast<std::size_t>(from_object);
-    if (id >= self_mask_.size() || self_mask_[id] == 0) return 0;
-    const auto& shape = scene_.objects[id].shape;
+    if (from_object < 0 || static_cast<std::size_t>(from_object) >= self_skip_.size()) return 0;
+    const SelfSkip& skip = self_skip_[static_cast<std::size_t>(from_object)];
     // A ray that leaves a plane never meets it again. A ray that leaves a sphere outward,
     // (o − c)·d > 0, has both roots at t <= 0 (o on the sphere: t = 0 and t = −2(o − c)·d); a
     // ray into the sphere meets its far side and must be tested.
-    if (std::holds_alternative<Plane>(shape)) return self_mask_[id];
-    if (const auto* s = std::get_if<Sphere>(&shape)) {
-        if (dot(ray.origin - s->center, ray.direction) > 0) return self_mask_[id];
-    }
-    return 0;
+    if (skip.sphere && !(dot(ray.origin - skip.center, ray.direction) > 0)) return 0;
+    return skip.bit;
 }
 
 void EmbreeScene::occluded16(const Ray* rays, const RayInterval* ranges, const bool* active,

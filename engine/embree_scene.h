@@ -77,8 +77,14 @@ class EmbreeScene {
     // Embree and the refinement both see, as POV-Ray stores mesh vertices in float32. Null for
     // analytic shapes.
     std::vector<const float*> vertices_;
-    // Per object, its own ray-mask bit (a sphere or plane among the first 31), else 0.
-    std::vector<unsigned> self_mask_;
+    // Per object: its own ray-mask bit (a sphere or plane among the first 31), else 0; for a
+    // sphere, its centre, to tell a ray that leaves it outward.
+    struct SelfSkip {
+        unsigned bit = 0;
+        bool sphere = false;
+        Vec3 center;
+    };
+    std::vector<SelfSkip> self_skip_;
 };
 
 }  // namespace cc
