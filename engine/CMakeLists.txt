@@ -2,6 +2,7 @@ add_library(crosscheck_engine
     atomic_file.cpp
     camera.cpp
     embree_scene.cpp
+    image.cpp
     image_io.cpp
     integrator.cpp
     json_node.cpp

@@ -333,7 +333,9 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     const int N = options.supersampling > 0 ? options.supersampling : scene.image.supersampling;
     const CameraModel camera(scene.camera, W, H);
     const Tracer tracer(scene, geometry, options);
-    Image image(W, H);
+    // Every pixel is set by exactly one tile below, by the thread that renders it, so the
+    // image is not cleared first (50 MB at 2048², a sixth of that frame).
+    Image image = Image::uninitialized(W, H);
     tbb::combinable<RayCounts> counts;
 
     // Tiles of 16×16 pixels; within a tile, the N·16 × N·16 sub-pixel samples are traced as
