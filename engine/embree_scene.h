@@ -4,6 +4,8 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -23,6 +25,16 @@ struct SurfaceHit {
 struct RayInterval {
     double t_min, t_max;
 };
+
+// POV-Ray's shadow rule (conventions §3): the ray starts at the point itself and an opaque hit
+// blocks only if ε < t < d − ε with ε = 1e-3. Far from the origin Embree's float ray and
+// triangles are coarser than 1e-3, so ε grows with the coordinates (1e-6 of the largest), which
+// changes nothing within ±1000 units of the origin: no self-shadowing at any scale.
+inline RayInterval shadow_interval(const Vec3& p, double distance) {
+    const double magnitude = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    const double epsilon = std::max(kShadowTolerance, 1e-6 * magnitude);
+    return {epsilon, distance - epsilon};
+}
 
 struct EmbreeOptions {
     // RTC_SCENE_FLAG_ROBUST: no arithmetic shortcuts, so rays through shared edges never leak.

@@ -214,16 +214,6 @@ class Tracer {
         return c;
     }
 
-    // POV-Ray's shadow rule (conventions §3): the ray starts at the point itself and an opaque
-    // hit blocks only if ε < t < d − ε with ε = 1e-3. Far from the origin Embree's float ray and
-    // triangles are coarser than 1e-3, so ε grows with the coordinates (1e-6 of the largest),
-    // which changes nothing within ±1000 units of the origin: no self-shadowing at any scale.
-    static RayInterval shadow_interval(const Vec3& p, double distance) {
-        const double magnitude = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-        const double epsilon = std::max(kShadowTolerance, 1e-6 * magnitude);
-        return {epsilon, distance - epsilon};
-    }
-
     bool blocked(const SurfaceHit& from, const Vec3& dir, double distance,
                  RayCounts& counts) const {
         ++counts.shadow;

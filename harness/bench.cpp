@@ -171,14 +171,6 @@ Timing engine_time(const Scene& s, const BenchOptions& o, RenderStats* stats = n
     return time_runs(o.runs, [&] { (void)render(s, ro, stats); });
 }
 
-// The engine's shadow interval for a ray from p to a light `distance` away: a copy of
-// Tracer::shadow_interval (engine/integrator.cpp), which is private to the engine.
-RayInterval engine_shadow_interval(const Vec3& p, double distance) {
-    const double magnitude = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-    const double epsilon = std::max(kShadowTolerance, 1e-6 * magnitude);
-    return {epsilon, distance - epsilon};
-}
-
 // One rtcOccluded16 packet as the engine's packet_visibility builds it.
 struct BareShadowPacket {
     std::array<Ray, 16> rays;
@@ -310,8 +302,7 @@ BareEmbree bare_embree(const Scene& s, const BenchOptions& o) {
                         if (l.area_samples.empty()) {
                             fill([&](int k, Ray& r, RayInterval& range) {
                                 r = {hits[k]->point, arrivals[k].to_light};
-                                range =
-                                    engine_shadow_interval(hits[k]->point, arrivals[k].distance);
+                                range = shadow_interval(hits[k]->point, arrivals[k].distance);
                                 return true;
                             });
                             continue;
@@ -322,7 +313,7 @@ BareEmbree bare_embree(const Scene& s, const BenchOptions& o) {
                                 const double d = length(to);
                                 if (!(d > 0)) return false;
                                 r = {hits[k]->point, to / d};
-                                range = engine_shadow_interval(hits[k]->point, d);
+                                range = shadow_interval(hits[k]->point, d);
                                 return true;
                             });
                         }
