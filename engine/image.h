@@ -19,19 +19,19 @@ void* allocate_pixels(std::size_t bytes);
 void free_pixels(void* p) noexcept;
 
 template <typename T>
-struct DefaultInitAllocator {
+struct PixelAllocator {
     using value_type = T;
     template <typename U>
     struct rebind {
-        using other = DefaultInitAllocator<U>;
+        using other = PixelAllocator<U>;
     };
-    DefaultInitAllocator() = default;
+    PixelAllocator() = default;
     template <typename U>
-    DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+    PixelAllocator(const PixelAllocator<U>&) noexcept {}
     T* allocate(std::size_t n) { return static_cast<T*>(allocate_pixels(n * sizeof(T))); }
     void deallocate(T* p, std::size_t) noexcept { free_pixels(p); }
     template <typename U>
-    bool operator==(const DefaultInitAllocator<U>&) const noexcept {
+    bool operator==(const PixelAllocator<U>&) const noexcept {
         return true;
     }
     template <typename U, typename... Args>
@@ -47,7 +47,7 @@ struct DefaultInitAllocator {
 struct Image {
     int width = 0;
     int height = 0;
-    std::vector<float, DefaultInitAllocator<float>> pixels;  // RGB interleaved, width·height·3
+    std::vector<float, PixelAllocator<float>> pixels;  // RGB interleaved, width·height·3
 
     Image() = default;
     // Every pixel black.
