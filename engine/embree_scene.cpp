@@ -249,9 +249,8 @@ void set_lane(RTCRay16& p, int i, const RTCRay& r) {
 
 }  // namespace
 
-SurfaceHit EmbreeScene::refine(const Ray& ray, unsigned geom_id, unsigned prim_id, float t, float u,
-                               float v, double analytic_t) const {
-    SurfaceHit hit;
+void EmbreeScene::refine(const Ray& ray, unsigned geom_id, unsigned prim_id, float t, float u,
+                         float v, double analytic_t, SurfaceHit& hit) const {
     hit.object = static_cast<int>(geom_id);
     const Object& obj = scene_.objects[geom_id];
     const Vec3& o = ray.origin;
@@ -294,7 +293,6 @@ SurfaceHit EmbreeScene::refine(const Ray& ray, unsigned geom_id, unsigned prim_i
             }
         }
     }
-    return hit;
 }
 
 std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, double t_min, double t_max) const {
@@ -308,7 +306,9 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, double t_min, d
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(rtc_scene_, &context.base, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    return refine(ray, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v, hit_t);
+    std::optional<SurfaceHit> hit(std::in_place);
+    refine(ray, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v, hit_t, *hit);
+    return hit;
 }
 
 void EmbreeScene::trace16(const Ray* rays, int count, const RayInterval* ranges, RTCRayHit16& rh,
@@ -339,8 +339,9 @@ void EmbreeScene::intersect16(const Ray* rays, int count, double t_min, double t
         if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
             hits[i].reset();
         } else {
-            hits[i] = refine(rays[i], rh.hit.geomID[i], rh.hit.primID[i], rh.ray.tfar[i],
-                             rh.hit.u[i], rh.hit.v[i], hit_t[static_cast<std::size_t>(i)]);
+            // Refined in place: a copy of the freshly written hit stalls on store forwarding.
+            refine(rays[i], rh.hit.geomID[i], rh.hit.primID[i], rh.ray.tfar[i], rh.hit.u[i],
+                   rh.hit.v[i], hit_t[static_cast<std::size_t>(i)], hits[i].emplace());
         }
     }
 }

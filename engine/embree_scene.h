@@ -73,9 +73,9 @@ class EmbreeScene {
     void trace16(const Ray* rays, int count, const RayInterval* ranges, RTCRayHit16& rh,
                  double* hit_t) const;
     // The hit Embree found, in double: `analytic_t` is the callback's t for a sphere or plane;
-    // a triangle is re-solved from its float vertices.
-    SurfaceHit refine(const Ray& ray, unsigned geom_id, unsigned prim_id, float t, float u, float v,
-                      double analytic_t) const;
+    // a triangle is re-solved from its float vertices. Written into `hit`.
+    void refine(const Ray& ray, unsigned geom_id, unsigned prim_id, float t, float u, float v,
+                double analytic_t, SurfaceHit& hit) const;
 
     // The ray-mask bit to leave out of a ray from `from_object`, or 0 (see occluded()).
     unsigned skip_mask(int from_object, const Ray& ray) const;

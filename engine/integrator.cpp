@@ -10,9 +10,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <new>
 #include <optional>
-#include <type_traits>
 
 #include "engine/camera.h"
 #include "engine/lights.h"
@@ -31,8 +29,7 @@ struct PreparedLight {
 };
 
 // Per-tile working memory of the packet path, reused from packet to packet: no allocation or
-// clearing per pixel. Entry k·L + i is lane k's value for light i.
-static_assert(std::is_trivially_destructible_v<std::optional<LightArrival>>);
+// clearing per pixel. Entry 16·i + k is light i's value for lane k.
 struct PacketScratch {
     explicit PacketScratch(std::size_t lights) : arrival(16 * lights), visibility(16 * lights) {}
     std::vector<std::optional<LightArrival>> arrival;  // empty where the light does not reach p
@@ -94,18 +91,13 @@ class Tracer {
             if (hits[k]) normals[k] = facing(*hits[k], rays[k].direction);
         }
         const std::size_t L = lights_.size();
-        for (int k = 0; k < count; ++k) {
-            if (!hits[k]) continue;
-            for (std::size_t i = 0; i < L; ++i) {
-                // Empty for rect area lights: direct() samples those itself.
-                // Built in place (guaranteed elision), not copied: a copy of the freshly written
-                // result cost a tenth of the frame in store-forwarding stalls. LightArrival is
-                // trivially destructible, so the slot's previous value needs no destruction.
-                const std::size_t at = static_cast<std::size_t>(k) * L + i;
-                ::new (&scratch.arrival[at])
-                    std::optional<LightArrival>(light_arrival(*lights_[i].light, hits[k]->point));
-                scratch.visibility[at] = 1.0;
-            }
+        std::array<const Vec3*, 16> points;
+        for (int k = 0; k < count; ++k) points[k] = hits[k] ? &hits[k]->point : nullptr;
+        for (std::size_t i = 0; i < L; ++i) {
+            // Empty for rect area lights: direct() samples those itself.
+            light_arrivals(*lights_[i].light, points.data(), count,
+                           scratch.arrival.data() + 16 * i);
+            std::fill_n(scratch.visibility.data() + 16 * i, 16, 1.0);
         }
         for (std::size_t i = 0; i < L; ++i) {
             if (!lights_[i].light->shadows) continue;
@@ -118,13 +110,12 @@ class Tracer {
             }
             // data() + offset: with no lights the vectors are empty and [0] would bind a null
             // reference.
-            const std::size_t row = static_cast<std::size_t>(k) * L;
-            const std::optional<LightArrival>* arrival = scratch.arrival.data() + row;
-            const double* vis = scratch.visibility.data() + row;
+            const std::optional<LightArrival>* arrival = scratch.arrival.data() + k;
+            const double* vis = scratch.visibility.data() + k;
             out[k] = shade(
                 *hits[k], normals[k], rays[k].direction, 1, counts,
-                [=](std::size_t i) { return arrival[i] ? &*arrival[i] : nullptr; },
-                [vis](std::size_t i, const LightArrival&) { return vis[i]; });
+                [=](std::size_t i) { return arrival[16 * i] ? &*arrival[16 * i] : nullptr; },
+                [vis](std::size_t i, const LightArrival&) { return vis[16 * i]; });
         }
     }
 
@@ -239,16 +230,15 @@ class Tracer {
                            const std::array<Vec3, 16>& normals, int count, PacketScratch& scratch,
                            RayCounts& counts) const {
         const PreparedLight& pl = lights_[i];
-        const std::size_t L = lights_.size();
-        std::vector<double>& vis = scratch.visibility;
+        const std::optional<LightArrival>* arrival = scratch.arrival.data() + 16 * i;
+        double* vis = scratch.visibility.data() + 16 * i;
         // Lanes where light i reaches the front side of the hit: only those need a shadow test.
         std::array<bool, 16> lit{};
         std::array<const LightArrival*, 16> arrivals{};
         for (int k = 0; k < count; ++k) {
-            const std::size_t at = static_cast<std::size_t>(k) * L + i;
             // A lane without a hit keeps a previous packet's arrival: not read.
-            if (!hits[k] || !scratch.arrival[at]) continue;
-            arrivals[k] = &*scratch.arrival[at];
+            if (!hits[k] || !arrival[k]) continue;
+            arrivals[k] = &*arrival[k];
             lit[k] = dot(normals[k], arrivals[k]->to_light) >= kFrontSideThreshold;
         }
         std::array<Ray, 16>& rays = scratch.shadow_rays;
@@ -271,12 +261,12 @@ class Tracer {
             }
             run();
             for (int k = 0; k < count; ++k) {
-                if (active[k]) vis[static_cast<std::size_t>(k) * L + i] = hit_blocked[k] ? 0 : 1;
+                if (active[k]) vis[k] = hit_blocked[k] ? 0 : 1;
             }
             return;
         }
         for (int k = 0; k < count; ++k) {
-            if (lit[k]) vis[static_cast<std::size_t>(k) * L + i] = 0;
+            if (lit[k]) vis[k] = 0;
         }
         for (const ShadowSample& s : pl.area_samples) {
             for (int k = 0; k < count; ++k) {
@@ -291,9 +281,7 @@ class Tracer {
             }
             run();
             for (int k = 0; k < count; ++k) {
-                if (active[k] && !hit_blocked[k]) {
-                    vis[static_cast<std::size_t>(k) * L + i] += s.weight;
-                }
+                if (active[k] && !hit_blocked[k]) vis[k] += s.weight;
             }
         }
     }
@@ -341,6 +329,12 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
                 const int x0 = r.cols().begin(), y0 = r.rows().begin();
                 const int sw = (r.cols().end() - x0) * N, sh = (r.rows().end() - y0) * N;
                 std::vector<Rgb> samples(static_cast<std::size_t>(sw) * sh);
+                // Sub-pixel centres x0 + (i + 0.5)/N and y0 + (j + 0.5)/N, once per tile rather
+                // than once per ray (two divisions per ray were a twentieth of the frame).
+                std::vector<double> sample_x(static_cast<std::size_t>(sw)),
+                    sample_y(static_cast<std::size_t>(sh));
+                for (int i = 0; i < sw; ++i) sample_x[i] = x0 + (i + 0.5) / N;
+                for (int j = 0; j < sh; ++j) sample_y[j] = y0 + (j + 0.5) / N;
                 PacketScratch scratch(tracer.light_count());
                 std::array<Ray, 16> rays;
                 std::array<Rgb, 16> values;
@@ -350,8 +344,7 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
                         int n = 0;
                         for (int j = by; j < std::min(by + 4, sh); ++j) {
                             for (int i = bx; i < std::min(bx + 4, sw); ++i) {
-                                // Sub-pixel centre (k + 0.5)/N of pixel (x0 + i/N, y0 + j/N).
-                                rays[n] = camera.primary(x0 + (i + 0.5) / N, y0 + (j + 0.5) / N);
+                                rays[n] = camera.primary(sample_x[i], sample_y[j]);
                                 slot[n++] = j * sw + i;
                             }
                         }

@@ -3,16 +3,29 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <numbers>
+#include <type_traits>
 
 namespace cc {
 
-double falloff_factor(const Falloff& falloff, double d) {
-    if (std::holds_alternative<InverseSquareFalloff>(falloff)) return 1.0 / (d * d);
-    if (const auto* fade = std::get_if<PovrayFade>(&falloff)) {
-        return 2.0 / (1.0 + std::pow(d / fade->distance, fade->power));
-    }
+namespace {
+
+// One falloff rule per type, so a batch dispatches on the falloff once, not per point.
+double factor(const NoFalloff&, double) {
     return 1.0;
+}
+double factor(const InverseSquareFalloff&, double d) {
+    return 1.0 / (d * d);
+}
+double factor(const PovrayFade& fade, double d) {
+    return 2.0 / (1.0 + std::pow(d / fade.distance, fade.power));
+}
+
+}  // namespace
+
+double falloff_factor(const Falloff& falloff, double d) {
+    return std::visit([d](const auto& f) { return factor(f, d); }, falloff);
 }
 
 double spot_factor(const SpotProfile& profile, const Vec3& axis, const Vec3& to_light) {
@@ -42,37 +55,78 @@ double spot_factor(const SpotProfile& profile, const Vec3& axis, const Vec3& to_
     return f;
 }
 
-std::optional<LightArrival> light_arrival(const Light& light, const Vec3& p) {
-    auto positional = [&](const Vec3& position,
-                          const Falloff& falloff) -> std::optional<LightArrival> {
-        const Vec3 to = position - p;
-        const double d = length(to);
-        if (!(d > 0)) return std::nullopt;
-        return LightArrival{to / d, d, light.intensity * falloff_factor(falloff, d)};
-    };
-    return std::visit(
-        [&](const auto& k) -> std::optional<LightArrival> {
+namespace {
+
+// The arrival from a light at `position` with falloff F: L = (y − p)/|y − p|.
+template <typename F>
+std::optional<LightArrival> positional(const Light& light, const Vec3& position, const F& falloff,
+                                       const Vec3& p) {
+    const Vec3 to = position - p;
+    const double d = length(to);
+    if (!(d > 0)) return std::nullopt;
+    return LightArrival{to / d, d, light.intensity * factor(falloff, d)};
+}
+
+// Calls each(arrival_at) once, where arrival_at(p) is the light's arrival at p with the light's
+// kind and falloff already resolved: a batch pays the two variant dispatches once.
+template <typename Each>
+void with_arrival_rule(const Light& light, const Each& each) {
+    std::visit(
+        [&](const auto& k) {
             using T = std::decay_t<decltype(k)>;
-            if constexpr (std::is_same_v<T, PointLight>) {
-                return positional(k.position, k.falloff);
-            } else if constexpr (std::is_same_v<T, SpotLight>) {
-                auto a = positional(k.position, k.falloff);
-                if (!a) return a;
-                const double f =
-                    spot_factor(k.profile, normalize(k.point_at - k.position), a->to_light);
-                if (f == 0) return std::nullopt;
-                a->intensity = a->intensity * f;
-                return a;
-            } else if constexpr (std::is_same_v<T, RectAreaLight>) {
-                return std::nullopt;  // sampled: rect_area_arrivals
+            if constexpr (std::is_same_v<T, RectAreaLight>) {
+                each([](const Vec3&) { return std::optional<LightArrival>(); });  // sampled
             } else if constexpr (std::is_same_v<T, DirectionalLight>) {
-                return LightArrival{-k.direction, std::numeric_limits<double>::infinity(),
-                                    light.intensity};
+                const LightArrival a{-k.direction, std::numeric_limits<double>::infinity(),
+                                     light.intensity};
+                each([&](const Vec3&) { return std::optional<LightArrival>(a); });
             } else {
-                return positional(k.center, k.falloff);
+                std::visit(
+                    [&](const auto& falloff) {
+                        if constexpr (std::is_same_v<T, SpotLight>) {
+                            const Vec3 axis = normalize(k.point_at - k.position);
+                            each([&](const Vec3& p) {
+                                auto a = positional(light, k.position, falloff, p);
+                                if (!a) return a;
+                                const double f = spot_factor(k.profile, axis, a->to_light);
+                                if (f == 0) return std::optional<LightArrival>();
+                                a->intensity = a->intensity * f;
+                                return a;
+                            });
+                        } else if constexpr (std::is_same_v<T, PointLight>) {
+                            each([&](const Vec3& p) {
+                                return positional(light, k.position, falloff, p);
+                            });
+                        } else {  // GridAreaLight: its centre, for the shading direction
+                            each([&](const Vec3& p) {
+                                return positional(light, k.center, falloff, p);
+                            });
+                        }
+                    },
+                    k.falloff);
             }
         },
         light.kind);
+}
+
+}  // namespace
+
+std::optional<LightArrival> light_arrival(const Light& light, const Vec3& p) {
+    std::optional<LightArrival> out;
+    with_arrival_rule(light, [&](const auto& arrival_at) { out = arrival_at(p); });
+    return out;
+}
+
+void light_arrivals(const Light& light, const Vec3* const* points, int n,
+                    std::optional<LightArrival>* out) {
+    static_assert(std::is_trivially_destructible_v<std::optional<LightArrival>>);
+    with_arrival_rule(light, [&](const auto& arrival_at) {
+        for (int k = 0; k < n; ++k) {
+            // Built in place (guaranteed elision): a copy of the freshly written result stalls
+            // on store forwarding. The slot's previous value needs no destruction.
+            if (points[k]) ::new (&out[k]) std::optional<LightArrival>(arrival_at(*points[k]));
+        }
+    });
 }
 
 namespace {

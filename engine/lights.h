@@ -31,6 +31,11 @@ double spot_factor(const SpotProfile& profile, const Vec3& axis, const Vec3& to_
 // Rectangular area lights have no single arrival (nullopt): use rect_area_arrivals.
 std::optional<LightArrival> light_arrival(const Light& light, const Vec3& p);
 
+// light_arrival at points[k] into out[k] for each k < n with points[k] non-null (out[k] is
+// left as it was where points[k] is null): one dispatch on the light's kind per batch.
+void light_arrivals(const Light& light, const Vec3* const* points, int n,
+                    std::optional<LightArrival>* out);
+
 struct ShadowSample {
     Vec3 position;
     double weight = 0;

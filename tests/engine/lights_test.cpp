@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "engine/lights.h"
@@ -341,6 +342,45 @@ TEST(LightArrivalTest, AreaLightShadesFromItsCentre) {
     ASSERT_TRUE(a);
     EXPECT_NEAR(a->distance, 4.0, kEps);
     EXPECT_NEAR(a->intensity.g, 2.0 / 3.0, kEps);  // 2 / (1 + 4/2)
+}
+
+// The packet path's batch gives, bit for bit, the single-point arrival at every point it is
+// given, for every kind of light and falloff, and leaves the slots of missing points alone.
+TEST(LightArrivalTest, BatchEqualsOnePointAtATime) {
+    const std::vector<Light> lights{
+        {"none", {1, 2, 3}, true, PointLight{{0, 3, 4}, NoFalloff{}}},
+        {"square", {1, 2, 3}, true, PointLight{{1, 3, -4}, InverseSquareFalloff{}}},
+        {"fade", {1, 2, 3}, true, PointLight{{-2, 5, 1}, PovrayFade{3, 2}}},
+        {"spot",
+         {1, 1, 1},
+         true,
+         SpotLight{{0, 10, 0}, {0, 0, 0}, PovrayFade{10, 2}, PovraySpotProfile{10, 20, 2}}},
+        {"sun", {1, 1, 1}, true, DirectionalLight{normalize(Vec3{0, -1, -1})}},
+        {"grid",
+         {1, 1, 1},
+         true,
+         GridAreaLight{{0, 4, 0}, {2, 0, 0}, {0, 0, 2}, 3, 3, NoFalloff{}}},
+        {"rect", {1, 1, 1}, true, RectAreaLight{{0, 4, 0}, {1, 0, 0}, {0, 0, 1}, 2, 7}},
+    };
+    const std::vector<Vec3> points{{0, 0, 0}, {10, 0, 0}, {0.3, 0.1, -0.7}, {0, 3, 4}, {-5, 2, 9}};
+    for (const Light& light : lights) {
+        std::vector<const Vec3*> at;
+        for (const Vec3& p : points) at.push_back(&p);
+        at.push_back(nullptr);  // a lane without a hit
+        const LightArrival sentinel{{7, 7, 7}, 7, {7, 7, 7}};
+        std::vector<std::optional<LightArrival>> out(at.size(), sentinel);
+        light_arrivals(light, at.data(), static_cast<int>(at.size()), out.data());
+        for (std::size_t k = 0; k < points.size(); ++k) {
+            const auto one = light_arrival(light, points[k]);
+            ASSERT_EQ(out[k].has_value(), one.has_value()) << light.name << " point " << k;
+            if (!one) continue;
+            EXPECT_EQ(out[k]->to_light, one->to_light) << light.name << " point " << k;
+            EXPECT_EQ(out[k]->distance, one->distance) << light.name << " point " << k;
+            EXPECT_EQ(out[k]->intensity, one->intensity) << light.name << " point " << k;
+        }
+        ASSERT_TRUE(out.back());
+        EXPECT_EQ(out.back()->distance, 7) << light.name << ": a null point's slot was written";
+    }
 }
 
 }  // namespace
