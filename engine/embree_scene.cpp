@@ -36,6 +36,13 @@ struct DoubleRayContext {
     double* hit_t = nullptr;
 };
 
+// std::nextafter(t, +inf): a positive finite float's successor is one bit pattern up (FLT_MAX's
+// is +inf), with none of nextafterf's edge cases (a hundredth of the frame).
+float float_up(float t) {
+    if (t > 0 && t < INFINITY) return std::bit_cast<float>(std::bit_cast<std::uint32_t>(t) + 1);
+    return std::nextafter(t, INFINITY);
+}
+
 // Analytic shapes as user geometry, solved in double precision.
 template <typename Shape>
 struct UserShape {
@@ -81,13 +88,13 @@ struct UserShape {
             const auto* ctx = reinterpret_cast<const DoubleRayContext*>(args->context);
             const unsigned id = RTCRayN_id(ray, args->N, i);
             const Ray& r = ctx->rays[id];
-            // The far end shrinks as closer hits are found: take it from Embree's ray.
-            const double t_far = RTCRayN_tfar(ray, args->N, i);
-            const auto t = solve(
-                s, r.origin, r.direction, ctx->intervals[id].t_min,
-                std::min(ctx->intervals[id].t_max,
-                         static_cast<double>(std::nextafter(static_cast<float>(t_far), INFINITY))));
-            if (!t || *t > t_far * (1 + 1e-6)) continue;
+            // The far end shrinks as closer hits are found: take it from Embree's ray, one float
+            // step further (a hit Embree rounded down to it stays in).
+            const float t_far = RTCRayN_tfar(ray, args->N, i);
+            const auto t =
+                solve(s, r.origin, r.direction, ctx->intervals[id].t_min,
+                      std::min(ctx->intervals[id].t_max, static_cast<double>(float_up(t_far))));
+            if (!t || *t > static_cast<double>(t_far) * (1 + 1e-6)) continue;
             ctx->hit_t[id] = *t;
             RTCRayN_tfar(ray, args->N, i) = static_cast<float>(*t);
             RTCHitN_Ng_x(hit, args->N, i) = 0;
