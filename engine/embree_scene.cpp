@@ -196,6 +196,7 @@ EmbreeScene::EmbreeScene(const Scene& scene, const EmbreeOptions& options) : sce
                                        mesh.triangles.data(), 0, 3 * sizeof(unsigned),
                                        mesh.triangles.size());
             vertices_[id] = vertices;
+            has_meshes_ = true;
         }
         // Ray masks (Embree's rtcSetGeometryMask): the first 31 spheres and planes get a bit of
         // their own, so a shadow ray can leave out the shape it starts on (skip_mask); every
@@ -379,6 +380,7 @@ void EmbreeScene::occluded16(const Ray* rays, const RayInterval* ranges, const b
     std::array<RayInterval, 16> open;
     DoubleRayContext context{{}, rays, open.data()};
     rtcInitIntersectContext(&context.base);
+    if (has_meshes_) context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) RTCRay16 r16;
     alignas(64) int valid[16];
     // Lanes that do not trace get an empty ray; only active lanes' data is read.
