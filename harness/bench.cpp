@@ -388,17 +388,28 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
         double pov_seconds = 0;
         std::string note;
         if (o.povray) {
-            const PovrayImage pov = render_povray_image(s, 1024, 1024, {}, po);
-            pov_seconds = pov.seconds;
+            // As many POV-Ray runs as engine runs, median against median: one process run
+            // varies by ±10 % on a shared machine. The image is the same every run.
+            std::vector<double> pov_runs;
+            PovrayImage pov;
+            for (int r = 0; r < std::max(1, o.runs); ++r) {
+                if (r > 0) p.step("perf: POV-Ray run " + std::to_string(r + 1) + ", " + name);
+                pov = render_povray_image(s, 1024, 1024, {}, po);
+                pov_runs.push_back(pov.seconds);
+            }
+            const Timing tp = summarize_seconds(pov_runs);
+            pov_seconds = tp.median;
             double max_error = 0;
             (void)rms_error(engine, pov.image, &max_error);
             CompareThresholds t;
             t.fail = 2 * pov.k / 65535;
             const CompareResult c = compare_images(engine, pov.image, t);
-            char buf[160];
+            char buf[256];
             std::snprintf(buf, sizeof buf,
-                          "same image: max error %.3g, %.3g%% of pixels over 2 steps", max_error,
-                          100 * c.fail_fraction());
+                          "same image: max error %.3g, %.3g%% of pixels over 2 steps; medians of "
+                          "%zu runs each (engine %.4f-%.4f s, POV-Ray %.3f-%.3f s)",
+                          max_error, 100 * c.fail_fraction(), pov_runs.size(), te.min, te.max,
+                          tp.min, tp.max);
             note = buf;
         }
         result.perf.push_back({"engine vs POV-Ray (1024x1024, same image)", name, te.median,
@@ -514,7 +525,9 @@ BenchResult run_bench(const BenchOptions& o) {
     if (::fnmatch(o.scene_glob.c_str(), kTessellationSceneName, 0) == 0) {
         scenes.push_back(make_tessellation_scene(0, 160, 120));
     }
-    Progress p(static_cast<int>(scenes.size() * 45 + (o.perf ? 20 : 0)));
+    // perf: 20 items, and each of its two POV-Ray comparisons' extra runs.
+    Progress p(
+        static_cast<int>(scenes.size() * 45 + (o.perf ? 20 + 2 * (std::max(1, o.runs) - 1) : 0)));
     for (const Scene& s : scenes) sweep_scene(s, o, result, p);
     if (o.perf) perf_figures(o, result, p);
     result.provenance = {utc_now_iso8601(), "",
