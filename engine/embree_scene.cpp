@@ -354,9 +354,9 @@ void EmbreeScene::intersect16(const Ray* rays, int count, double t_min, double t
     }
 }
 
-int EmbreeScene::count_hits16(const Ray* rays, int count) const {
+int EmbreeScene::count_hits16(const Ray* rays, int count, double t_min, double t_max) const {
     std::array<RayInterval, 16> ranges;
-    ranges.fill({kMinHitDistance, kMaxDistance});
+    ranges.fill({t_min, t_max});
     std::array<double, 16> hit_t;
     alignas(64) RTCRayHit16 rh;
     trace16(rays, count, ranges.data(), rh, hit_t.data());

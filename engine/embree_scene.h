@@ -67,7 +67,7 @@ class EmbreeScene {
 
     // The bare ray-tracing limit, for the bench: rtcIntersect16 on up to 16 rays with no
     // refinement and no shading; returns how many hit.
-    int count_hits16(const Ray* rays, int count) const;
+    int count_hits16(const Ray* rays, int count, double t_min, double t_max) const;
 
   private:
     void trace16(const Ray* rays, int count, const RayInterval* ranges, RTCRayHit16& rh,

@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "engine/camera.h"
 #include "engine/lights.h"
@@ -45,7 +47,11 @@ struct PacketScratch {
 class Tracer {
   public:
     Tracer(const Scene& scene, const EmbreeScene& geometry, const RenderOptions& options)
-        : scene_(scene), geometry_(geometry), terms_(options.terms), fault_(options.fault) {
+        : scene_(scene),
+          geometry_(geometry),
+          terms_(options.terms),
+          fault_(options.fault),
+          observer_(options.observer) {
         for (std::size_t i = 0; i < scene.lights.size(); ++i) {
             if (!options.lights.empty() && !(i < options.lights.size() && options.lights[i])) {
                 continue;
@@ -85,6 +91,7 @@ class Tracer {
     void trace_packet(const Ray* rays, int count, Rgb* out, PacketScratch& scratch,
                       RayCounts& counts) const {
         std::array<std::optional<SurfaceHit>, 16> hits;
+        if (observer_) observer_->primary_packet(rays, count, kMinHitDistance, kMaxDistance);
         geometry_.intersect16(rays, count, kMinHitDistance, kMaxDistance, hits.data());
         std::array<Vec3, 16> normals;
         for (int k = 0; k < count; ++k) {
@@ -249,6 +256,10 @@ class Tracer {
         for (int k = 0; k < count; ++k) from[k] = hits[k] ? hits[k]->object : -1;
         auto run = [&] {
             for (int k = 0; k < count; ++k) counts.shadow += active[k];
+            if (observer_) {
+                observer_->shadow_packet(rays.data(), ranges.data(), active.data(), count,
+                                         from.data());
+            }
             geometry_.occluded16(rays.data(), ranges.data(), active.data(), count,
                                  hit_blocked.data(), from.data());
         };
@@ -290,10 +301,53 @@ class Tracer {
     const EmbreeScene& geometry_;
     unsigned terms_;
     FaultInjection fault_;
+    PacketObserver* observer_;
     std::vector<PreparedLight> lights_;
     std::optional<Rgb> ambient_light_;
     Rgb background_;
 };
+
+// The pixels [x0, x1) × [y0, y1) of `image`.
+void render_tile(const Tracer& tracer, const CameraModel& camera, int N, int x0, int y0, int x1,
+                 int y1, Image& image, RayCounts& counts) {
+    const int sw = (x1 - x0) * N, sh = (y1 - y0) * N;
+    std::vector<Rgb> samples(static_cast<std::size_t>(sw) * sh);
+    // Sub-pixel centres x0 + (i + 0.5)/N and y0 + (j + 0.5)/N, once per tile rather than once
+    // per ray (two divisions per ray were a twentieth of the frame).
+    std::vector<double> sample_x(static_cast<std::size_t>(sw)),
+        sample_y(static_cast<std::size_t>(sh));
+    for (int i = 0; i < sw; ++i) sample_x[i] = x0 + (i + 0.5) / N;
+    for (int j = 0; j < sh; ++j) sample_y[j] = y0 + (j + 0.5) / N;
+    PacketScratch scratch(tracer.light_count());
+    std::array<Ray, 16> rays;
+    std::array<Rgb, 16> values;
+    std::array<int, 16> slot;
+    for (int by = 0; by < sh; by += 4) {
+        for (int bx = 0; bx < sw; bx += 4) {
+            int n = 0;
+            for (int j = by; j < std::min(by + 4, sh); ++j) {
+                for (int i = bx; i < std::min(bx + 4, sw); ++i) {
+                    rays[n] = camera.primary(sample_x[i], sample_y[j]);
+                    slot[n++] = j * sw + i;
+                }
+            }
+            counts.primary += static_cast<std::uint64_t>(n);
+            tracer.trace_packet(rays.data(), n, values.data(), scratch, counts);
+            for (int k = 0; k < n; ++k) samples[slot[k]] = values[k];
+        }
+    }
+    for (int y = y0; y < y1; ++y) {
+        for (int x = x0; x < x1; ++x) {
+            Rgb sum;
+            for (int sy = 0; sy < N; ++sy) {
+                for (int sx = 0; sx < N; ++sx) {
+                    sum += samples[((y - y0) * N + sy) * sw + (x - x0) * N + sx];
+                }
+            }
+            image.set(x, y, sum * (1.0 / (N * N)));
+        }
+    }
+}
 
 }  // namespace
 
@@ -311,57 +365,37 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     const int N = options.supersampling > 0 ? options.supersampling : scene.image.supersampling;
     const CameraModel camera(scene.camera, W, H);
     const Tracer tracer(scene, geometry, options);
-    // Every pixel is set by exactly one tile below, by the thread that renders it, so the
-    // image is not cleared first (50 MB at 2048², a sixth of that frame).
+    // Every pixel (of the band) is set by exactly one tile below, by the thread that renders it,
+    // so the image is not cleared first (50 MB at 2048², a sixth of that frame).
     Image image = Image::uninitialized(W, H);
     tbb::combinable<RayCounts> counts;
 
-    // Tiles of 16×16 pixels; within a tile, the N·16 × N·16 sub-pixel samples are traced as
-    // 4×4 packets, then each pixel averages its N² samples in a fixed order, so the image does
-    // not depend on the thread count.
+    // Tiles of 16×16 pixels on a fixed grid from the top-left corner (the last row and column
+    // of tiles may be smaller), one task each; within a tile, the N·16 × N·16 sub-pixel samples
+    // are traced as 4×4 packets, then each pixel averages its N² samples in a fixed order, so
+    // the image does not depend on the thread count, and a band of rows is traced in the same
+    // packets as in the whole image.
     constexpr int kTile = 16;
+    const RowBand rows = options.rows.value_or(RowBand{0, H});
+    if (rows.begin < 0 || rows.end > H || rows.begin > rows.end || rows.begin % kTile != 0 ||
+        (rows.end % kTile != 0 && rows.end != H)) {
+        throw std::invalid_argument("render: rows [" + std::to_string(rows.begin) + ", " +
+                                    std::to_string(rows.end) + ") are not whole rows of " +
+                                    std::to_string(kTile) + "-pixel tiles of a " +
+                                    std::to_string(H) + "-row image");
+    }
+    const int tile_cols = (W + kTile - 1) / kTile;
     tbb::task_arena arena(threads);
     arena.execute([&] {
         tbb::parallel_for(
-            tbb::blocked_range2d<int>(0, H, kTile, 0, W, kTile),
+            tbb::blocked_range2d<int>(rows.begin / kTile, (rows.end + kTile - 1) / kTile, 1, 0,
+                                      tile_cols, 1),
             [&](const tbb::blocked_range2d<int>& r) {
-                RayCounts& local = counts.local();
-                const int x0 = r.cols().begin(), y0 = r.rows().begin();
-                const int sw = (r.cols().end() - x0) * N, sh = (r.rows().end() - y0) * N;
-                std::vector<Rgb> samples(static_cast<std::size_t>(sw) * sh);
-                // Sub-pixel centres x0 + (i + 0.5)/N and y0 + (j + 0.5)/N, once per tile rather
-                // than once per ray (two divisions per ray were a twentieth of the frame).
-                std::vector<double> sample_x(static_cast<std::size_t>(sw)),
-                    sample_y(static_cast<std::size_t>(sh));
-                for (int i = 0; i < sw; ++i) sample_x[i] = x0 + (i + 0.5) / N;
-                for (int j = 0; j < sh; ++j) sample_y[j] = y0 + (j + 0.5) / N;
-                PacketScratch scratch(tracer.light_count());
-                std::array<Ray, 16> rays;
-                std::array<Rgb, 16> values;
-                std::array<int, 16> slot;
-                for (int by = 0; by < sh; by += 4) {
-                    for (int bx = 0; bx < sw; bx += 4) {
-                        int n = 0;
-                        for (int j = by; j < std::min(by + 4, sh); ++j) {
-                            for (int i = bx; i < std::min(bx + 4, sw); ++i) {
-                                rays[n] = camera.primary(sample_x[i], sample_y[j]);
-                                slot[n++] = j * sw + i;
-                            }
-                        }
-                        local.primary += static_cast<std::uint64_t>(n);
-                        tracer.trace_packet(rays.data(), n, values.data(), scratch, local);
-                        for (int k = 0; k < n; ++k) samples[slot[k]] = values[k];
-                    }
-                }
-                for (int y = y0; y < r.rows().end(); ++y) {
-                    for (int x = x0; x < r.cols().end(); ++x) {
-                        Rgb sum;
-                        for (int sy = 0; sy < N; ++sy) {
-                            for (int sx = 0; sx < N; ++sx) {
-                                sum += samples[((y - y0) * N + sy) * sw + (x - x0) * N + sx];
-                            }
-                        }
-                        image.set(x, y, sum * (1.0 / (N * N)));
+                for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty) {
+                    for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
+                        const int x0 = tx * kTile, y0 = ty * kTile;
+                        render_tile(tracer, camera, N, x0, y0, std::min(x0 + kTile, W),
+                                    std::min(y0 + kTile, rows.end), image, counts.local());
                     }
                 }
             },

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/embree_scene.h"
 #include "engine/image.h"
+#include "engine/packet_observer.h"
 #include "engine/scene.h"
 #include "engine/shading.h"
 
@@ -28,6 +30,11 @@ struct FaultInjection {
     double factor = 1;
 };
 
+// Pixel rows [begin, end) of the image.
+struct RowBand {
+    int begin = 0, end = 0;
+};
+
 struct RenderOptions {
     int threads = 0;        // 0: every core
     int supersampling = 0;  // 0: the scene's; else N×N rays per pixel
@@ -35,6 +42,10 @@ struct RenderOptions {
     std::vector<bool> lights;  // empty: every light; else lights[i] enables light i
     EmbreeOptions embree;
     FaultInjection fault;
+    // For the bench: render only these rows, in the same 16×16 tiles as the whole image (the
+    // rest of the returned image is left unset); show each ray packet to `observer`.
+    std::optional<RowBand> rows;
+    PacketObserver* observer = nullptr;
 };
 
 struct RenderStats {

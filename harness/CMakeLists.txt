@@ -1,6 +1,7 @@
 add_library(crosscheck_harness
     attribution.cpp
     bench.cpp
+    bench_bare_embree.cpp
     bench_chart.cpp
     bench_cycles.cpp
     bench_measure.cpp

@@ -1,9 +1,7 @@
 #include "harness/bench.h"
 
 #include <fnmatch.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
+#include <tbb/info.h>
 
 #include <algorithm>
 #include <chrono>
@@ -14,14 +12,11 @@
 #include <sstream>
 
 #include "engine/atomic_file.h"
-#include "engine/camera.h"
-#include "engine/embree_scene.h"
 #include "engine/integrator.h"
-#include "engine/lights.h"
-#include "engine/ray.h"
 #include "engine/scene_loader.h"
 #include "engine/sha256.h"
 #include "engine/shading.h"
+#include "harness/bench_bare_embree.h"
 #include "harness/bench_chart.h"
 #include "harness/bench_measure.h"
 #include "harness/bench_plan.h"
@@ -171,188 +166,6 @@ Timing engine_time(const Scene& s, const BenchOptions& o, RenderStats* stats = n
     return time_runs(o.runs, [&] { (void)render(s, ro, stats); });
 }
 
-// One rtcOccluded16 packet as the engine's packet_visibility builds it.
-struct BareShadowPacket {
-    std::array<Ray, 16> rays;
-    std::array<RayInterval, 16> ranges;
-    std::array<bool, 16> active;
-    std::array<int, 16> from;
-};
-
-// One 4×4 block of primary rays. Its shadow packets follow one another in a separate array: one
-// per light with shadows, one per sub-light for a grid area light, in the engine's order.
-struct BareBlock {
-    std::array<Ray, 16> rays;
-    int count = 0;
-};
-
-struct BareEmbree {
-    double seconds = 0;         // median over the runs of the timed parts, summed over bands
-    std::uint64_t primary = 0;  // rays traced, counted as RenderStats counts them
-    std::uint64_t shadow = 0;
-    std::vector<std::string> left_out;  // rays the engine traces that the bare figure does not
-};
-
-// Bare Embree on the rays the engine traces (engine/integrator.cpp, render and
-// Tracer::trace_packet): the primary rays in the same 4×4 blocks, and per block one shadow packet
-// per light with shadows (per sub-light for grid area lights) whose lanes are the hits that light
-// reaches from the front side. Rays are generated untimed, band by band to bound memory; only the
-// Embree queries are timed (rtcIntersect16 without refinement, rtcOccluded16), on the same
-// thread count, and summed over the bands.
-BareEmbree bare_embree(const Scene& s, const BenchOptions& o) {
-    const EmbreeScene g(s);
-    const int W = s.image.width, H = s.image.height;
-    const int N = s.image.supersampling > 0 ? s.image.supersampling : 1;  // RenderOptions{}
-    const int sw = W * N, sh = H * N;                                     // sub-pixel samples
-    const CameraModel camera(s.camera, W, H);
-    struct ShadowLight {
-        const Light* light;
-        std::vector<ShadowSample> area_samples;  // grid area lights only
-    };
-    std::vector<ShadowLight> lights;
-    BareEmbree out;
-    for (const Light& l : s.lights) {
-        if (const auto* r = std::get_if<RectAreaLight>(&l.kind); r && l.shadows) {
-            out.left_out.push_back("rect_area light " + l.name +
-                                   "'s shadow rays (traced one by one, not counted)");
-        }
-        if (!l.shadows) continue;
-        ShadowLight sl{&l, {}};
-        if (const auto* a = std::get_if<GridAreaLight>(&l.kind)) {
-            sl.area_samples = grid_area_samples(*a);
-        }
-        lights.push_back(std::move(sl));
-    }
-    if (s.max_trace_level > 1 &&
-        std::any_of(s.objects.begin(), s.objects.end(), [&](const auto& obj) {
-            return s.materials[obj.material].mirror.has_value();
-        })) {
-        out.left_out.push_back("mirror reflections and their shadow rays");
-    }
-    std::size_t per_block = 0;  // shadow packets per primary block
-    for (const auto& l : lights) per_block += std::max<std::size_t>(1, l.area_samples.size());
-
-    // Bands of sub-pixel rows, a multiple of 4, of about 32768 packets (~36 MB) each.
-    const int blocks_per_row = (sw + 3) / 4;  // per 4 rows
-    const std::size_t packets_per_4_rows =
-        static_cast<std::size_t>(blocks_per_row) * (1 + per_block);
-    const int band = 4 * static_cast<int>(std::max<std::size_t>(1, 32768 / packets_per_4_rows));
-    tbb::task_arena arena(o.threads > 0 ? o.threads : tbb::info::default_concurrency());
-    arena.initialize();
-    std::vector<BareBlock> blocks;
-    std::vector<BareShadowPacket> packets;
-    std::vector<std::uint32_t> active_lanes;
-    std::vector<double> run_seconds;
-    for (int run = 0; run < std::max(1, o.runs); ++run) {
-        double seconds = 0;
-        for (int y0 = 0; y0 < sh; y0 += band) {
-            const int y1 = std::min(y0 + band, sh);
-            const std::size_t nb = static_cast<std::size_t>((y1 - y0 + 3) / 4) * blocks_per_row;
-            blocks.resize(nb);
-            packets.resize(nb * per_block);
-            active_lanes.assign(nb, 0);
-            // Untimed: the rays, the hits (refined, as the engine's) and the shadow packets.
-            arena.execute([&] {
-                tbb::parallel_for(std::size_t{0}, nb, [&](std::size_t b) {
-                    BareBlock& block = blocks[b];
-                    const int by = y0 + static_cast<int>(b / blocks_per_row) * 4;
-                    const int bx = static_cast<int>(b % blocks_per_row) * 4;
-                    int n = 0;
-                    for (int j = by; j < std::min(by + 4, y1); ++j) {
-                        for (int i = bx; i < std::min(bx + 4, sw); ++i) {
-                            // As render(): sub-pixel (i, j) of the 16×16 tile at pixel (tx, ty).
-                            const int tx = i / (16 * N) * 16, ty = j / (16 * N) * 16;
-                            block.rays[n++] = camera.primary(tx + (i - tx * N + 0.5) / N,
-                                                             ty + (j - ty * N + 0.5) / N);
-                        }
-                    }
-                    block.count = n;
-                    std::array<std::optional<SurfaceHit>, 16> hits;
-                    g.intersect16(block.rays.data(), n, kMinHitDistance, kMaxDistance, hits.data());
-                    std::array<Vec3, 16> normals;
-                    std::array<int, 16> from;
-                    from.fill(-1);
-                    for (int k = 0; k < n; ++k) {
-                        from[k] = hits[k] ? hits[k]->object : -1;
-                        if (!hits[k]) continue;
-                        const Vec3& D = block.rays[k].direction;
-                        normals[k] =
-                            dot(hits[k]->normal, D) > 0 ? -hits[k]->normal : hits[k]->normal;
-                    }
-                    std::uint32_t lanes = 0;
-                    BareShadowPacket* packet = packets.data() + b * per_block;
-                    for (const ShadowLight& l : lights) {
-                        std::array<bool, 16> lit{};
-                        std::array<LightArrival, 16> arrivals;
-                        for (int k = 0; k < n; ++k) {
-                            if (!hits[k]) continue;
-                            const auto a = light_arrival(*l.light, hits[k]->point);
-                            if (!a) continue;
-                            arrivals[k] = *a;
-                            lit[k] = dot(normals[k], a->to_light) >= kFrontSideThreshold;
-                        }
-                        auto fill = [&](auto&& ray_of) {
-                            BareShadowPacket& p = *packet++;
-                            p.from = from;
-                            for (int k = 0; k < 16; ++k) {
-                                p.active[k] = k < n && lit[k] && ray_of(k, p.rays[k], p.ranges[k]);
-                                lanes += p.active[k];
-                            }
-                        };
-                        if (l.area_samples.empty()) {
-                            fill([&](int k, Ray& r, RayInterval& range) {
-                                r = {hits[k]->point, arrivals[k].to_light};
-                                range = shadow_interval(hits[k]->point, arrivals[k].distance);
-                                return true;
-                            });
-                            continue;
-                        }
-                        for (const ShadowSample& sample : l.area_samples) {
-                            fill([&](int k, Ray& r, RayInterval& range) {
-                                const Vec3 to = sample.position - hits[k]->point;
-                                const double d = length(to);
-                                if (!(d > 0)) return false;
-                                r = {hits[k]->point, to / d};
-                                range = shadow_interval(hits[k]->point, d);
-                                return true;
-                            });
-                        }
-                    }
-                    active_lanes[b] = lanes;
-                });
-            });
-            if (run == 0) {
-                for (std::size_t b = 0; b < nb; ++b) {
-                    out.primary += static_cast<std::uint64_t>(blocks[b].count);
-                    out.shadow += active_lanes[b];
-                }
-            }
-            // Timed: the Embree queries alone, 16 blocks per task (as many as in a 16×16 tile).
-            const auto t0 = std::chrono::steady_clock::now();
-            arena.execute([&] {
-                tbb::parallel_for(
-                    tbb::blocked_range<std::size_t>(0, nb, 16),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                        std::array<bool, 16> blocked;
-                        for (std::size_t b = r.begin(); b < r.end(); ++b) {
-                            (void)g.count_hits16(blocks[b].rays.data(), blocks[b].count);
-                            for (std::size_t i = 0; i < per_block; ++i) {
-                                const BareShadowPacket& p = packets[b * per_block + i];
-                                g.occluded16(p.rays.data(), p.ranges.data(), p.active.data(),
-                                             blocks[b].count, blocked.data(), p.from.data());
-                            }
-                        }
-                    },
-                    tbb::simple_partitioner());
-            });
-            seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        }
-        run_seconds.push_back(seconds);
-    }
-    out.seconds = summarize_seconds(run_seconds).median;
-    return out;
-}
-
 void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
     PovrayOptions po = o.povray_options;
     po.threads = o.threads;
@@ -415,7 +228,7 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
         result.perf.push_back({"engine vs POV-Ray (1024x1024, same image)", name, te.median,
                                pov_seconds, pov_seconds > 0 ? pov_seconds / te.median : 0, note});
         p.step("perf: engine vs bare Embree, " + name);
-        const BareEmbree bare = bare_embree(s, o);
+        const BareEmbree bare = bare_embree(s, o.threads, o.runs);
         const double engine_render = summarize_seconds(render_seconds).median;
         const double engine_build = summarize_seconds(build_seconds).median;
         const std::uint64_t engine_rays = stats.total_rays();

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 
 #include "engine/integrator.h"
@@ -322,6 +324,64 @@ TEST(RenderTest, OneThreadAndTwoThreadsAreBitIdentical) {
     EXPECT_EQ(s1.reflection_rays, s2.reflection_rays);
     // And a second render with the same settings repeats itself.
     EXPECT_TRUE(render(scene, two).pixels == b.pixels);
+}
+
+// Bands of rows and the packet observer, what the bench's bare-Embree figure is made of: a band
+// is those rows of the whole image, and the observer is shown every ray RenderStats counts.
+
+TEST(RenderTest, BandsOfRowsAreThoseRowsOfTheWholeImage) {
+    const Scene scene = scene_from(three_light_scene(true));  // 40×30: tile rows 0-15, 16-29
+    const Image whole = render(scene);
+    RenderOptions top, bottom;
+    top.rows = RowBand{0, 16};
+    bottom.rows = RowBand{16, 30};
+    const Image a = render(scene, top);
+    const Image b = render(scene, bottom);
+    for (int y = 0; y < 30; ++y) {
+        const Image& band = y < 16 ? a : b;
+        for (int x = 0; x < 40; ++x) EXPECT_EQ(band.at(x, y), whole.at(x, y)) << x << "," << y;
+    }
+}
+
+TEST(RenderTest, BandsThatSplitATileAreRefused) {
+    const Scene scene = scene_from(three_light_scene(false));
+    for (const RowBand rows : {RowBand{8, 30}, RowBand{0, 20}, RowBand{0, 31}, RowBand{16, 0}}) {
+        RenderOptions o;
+        o.rows = rows;
+        EXPECT_THROW((void)render(scene, o), std::invalid_argument)
+            << rows.begin << "-" << rows.end;
+    }
+}
+
+class CountingObserver final : public PacketObserver {
+  public:
+    void primary_packet(const Ray*, int count, double t_min, double t_max) override {
+        primary += static_cast<std::uint64_t>(count);
+        if (count < 1 || count > 16 || t_min != kMinHitDistance || t_max != kMaxDistance) ++odd;
+    }
+    void shadow_packet(const Ray*, const RayInterval*, const bool* active, int count,
+                       const int*) override {
+        for (int k = 0; k < count; ++k) shadow += active[k];
+        if (count < 1 || count > 16) ++odd;
+    }
+    std::atomic<std::uint64_t> primary{0}, shadow{0}, odd{0};
+};
+
+TEST(RenderTest, ObserverSeesEveryRayRenderStatsCounts) {
+    const Scene scene = scene_from(three_light_scene(false));
+    CountingObserver seen;
+    RenderOptions o;
+    o.threads = 2;
+    o.supersampling = 2;
+    o.observer = &seen;
+    RenderStats stats;
+    const Image observed = render(scene, o, &stats);
+    EXPECT_EQ(seen.primary.load(), stats.primary_rays);
+    EXPECT_EQ(seen.shadow.load(), stats.shadow_rays);
+    EXPECT_GT(stats.shadow_rays, 0u);
+    EXPECT_EQ(seen.odd.load(), 0u);
+    o.observer = nullptr;
+    EXPECT_TRUE(render(scene, o).pixels == observed.pixels);  // watching changes nothing
 }
 
 // ---------------------------------------------------------------------------------------------

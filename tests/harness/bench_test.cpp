@@ -1,12 +1,13 @@
 // The bench's pure logic: which reference and which renderers a scene gets (refusals recorded,
-// not silent), the tessellation sweep's convergence, and the timing summary. No timings are
-// asserted.
+// not silent), the tessellation sweep's convergence, the bare-Embree figure's rays, and the
+// timing summary. No timings are asserted.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "engine/integrator.h"
 #include "engine/scene_loader.h"
+#include "harness/bench_bare_embree.h"
 #include "harness/bench_measure.h"
 #include "harness/bench_plan.h"
 #include "harness/bench_scenes.h"
@@ -116,6 +117,26 @@ TEST(BenchTessellation, AnalyticSceneIsTheSameSurface) {
         const Vec3 d = p - Vec3{0, 1, 0};
         EXPECT_NEAR(std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z), 1.0, 1e-12);
     }
+}
+
+// The bare-Embree figure replays exactly the rays the engine traced: as many, band by band, as
+// RenderStats counts for the whole image (here 3 bands of 16 rows and a last one of 8, at 2×2
+// supersampling), and it names what it leaves out.
+TEST(BenchBareEmbree, ReplaysTheRaysRenderStatsCounts) {
+    Scene s = canonical("complete-colored");
+    s.image = {72, 56, 2};
+    RenderStats stats;
+    RenderOptions o;
+    o.threads = 2;
+    (void)render(s, o, &stats);
+    const BareEmbree bare = bare_embree(s, 2, 1);
+    EXPECT_EQ(bare.primary, stats.primary_rays);
+    EXPECT_EQ(bare.shadow, stats.shadow_rays);
+    EXPECT_GT(bare.seconds, 0);
+    EXPECT_TRUE(bare.left_out.empty());
+    const BareEmbree mirror = bare_embree(canonical("mirror-recursion"), 1, 1);
+    ASSERT_EQ(mirror.left_out.size(), 1u);
+    EXPECT_NE(mirror.left_out[0].find("mirror reflections"), std::string::npos);
 }
 
 TEST(BenchMeasure, MedianMinMax) {
