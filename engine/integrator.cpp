@@ -375,7 +375,7 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     // are traced as 4×4 packets, then each pixel averages its N² samples in a fixed order, so
     // the image does not depend on the thread count, and a band of rows is traced in the same
     // packets as in the whole image.
-    constexpr int kTile = 16;
+    constexpr int kTile = kRenderTile;
     const RowBand rows = options.rows.value_or(RowBand{0, H});
     if (rows.begin < 0 || rows.end > H || rows.begin > rows.end || rows.begin % kTile != 0 ||
         (rows.end % kTile != 0 && rows.end != H)) {

@@ -30,6 +30,10 @@ struct FaultInjection {
     double factor = 1;
 };
 
+// render() works in tiles of kRenderTile × kRenderTile pixels on a fixed grid from the top-left
+// corner; a band of rows (RenderOptions::rows) is whole rows of tiles.
+inline constexpr int kRenderTile = 16;
+
 // Pixel rows [begin, end) of the image.
 struct RowBand {
     int begin = 0, end = 0;

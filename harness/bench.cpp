@@ -15,7 +15,6 @@
 #include "engine/integrator.h"
 #include "engine/scene_loader.h"
 #include "engine/sha256.h"
-#include "engine/shading.h"
 #include "harness/bench_bare_embree.h"
 #include "harness/bench_chart.h"
 #include "harness/bench_measure.h"

@@ -84,7 +84,7 @@ BareEmbree bare_embree(const Scene& s, int threads, int runs) {
     record.threads = threads;
     record.observer = &recorder;
     std::vector<double> run_seconds(static_cast<std::size_t>(std::max(1, runs)), 0.0);
-    constexpr int kTile = 16;  // render()'s tile; a band is whole rows of tiles
+    constexpr int kTile = kRenderTile;              // a band is whole rows of tiles
     constexpr std::size_t kPacketsPerBand = 32768;  // ~36 MB
     const int H = s.image.height;
     int band = kTile;  // the first band; later ones from its packet count
