@@ -179,69 +179,95 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
     for (const Scene& s : scenes) {
         const std::string name = scene_name(s.source);
         p.step("perf: engine vs POV-Ray, " + name);
-        // The engine's runs: wall time (build + render) for the POV-Ray row, and its render and
-        // BVH build times and ray counts (RenderStats, the same every run) for the bare rows.
-        Image engine;
+        RenderOptions ro;
+        ro.threads = o.threads;
+        // A first frame, untimed (thread start-up, first touch): its image is the one compared
+        // with POV-Ray's, its ray counts (the same every run) are checked against the bare
+        // figure's.
         RenderStats stats;
-        std::vector<double> wall, render_seconds, build_seconds;
-        {
-            RenderOptions ro;
-            ro.threads = o.threads;
-            for (int r = 0; r < std::max(1, o.runs); ++r) {
-                const auto t0 = std::chrono::steady_clock::now();
-                engine = render(s, ro, &stats);
-                wall.push_back(
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-                render_seconds.push_back(stats.seconds);
-                build_seconds.push_back(stats.build_seconds);
-            }
-        }
-        const Timing te = summarize_seconds(wall);
-        double pov_seconds = 0;
+        const Image engine = render(s, ro, &stats);
+        std::vector<double> build_seconds;
+        Timing te;
+        double pov_seconds = 0, ratio = 0;
         std::string note;
         if (o.povray) {
-            // As many POV-Ray runs as engine runs, median against median: one process run
-            // varies by ±10 % on a shared machine. The image is the same every run.
-            std::vector<double> pov_runs;
+            // Paired rounds. Load on a shared machine comes in bursts of seconds, longer than
+            // an engine frame and shorter than the bench: each round times one POV-Ray run,
+            // then renders the engine's frame back to back for as long as that run took, and
+            // divides POV-Ray's time by the engine's mean frame in that window, so both sides
+            // are averaged over the same length of the same stretch of time. The figure is the
+            // median of the rounds' ratios.
+            std::vector<double> pov_runs, engine_means, ratios;
             PovrayImage pov;
+            int frames = 0;
             for (int r = 0; r < std::max(1, o.runs); ++r) {
-                if (r > 0) p.step("perf: POV-Ray run " + std::to_string(r + 1) + ", " + name);
+                if (r > 0) {
+                    p.step("perf: round " + std::to_string(r + 1) +
+                           " of POV-Ray, then the engine, " + name);
+                }
                 pov = render_povray_image(s, 1024, 1024, {}, po);
                 pov_runs.push_back(pov.seconds);
+                double window = 0;
+                int n = 0;
+                do {
+                    RenderStats run;
+                    const auto t0 = std::chrono::steady_clock::now();
+                    (void)render(s, ro, &run);
+                    window += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+                                  .count();
+                    build_seconds.push_back(run.build_seconds);
+                    ++n;
+                } while (window < pov.seconds);
+                engine_means.push_back(window / n);
+                ratios.push_back(pov.seconds / (window / n));
+                frames += n;
             }
+            te = summarize_seconds(engine_means);
             const Timing tp = summarize_seconds(pov_runs);
+            const Timing tr = summarize_seconds(ratios);
             pov_seconds = tp.median;
+            ratio = tr.median;
             double max_error = 0;
             (void)rms_error(engine, pov.image, &max_error);
             CompareThresholds t;
             t.fail = 2 * pov.k / 65535;
             const CompareResult c = compare_images(engine, pov.image, t);
-            char buf[256];
-            std::snprintf(buf, sizeof buf,
-                          "same image: max error %.3g, %.3g%% of pixels over 2 steps; medians of "
-                          "%zu runs each (engine %.4f-%.4f s, POV-Ray %.3f-%.3f s)",
-                          max_error, 100 * c.fail_fraction(), pov_runs.size(), te.min, te.max,
-                          tp.min, tp.max);
+            char buf[512];
+            std::snprintf(
+                buf, sizeof buf,
+                "same image: max error %.3g, %.3g%% of pixels over 2 steps; median of %zu "
+                "paired rounds' ratios (range %.3g-%.3g), each a POV-Ray run and then "
+                "the engine's frames for as long (%d frames in all; mean frame per round "
+                "%.4f-%.4f s, POV-Ray %.3f-%.3f s)",
+                max_error, 100 * c.fail_fraction(), ratios.size(), tr.min, tr.max, frames, te.min,
+                te.max, tp.min, tp.max);
             note = buf;
+        } else {
+            te = time_runs(o.runs, [&] {
+                RenderStats run;
+                (void)render(s, ro, &run);
+                build_seconds.push_back(run.build_seconds);
+            });
         }
         result.perf.push_back({"engine vs POV-Ray (1024x1024, same image)", name, te.median,
-                               pov_seconds, pov_seconds > 0 ? pov_seconds / te.median : 0, note});
+                               pov_seconds, ratio, note});
         p.step("perf: engine vs bare Embree, " + name);
         const BareEmbree bare = bare_embree(s, o.threads, o.runs);
-        const double engine_render = summarize_seconds(render_seconds).median;
         const double engine_build = summarize_seconds(build_seconds).median;
         const std::uint64_t engine_rays = stats.total_rays();
         const std::uint64_t bare_rays = bare.primary + bare.shadow;
-        const double engine_rays_per_s = double(engine_rays) / engine_render;
+        const double engine_rays_per_s = double(engine_rays) / bare.engine_seconds;
         const double bare_rays_per_s = double(bare_rays) / bare.seconds;
         using ull = unsigned long long;
-        char buf[512];
+        char buf[768];
         if (bare_rays == engine_rays) {
             std::snprintf(buf, sizeof buf,
                           "engine %.1f Mrays/s vs bare Embree %.1f Mrays/s on the same %llu rays "
-                          "(%llu primary + %llu shadow, no shading)",
+                          "(%llu primary + %llu shadow, no shading); median of %d runs' ratios "
+                          "(range %.3g-%.3g), each band of rows rendered and then replayed",
                           engine_rays_per_s / 1e6, bare_rays_per_s / 1e6, ull(bare_rays),
-                          ull(bare.primary), ull(bare.shadow));
+                          ull(bare.primary), ull(bare.shadow), std::max(1, o.runs), bare.share.min,
+                          bare.share.max);
         } else {
             std::snprintf(buf, sizeof buf,
                           "engine %.1f Mrays/s on %llu rays (%llu primary + %llu shadow + %llu "
@@ -253,8 +279,11 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
         }
         std::string bare_note = buf;
         for (const auto& l : bare.left_out) bare_note += "; left out of the bare figure: " + l;
-        result.perf.push_back({"engine vs bare Embree (throughput)", name, engine_render,
-                               bare.seconds, engine_rays_per_s / bare_rays_per_s, bare_note});
+        // Equal ray counts: the share is the time ratio, paired run by run.
+        const double share =
+            bare_rays == engine_rays ? bare.share.median : engine_rays_per_s / bare_rays_per_s;
+        result.perf.push_back({"engine vs bare Embree (throughput)", name, bare.engine_seconds,
+                               bare.seconds, share, bare_note});
         if (pov_seconds > 0) {
             // The fastest any Embree-based engine could be on these rays: its BVH build plus the
             // bare queries, with no ray generation and no shading.
@@ -263,7 +292,7 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
                           "POV-Ray %.3f s / (bare Embree %.4f s + BVH build %.4f s): the largest "
                           "engine-vs-POV-Ray ratio an Embree-based engine could reach here; this "
                           "engine reaches %.3g",
-                          pov_seconds, bare.seconds, engine_build, pov_seconds / te.median);
+                          pov_seconds, bare.seconds, engine_build, ratio);
             result.perf.push_back({"bound: POV-Ray time / bare-Embree time", name, floor,
                                    pov_seconds, pov_seconds / floor, buf});
         }

@@ -83,7 +83,10 @@ BareEmbree bare_embree(const Scene& s, int threads, int runs) {
     RenderOptions record;
     record.threads = threads;
     record.observer = &recorder;
-    std::vector<double> run_seconds(static_cast<std::size_t>(std::max(1, runs)), 0.0);
+    const auto run_count = static_cast<std::size_t>(std::max(1, runs));
+    std::vector<double> run_seconds(run_count, 0.0), engine_run_seconds(run_count, 0.0);
+    RenderOptions timed;
+    timed.threads = threads;
     constexpr int kTile = kRenderTile;              // a band is whole rows of tiles
     constexpr std::size_t kPacketsPerBand = 32768;  // ~36 MB
     const int H = s.image.height;
@@ -105,7 +108,11 @@ BareEmbree bare_embree(const Scene& s, int threads, int runs) {
             static_cast<std::size_t>((record.rows->end - y0 + kTile - 1) / kTile) *
             static_cast<std::size_t>((s.image.width + kTile - 1) / kTile);
         const std::size_t grain = std::max<std::size_t>(1, packets.size() / tiles);
-        for (double& seconds : run_seconds) {
+        for (std::size_t run = 0; run < run_count; ++run) {
+            timed.rows = record.rows;
+            RenderStats stats;
+            (void)render(s, timed, &stats);
+            engine_run_seconds[run] += stats.seconds;
             const auto t0 = std::chrono::steady_clock::now();
             arena.execute([&] {
                 tbb::parallel_for(
@@ -125,7 +132,8 @@ BareEmbree bare_embree(const Scene& s, int threads, int runs) {
                     },
                     tbb::simple_partitioner());
             });
-            seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            run_seconds[run] +=
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
         // Later bands as tall as keeps about kPacketsPerBand packets in memory.
         const std::size_t per_tile_row = std::max<std::size_t>(
@@ -134,6 +142,12 @@ BareEmbree bare_embree(const Scene& s, int threads, int runs) {
         band = kTile * static_cast<int>(std::max<std::size_t>(1, kPacketsPerBand / per_tile_row));
     }
     out.seconds = summarize_seconds(run_seconds).median;
+    out.engine_seconds = summarize_seconds(engine_run_seconds).median;
+    std::vector<double> shares(run_count);
+    for (std::size_t run = 0; run < run_count; ++run) {
+        shares[run] = run_seconds[run] / engine_run_seconds[run];
+    }
+    out.share = summarize_seconds(shares);
     return out;
 }
 

@@ -7,11 +7,18 @@
 #include <vector>
 
 #include "engine/scene.h"
+#include "harness/bench_measure.h"
 
 namespace cc {
 
 struct BareEmbree {
-    double seconds = 0;         // median over the runs of the replays, summed over the bands
+    double seconds = 0;  // median over the runs of the replays, summed over the bands
+    // The engine rendering the same bands (RenderStats::seconds, no BVH build), timed in turn
+    // with the replays: in each run, each band is rendered and then replayed, back to back.
+    double engine_seconds = 0;  // median over the runs, summed over the bands
+    // The engine's share of the bare-Embree throughput on these rays, bare / engine time: the
+    // median over the runs of each run's ratio, and its range.
+    Timing share;
     std::uint64_t primary = 0;  // rays replayed, counted as RenderStats counts them
     std::uint64_t shadow = 0;
     std::vector<std::string> left_out;  // rays the engine traces that the bare figure does not
@@ -19,7 +26,9 @@ struct BareEmbree {
 
 // The scene is rendered band by band (bounded memory), untimed, recording every packet; each
 // band's packets are then traced `runs` times with rtcIntersect16 (no refinement) and
-// rtcOccluded16 alone, on `threads` threads, a tile's worth of packets per task.
+// rtcOccluded16 alone, on `threads` threads, a tile's worth of packets per task, each replay
+// just after a timed render of the same band. Pairing them so, rather than timing whole frames
+// and whole replays apart, keeps bursts of load on a shared machine out of the ratio.
 BareEmbree bare_embree(const Scene& scene, int threads, int runs);
 
 }  // namespace cc

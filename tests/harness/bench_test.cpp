@@ -129,10 +129,14 @@ TEST(BenchBareEmbree, ReplaysTheRaysRenderStatsCounts) {
     RenderOptions o;
     o.threads = 2;
     (void)render(s, o, &stats);
-    const BareEmbree bare = bare_embree(s, 2, 1);
+    const BareEmbree bare = bare_embree(s, 2, 3);
     EXPECT_EQ(bare.primary, stats.primary_rays);
     EXPECT_EQ(bare.shadow, stats.shadow_rays);
     EXPECT_GT(bare.seconds, 0);
+    EXPECT_GT(bare.engine_seconds, 0);
+    EXPECT_GT(bare.share.median, 0);
+    EXPECT_LE(bare.share.min, bare.share.median);
+    EXPECT_LE(bare.share.median, bare.share.max);
     EXPECT_TRUE(bare.left_out.empty());
     const BareEmbree mirror = bare_embree(canonical("mirror-recursion"), 1, 1);
     ASSERT_EQ(mirror.left_out.size(), 1u);
