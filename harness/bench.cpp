@@ -308,31 +308,42 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
                                "ns per pixel"});
     }
     // At 1024², the size of the POV-Ray comparison; the note splits the BVH build from the
-    // render, since the build is what grows with the triangle count.
+    // render, since the build is what grows with the triangle count. The ratio pairs runs as
+    // above: each run of a mesh follows a run of the 10^3-triangle mesh, and the figure is the
+    // median of the pairs' ratios.
+    const Scene smallest = make_bench_scene(1000, 1, 1024, 1024);
+    RenderOptions ro;
+    ro.threads = o.threads;
+    auto frame_seconds = [&](const Scene& s, RenderStats* stats) {
+        const auto t0 = std::chrono::steady_clock::now();
+        (void)render(s, ro, stats);
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    (void)frame_seconds(smallest, nullptr);  // thread start-up and first touch, untimed
     for (int tris : {1000, 10000, 100000, 1000000}) {
         p.step("perf: triangles " + std::to_string(tris));
+        const Scene s = make_bench_scene(tris, 1, 1024, 1024);
         RenderStats stats;
-        const Timing t = engine_time(make_bench_scene(tris, 1, 1024, 1024), o, &stats);
-        char split[96];
-        std::snprintf(split, sizeof split, "build %.3f s + render %.3f s (last run)",
-                      stats.build_seconds, stats.seconds);
+        std::vector<double> seconds, ratios;
+        for (int r = 0; r < std::max(1, o.runs); ++r) {
+            const double before = frame_seconds(smallest, nullptr);
+            seconds.push_back(frame_seconds(s, &stats));
+            ratios.push_back(seconds.back() / before);
+        }
+        const Timing t = summarize_seconds(seconds), tr = summarize_seconds(ratios);
+        char note[192];
+        std::snprintf(note, sizeof note,
+                      "build %.3f s + render %.3f s (last run); ratio: time relative to a 10^3-"
+                      "triangle frame just before, median of %zu pairs (range %.3g-%.3g)",
+                      stats.build_seconds, stats.seconds, ratios.size(), tr.min, tr.max);
         result.perf.push_back({"scaling: triangles (1024x1024, 1 light)", std::to_string(tris),
-                               t.median, 0, 0, split});
+                               t.median, 0, tr.median, note});
     }
     for (int lights : {1, 2, 4, 8, 16, 32, 64}) {
         p.step("perf: lights " + std::to_string(lights));
         const Timing t = engine_time(make_bench_scene(10000, lights, 512, 512), o);
         result.perf.push_back({"scaling: lights (512x512, 10^4 triangles)", std::to_string(lights),
                                t.median, 0, t.median / lights, "s per light"});
-    }
-    // Ratios within groups: time relative to the first entry.
-    for (auto& f : result.perf) {
-        if (f.group.rfind("scaling: triangles", 0) == 0) {
-            const auto first = std::find_if(result.perf.begin(), result.perf.end(),
-                                            [&](auto& g) { return g.group == f.group; });
-            f.ratio = f.engine_seconds / first->engine_seconds;
-            f.note += "; ratio: time relative to 10^3 triangles";
-        }
     }
 }
 
