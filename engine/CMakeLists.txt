@@ -10,7 +10,6 @@ add_library(crosscheck_engine
     microfacet.cpp
     scene_loader.cpp
     sha256.cpp
-    shading.cpp
     shapes.cpp
     transform.cpp
     ward.cpp
