@@ -4,7 +4,6 @@
 #include <tbb/info.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -211,10 +210,7 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
                 int n = 0;
                 do {
                     RenderStats run;
-                    const auto t0 = std::chrono::steady_clock::now();
-                    (void)render(s, ro, &run);
-                    window += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-                                  .count();
+                    window += time_once([&] { (void)render(s, ro, &run); });
                     build_seconds.push_back(run.build_seconds);
                     ++n;
                 } while (window < pov.seconds);
@@ -315,9 +311,7 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
     RenderOptions ro;
     ro.threads = o.threads;
     auto frame_seconds = [&](const Scene& s, RenderStats* stats) {
-        const auto t0 = std::chrono::steady_clock::now();
-        (void)render(s, ro, stats);
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return time_once([&] { (void)render(s, ro, stats); });
     };
     (void)frame_seconds(smallest, nullptr);  // thread start-up and first touch, untimed
     for (int tris : {1000, 10000, 100000, 1000000}) {

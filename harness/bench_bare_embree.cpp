@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 
 #include "engine/embree_scene.h"
 #include "engine/integrator.h"
@@ -108,32 +107,31 @@ BareEmbree bare_embree(const Scene& s, int threads, int runs) {
             static_cast<std::size_t>((record.rows->end - y0 + kTile - 1) / kTile) *
             static_cast<std::size_t>((s.image.width + kTile - 1) / kTile);
         const std::size_t grain = std::max<std::size_t>(1, packets.size() / tiles);
+        timed.rows = record.rows;
         for (std::size_t run = 0; run < run_count; ++run) {
-            timed.rows = record.rows;
             RenderStats stats;
             (void)render(s, timed, &stats);
             engine_run_seconds[run] += stats.seconds;
-            const auto t0 = std::chrono::steady_clock::now();
-            arena.execute([&] {
-                tbb::parallel_for(
-                    tbb::blocked_range<std::size_t>(0, packets.size(), grain),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                        std::array<bool, 16> blocked;
-                        for (std::size_t i = r.begin(); i < r.end(); ++i) {
-                            const RecordedPacket& p = packets[i];
-                            if (p.shadow) {
-                                g.occluded16(p.rays.data(), p.ranges.data(), p.active.data(),
-                                             p.count, blocked.data(), p.from.data());
-                            } else {
-                                (void)g.count_hits16(p.rays.data(), p.count, p.ranges[0].t_min,
-                                                     p.ranges[0].t_max);
+            run_seconds[run] += time_once([&] {
+                arena.execute([&] {
+                    tbb::parallel_for(
+                        tbb::blocked_range<std::size_t>(0, packets.size(), grain),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                            std::array<bool, 16> blocked;
+                            for (std::size_t i = r.begin(); i < r.end(); ++i) {
+                                const RecordedPacket& p = packets[i];
+                                if (p.shadow) {
+                                    g.occluded16(p.rays.data(), p.ranges.data(), p.active.data(),
+                                                 p.count, blocked.data(), p.from.data());
+                                } else {
+                                    (void)g.count_hits16(p.rays.data(), p.count, p.ranges[0].t_min,
+                                                         p.ranges[0].t_max);
+                                }
                             }
-                        }
-                    },
-                    tbb::simple_partitioner());
+                        },
+                        tbb::simple_partitioner());
+                });
             });
-            run_seconds[run] +=
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
         // Later bands as tall as keeps about kPacketsPerBand packets in memory.
         const std::size_t per_tile_row = std::max<std::size_t>(

@@ -18,15 +18,19 @@ struct Timing {
 // Median, min and max of the given durations (seconds); at least one.
 Timing summarize_seconds(std::vector<double> seconds);
 
+// The wall time of one call of f(), in seconds.
+template <typename F>
+double time_once(F&& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 // Calls f() `runs` times and times each call.
 template <typename F>
 Timing time_runs(int runs, F&& f) {
     std::vector<double> t;
-    for (int i = 0; i < runs; ++i) {
-        const auto t0 = std::chrono::steady_clock::now();
-        f();
-        t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
+    for (int i = 0; i < runs; ++i) t.push_back(time_once(f));
     return summarize_seconds(std::move(t));
 }
 
