@@ -157,16 +157,18 @@ void sweep_scene(const Scene& scene, const BenchOptions& o, BenchResult& result,
     mark_pareto(result.points, first);
 }
 
-// Engine wall time (build + render) for a scene, median of runs; `stats` from the last run.
-Timing engine_time(const Scene& s, const BenchOptions& o, RenderStats* stats = nullptr) {
+// Engine wall time (build + render) for a scene, median of runs.
+Timing engine_time(const Scene& s, const BenchOptions& o) {
     RenderOptions ro;
     ro.threads = o.threads;
-    return time_runs(o.runs, [&] { (void)render(s, ro, stats); });
+    return time_runs(o.runs, [&] { (void)render(s, ro); });
 }
 
 void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
     PovrayOptions po = o.povray_options;
     po.threads = o.threads;
+    RenderOptions ro;
+    ro.threads = o.threads;
     // Engine vs POV-Ray, same image at 1024².
     std::vector<Scene> scenes;
     {
@@ -178,8 +180,6 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
     for (const Scene& s : scenes) {
         const std::string name = scene_name(s.source);
         p.step("perf: engine vs POV-Ray, " + name);
-        RenderOptions ro;
-        ro.threads = o.threads;
         // A first frame, untimed (thread start-up, first touch): its image is the one compared
         // with POV-Ray's, its ray counts (the same every run) are checked against the bare
         // figure's.
@@ -308,8 +308,6 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
     // above: each run of a mesh follows a run of the 10^3-triangle mesh, and the figure is the
     // median of the pairs' ratios.
     const Scene smallest = make_bench_scene(1000, 1, 1024, 1024);
-    RenderOptions ro;
-    ro.threads = o.threads;
     auto frame_seconds = [&](const Scene& s, RenderStats* stats) {
         return time_once([&] { (void)render(s, ro, stats); });
     };
