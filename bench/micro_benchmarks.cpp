@@ -57,18 +57,26 @@ BENCHMARK(BM_PrimaryRaysSingle);
 void BM_ShadowRaysPacket16(benchmark::State& state) {
     const Scene& s = bench_scene();
     const EmbreeScene g(s);
-    std::array<Ray, 16> rays;
-    std::array<RayInterval, 16> ranges;
-    std::array<bool, 16> active, blocked;
+    // As the engine traces them: the origins once per packet of hits, then a packet per light.
+    ShadowOrigins origins;
+    ShadowTargets targets;
+    origins.count = 16;
     for (int k = 0; k < 16; ++k) {
         const Vec3 p{-1 + 0.125 * k, 0, 0.5};
         const Vec3 to = Vec3{4, 4, 0} - p;
-        rays[k] = {p, normalize(to)};
-        ranges[k] = {1e-3, length(to) - 1e-3};
-        active[k] = true;
+        origins.present[k] = true;
+        origins.point[k] = p;
+        origins.t_min[k] = 1e-3;
+        origins.from[k] = -1;
+        targets.active[k] = true;
+        targets.direction[k] = normalize(to);
+        targets.t_max[k] = length(to) - 1e-3;
     }
+    ShadowPacket packet;
+    g.set_shadow_origins(origins, packet);
+    std::array<bool, 16> blocked;
     for (auto _ : state) {
-        g.occluded16(rays.data(), ranges.data(), active.data(), 16, blocked.data());
+        g.occluded16(packet, targets, blocked.data());
         benchmark::DoNotOptimize(blocked);
     }
     state.SetItemsProcessed(state.iterations() * 16);

@@ -133,16 +133,21 @@ struct UserShape {
     }
 };
 
+// The neighbours of a shadow interval's ends: a positive finite double's are one bit pattern
+// away, with none of next_double's edge cases (which the other values take).
+double above(double t) {
+    if (t > 0 && t < INFINITY) return std::bit_cast<double>(std::bit_cast<std::uint64_t>(t) + 1);
+    return next_double_up(t);
+}
+double below(double t) {
+    if (t > 0) return std::bit_cast<double>(std::bit_cast<std::uint64_t>(t) - 1);
+    return next_double_down(t);
+}
+
 // POV-Ray's shadow test is strict on both sides: t_min < t < t_max. As a closed interval for
 // the solvers, once per ray rather than in every callback.
 RayInterval open_interval(const RayInterval& r) {
-    // Shadow rays have 0 < t_min < t_max <= +inf: each neighbour is one bit pattern away (the
-    // one below +inf is the largest double), with none of next_double's edge cases.
-    if (r.t_min > 0 && r.t_max > r.t_min) {
-        return {std::bit_cast<double>(std::bit_cast<std::uint64_t>(r.t_min) + 1),
-                std::bit_cast<double>(std::bit_cast<std::uint64_t>(r.t_max) - 1)};
-    }
-    return {next_double_up(r.t_min), next_double_down(r.t_max)};
+    return {above(r.t_min), below(r.t_max)};
 }
 
 Vec3 vertex(const float* vertices, std::uint32_t i) {
@@ -377,29 +382,89 @@ unsigned EmbreeScene::skip_mask(int from_object, const Ray& ray) const {
 
 void EmbreeScene::occluded16(const Ray* rays, const RayInterval* ranges, const bool* active,
                              int count, bool* blocked, const int* from_object) const {
-    std::array<RayInterval, 16> open;
-    DoubleRayContext context{{}, rays, open.data()};
-    rtcInitIntersectContext(&context.base);
-    if (has_meshes_) context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    alignas(64) RTCRay16 r16;
-    alignas(64) int valid[16];
-    // Lanes that do not trace get an empty ray; only active lanes' data is read.
+    ShadowOrigins origins;
+    ShadowTargets targets;
+    origins.count = count;
+    for (int i = 0; i < count; ++i) {
+        // Only active lanes' data is read.
+        origins.present[i] = targets.active[i] = active[i];
+        if (!active[i]) continue;
+        origins.point[i] = rays[i].origin;
+        origins.t_min[i] = ranges[i].t_min;
+        origins.from[i] = from_object ? from_object[i] : -1;
+        targets.direction[i] = rays[i].direction;
+        targets.t_max[i] = ranges[i].t_max;
+    }
+    ShadowPacket packet;
+    set_shadow_origins(origins, packet);
+    occluded16(packet, targets, blocked);
+}
+
+void EmbreeScene::set_shadow_origins(const ShadowOrigins& origins, ShadowPacket& packet) const {
+    // Every lane starts as an empty ray, so a lane's data is defined before it first traces
+    // (lanes without a point never do).
     static const RTCRay kIdle = to_rtc({{0, 0, 0}, {0, 0, 1}}, 0, 0, 0);
+    packet.count_ = origins.count;
     for (int i = 0; i < 16; ++i) {
-        const bool on = i < count && active[i] && ranges[i].t_max > ranges[i].t_min;
-        valid[i] = on ? -1 : 0;
-        if (!on) {
-            set_lane(r16, i, kIdle);
+        const std::size_t k = static_cast<std::size_t>(i);
+        set_lane(packet.rtc_, i, kIdle);
+        if (!(i < origins.count && origins.present[k])) {
+            packet.lanes_[k] = {};
             continue;
         }
-        open[static_cast<std::size_t>(i)] = open_interval(ranges[i]);
-        const unsigned skip = from_object ? skip_mask(from_object[i], rays[i]) : 0;
-        set_lane(
-            r16, i,
-            to_rtc(rays[i], ranges[i].t_min, ranges[i].t_max, static_cast<unsigned>(i), ~skip));
+        const Vec3& o = origins.point[k];
+        const double t_min = origins.t_min[k];
+        packet.rays_[k].origin = o;
+        // The open interval's near end (open_interval).
+        packet.t_min_[k] = t_min;
+        packet.open_[k].t_min = above(t_min);
+        RTCRay16& r = packet.rtc_;
+        r.org_x[i] = static_cast<float>(o.x);
+        r.org_y[i] = static_cast<float>(o.y);
+        r.org_z[i] = static_cast<float>(o.z);
+        r.tnear[i] = static_cast<float>(t_min);
+        r.id[i] = static_cast<unsigned>(i);
+        ShadowPacket::Lane& lane = packet.lanes_[k];
+        lane = {};
+        const int from = origins.from[k];
+        if (from >= 0 && static_cast<std::size_t>(from) < self_skip_.size()) {
+            const SelfSkip& skip = self_skip_[static_cast<std::size_t>(from)];
+            lane.skip_bit = skip.bit;
+            lane.sphere = skip.sphere;
+            if (skip.sphere) lane.from_center = o - skip.center;
+        }
     }
-    rtcOccluded16(valid, rtc_scene_, &context.base, &r16);
-    for (int i = 0; i < count; ++i) blocked[i] = valid[i] == -1 && r16.tfar[i] == -INFINITY;
+}
+
+void EmbreeScene::occluded16(ShadowPacket& packet, const ShadowTargets& targets,
+                             bool* blocked) const {
+    DoubleRayContext context{{}, packet.rays_.data(), packet.open_.data()};
+    rtcInitIntersectContext(&context.base);
+    if (has_meshes_) context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    RTCRay16& r = packet.rtc_;
+    alignas(64) int valid[16];
+    for (int i = 0; i < 16; ++i) {
+        const std::size_t k = static_cast<std::size_t>(i);
+        const double t_max = targets.t_max[k];
+        // Lanes that do not trace keep the previous light's ray: only active lanes' data is read.
+        const bool on = i < packet.count_ && targets.active[k] && t_max > packet.t_min_[k];
+        valid[i] = on ? -1 : 0;
+        if (!on) continue;
+        const Vec3& d = targets.direction[k];
+        packet.rays_[k].direction = d;
+        // The far end (open_interval).
+        packet.open_[k].t_max = below(t_max);
+        const ShadowPacket::Lane& lane = packet.lanes_[k];
+        // skip_mask(): a plane always; a sphere only when the ray leaves it outward.
+        const unsigned skip = lane.sphere && !(dot(lane.from_center, d) > 0) ? 0 : lane.skip_bit;
+        r.dir_x[i] = static_cast<float>(d.x);
+        r.dir_y[i] = static_cast<float>(d.y);
+        r.dir_z[i] = static_cast<float>(d.z);
+        r.tfar[i] = std::isinf(t_max) ? INFINITY : static_cast<float>(t_max);
+        r.mask[i] = ~skip;
+    }
+    rtcOccluded16(valid, rtc_scene_, &context.base, &r);
+    for (int i = 0; i < packet.count_; ++i) blocked[i] = valid[i] == -1 && r.tfar[i] == -INFINITY;
 }
 
 bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max, int from_object) const {

@@ -12,6 +12,7 @@
 
 #include "engine/ray.h"
 #include "engine/scene.h"
+#include "engine/shadow_packet.h"
 
 namespace cc {
 
@@ -22,17 +23,16 @@ struct SurfaceHit {
     int object = -1;
 };
 
-struct RayInterval {
-    double t_min, t_max;
-};
-
 // POV-Ray's shadow rule (conventions §3): the ray starts at the point itself and an opaque hit
 // blocks only if ε < t < d − ε with ε = 1e-3. Far from the origin Embree's float ray and
 // triangles are coarser than 1e-3, so ε grows with the coordinates (1e-6 of the largest), which
 // changes nothing within ±1000 units of the origin: no self-shadowing at any scale.
-inline RayInterval shadow_interval(const Vec3& p, double distance) {
+inline double shadow_epsilon(const Vec3& p) {
     const double magnitude = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-    const double epsilon = std::max(kShadowTolerance, 1e-6 * magnitude);
+    return std::max(kShadowTolerance, 1e-6 * magnitude);
+}
+inline RayInterval shadow_interval(const Vec3& p, double distance) {
+    const double epsilon = shadow_epsilon(p);
     return {epsilon, distance - epsilon};
 }
 
@@ -65,11 +65,24 @@ class EmbreeScene {
     void occluded16(const Ray* rays, const RayInterval* ranges, const bool* active, int count,
                     bool* blocked, const int* from_object = nullptr) const;
 
+    // The same query in two steps (engine/shadow_packet.h): the origins once, then one packet
+    // per light; blocked[i] answers lane i when it traces, else false.
+    void set_shadow_origins(const ShadowOrigins& origins, ShadowPacket& packet) const;
+    void occluded16(ShadowPacket& packet, const ShadowTargets& targets, bool* blocked) const;
+
     // The bare ray-tracing limit, for the bench: rtcIntersect16 on up to 16 rays with no
     // refinement and no shading; returns how many hit.
     int count_hits16(const Ray* rays, int count, double t_min, double t_max) const;
 
   private:
+    // Per object: its own ray-mask bit (a sphere or plane among the first 31), else 0; for a
+    // sphere, its centre, to tell a ray that leaves it outward.
+    struct SelfSkip {
+        unsigned bit = 0;
+        bool sphere = false;
+        Vec3 center;
+    };
+
     void trace16(const Ray* rays, int count, const RayInterval* ranges, RTCRayHit16& rh,
                  double* hit_t) const;
     // The hit Embree found, in double: `analytic_t` is the callback's t for a sphere or plane;
@@ -89,13 +102,6 @@ class EmbreeScene {
     // Embree and the refinement both see, as POV-Ray stores mesh vertices in float32. Null for
     // analytic shapes.
     std::vector<const float*> vertices_;
-    // Per object: its own ray-mask bit (a sphere or plane among the first 31), else 0; for a
-    // sphere, its centre, to tell a ray that leaves it outward.
-    struct SelfSkip {
-        unsigned bit = 0;
-        bool sphere = false;
-        Vec3 center;
-    };
     std::vector<SelfSkip> self_skip_;
     // Shadow packets are traced as coherent (RTC_INTERSECT_CONTEXT_FLAG_COHERENT) when the scene
     // has a triangle mesh: the lanes of a 4×4 block aim at one light, and Embree's packet

@@ -36,10 +36,12 @@ struct PacketScratch {
     explicit PacketScratch(std::size_t lights) : arrival(16 * lights), visibility(16 * lights) {}
     std::vector<std::optional<LightArrival>> arrival;  // empty where the light does not reach p
     std::vector<double> visibility;
-    // One shadow packet: ray, open interval, whether the lane traces, and its answer.
-    std::array<Ray, 16> shadow_rays;
-    std::array<RayInterval, 16> shadow_ranges;
-    std::array<bool, 16> shadow_active{}, shadow_blocked{};
+    // The shadow rays' origins (the packet's hits), prepared once for every light's packet, and
+    // one light's packet: directions, far ends, which lanes trace, and their answers.
+    ShadowOrigins shadow_origins;
+    ShadowPacket shadow_packet;
+    ShadowTargets shadow_targets;
+    std::array<bool, 16> shadow_blocked{};
 };
 
 // The shading of one hit, given each light's visibility there: shared by the single-ray path
@@ -106,8 +108,13 @@ class Tracer {
                            scratch.arrival.data() + 16 * i);
             std::fill_n(scratch.visibility.data() + 16 * i, 16, 1.0);
         }
+        bool origins_set = false;
         for (std::size_t i = 0; i < L; ++i) {
             if (!lights_[i].light->shadows) continue;
+            if (!origins_set) {
+                set_shadow_origins(hits, count, scratch);
+                origins_set = true;
+            }
             packet_visibility(i, hits, normals, count, scratch, counts);
         }
         for (int k = 0; k < count; ++k) {
@@ -231,8 +238,25 @@ class Tracer {
         return v;
     }
 
+    // The shadow rays of a packet start at its hits, whichever light they aim at.
+    void set_shadow_origins(const std::array<std::optional<SurfaceHit>, 16>& hits, int count,
+                            PacketScratch& scratch) const {
+        ShadowOrigins& o = scratch.shadow_origins;
+        o.count = count;
+        for (int k = 0; k < count; ++k) {
+            o.present[k] = hits[k].has_value();
+            if (!hits[k]) continue;
+            o.point[k] = hits[k]->point;
+            o.t_min[k] = shadow_epsilon(hits[k]->point);  // shadow_interval's near end
+            o.from[k] = hits[k]->object;
+        }
+        if (observer_) observer_->shadow_origins(o);
+        geometry_.set_shadow_origins(o, scratch.shadow_packet);
+    }
+
     // Light i's visibility for every lane of a packet, by packets of shadow rays: the same rays,
-    // tolerances and weights as visibility(), traced 16 at a time.
+    // tolerances and weights as visibility(), traced 16 at a time from the origins set by
+    // set_shadow_origins().
     void packet_visibility(std::size_t i, const std::array<std::optional<SurfaceHit>, 16>& hits,
                            const std::array<Vec3, 16>& normals, int count, PacketScratch& scratch,
                            RayCounts& counts) const {
@@ -248,31 +272,24 @@ class Tracer {
             arrivals[k] = &*arrival[k];
             lit[k] = dot(normals[k], arrivals[k]->to_light) >= kFrontSideThreshold;
         }
-        std::array<Ray, 16>& rays = scratch.shadow_rays;
-        std::array<RayInterval, 16>& ranges = scratch.shadow_ranges;
-        std::array<bool, 16>& active = scratch.shadow_active;
+        ShadowTargets& targets = scratch.shadow_targets;
         std::array<bool, 16>& hit_blocked = scratch.shadow_blocked;
-        std::array<int, 16> from;
-        for (int k = 0; k < count; ++k) from[k] = hits[k] ? hits[k]->object : -1;
+        const std::array<double, 16>& epsilon = scratch.shadow_origins.t_min;
         auto run = [&] {
-            for (int k = 0; k < count; ++k) counts.shadow += active[k];
-            if (observer_) {
-                observer_->shadow_packet(rays.data(), ranges.data(), active.data(), count,
-                                         from.data());
-            }
-            geometry_.occluded16(rays.data(), ranges.data(), active.data(), count,
-                                 hit_blocked.data(), from.data());
+            for (int k = 0; k < count; ++k) counts.shadow += targets.active[k];
+            if (observer_) observer_->shadow_packet(targets, count);
+            geometry_.occluded16(scratch.shadow_packet, targets, hit_blocked.data());
         };
         if (pl.area_samples.empty()) {
             for (int k = 0; k < count; ++k) {
-                active[k] = lit[k];
-                if (!active[k]) continue;
-                rays[k] = {hits[k]->point, arrivals[k]->to_light};
-                ranges[k] = shadow_interval(hits[k]->point, arrivals[k]->distance);
+                targets.active[k] = lit[k];
+                if (!lit[k]) continue;
+                targets.direction[k] = arrivals[k]->to_light;
+                targets.t_max[k] = arrivals[k]->distance - epsilon[k];  // shadow_interval
             }
             run();
             for (int k = 0; k < count; ++k) {
-                if (active[k]) vis[k] = hit_blocked[k] ? 0 : 1;
+                if (targets.active[k]) vis[k] = hit_blocked[k] ? 0 : 1;
             }
             return;
         }
@@ -281,18 +298,18 @@ class Tracer {
         }
         for (const ShadowSample& s : pl.area_samples) {
             for (int k = 0; k < count; ++k) {
-                active[k] = false;
+                targets.active[k] = false;
                 if (!lit[k]) continue;
                 const Vec3 to = s.position - hits[k]->point;
                 const double d = length(to);
                 if (!(d > 0)) continue;
-                active[k] = true;
-                rays[k] = {hits[k]->point, to / d};
-                ranges[k] = shadow_interval(hits[k]->point, d);
+                targets.active[k] = true;
+                targets.direction[k] = to / d;
+                targets.t_max[k] = d - epsilon[k];  // shadow_interval
             }
             run();
             for (int k = 0; k < count; ++k) {
-                if (active[k] && !hit_blocked[k]) vis[k] += s.weight;
+                if (targets.active[k] && !hit_blocked[k]) vis[k] += s.weight;
             }
         }
     }

@@ -16,9 +16,11 @@ class PacketObserver {
     virtual ~PacketObserver() = default;
     // The arguments of one EmbreeScene::intersect16 call.
     virtual void primary_packet(const Ray* rays, int count, double t_min, double t_max) = 0;
-    // The arguments of one EmbreeScene::occluded16 call.
-    virtual void shadow_packet(const Ray* rays, const RayInterval* ranges, const bool* active,
-                               int count, const int* from_object) = 0;
+    // The argument of one EmbreeScene::set_shadow_origins call: the shadow packets that follow
+    // (up to the next primary packet) start there.
+    virtual void shadow_origins(const ShadowOrigins& origins) = 0;
+    // The targets of one EmbreeScene::occluded16 call on those origins; lanes [0, count).
+    virtual void shadow_packet(const ShadowTargets& targets, int count) = 0;
 };
 
 }  // namespace cc

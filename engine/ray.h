@@ -9,6 +9,11 @@ struct Ray {
     Vec3 direction;  // unit length
 };
 
+// The part of a ray a query looks at: t_min <= t <= t_max, or strictly within for shadow rays.
+struct RayInterval {
+    double t_min, t_max;
+};
+
 // POV-Ray's intersection depth limits (conventions §6 and §3): every hit needs t >= 1e-4; a
 // shadow ray is blocked only by hits with 1e-3 < t < d_light - 1e-3; nothing beyond 1e7.
 inline constexpr double kMinHitDistance = 1e-4;

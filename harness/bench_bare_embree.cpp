@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <variant>
 
 #include "engine/embree_scene.h"
 #include "engine/integrator.h"
@@ -16,34 +17,35 @@
 namespace cc {
 namespace {
 
-// One packet as render() traced it: primary (intersect16) or shadow (occluded16).
-struct RecordedPacket {
-    bool shadow = false;
+// One call render() made: a primary packet (intersect16), the origins of the shadow packets that
+// follow it (set_shadow_origins), or one of those shadow packets (occluded16).
+struct PrimaryPacket {
     int count = 0;
     std::array<Ray, 16> rays;
-    std::array<RayInterval, 16> ranges;  // primary: every lane the same
-    std::array<bool, 16> active{};       // shadow only
-    std::array<int, 16> from{};          // shadow only
+    double t_min = 0, t_max = 0;
 };
+struct ShadowPacketTargets {
+    int count = 0;
+    ShadowTargets targets;
+};
+using RecordedPacket = std::variant<PrimaryPacket, ShadowOrigins, ShadowPacketTargets>;
 
 // Each rendering thread's packets, in the order its tiles traced them.
 class PacketRecorder final : public PacketObserver {
   public:
     void primary_packet(const Ray* rays, int count, double t_min, double t_max) override {
-        RecordedPacket& p = packets_.local().emplace_back();
+        PrimaryPacket p;
         p.count = count;
         std::copy_n(rays, count, p.rays.begin());
-        p.ranges.fill({t_min, t_max});
+        p.t_min = t_min;
+        p.t_max = t_max;
+        packets_.local().emplace_back(p);
     }
-    void shadow_packet(const Ray* rays, const RayInterval* ranges, const bool* active, int count,
-                       const int* from_object) override {
-        RecordedPacket& p = packets_.local().emplace_back();
-        p.shadow = true;
-        p.count = count;
-        std::copy_n(rays, count, p.rays.begin());
-        std::copy_n(ranges, count, p.ranges.begin());
-        std::copy_n(active, count, p.active.begin());
-        std::copy_n(from_object, count, p.from.begin());
+    void shadow_origins(const ShadowOrigins& origins) override {
+        packets_.local().emplace_back(origins);
+    }
+    void shadow_packet(const ShadowTargets& targets, int count) override {
+        packets_.local().emplace_back(ShadowPacketTargets{count, targets});
     }
     // Every packet recorded since the last call, thread by thread; clears the recording.
     std::vector<RecordedPacket> take() {
@@ -87,26 +89,32 @@ BareEmbree bare_embree(const Scene& s, int threads, int runs) {
     RenderOptions timed;
     timed.threads = threads;
     constexpr int kTile = kRenderTile;              // a band is whole rows of tiles
-    constexpr std::size_t kPacketsPerBand = 32768;  // ~36 MB
+    constexpr std::size_t kPacketsPerBand = 32768;  // under 1 KB each
     const int H = s.image.height;
     int band = kTile;  // the first band; later ones from its packet count
     for (int y0 = 0; y0 < H;) {
         record.rows = RowBand{y0, std::min(y0 + band, H)};
         (void)render(s, record);  // untimed: the rays, their hits and shadow packets
         const std::vector<RecordedPacket> packets = recorder.take();
-        for (const RecordedPacket& p : packets) {
-            if (p.shadow) {
-                out.shadow += static_cast<std::uint64_t>(
-                    std::count(p.active.begin(), p.active.begin() + p.count, true));
-            } else {
-                out.primary += static_cast<std::uint64_t>(p.count);
+        // A primary packet and the shadow packets after it replay together, on one thread: the
+        // shadow packets trace from the origins set after that primary packet.
+        std::vector<std::size_t> groups;
+        for (std::size_t i = 0; i < packets.size(); ++i) {
+            if (const auto* p = std::get_if<PrimaryPacket>(&packets[i])) {
+                groups.push_back(i);
+                out.primary += static_cast<std::uint64_t>(p->count);
+            } else if (const auto* t = std::get_if<ShadowPacketTargets>(&packets[i])) {
+                out.shadow += static_cast<std::uint64_t>(std::count(
+                    t->targets.active.begin(), t->targets.active.begin() + t->count, true));
             }
         }
+        groups.push_back(packets.size());
         // Timed: the Embree queries alone, a tile's worth of packets per task.
         const std::size_t tiles =
             static_cast<std::size_t>((record.rows->end - y0 + kTile - 1) / kTile) *
             static_cast<std::size_t>((s.image.width + kTile - 1) / kTile);
-        const std::size_t grain = std::max<std::size_t>(1, packets.size() / tiles);
+        const std::size_t group_count = groups.size() - 1;
+        const std::size_t grain = std::max<std::size_t>(1, group_count / tiles);
         timed.rows = record.rows;
         for (std::size_t run = 0; run < run_count; ++run) {
             RenderStats stats;
@@ -115,17 +123,20 @@ BareEmbree bare_embree(const Scene& s, int threads, int runs) {
             run_seconds[run] += time_once([&] {
                 arena.execute([&] {
                     tbb::parallel_for(
-                        tbb::blocked_range<std::size_t>(0, packets.size(), grain),
+                        tbb::blocked_range<std::size_t>(0, group_count, grain),
                         [&](const tbb::blocked_range<std::size_t>& r) {
+                            ShadowPacket shadow;
                             std::array<bool, 16> blocked;
-                            for (std::size_t i = r.begin(); i < r.end(); ++i) {
+                            for (std::size_t i = groups[r.begin()]; i < groups[r.end()]; ++i) {
                                 const RecordedPacket& p = packets[i];
-                                if (p.shadow) {
-                                    g.occluded16(p.rays.data(), p.ranges.data(), p.active.data(),
-                                                 p.count, blocked.data(), p.from.data());
+                                if (const auto* primary = std::get_if<PrimaryPacket>(&p)) {
+                                    (void)g.count_hits16(primary->rays.data(), primary->count,
+                                                         primary->t_min, primary->t_max);
+                                } else if (const auto* o = std::get_if<ShadowOrigins>(&p)) {
+                                    g.set_shadow_origins(*o, shadow);
                                 } else {
-                                    (void)g.count_hits16(p.rays.data(), p.count, p.ranges[0].t_min,
-                                                         p.ranges[0].t_max);
+                                    g.occluded16(shadow, std::get<ShadowPacketTargets>(p).targets,
+                                                 blocked.data());
                                 }
                             }
                         },

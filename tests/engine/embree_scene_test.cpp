@@ -110,6 +110,54 @@ TEST(EmbreeSceneTest, PacketShadowQueriesAnswerLikeSingleRays) {
     EXPECT_LT(blocked_count, 13);
 }
 
+// One set of origins, then a packet per light: each answers like single rays, whatever the
+// lanes traced for the lights before it. Origins on the ground (left out when leaving it) and on
+// the big sphere's surface (left out only when leaving it outward).
+TEST(EmbreeSceneTest, ShadowPacketsFromSharedOriginsAnswerLikeSingleRays) {
+    const Scene s = two_spheres_over_a_plane();
+    const EmbreeScene g(s);
+    ShadowOrigins origins;
+    origins.count = 14;
+    for (int k = 0; k < 14; ++k) {
+        origins.present[k] = k != 6;
+        if (k < 8) {
+            origins.point[k] = {-3 + 0.8 * k, 0, 0.2};
+            origins.from[k] = 2;
+        } else {
+            const double a = 0.5 * (k - 8);  // around the big sphere, y >= 1 - 1
+            origins.point[k] = Vec3{0, 1, 0} + Vec3{std::cos(a), -std::sin(a), 0.1};
+            origins.point[k] = Vec3{0, 1, 0} + normalize(origins.point[k] - Vec3{0, 1, 0});
+            origins.from[k] = 0;
+        }
+        origins.t_min[k] = shadow_epsilon(origins.point[k]);
+    }
+    ShadowPacket packet;
+    g.set_shadow_origins(origins, packet);
+    const std::array<Vec3, 3> lights{Vec3{4, 4, 0}, Vec3{-4, 3, 0.5}, Vec3{0.5, -3, 0}};
+    int blocked_count = 0, traced = 0;
+    for (std::size_t l = 0; l < lights.size(); ++l) {
+        ShadowTargets targets;
+        for (int k = 0; k < 14; ++k) {
+            const Vec3 to = lights[l] - origins.point[k];
+            targets.active[k] = origins.present[k] && (k + static_cast<int>(l)) % 4 != 0;
+            targets.direction[k] = normalize(to);
+            targets.t_max[k] = length(to) - origins.t_min[k];
+        }
+        std::array<bool, 16> blocked;
+        g.occluded16(packet, targets, blocked.data());
+        for (int k = 0; k < 14; ++k) {
+            const bool single = targets.active[k] &&
+                                g.occluded({origins.point[k], targets.direction[k]},
+                                           origins.t_min[k], targets.t_max[k], origins.from[k]);
+            EXPECT_EQ(blocked[k], single) << "light " << l << ", lane " << k;
+            blocked_count += blocked[k];
+            traced += targets.active[k];
+        }
+    }
+    EXPECT_GT(blocked_count, 0);
+    EXPECT_LT(blocked_count, traced);
+}
+
 TEST(EmbreeSceneTest, PacketHitsEqualSingleRayHits) {
     const Scene s = two_spheres_over_a_plane();
     const EmbreeScene g(s);

@@ -359,9 +359,11 @@ class CountingObserver final : public PacketObserver {
         primary += static_cast<std::uint64_t>(count);
         if (count < 1 || count > 16 || t_min != kMinHitDistance || t_max != kMaxDistance) ++odd;
     }
-    void shadow_packet(const Ray*, const RayInterval*, const bool* active, int count,
-                       const int*) override {
-        for (int k = 0; k < count; ++k) shadow += active[k];
+    void shadow_origins(const ShadowOrigins& origins) override {
+        if (origins.count < 1 || origins.count > 16) ++odd;
+    }
+    void shadow_packet(const ShadowTargets& targets, int count) override {
+        for (int k = 0; k < count; ++k) shadow += targets.active[k];
         if (count < 1 || count > 16) ++odd;
     }
     std::atomic<std::uint64_t> primary{0}, shadow{0}, odd{0};
