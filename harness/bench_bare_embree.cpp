@@ -88,10 +88,14 @@ BareEmbree bare_embree(const Scene& s, int threads, int runs) {
     std::vector<double> run_seconds(run_count, 0.0), engine_run_seconds(run_count, 0.0);
     RenderOptions timed;
     timed.threads = threads;
-    constexpr int kTile = kRenderTile;              // a band is whole rows of tiles
-    constexpr std::size_t kPacketsPerBand = 32768;  // under 1 KB each
+    constexpr int kTile = kRenderTile;  // a band is whole rows of tiles
+    // Bands as large as memory comfortably allows (a packet is under 1 KB): each band's render
+    // pays a fixed cost a whole frame pays once (waking the threads; the 2 MB pages of the image
+    // its rows touch are zeroed whole), about 0.3 ms here, so many small bands would overstate
+    // the engine's time (11 bands of complete-colored: about 5 %).
+    constexpr std::size_t kPacketsPerBand = 131072;
     const int H = s.image.height;
-    int band = kTile;  // the first band; later ones from its packet count
+    int band = 4 * kTile;  // the first band; later ones from its packet count
     for (int y0 = 0; y0 < H;) {
         record.rows = RowBand{y0, std::min(y0 + band, H)};
         (void)render(s, record);  // untimed: the rays, their hits and shadow packets
