@@ -373,31 +373,7 @@ int EmbreeScene::count_hits16(const Ray* rays, int count, double t_min, double t
 unsigned EmbreeScene::skip_mask(int from_object, const Ray& ray) const {
     if (from_object < 0 || static_cast<std::size_t>(from_object) >= self_skip_.size()) return 0;
     const SelfSkip& skip = self_skip_[static_cast<std::size_t>(from_object)];
-    // A ray that leaves a plane never meets it again. A ray that leaves a sphere outward,
-    // (o − c)·d > 0, has both roots at t <= 0 (o on the sphere: t = 0 and t = −2(o − c)·d); a
-    // ray into the sphere meets its far side and must be tested.
-    if (skip.sphere && !(dot(ray.origin - skip.center, ray.direction) > 0)) return 0;
-    return skip.bit;
-}
-
-void EmbreeScene::occluded16(const Ray* rays, const RayInterval* ranges, const bool* active,
-                             int count, bool* blocked, const int* from_object) const {
-    ShadowOrigins origins;
-    ShadowTargets targets;
-    origins.count = count;
-    for (int i = 0; i < count; ++i) {
-        // Only active lanes' data is read.
-        origins.present[i] = targets.active[i] = active[i];
-        if (!active[i]) continue;
-        origins.point[i] = rays[i].origin;
-        origins.t_min[i] = ranges[i].t_min;
-        origins.from[i] = from_object ? from_object[i] : -1;
-        targets.direction[i] = rays[i].direction;
-        targets.t_max[i] = ranges[i].t_max;
-    }
-    ShadowPacket packet;
-    set_shadow_origins(origins, packet);
-    occluded16(packet, targets, blocked);
+    return skip_bit(skip.bit, skip.sphere, ray.origin - skip.center, ray.direction);
 }
 
 void EmbreeScene::set_shadow_origins(const ShadowOrigins& origins, ShadowPacket& packet) const {
@@ -455,8 +431,7 @@ void EmbreeScene::occluded16(ShadowPacket& packet, const ShadowTargets& targets,
         // The far end (open_interval).
         packet.open_[k].t_max = below(t_max);
         const ShadowPacket::Lane& lane = packet.lanes_[k];
-        // skip_mask(): a plane always; a sphere only when the ray leaves it outward.
-        const unsigned skip = lane.sphere && !(dot(lane.from_center, d) > 0) ? 0 : lane.skip_bit;
+        const unsigned skip = skip_bit(lane.skip_bit, lane.sphere, lane.from_center, d);
         r.dir_x[i] = static_cast<float>(d.x);
         r.dir_y[i] = static_cast<float>(d.y);
         r.dir_z[i] = static_cast<float>(d.z);

@@ -60,13 +60,9 @@ class EmbreeScene {
     void intersect16(const Ray* rays, int count, double t_min, double t_max,
                      std::optional<SurfaceHit>* hits) const;
 
-    // Up to 16 shadow rays as one packet (rtcOccluded16); blocked[i] answers rays[i] when
-    // active[i], else false. from_object[i] as for occluded(); null: none.
-    void occluded16(const Ray* rays, const RayInterval* ranges, const bool* active, int count,
-                    bool* blocked, const int* from_object = nullptr) const;
-
-    // The same query in two steps (engine/shadow_packet.h): the origins once, then one packet
-    // per light; blocked[i] answers lane i when it traces, else false.
+    // Shadow rays as 16-wide packets (rtcOccluded16), in two steps (engine/shadow_packet.h): the
+    // origins once, then one packet per light; blocked[i] answers lane i as occluded() would
+    // when the lane traces, else false.
     void set_shadow_origins(const ShadowOrigins& origins, ShadowPacket& packet) const;
     void occluded16(ShadowPacket& packet, const ShadowTargets& targets, bool* blocked) const;
 
@@ -92,6 +88,13 @@ class EmbreeScene {
 
     // The ray-mask bit to leave out of a ray from `from_object`, or 0 (see occluded()).
     unsigned skip_mask(int from_object, const Ray& ray) const;
+    // The rule, for a ray along d leaving an object with mask bit `bit` (`from_center` = o − c
+    // for a sphere): a ray that leaves a plane never meets it again; a ray that leaves a sphere
+    // outward, (o − c)·d > 0, has both roots at t <= 0 (o on the sphere: t = 0 and
+    // t = −2(o − c)·d); a ray into the sphere meets its far side and must be tested.
+    static unsigned skip_bit(unsigned bit, bool sphere, const Vec3& from_center, const Vec3& d) {
+        return sphere && !(dot(from_center, d) > 0) ? 0 : bit;
+    }
 
     static constexpr unsigned kSharedMask = 1;
 

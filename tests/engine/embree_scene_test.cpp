@@ -86,23 +86,28 @@ TEST(EmbreeSceneTest, APlaneNeverShadowsThePointsOnIt) {
 TEST(EmbreeSceneTest, PacketShadowQueriesAnswerLikeSingleRays) {
     const Scene s = two_spheres_over_a_plane();
     const EmbreeScene g(s);
-    std::array<Ray, 16> rays;
-    std::array<RayInterval, 16> ranges;
-    std::array<bool, 16> active;
-    std::array<int, 16> from;
+    ShadowOrigins origins;
+    ShadowTargets targets;
+    origins.count = 13;
     for (int k = 0; k < 16; ++k) {
         const double x = -4 + 0.5 * k;
-        rays[k] = {{x, 0, 0.1}, normalize(Vec3{3 - x, 4, -0.1})};
-        ranges[k] = {kShadowTolerance, 6};
-        active[k] = k % 5 != 3;
-        from[k] = k % 2 ? 2 : -1;
+        origins.present[k] = true;
+        origins.point[k] = {x, 0, 0.1};
+        origins.t_min[k] = kShadowTolerance;
+        origins.from[k] = k % 2 ? 2 : -1;
+        targets.active[k] = k % 5 != 3;
+        targets.direction[k] = normalize(Vec3{3 - x, 4, -0.1});
+        targets.t_max[k] = 6;
     }
+    ShadowPacket packet;
+    g.set_shadow_origins(origins, packet);
     std::array<bool, 16> blocked;
-    g.occluded16(rays.data(), ranges.data(), active.data(), 13, blocked.data(), from.data());
+    g.occluded16(packet, targets, blocked.data());
     int blocked_count = 0;
     for (int k = 0; k < 13; ++k) {
         const bool single =
-            active[k] && g.occluded(rays[k], ranges[k].t_min, ranges[k].t_max, from[k]);
+            targets.active[k] && g.occluded({origins.point[k], targets.direction[k]},
+                                            origins.t_min[k], targets.t_max[k], origins.from[k]);
         EXPECT_EQ(blocked[k], single) << "lane " << k;
         blocked_count += blocked[k];
     }
