@@ -31,9 +31,12 @@ inline double shadow_epsilon(const Vec3& p) {
     const double magnitude = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
     return std::max(kShadowTolerance, 1e-6 * magnitude);
 }
-inline RayInterval shadow_interval(const Vec3& p, double distance) {
-    const double epsilon = shadow_epsilon(p);
+// The interval for a ray from a point whose ε is already known.
+inline RayInterval shadow_interval_for(double epsilon, double distance) {
     return {epsilon, distance - epsilon};
+}
+inline RayInterval shadow_interval(const Vec3& p, double distance) {
+    return shadow_interval_for(shadow_epsilon(p), distance);
 }
 
 struct EmbreeOptions {

@@ -285,7 +285,7 @@ class Tracer {
                 targets.active[k] = lit[k];
                 if (!lit[k]) continue;
                 targets.direction[k] = arrivals[k]->to_light;
-                targets.t_max[k] = arrivals[k]->distance - epsilon[k];  // shadow_interval
+                targets.t_max[k] = shadow_interval_for(epsilon[k], arrivals[k]->distance).t_max;
             }
             run();
             for (int k = 0; k < count; ++k) {
@@ -305,7 +305,7 @@ class Tracer {
                 if (!(d > 0)) continue;
                 targets.active[k] = true;
                 targets.direction[k] = to / d;
-                targets.t_max[k] = d - epsilon[k];  // shadow_interval
+                targets.t_max[k] = shadow_interval_for(epsilon[k], d).t_max;
             }
             run();
             for (int k = 0; k < count; ++k) {
