@@ -260,7 +260,8 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
             std::snprintf(buf, sizeof buf,
                           "engine %.1f Mrays/s vs bare Embree %.1f Mrays/s on the same %llu rays "
                           "(%llu primary + %llu shadow, no shading); median of %d runs' ratios "
-                          "(range %.3g-%.3g), each band of rows rendered and then replayed",
+                          "(range %.3g-%.3g), each band of rows rendered and then replayed (the "
+                          "recorded rays read into cache untimed, then traced)",
                           engine_rays_per_s / 1e6, bare_rays_per_s / 1e6, ull(bare_rays),
                           ull(bare.primary), ull(bare.shadow), std::max(1, o.runs), bare.share.min,
                           bare.share.max);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <variant>
 
 #include "engine/embree_scene.h"
@@ -61,6 +62,13 @@ class PacketRecorder final : public PacketObserver {
     tbb::enumerable_thread_specific<std::vector<RecordedPacket>> packets_;
 };
 
+// Reads one byte of every cache line in [first, last): the lines are in cache afterwards.
+void load_into_cache(const RecordedPacket* first, const RecordedPacket* last) {
+    const auto* begin = reinterpret_cast<const volatile unsigned char*>(first);
+    const auto* end = reinterpret_cast<const volatile unsigned char*>(last);
+    for (const volatile unsigned char* p = begin; p < end; p += 64) (void)*p;
+}
+
 }  // namespace
 
 BareEmbree bare_embree(const Scene& s, int threads, int runs) {
@@ -94,6 +102,7 @@ BareEmbree bare_embree(const Scene& s, int threads, int runs) {
     // its rows touch are zeroed whole), about 0.3 ms here, so many small bands would overstate
     // the engine's time (11 bands of complete-colored: about 5 %).
     constexpr std::size_t kPacketsPerBand = 131072;
+    constexpr std::size_t kChunkBytes = 24 << 10;
     const int H = s.image.height;
     int band = 4 * kTile;  // the first band; later ones from its packet count
     for (int y0 = 0; y0 < H;) {
@@ -113,40 +122,55 @@ BareEmbree bare_embree(const Scene& s, int threads, int runs) {
             }
         }
         groups.push_back(packets.size());
-        // Timed: the Embree queries alone, a tile's worth of packets per task.
-        const std::size_t tiles =
-            static_cast<std::size_t>((record.rows->end - y0 + kTile - 1) / kTile) *
-            static_cast<std::size_t>((s.image.width + kTile - 1) / kTile);
-        const std::size_t group_count = groups.size() - 1;
-        const std::size_t grain = std::max<std::size_t>(1, group_count / tiles);
+        // Timed: the Embree queries alone, chunk by chunk. The engine's rays live in registers
+        // and L1 between their making and their tracing; recorded, they are about 4 KB per
+        // primary packet of complete-colored, and streaming them from memory made a third of
+        // that scene's replay time. So each chunk (whole groups, up to kChunkBytes, within a
+        // core's 32 KB L1 data cache) is read once untimed, then traced timed; a run's figure
+        // is the traced time summed over the threads, divided by their number.
+        std::vector<std::size_t> chunks{0};
+        for (std::size_t k = 0, bytes = 0; k + 1 < groups.size(); ++k) {
+            bytes += (groups[k + 1] - groups[k]) * sizeof(RecordedPacket);
+            if (bytes >= kChunkBytes || k + 2 == groups.size()) {
+                chunks.push_back(k + 1);
+                bytes = 0;
+            }
+        }
         timed.rows = record.rows;
         for (std::size_t run = 0; run < run_count; ++run) {
             RenderStats stats;
             (void)render(s, timed, &stats);
             engine_run_seconds[run] += stats.seconds;
-            run_seconds[run] += time_once([&] {
-                arena.execute([&] {
-                    tbb::parallel_for(
-                        tbb::blocked_range<std::size_t>(0, group_count, grain),
-                        [&](const tbb::blocked_range<std::size_t>& r) {
-                            ShadowPacket shadow;
-                            std::array<bool, 16> blocked;
-                            for (std::size_t i = groups[r.begin()]; i < groups[r.end()]; ++i) {
-                                const RecordedPacket& p = packets[i];
-                                if (const auto* primary = std::get_if<PrimaryPacket>(&p)) {
-                                    (void)g.count_hits16(primary->rays.data(), primary->count,
-                                                         primary->t_min, primary->t_max);
-                                } else if (const auto* o = std::get_if<ShadowOrigins>(&p)) {
-                                    g.set_shadow_origins(*o, shadow);
-                                } else {
-                                    g.occluded16(shadow, std::get<ShadowPacketTargets>(p).targets,
-                                                 blocked.data());
+            tbb::enumerable_thread_specific<double> traced(0.0);
+            arena.execute([&] {
+                tbb::parallel_for(
+                    tbb::blocked_range<std::size_t>(0, chunks.size() - 1),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                        ShadowPacket shadow;
+                        std::array<bool, 16> blocked;
+                        for (std::size_t c = r.begin(); c < r.end(); ++c) {
+                            const std::size_t first = groups[chunks[c]],
+                                              last = groups[chunks[c + 1]];
+                            load_into_cache(packets.data() + first, packets.data() + last);
+                            traced.local() += time_once([&] {
+                                for (std::size_t i = first; i < last; ++i) {
+                                    const RecordedPacket& p = packets[i];
+                                    if (const auto* primary = std::get_if<PrimaryPacket>(&p)) {
+                                        (void)g.count_hits16(primary->rays.data(), primary->count,
+                                                             primary->t_min, primary->t_max);
+                                    } else if (const auto* o = std::get_if<ShadowOrigins>(&p)) {
+                                        g.set_shadow_origins(*o, shadow);
+                                    } else {
+                                        g.occluded16(shadow,
+                                                     std::get<ShadowPacketTargets>(p).targets,
+                                                     blocked.data());
+                                    }
                                 }
-                            }
-                        },
-                        tbb::simple_partitioner());
-                });
+                            });
+                        }
+                    });
             });
+            run_seconds[run] += traced.combine(std::plus<>()) / arena.max_concurrency();
         }
         // Later bands as tall as keeps about kPacketsPerBand packets in memory.
         const std::size_t per_tile_row = std::max<std::size_t>(

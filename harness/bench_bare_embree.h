@@ -12,7 +12,9 @@
 namespace cc {
 
 struct BareEmbree {
-    double seconds = 0;  // median over the runs of the replays, summed over the bands
+    // Median over the runs of the replays, summed over the bands: the time spent tracing,
+    // summed over the threads and divided by their number.
+    double seconds = 0;
     // The engine rendering the same bands (RenderStats::seconds, no BVH build), timed in turn
     // with the replays: in each run, each band is rendered and then replayed, back to back.
     double engine_seconds = 0;  // median over the runs, summed over the bands
@@ -26,9 +28,11 @@ struct BareEmbree {
 
 // The scene is rendered band by band (bounded memory), untimed, recording every packet; each
 // band's packets are then traced `runs` times with rtcIntersect16 (no refinement) and
-// rtcOccluded16 alone, on `threads` threads, a tile's worth of packets per task, each replay
-// just after a timed render of the same band. Pairing them so, rather than timing whole frames
-// and whole replays apart, keeps bursts of load on a shared machine out of the ratio.
+// rtcOccluded16 alone, on `threads` threads, each replay just after a timed render of the same
+// band. Only the tracing is timed: each chunk of recorded packets is read into the L1 cache
+// first, as the engine's own rays are there when it traces them. Pairing them so, rather than
+// timing whole frames and whole replays apart, keeps bursts of load on a shared machine out of the
+// ratio.
 BareEmbree bare_embree(const Scene& scene, int threads, int runs);
 
 }  // namespace cc
