@@ -36,6 +36,25 @@ enum Term : std::uint8_t {
 
 inline constexpr double kFrontSideThreshold = 1e-10;
 
+// xⁿ, for the highlight exponents. A whole n up to 1024 (every exponent of the canonical
+// scenes) is raised by repeated squaring, about 2·log₂ n multiplications (std::pow was about
+// 4 % of complete-colored's frame). Each multiplication rounds once and squaring doubles a
+// relative error, so the result is within n·2⁻⁵² of xⁿ, relative (1e-14 at n = 40): nothing a
+// 16-bit or float32 pixel shows, and every canonical render is unchanged bit for bit. Any
+// other n: std::pow, as POV-Ray.
+inline double power(double x, double n) {
+    if (!(n >= 0 && n <= 1024)) return std::pow(x, n);
+    unsigned k = static_cast<unsigned>(n);
+    if (static_cast<double>(k) != n) return std::pow(x, n);
+    double result = 1;
+    while (true) {
+        if (k & 1u) result *= x;
+        k >>= 1;
+        if (k == 0) return result;
+        x *= x;
+    }
+}
+
 // The highlight factor alone (without ρs and I): ⟨R·V⟩ⁿ or ⟨N·H⟩ⁿ, times ⟨N·L⟩ if asked.
 inline double highlight_factor(const Highlight& h, const Vec3& N, const Vec3& D, const Vec3& L) {
     double cosine = 0;
@@ -51,7 +70,7 @@ inline double highlight_factor(const Highlight& h, const Vec3& N, const Vec3& D,
         cosine = dot(N, sum) / len;
     }
     if (!(cosine > 0)) return 0;
-    double f = std::pow(cosine, h.exponent);
+    double f = power(cosine, h.exponent);
     if (h.times_n_dot_l) f *= dot(N, L);
     return f;
 }

@@ -79,6 +79,18 @@ TEST(ShadingTest, PhongIsRDotVToTheN) {
     EXPECT_NEAR(highlight_factor(h1, kN, kD, kL), std::cos(radians(15)), kEps);
 }
 
+TEST(ShadingTest, WholeExponentsAreWithinNUlpsOfPow) {
+    for (double n : {0.0, 1.0, 2.0, 3.0, 7.0, 10.0, 40.0, 60.0, 127.0, 1000.0, 1024.0}) {
+        for (double x : {1e-3, 0.1, 0.5, 0.7071067811865476, 0.9, 0.999, 1.0}) {
+            const double want = std::pow(x, n);
+            EXPECT_NEAR(power(x, n), want, std::max(1.0, n) * 0x1p-52 * want) << x << "^" << n;
+        }
+    }
+    // Past 1024, fractional or negative: std::pow itself.
+    for (double n : {1025.0, 2.5, 40.000001, -2.0}) EXPECT_EQ(power(0.9, n), std::pow(0.9, n)) << n;
+    EXPECT_EQ(power(0.0, 0.0), 1.0);
+}
+
 TEST(ShadingTest, PhongIsZeroWhenRPointsAwayFromTheViewer) {
     // R is 45° towards −x; a viewer 60° towards +x is 105° from R.
     const Highlight h{HighlightModel::kPhong, {1, 1, 1}, 10, false};
