@@ -72,10 +72,22 @@ struct UserShape {
             b->upper_y = hi(s.center.y);
             b->upper_z = hi(s.center.z);
         } else {
-            // An infinite plane, clipped to POV-Ray's maximum distance.
+            // An infinite plane, clipped to POV-Ray's maximum distance. A plane normal to an
+            // axis, n = ±e_k, is the slab x_k = offset/n_k, one float step either side: Embree's
+            // box test then spares the callback every ray that does not cross it within its
+            // interval (shadow rays rising from the shapes above a floor).
             constexpr auto m = static_cast<float>(kMaxDistance);
             b->lower_x = b->lower_y = b->lower_z = -m;
             b->upper_x = b->upper_y = b->upper_z = m;
+            const Vec3& n = s.normal;
+            const auto slab = [&](double nk, float& lower, float& upper) {
+                const auto at = static_cast<float>(s.offset / nk);
+                lower = std::nextafter(at, -INFINITY);
+                upper = std::nextafter(at, INFINITY);
+            };
+            if (n.y == 0 && n.z == 0) slab(n.x, b->lower_x, b->upper_x);
+            if (n.x == 0 && n.z == 0) slab(n.y, b->lower_y, b->upper_y);
+            if (n.x == 0 && n.y == 0) slab(n.z, b->lower_z, b->upper_z);
         }
     }
 

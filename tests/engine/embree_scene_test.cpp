@@ -40,6 +40,39 @@ TEST(EmbreeSceneTest, NearestHitIsTheDoubleSolution) {
     EXPECT_EQ(side->t, 5 - std::sqrt(0.75));
 }
 
+// A plane normal to an axis is bounded by a thin slab (embree_scene.cpp): rays are still
+// answered from either side, for each axis, either sign and a normal of any length; the short
+// intervals would miss a slab in the wrong place.
+TEST(EmbreeSceneTest, PlanesNormalToAnAxisAreHitWhereverRaysCrossThem) {
+    for (int axis = 0; axis < 3; ++axis) {
+        for (double scale : {1.0, -1.0, 0.5, -4.0}) {
+            Vec3 n{0, 0, 0}, e{0, 0, 0};
+            (axis == 0 ? n.x : axis == 1 ? n.y : n.z) = scale;
+            (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = 1;
+            Scene s;
+            s.materials.push_back(Material{});
+            // n·x = offset: the plane x_axis = 2.5 whatever the normal's sign and length.
+            s.objects.push_back(Object{"wall", 0, Plane{n, 2.5 * scale}});
+            // A second shape, far off: with one primitive Embree tests no box at all.
+            s.objects.push_back(Object{"far", 0, Sphere{{50, 60, 70}, 1}});
+            const EmbreeScene g(s);
+            const Vec3 beside = Vec3{0.3, -0.2, 0.1} - e * dot(Vec3{0.3, -0.2, 0.1}, e);
+            for (double from : {2.0, 3.0}) {
+                const Vec3 o = beside + e * from;
+                const Vec3 d = e * (from < 2.5 ? 1.0 : -1.0);
+                const auto hit = g.intersect({o, d}, kMinHitDistance, 1.0);
+                ASSERT_TRUE(hit) << axis << " " << scale << " " << from;
+                EXPECT_EQ(hit->t, 0.5);
+                EXPECT_TRUE(g.occluded({o, d}, 0, 1.0));
+                // A ray that stops short of the plane, or runs beside it, meets nothing.
+                EXPECT_FALSE(g.occluded({o, d}, 0, 0.49));
+                const Vec3 along = axis == 0 ? Vec3{0, 1, 0} : Vec3{1, 0, 0};
+                EXPECT_FALSE(g.intersect({o, along}, kMinHitDistance, kMaxDistance));
+            }
+        }
+    }
+}
+
 TEST(EmbreeSceneTest, AShapeTheRayLeavesOutwardIsNotTested) {
     const Scene s = two_spheres_over_a_plane();
     const EmbreeScene g(s);
