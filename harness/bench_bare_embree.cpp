@@ -125,9 +125,10 @@ BareEmbree bare_embree(const Scene& s, int threads, int runs) {
         // Timed: the Embree queries alone, chunk by chunk. The engine's rays live in registers
         // and L1 between their making and their tracing; recorded, they are about 4 KB per
         // primary packet of complete-colored, and streaming them from memory made a third of
-        // that scene's replay time. So each chunk (whole groups, up to kChunkBytes, within a
-        // core's 32 KB L1 data cache) is read once untimed, then traced timed; a run's figure
-        // is the traced time summed over the threads, divided by their number.
+        // that scene's replay time. So each chunk (whole groups, closed once it holds
+        // kChunkBytes, so under that plus one group: 28 KB for complete-colored and for 16
+        // lights, within a core's 32 KB L1 data cache) is read once untimed, then traced timed;
+        // a run's figure is the traced time summed over the threads, divided by their number.
         std::vector<std::size_t> chunks{0};
         for (std::size_t k = 0, bytes = 0; k + 1 < groups.size(); ++k) {
             bytes += (groups[k + 1] - groups[k]) * sizeof(RecordedPacket);
