@@ -29,10 +29,10 @@ struct BareEmbree {
 // The scene is rendered band by band (bounded memory), untimed, recording every packet; each
 // band's packets are then traced `runs` times with rtcIntersect16 (no refinement) and
 // rtcOccluded16 alone, on `threads` threads, each replay just after a timed render of the same
-// band. Only the tracing is timed: each chunk of recorded packets is read into the L1 cache
-// first, as the engine's own rays are there when it traces them. Pairing them so, rather than
-// timing whole frames and whole replays apart, keeps bursts of load on a shared machine out of the
-// ratio.
+// band. Pairing render and replay so, rather than timing whole frames and whole replays apart,
+// keeps bursts of load on a shared machine out of the ratio. Only the tracing is timed: each
+// chunk of recorded packets is read into the L1 cache first, as the engine's own rays are there
+// when it traces them.
 BareEmbree bare_embree(const Scene& scene, int threads, int runs);
 
 }  // namespace cc
