@@ -12,6 +12,11 @@ option(CROSSCHECK_FUZZ "Build the libFuzzer targets (clang)" OFF)
 option(CROSSCHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# Every a·b + c rounds twice, as written, on every processor: the vector clones of the packet
+# loops (engine/lanes.h) may use x86-64-v3, whose fused multiply-add would otherwise be
+# contracted in and change the last bit of a pixel from one machine to the next. No math
+# function sets errno, so the loops' square roots compile to vector instructions.
+add_compile_options(-ffp-contract=off -fno-math-errno)
 # GCC 12 reports false -Wrestrict positives inside std::string (GCC bug 105329).
 add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(CROSSCHECK_WERROR)

@@ -31,10 +31,12 @@ struct PreparedLight {
 };
 
 // Per-tile working memory of the packet path, reused from packet to packet: no allocation or
-// clearing per pixel. Entry 16·i + k is light i's value for lane k.
+// clearing per pixel. arrival[i] is light i's arrival at each lane's hit; entry 16·i + k of
+// visibility is light i's for lane k.
 struct PacketScratch {
-    explicit PacketScratch(std::size_t lights) : arrival(16 * lights), visibility(16 * lights) {}
-    std::vector<std::optional<LightArrival>> arrival;  // empty where the light does not reach p
+    explicit PacketScratch(std::size_t lights) : arrival(lights), visibility(16 * lights) {}
+    PointLanes points;  // the packet's hits
+    std::vector<ArrivalLanes> arrival;
     std::vector<double> visibility;
     // The shadow rays' origins (the packet's hits), prepared once for every light's packet, and
     // one light's packet: directions, far ends, which lanes trace, and their answers.
@@ -75,13 +77,9 @@ class Tracer {
         const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
         if (!hit) return background_;
         const Vec3 N = facing(*hit, ray.direction);
-        std::optional<LightArrival> arrival;
         return shade(
             *hit, N, ray.direction, level, counts,
-            [&](std::size_t i) -> const LightArrival* {
-                arrival = light_arrival(*lights_[i].light, hit->point);
-                return arrival ? &*arrival : nullptr;
-            },
+            [&](std::size_t i) { return light_arrival(*lights_[i].light, hit->point); },
             [&](std::size_t i, const LightArrival& a) {
                 return visibility(lights_[i], *hit, a, counts);
             });
@@ -100,12 +98,15 @@ class Tracer {
             if (hits[k]) normals[k] = facing(*hits[k], rays[k].direction);
         }
         const std::size_t L = lights_.size();
-        std::array<const Vec3*, 16> points;
-        for (int k = 0; k < count; ++k) points[k] = hits[k] ? &hits[k]->point : nullptr;
+        PointLanes& points = scratch.points;
+        for (int k = 0; k < kLanes; ++k) {
+            points.present[k] = k < count && hits[k];
+            // A lane without a hit keeps the previous packet's point, or the origin: finite.
+            if (points.present[k]) points.p.set(k, hits[k]->point);
+        }
         for (std::size_t i = 0; i < L; ++i) {
             // Empty for rect area lights: direct() samples those itself.
-            light_arrivals(*lights_[i].light, points.data(), count,
-                           scratch.arrival.data() + 16 * i);
+            light_arrivals(*lights_[i].light, points, scratch.arrival[i]);
             std::fill_n(scratch.visibility.data() + 16 * i, 16, 1.0);
         }
         bool origins_set = false;
@@ -124,11 +125,11 @@ class Tracer {
             }
             // data() + offset: with no lights the vectors are empty and [0] would bind a null
             // reference.
-            const std::optional<LightArrival>* arrival = scratch.arrival.data() + k;
+            const ArrivalLanes* arrival = scratch.arrival.data();
             const double* vis = scratch.visibility.data() + k;
             out[k] = shade(
                 *hits[k], normals[k], rays[k].direction, 1, counts,
-                [=](std::size_t i) { return arrival[16 * i] ? &*arrival[16 * i] : nullptr; },
+                [=](std::size_t i) { return arrival[i].at(k); },
                 [vis](std::size_t i, const LightArrival&) { return vis[16 * i]; });
         }
     }
@@ -143,7 +144,7 @@ class Tracer {
         return scene_.materials[scene_.objects[hit.object].material];
     }
 
-    // arrival_of(i): light i's arrival at the hit, or null where it does not reach it;
+    // arrival_of(i): light i's arrival at the hit, or nullopt where it does not reach it;
     // visibility_of(i, arrival): the fraction of light i that is not shadowed.
     template <typename Arrival, typename Visibility>
     Rgb shade(const SurfaceHit& hit, const Vec3& N, const Vec3& D, int level, RayCounts& counts,
@@ -190,7 +191,7 @@ class Tracer {
             }
             return sum;
         }
-        const LightArrival* arrival = arrival_of();
+        const std::optional<LightArrival> arrival = arrival_of();
         if (!arrival) return {};
         if (dot(N, arrival->to_light) < kFrontSideThreshold) {
             if (fault_.kind == FaultInjection::Kind::kUnclampedNdotL && m.diffuse &&
@@ -261,16 +262,13 @@ class Tracer {
                            const std::array<Vec3, 16>& normals, int count, PacketScratch& scratch,
                            RayCounts& counts) const {
         const PreparedLight& pl = lights_[i];
-        const std::optional<LightArrival>* arrival = scratch.arrival.data() + 16 * i;
+        const ArrivalLanes& arrival = scratch.arrival[i];
         double* vis = scratch.visibility.data() + 16 * i;
         // Lanes where light i reaches the front side of the hit: only those need a shadow test.
         std::array<bool, 16> lit{};
-        std::array<const LightArrival*, 16> arrivals{};
         for (int k = 0; k < count; ++k) {
-            // A lane without a hit keeps a previous packet's arrival: not read.
-            if (!hits[k] || !arrival[k]) continue;
-            arrivals[k] = &*arrival[k];
-            lit[k] = dot(normals[k], arrivals[k]->to_light) >= kFrontSideThreshold;
+            if (!arrival.reaches[k]) continue;
+            lit[k] = dot(normals[k], arrival.to_light.at(k)) >= kFrontSideThreshold;
         }
         ShadowTargets& targets = scratch.shadow_targets;
         std::array<bool, 16>& hit_blocked = scratch.shadow_blocked;
@@ -284,8 +282,8 @@ class Tracer {
             for (int k = 0; k < count; ++k) {
                 targets.active[k] = lit[k];
                 if (!lit[k]) continue;
-                targets.direction[k] = arrivals[k]->to_light;
-                targets.t_max[k] = shadow_interval_for(epsilon[k], arrivals[k]->distance).t_max;
+                targets.direction[k] = arrival.to_light.at(k);
+                targets.t_max[k] = shadow_interval_for(epsilon[k], arrival.distance[k]).t_max;
             }
             run();
             for (int k = 0; k < count; ++k) {

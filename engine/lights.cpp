@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <new>
 #include <numbers>
 #include <type_traits>
 
@@ -117,16 +116,81 @@ std::optional<LightArrival> light_arrival(const Light& light, const Vec3& p) {
     return out;
 }
 
-void light_arrivals(const Light& light, const Vec3* const* points, int n,
-                    std::optional<LightArrival>* out) {
-    static_assert(std::is_trivially_destructible_v<std::optional<LightArrival>>);
-    with_arrival_rule(light, [&](const auto& arrival_at) {
-        for (int k = 0; k < n; ++k) {
-            // Built in place (guaranteed elision): a copy of the freshly written result stalls
-            // on store forwarding. The slot's previous value needs no destruction.
-            if (points[k]) ::new (&out[k]) std::optional<LightArrival>(arrival_at(*points[k]));
-        }
-    });
+namespace {
+
+// positional() on every lane: the same operations in the same order, so the same bits. The
+// light's numbers are copied into locals, so the compiler need not reload them after each store
+// to `out` (which they might alias), and the flags have a loop of their own: a loop that mixes
+// bytes and doubles is not vectorized.
+template <typename F>
+CROSSCHECK_LANE_CLONES void positional_lanes(const Vec3& position, const Rgb& intensity,
+                                             const F& falloff, const PointLanes& points,
+                                             ArrivalLanes& out) {
+    const double cx = position.x, cy = position.y, cz = position.z;
+    const double ir = intensity.r, ig = intensity.g, ib = intensity.b;
+    const F fall = falloff;
+    const Vec3Lanes& p = points.p;
+    for (int k = 0; k < kLanes; ++k) {
+        const double x = cx - p.x[k], y = cy - p.y[k], z = cz - p.z[k];
+        const double d = std::sqrt(x * x + y * y + z * z);
+        out.to_light.x[k] = x / d;
+        out.to_light.y[k] = y / d;
+        out.to_light.z[k] = z / d;
+        out.distance[k] = d;
+        const double f = factor(fall, d);
+        out.r[k] = ir * f;
+        out.g[k] = ig * f;
+        out.b[k] = ib * f;
+    }
+    for (int k = 0; k < kLanes; ++k) out.reaches[k] = points.present[k] && out.distance[k] > 0;
+}
+
+}  // namespace
+
+void light_arrivals(const Light& light, const PointLanes& points, ArrivalLanes& out) {
+    std::visit(
+        [&](const auto& k) {
+            using T = std::decay_t<decltype(k)>;
+            if constexpr (std::is_same_v<T, RectAreaLight>) {
+                out.reaches.fill(false);  // sampled by rect_area_arrivals
+            } else if constexpr (std::is_same_v<T, DirectionalLight>) {
+                for (int i = 0; i < kLanes; ++i) {
+                    out.to_light.set(i, -k.direction);
+                    out.distance[i] = std::numeric_limits<double>::infinity();
+                    out.r[i] = light.intensity.r;
+                    out.g[i] = light.intensity.g;
+                    out.b[i] = light.intensity.b;
+                }
+                out.reaches = points.present;
+            } else {
+                const Vec3* position = nullptr;
+                if constexpr (std::is_same_v<T, GridAreaLight>) {
+                    position = &k.center;  // shaded from its centre
+                } else {
+                    position = &k.position;
+                }
+                std::visit(
+                    [&](const auto& falloff) {
+                        positional_lanes(*position, light.intensity, falloff, points, out);
+                    },
+                    k.falloff);
+                if constexpr (std::is_same_v<T, SpotLight>) {
+                    const Vec3 axis = normalize(k.point_at - k.position);
+                    for (int i = 0; i < kLanes; ++i) {
+                        if (!out.reaches[i]) continue;
+                        const double f = spot_factor(k.profile, axis, out.to_light.at(i));
+                        if (f == 0) {
+                            out.reaches[i] = false;
+                            continue;
+                        }
+                        out.r[i] *= f;
+                        out.g[i] *= f;
+                        out.b[i] *= f;
+                    }
+                }
+            }
+        },
+        light.kind);
 }
 
 namespace {

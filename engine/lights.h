@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/lanes.h"
 #include "engine/scene.h"
 
 namespace cc {
@@ -31,10 +32,24 @@ double spot_factor(const SpotProfile& profile, const Vec3& axis, const Vec3& to_
 // Rectangular area lights have no single arrival (nullopt): use rect_area_arrivals.
 std::optional<LightArrival> light_arrival(const Light& light, const Vec3& p);
 
-// light_arrival at points[k] into out[k] for each k < n with points[k] non-null (out[k] is
-// left as it was where points[k] is null): one dispatch on the light's kind per batch.
-void light_arrivals(const Light& light, const Vec3* const* points, int n,
-                    std::optional<LightArrival>* out);
+// A light's arrivals at the points of a packet, lane by lane (engine/lanes.h).
+struct ArrivalLanes {
+    Vec3Lanes to_light;
+    alignas(64) std::array<double, kLanes> distance{};
+    alignas(64) std::array<double, kLanes> r{}, g{}, b{};  // the intensity
+    std::array<bool, kLanes> reaches{};  // false where light_arrival would be nullopt
+
+    std::optional<LightArrival> at(int k) const {
+        if (!reaches[k]) return std::nullopt;
+        return LightArrival{to_light.at(k), distance[k], {r[k], g[k], b[k]}};
+    }
+};
+
+// light_arrival at every lane's point, bit for bit: out.at(k) equals light_arrival(light, p_k)
+// where lane k has a point, and is nullopt where it has none. One dispatch on the light's kind
+// per packet, and the arithmetic of point, spot and grid lights' directions, distances and
+// falloffs runs on all lanes at once.
+void light_arrivals(const Light& light, const PointLanes& points, ArrivalLanes& out);
 
 struct ShadowSample {
     Vec3 position;

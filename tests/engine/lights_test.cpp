@@ -344,9 +344,10 @@ TEST(LightArrivalTest, AreaLightShadesFromItsCentre) {
     EXPECT_NEAR(a->intensity.g, 2.0 / 3.0, kEps);  // 2 / (1 + 4/2)
 }
 
-// The packet path's batch gives, bit for bit, the single-point arrival at every point it is
-// given, for every kind of light and falloff, and leaves the slots of missing points alone.
-TEST(LightArrivalTest, BatchEqualsOnePointAtATime) {
+// The packet path's lanes give, bit for bit, the single-point arrival at every lane's point,
+// for every kind of light and falloff, and nothing at a lane without a point, whatever number
+// that lane holds.
+TEST(LightArrivalTest, LanesEqualOnePointAtATime) {
     const std::vector<Light> lights{
         {"none", {1, 2, 3}, true, PointLight{{0, 3, 4}, NoFalloff{}}},
         {"square", {1, 2, 3}, true, PointLight{{1, 3, -4}, InverseSquareFalloff{}}},
@@ -362,25 +363,33 @@ TEST(LightArrivalTest, BatchEqualsOnePointAtATime) {
          GridAreaLight{{0, 4, 0}, {2, 0, 0}, {0, 0, 2}, 3, 3, NoFalloff{}}},
         {"rect", {1, 1, 1}, true, RectAreaLight{{0, 4, 0}, {1, 0, 0}, {0, 0, 1}, 2, 7}},
     };
-    const std::vector<Vec3> points{{0, 0, 0}, {10, 0, 0}, {0.3, 0.1, -0.7}, {0, 3, 4}, {-5, 2, 9}};
-    for (const Light& light : lights) {
-        std::vector<const Vec3*> at;
-        for (const Vec3& p : points) at.push_back(&p);
-        at.push_back(nullptr);  // a lane without a hit
-        const LightArrival sentinel{{7, 7, 7}, 7, {7, 7, 7}};
-        std::vector<std::optional<LightArrival>> out(at.size(), sentinel);
-        light_arrivals(light, at.data(), static_cast<int>(at.size()), out.data());
-        for (std::size_t k = 0; k < points.size(); ++k) {
-            const auto one = light_arrival(light, points[k]);
-            ASSERT_EQ(out[k].has_value(), one.has_value()) << light.name << " point " << k;
-            if (!one) continue;
-            EXPECT_EQ(out[k]->to_light, one->to_light) << light.name << " point " << k;
-            EXPECT_EQ(out[k]->distance, one->distance) << light.name << " point " << k;
-            EXPECT_EQ(out[k]->intensity, one->intensity) << light.name << " point " << k;
-        }
-        ASSERT_TRUE(out.back());
-        EXPECT_EQ(out.back()->distance, 7) << light.name << ": a null point's slot was written";
+    // Every lane differs, and lane 3 sits on the point light "none" (no arrival there).
+    PointLanes points;
+    for (int k = 0; k < kLanes; ++k) {
+        points.p.set(k, {0.37 * k - 2, 0.11 * k * k, std::sin(k) * 3});
+        points.present[k] = k % 5 != 4;
     }
+    points.p.set(3, {0, 3, 4});
+    for (const Light& light : lights) {
+        ArrivalLanes out;
+        light_arrivals(light, points, out);
+        for (int k = 0; k < kLanes; ++k) {
+            const auto lane = out.at(k);
+            if (!points.present[k]) {
+                EXPECT_FALSE(lane) << light.name << ": lane " << k << " has no point";
+                continue;
+            }
+            const auto one = light_arrival(light, points.p.at(k));
+            ASSERT_EQ(lane.has_value(), one.has_value()) << light.name << " lane " << k;
+            if (!one) continue;
+            EXPECT_EQ(lane->to_light, one->to_light) << light.name << " lane " << k;
+            EXPECT_EQ(lane->distance, one->distance) << light.name << " lane " << k;
+            EXPECT_EQ(lane->intensity, one->intensity) << light.name << " lane " << k;
+        }
+    }
+    ArrivalLanes none;
+    light_arrivals(lights[0], points, none);
+    EXPECT_FALSE(none.at(3)) << "a light at the point itself sends nothing";
 }
 
 }  // namespace
