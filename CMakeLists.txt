@@ -10,6 +10,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(CROSSCHECK_WERROR "Treat warnings as errors" ON)
 option(CROSSCHECK_FUZZ "Build the libFuzzer targets (clang)" OFF)
 option(CROSSCHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CROSSCHECK_LANE_CLONES
+       "Compile the packet lanes' loops for x86-64-v3 as well, picked at load (engine/lanes.h)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # Every a·b + c rounds twice, as written, on every processor: the vector clones of the packet
@@ -17,6 +19,9 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 # contracted in and change the last bit of a pixel from one machine to the next. No math
 # function sets errno, so the loops' square roots compile to vector instructions.
 add_compile_options(-ffp-contract=off -fno-math-errno)
+if(NOT CROSSCHECK_LANE_CLONES)
+    add_compile_definitions(CROSSCHECK_NO_LANE_CLONES)
+endif()
 # GCC 12 reports false -Wrestrict positives inside std::string (GCC bug 105329).
 add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(CROSSCHECK_WERROR)

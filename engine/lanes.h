@@ -7,14 +7,18 @@
 // clone the processor runs (GCC's target_clones, an ifunc). Both clones round every operation
 // the same way, so an image does not depend on the processor: IEEE division and square root are
 // correctly rounded at any width, and the build contracts no a·b + c into a fused multiply-add
-// (-ffp-contract=off, CMakeLists.txt), which x86-64-v3 would otherwise allow.
+// (-ffp-contract=off, CMakeLists.txt), which x86-64-v3 would otherwise allow. The sanitizer
+// preset builds without the clones (CROSSCHECK_LANE_CLONES=OFF), so `make test-sanitizers`
+// checks the baseline code against the one-point-at-a-time functions, as `make test` checks the
+// clone the machine picks.
 #pragma once
 
 #include <array>
 
 #include "engine/vec3.h"
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    !defined(CROSSCHECK_NO_LANE_CLONES)
 #define CROSSCHECK_LANE_CLONES [[gnu::target_clones("arch=x86-64-v3", "default")]]
 #else
 #define CROSSCHECK_LANE_CLONES
