@@ -68,6 +68,16 @@ class Tracer {
         }
         if (scene.ambient_light && (terms_ & kTermAmbient)) ambient_light_ = *scene.ambient_light;
         if (terms_ & kTermBackground) background_ = scene.background.value_or(Rgb{});
+        // MaterialSet::kPlain (shading.h) where nothing but a plain material's terms can be met:
+        // no fault to inject, no sampled light.
+        bool sampled = false;
+        for (const PreparedLight& p : lights_) {
+            sampled = sampled || std::holds_alternative<RectAreaLight>(p.light->kind);
+        }
+        for (const Material& m : scene.materials) {
+            plain_.push_back(fault_.kind == FaultInjection::Kind::kNone && !sampled &&
+                             is_plain_material(m));
+        }
     }
 
     std::size_t light_count() const { return lights_.size(); }
@@ -77,7 +87,7 @@ class Tracer {
         const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
         if (!hit) return background_;
         const Vec3 N = facing(*hit, ray.direction);
-        return shade(
+        return shade_any(
             *hit, N, ray.direction, level, counts,
             [&](std::size_t i) { return light_arrival(*lights_[i].light, hit->point); },
             [&](std::size_t i, const LightArrival& a) {
@@ -127,7 +137,7 @@ class Tracer {
             // reference.
             const ArrivalLanes* arrival = scratch.arrival.data();
             const double* vis = scratch.visibility.data() + k;
-            out[k] = shade(
+            out[k] = shade_any(
                 *hits[k], normals[k], rays[k].direction, 1, counts,
                 [=](std::size_t i) { return arrival[i].at(k); },
                 [vis](std::size_t i, const LightArrival&) { return vis[16 * i]; });
@@ -144,9 +154,19 @@ class Tracer {
         return scene_.materials[scene_.objects[hit.object].material];
     }
 
+    // shade(), compiled for plain materials where the hit's material is one (MaterialSet).
+    template <typename Arrival, typename Visibility>
+    Rgb shade_any(const SurfaceHit& hit, const Vec3& N, const Vec3& D, int level, RayCounts& counts,
+                  const Arrival& arrival_of, const Visibility& visibility_of) const {
+        if (plain_[scene_.objects[hit.object].material]) {
+            return shade<MaterialSet::kPlain>(hit, N, D, level, counts, arrival_of, visibility_of);
+        }
+        return shade<MaterialSet::kAny>(hit, N, D, level, counts, arrival_of, visibility_of);
+    }
+
     // arrival_of(i): light i's arrival at the hit, or nullopt where it does not reach it;
     // visibility_of(i, arrival): the fraction of light i that is not shadowed.
-    template <typename Arrival, typename Visibility>
+    template <MaterialSet kSet, typename Arrival, typename Visibility>
     Rgb shade(const SurfaceHit& hit, const Vec3& N, const Vec3& D, int level, RayCounts& counts,
               const Arrival& arrival_of, const Visibility& visibility_of) const {
         const Material& m = material(hit);
@@ -155,7 +175,7 @@ class Tracer {
         if (m.ambient && ambient_light_) c += *m.ambient * *ambient_light_;  // ρa·Ia
         if (m.diffuse || m.highlight || m.glossy) {
             for (std::size_t i = 0; i < lights_.size(); ++i) {
-                c += direct(
+                c += direct<kSet>(
                     m, lights_[i], hit, N, D, [&] { return arrival_of(i); },
                     [&](const LightArrival& a) { return visibility_of(i, a); });
             }
@@ -170,12 +190,15 @@ class Tracer {
         return c;
     }
 
-    template <typename Arrival, typename Visibility>
+    // With kSet = kPlain, the light is not a rect area light and no fault is injected (plain_).
+    template <MaterialSet kSet, typename Arrival, typename Visibility>
     Rgb direct(const Material& m, const PreparedLight& pl, const SurfaceHit& hit, const Vec3& N,
                const Vec3& D, const Arrival& arrival_of, const Visibility& visibility_of) const {
         const Light& light = *pl.light;
         const Vec3& p = hit.point;
-        if (const auto* rect = std::get_if<RectAreaLight>(&light.kind)) {
+        const auto* rect =
+            kSet == MaterialSet::kAny ? std::get_if<RectAreaLight>(&light.kind) : nullptr;
+        if (rect) {
             // Sampled area light: each stratum is a point light (lights.h rect_area_arrivals),
             // with its own shadow ray (not counted in RenderStats).
             Rgb sum;
@@ -193,8 +216,9 @@ class Tracer {
         }
         const std::optional<LightArrival> arrival = arrival_of();
         if (!arrival) return {};
+        const bool faults = kSet == MaterialSet::kAny && fault_.kind != FaultInjection::Kind::kNone;
         if (dot(N, arrival->to_light) < kFrontSideThreshold) {
-            if (fault_.kind == FaultInjection::Kind::kUnclampedNdotL && m.diffuse &&
+            if (faults && fault_.kind == FaultInjection::Kind::kUnclampedNdotL && m.diffuse &&
                 (terms_ & kTermDiffuse)) {
                 return *m.diffuse * arrival->intensity * dot(N, arrival->to_light);
             }
@@ -202,11 +226,12 @@ class Tracer {
         }
         const double visibility = light.shadows ? visibility_of(*arrival) : 1.0;
         if (visibility == 0) return {};
-        if (fault_.kind == FaultInjection::Kind::kScaleTerm &&
+        if (faults && fault_.kind == FaultInjection::Kind::kScaleTerm &&
             (fault_.light.empty() || fault_.light == light.name)) {
             return faulty_direct(m, N, D, *arrival) * visibility;
         }
-        return direct_light(m, N, D, arrival->to_light, arrival->intensity, terms_) * visibility;
+        return direct_light<kSet>(m, N, D, arrival->to_light, arrival->intensity, terms_) *
+               visibility;
     }
 
     Rgb faulty_direct(const Material& m, const Vec3& N, const Vec3& D,
@@ -320,6 +345,7 @@ class Tracer {
     std::vector<PreparedLight> lights_;
     std::optional<Rgb> ambient_light_;
     Rgb background_;
+    std::vector<char> plain_;  // per material: shaded as MaterialSet::kPlain
 };
 
 // The pixels [x0, x1) × [y0, y1) of `image`.

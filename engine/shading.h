@@ -42,10 +42,10 @@ inline constexpr double kFrontSideThreshold = 1e-10;
 // relative error, so the result is within n·2⁻⁵² of xⁿ, relative (1e-14 at n = 40): nothing a
 // 16-bit or float32 pixel shows, and every canonical render is unchanged bit for bit. Any
 // other n: std::pow, as POV-Ray.
-inline double power(double x, double n) {
-    if (!(n >= 0 && n <= 1024)) return std::pow(x, n);
-    unsigned k = static_cast<unsigned>(n);
-    if (static_cast<double>(k) != n) return std::pow(x, n);
+inline bool is_whole_exponent(double n) {
+    return n >= 0 && n <= 1024 && static_cast<double>(static_cast<unsigned>(n)) == n;
+}
+inline double whole_power(double x, unsigned k) {
     double result = 1;
     while (true) {
         if (k & 1u) result *= x;
@@ -54,8 +54,24 @@ inline double power(double x, double n) {
         x *= x;
     }
 }
+inline double power(double x, double n) {
+    if (!is_whole_exponent(n)) return std::pow(x, n);
+    return whole_power(x, static_cast<unsigned>(n));
+}
+
+// The materials a shading call is compiled for. kPlain: no glossy lobe, and any highlight's
+// exponent whole (is_plain_material), so that the code calls no function (std::pow,
+// glossy_eval): the engine's running sums then stay in registers through its loop over the
+// lights, where a call would keep them in memory, each light's addition waiting on the store of
+// the one before. The formulas are the same.
+enum class MaterialSet { kAny, kPlain };
+
+inline bool is_plain_material(const Material& m) {
+    return !m.glossy && (!m.highlight || is_whole_exponent(m.highlight->exponent));
+}
 
 // The highlight factor alone (without ρs and I): ⟨R·V⟩ⁿ or ⟨N·H⟩ⁿ, times ⟨N·L⟩ if asked.
+template <MaterialSet kSet = MaterialSet::kAny>
 inline double highlight_factor(const Highlight& h, const Vec3& N, const Vec3& D, const Vec3& L) {
     double cosine = 0;
     if (h.model == HighlightModel::kPhong) {
@@ -70,13 +86,15 @@ inline double highlight_factor(const Highlight& h, const Vec3& N, const Vec3& D,
         cosine = dot(N, sum) / len;
     }
     if (!(cosine > 0)) return 0;
-    double f = power(cosine, h.exponent);
+    double f = kSet == MaterialSet::kPlain ? whole_power(cosine, static_cast<unsigned>(h.exponent))
+                                           : power(cosine, h.exponent);
     if (h.times_n_dot_l) f *= dot(N, L);
     return f;
 }
 
 // ρd·⟨N·L⟩·I + highlight, for one unshadowed light; zero when the light is behind the surface.
 // Inline: the engine calls it once per light per sample.
+template <MaterialSet kSet = MaterialSet::kAny>
 inline Rgb direct_light(const Material& m, const Vec3& N, const Vec3& D, const Vec3& L,
                         const Rgb& I, unsigned terms = kAllTerms) {
     const double n_dot_l = dot(N, L);
@@ -84,10 +102,12 @@ inline Rgb direct_light(const Material& m, const Vec3& N, const Vec3& D, const V
     Rgb c;
     if (m.diffuse && (terms & kTermDiffuse)) c += *m.diffuse * n_dot_l;
     if (m.highlight && (terms & kTermHighlight)) {
-        c += m.highlight->weight * highlight_factor(*m.highlight, N, D, L);
+        c += m.highlight->weight * highlight_factor<kSet>(*m.highlight, N, D, L);
     }
-    if (m.glossy && (terms & kTermHighlight)) {
-        c += m.glossy->weight * (std::numbers::pi * glossy_eval(*m.glossy, N, -D, L));
+    if constexpr (kSet == MaterialSet::kAny) {
+        if (m.glossy && (terms & kTermHighlight)) {
+            c += m.glossy->weight * (std::numbers::pi * glossy_eval(*m.glossy, N, -D, L));
+        }
     }
     return c * I;
 }

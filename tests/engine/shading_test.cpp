@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "engine/shading.h"
 
@@ -89,6 +90,46 @@ TEST(ShadingTest, WholeExponentsAreWithinNUlpsOfPow) {
     // Past 1024, fractional or negative: std::pow itself.
     for (double n : {1025.0, 2.5, 40.000001, -2.0}) EXPECT_EQ(power(0.9, n), std::pow(0.9, n)) << n;
     EXPECT_EQ(power(0.0, 0.0), 1.0);
+}
+
+// The shading compiled for plain materials (no call, whole exponents) gives direct_light's bits
+// for every plain material: both highlight models, with and without ⟨N·L⟩, with and without a
+// diffuse term, lights in front and behind, views that see the highlight and that do not.
+TEST(ShadingTest, PlainMaterialsShadeAsAnyMaterial) {
+    std::vector<Material> materials;
+    for (auto model : {HighlightModel::kPhong, HighlightModel::kBlinnPhong}) {
+        for (bool times : {false, true}) {
+            for (double n : {0.0, 1.0, 40.0, 60.0, 1024.0}) {
+                Material m;
+                m.diffuse = Rgb{0.3, 0.5, 0.7};
+                m.highlight = Highlight{model, {0.4, 0.2, 0.9}, n, times};
+                materials.push_back(m);
+                m.diffuse.reset();
+                materials.push_back(m);
+            }
+        }
+    }
+    materials.push_back(Material{"lambert", {}, Rgb{0.6, 0.6, 0.6}, {}, {}});
+    for (const Material& m : materials) {
+        ASSERT_TRUE(is_plain_material(m));
+        for (double view : {-80.0, -45.0, -10.0, 0.0, 30.0, 89.0}) {
+            for (double light : {-120.0, -60.0, -45.0, 0.0, 20.0, 70.0, 95.0}) {
+                const Vec3 D = -at(view), L = at(light);
+                for (unsigned terms :
+                     {unsigned{kAllTerms}, unsigned{kTermDiffuse}, unsigned{kTermHighlight}}) {
+                    EXPECT_EQ(direct_light<MaterialSet::kPlain>(m, kN, D, L, {1, 2, 3}, terms),
+                              direct_light(m, kN, D, L, {1, 2, 3}, terms))
+                        << "view " << view << ", light " << light;
+                }
+            }
+        }
+    }
+    Material g = materials.front();
+    g.glossy = Glossy{};
+    EXPECT_FALSE(is_plain_material(g));
+    Material fractional = materials.front();
+    fractional.highlight->exponent = 40.5;
+    EXPECT_FALSE(is_plain_material(fractional));
 }
 
 TEST(ShadingTest, PhongIsZeroWhenRPointsAwayFromTheViewer) {
