@@ -388,18 +388,18 @@ unsigned EmbreeScene::skip_mask(int from_object, const Ray& ray) const {
     return skip_bit(skip.bit, skip.sphere, ray.origin - skip.center, ray.direction);
 }
 
+ShadowPacket::ShadowPacket() {
+    const RTCRay idle = to_rtc({{0, 0, 0}, {0, 0, 1}}, 0, 0, 0);
+    for (int i = 0; i < 16; ++i) set_lane(rtc_, i, idle);
+}
+
 void EmbreeScene::set_shadow_origins(const ShadowOrigins& origins, ShadowPacket& packet) const {
-    // Every lane starts as an empty ray, so a lane's data is defined before it first traces
-    // (lanes without a point never do).
-    static const RTCRay kIdle = to_rtc({{0, 0, 0}, {0, 0, 1}}, 0, 0, 0);
+    // Only the lanes with a point: the others never trace (occluded16), and keep the empty ray
+    // of the constructor or a previous packet's (writing them all was a third of this call).
     packet.count_ = origins.count;
-    for (int i = 0; i < 16; ++i) {
+    for (int i = 0; i < origins.count; ++i) {
         const std::size_t k = static_cast<std::size_t>(i);
-        set_lane(packet.rtc_, i, kIdle);
-        if (!(i < origins.count && origins.present[k])) {
-            packet.lanes_[k] = {};
-            continue;
-        }
+        if (!origins.present[k]) continue;
         const Vec3& o = origins.point[k];
         const double t_min = origins.t_min[k];
         packet.rays_[k].origin = o;

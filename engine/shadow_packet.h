@@ -33,6 +33,12 @@ struct ShadowTargets {
 // The origins in Embree's form, reused by each light's occluded16 call. Only EmbreeScene reads
 // or writes it.
 class ShadowPacket {
+  public:
+    // Every lane an empty ray, so that each lane's data is defined before it first traces: the
+    // lanes are set only where the origins have a point (set_shadow_origins), and a lane without
+    // one keeps what it held.
+    ShadowPacket();
+
   private:
     friend class EmbreeScene;
     struct Lane {
