@@ -69,14 +69,14 @@ class Tracer {
         if (scene.ambient_light && (terms_ & kTermAmbient)) ambient_light_ = *scene.ambient_light;
         if (terms_ & kTermBackground) background_ = scene.background.value_or(Rgb{});
         // MaterialSet::kPlain (shading.h) where nothing but a plain material's terms can be met:
-        // no fault to inject, no sampled light.
+        // no fault to inject, no sampled light, no mirror (its reflected ray is a call).
         bool sampled = false;
         for (const PreparedLight& p : lights_) {
             sampled = sampled || std::holds_alternative<RectAreaLight>(p.light->kind);
         }
         for (const Material& m : scene.materials) {
             plain_.push_back(fault_.kind == FaultInjection::Kind::kNone && !sampled &&
-                             is_plain_material(m));
+                             is_plain_material(m) && !m.mirror);
         }
     }
 
@@ -87,12 +87,15 @@ class Tracer {
         const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
         if (!hit) return background_;
         const Vec3 N = facing(*hit, ray.direction);
-        return shade_any(
+        Rgb c;
+        shade_any(
             *hit, N, ray.direction, level, counts,
             [&](std::size_t i) { return light_arrival(*lights_[i].light, hit->point); },
             [&](std::size_t i, const LightArrival& a) {
                 return visibility(lights_[i], *hit, a, counts);
-            });
+            },
+            c);
+        return c;
     }
 
     // Up to 16 coherent primary rays: one intersection packet, then each light's arrival at
@@ -137,10 +140,10 @@ class Tracer {
             // reference.
             const ArrivalLanes* arrival = scratch.arrival.data();
             const double* vis = scratch.visibility.data() + k;
-            out[k] = shade_any(
+            shade_any(
                 *hits[k], normals[k], rays[k].direction, 1, counts,
                 [=](std::size_t i) { return arrival[i].at(k); },
-                [vis](std::size_t i, const LightArrival&) { return vis[16 * i]; });
+                [vis](std::size_t i, const LightArrival&) { return vis[16 * i]; }, out[k]);
         }
     }
 
@@ -154,14 +157,18 @@ class Tracer {
         return scene_.materials[scene_.objects[hit.object].material];
     }
 
-    // shade(), compiled for plain materials where the hit's material is one (MaterialSet).
+    // out = shade(), compiled for plain materials where the hit's material is one
+    // (MaterialSet). Each branch writes `out` itself: a value returned from both would be put in
+    // memory, written in 8-byte parts and read back whole, and the read would stall.
     template <typename Arrival, typename Visibility>
-    Rgb shade_any(const SurfaceHit& hit, const Vec3& N, const Vec3& D, int level, RayCounts& counts,
-                  const Arrival& arrival_of, const Visibility& visibility_of) const {
+    void shade_any(const SurfaceHit& hit, const Vec3& N, const Vec3& D, int level,
+                   RayCounts& counts, const Arrival& arrival_of, const Visibility& visibility_of,
+                   Rgb& out) const {
         if (plain_[scene_.objects[hit.object].material]) {
-            return shade<MaterialSet::kPlain>(hit, N, D, level, counts, arrival_of, visibility_of);
+            out = shade<MaterialSet::kPlain>(hit, N, D, level, counts, arrival_of, visibility_of);
+        } else {
+            out = shade<MaterialSet::kAny>(hit, N, D, level, counts, arrival_of, visibility_of);
         }
-        return shade<MaterialSet::kAny>(hit, N, D, level, counts, arrival_of, visibility_of);
     }
 
     // arrival_of(i): light i's arrival at the hit, or nullopt where it does not reach it;
@@ -180,7 +187,8 @@ class Tracer {
                     [&](const LightArrival& a) { return visibility_of(i, a); });
             }
         }
-        if (m.mirror && (terms_ & kTermMirror) && level < scene_.max_trace_level) {
+        if (kSet == MaterialSet::kAny && m.mirror && (terms_ & kTermMirror) &&
+            level < scene_.max_trace_level) {
             // Perfect mirror, no Fresnel: ρm·I(R), R = D − 2(D·N)N from the hit point itself
             // (conventions §2, ComputeReflection); a ray at the trace limit returns black.
             const Ray reflected{p, normalize(D - N * (2 * dot(D, N)))};
