@@ -66,54 +66,44 @@ std::optional<LightArrival> positional(const Light& light, const Vec3& position,
     return LightArrival{to / d, d, light.intensity * factor(falloff, d)};
 }
 
-// Calls each(arrival_at) once, where arrival_at(p) is the light's arrival at p with the light's
-// kind and falloff already resolved: a batch pays the two variant dispatches once.
-template <typename Each>
-void with_arrival_rule(const Light& light, const Each& each) {
-    std::visit(
-        [&](const auto& k) {
-            using T = std::decay_t<decltype(k)>;
-            if constexpr (std::is_same_v<T, RectAreaLight>) {
-                each([](const Vec3&) { return std::optional<LightArrival>(); });  // sampled
-            } else if constexpr (std::is_same_v<T, DirectionalLight>) {
-                const LightArrival a{-k.direction, std::numeric_limits<double>::infinity(),
-                                     light.intensity};
-                each([&](const Vec3&) { return std::optional<LightArrival>(a); });
-            } else {
-                std::visit(
-                    [&](const auto& falloff) {
-                        if constexpr (std::is_same_v<T, SpotLight>) {
-                            const Vec3 axis = normalize(k.point_at - k.position);
-                            each([&](const Vec3& p) {
-                                auto a = positional(light, k.position, falloff, p);
-                                if (!a) return a;
-                                const double f = spot_factor(k.profile, axis, a->to_light);
-                                if (f == 0) return std::optional<LightArrival>();
-                                a->intensity = a->intensity * f;
-                                return a;
-                            });
-                        } else if constexpr (std::is_same_v<T, PointLight>) {
-                            each([&](const Vec3& p) {
-                                return positional(light, k.position, falloff, p);
-                            });
-                        } else {  // GridAreaLight: its centre, for the shading direction
-                            each([&](const Vec3& p) {
-                                return positional(light, k.center, falloff, p);
-                            });
-                        }
-                    },
-                    k.falloff);
-            }
-        },
-        light.kind);
+// Where a positional light shades from: a grid area light from its centre.
+template <typename T>
+const Vec3& shading_position(const T& k) {
+    if constexpr (std::is_same_v<T, GridAreaLight>) {
+        return k.center;
+    } else {
+        return k.position;
+    }
 }
 
 }  // namespace
 
 std::optional<LightArrival> light_arrival(const Light& light, const Vec3& p) {
-    std::optional<LightArrival> out;
-    with_arrival_rule(light, [&](const auto& arrival_at) { out = arrival_at(p); });
-    return out;
+    return std::visit(
+        [&](const auto& k) -> std::optional<LightArrival> {
+            using T = std::decay_t<decltype(k)>;
+            if constexpr (std::is_same_v<T, RectAreaLight>) {
+                return std::nullopt;  // sampled by rect_area_arrivals
+            } else if constexpr (std::is_same_v<T, DirectionalLight>) {
+                return LightArrival{-k.direction, std::numeric_limits<double>::infinity(),
+                                    light.intensity};
+            } else {
+                auto a = std::visit(
+                    [&](const auto& falloff) {
+                        return positional(light, shading_position(k), falloff, p);
+                    },
+                    k.falloff);
+                if constexpr (std::is_same_v<T, SpotLight>) {
+                    if (!a) return a;
+                    const double f =
+                        spot_factor(k.profile, normalize(k.point_at - k.position), a->to_light);
+                    if (f == 0) return std::nullopt;
+                    a->intensity = a->intensity * f;
+                }
+                return a;
+            }
+        },
+        light.kind);
 }
 
 namespace {
@@ -163,15 +153,10 @@ void light_arrivals(const Light& light, const PointLanes& points, ArrivalLanes& 
                 }
                 out.reaches = points.present;
             } else {
-                const Vec3* position = nullptr;
-                if constexpr (std::is_same_v<T, GridAreaLight>) {
-                    position = &k.center;  // shaded from its centre
-                } else {
-                    position = &k.position;
-                }
                 std::visit(
                     [&](const auto& falloff) {
-                        positional_lanes(*position, light.intensity, falloff, points, out);
+                        positional_lanes(shading_position(k), light.intensity, falloff, points,
+                                         out);
                     },
                     k.falloff);
                 if constexpr (std::is_same_v<T, SpotLight>) {
