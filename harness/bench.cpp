@@ -9,6 +9,7 @@
 #include <ctime>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 
 #include "engine/atomic_file.h"
 #include "engine/integrator.h"
@@ -259,7 +260,9 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
         if (bare_rays == engine_rays) {
             std::snprintf(buf, sizeof buf,
                           "engine %.1f Mrays/s vs bare Embree %.1f Mrays/s on the same %llu rays "
-                          "(%llu primary + %llu shadow, no shading); median of %d runs' ratios "
+                          "(%llu primary + %llu shadow, no shading: the replay fills Embree's "
+                          "16-ray packets as the engine does, and traces them with its double-"
+                          "precision sphere and plane callbacks); median of %d runs' ratios "
                           "(range %.3g-%.3g), each band of rows rendered and then replayed (the "
                           "recorded rays read into cache untimed, then traced)",
                           engine_rays_per_s / 1e6, bare_rays_per_s / 1e6, ull(bare_rays),
@@ -294,6 +297,31 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
                                    pov_seconds, pov_seconds / floor, buf});
         }
     }
+    // complete-colored's share of bare Embree, stage by stage: the same scene without its
+    // lights (camera rays, hits and the ambient term), then with its lights but no shadow rays
+    // (their arrivals and shading added, no ray more), each against the bare replay of its own
+    // rays. The engine computes only what a scene has, so these are scenes, not engine switches.
+    {
+        Scene no_lights = scenes.front();
+        no_lights.lights.clear();
+        Scene no_shadows = scenes.front();
+        for (Light& l : no_shadows.lights) l.shadows = false;
+        const std::pair<const char*, const Scene*> stages[] = {
+            {"camera rays alone (its lights removed)", &no_lights},
+            {"its lights, no shadow rays", &no_shadows}};
+        for (const auto& [what, scene] : stages) {
+            p.step(std::string("perf: engine vs bare Embree, complete-colored, ") + what);
+            const BareEmbree bare = bare_embree(*scene, o.threads, o.runs);
+            char buf[256];
+            std::snprintf(buf, sizeof buf,
+                          "%llu primary rays; engine %.4f s, bare Embree %.4f s; median of %d "
+                          "runs' ratios (range %.3g-%.3g), measured as the whole scene's",
+                          static_cast<unsigned long long>(bare.primary), bare.engine_seconds,
+                          bare.seconds, std::max(1, o.runs), bare.share.min, bare.share.max);
+            result.perf.push_back({"engine vs bare Embree by stage (complete-colored)", what,
+                                   bare.engine_seconds, bare.seconds, bare.share.median, buf});
+        }
+    }
     // Scaling.
     Scene base = load_scene(o.scenes_dir / "complete-colored.json");
     for (int size : {256, 512, 1024, 2048}) {
@@ -304,10 +332,11 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
                                t.median, 0, t.median / (double(size) * size) * 1e9,
                                "ns per pixel"});
     }
-    // At 1024², the size of the POV-Ray comparison; the note splits the BVH build from the
-    // render, since the build is what grows with the triangle count. The ratio pairs runs as
-    // above: each run of a mesh follows a run of the 10^3-triangle mesh, and the figure is the
-    // median of the pairs' ratios.
+    // At 1024², the size of the POV-Ray comparison. The ratio pairs runs as above: each run of a
+    // mesh follows a run of the 10^3-triangle mesh, and the figure is the median of the pairs'
+    // ratios. A frame is Embree's BVH build plus the render; the build is what grows with the
+    // triangle count, and no engine on Embree has a faster one (LOW quality, its fastest: the
+    // README), so a second row gives the render alone, paired the same way.
     const Scene smallest = make_bench_scene(1000, 1, 1024, 1024);
     auto frame_seconds = [&](const Scene& s, RenderStats* stats) {
         return time_once([&] { (void)render(s, ro, stats); });
@@ -316,21 +345,38 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
     for (int tris : {1000, 10000, 100000, 1000000}) {
         p.step("perf: triangles " + std::to_string(tris));
         const Scene s = make_bench_scene(tris, 1, 1024, 1024);
-        RenderStats stats;
-        std::vector<double> seconds, ratios;
+        std::vector<double> seconds, ratios, builds, renders, render_ratios;
         for (int r = 0; r < std::max(1, o.runs); ++r) {
-            const double before = frame_seconds(smallest, nullptr);
+            RenderStats before, stats;
+            const double before_seconds = frame_seconds(smallest, &before);
             seconds.push_back(frame_seconds(s, &stats));
-            ratios.push_back(seconds.back() / before);
+            ratios.push_back(seconds.back() / before_seconds);
+            builds.push_back(stats.build_seconds);
+            renders.push_back(stats.seconds);
+            render_ratios.push_back(stats.seconds / before.seconds);
         }
-        const Timing t = summarize_seconds(seconds), tr = summarize_seconds(ratios);
-        char note[192];
-        std::snprintf(note, sizeof note,
-                      "build %.3f s + render %.3f s (last run); ratio: time relative to a 10^3-"
-                      "triangle frame just before, median of %zu pairs (range %.3g-%.3g)",
-                      stats.build_seconds, stats.seconds, ratios.size(), tr.min, tr.max);
-        result.perf.push_back({"scaling: triangles (1024x1024, 1 light)", std::to_string(tris),
-                               t.median, 0, tr.median, note});
+        const Timing build = summarize_seconds(builds);
+        // One row: the median time and the median of the pairs' ratios, with their range.
+        auto add = [&](const char* group, const std::vector<double>& times,
+                       const std::vector<double>& pair_ratios, const std::string& what) {
+            const Timing r = summarize_seconds(pair_ratios);
+            char note[256];
+            std::snprintf(note, sizeof note, "%s, median of %zu pairs (range %.3g-%.3g)",
+                          what.c_str(), pair_ratios.size(), r.min, r.max);
+            result.perf.push_back(
+                {group, std::to_string(tris), summarize_seconds(times).median, 0, r.median, note});
+        };
+        char what[160];
+        std::snprintf(what, sizeof what,
+                      "build %.3f s + render %.3f s (medians); ratio: time relative to a 10^3-"
+                      "triangle frame just before",
+                      build.median, summarize_seconds(renders).median);
+        add("scaling: triangles (1024x1024, 1 light)", seconds, ratios, what);
+        std::snprintf(what, sizeof what,
+                      "the render without Embree's BVH build (%.3f-%.3f s), relative to the 10^3-"
+                      "triangle render just before",
+                      build.min, build.max);
+        add("scaling: triangles, render alone (1024x1024)", renders, render_ratios, what);
     }
     for (int lights : {1, 2, 4, 8, 16, 32, 64}) {
         p.step("perf: lights " + std::to_string(lights));
@@ -372,7 +418,7 @@ BenchResult run_bench(const BenchOptions& o) {
     }
     // perf: 20 items, and each of its two POV-Ray comparisons' extra runs.
     Progress p(
-        static_cast<int>(scenes.size() * 45 + (o.perf ? 20 + 2 * (std::max(1, o.runs) - 1) : 0)));
+        static_cast<int>(scenes.size() * 45 + (o.perf ? 22 + 2 * (std::max(1, o.runs) - 1) : 0)));
     for (const Scene& s : scenes) sweep_scene(s, o, result, p);
     if (o.perf) perf_figures(o, result, p);
     result.provenance = {utc_now_iso8601(), "",
