@@ -9,7 +9,6 @@
 #include <ctime>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <utility>
 
 #include "engine/atomic_file.h"
 #include "engine/integrator.h"
@@ -297,30 +296,19 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
                                    pov_seconds, pov_seconds / floor, buf});
         }
     }
-    // complete-colored's share of bare Embree, stage by stage: the same scene without its
-    // lights (camera rays, hits and the ambient term), then with its lights but no shadow rays
-    // (their arrivals and shading added, no ray more), each against the bare replay of its own
-    // rays. The engine computes only what a scene has, so these are scenes, not engine switches.
-    {
-        Scene no_lights = scenes.front();
-        no_lights.lights.clear();
-        Scene no_shadows = scenes.front();
-        for (Light& l : no_shadows.lights) l.shadows = false;
-        const std::pair<const char*, const Scene*> stages[] = {
-            {"camera rays alone (its lights removed)", &no_lights},
-            {"its lights, no shadow rays", &no_shadows}};
-        for (const auto& [what, scene] : stages) {
-            p.step(std::string("perf: engine vs bare Embree, complete-colored, ") + what);
-            const BareEmbree bare = bare_embree(*scene, o.threads, o.runs);
-            char buf[256];
-            std::snprintf(buf, sizeof buf,
-                          "%llu primary rays; engine %.4f s, bare Embree %.4f s; median of %d "
-                          "runs' ratios (range %.3g-%.3g), measured as the whole scene's",
-                          static_cast<unsigned long long>(bare.primary), bare.engine_seconds,
-                          bare.seconds, std::max(1, o.runs), bare.share.min, bare.share.max);
-            result.perf.push_back({"engine vs bare Embree by stage (complete-colored)", what,
-                                   bare.engine_seconds, bare.seconds, bare.share.median, buf});
-        }
+    // complete-colored's share of bare Embree, stage by stage (share_stage_scenes), each against
+    // the bare replay of its own rays.
+    for (const auto& [what, scene] : share_stage_scenes(scenes.front())) {
+        p.step(std::string("perf: engine vs bare Embree, complete-colored, ") + what);
+        const BareEmbree bare = bare_embree(scene, o.threads, o.runs);
+        char buf[256];
+        std::snprintf(buf, sizeof buf,
+                      "%llu primary rays; engine %.4f s, bare Embree %.4f s; median of %d runs' "
+                      "ratios (range %.3g-%.3g), measured as the whole scene's",
+                      static_cast<unsigned long long>(bare.primary), bare.engine_seconds,
+                      bare.seconds, std::max(1, o.runs), bare.share.min, bare.share.max);
+        result.perf.push_back({"engine vs bare Embree by stage (complete-colored)", what,
+                               bare.engine_seconds, bare.seconds, bare.share.median, buf});
     }
     // Scaling.
     Scene base = load_scene(o.scenes_dir / "complete-colored.json");

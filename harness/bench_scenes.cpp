@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace cc {
 
@@ -62,6 +63,15 @@ Scene make_tessellation_scene(int segments, int width, int height) {
     }
     s.objects.push_back(Object{"ground", 1, Plane{{0, 1, 0}, 0}});
     return s;
+}
+
+std::vector<StageScene> share_stage_scenes(const Scene& scene) {
+    Scene no_lights = scene;
+    no_lights.lights.clear();
+    Scene no_shadows = scene;
+    for (Light& l : no_shadows.lights) l.shadows = false;
+    return {{"camera rays alone (its lights removed)", std::move(no_lights)},
+            {"its lights, no shadow rays", std::move(no_shadows)}};
 }
 
 TriangleMesh uv_sphere(int nu, const Vec3& center, const Vec3& e1, const Vec3& pole,

@@ -2,6 +2,8 @@
 // models (so the POV-Ray exporter writes them too).
 #pragma once
 
+#include <vector>
+
 #include "engine/scene.h"
 
 namespace cc {
@@ -15,6 +17,16 @@ Scene make_bench_scene(int triangles, int lights, int width, int height);
 // closed form); else uv_sphere(segments) with smooth normals, the same surface meshed.
 inline constexpr const char* kTessellationSceneName = "tessellated-sphere";
 Scene make_tessellation_scene(int segments, int width, int height);
+
+// The stages of a scene's share of bare Embree (bench --perf): the scene without its lights
+// (camera rays, their hits and the ambient term), then with its lights but no shadow rays (their
+// arrivals and shading, no ray more). Each is a scene, not an engine switch: the engine computes
+// only what a scene has. Named for the bench's rows.
+struct StageScene {
+    const char* what;
+    Scene scene;
+};
+std::vector<StageScene> share_stage_scenes(const Scene& scene);
 
 // A unit UV sphere around `center`, nu segments around and nu/2 along the `pole` axis (e1, pole,
 // e2 orthonormal), with exact per-vertex normals: 2·nu·(nu/2 − 1) triangles.

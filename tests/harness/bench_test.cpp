@@ -143,6 +143,37 @@ TEST(BenchBareEmbree, ReplaysTheRaysRenderStatsCounts) {
     EXPECT_NE(mirror.left_out[0].find("mirror reflections"), std::string::npos);
 }
 
+// The by-stage share: each stage is the scene with less in it, and its bare replay traces the
+// stage's own rays: without the lights, or with lights and no shadows, the camera rays alone.
+TEST(BenchBareEmbree, StagesTraceOnlyTheirOwnRays) {
+    Scene s = canonical("complete-colored");
+    s.image = {48, 32, 1};
+    const std::vector<StageScene> stages = share_stage_scenes(s);
+    ASSERT_EQ(stages.size(), 2u);
+    EXPECT_TRUE(stages[0].scene.lights.empty());
+    ASSERT_EQ(stages[1].scene.lights.size(), s.lights.size());
+    for (std::size_t i = 0; i < s.lights.size(); ++i) {
+        EXPECT_TRUE(s.lights[i].shadows);
+        EXPECT_FALSE(stages[1].scene.lights[i].shadows);
+        EXPECT_EQ(stages[1].scene.lights[i].intensity, s.lights[i].intensity);
+    }
+    RenderOptions o;
+    o.threads = 2;
+    RenderStats whole;
+    (void)render(s, o, &whole);
+    ASSERT_GT(whole.shadow_rays, 0u);
+    for (const StageScene& stage : stages) {
+        EXPECT_EQ(stage.scene.objects.size(), s.objects.size()) << stage.what;
+        RenderStats stats;
+        (void)render(stage.scene, o, &stats);
+        EXPECT_EQ(stats.primary_rays, whole.primary_rays) << stage.what;
+        EXPECT_EQ(stats.shadow_rays, 0u) << stage.what;
+        const BareEmbree bare = bare_embree(stage.scene, 2, 1);
+        EXPECT_EQ(bare.primary, whole.primary_rays) << stage.what;
+        EXPECT_EQ(bare.shadow, 0u) << stage.what;
+    }
+}
+
 TEST(BenchMeasure, MedianMinMax) {
     const Timing t = summarize_seconds({3, 1, 2, 5, 4});
     EXPECT_EQ(t.median, 3);
