@@ -175,10 +175,10 @@ EmbreeScene::EmbreeScene(const Scene& scene, const EmbreeOptions& options) : sce
     rtcSetDeviceErrorFunction(device_, &report_error, nullptr);
     rtc_scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(rtc_scene_, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
-    // LOW, for the scene and for each mesh (the mesh's own quality decides its builder; the
-    // scene's alone changes nothing): Embree's fast builder takes a 10^6-triangle mesh in about
-    // 45 ms on 2 cores against about 145 ms for MEDIUM, for about 5 % slower tracing. A frame
-    // is build plus render, so LOW wins up to many frames per build.
+    // LOW, for the scene and for each mesh: it takes both for Embree's fast builder, which
+    // builds a 10^6-triangle mesh in about 45-55 ms on 2 cores against 0.15-0.17 s with either
+    // at MEDIUM (measured 2026-12-17), for about 5 % slower tracing. A frame is build plus
+    // render, so LOW wins up to many frames per build.
     rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_LOW);
 
     vertices_.assign(scene.objects.size(), nullptr);
