@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 
 #include "engine/atomic_file.h"
 #include "engine/integrator.h"
@@ -80,6 +82,36 @@ void mark_pareto(std::vector<BenchPoint>& points, std::size_t from) {
     }
 }
 
+// The engine's sweep: sub-light grids of area lights, supersampling per axis, Embree's robust
+// flag; and POV-Ray's anti-aliasing modes (a label and its arguments).
+constexpr int kAreaSampleGrids[] = {2, 3, 5, 9, 17};
+constexpr int kSupersampling[] = {1, 2, 4, 8};
+constexpr bool kRobust[] = {true, false};
+const std::vector<std::pair<std::string, std::vector<std::string>>>& povray_modes() {
+    static const std::vector<std::pair<std::string, std::vector<std::string>>> modes = {
+        {"-A (1 ray)", {"-A", "-J"}},
+        {"+AM1 +A0.0 +R2 (2x2+1)", {"+AM1", "+A0.0", "+R2", "-J"}},
+        {"+AM1 +A0.0 +R3 (3x3+1)", {"+AM1", "+A0.0", "+R3", "-J"}},
+        {"+AM2 +A0.0 +R3 (5x5 corners)", {"+AM2", "+A0.0", "+R3", "-J"}},
+    };
+    return modes;
+}
+
+// The progress items sweep_scene() steps through for a scene, so that "item i of n" ends at n.
+int sweep_steps(const Scene& scene, const BenchOptions& o) {
+    const std::string name = scene_name(scene.source);
+    const BenchPlan plan = plan_bench_scene(scene, name, o.povray, o.blender);
+    const std::size_t variants = has_area_light(scene) ? std::size(kAreaSampleGrids) : 1;
+    std::size_t n = 1 + variants * std::size(kSupersampling) * std::size(kRobust);
+    if (name == kTessellationSceneName) {
+        const TessellationSweep ts;
+        n += ts.segments.size() * ts.spp.size();
+    }
+    if (plan.povray_points) n += povray_modes().size();
+    if (plan.cycles_points) n += o.cycles.samples.size();
+    return static_cast<int>(n);
+}
+
 void sweep_scene(const Scene& scene, const BenchOptions& o, BenchResult& result, Progress& p) {
     const std::string name = scene_name(scene.source);
     const BenchPlan plan = plan_bench_scene(scene, name, o.povray, o.blender);
@@ -98,14 +130,14 @@ void sweep_scene(const Scene& scene, const BenchOptions& o, BenchResult& result,
     if (has_area_light(scene)) {
         variants.clear();
         variant_names.clear();
-        for (int n : {2, 3, 5, 9, 17}) {
+        for (const int n : kAreaSampleGrids) {
             variants.push_back(with_area_samples(scene, n));
             variant_names.push_back(", area " + std::to_string(n) + "x" + std::to_string(n));
         }
     }
     for (std::size_t v = 0; v < variants.size(); ++v) {
-        for (int spp : {1, 2, 4, 8}) {
-            for (bool robust : {true, false}) {
+        for (const int spp : kSupersampling) {
+            for (const bool robust : kRobust) {
                 p.step(name + ": engine spp " + std::to_string(spp));
                 RenderOptions ro;
                 ro.supersampling = spp;
@@ -129,16 +161,10 @@ void sweep_scene(const Scene& scene, const BenchOptions& o, BenchResult& result,
         result.points.insert(result.points.end(), points.begin(), points.end());
     }
     if (plan.povray_points) {
-        const std::vector<std::pair<std::string, std::vector<std::string>>> modes = {
-            {"-A (1 ray)", {"-A", "-J"}},
-            {"+AM1 +A0.0 +R2 (2x2+1)", {"+AM1", "+A0.0", "+R2", "-J"}},
-            {"+AM1 +A0.0 +R3 (3x3+1)", {"+AM1", "+A0.0", "+R3", "-J"}},
-            {"+AM2 +A0.0 +R3 (5x5 corners)", {"+AM2", "+A0.0", "+R3", "-J"}},
-        };
         PovrayOptions po = o.povray_options;
         po.threads = o.threads;
         const double k = render_povray_image(scene, 8, 8, {}, po).k;  // scale for the image
-        for (const auto& [label, args] : modes) {
+        for (const auto& [label, args] : povray_modes()) {
             p.step(name + ": povray " + label);
             std::vector<double> t;
             PovrayImage last;
@@ -304,7 +330,7 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
         char buf[256];
         std::snprintf(buf, sizeof buf,
                       "%llu primary rays; engine %.4f s, bare Embree %.4f s; median of %d runs' "
-                      "ratios (range %.3g-%.3g), measured as the whole scene's",
+                      "ratios (range %.3g-%.3g), paired as for the whole scene",
                       static_cast<unsigned long long>(bare.primary), bare.engine_seconds,
                       bare.seconds, std::max(1, o.runs), bare.share.min, bare.share.max);
         result.perf.push_back({"engine vs bare Embree by stage (complete-colored)", what,
@@ -404,9 +430,12 @@ BenchResult run_bench(const BenchOptions& o) {
     if (::fnmatch(o.scene_glob.c_str(), kTessellationSceneName, 0) == 0) {
         scenes.push_back(make_tessellation_scene(0, 160, 120));
     }
-    // perf: 20 items, and each of its two POV-Ray comparisons' extra runs.
-    Progress p(
-        static_cast<int>(scenes.size() * 45 + (o.perf ? 22 + 2 * (std::max(1, o.runs) - 1) : 0)));
+    // perf_figures(): 21 items (2 scenes × 2, 2 stages, 4 sizes, 4 meshes, 7 light counts), and
+    // each of its two POV-Ray comparisons' extra rounds.
+    int steps = 0;
+    for (const Scene& s : scenes) steps += sweep_steps(s, o);
+    if (o.perf) steps += 21 + (o.povray ? 2 * (std::max(1, o.runs) - 1) : 0);
+    Progress p(steps);
     for (const Scene& s : scenes) sweep_scene(s, o, result, p);
     if (o.perf) perf_figures(o, result, p);
     result.provenance = {utc_now_iso8601(), "",
