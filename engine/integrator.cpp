@@ -70,10 +70,10 @@ class Tracer {
         if (terms_ & kTermBackground) background_ = scene.background.value_or(Rgb{});
         // MaterialSet::kPlain (shading.h) where nothing but a plain material's terms can be met:
         // no fault to inject, no sampled light, no mirror (its reflected ray is a call).
-        bool sampled = false;
-        for (const PreparedLight& p : lights_) {
-            sampled = sampled || std::holds_alternative<RectAreaLight>(p.light->kind);
-        }
+        const bool sampled =
+            std::any_of(lights_.begin(), lights_.end(), [](const PreparedLight& p) {
+                return std::holds_alternative<RectAreaLight>(p.light->kind);
+            });
         for (const Material& m : scene.materials) {
             plain_.push_back(fault_.kind == FaultInjection::Kind::kNone && !sampled &&
                              is_plain_material(m) && !m.mirror);

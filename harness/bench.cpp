@@ -97,10 +97,10 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& povray_mode
     return modes;
 }
 
-// The progress items sweep_scene() steps through for a scene, so that "item i of n" ends at n.
-int sweep_steps(const Scene& scene, const BenchOptions& o) {
+// The progress items sweep_scene() steps through for a scene and its plan, so that "item i of
+// n" ends at n.
+int sweep_steps(const Scene& scene, const BenchPlan& plan, const BenchOptions& o) {
     const std::string name = scene_name(scene.source);
-    const BenchPlan plan = plan_bench_scene(scene, name, o.povray, o.blender);
     const std::size_t variants = has_area_light(scene) ? std::size(kAreaSampleGrids) : 1;
     std::size_t n = 1 + variants * std::size(kSupersampling) * std::size(kRobust);
     if (name == kTessellationSceneName) {
@@ -112,9 +112,9 @@ int sweep_steps(const Scene& scene, const BenchOptions& o) {
     return static_cast<int>(n);
 }
 
-void sweep_scene(const Scene& scene, const BenchOptions& o, BenchResult& result, Progress& p) {
+void sweep_scene(const Scene& scene, const BenchPlan& plan, const BenchOptions& o,
+                 BenchResult& result, Progress& p) {
     const std::string name = scene_name(scene.source);
-    const BenchPlan plan = plan_bench_scene(scene, name, o.povray, o.blender);
     result.skips.insert(result.skips.end(), plan.skips.begin(), plan.skips.end());
     const std::string ref_label = reference_label(plan.reference);
     p.step(name + ": converged reference, " + ref_label);
@@ -433,10 +433,14 @@ BenchResult run_bench(const BenchOptions& o) {
     // perf_figures(): 21 items (2 scenes × 2, 2 stages, 4 sizes, 4 meshes, 7 light counts), and
     // each of its two POV-Ray comparisons' extra rounds.
     int steps = 0;
-    for (const Scene& s : scenes) steps += sweep_steps(s, o);
+    std::vector<BenchPlan> plans;
+    for (const Scene& s : scenes) {
+        plans.push_back(plan_bench_scene(s, scene_name(s.source), o.povray, o.blender));
+        steps += sweep_steps(s, plans.back(), o);
+    }
     if (o.perf) steps += 21 + (o.povray ? 2 * (std::max(1, o.runs) - 1) : 0);
     Progress p(steps);
-    for (const Scene& s : scenes) sweep_scene(s, o, result, p);
+    for (std::size_t i = 0; i < scenes.size(); ++i) sweep_scene(scenes[i], plans[i], o, result, p);
     if (o.perf) perf_figures(o, result, p);
     result.provenance = {utc_now_iso8601(), "",
                          o.threads > 0 ? o.threads : tbb::info::default_concurrency(), o.runs,
