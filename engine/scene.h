@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -172,9 +173,15 @@ struct Tolerance {
     std::string reason;
 };
 
+// The reference renderers a scene's format can name in meta.references.
+inline constexpr std::array<std::string_view, 2> kReferenceRendererNames = {"povray", "blender"};
+
 struct SceneMeta {
     std::string description;
     std::optional<Tolerance> tolerance;
+    // The renderers whose references the engine is compared with (meta.references): each must
+    // reproduce the scene exactly, and no other is asked. Required with a tolerance.
+    std::vector<std::string> references;
 };
 
 struct Scene {

@@ -473,6 +473,22 @@ Tolerance parse_tolerance(const Node& n) {
     return t;
 }
 
+std::vector<std::string> parse_references(const Node& n) {
+    std::vector<std::string> names;
+    for (const Node& r : n.array(1)) {
+        const std::string name = r.string();
+        if (std::find(kReferenceRendererNames.begin(), kReferenceRendererNames.end(), name) ==
+            kReferenceRendererNames.end()) {
+            r.fail("the name of a reference renderer (\"povray\" or \"blender\")");
+        }
+        if (std::find(names.begin(), names.end(), name) != names.end()) {
+            r.fail("a renderer not listed before");
+        }
+        names.push_back(name);
+    }
+    return names;
+}
+
 template <typename T>
 void require_unique_names(const Node& list, const std::vector<T>& items) {
     std::set<std::string> seen;
@@ -504,9 +520,14 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     Scene scene;
     scene.source = file;
     if (auto meta = root.optional("meta")) {
-        meta->object({"description", "tolerance"});
+        meta->object({"description", "tolerance", "references"});
         scene.meta.description = (*meta)["description"].string();
-        if (auto t = meta->optional("tolerance")) scene.meta.tolerance = parse_tolerance(*t);
+        if (auto t = meta->optional("tolerance")) {
+            scene.meta.tolerance = parse_tolerance(*t);
+            scene.meta.references = parse_references((*meta)["references"]);
+        } else if (auto r = meta->optional("references")) {
+            (*meta)["tolerance"];  // throws: a compared scene states its tolerance
+        }
     }
     scene.image = parse_image(root["image"]);
     scene.camera = parse_camera(root["camera"]);

@@ -289,6 +289,28 @@ TEST(SceneLoaderTest, MaxTraceLevelOutOfRange) {
     expect_rejected(j, "/max_trace_level", "expected an integer in [1, 256]");
 }
 
+// meta.references names the renderers a scene is compared with: required with a tolerance,
+// each a known renderer, none twice; never without a tolerance.
+TEST(SceneLoaderTest, MetaReferences) {
+    const json tolerance = {
+        {"fail_steps", 2}, {"fail_percent", 0.1}, {"hard_fail", 1e-3}, {"reason", "exact"}};
+    json j = base_scene();
+    j["meta"]["tolerance"] = tolerance;
+    expect_rejected(j, "/meta/references", "missing required key \"references\"");
+    j["meta"]["references"] = {"povray", "blender"};
+    EXPECT_EQ(parse_scene(j.dump(), kFile).meta.references,
+              (std::vector<std::string>{"povray", "blender"}));
+    j["meta"]["references"] = json::array();
+    expect_rejected(j, "/meta/references", "at least 1");
+    j["meta"]["references"] = {"povray", "mitsuba"};
+    expect_rejected(j, "/meta/references/1", "the name of a reference renderer");
+    j["meta"]["references"] = {"blender", "blender"};
+    expect_rejected(j, "/meta/references/1", "a renderer not listed before");
+    j["meta"].erase("tolerance");
+    expect_rejected(j, "/meta/tolerance", "missing required key \"tolerance\"");
+    EXPECT_TRUE(parse_scene(base_scene().dump(), kFile).meta.references.empty());
+}
+
 TEST(SceneLoaderTest, AmbientWithoutAmbientLight) {
     json j = base_scene();
     j.erase("ambient_light");
