@@ -1,12 +1,12 @@
 #include "app/check_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
 #include "app/exit_codes.h"
 #include "app/print_compare.h"
 #include "engine/integrator.h"
-#include "engine/scene_loader.h"
 #include "harness/blender_renderer.h"
 #include "harness/reference_store.h"
 #include "harness/scene_check.h"
@@ -18,7 +18,7 @@ namespace {
 
 struct CheckArgs {
     std::string scene;
-    std::string renderer = "povray";
+    std::string renderer;  // empty: every renderer the scene declares
     std::string references = "references";
     std::string diff;
 };
@@ -28,7 +28,8 @@ struct CheckArgs {
 // renders is z-tested against the reference with both means' variances.
 constexpr int kEngineRuns = 8;
 
-void run_statistical_check(const CheckArgs& args, const Scene& scene, const Reference& reference) {
+// Returns false when the comparison fails.
+bool run_statistical_check(const CheckArgs& args, const Scene& scene, const Reference& reference) {
     Image variance;
     try {
         variance =
@@ -54,11 +55,11 @@ void run_statistical_check(const CheckArgs& args, const Scene& scene, const Refe
     const ZTestResult r = z_test(engine.mean, engine.variance, reference.image, variance);
     std::printf("%s vs %s (statistical, %d engine seeds): %s\n", scene_name(scene.source).c_str(),
                 args.renderer.c_str(), kEngineRuns, r.summary().c_str());
-    if (!r.pass()) throw ExitWith{kExitFailure};
+    return r.pass();
 }
 
-void run_check(const CheckArgs& args) {
-    const Scene scene = load_scene(args.scene);
+// The engine against one renderer's reference; returns false when the comparison fails.
+bool check_renderer(const CheckArgs& args, const Scene& scene) {
     const std::string name = scene_name(scene.source);
     std::optional<Reference> reference;
     try {
@@ -71,8 +72,7 @@ void run_check(const CheckArgs& args) {
                        "; run: crosscheck refs --renderer " + args.renderer + " " + args.scene);
     }
     if (reference->provenance.value("statistical", false)) {
-        run_statistical_check(args, scene, *reference);
-        return;
+        return run_statistical_check(args, scene, *reference);
     }
     const Image engine = render(scene);
     SceneCheck c;
@@ -87,7 +87,35 @@ void run_check(const CheckArgs& args) {
     if (!args.diff.empty()) {
         write_difference_map(engine, reference->image, c.thresholds.fail * 4, args.diff);
     }
-    if (c.result.verdict == Verdict::kFail) throw ExitWith{kExitFailure};
+    return c.result.verdict != Verdict::kFail;
+}
+
+void run_check(const CheckArgs& args) {
+    const Scene scene = load_suite_scene(args.scene);
+    const auto& declared = scene.meta.references;
+    if (!args.renderer.empty() &&
+        std::find(declared.begin(), declared.end(), args.renderer) == declared.end()) {
+        throw BadInput(args.scene + ": /meta/references does not name \"" + args.renderer +
+                       "\"; the scene is not compared with it");
+    }
+    if (declared.empty()) {
+        throw BadInput(args.scene +
+                       ": /meta: no tolerance and references; nothing to check against");
+    }
+    const bool several = args.renderer.empty() && declared.size() > 1;
+    bool pass = true;
+    for (const auto& r : declared) {
+        if (!args.renderer.empty() && r != args.renderer) continue;
+        CheckArgs one = args;
+        one.renderer = r;
+        if (several && !args.diff.empty()) {  // one heat map per renderer: OUT.<renderer>.png
+            std::filesystem::path diff = args.diff;
+            diff.replace_filename(diff.stem().string() + "." + r + diff.extension().string());
+            one.diff = diff.string();
+        }
+        pass = check_renderer(one, scene) && pass;
+    }
+    if (!pass) throw ExitWith{kExitFailure};
 }
 
 }  // namespace
@@ -97,10 +125,13 @@ void add_check_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "check", "Render a scene and compare it with its reference under the scene's tolerance");
     cmd->add_option("scene", args->scene, "Scene file")->required();
-    cmd->add_option("--renderer", args->renderer, "Reference renderer")
+    cmd->add_option("--renderer", args->renderer,
+                    "Only this reference renderer (default: every one the scene declares)")
         ->check(CLI::IsMember({"povray", "blender"}));
     cmd->add_option("--references", args->references, "Folder of the references");
-    cmd->add_option("--diff", args->diff, "Write a heat map of |engine - reference|");
+    cmd->add_option("--diff", args->diff,
+                    "Write a heat map of |engine - reference| (OUT.<renderer>.png for each of "
+                    "several renderers)");
     cmd->callback([args] { run_check(*args); });
 }
 

@@ -1,16 +1,14 @@
 #include "app/refs_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
 #include "app/exit_codes.h"
-#include "engine/scene_loader.h"
-#include "exporters/blender/blender_exporter.h"
-#include "exporters/povray/povray_exporter.h"
-#include "harness/blender_renderer.h"
 #include "harness/compare.h"
-#include "harness/povray_renderer.h"
+#include "harness/povray_renderer.h"  // RendererFailure
 #include "harness/progress.h"
+#include "harness/reference_renderer.h"
 #include "harness/reference_store.h"
 #include "harness/suite.h"
 
@@ -18,15 +16,21 @@ namespace cc::app {
 namespace {
 
 struct RefsArgs {
-    std::string renderer = "povray";
+    std::vector<std::string> renderers;  // empty: every renderer a scene declares
     std::vector<std::string> scenes;
     std::string scenes_dir = "scenes";
     std::string references = "references";
     std::string povray = "povray";
     std::string blender = "blender";
     int timeout = 300;
+    int jobs = 0;
     bool check = false;
     bool force = false;
+};
+
+// What one renderer's pass did, for the summary line.
+struct Tally {
+    int written = 0, unchanged = 0, reproduced = 0, drifted = 0, failed = 0;
 };
 
 // The inputs a reference depends on: when all match, regeneration is skipped.
@@ -37,7 +41,114 @@ bool unchanged(const nlohmann::json& old, const nlohmann::json& fresh_key) {
     return true;
 }
 
-void run_blender_refs(const RefsArgs& args, const std::vector<Scene>& scenes);
+// One renderer's share of the run: the scenes that declare it, and what to do with each.
+struct RendererPass {
+    const ReferenceRendererKind* kind = nullptr;
+    std::unique_ptr<ReferenceRenderer> renderer;
+    std::vector<const Scene*> todo;                   // to render
+    std::vector<std::optional<Reference>> committed;  // --check: the reference each is held to
+    Tally tally;
+};
+
+void report_failure(const std::string& scene, const std::string& renderer, const std::string& why,
+                    Tally& tally) {
+    std::fprintf(stderr, "%s (%s): %s\n", scene.c_str(), renderer.c_str(), why.c_str());
+    ++tally.failed;
+}
+
+// Decides what `pass` renders: every declaring scene for --check (those with a committed
+// reference), and for regeneration those whose inputs changed (all with --force).
+void plan(RendererPass& pass, const std::vector<const Scene*>& scenes, const RefsArgs& args) {
+    const std::string name(pass.kind->name);
+    nlohmann::json inputs;
+    try {
+        inputs = pass.renderer->inputs();
+    } catch (const RendererFailure& e) {
+        for (const Scene* s : scenes) {
+            report_failure(scene_name(s->source), name, e.what(), pass.tally);
+        }
+        return;
+    }
+    for (const Scene* s : scenes) {
+        const Scene& scene = *s;
+        const ReferencePaths paths =
+            reference_paths(args.references, name, scene_name(scene.source));
+        if (args.check) {
+            std::optional<Reference> committed = read_reference(paths);
+            if (!committed) {
+                report_failure(scene_name(scene.source), name,
+                               "no committed reference at " + paths.image.string() +
+                                   "; run: crosscheck refs " + scene.source.string(),
+                               pass.tally);
+                continue;
+            }
+            pass.todo.push_back(&scene);
+            pass.committed.push_back(std::move(committed));
+            continue;
+        }
+        if (repair_sidecar(paths)) {
+            std::printf("%s (%s): sidecar rewritten from the reference's embedded provenance\n",
+                        scene_name(scene.source).c_str(), name.c_str());
+        }
+        nlohmann::json key = inputs;
+        key["scene_sha256"] = scene.source_sha256;
+        const auto old = read_provenance(paths);
+        if (!args.force && old && unchanged(*old, key)) {
+            ++pass.tally.unchanged;
+            continue;
+        }
+        pass.todo.push_back(&scene);
+    }
+}
+
+// Drift: any difference beyond the renderer's bound, or a changed size.
+void check_one(const std::string& scene, const std::string& renderer, const Reference& fresh,
+               const Reference& committed, double bound, Tally& tally) {
+    const bool same_size =
+        fresh.image.width == committed.image.width && fresh.image.height == committed.image.height;
+    if (!same_size) {
+        std::printf("%s (%s): DRIFT: image size changed\n", scene.c_str(), renderer.c_str());
+        ++tally.drifted;
+        return;
+    }
+    CompareThresholds t;
+    t.fail = bound;
+    t.warn = bound;
+    const CompareResult r = compare_images(fresh.image, committed.image, t);
+    if (r.n_fail > 0) {
+        std::printf("%s (%s): DRIFT: max difference %.3g at (%d, %d), %lld pixels over %.3g\n",
+                    scene.c_str(), renderer.c_str(), r.max_error, r.max_x, r.max_y, r.n_fail,
+                    bound);
+        ++tally.drifted;
+    } else {
+        std::printf("%s (%s): reproduced (max difference %.3g, bound %.3g)\n", scene.c_str(),
+                    renderer.c_str(), r.max_error, bound);
+        ++tally.reproduced;
+    }
+}
+
+void run_pass(RendererPass& pass, const RefsArgs& args, Progress& progress) {
+    if (pass.todo.empty()) return;
+    const std::string name(pass.kind->name);
+    const auto outcomes =
+        pass.renderer->render(pass.todo, [&](const std::string& what) { progress.step(what); });
+    progress.done();
+    for (std::size_t i = 0; i < pass.todo.size(); ++i) {
+        const std::string scene = scene_name(pass.todo[i]->source);
+        const ReferenceOutcome& o = outcomes[i];
+        if (!o.reference) {
+            report_failure(scene, name, o.failure, pass.tally);
+            continue;
+        }
+        if (args.check) {
+            check_one(scene, name, o.reference->reference, *pass.committed[i],
+                      pass.renderer->drift_bound(*pass.committed[i]), pass.tally);
+            continue;
+        }
+        write_rendered_reference(reference_paths(args.references, name, scene), *o.reference);
+        ++pass.tally.written;
+    }
+}
 
 void run_refs(const RefsArgs& args) {
     std::vector<std::filesystem::path> files;
@@ -48,209 +159,88 @@ void run_refs(const RefsArgs& args) {
     }
     // Validate every scene before rendering anything: bad input fails fast and writes nothing.
     std::vector<Scene> scenes;
-    for (const auto& f : files) scenes.push_back(load_scene(f));
-    if (args.renderer == "blender") {
-        run_blender_refs(args, scenes);
-        return;
-    }
+    for (const auto& f : files) scenes.push_back(load_suite_scene(f));
 
-    PovrayOptions options;
-    options.executable = args.povray;
-    options.timeout = std::chrono::seconds(args.timeout);
-    const std::string version = povray_version(options);
-
-    Progress progress(static_cast<int>(scenes.size()));
-    int written = 0, skipped = 0, drifted = 0, failed = 0;
-    for (const Scene& scene : scenes) {
-        const std::string name = scene_name(scene.source);
-        const ReferencePaths paths = reference_paths(args.references, args.renderer, name);
-        progress.step(name + ": povray");
-        const nlohmann::json key = {{"renderer_version", version},
-                                    {"scene_sha256", scene.source_sha256},
-                                    {"exporter_version", kPovrayExporterVersion}};
-        try {
-            if (args.check) {
-                const auto committed = read_reference(paths);
-                if (!committed) {
-                    progress.done();
-                    std::printf("%s: no committed reference at %s\n", name.c_str(),
-                                paths.image.c_str());
-                    ++failed;
-                    continue;
-                }
-                const Reference fresh = render_povray_reference(scene, options);
-                // Drift: any difference beyond one encoding step of the committed reference.
-                const double step = committed->provenance.value("encoding_step", 0.0);
-                CompareThresholds t;
-                t.fail = step;
-                t.warn = step;
-                const bool same_size = fresh.image.width == committed->image.width &&
-                                       fresh.image.height == committed->image.height;
-                const CompareResult r =
-                    same_size ? compare_images(fresh.image, committed->image, t) : CompareResult{};
-                progress.done();
-                if (!same_size || r.n_fail > 0) {
-                    std::printf("%s: DRIFT: %s\n", name.c_str(),
-                                same_size
-                                    ? ("max difference " + std::to_string(r.max_error) + " at (" +
-                                       std::to_string(r.max_x) + ", " + std::to_string(r.max_y) +
-                                       "), " + std::to_string(r.n_fail) + " pixels over one step " +
-                                       std::to_string(step))
-                                          .c_str()
-                                    : "image size changed");
-                    ++drifted;
-                } else {
-                    std::printf("%s: reproduced (max difference %.3g, step %.3g)\n", name.c_str(),
-                                r.max_error, step);
-                }
-                continue;
-            }
-            if (repair_sidecar(paths)) {
-                progress.done();
-                std::printf("%s: sidecar rewritten from the reference's embedded provenance\n",
-                            name.c_str());
-            }
-            const auto old = read_provenance(paths);
-            if (!args.force && old && unchanged(*old, key)) {
-                ++skipped;
-                continue;
-            }
-            Reference ref = render_povray_reference(scene, options);
-            write_reference(paths, ref);
-            ++written;
-        } catch (const UnsupportedFeature& e) {
-            progress.done();
-            std::fprintf(stderr, "%s: cannot export to POV-Ray exactly: %s\n", name.c_str(),
-                         e.what());
-            ++failed;
-        } catch (const RendererFailure& e) {
-            progress.done();
-            std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
-            ++failed;
-        }
-    }
-    progress.done();
-    if (args.check) {
-        std::printf("refs --check: %zu scene(s), %d drifted, %d failed\n", scenes.size(), drifted,
-                    failed);
-    } else {
-        std::printf("refs: %d written, %d unchanged, %d failed (references in %s/%s)\n", written,
-                    skipped, failed, args.references.c_str(), args.renderer.c_str());
-    }
-    if (drifted > 0 || failed > 0) throw ExitWith{kExitFailure};
-}
-
-// The Blender references: same rules as POV-Ray's (skip when the inputs are unchanged, --check
-// re-renders into a temporary folder), the inputs including the render script's hash. A scene
-// Blender cannot reproduce exactly is reported when named explicitly, and skipped silently when
-// the whole folder is processed (it is a POV-Ray-only scene).
-void run_blender_refs(const RefsArgs& args, const std::vector<Scene>& scenes) {
-    BlenderOptions options;
-    options.executable = args.blender;
-    options.timeout = std::chrono::seconds(args.timeout);
-    const std::string version = blender_version(options);
-    const std::string script = blender_script_sha256(options);
-    Progress progress(static_cast<int>(scenes.size()));
-    int written = 0, skipped = 0, drifted = 0, failed = 0, refused = 0;
-    for (const Scene& scene : scenes) {
-        const std::string name = scene_name(scene.source);
-        const ReferencePaths paths = reference_paths(args.references, "blender", name);
-        try {
-            export_blender(scene);
-        } catch (const UnsupportedFeature& e) {
-            if (!args.scenes.empty()) {
-                progress.done();
-                std::fprintf(stderr, "%s: cannot export to Blender exactly: %s\n", name.c_str(),
-                             e.what());
-                ++failed;
-            } else {
-                ++refused;
-            }
+    ReferenceRendererSettings settings;
+    settings.povray = args.povray;
+    settings.blender = args.blender;
+    settings.timeout = std::chrono::seconds(args.timeout);
+    settings.jobs = args.jobs;
+    std::vector<RendererPass> passes;
+    for (const auto& kind : reference_renderer_kinds()) {
+        const std::string name(kind.name);
+        if (!args.renderers.empty() &&
+            std::find(args.renderers.begin(), args.renderers.end(), name) == args.renderers.end()) {
             continue;
         }
-        progress.step(name + ": blender");
-        const nlohmann::json key = {{"renderer_version", version},
-                                    {"scene_sha256", scene.source_sha256},
-                                    {"exporter_version", kBlenderExporterVersion},
-                                    {"script_sha256", script}};
-        try {
-            if (args.check) {
-                const auto committed = read_reference(paths);
-                if (!committed) {
-                    progress.done();
-                    std::printf("%s: no committed reference at %s\n", name.c_str(),
-                                paths.image.c_str());
-                    ++failed;
-                    continue;
-                }
-                const BlenderReference fresh = render_blender_reference(scene, options);
-                // Cycles is deterministic for a given seed (conventions §2): a re-render must
-                // reproduce the committed image to within float rounding of the sum, 1e-6 of
-                // the maximum, far below the encoding step.
-                const double bound = 1e-6 * max_value(committed->image);
-                CompareThresholds t;
-                t.fail = bound;
-                t.warn = bound;
-                const bool same_size = fresh.reference.image.width == committed->image.width &&
-                                       fresh.reference.image.height == committed->image.height;
-                const CompareResult r =
-                    same_size ? compare_images(fresh.reference.image, committed->image, t)
-                              : CompareResult{};
-                progress.done();
-                if (!same_size || r.n_fail > 0) {
-                    std::printf("%s: DRIFT: max difference %.3g, %lld pixels over %.3g\n",
-                                name.c_str(), r.max_error, r.n_fail, bound);
-                    ++drifted;
-                } else {
-                    std::printf("%s: reproduced (max difference %.3g, bound %.3g)\n", name.c_str(),
-                                r.max_error, bound);
-                }
-                continue;
-            }
-            if (repair_sidecar(paths)) {
-                progress.done();
-                std::printf("%s: sidecar rewritten from the reference's embedded provenance\n",
-                            name.c_str());
-            }
-            const auto old = read_provenance(paths);
-            if (!args.force && old && unchanged(*old, key)) {
-                ++skipped;
-                continue;
-            }
-            write_blender_reference(paths, render_blender_reference(scene, options));
-            ++written;
-        } catch (const RendererFailure& e) {
-            progress.done();
-            std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
-            ++failed;
+        // Only the scenes that declare this renderer: no other is asked or counted.
+        std::vector<const Scene*> declaring;
+        for (const Scene& s : scenes) {
+            const auto& refs = s.meta.references;
+            if (std::find(refs.begin(), refs.end(), name) != refs.end()) declaring.push_back(&s);
         }
+        if (declaring.empty()) continue;
+        RendererPass pass;
+        pass.kind = &kind;
+        pass.renderer = kind.make(settings);
+        plan(pass, declaring, args);
+        passes.push_back(std::move(pass));
     }
-    progress.done();
-    if (args.check) {
-        std::printf("refs --check --renderer blender: %zu scene(s), %d drifted, %d failed\n",
-                    scenes.size() - static_cast<std::size_t>(refused), drifted, failed);
-    } else {
-        std::printf(
-            "refs: %d written, %d unchanged, %d failed, %d not expressible in Blender "
-            "(references in %s/blender)\n",
-            written, skipped, failed, refused, args.references.c_str());
+
+    int steps = 0;
+    for (const auto& p : passes) {
+        for (const Scene* s : p.todo) steps += p.renderer->steps(*s);
     }
-    if (drifted > 0 || failed > 0) throw ExitWith{kExitFailure};
+    Progress progress(steps);
+    for (auto& p : passes) run_pass(p, args, progress);
+
+    std::string summary = args.check ? "refs --check:" : "refs:";
+    bool bad = false;
+    for (std::size_t i = 0; i < passes.size(); ++i) {
+        const Tally& t = passes[i].tally;
+        char line[160];
+        if (args.check) {
+            std::snprintf(line, sizeof line, " %s %d reproduced, %d drifted, %d failed",
+                          std::string(passes[i].kind->name).c_str(), t.reproduced, t.drifted,
+                          t.failed);
+        } else {
+            std::snprintf(line, sizeof line, " %s %d written, %d unchanged, %d failed",
+                          std::string(passes[i].kind->name).c_str(), t.written, t.unchanged,
+                          t.failed);
+        }
+        summary += (i > 0 ? ";" : "") + std::string(line);
+        bad = bad || t.drifted > 0 || t.failed > 0;
+    }
+    if (passes.empty()) summary += " no scene declares a selected renderer";
+    if (!args.check) summary += " (references in " + args.references + ")";
+    std::printf("%s\n", summary.c_str());
+    if (bad) throw ExitWith{kExitFailure};
 }
 
 }  // namespace
 
 void add_refs_command(CLI::App& app) {
     auto args = std::make_shared<RefsArgs>();
-    CLI::App* cmd = app.add_subcommand("refs", "Regenerate or check reference renders");
+    CLI::App* cmd = app.add_subcommand(
+        "refs", "Regenerate or check the reference renders of every renderer a scene declares");
     cmd->add_option("scenes", args->scenes, "Scene files (default: every scene in --scenes-dir)");
-    cmd->add_option("--renderer", args->renderer, "Reference renderer")
-        ->check(CLI::IsMember({"povray", "blender"}));
+    std::vector<std::string> names;
+    for (const auto& kind : reference_renderer_kinds()) names.emplace_back(kind.name);
+    cmd->add_option("--renderer", args->renderers,
+                    "Only this reference renderer (repeatable; default: every renderer each "
+                    "scene declares in meta.references)")
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+        ->allow_extra_args(false)
+        ->check(CLI::IsMember(names));
     cmd->add_option("--scenes-dir", args->scenes_dir, "Folder of the canonical scenes");
     cmd->add_option("--references", args->references, "Folder of the references");
     cmd->add_option("--povray", args->povray, "POV-Ray executable (default: povray on PATH)");
     cmd->add_option("--blender", args->blender, "Blender executable (default: blender on PATH)");
-    cmd->add_option("--timeout", args->timeout, "Seconds before a renderer is killed")
+    cmd->add_option("--timeout", args->timeout, "Seconds per scene before a renderer is killed")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--jobs", args->jobs,
+                    "POV-Ray processes at once (default: one per core, each with the cores left)")
         ->check(CLI::PositiveNumber);
     cmd->add_flag("--check", args->check,
                   "Re-render into a temporary folder and compare with the committed references");

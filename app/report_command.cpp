@@ -117,7 +117,7 @@ void add_report_command(CLI::App& app) {
     cmd->add_option("--junit", args->junit, "JUnit XML file (default OUT/junit.xml)");
     cmd->add_option("--scenes", args->scenes, "Glob on scene names (default *)");
     cmd->add_option("--renderers", args->renderers,
-                    "Comma-separated reference renderers (default: every one with references)");
+                    "Comma-separated reference renderers (default: every one each scene declares)");
     cmd->add_option("--shard", args->shard, "Render and compare slice i of n (i/n)");
     cmd->add_option("--merge", args->merge, "Build one report from shards' report folders")
         ->expected(1, -1);

@@ -9,13 +9,16 @@ add_library(crosscheck_harness
     bench_results.cpp
     bench_scenes.cpp
     bench_tessellation.cpp
+    blender_reference_renderer.cpp
     blender_renderer.cpp
     compare.cpp
     data_uri.cpp
     edges.cpp
     gnuplot.cpp
+    povray_reference_renderer.cpp
     povray_renderer.cpp
     progress.cpp
+    reference_renderer.cpp
     reference_store.cpp
     report_bench_section.cpp
     report_entry.cpp

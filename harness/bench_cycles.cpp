@@ -43,8 +43,8 @@ std::vector<BenchPoint> cycles_points(const Scene& scene, const std::string& nam
                                       summarize_seconds(seconds), last.image, reference);
         char note[160];
         std::snprintf(note, sizeof note,
-                      "wall time, Blender's start-up included; its own frame times (last run, "
-                      "summed over the lights) %.3g s",
+                      "wall time of one Blender process rendering every light, its start-up "
+                      "included; its own frame times (last run, summed over the lights) %.3g s",
                       last.frame_seconds);
         b.note = note;
         points.push_back(b);

@@ -1,6 +1,7 @@
 #include "harness/blender_renderer.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <regex>
 
 #include "engine/atomic_file.h"
@@ -15,24 +16,51 @@
 namespace cc {
 namespace {
 
-struct BlenderRun {
-    Image image;
-    std::string command;
-    std::string log;  // Blender's stdout
-};
-
-// Blender's own frame time, " Time: MM:SS.ss (Saving: …)" on stdout; 0 when absent.
-double reported_frame_seconds(const std::string& log) {
+// Blender's own frame times, " Time: MM:SS.ss (Saving: …)" on stdout, one per render in order.
+std::vector<double> reported_frame_seconds(const std::string& log) {
     static const std::regex time(R"( Time: ([0-9]+):([0-9]+\.[0-9]+) \(Saving)");
-    std::smatch m;
-    if (!std::regex_search(log, m, time)) return 0;
-    return 60 * std::stod(m[1]) + std::stod(m[2]);
+    std::vector<double> out;
+    for (auto it = std::sregex_iterator(log.begin(), log.end(), time); it != std::sregex_iterator();
+         ++it) {
+        out.push_back(60 * std::stod((*it)[1]) + std::stod((*it)[2]));
+    }
+    return out;
 }
 
-BlenderRun run_blender(const nlohmann::json& data, std::size_t light, const BlenderOptions& o,
-                       const WorkDir& dir) {
-    write_text_file(dir.path() / "data.json", data.dump() + "\n");
-    std::filesystem::remove(dir.path() / "out.exr");
+// One Cycles render of a batch: light `light` of the exported data `data` (an index into the
+// batch's data), named `label` in progress and messages.
+struct BlenderJob {
+    std::size_t data = 0;
+    std::size_t light = 0;
+    std::string label;
+};
+
+struct BlenderBatch {
+    std::vector<Image> images;          // one per job
+    std::vector<double> frame_seconds;  // Blender's own, one per job (0 when not reported)
+    std::string command;
+    double seconds = 0;  // the whole process
+};
+
+// Runs every job in one Blender process: the script reads jobs.json, and for each job resets
+// Blender to its factory state, builds the scene from data<d>.json and renders out<i>.exr.
+BlenderBatch run_blender_batch(const std::vector<nlohmann::json>& data,
+                               const std::vector<BlenderJob>& jobs, const BlenderOptions& o,
+                               std::chrono::seconds timeout,
+                               const std::function<void(const std::string&)>& on_job) {
+    const WorkDir dir("blender");
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t d = 0; d < data.size(); ++d) {
+        write_text_file(dir.path() / ("data" + std::to_string(d) + ".json"), data[d].dump() + "\n");
+    }
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+        list.push_back({{"data", "data" + std::to_string(jobs[i].data) + ".json"},
+                        {"light", jobs[i].light},
+                        {"out", "out" + std::to_string(i) + ".exr"}});
+    }
+    write_text_file(
+        dir.path() / "jobs.json",
+        nlohmann::json{{"format", "crosscheck-blender-jobs"}, {"jobs", list}}.dump() + "\n");
     const std::vector<std::string> argv = {
         // --disable-autoexec: no Python embedded in any .blend may run (Blender's default).
         o.executable,
@@ -44,23 +72,37 @@ BlenderRun run_blender(const nlohmann::json& data, std::size_t light, const Blen
         "-P",
         o.script.string(),
         "--",
-        "data.json",
-        "out.exr",
-        std::to_string(light)};
+        "jobs.json"};
     ProcessSpec spec;
     spec.argv = argv;
     spec.working_directory = dir.path();
     // As POV-Ray: Blender may write only inside its work folder (its temporary files too).
     spec.env = {{"HOME", dir.path().string()}, {"TMPDIR", dir.path().string()}};
     spec.writable_only_under = dir.path();
-    spec.timeout = o.timeout;
+    spec.timeout = timeout;
+    // The script announces each job as "crosscheck-blender: job I" before rendering it.
+    static const std::string kJobLine = "crosscheck-blender: job ";
+    spec.on_stdout_line = [&](const std::string& line) {
+        if (!on_job || line.rfind(kJobLine, 0) != 0) return;
+        const std::size_t i = std::strtoul(line.c_str() + kJobLine.size(), nullptr, 10);
+        if (i < jobs.size()) on_job(jobs[i].label);
+    };
     const ProcessResult r = run_process(spec);
     if (!r.ok()) throw RendererFailure("blender " + r.describe());
-    if (!std::filesystem::exists(dir.path() / "out.exr")) {
-        throw RendererFailure("blender exited successfully but wrote no image; stderr:\n" +
-                              r.stderr_text);
+    BlenderBatch out;
+    out.command = shell_quote(argv);
+    out.seconds = r.seconds;
+    out.frame_seconds = reported_frame_seconds(r.stdout_text);
+    out.frame_seconds.resize(jobs.size(), 0.0);
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+        const auto file = dir.path() / ("out" + std::to_string(i) + ".exr");
+        if (!std::filesystem::exists(file)) {
+            throw RendererFailure("blender exited successfully but wrote no image for " +
+                                  jobs[i].label + "; stderr:\n" + r.stderr_text);
+        }
+        out.images.push_back(read_image(file));
     }
-    return {read_image(dir.path() / "out.exr"), shell_quote(argv), r.stdout_text};
+    return out;
 }
 
 }  // namespace
@@ -90,36 +132,26 @@ std::string blender_script_sha256(const BlenderOptions& options) {
     }
 }
 
-std::filesystem::path variance_path(const ReferencePaths& paths) {
-    auto p = paths.image;
-    p.replace_extension(".variance.exr");
-    return p;
-}
+namespace {
 
-BlenderReference render_blender_reference(const Scene& scene, const BlenderOptions& options) {
-    const std::string version = blender_version(options);
-    const std::string script_hash = blender_script_sha256(options);
-    const bool sampled = has_sampled_lights(scene);
-    const int runs = sampled ? options.sampled_runs : 1;
-    const int spp = sampled ? options.sampled_spp : 1;
-    const WorkDir dir("blender");
+// A reference from its jobs' images (lights outer, seeds inner, as the jobs were listed): the
+// mean over the seeds of each light, added over the lights in double precision; for sampled
+// scenes also the variance of that mean.
+RenderedReference assemble_reference(const Scene& scene, const std::vector<Image>& images, int runs,
+                                     int spp, const nlohmann::json& provenance_base) {
     const std::size_t n = static_cast<std::size_t>(scene.image.width) * scene.image.height * 3;
     std::vector<double> mean(n, 0.0), variance(n, 0.0);
-    nlohmann::json commands = nlohmann::json::array();
-    export_blender(scene);  // refuses before anything runs
+    std::size_t job = 0;
     for (std::size_t light = 0; light < scene.lights.size(); ++light) {
         std::vector<double> sum(n, 0.0), sum2(n, 0.0);
         for (int run = 0; run < runs; ++run) {
-            const nlohmann::json data = export_blender(scene, {spp, sampled ? run + 1 : 0});
-            BlenderRun r = run_blender(data, light, options, dir);
-            if (r.image.width != scene.image.width || r.image.height != scene.image.height) {
+            const Image& image = images[job++];
+            if (image.width != scene.image.width || image.height != scene.image.height) {
                 throw RendererFailure("blender wrote an image of the wrong size");
             }
-            commands.push_back(r.command + "  # light " + std::to_string(light) + ", seed " +
-                               std::to_string(sampled ? run + 1 : 0));
             for (std::size_t i = 0; i < n; ++i) {
-                sum[i] += r.image.pixels[i];
-                sum2[i] += static_cast<double>(r.image.pixels[i]) * r.image.pixels[i];
+                sum[i] += image.pixels[i];
+                sum2[i] += static_cast<double>(image.pixels[i]) * image.pixels[i];
             }
         }
         for (std::size_t i = 0; i < n; ++i) {
@@ -131,27 +163,18 @@ BlenderReference render_blender_reference(const Scene& scene, const BlenderOptio
             }
         }
     }
-    BlenderReference out;
+    RenderedReference out;
     Image& image = out.reference.image;
     image = Image(scene.image.width, scene.image.height);
     for (std::size_t i = 0; i < n; ++i) image.pixels[i] = static_cast<float>(mean[i]);
     const double max = max_value(image);
-    nlohmann::json provenance = {
-        {"renderer", "blender"},
-        {"renderer_version", version},
-        {"scene", scene.source.filename().string()},
-        {"scene_sha256", scene.source_sha256},
-        {"exporter_version", kBlenderExporterVersion},
-        {"script_sha256", script_hash},
-        {"crosscheck_version", CROSSCHECK_VERSION},
-        {"commands", commands},
-        {"lights_rendered_separately", scene.lights.size()},
-        {"encoding", "32-bit float OpenEXR, one Cycles render per light, summed in double"},
-        {"samples_per_pixel", spp},
-        {"runs", runs},
-        {"approximations", nlohmann::json::array()},
-    };
-    if (sampled) {
+    nlohmann::json provenance = provenance_base;
+    provenance["scene"] = scene.source.filename().string();
+    provenance["scene_sha256"] = scene.source_sha256;
+    provenance["lights_rendered_separately"] = scene.lights.size();
+    provenance["samples_per_pixel"] = spp;
+    provenance["runs"] = runs;
+    if (runs > 1) {
         Image var(scene.image.width, scene.image.height);
         double max_sd = 0;
         for (std::size_t i = 0; i < n; ++i) {
@@ -170,54 +193,119 @@ BlenderReference render_blender_reference(const Scene& scene, const BlenderOptio
     return out;
 }
 
+}  // namespace
+
+int blender_reference_jobs(const Scene& scene, const BlenderOptions& options) {
+    const int runs = has_sampled_lights(scene) ? options.sampled_runs : 1;
+    return static_cast<int>(scene.lights.size()) * runs;
+}
+
+std::vector<ReferenceOutcome> render_blender_references(
+    const std::vector<const Scene*>& scenes, const BlenderOptions& options,
+    const std::function<void(const std::string&)>& on_job) {
+    std::vector<ReferenceOutcome> outcomes(scenes.size());
+    std::vector<nlohmann::json> data;
+    std::vector<BlenderJob> jobs;
+    std::vector<std::size_t> first_job(scenes.size(), 0);
+    std::vector<std::size_t> batched;  // the scenes Blender renders
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+        const Scene& scene = *scenes[s];
+        try {
+            export_blender(scene);  // refuses before anything runs
+        } catch (const UnsupportedFeature& e) {
+            outcomes[s].failure = std::string("cannot export to Blender exactly: ") + e.what();
+            continue;
+        }
+        batched.push_back(s);
+        const bool sampled = has_sampled_lights(scene);
+        const int runs = sampled ? options.sampled_runs : 1;
+        const int spp = sampled ? options.sampled_spp : 1;
+        const std::size_t first_data = data.size();
+        for (int run = 0; run < runs; ++run) {
+            data.push_back(export_blender(scene, {spp, sampled ? run + 1 : 0}));
+        }
+        first_job[s] = jobs.size();
+        const std::string name = scene.source.stem().string();
+        for (std::size_t light = 0; light < scene.lights.size(); ++light) {
+            for (int run = 0; run < runs; ++run) {
+                jobs.push_back({first_data + static_cast<std::size_t>(run), light,
+                                name + ": blender, light " + scene.lights[light].name +
+                                    (sampled ? ", seed " + std::to_string(run + 1) : "")});
+            }
+        }
+    }
+    if (batched.empty()) return outcomes;
+    try {
+        const std::string version = blender_version(options);
+        const nlohmann::json base = {
+            {"renderer", "blender"},
+            {"renderer_version", version},
+            {"exporter_version", kBlenderExporterVersion},
+            {"script_sha256", blender_script_sha256(options)},
+            {"crosscheck_version", CROSSCHECK_VERSION},
+            {"encoding", "32-bit float OpenEXR, one Cycles render per light, summed in double"},
+            {"approximations", nlohmann::json::array()},
+        };
+        const BlenderBatch batch = run_blender_batch(
+            data, jobs, options, options.timeout * static_cast<long>(batched.size()), on_job);
+        for (const std::size_t s : batched) {
+            const Scene& scene = *scenes[s];
+            const bool sampled = has_sampled_lights(scene);
+            const int runs = sampled ? options.sampled_runs : 1;
+            const auto begin = batch.images.begin() + static_cast<std::ptrdiff_t>(first_job[s]);
+            const std::vector<Image> images(begin, begin + blender_reference_jobs(scene, options));
+            nlohmann::json provenance = base;
+            // The one Blender process, and which of its jobs made this reference.
+            nlohmann::json own = nlohmann::json::array();
+            for (std::size_t j = first_job[s]; j < first_job[s] + images.size(); ++j) {
+                own.push_back(jobs[j].label);
+            }
+            provenance["commands"] = {batch.command};
+            provenance["jobs"] = own;
+            try {
+                outcomes[s].reference = assemble_reference(
+                    scene, images, runs, sampled ? options.sampled_spp : 1, provenance);
+            } catch (const RendererFailure& e) {
+                outcomes[s].failure = e.what();
+            }
+        }
+    } catch (const RendererFailure& e) {
+        for (const std::size_t s : batched) outcomes[s].failure = e.what();
+    }
+    return outcomes;
+}
+
+RenderedReference render_blender_reference(const Scene& scene, const BlenderOptions& options) {
+    export_blender(scene);  // throws UnsupportedFeature
+    ReferenceOutcome outcome = std::move(render_blender_references({&scene}, options).front());
+    if (!outcome.reference) throw RendererFailure(outcome.failure);
+    return std::move(*outcome.reference);
+}
+
 CyclesImage render_cycles_image(const Scene& scene, const BlenderExportOptions& export_options,
                                 const BlenderOptions& options) {
     const nlohmann::json data = export_blender(scene, export_options);  // refuses first
-    const WorkDir dir("cycles");
+    std::vector<BlenderJob> jobs;
+    for (std::size_t light = 0; light < scene.lights.size(); ++light) {
+        jobs.push_back(
+            {0, light,
+             scene.source.stem().string() + ": cycles, light " + scene.lights[light].name});
+    }
+    const BlenderBatch batch = run_blender_batch({data}, jobs, options, options.timeout, {});
     CyclesImage out;
     out.image = Image(scene.image.width, scene.image.height);
+    out.seconds = batch.seconds;
+    out.blender_runs = 1;
     std::vector<double> sum(out.image.pixels.size(), 0.0);
-    for (std::size_t light = 0; light < scene.lights.size(); ++light) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const BlenderRun r = run_blender(data, light, options, dir);
-        out.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        out.frame_seconds += reported_frame_seconds(r.log);
-        ++out.blender_runs;
-        if (r.image.pixels.size() != sum.size()) {
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+        out.frame_seconds += batch.frame_seconds[j];
+        if (batch.images[j].pixels.size() != sum.size()) {
             throw RendererFailure("blender wrote an image of the wrong size");
         }
-        for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += r.image.pixels[i];
+        for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += batch.images[j].pixels[i];
     }
     for (std::size_t i = 0; i < sum.size(); ++i) out.image.pixels[i] = static_cast<float>(sum[i]);
     return out;
-}
-
-void write_blender_reference(const ReferencePaths& paths, const BlenderReference& ref) {
-    BlenderReference copy = ref;
-    if (ref.variance) {
-        std::filesystem::create_directories(paths.image.parent_path());
-        const auto vp = variance_path(paths);
-        write_image(*ref.variance, vp);
-        copy.reference.provenance["variance_sha256"] = sha256_hex(read_file_bytes(vp));
-    }
-    write_reference(paths, copy.reference);
-}
-
-Image read_variance(const ReferencePaths& paths, const nlohmann::json& provenance) {
-    const auto vp = variance_path(paths);
-    std::string bytes;
-    try {
-        bytes = read_file_bytes(vp);
-    } catch (const std::exception&) {
-        throw std::runtime_error(vp.string() +
-                                 ": the statistical reference's variance image is "
-                                 "missing");
-    }
-    if (sha256_hex(bytes) != provenance.value("variance_sha256", "")) {
-        throw std::runtime_error(vp.string() +
-                                 ": variance image does not match its reference; regenerate");
-    }
-    return read_image(vp);
 }
 
 }  // namespace cc

@@ -1,8 +1,10 @@
 // Renders a scene with Blender 3.4 Cycles as a per-pixel reference
 // (blender-3.4-cycles-conventions.md): the scene is exported as data
 // (exporters/blender/blender_exporter.h) and rendered by the one fixed script
-// exporters/blender/render_scene.py, one light per Blender run (Cycles samples one light per
-// sample), the linear float EXRs added in double precision.
+// exporters/blender/render_scene.py. Each light is rendered alone (Cycles samples one light per
+// sample) and the linear float EXRs are added in double precision; every render of a call —
+// all lights, seeds and scenes — is one job of a single Blender process, which resets Blender
+// to its factory state between jobs, so a job's image does not depend on the jobs before it.
 //
 // Delta lights: 1 sample per pixel at the pixel centre (BLACKMAN_HARRIS width 0.01), no noise.
 // The encoding step is kBlenderDeltaStep × the image's maximum: Cycles computes in float32 and
@@ -17,7 +19,11 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/image.h"
 #include "engine/scene.h"
@@ -25,6 +31,9 @@
 #include "harness/reference_store.h"
 
 namespace cc {
+
+class ReferenceRenderer;
+struct ReferenceRendererSettings;
 
 inline constexpr double kBlenderDeltaStep = 5e-5;
 
@@ -42,37 +51,37 @@ std::string blender_version(const BlenderOptions& options);
 // The SHA-256 of the render script (part of the reference's inputs).
 std::string blender_script_sha256(const BlenderOptions& options);
 
-struct BlenderReference {
-    Reference reference;
-    std::optional<Image> variance;  // sampled scenes only: variance of the mean, per pixel
-};
+// The references of `scenes`, rendered in one Blender process (for the suite: scenes × lights
+// × seeds). Returns, in order, each scene's reference or its failure; `on_job` is called with
+// the label of each job as Blender starts it (progress). The timeout applies per scene. A scene
+// Blender cannot reproduce is refused (UnsupportedFeature's text as its failure) before Blender
+// runs.
+std::vector<ReferenceOutcome> render_blender_references(
+    const std::vector<const Scene*>& scenes, const BlenderOptions& options,
+    const std::function<void(const std::string&)>& on_job = {});
 
-// Throws UnsupportedFeature (from the exporter) or RendererFailure.
-BlenderReference render_blender_reference(const Scene& scene, const BlenderOptions& options);
+// The number of Blender jobs (lights × seeds) the reference of `scene` takes.
+int blender_reference_jobs(const Scene& scene, const BlenderOptions& options);
+
+// One scene's reference; throws UnsupportedFeature (from the exporter) or RendererFailure.
+RenderedReference render_blender_reference(const Scene& scene, const BlenderOptions& options);
 
 // One Cycles image of the scene at the export options' samples, seed and pixel filter: every
-// light in its own Blender run, the runs added (as for the references). For the bench's Cycles
-// points: `seconds` is the wall time of those runs, Blender's start-up included;
-// `frame_seconds` the frame times Blender itself reports (render and saving only). Throws
-// UnsupportedFeature (from the exporter) or RendererFailure.
+// light a job of one Blender process, the images added (as for the references). For the
+// bench's Cycles points: `seconds` is the wall time of that process, Blender's start-up
+// included; `frame_seconds` the frame times Blender itself reports (render and saving only).
+// Throws UnsupportedFeature (from the exporter) or RendererFailure.
 struct CyclesImage {
     Image image;
     double seconds = 0;
     double frame_seconds = 0;
-    int blender_runs = 0;
+    int blender_runs = 0;  // Blender processes started
 };
 CyclesImage render_cycles_image(const Scene& scene, const BlenderExportOptions& export_options,
                                 const BlenderOptions& options);
 
-// references/blender/<scene>.variance.exr beside the reference image.
-std::filesystem::path variance_path(const ReferencePaths& paths);
-
-// Writes the variance image (if any) and then the reference (atomically each; the reference's
-// provenance names the variance image's hash, so a stale pair is detected on reading).
-void write_blender_reference(const ReferencePaths& paths, const BlenderReference& ref);
-
-// The variance image of a statistical reference; throws if it is missing or does not match the
-// hash recorded in the provenance.
-Image read_variance(const ReferencePaths& paths, const nlohmann::json& provenance);
+// This renderer behind the ReferenceRenderer interface (harness/reference_renderer.h).
+std::unique_ptr<ReferenceRenderer> make_blender_reference_renderer(
+    const ReferenceRendererSettings& settings);
 
 }  // namespace cc

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@
 #include "harness/reference_store.h"
 
 namespace cc {
+
+class ReferenceRenderer;
+struct ReferenceRendererSettings;
 
 struct PovrayOptions {
     std::string executable = "povray";
@@ -59,5 +63,9 @@ Image render_pov_text(const std::string& pov_text, int width, int height,
 
 // Box-filters N×N blocks: the mean of the N² sub-pixel samples.
 Image box_filter(const Image& image, int n);
+
+// This renderer behind the ReferenceRenderer interface (harness/reference_renderer.h).
+std::unique_ptr<ReferenceRenderer> make_povray_reference_renderer(
+    const ReferenceRendererSettings& settings);
 
 }  // namespace cc

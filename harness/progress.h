@@ -1,8 +1,10 @@
-// Progress for long work: on a terminal, one updating line "[i/n] what (time so far)"; in logs
-// (stderr not a terminal) nothing, so CI output stays readable.
+// Progress for long work: on a terminal, one updating line
+// "[i/n] what (12.3 s, about 40 s left)"; in logs (stderr not a terminal) nothing, so CI output
+// stays readable. Safe to call from several threads (parallel reference renders).
 #pragma once
 
 #include <chrono>
+#include <mutex>
 #include <string>
 
 namespace cc {
@@ -13,9 +15,10 @@ class Progress {
     ~Progress();
 
     void step(const std::string& what);  // starts item i+1
-    void done();                         // clears the line
+    void done();                         // clears the line (the count goes on)
 
   private:
+    std::mutex mutex_;
     int total_;
     int current_ = 0;
     bool tty_;

@@ -61,4 +61,38 @@ bool repair_sidecar(const ReferencePaths& paths) {
     return true;
 }
 
+std::filesystem::path variance_path(const ReferencePaths& paths) {
+    auto p = paths.image;
+    p.replace_extension(".variance.exr");
+    return p;
+}
+
+void write_rendered_reference(const ReferencePaths& paths, const RenderedReference& ref) {
+    RenderedReference copy = ref;
+    if (ref.variance) {
+        std::filesystem::create_directories(paths.image.parent_path());
+        const auto vp = variance_path(paths);
+        write_image(*ref.variance, vp);
+        copy.reference.provenance["variance_sha256"] = sha256_hex(read_file_bytes(vp));
+    }
+    write_reference(paths, copy.reference);
+}
+
+Image read_variance(const ReferencePaths& paths, const nlohmann::json& provenance) {
+    const auto vp = variance_path(paths);
+    std::string bytes;
+    try {
+        bytes = read_file_bytes(vp);
+    } catch (const std::exception&) {
+        throw std::runtime_error(vp.string() +
+                                 ": the statistical reference's variance image is "
+                                 "missing");
+    }
+    if (sha256_hex(bytes) != provenance.value("variance_sha256", "")) {
+        throw std::runtime_error(vp.string() +
+                                 ": variance image does not match its reference; regenerate");
+    }
+    return read_image(vp);
+}
+
 }  // namespace cc

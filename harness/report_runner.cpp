@@ -2,11 +2,10 @@
 
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "engine/scene_loader.h"
-#include "exporters/blender/blender_exporter.h"
-#include "exporters/povray/povray_exporter.h"
 #include "harness/attribution.h"
 #include "harness/blender_renderer.h"
 #include "harness/data_uri.h"
@@ -21,13 +20,16 @@
 namespace cc {
 namespace {
 
-std::vector<std::string> available_renderers(const ReportOptions& o) {
-    if (!o.renderers.empty()) return o.renderers;
-    std::vector<std::string> found;
-    for (const char* r : {"povray", "blender"}) {
-        if (std::filesystem::is_directory(o.references / r)) found.emplace_back(r);
+// The renderers a scene is compared with: those it declares, narrowed by --renderers.
+std::vector<std::string> compared_renderers(const Scene& scene, const ReportOptions& o) {
+    std::vector<std::string> out;
+    for (const auto& r : scene.meta.references) {
+        if (o.renderers.empty() ||
+            std::find(o.renderers.begin(), o.renderers.end(), r) != o.renderers.end()) {
+            out.push_back(r);
+        }
     }
-    return found;
+    return out;
 }
 
 void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o, double noise) {
@@ -52,16 +54,6 @@ void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o,
     } catch (const std::exception& ex) {
         e.attribution = std::string("attribution failed: ") + ex.what();
     }
-}
-
-bool expressible(const Scene& scene, const std::string& renderer) {
-    try {
-        if (renderer == "povray") export_povray(scene);
-        if (renderer == "blender") export_blender(scene);
-    } catch (const UnsupportedFeature&) {
-        return false;
-    }
-    return true;
 }
 
 // A sampled reference is judged by the statistical test (harness/statistical.h), as
@@ -142,9 +134,8 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
     for (const auto& file : list_scenes(o.scenes_dir)) {
         if (::fnmatch(o.scene_glob.c_str(), scene_name(file).c_str(), 0) != 0) continue;
         if (index++ % o.shard_count != o.shard_index - 1) continue;
-        scenes.push_back(load_scene(file));
+        scenes.push_back(load_suite_scene(file));
     }
-    const auto renderers = available_renderers(o);
     std::vector<ReportEntry> entries;
     Progress progress(static_cast<int>(scenes.size()));
     for (const Scene& scene : scenes) {
@@ -153,9 +144,7 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
         const Image engine = render(scene, o.engine);
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        for (const auto& r : renderers) {
-            // A scene the renderer cannot express exactly has no reference there by design.
-            if (!expressible(scene, r)) continue;
+        for (const auto& r : compared_renderers(scene, o)) {
             entries.push_back(compare_entry(scene, engine, seconds, r, o));
         }
     }

@@ -17,7 +17,7 @@ struct ReportOptions {
     std::filesystem::path scenes_dir = "scenes";
     std::filesystem::path references = "references";
     std::string scene_glob = "*";          // on scene names (fnmatch)
-    std::vector<std::string> renderers;    // empty: every renderer with a references/ folder
+    std::vector<std::string> renderers;    // empty: every renderer each scene declares
     int shard_index = 1, shard_count = 1;  // this shard takes scenes i, i+n, i+2n, … (1-based)
     bool attribution = true;               // needs the reference renderer on PATH
     PovrayOptions povray;

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <poll.h>
+#include <sys/prctl.h>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -234,11 +235,16 @@ ProcessResult run_process(const ProcessSpec& spec) {
         confinement.gid_map = "0 " + std::to_string(::getegid()) + " 1\n";
     }
 
+    const pid_t parent = ::getpid();
     const auto start = std::chrono::steady_clock::now();
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
     if (pid == 0) {
         ::setpgid(0, 0);  // its own group, so a timeout kills the renderer's children too
+        // The renderer dies with crosscheck (killed, or interrupted at a terminal) instead of
+        // rendering on unseen. The forking thread waits for the child, so it outlives it.
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != parent) ::_exit(127);
         ::dup2(out_pipe[1], 1);
         ::dup2(err_pipe[1], 2);
         const int devnull = ::open("/dev/null", O_RDONLY);
@@ -263,10 +269,20 @@ ProcessResult run_process(const ProcessSpec& spec) {
     const auto deadline = start + spec.timeout;
     bool timed_out = false;
     int status = 0;
+    std::size_t lines_seen = 0;  // stdout_text up to here has been passed to on_stdout_line
+    const auto pass_lines = [&] {
+        if (!spec.on_stdout_line) return;
+        for (auto nl = result.stdout_text.find('\n', lines_seen); nl != std::string::npos;
+             nl = result.stdout_text.find('\n', lines_seen)) {
+            spec.on_stdout_line(result.stdout_text.substr(lines_seen, nl - lines_seen));
+            lines_seen = nl + 1;
+        }
+    };
     for (;;) {
         const pid_t w = ::waitpid(pid, &status, WNOHANG);
         drain(out_pipe[0], result.stdout_text);
         drain(err_pipe[0], result.stderr_text);
+        pass_lines();
         if (w == pid) break;
         if (std::chrono::steady_clock::now() >= deadline) {
             ::kill(-pid, SIGKILL);
@@ -279,6 +295,7 @@ ProcessResult run_process(const ProcessSpec& spec) {
     }
     drain(out_pipe[0], result.stdout_text);
     drain(err_pipe[0], result.stderr_text);
+    pass_lines();
     ::close(out_pipe[0]);
     ::close(err_pipe[0]);
     result.seconds =

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -22,6 +23,9 @@ struct ProcessSpec {
     // that cannot be set up, the child exits with kConfinementFailed and says why on stderr; it
     // never runs unconfined.
     std::optional<std::filesystem::path> writable_only_under;
+    // When set, called with each complete line of the child's stdout as it arrives (for a
+    // renderer's progress); the whole output is still returned in stdout_text.
+    std::function<void(const std::string&)> on_stdout_line;
 };
 
 // The child's exit status when `writable_only_under` could not be set up.

@@ -30,13 +30,13 @@ target_compile_definitions(stability_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJ
 gtest_discover_tests(stability_tests PROPERTIES LABELS stability)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz.cmake)
 
-# Reference regeneration killed at random moments (label stability; runs POV-Ray).
+# Reference regeneration killed at random moments (label stability; runs POV-Ray and Blender).
 add_executable(kill_tests ${CMAKE_CURRENT_SOURCE_DIR}/stability/kill_test.cpp)
 target_link_libraries(kill_tests PRIVATE crosscheck_harness GTest::gtest_main)
 target_compile_definitions(kill_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               CROSSCHECK_BINARY="$<TARGET_FILE:crosscheck>")
 add_dependencies(kill_tests crosscheck)
-gtest_discover_tests(kill_tests PROPERTIES LABELS stability RESOURCE_LOCK povray)
+gtest_discover_tests(kill_tests PROPERTIES LABELS stability RESOURCE_LOCK "povray;blender")
 
 # Bad input, clear errors: every input class of docs/bad-input.md, made on the fly (label unit).
 add_test(NAME bad_input.command_line
@@ -50,3 +50,17 @@ add_executable(statistical_tests ${CMAKE_CURRENT_SOURCE_DIR}/statistical/area_li
 target_link_libraries(statistical_tests PRIVATE crosscheck_harness GTest::gtest_main)
 target_compile_definitions(statistical_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(statistical_tests PROPERTIES LABELS blender)
+
+# Reference regeneration as a user runs it (labels povray-drift and blender-drift: runs both
+# renderers): batched renders reproduce single renders bit for bit, and `crosscheck refs` on a
+# clean checkout writes nothing and exits 0.
+add_executable(batch_tests ${CMAKE_CURRENT_SOURCE_DIR}/references/batch_test.cpp)
+target_link_libraries(batch_tests PRIVATE crosscheck_harness GTest::gtest_main)
+target_compile_definitions(batch_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(batch_tests PROPERTIES LABELS "povray-drift;blender-drift"
+                     RESOURCE_LOCK "povray;blender")
+add_test(NAME refs.unchanged
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/references/refs_unchanged_test.sh
+            $<TARGET_FILE:crosscheck> ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(refs.unchanged PROPERTIES LABELS "povray-drift;blender-drift"
+                     RESOURCE_LOCK "povray;blender")

@@ -1,11 +1,17 @@
 """Renders crosscheck's Blender data with Cycles 3.4 (blender-3.4-cycles-conventions.md).
 
 Run as:  blender -b --factory-startup --python-exit-code 1 -P render_scene.py -- DATA OUT.exr [LIGHT]
+   or:   blender -b --factory-startup --python-exit-code 1 -P render_scene.py -- JOBS
 
 DATA is the JSON written by `crosscheck export blender` (Blender frame, +z up, Blender units).
 The script only reads values from it: no string from the data is ever evaluated. LIGHT is the
 index of the one light to render (Cycles samples one light per sample, so crosscheck renders
 each light alone and adds the images); without it the data must have exactly one light.
+
+JOBS renders many images in one Blender process: {"format": "crosscheck-blender-jobs",
+"jobs": [{"data": DATA, "light": LIGHT, "out": OUT.exr}, ...]}, file names in the current
+folder. Before each job Blender is reset to its factory state, so that no state of one job
+reaches the next; "crosscheck-blender: job I" is printed as job I starts.
 Any error raises, and --python-exit-code 1 turns it into exit status 1.
 """
 import json
@@ -16,6 +22,7 @@ import bpy
 from mathutils import Matrix, Vector
 
 FORMAT = "crosscheck-blender"
+JOBS_FORMAT = "crosscheck-blender-jobs"
 
 
 def fail(message):
@@ -24,8 +31,8 @@ def fail(message):
 
 def args():
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    if len(argv) not in (2, 3):
-        fail("usage: -- DATA OUT.exr [LIGHT_INDEX]")
+    if len(argv) not in (1, 2, 3):
+        fail("usage: -- DATA OUT.exr [LIGHT_INDEX]  or  -- JOBS")
     return argv
 
 
@@ -267,18 +274,27 @@ def light(scene, data):
     scene.collection.objects.link(ob)
 
 
-def main():
-    argv = args()
-    with open(argv[0], "r", encoding="utf-8") as f:
-        data = json.load(f)
+def read_json(path):
+    with open(path, "r", encoding="utf-8") as f:
+        return json.load(f)
+
+
+def plain_file_name(name):
+    if not isinstance(name, str) or not name or "/" in name or name in (".", ".."):
+        fail("expected a file name in the current folder, got %r" % (name,))
+    return name
+
+
+def render(data, light_index, out):
+    """Renders light `light_index` (None: the data's only light) of `data` into `out`."""
     if data.get("format") != FORMAT:
         fail("not crosscheck Blender data")
     lights = data["lights"]
-    if len(argv) == 3:
-        index = int(argv[2])
-        if not 0 <= index < len(lights):
+    if light_index is not None:
+        if isinstance(light_index, bool) or not isinstance(light_index, int) or not (
+                0 <= light_index < len(lights)):
             fail("light index out of range")
-        lights = [lights[index]]
+        lights = [lights[light_index]]
     elif len(lights) != 1:
         fail("%d lights: pass the index of the one to render" % len(lights))
     bpy.ops.wm.read_factory_settings(use_empty=True)
@@ -296,9 +312,26 @@ def main():
             fail("unknown object type")
     for l in lights:
         light(scene, l)
-    scene.render.filepath = argv[1]
+    scene.render.filepath = out
     scene.render.use_file_extension = False
     bpy.ops.render.render(write_still=True)
+
+
+def main():
+    argv = args()
+    if len(argv) == 1:
+        jobs = read_json(argv[0])
+        if not isinstance(jobs, dict) or jobs.get("format") != JOBS_FORMAT:
+            fail("not a crosscheck Blender job list")
+        data = {}
+        for i, job in enumerate(jobs["jobs"]):
+            print("crosscheck-blender: job %d" % i, flush=True)
+            name = plain_file_name(job["data"])
+            if name not in data:
+                data[name] = read_json(name)
+            render(data[name], job["light"], plain_file_name(job["out"]))
+        return
+    render(read_json(argv[0]), int(argv[2]) if len(argv) == 3 else None, argv[1])
 
 
 main()

@@ -1,4 +1,5 @@
-// Nothing lost: reference regeneration killed with SIGKILL at random moments leaves every
+// Nothing lost: reference regeneration killed with SIGKILL at random moments — during the
+// parallel POV-Ray renders, the one batched Blender process or the writes — leaves every
 // reference readable, its embedded provenance one of the versions written, and the next run
 // repairs a sidecar that lags behind its image.
 #include <fcntl.h>
@@ -47,17 +48,28 @@ TEST(NothingLost, KilledRegenerationLeavesEveryReferenceIntact) {
     fs::remove_all(dir);
     fs::create_directories(dir / "scenes");
     fs::create_directories(dir / "references");
-    const std::vector<std::string> names = {"lambert-point", "ambient-only"};
-    fs::copy(kSource / "references" / "povray", dir / "references" / "povray",
-             fs::copy_options::recursive);
+    // Two POV-Ray scenes and one that both POV-Ray and Blender reference.
+    const std::vector<std::string> names = {"lambert-point", "ambient-only",
+                                            "blender-lambert-point"};
+    struct Committed {
+        std::string scene, renderer;
+        int width;
+    };
+    std::vector<Committed> committed;
     std::set<std::string> written_hashes;  // scene hashes of every version a run may write
-    for (const auto& n : names) {
-        written_hashes.insert(read_provenance(reference_paths(dir / "references", "povray", n))
-                                  ->at("scene_sha256")
-                                  .get<std::string>());
+    for (const char* renderer : {"povray", "blender"}) {
+        fs::copy(kSource / "references" / renderer, dir / "references" / renderer,
+                 fs::copy_options::recursive);
+        for (const auto& n : names) {
+            const auto ref = read_reference(reference_paths(dir / "references", renderer, n));
+            if (!ref) continue;
+            committed.push_back({n, renderer, ref->image.width});
+            written_hashes.insert(ref->provenance.at("scene_sha256").get<std::string>());
+        }
     }
+    ASSERT_EQ(committed.size(), 4u);
     std::mt19937 rng(12345);
-    std::uniform_int_distribution<int> delay_ms(0, 2500);
+    std::uniform_int_distribution<int> delay_ms(0, 6000);
     for (int round = 0; round < 6; ++round) {
         // A new version of each scene (only its description changes), so each run has
         // something new to write.
@@ -76,14 +88,15 @@ TEST(NothingLost, KilledRegenerationLeavesEveryReferenceIntact) {
         ::kill(pid, SIGKILL);
         int status = 0;
         ::waitpid(pid, &status, 0);
-        for (const auto& n : names) {
-            const ReferencePaths paths = reference_paths(dir / "references", "povray", n);
+        for (const auto& c : committed) {
+            const ReferencePaths paths = reference_paths(dir / "references", c.renderer, c.scene);
             std::optional<Reference> ref;
-            ASSERT_NO_THROW(ref = read_reference(paths)) << n << " after round " << round;
+            ASSERT_NO_THROW(ref = read_reference(paths))
+                << c.scene << " (" << c.renderer << ") after round " << round;
             ASSERT_TRUE(ref.has_value());
-            EXPECT_EQ(ref->image.width, 160);
+            EXPECT_EQ(ref->image.width, c.width);
             EXPECT_TRUE(written_hashes.count(ref->provenance.at("scene_sha256").get<std::string>()))
-                << n << ": provenance of a version never written";
+                << c.scene << " (" << c.renderer << "): provenance of a version never written";
             // The sidecar is readable JSON: either the image's own provenance, or the one
             // before it when the kill fell between the two renames (the next run repairs it).
             EXPECT_TRUE(json::accept(read_file_bytes(paths.sidecar)));
@@ -97,9 +110,9 @@ TEST(NothingLost, KilledRegenerationLeavesEveryReferenceIntact) {
     int status = 0;
     ::waitpid(pid, &status, 0);
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-    for (const auto& n : names) {
-        const ReferencePaths paths = reference_paths(dir / "references", "povray", n);
-        EXPECT_EQ(json::parse(read_file_bytes(paths.sidecar)), *read_provenance(paths)) << n;
+    for (const auto& c : committed) {
+        const ReferencePaths paths = reference_paths(dir / "references", c.renderer, c.scene);
+        EXPECT_EQ(json::parse(read_file_bytes(paths.sidecar)), *read_provenance(paths)) << c.scene;
     }
     fs::remove_all(dir);
 }
