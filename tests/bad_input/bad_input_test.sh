@@ -26,6 +26,9 @@ edit() {  # edit OUT PYTHON-STATEMENT: a canonical scene with one change
 }
 
 printf '{"crosscheck_scene": 1,\n  "image": {"width": 8,,}' > malformed.json
+python3 -c "import json; j=json.load(open('$S/blender-plastic.json')); j['meta']['references']=['blender','povray']; json.dump(j,open('refused.json','w'))"
+edit unknownrenderer.json "j['meta']['references']=['povray','mitsuba']"
+edit noreferences.json "del j['meta']['references']"
 edit wrongtype.json "j['image']['width']='wide'"
 edit unknown.json "j['lights'][0]['colour']=[1,1,1]"
 edit missing.json "del j['camera']['up']"
@@ -67,6 +70,9 @@ expect "missing mesh file" 2 '/objects/0/file: .*cannot read' -- "$B" render mis
 expect "malformed mesh file" 2 'Vertex indices out of bounds' -- "$B" render brokenmesh.json -o x.exr
 expect "mesh path escapes" 2 'expected a path inside the scene' -- "$B" render escape.json -o x.exr
 expect "missing scene" 2 'cannot read the scene file' -- "$B" render nothere.json -o x.exr
+expect "declared renderer refuses" 2 'refused.json: /meta/references/1: "povray" cannot reproduce this scene exactly: .*glossy' -- "$B" refs --references refs refused.json
+expect "unknown reference renderer" 2 '/meta/references/1: got "mitsuba", expected the name of a reference renderer' -- "$B" check unknownrenderer.json --references "$R"
+expect "tolerance without references" 2 '/meta/references: missing required key "references"' -- "$B" report --out x.exr --scenes-dir . --scenes noreferences --references "$R" --no-attribution --no-stability
 expect "empty image" 4 'empty.exr: cannot read image' -- "$B" compare empty.exr "$R/povray/lambert-point.exr"
 expect "truncated image" 4 'truncated.exr: cannot read image' -- "$B" compare truncated.exr "$R/povray/lambert-point.exr"
 expect "corrupted image" 4 'corrupt.exr: cannot read image' -- "$B" compare corrupt.exr "$R/povray/lambert-point.exr"
