@@ -61,7 +61,7 @@ void add_bench_command(CLI::App& app) {
         ->expected(1, 16)
         ->check(CLI::Range(1, 65536));
     cmd->add_option("--cycles-runs", args->options.cycles.runs,
-                    "Timed runs per Cycles point (default 1: Blender starts once per light)")
+                    "Timed runs per Cycles point (default 1: each run starts Blender once)")
         ->check(CLI::Range(1, 100));
     cmd->callback([args] {
         args->options.scenes_dir = args->scenes_dir;
