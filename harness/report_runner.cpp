@@ -2,7 +2,9 @@
 
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "engine/scene_loader.h"
 #include "exporters/blender/blender_exporter.h"
@@ -117,8 +119,11 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
         e.encoding_step = c.encoding_step;
         e.status = verdict_name(c.result.verdict);
         e.images.reference = png_data_uri(ref->image);
-        // Full scale of the heat map: 4× the fail threshold, so failing pixels stand out.
-        e.diff_full_scale = std::max(4 * c.thresholds.fail, 1e-12);
+        // Full scale of the heat map: the row's largest difference, so a failing map shows its
+        // magnitude; never below the fail threshold, so differences under it stay dark.
+        e.diff_full_scale = std::isfinite(c.result.max_error)
+                                ? std::max({c.result.max_error, c.thresholds.fail, 1e-12})
+                                : std::max(c.thresholds.fail, 1e-12);
         e.images.diff = display_png_data_uri(difference_map(engine, ref->image, e.diff_full_scale));
         const EdgeSplit split = split_edges(engine, ref->image, c.thresholds.fail);
         e.edge_pixels = split.edge_pixels;

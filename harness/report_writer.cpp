@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "engine/atomic_file.h"
 #include "engine/sha256.h"
@@ -37,6 +38,35 @@ std::string failure_text(const ReportEntry& e) {
     return s;
 }
 
+std::string pixels_text(const ReportEntry& e) {
+    return std::to_string(e.edge_pixels) + " edge, " + std::to_string(e.shading_pixels) +
+           " shading pixels";
+}
+
+}  // namespace
+
+std::string row_cause(const ReportEntry& e) {
+    if (!e.message.empty()) return e.message;
+    const auto& m = e.metrics;
+    if (!e.failed() && m.n_fail > 0) {
+        return "explained by bound: " + std::to_string(m.n_fail) +
+               (m.n_fail == 1 ? " pixel (" : " pixels (") + fmt("%.3g", 100 * m.fail_fraction()) +
+               " %) over the fail threshold, within the " + fmt("%.3g", e.thresholds.fail_percent) +
+               " % and hard bound " + fmt("%.3g", e.thresholds.hard_fail) + " the scene states";
+    }
+    if (e.status == "pass") return "within tolerance";
+    // A sub-pixel shift is attributed to whichever terms the shifted pixels carry: the edge
+    // split names it first when most differing pixels are edges.
+    if (e.edge_pixels > e.shading_pixels) {
+        return "edge shift (" + pixels_text(e) + ")" +
+               (e.attribution.empty() ? "" : "; " + e.attribution);
+    }
+    if (!e.attribution.empty()) return e.attribution;
+    return "shading (" + pixels_text(e) + "); term and light not attributed";
+}
+
+namespace {
+
 // The inferno colour scale of the heat maps, as a 256×1 image.
 std::string colour_scale_uri() {
     Image ramp(256, 1), zero(256, 1);
@@ -47,6 +77,80 @@ std::string colour_scale_uri() {
     return display_png_data_uri(difference_map(ramp, zero, 1.0));
 }
 
+// What the top of a heat map's colour scale is (report_runner.cpp sets it): a label beside its
+// value and a sentence.
+std::pair<std::string, std::string> scale_top(const ReportEntry& e) {
+    if (e.diff_full_scale == e.metrics.max_error) return {"max", "the row's largest difference"};
+    if (e.diff_full_scale == e.thresholds.fail) {
+        return {"fail", "the fail threshold, above every difference"};
+    }
+    return {"", "its full scale"};
+}
+
+// The row's text, the cause first: what a reader came for, before the images.
+void info_cell(std::ostringstream& h, const ReportEntry& e) {
+    h << "<td class=\"info\"><div class=\"head\"><b class=\"name\">" << html_escape(e.scene)
+      << "</b> <span class=\"status\">" << html_escape(e.status) << "</span> <span "
+      << "class=\"small\">" << html_escape(e.renderer) << " " << html_escape(e.renderer_version)
+      << "</span></div>\n<div class=\"cause\">" << html_escape(row_cause(e)) << "</div>\n";
+    const auto& m = e.metrics;
+    const auto& t = e.thresholds;
+    if (e.message.empty()) {
+        // A grid of divs, not a table: the page's script and tests take #results' rows as
+        // every tr under it.
+        h << "<div class=\"metrics\"><span>max</span><span>" << fmt("%.3g", m.max_error)
+          << "</span><span>fail " << fmt("%.3g", t.fail) << " ("
+          << fmt("%.3g", e.encoding_step > 0 ? t.fail / e.encoding_step : 0) << " steps) · hard "
+          << fmt("%.3g", t.hard_fail) << "</span><span>over fail</span><span>"
+          << fmt("%.3g", 100 * m.fail_fraction()) << " %</span><span>"
+          << fmt("%.3g", t.fail_percent) << " % allowed</span></div>\n";
+    }
+    h << "<details" << (e.status == "pass" ? "" : " open") << "><summary>details</summary>";
+    if (e.message.empty()) {
+        h << "max at (" << m.max_x << ", " << m.max_y << "); mean " << fmt("%.3g", m.mean_error)
+          << ", RMS " << fmt("%.3g", m.rms_error) << ", PSNR " << fmt("%.1f", m.psnr) << " dB; "
+          << fmt("%.3g", 100 * m.warn_fraction()) << " % over warn; " << e.edge_pixels << " edge, "
+          << e.shading_pixels << " shading pixels";
+        if (e.attribution_detail.contains("by_term")) {
+            h << "<ul class=\"attr\">";
+            for (const char* kind : {"by_term", "by_light"}) {
+                for (const auto& sh : e.attribution_detail[kind]) {
+                    h << "<li>" << html_escape(sh["part"].get<std::string>()) << ": "
+                      << fmt("%.0f", 100 * sh["share"].get<double>()) << "%</li>";
+                }
+            }
+            h << "</ul>";
+        }
+    }
+    h << "<div class=\"small\">" << html_escape(e.tolerance_reason) << "</div><div "
+      << "class=\"desc\">" << html_escape(e.description) << "</div><div class=\"small\">engine "
+      << fmt("%.1f", 1000 * e.engine_seconds) << " ms</div></details></td>\n";
+}
+
+// The images, scaled to share the row's width (zoom: 4x, wrapping).
+void images_cell(std::ostringstream& h, const ReportEntry& e, const std::string& scale) {
+    h << "<td class=\"images\"><div class=\"imgs\" style=\"--w:" << e.image_width << "\">";
+    auto figure = [&](const std::string& src, const std::string& other, const std::string& alt,
+                      const std::string& caption, const std::string& below) {
+        if (src.empty()) return;
+        h << "<figure><img class=\"im" << (other.empty() ? "" : " swap") << "\" alt=\""
+          << html_escape(alt + " " + e.scene) << "\" src=\"" << src << "\"";
+        if (!other.empty()) h << " data-other=\"" << other << "\"";
+        h << ">" << below << "<figcaption>" << caption << "</figcaption></figure>";
+    };
+    figure(e.images.engine, e.images.reference, "engine", "engine", "");
+    figure(e.images.reference, e.images.engine, "reference", "reference", "");
+    const auto [top, top_sentence] = scale_top(e);
+    figure(
+        e.images.diff, "", "difference",
+        "|engine - reference|, mean over channels; linear from 0 to " + html_escape(top_sentence),
+        "<div class=\"scale\"><span>0</span><img alt=\"colour scale\" src=\"" + scale +
+            "\"><span class=\"scale-max\">" + fmt("%.3g", e.diff_full_scale) + "</span>" +
+            (top.empty() ? "" : "<span>= " + top + "</span>") + "</div>");
+    figure(e.images.edges, "", "edges", "edges (yellow) / shading (red)", "");
+    h << "</div></td>\n";
+}
+
 constexpr const char* kStyle = R"(
 body{font-family:system-ui,sans-serif;margin:1.2em;color:#222;background:#fafafa}
 h1{margin:.2em 0}
@@ -54,19 +158,30 @@ h1{margin:.2em 0}
 .s-fail{background:#f8d7da;color:#721c24}.s-warn{background:#fff3cd;color:#856404}.s-pass{background:#d4edda;color:#155724}
 .banner{background:#f8d7da;border:1px solid #f5c6cb;padding:.6em;margin:.8em 0;border-radius:.3em}
 .banner code{display:block;margin-top:.3em;white-space:pre-wrap;word-break:break-all}
-.controls{margin:.8em 0}.controls>*{margin-right:1em}
+.controls{margin:.8em 0;display:flex;flex-wrap:wrap;align-items:center;gap:.4em 1em}
 table{border-collapse:collapse;width:100%}
 th,td{border-bottom:1px solid #ddd;padding:.4em;vertical-align:top;text-align:left;font-size:.9em}
+#results{table-layout:fixed}#results col.info{width:25em}
 tr.fail,tr.missing,tr.error{background:#fdecee}tr.warn{background:#fff9e6}
-img{image-rendering:pixelated;width:calc(var(--w)*2px);display:block;background:#000}
-body.zoom img.im{width:calc(var(--w)*4px)}
+td.info{overflow-wrap:anywhere}.name{font-size:1.1em}
+.status{font-weight:700;text-transform:uppercase;padding:0 .3em;border-radius:.2em;color:#fff;background:#2e7d32}
+tr.fail .status,tr.missing .status,tr.error .status{background:#b71c1c}tr.warn .status{background:#8d6e00}
+.cause{margin:.3em 0;font-weight:600}
+.metrics{display:grid;grid-template-columns:auto auto 1fr;gap:0 .7em}
+.metrics span:not(:nth-child(3n)){white-space:nowrap;overflow-wrap:normal}
+details summary{cursor:pointer;color:#555}
+.imgs{display:flex;gap:.6em;align-items:flex-start}
+.imgs figure{margin:0;min-width:0;flex:0 1 calc(var(--w)*2px)}
+tr.pass .imgs figure{flex-basis:calc(var(--w)*1px)}tr.pass figcaption{display:none}
+body.zoom .imgs{flex-wrap:wrap}body.zoom .imgs figure{flex-basis:calc(var(--w)*4px)}
+img.im{width:100%;image-rendering:pixelated;display:block;background:#000}
 img.swap{cursor:crosshair}
-.desc{color:#555;max-width:22em}.small{color:#666;font-size:.85em}
-.scale{display:flex;align-items:center;gap:.3em;font-size:.8em}.scale img{width:8em;height:.8em}
-.status{font-weight:700;text-transform:uppercase}
+figcaption{color:#555;font-size:.8em}
+.desc{color:#555}.small{color:#666;font-size:.85em}
+.scale{display:flex;align-items:center;gap:.3em;font-size:.8em}.scale img{flex:1;min-width:0;height:.8em}
 ul.attr{margin:.2em 0;padding-left:1.1em}
 .charts{display:flex;flex-wrap:wrap;gap:1em}.charts figure{margin:0}
-img.chart{width:520px;image-rendering:auto;background:#fff}
+img.chart{width:520px;max-width:100%;image-rendering:auto;background:#fff}
 )";
 
 constexpr const char* kScript = R"(
@@ -211,70 +326,18 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
          "passes</option></select><label><input type=\"checkbox\" id=\"zoom\"> zoom 4x</label>"
          "<span id=\"shown\"></span><span class=\"small\">Hover an image, or hold S, to swap "
          "engine and reference.</span></div>\n"
-      << "<table "
-         "id=\"results\"><thead><tr><th>scene</th><th>engine</th><th>reference</th><th>|engine - "
-         "reference|</th><th>edges (yellow) / shading (red)</th><th>metrics</th><th>tolerance"
-         "</th><th>time</th></tr></thead>\n<tbody>\n";
+      << "<table id=\"results\"><colgroup><col class=\"info\"><col></colgroup><thead><tr><th>"
+         "scene, verdict, cause, metrics against the tolerance</th><th>engine, reference, "
+         "|engine - reference|, edges (yellow) / shading (red)</th></tr></thead>\n<tbody>\n";
     const std::string scale = colour_scale_uri();
     for (const auto& e : entries) {
         const std::string group = e.failed() ? "fail" : e.status;
         h << "<tr class=\"" << html_escape(e.status) << "\" data-name=\"" << html_escape(e.scene)
           << "\" data-group=\"" << group << "\" data-renderer=\"" << html_escape(e.renderer)
-          << "\">\n<td><b>" << html_escape(e.scene) << "</b> <span class=\"status\">"
-          << html_escape(e.status) << "</span><div class=\"desc\">" << html_escape(e.description)
-          << "</div><div class=\"small\">" << html_escape(e.renderer) << " "
-          << html_escape(e.renderer_version) << "</div></td>\n";
-        auto img = [&](const std::string& src, const std::string& other, const std::string& alt) {
-            if (src.empty()) return std::string("<td>-</td>");
-            std::string t = "<td><img class=\"im" + std::string(other.empty() ? "" : " swap") +
-                            "\" style=\"--w:" + std::to_string(e.image_width) + "\" alt=\"" +
-                            html_escape(alt) + "\" src=\"" + src + "\"";
-            if (!other.empty()) t += " data-other=\"" + other + "\"";
-            return t + "></td>";
-        };
-        h << img(e.images.engine, e.images.reference, "engine " + e.scene)
-          << img(e.images.reference, e.images.engine, "reference " + e.scene);
-        if (e.images.diff.empty()) {
-            h << "<td>-</td>";
-        } else {
-            h << "<td><img class=\"im\" style=\"--w:" << e.image_width << "\" alt=\"difference "
-              << html_escape(e.scene) << "\" src=\"" << e.images.diff
-              << "\"><div class=\"scale\">0<img alt=\"colour scale\" src=\"" << scale << "\">"
-              << fmt("%.3g", e.diff_full_scale) << "</div></td>";
-        }
-        h << img(e.images.edges, "", "edges " + e.scene);
-        h << "<td>";
-        if (!e.message.empty()) {
-            h << html_escape(e.message);
-        } else {
-            const auto& m = e.metrics;
-            h << "max " << fmt("%.3g", m.max_error) << " @ (" << m.max_x << ", " << m.max_y
-              << ")<br>mean " << fmt("%.3g", m.mean_error) << ", RMS " << fmt("%.3g", m.rms_error)
-              << ", PSNR " << fmt("%.1f", m.psnr) << " dB<br>"
-              << fmt("%.3g", 100 * m.fail_fraction()) << "% over fail, "
-              << fmt("%.3g", 100 * m.warn_fraction()) << "% over warn<br>" << e.edge_pixels
-              << " edge, " << e.shading_pixels << " shading pixels";
-            if (!e.attribution.empty()) {
-                h << "<div class=\"attribution\"><b>carried by:</b> " << html_escape(e.attribution);
-                if (e.attribution_detail.contains("by_term")) {
-                    h << "<ul class=\"attr\">";
-                    for (const char* kind : {"by_term", "by_light"}) {
-                        for (const auto& sh : e.attribution_detail[kind]) {
-                            h << "<li>" << html_escape(sh["part"].get<std::string>()) << ": "
-                              << fmt("%.0f", 100 * sh["share"].get<double>()) << "%</li>";
-                        }
-                    }
-                    h << "</ul>";
-                }
-                h << "</div>";
-            }
-        }
-        h << "</td>\n<td>fail " << fmt("%.3g", e.thresholds.fail) << " ("
-          << fmt("%.3g", e.encoding_step > 0 ? e.thresholds.fail / e.encoding_step : 0)
-          << " steps), " << fmt("%.3g", e.thresholds.fail_percent) << "% allowed, hard "
-          << fmt("%.3g", e.thresholds.hard_fail) << "<div class=\"small\">"
-          << html_escape(e.tolerance_reason) << "</div></td>\n<td>engine "
-          << fmt("%.1f", 1000 * e.engine_seconds) << " ms</td>\n</tr>\n";
+          << "\" data-max-error=\"" << fmt("%.17g", e.metrics.max_error) << "\">\n";
+        info_cell(h, e);
+        images_cell(h, e, scale);
+        h << "</tr>\n";
     }
     h << "</tbody></table>\n";
     if (!stability.empty()) {

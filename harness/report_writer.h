@@ -30,6 +30,11 @@ void write_junit(const std::vector<ReportEntry>& entries, const std::filesystem:
 void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::path& file,
                 const std::vector<StabilitySeries>& stability = {}, const std::string& bench = "");
 
+// The row's one-line cause, shown first: the term and light carrying the difference, "edge
+// shift" when most differing pixels are edges, "explained by bound" when pixels over the fail
+// threshold stay within the scene's stated allowance, or the message of a row without metrics.
+std::string row_cause(const ReportEntry& e);
+
 std::string html_escape(const std::string& text);
 
 }  // namespace cc

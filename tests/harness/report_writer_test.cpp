@@ -1,0 +1,90 @@
+// The report's rows: the one-line cause each row opens with, and the page's order (the cause
+// before the images) and heat-map scale label. The browser test checks the same page in Chromium.
+#include "harness/report_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "temp_dir.h"
+
+namespace cc {
+namespace {
+
+ReportEntry compared(const std::string& status, long long n_fail, long long edge, long long shading,
+                     const std::string& attribution = "") {
+    ReportEntry e;
+    e.scene = "lambert-spot";
+    e.renderer = "povray";
+    e.status = status;
+    e.metrics.n_pixels = 1000;
+    e.metrics.n_fail = n_fail;
+    e.metrics.max_error = 0.484;
+    e.thresholds.fail = 6.1e-5;
+    e.thresholds.fail_percent = 0.1;
+    e.thresholds.hard_fail = 1e-3;
+    e.edge_pixels = edge;
+    e.shading_pixels = shading;
+    e.attribution = attribution;
+    return e;
+}
+
+const std::string kSpot = "diffuse of light 'spot' (100% of the difference by term, 100% by light)";
+
+TEST(ReportCause, AFailingRowNamesTheTermAndLight) {
+    EXPECT_EQ(row_cause(compared("fail", 500, 100, 400, kSpot)), kSpot);
+}
+
+TEST(ReportCause, MostlyEdgePixelsIsAnEdgeShiftBeforeTheAttribution) {
+    const std::string c = row_cause(compared("fail", 500, 400, 100, kSpot));
+    EXPECT_EQ(c.rfind("edge shift (400 edge, 100 shading pixels)", 0), 0u) << c;
+    EXPECT_NE(c.find(kSpot), std::string::npos) << c;
+}
+
+TEST(ReportCause, WithoutAttributionTheSplitIsTheCause) {
+    EXPECT_EQ(row_cause(compared("fail", 500, 100, 400)),
+              "shading (100 edge, 400 shading pixels); term and light not attributed");
+}
+
+TEST(ReportCause, PixelsOverFailInAPassingRowAreExplainedByTheBound) {
+    const std::string c = row_cause(compared("pass", 1, 0, 1));
+    EXPECT_EQ(c.rfind("explained by bound: 1 pixel (0.1 %) over the fail threshold", 0), 0u) << c;
+}
+
+TEST(ReportCause, PassingAndMessageRows) {
+    EXPECT_EQ(row_cause(compared("pass", 0, 0, 0)), "within tolerance");
+    ReportEntry missing = compared("missing", 0, 0, 0);
+    missing.message = "no povray reference";
+    EXPECT_EQ(row_cause(missing), "no povray reference");
+}
+
+TEST(ReportHtml, TheRowOpensWithItsCauseAndItsScaleReadsTheLargestDifference) {
+    ReportEntry e = compared("fail", 500, 100, 400, kSpot);
+    e.image_width = 2;
+    e.diff_full_scale = e.metrics.max_error;
+    e.images.engine = e.images.reference = e.images.diff = e.images.edges = "data:image/png;x";
+    const testing::TempDir dir;
+    write_html({e}, dir.path() / "index.html");
+    std::ifstream in(dir.path() / "index.html");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string html = ss.str();
+    const auto row = html.find("<tr class=\"fail\"");
+    ASSERT_NE(row, std::string::npos);
+    const auto cause = html.find("<div class=\"cause\">diffuse of light &#39;spot&#39;", row);
+    const auto metrics = html.find("<div class=\"metrics\">", row);
+    const auto image = html.find("<img class=\"im", row);
+    ASSERT_NE(cause, std::string::npos);
+    ASSERT_NE(metrics, std::string::npos);
+    EXPECT_LT(cause, metrics);
+    EXPECT_LT(metrics, image);
+    EXPECT_NE(html.find("<span class=\"scale-max\">0.484</span><span>= max</span>", row),
+              std::string::npos);
+    EXPECT_NE(html.find("linear from 0 to the row&#39;s largest difference", row),
+              std::string::npos);
+}
+
+}  // namespace
+}  // namespace cc
