@@ -1,17 +1,24 @@
-# The report in a real browser (label browser): a report of the canonical suite is written into
-# the build folder, then tests/browser/report_test.mjs opens it in Debian's headless Chromium and
-# checks console errors, images, swap and filters, saving browser-report.png beside it.
+# The report in a real browser (label browser): a report of the canonical suite with one term
+# broken on purpose (the diffuse term of every light named 'spot', 5 % too bright: lambert-spot
+# and blender-lambert-spot fail, the rest pass) is written into the build folder; the fixture
+# passes when the report names that term and light. Then tests/browser/report_test.mjs opens it
+# in Debian's headless Chromium and checks console errors, images, swap, filters and zoom, and
+# what a person sees at 1366x768 and 1920x1080 (the broken term and light named without
+# scrolling among them), saving browser-report-WxH.png beside it.
 find_program(NODE_EXECUTABLE node)
 if(NODE_EXECUTABLE)
     set(_report ${CMAKE_BINARY_DIR}/browser-report)
     add_test(NAME browser.write-report
-        COMMAND crosscheck report --out ${_report} --no-attribution
+        COMMAND crosscheck report --out ${_report} --inject-fault scale:diffuse:spot:1.05
                 --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(browser.write-report PROPERTIES LABELS browser FIXTURES_SETUP report)
+    # The report exits 1 on its failing rows; its output must name the broken term and light.
+    set_tests_properties(browser.write-report PROPERTIES LABELS browser FIXTURES_SETUP report
+        RESOURCE_LOCK povray
+        PASS_REGULAR_EXPRESSION "FAIL lambert-spot vs povray: diffuse of light 'spot'")
     add_test(NAME browser.report
         COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_test.mjs ${_report}
-                ${CMAKE_BINARY_DIR}/browser-report.png)
+                ${CMAKE_BINARY_DIR}/browser-report --cause "diffuse of light 'spot'")
     set_tests_properties(browser.report PROPERTIES LABELS browser FIXTURES_REQUIRED report)
 else()
     message(WARNING "node not found: the browser test is not registered (tools/install-deps.sh installs it)")

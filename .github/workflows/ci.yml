@@ -1,6 +1,7 @@
 # CI as a matrix of shards: each shard builds, runs the unit tests, and renders and compares its
 # slice of the canonical suite; a last job merges the shards' results into one report and keeps
-# the report and the JUnit XML as artifacts. The same commands run locally.
+# the report, the JUnit XML and the browser test's screenshots as artifacts. The same commands
+# run locally.
 name: crosscheck
 on: [push, pull_request]
 
@@ -51,9 +52,26 @@ jobs:
       - name: Merge the shards into one report
         run: build/bin/crosscheck report --merge shards/shard-*/out/shard-* --out out/report --junit out/report/junit.xml
       - name: Report in a real browser
-        run: node tests/browser/report_test.mjs out/report out/report/screenshot.png
+        run: node tests/browser/report_test.mjs out/report out/report/screenshot
+      # The same test on a failing row: the suite with one term broken on purpose (the report
+      # exits 1 on its failures, and must name the term and light).
+      - name: A report with one term broken on purpose
+        run: |
+          build/bin/crosscheck report --inject-fault scale:diffuse:spot:1.05 --out out/fault-report > out/fault-report.log || test $? -eq 1
+          cat out/fault-report.log
+          grep -q "FAIL lambert-spot vs povray: diffuse of light 'spot'" out/fault-report.log
+      - name: The failing report in a real browser
+        run: node tests/browser/report_test.mjs out/fault-report out/fault-report/screenshot --cause "diffuse of light 'spot'"
       - uses: actions/upload-artifact@v4
         if: always()
         with:
           name: report
           path: out/report
+      # Screenshots at 1366x768 and 1920x1080, of the merged report and of the failing one.
+      - uses: actions/upload-artifact@v4
+        if: always()
+        with:
+          name: report-screenshots
+          path: |
+            out/report/screenshot-*.png
+            out/fault-report/screenshot-*.png
