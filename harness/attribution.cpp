@@ -41,6 +41,7 @@ Scene only_ambient(const Scene& s, bool keep_mirror) {
     for (auto& m : v.materials) {
         m.diffuse.reset();
         m.highlight.reset();
+        m.glossy.reset();
         if (!keep_mirror) m.mirror.reset();
     }
     return v;
@@ -66,7 +67,10 @@ Scene only_term(const Scene& s, unsigned term) {
     for (auto& m : v.materials) {
         if (!(term & kTermAmbient)) m.ambient.reset();
         if (!(term & kTermDiffuse)) m.diffuse.reset();
-        if (!(term & kTermHighlight)) m.highlight.reset();
+        if (!(term & kTermHighlight)) {
+            m.highlight.reset();
+            m.glossy.reset();
+        }
     }
     if (!(term & kTermAmbient)) v.ambient_light.reset();
     return v;
@@ -89,34 +93,50 @@ void normalise(std::vector<Share>& shares) {
 
 Attribution attribute(const Scene& scene, const RenderOptions& engine,
                       const ReferenceRender& reference, double noise) {
-    auto part = [&](const std::string& name, const Scene& v) {
-        Share s{name, 0, 0};
-        s.share = excess_diff(render(v, engine), reference(v), noise, &s.max_error);
-        return s;
+    // Every variant first, so the reference renderer gets them in one call.
+    struct Part {
+        std::vector<Share>* into;
+        std::string name;
+        Scene variant;
     };
     Attribution a;
+    std::vector<Part> parts;
     for (std::size_t l = 0; l < scene.lights.size(); ++l) {
-        a.by_light.push_back(part("light '" + scene.lights[l].name + "'", only_light(scene, l)));
+        parts.push_back(
+            {&a.by_light, "light '" + scene.lights[l].name + "'", only_light(scene, l)});
     }
     const bool mirrors = any(scene, &Material::mirror);
     if (scene.ambient_light && any(scene, &Material::ambient)) {
-        a.by_light.push_back(part("ambient", only_ambient(scene, true)));
-        a.by_term.push_back(part("ambient", only_term(scene, kTermAmbient)));
+        parts.push_back({&a.by_light, "ambient", only_ambient(scene, true)});
+        parts.push_back({&a.by_term, "ambient", only_term(scene, kTermAmbient)});
     }
     if (scene.background) {
-        a.by_light.push_back(part("background", only_background(scene, true)));
-        a.by_term.push_back(part("background", only_background(scene, false)));
+        parts.push_back({&a.by_light, "background", only_background(scene, true)});
+        parts.push_back({&a.by_term, "background", only_background(scene, false)});
     }
-    if (any(scene, &Material::diffuse))
-        a.by_term.push_back(part("diffuse", only_term(scene, kTermDiffuse)));
-    if (any(scene, &Material::highlight)) {
-        a.by_term.push_back(part("highlight", only_term(scene, kTermHighlight)));
+    if (any(scene, &Material::diffuse)) {
+        parts.push_back({&a.by_term, "diffuse", only_term(scene, kTermDiffuse)});
+    }
+    if (any(scene, &Material::highlight) || any(scene, &Material::glossy)) {
+        parts.push_back({&a.by_term, "highlight", only_term(scene, kTermHighlight)});
+    }
+    const Scene flat = without_mirrors(scene);
+    std::vector<const Scene*> variants;
+    for (const Part& p : parts) variants.push_back(&p.variant);
+    if (mirrors) {
+        variants.push_back(&scene);
+        variants.push_back(&flat);
+    }
+    const std::vector<Image> refs = reference(variants);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        Share s{parts[i].name, 0, 0};
+        s.share = excess_diff(render(parts[i].variant, engine), refs[i], noise, &s.max_error);
+        parts[i].into->push_back(s);
     }
     if (mirrors) {
         // The mirror term is what the mirrors add: (full − no mirrors), engine minus reference.
-        const Scene flat = without_mirrors(scene);
         const Image e = subtract(render(scene, engine), render(flat, engine));
-        const Image r = subtract(reference(scene), reference(flat));
+        const Image r = subtract(refs[parts.size()], refs[parts.size() + 1]);
         Share s{"mirror", 0, 0};
         s.share = excess_diff(e, r, 2 * noise, &s.max_error);
         a.by_term.push_back(s);

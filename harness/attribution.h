@@ -15,7 +15,9 @@
 namespace cc {
 
 struct Share {
-    std::string part;  // "light 'key'", "ambient", "background", "diffuse", "highlight", "mirror"
+    // "light 'key'", "ambient", "background", "diffuse", "highlight" (Phong and Blinn–Phong
+    // highlights and glossy lobes: kTermHighlight), "mirror"
+    std::string part;
     // Fraction, over the parts of its kind, of Σ max(0, |engine − reference| − noise): the
     // reference's encoding noise is no one's share.
     double share = 0;
@@ -29,7 +31,9 @@ struct Attribution {
     std::string summary() const;
 };
 
-using ReferenceRender = std::function<Image(const Scene&)>;
+// Renders the variant scenes with the reference renderer, in order, in one call (one Blender
+// process for all; POV-Ray processes in parallel).
+using ReferenceRender = std::function<std::vector<Image>(const std::vector<const Scene*>&)>;
 
 // `engine` renders with the options under test (a deliberate fault included); `noise` is the
 // per-channel difference attributed to no one (a step of the reference's encoding).

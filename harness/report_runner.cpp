@@ -12,6 +12,7 @@
 #include "harness/data_uri.h"
 #include "harness/edges.h"
 #include "harness/progress.h"
+#include "harness/reference_renderer.h"
 #include "harness/reference_store.h"
 #include "harness/scene_check.h"
 #include "harness/statistical.h"
@@ -33,16 +34,22 @@ std::vector<std::string> compared_renderers(const Scene& scene, const ReportOpti
     return out;
 }
 
+// Attribution with the row's own reference renderer: every variant scene in one call.
 void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o, double noise) {
-    if (e.renderer != "povray") return;
-    if (!find_executable(o.povray.executable)) {
-        e.attribution = "attribution needs povray on PATH (tools/install-deps.sh installs it)";
-        return;
-    }
+    ReferenceRendererSettings settings;
+    settings.povray = o.povray.executable;
+    settings.timeout = o.povray.timeout;
+    const auto renderer = reference_renderer_kind(e.renderer).make(settings);
+    const auto render_all = [&](const std::vector<const Scene*>& variants) {
+        std::vector<Image> images;
+        for (auto& outcome : renderer->render(variants, {})) {
+            if (!outcome.reference) throw std::runtime_error(outcome.failure);
+            images.push_back(std::move(outcome.reference->reference.image));
+        }
+        return images;
+    };
     try {
-        const Attribution a = attribute(
-            scene, o.engine,
-            [&](const Scene& s) { return render_povray_reference(s, o.povray).image; }, noise);
+        const Attribution a = attribute(scene, o.engine, render_all, noise);
         e.attribution = a.summary();
         auto shares = [](const std::vector<Share>& v) {
             nlohmann::json out = nlohmann::json::array();

@@ -64,3 +64,12 @@ add_test(NAME refs.unchanged
             $<TARGET_FILE:crosscheck> ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/references)
 set_tests_properties(refs.unchanged PROPERTIES LABELS "povray-drift;blender-drift"
                      RESOURCE_LOCK "povray;blender")
+
+# Error attribution with Cycles as the reference (label blender-drift: runs Blender): a glossy
+# lobe broken on purpose is named, term and light, from one batched Blender run of the variants.
+add_test(NAME attribution.blender
+    COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/attribution-blender --no-stability
+            --scenes blender-plastic --inject-fault scale:highlight:key:1.05
+            --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(attribution.blender PROPERTIES LABELS blender-drift RESOURCE_LOCK blender
+    PASS_REGULAR_EXPRESSION "FAIL blender-plastic vs blender: highlight of light 'key' \\(100%")

@@ -172,6 +172,9 @@ class Writer {
             }
             out["glossy"] = lobe;
         }
+        // A material with no term (a scene variant of error attribution: a loaded scene always
+        // has one) reflects nothing: a black Diffuse BSDF, whose contribution is exactly 0.
+        if (!m.mirror && !m.diffuse && !m.glossy) out["diffuse"] = arr({0.0, 0.0, 0.0});
         return out;
     }
 
