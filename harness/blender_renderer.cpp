@@ -82,13 +82,23 @@ BlenderBatch run_blender_batch(const std::vector<nlohmann::json>& data,
     spec.timeout = timeout;
     // The script announces each job as "crosscheck-blender: job I" before rendering it.
     static const std::string kJobLine = "crosscheck-blender: job ";
+    std::size_t started = jobs.size();  // the job running last, for a failure's message
     spec.on_stdout_line = [&](const std::string& line) {
-        if (!on_job || line.rfind(kJobLine, 0) != 0) return;
+        if (line.rfind(kJobLine, 0) != 0) return;
         const std::size_t i = std::strtoul(line.c_str() + kJobLine.size(), nullptr, 10);
-        if (i < jobs.size()) on_job(jobs[i].label);
+        if (i >= jobs.size()) return;
+        started = i;
+        if (on_job) on_job(jobs[i].label);
     };
     const ProcessResult r = run_process(spec);
-    if (!r.ok()) throw RendererFailure("blender " + r.describe());
+    if (!r.ok()) {
+        const std::string during = started < jobs.size()
+                                       ? " (job " + std::to_string(started + 1) + " of " +
+                                             std::to_string(jobs.size()) + ": " +
+                                             jobs[started].label + ")"
+                                       : "";
+        throw RendererFailure("blender" + during + " " + r.describe());
+    }
     BlenderBatch out;
     out.command = shell_quote(argv);
     out.seconds = r.seconds;

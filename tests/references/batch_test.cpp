@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <fstream>
 
+#include "../harness/temp_dir.h"
 #include "harness/blender_renderer.h"
 #include "harness/povray_renderer.h"
 #include "harness/subprocess.h"
@@ -46,6 +48,26 @@ TEST(BlenderBatch, AFailingBatchFailsEveryItsSceneWithBlendersMessage) {
     const auto out = render_blender_references({&mirror}, o);
     EXPECT_FALSE(out[0].reference);
     EXPECT_NE(out[0].failure.find("not found"), std::string::npos) << out[0].failure;
+}
+
+// A batch that fails names the job it was running, with the renderer's stderr.
+TEST(BlenderBatch, AFailureNamesTheJobItHappenedIn) {
+    const testing::TempDir dir;
+    const auto fake = dir.path() / "failing-blender";
+    std::ofstream(fake) << "#!/bin/sh\n"
+                           "[ \"$2\" = --version ] && { echo 'Blender 3.4.1'; exit 0; }\n"
+                           "echo 'crosscheck-blender: job 0'; echo 'crosscheck-blender: job 1'\n"
+                           "echo 'render_scene.py: out of memory' >&2; exit 1\n";
+    std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
+    BlenderOptions o;
+    o.executable = fake.string();
+    const Scene two_lights = load_suite_scene(kScenes / "blender-multi-light.json");
+    const auto out = render_blender_references({&two_lights}, o);
+    ASSERT_FALSE(out[0].reference);
+    EXPECT_NE(out[0].failure.find("job 2 of 3: blender-multi-light: blender, light blue-sun"),
+              std::string::npos)
+        << out[0].failure;
+    EXPECT_NE(out[0].failure.find("out of memory"), std::string::npos) << out[0].failure;
 }
 
 TEST(PovrayThreads, OneThreadOrTwoGiveTheSameImage) {
