@@ -6,8 +6,11 @@
 
 #include "app/exit_codes.h"
 #include "app/print_compare.h"
+#include "engine/image_io.h"
 #include "engine/integrator.h"
 #include "harness/blender_renderer.h"
+#include "harness/command_renderer.h"
+#include "harness/povray_renderer.h"  // RendererFailure
 #include "harness/reference_store.h"
 #include "harness/scene_check.h"
 #include "harness/statistical.h"
@@ -21,6 +24,15 @@ struct CheckArgs {
     std::string renderer;  // empty: every renderer the scene declares
     std::string references = "references";
     std::string diff;
+    std::string image;             // --image: an existing image under test instead of the engine
+    std::string renderer_command;  // --renderer-command: another program under test
+    int timeout = 300;             // seconds, for --renderer-command
+};
+
+// What is under test: the engine (empty), or an image from elsewhere, named for messages.
+struct UnderTest {
+    std::optional<Image> image;
+    std::string name = "engine";
 };
 
 // A sampled reference (harness/statistical.h): the engine renders the scene with
@@ -58,8 +70,9 @@ bool run_statistical_check(const CheckArgs& args, const Scene& scene, const Refe
     return r.pass();
 }
 
-// The engine against one renderer's reference; returns false when the comparison fails.
-bool check_renderer(const CheckArgs& args, const Scene& scene) {
+// The image under test against one renderer's reference; returns false when the comparison
+// fails.
+bool check_renderer(const CheckArgs& args, const Scene& scene, const UnderTest& under_test) {
     const std::string name = scene_name(scene.source);
     std::optional<Reference> reference;
     try {
@@ -72,17 +85,23 @@ bool check_renderer(const CheckArgs& args, const Scene& scene) {
                        "; run: crosscheck refs --renderer " + args.renderer + " " + args.scene);
     }
     if (reference->provenance.value("statistical", false)) {
+        if (under_test.image) {
+            // The z-test needs the renderer's own variance: several seeded runs, not one image.
+            throw BadInput(name + ": the " + args.renderer +
+                           " reference is statistical (sampled lights); only the engine, with "
+                           "its seeded runs, can be checked against it");
+        }
         return run_statistical_check(args, scene, *reference);
     }
-    const Image engine = render(scene);
+    const Image engine = under_test.image ? *under_test.image : render(scene);
     SceneCheck c;
     try {
         c = check_against(scene, engine, *reference);
     } catch (const std::exception& e) {
         throw BadInput(e.what());
     }
-    std::printf("%s vs %s (tolerance: %s)\n", name.c_str(), args.renderer.c_str(),
-                scene.meta.tolerance->reason.c_str());
+    std::printf("%s vs %s (%s; tolerance: %s)\n", name.c_str(), args.renderer.c_str(),
+                under_test.name.c_str(), scene.meta.tolerance->reason.c_str());
     print_compare(c.result, c.thresholds, engine, reference->image);
     if (!args.diff.empty()) {
         write_difference_map(engine, reference->image, c.thresholds.fail * 4, args.diff);
@@ -102,6 +121,25 @@ void run_check(const CheckArgs& args) {
         throw BadInput(args.scene +
                        ": /meta: no tolerance and references; nothing to check against");
     }
+    UnderTest under_test;
+    if (!args.image.empty()) {
+        try {
+            under_test.image = read_image(args.image);
+        } catch (const std::exception& e) {
+            throw BadInput(e.what());
+        }
+        under_test.name = args.image;
+    } else if (!args.renderer_command.empty()) {
+        // A renderer under test that fails is the check's failure (exit 1), with its stderr.
+        try {
+            under_test.image = render_with_command(
+                {args.renderer_command, std::chrono::seconds(args.timeout)}, args.scene);
+        } catch (const RendererFailure& e) {
+            std::fprintf(stderr, "%s: %s\n", args.scene.c_str(), e.what());
+            throw ExitWith{kExitFailure};
+        }
+        under_test.name = "the renderer under test";
+    }
     const bool several = args.renderer.empty() && declared.size() > 1;
     bool pass = true;
     for (const auto& r : declared) {
@@ -113,7 +151,7 @@ void run_check(const CheckArgs& args) {
             diff.replace_filename(diff.stem().string() + "." + r + diff.extension().string());
             one.diff = diff.string();
         }
-        pass = check_renderer(one, scene) && pass;
+        pass = check_renderer(one, scene, under_test) && pass;
     }
     if (!pass) throw ExitWith{kExitFailure};
 }
@@ -132,6 +170,23 @@ void add_check_command(CLI::App& app) {
     cmd->add_option("--diff", args->diff,
                     "Write a heat map of |engine - reference| (OUT.<renderer>.png for each of "
                     "several renderers)");
+    auto* image = cmd->add_option("--image", args->image,
+                                  "Check this image (linear float EXR) instead of the engine's "
+                                  "render: for renderers that cannot be run from a command line");
+    cmd->add_option("--renderer-command", args->renderer_command,
+                    "Check another renderer: CMD with {scene} (the scene file) and {out} (the "
+                    "EXR it must write), run confined in a fresh folder")
+        ->excludes(image)
+        ->check([](const std::string& c) {
+            try {
+                validate_command_template(c);
+            } catch (const std::invalid_argument& e) {
+                return std::string(e.what());
+            }
+            return std::string();
+        });
+    cmd->add_option("--timeout", args->timeout, "Seconds before --renderer-command is killed")
+        ->check(CLI::PositiveNumber);
     cmd->callback([args] { run_check(*args); });
 }
 

@@ -11,6 +11,7 @@ add_library(crosscheck_harness
     bench_tessellation.cpp
     blender_reference_renderer.cpp
     blender_renderer.cpp
+    command_renderer.cpp
     compare.cpp
     data_uri.cpp
     edges.cpp

@@ -1,0 +1,71 @@
+// A renderer under test run as a command (harness/command_renderer.h): its image is read back;
+// a crash, a hang, no image or an unreadable one is a RendererFailure with its stderr; it can
+// write only inside its own work folder.
+#include "harness/command_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "engine/image_io.h"
+#include "harness/povray_renderer.h"  // RendererFailure
+
+namespace cc {
+namespace {
+
+const std::filesystem::path kSource = CROSSCHECK_SOURCE_DIR;
+const std::filesystem::path kScene = kSource / "scenes" / "lambert-point.json";
+const std::string kReference = (kSource / "references" / "povray" / "lambert-point.exr").string();
+
+std::string failure_of(const std::string& command, int timeout = 30) {
+    try {
+        render_with_command({command, std::chrono::seconds(timeout)}, kScene);
+    } catch (const RendererFailure& e) {
+        return e.what();
+    }
+    return "no failure";
+}
+
+TEST(CommandRenderer, ItsImageIsReadBack) {
+    // A "renderer" that checks it was given the scene, then copies a known image to {out}.
+    const Image image =
+        render_with_command({"test -f {scene} && cp '" + kReference + "' {out}"}, kScene);
+    const Image want = read_image(kReference);
+    ASSERT_EQ(image.pixels.size(), want.pixels.size());
+    EXPECT_EQ(
+        std::memcmp(image.pixels.data(), want.pixels.data(), want.pixels.size() * sizeof(float)),
+        0);
+}
+
+TEST(CommandRenderer, FailuresAreReportedWithStderr) {
+    EXPECT_NE(failure_of("echo 'bad scene' >&2; kill -SEGV $$ # {scene} {out}")
+                  .find("killed by signal 11"),
+              std::string::npos);
+    EXPECT_NE(failure_of("echo 'bad scene' >&2; exit 3 # {scene} {out}").find("bad scene"),
+              std::string::npos);
+    EXPECT_NE(failure_of("sleep 30 # {scene} {out}", 1).find("timed out"), std::string::npos);
+    EXPECT_NE(failure_of("true {scene} {out}").find("wrote no image"), std::string::npos);
+    EXPECT_NE(failure_of("echo garbage > {out} # {scene}").find("unreadable image"),
+              std::string::npos);
+    EXPECT_NE(failure_of("no-such-renderer {scene} {out}").find("not found"), std::string::npos);
+}
+
+TEST(CommandRenderer, WritesOutsideItsFolderAreRefused) {
+    const auto outside = std::filesystem::temp_directory_path() / "crosscheck-command-escape";
+    std::filesystem::remove(outside);
+    EXPECT_NE(
+        failure_of("touch '" + outside.string() + "' && cp '" + kReference + "' {out} # {scene}")
+            .find("exited with status"),
+        std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(outside));
+}
+
+TEST(CommandRenderer, TheTemplateNeedsBothPlaceholders) {
+    EXPECT_THROW(validate_command_template("render {scene}"), std::invalid_argument);
+    EXPECT_THROW(validate_command_template("render -o {out}"), std::invalid_argument);
+    EXPECT_NO_THROW(validate_command_template("render {scene} -o {out}"));
+}
+
+}  // namespace
+}  // namespace cc
