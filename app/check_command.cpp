@@ -6,6 +6,7 @@
 
 #include "app/exit_codes.h"
 #include "app/print_compare.h"
+#include "app/renderer_command_option.h"
 #include "engine/image_io.h"
 #include "engine/integrator.h"
 #include "harness/blender_renderer.h"
@@ -177,14 +178,7 @@ void add_check_command(CLI::App& app) {
                     "Check another renderer: CMD with {scene} (the scene file) and {out} (the "
                     "EXR it must write), run confined in a fresh folder")
         ->excludes(image)
-        ->check([](const std::string& c) {
-            try {
-                validate_command_template(c);
-            } catch (const std::invalid_argument& e) {
-                return std::string(e.what());
-            }
-            return std::string();
-        });
+        ->check(renderer_command_template());
     cmd->add_option("--timeout", args->timeout, "Seconds before --renderer-command is killed")
         ->check(CLI::PositiveNumber);
     cmd->callback([args] { run_check(*args); });

@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "app/exit_codes.h"
+#include "app/renderer_command_option.h"
 #include "harness/bench_results.h"
 #include "harness/report_bench_section.h"
 #include "harness/report_runner.h"
@@ -25,6 +26,8 @@ struct ReportArgs {
     std::string references = "references";
     std::string povray = "povray";
     std::string fault;
+    std::string renderer_command;     // another renderer under test, in the engine's place
+    int timeout = 300;                // seconds per scene, for renderer_command
     std::string bench = "out/bench";  // bench's own default --out, relative to the same folder
     bool no_attribution = false;
     bool no_stability = false;
@@ -69,6 +72,10 @@ void run_report_command(const ReportArgs& args) {
         o.povray.executable = args.povray;
         o.attribution = !args.no_attribution;
         o.engine.fault = parse_fault(args.fault);
+        if (!args.renderer_command.empty()) {
+            o.under_test =
+                CommandRenderer{args.renderer_command, std::chrono::seconds(args.timeout)};
+        }
         if (!args.renderers.empty()) {
             std::stringstream list(args.renderers);
             for (std::string r; std::getline(list, r, ',');) {
@@ -131,6 +138,13 @@ void add_report_command(CLI::App& app) {
                     "exists (default out/bench; the bench is not re-run)");
     cmd->add_flag("--no-stability", args->no_stability,
                   "Leave out the stability section (its charts render a few small scenes)");
+    cmd->add_option("--renderer-command", args->renderer_command,
+                    "Put another renderer under test: CMD with {scene} (the scene file) and {out} "
+                    "(the EXR it must write), run once per scene, confined in a fresh folder")
+        ->check(renderer_command_template());
+    cmd->add_option("--timeout", args->timeout,
+                    "Seconds before --renderer-command is killed, per scene")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--inject-fault", args->fault,
                     "Testing aid: break the engine on purpose (unclamped-n-dot-l, or "
                     "scale:diffuse|highlight:LIGHT:FACTOR) to see the report catch it");

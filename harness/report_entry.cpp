@@ -47,6 +47,7 @@ nlohmann::json to_json(const ReportEntry& e) {
         {"reference_max", e.reference_max},
         {"encoding_step", e.encoding_step},
         {"engine_seconds", e.engine_seconds},
+        {"under_test", e.under_test},
         {"image_width", e.image_width},
         {"edge_pixels", e.edge_pixels},
         {"shading_pixels", e.shading_pixels},
@@ -91,6 +92,7 @@ ReportEntry entry_from_json(const nlohmann::json& j) {
     e.reference_max = j.at("reference_max");
     e.encoding_step = j.at("encoding_step");
     e.engine_seconds = j.at("engine_seconds");
+    e.under_test = j.value("under_test", "engine");
     e.image_width = j.at("image_width");
     e.edge_pixels = j.at("edge_pixels");
     e.shading_pixels = j.at("shading_pixels");

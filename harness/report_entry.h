@@ -25,6 +25,7 @@ struct ReportEntry {
     double reference_max = 0;
     double encoding_step = 0;
     double engine_seconds = 0;
+    std::string under_test = "engine";  // or "renderer under test" (report --renderer-command)
     int image_width = 0;
     long long edge_pixels = 0;
     long long shading_pixels = 0;

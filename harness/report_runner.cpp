@@ -11,6 +11,7 @@
 #include "harness/blender_renderer.h"
 #include "harness/data_uri.h"
 #include "harness/edges.h"
+#include "harness/povray_renderer.h"  // RendererFailure
 #include "harness/progress.h"
 #include "harness/reference_renderer.h"
 #include "harness/reference_store.h"
@@ -94,6 +95,7 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
     e.description = scene.meta.description;
     e.renderer = renderer;
     e.engine_seconds = engine_seconds;
+    if (o.under_test) e.under_test = "renderer under test";
     e.image_width = engine.width;
     e.images.engine = png_data_uri(engine);
     try {
@@ -106,6 +108,14 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
         }
         e.renderer_version = ref->provenance.value("renderer_version", "");
         if (ref->provenance.value("statistical", false)) {
+            if (o.under_test) {
+                // The z-test needs the renderer's own variance (seeded runs): never a pass.
+                e.status = "error";
+                e.message =
+                    "the reference is statistical (sampled lights); only the engine, "
+                    "with its seeded runs, is checked against it";
+                return e;
+            }
             statistical_entry(e, scene, *ref, o);
             return e;
         }
@@ -128,7 +138,13 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
         e.shading_pixels = split.shading_pixels;
         e.images.edges = display_png_data_uri(split.mask);
         if (o.attribution && c.result.verdict != Verdict::kPass) {
-            attribute_entry(e, scene, o, c.thresholds.warn);
+            if (o.under_test) {
+                e.attribution =
+                    "not attributed: a renderer under test is not re-run on the "
+                    "single-light and single-term variants";
+            } else {
+                attribute_entry(e, scene, o, c.thresholds.warn);
+            }
         }
     } catch (const std::exception& ex) {
         e.status = "error";
@@ -152,11 +168,33 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
     for (const Scene& scene : scenes) {
         progress.step(scene_name(scene.source));
         const auto t0 = std::chrono::steady_clock::now();
-        const Image engine = render(scene, o.engine);
+        Image image;
+        std::string failure;  // of the renderer under test: every row of the scene fails
+        if (o.under_test) {
+            try {
+                image = render_with_command(*o.under_test, scene.source);
+            } catch (const RendererFailure& e) {
+                failure = e.what();
+            }
+        } else {
+            image = render(scene, o.engine);
+        }
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         for (const auto& r : compared_renderers(scene, o)) {
-            entries.push_back(compare_entry(scene, engine, seconds, r, o));
+            if (failure.empty()) {
+                entries.push_back(compare_entry(scene, image, seconds, r, o));
+                continue;
+            }
+            ReportEntry e;
+            e.scene = scene_name(scene.source);
+            e.scene_file = scene.source.string();
+            e.description = scene.meta.description;
+            e.renderer = r;
+            e.under_test = "renderer under test";
+            e.status = "error";
+            e.message = failure;
+            entries.push_back(e);
         }
     }
     return entries;

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/integrator.h"
+#include "harness/command_renderer.h"
 #include "harness/povray_renderer.h"
 #include "harness/report_entry.h"
 
@@ -22,6 +24,8 @@ struct ReportOptions {
     bool attribution = true;               // needs the reference renderer on PATH
     PovrayOptions povray;
     RenderOptions engine;  // a deliberate fault here shows what the report attributes
+    // Another renderer in the engine's place (report --renderer-command), run on each scene file.
+    std::optional<CommandRenderer> under_test;
 };
 
 // Throws SceneError for a malformed scene (before rendering anything).

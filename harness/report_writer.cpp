@@ -138,7 +138,7 @@ void images_cell(std::ostringstream& h, const ReportEntry& e, const std::string&
         if (!other.empty()) h << " data-other=\"" << other << "\"";
         h << ">" << below << "<figcaption>" << caption << "</figcaption></figure>";
     };
-    figure(e.images.engine, e.images.reference, "engine", "engine", "");
+    figure(e.images.engine, e.images.reference, e.under_test, e.under_test, "");
     figure(e.images.reference, e.images.engine, "reference", "reference", "");
     const auto [top, top_sentence] = scale_top(e);
     figure(

@@ -73,3 +73,18 @@ add_test(NAME attribution.blender
             --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
 set_tests_properties(attribution.blender PROPERTIES LABELS blender-drift RESOURCE_LOCK blender
     PASS_REGULAR_EXPRESSION "FAIL blender-plastic vs blender: highlight of light 'key' \\(100%")
+
+# Another renderer under test (label povray: needs the references, not POV-Ray): the engine run
+# as an external command passes the report; a command that crashes fails it, with the crash.
+add_test(NAME report.renderer-command
+    COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/report-renderer-command --no-stability
+            --scenes lambert-* --renderer-command "$<TARGET_FILE:crosscheck> render {scene} -o {out}"
+            --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(report.renderer-command PROPERTIES LABELS povray
+    PASS_REGULAR_EXPRESSION "report: 4 comparisons, 0 fail, 0 warn, 4 pass")
+add_test(NAME report.renderer-command-crash
+    COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/report-renderer-command-crash --no-stability
+            --scenes lambert-point --renderer-command "kill -SEGV $$ # {scene} {out}"
+            --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(report.renderer-command-crash PROPERTIES LABELS povray
+    PASS_REGULAR_EXPRESSION "FAIL lambert-point vs povray: the renderer under test killed by signal 11")
