@@ -28,7 +28,7 @@ clean:
 # Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, and a short fuzz of the loader.
 test-sanitizers: deps
 	@cmake --preset asan >/dev/null
-	@cmake --build --preset asan -j $(JOBS) --target crosscheck engine_tests harness_tests stability_tests
+	@cmake --build --preset asan -j $(JOBS) --target crosscheck engine_tests harness_tests image_io_tests stability_tests
 	ctest --preset asan -j $(JOBS)
 	@cmake --preset fuzz >/dev/null
 	@cmake --build --preset fuzz -j $(JOBS)

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/exit_codes.h"
+#include "app/image_option.h"
 #include "app/print_compare.h"
 #include "engine/integrator.h"
 #include "engine/scene_loader.h"
@@ -100,7 +101,8 @@ void add_check_command(CLI::App& app) {
     cmd->add_option("--renderer", args->renderer, "Reference renderer")
         ->check(CLI::IsMember({"povray", "blender"}));
     cmd->add_option("--references", args->references, "Folder of the references");
-    cmd->add_option("--diff", args->diff, "Write a heat map of |engine - reference|");
+    cmd->add_option("--diff", args->diff, "Write a heat map of |engine - reference|")
+        ->check(writable_image());
     cmd->callback([args] { run_check(*args); });
 }
 

@@ -4,9 +4,10 @@
 #include <memory>
 
 #include "app/exit_codes.h"
+#include "app/image_option.h"
 #include "app/print_compare.h"
-#include "engine/image_io.h"
 #include "harness/compare.h"
+#include "harness/image_algorithms.h"
 
 namespace cc::app {
 namespace {
@@ -22,8 +23,8 @@ struct CompareArgs {
 void run_compare(const CompareArgs& args) {
     Image a, b;
     try {
-        a = read_image(args.a);
-        b = read_image(args.b);
+        a = image_algorithms().read_any_image(args.a);
+        b = image_algorithms().read_any_image(args.b);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "crosscheck compare: error: %s\n", e.what());
         throw ExitWith{kExitFileError};
@@ -62,7 +63,8 @@ void add_compare_command(CLI::App& app) {
     cmd->add_option("--hard-warn", args->t.hard_warn, "Warn if any pixel differs by more");
     cmd->add_option("--allow-failures", args->t.allow_failures,
                     "Pass if at most this many pixels fail (default 0)");
-    cmd->add_option("--diff", args->diff, "Write a heat map of |A-B| (PNG or EXR)");
+    cmd->add_option("--diff", args->diff, "Write a heat map of |A-B| (PNG or EXR)")
+        ->check(writable_image());
     cmd->callback([args] { run_compare(*args); });
 }
 

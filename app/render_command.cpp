@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "app/image_option.h"
 #include "engine/image_io.h"
 #include "engine/integrator.h"
 #include "engine/scene_loader.h"
@@ -35,7 +36,9 @@ void run_render(const RenderArgs& args) {
                  {"crosscheck:scene", scene.source.filename().string()},
                  {"crosscheck:scene_sha256", scene.source_sha256},
                  {"crosscheck:settings", "supersampling=" + std::to_string(n) +
-                                             " robust=" + (options.embree.robust ? "on" : "off")}});
+                                             " robust=" + (options.embree.robust ? "on" : "off")}},
+                // Uncompressed: ZIP would take longer than the render (image_io.h).
+                {.exr = ExrCompression::kNone});
     const double mrays =
         stats.seconds > 0 ? static_cast<double>(stats.total_rays()) / stats.seconds / 1e6 : 0;
     std::printf(
@@ -56,8 +59,9 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("scene", args->scene, "Scene file (JSON, see docs/scene-format.md)")
         ->required();
     cmd->add_option("-o,--output", args->output,
-                    "Output image: .exr (linear float) or .png (sRGB 8-bit)")
-        ->required();
+                    "Output image: .exr (linear float, uncompressed) or .png (sRGB 8-bit)")
+        ->required()
+        ->check(writable_image());
     cmd->add_option("--spp", args->spp, "Override the scene's supersampling: N×N rays per pixel")
         ->check(CLI::Range(1, 16));
     cmd->add_option("--threads", args->threads, "Worker threads (default: every core)")

@@ -17,5 +17,8 @@ add_library(crosscheck_engine
 target_include_directories(crosscheck_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crosscheck_engine
     # nlohmann: json_node.h, the reader of the project's JSON inputs, is part of the interface.
-    PUBLIC embree TBB::tbb OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
-    PRIVATE tinyobjloader::tinyobjloader crypto)
+    PUBLIC embree TBB::tbb nlohmann_json::nlohmann_json
+    # image_io.cpp uses only OpenImageIO's inline pixel conversions (headers, no library).
+    PRIVATE tinyobjloader::tinyobjloader crypto OpenEXR::OpenEXR PNG::PNG)
+target_include_directories(crosscheck_engine PRIVATE
+    $<TARGET_PROPERTY:OpenImageIO::OpenImageIO,INTERFACE_INCLUDE_DIRECTORIES>)

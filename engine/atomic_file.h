@@ -7,8 +7,8 @@
 
 namespace cc {
 
-// A name beside `file`, unique to this process, with the same extension (so OpenImageIO picks
-// the same format from it).
+// A name beside `file`, unique to this process, with the same extension (so a reader that goes
+// by the name finds the same format).
 std::filesystem::path temporary_sibling(const std::filesystem::path& file);
 
 // Renames `tmp` onto `target`; removes `tmp` and throws std::runtime_error if that fails.

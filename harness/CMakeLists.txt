@@ -14,6 +14,7 @@ add_library(crosscheck_harness
     data_uri.cpp
     edges.cpp
     gnuplot.cpp
+    image_algorithms_loader.cpp
     povray_renderer.cpp
     progress.cpp
     reference_store.cpp
@@ -34,3 +35,15 @@ target_link_libraries(crosscheck_harness
     PUBLIC crosscheck_exporters crosscheck_engine nlohmann_json::nlohmann_json)
 target_compile_definitions(crosscheck_harness
     PUBLIC CROSSCHECK_BLENDER_SCRIPT="${PROJECT_SOURCE_DIR}/exporters/blender/render_scene.py")
+
+# OpenImageIO's algorithms in a library of their own, loaded with dlopen by the commands that
+# compare images (harness/image_algorithms.h); nothing links it, so nothing else loads
+# OpenImageIO's dependencies.
+add_library(crosscheck_oiio SHARED image_algorithms_oiio.cpp ${PROJECT_SOURCE_DIR}/engine/image.cpp)
+target_include_directories(crosscheck_oiio PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(crosscheck_oiio PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(crosscheck_oiio PROPERTIES
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+target_link_libraries(crosscheck_harness PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(crosscheck_harness crosscheck_oiio)

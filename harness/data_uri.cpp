@@ -1,13 +1,10 @@
 #include "harness/data_uri.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <openssl/evp.h>
 
-#include <stdexcept>
+#include <algorithm>
 
-#include "engine/sha256.h"
-#include "harness/work_dir.h"
+#include "engine/image_io.h"
 
 namespace cc {
 
@@ -22,30 +19,22 @@ std::string base64(const std::string& bytes) {
 
 namespace {
 
-std::string encode(const Image& image, bool to_srgb, double exposure) {
+std::string encode(const Image& image, PngValues values, double exposure) {
     Image scaled = image;
     for (float& v : scaled.pixels) {
         v = static_cast<float>(std::clamp(v * exposure, 0.0, 1.0));
     }
-    OIIO::ImageBuf buf(OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT),
-                       scaled.pixels.data());
-    OIIO::ImageBuf out = to_srgb ? OIIO::ImageBufAlgo::colorconvert(buf, "linear", "sRGB") : buf;
-    const WorkDir dir("png");
-    const auto file = dir.path() / "image.png";
-    if (!out.write(file.string(), OIIO::TypeDesc::UINT8)) {
-        throw std::runtime_error("cannot encode a PNG: " + out.geterror());
-    }
-    return "data:image/png;base64," + base64(read_file_bytes(file));
+    return "data:image/png;base64," + base64(png_bytes(scaled, values));
 }
 
 }  // namespace
 
 std::string png_data_uri(const Image& image, double exposure) {
-    return encode(image, true, exposure);
+    return encode(image, PngValues::kSrgb, exposure);
 }
 
 std::string display_png_data_uri(const Image& image) {
-    return encode(image, false, 1.0);
+    return encode(image, PngValues::kAsStored, 1.0);
 }
 
 }  // namespace cc

@@ -1,7 +1,5 @@
 #include "harness/reference_store.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <stdexcept>
 
 #include "engine/atomic_file.h"
@@ -18,12 +16,13 @@ ReferencePaths reference_paths(const std::filesystem::path& root, const std::str
 
 std::optional<nlohmann::json> read_provenance(const ReferencePaths& paths) {
     if (!std::filesystem::exists(paths.image)) return std::nullopt;
-    auto in = OIIO::ImageInput::open(paths.image.string());
-    if (!in) {
-        throw std::runtime_error(paths.image.string() +
-                                 ": unreadable reference: " + OIIO::geterror());
+    ImageMetadata metadata;
+    try {
+        metadata = read_exr_metadata(paths.image);
+    } catch (const std::exception& e) {
+        throw std::runtime_error(std::string("unreadable reference ") + e.what());
     }
-    const std::string text = in->spec().get_string_attribute("crosscheck:provenance");
+    const std::string text = metadata["crosscheck:provenance"];
     if (text.empty()) {
         throw std::runtime_error(paths.image.string() + ": reference has no provenance");
     }

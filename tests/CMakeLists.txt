@@ -50,3 +50,9 @@ add_executable(statistical_tests ${CMAKE_CURRENT_SOURCE_DIR}/statistical/area_li
 target_link_libraries(statistical_tests PRIVATE crosscheck_harness GTest::gtest_main)
 target_compile_definitions(statistical_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(statistical_tests PROPERTIES LABELS blender)
+
+# The engine's image files (OpenEXR, libpng) against OpenImageIO, bit for bit (label unit).
+add_executable(image_io_tests ${CMAKE_CURRENT_SOURCE_DIR}/images/image_io_test.cpp)
+target_link_libraries(image_io_tests PRIVATE crosscheck_engine OpenImageIO::OpenImageIO GTest::gtest_main)
+target_include_directories(image_io_tests PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(image_io_tests PROPERTIES LABELS unit)

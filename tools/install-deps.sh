@@ -9,7 +9,7 @@ packages=(
   # the scene loader's libFuzzer target and the sanitizer presets
   clang libclang-rt-14-dev
   # engine and harness libraries
-  libembree-dev libtbb-dev libopenimageio-dev openimageio-tools libopenexr-dev
+  libembree-dev libtbb-dev libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev
   nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libssl-dev
   # tests and benchmarks (gnuplot draws the bench's charts as SVG)
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
