@@ -1,6 +1,7 @@
 #include "app/bench_command.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -65,6 +66,8 @@ void add_bench_command(CLI::App& app) {
         ->check(CLI::Range(1, 100));
     cmd->callback([args] {
         args->options.scenes_dir = args->scenes_dir;
+        // --perf's process-to-process pair runs this executable's `render`.
+        args->options.crosscheck_executable = std::filesystem::read_symlink("/proc/self/exe");
         BenchResult r = run_bench(args->options);
         r.provenance.command = command_line(args->options, args->out, args->scenes_dir);
         write_bench(r, args->out);

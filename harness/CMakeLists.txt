@@ -6,6 +6,8 @@ add_library(crosscheck_harness
     bench_cycles.cpp
     bench_measure.cpp
     bench_plan.cpp
+    bench_process.cpp
+    bench_scene_file.cpp
     bench_results.cpp
     bench_scenes.cpp
     bench_tessellation.cpp

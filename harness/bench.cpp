@@ -9,6 +9,7 @@
 #include <ctime>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -20,6 +21,8 @@
 #include "harness/bench_chart.h"
 #include "harness/bench_measure.h"
 #include "harness/bench_plan.h"
+#include "harness/bench_process.h"
+#include "harness/bench_scene_file.h"
 #include "harness/bench_scenes.h"
 #include "harness/bench_tessellation.h"
 #include "harness/compare.h"
@@ -27,6 +30,7 @@
 #include "harness/report_writer.h"
 #include "harness/subprocess.h"
 #include "harness/suite.h"
+#include "harness/work_dir.h"
 
 namespace cc {
 namespace {
@@ -190,9 +194,88 @@ Timing engine_time(const Scene& s, const BenchOptions& o) {
     return time_runs(o.runs, [&] { (void)render(s, ro); });
 }
 
+// Trace to trace, from the paired rounds: the engine's render time (its frame without the BVH
+// build) against the Trace Time POV-Ray reports for its run, Parse and Bounding Time beside it.
+PerfFigure trace_to_trace(const std::string& name, const std::vector<double>& engine_renders,
+                          const std::vector<double>& trace, const std::vector<double>& parse,
+                          const std::vector<double>& bounding, const std::vector<double>& ratios) {
+    const Timing te = summarize_seconds(engine_renders);
+    if (ratios.empty()) {
+        return {"trace to trace: engine render vs POV-Ray's Trace Time (1024x1024)",
+                name,
+                te.median,
+                0,
+                0,
+                "POV-Ray reported no Trace Time"};
+    }
+    const Timing tt = summarize_seconds(trace), tr = summarize_seconds(ratios);
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "median of %zu paired rounds' ratios (range %.3g-%.3g): POV-Ray's Trace Time "
+                  "%.3f-%.3f s (its Parse Time %.3f s, Bounding Time %.3f s, medians) against the "
+                  "engine's render time in the same round (median of the round's frames, %.4f-%.4f "
+                  "s; without its BVH build)",
+                  ratios.size(), tr.min, tr.max, tt.min, tt.max, summarize_seconds(parse).median,
+                  summarize_seconds(bounding).median, te.min, te.max);
+    return {"trace to trace: engine render vs POV-Ray's Trace Time (1024x1024)",
+            name,
+            te.median,
+            tt.median,
+            tr.median,
+            buf};
+}
+
+// Process to process: a scene file rendered by a fresh `crosscheck render` and a fresh `povray`
+// in alternated pairs.
+PerfFigure process_figure(const BenchOptions& o, const PovrayOptions& po, const std::string& name,
+                          const std::filesystem::path& file) {
+    const ProcessPair pp = process_to_process(o.crosscheck_executable, file, po, o.threads, o.runs);
+    char buf[1024];
+    std::snprintf(buf, sizeof buf,
+                  "same image (max error %.3g); median of %d alternated pairs' ratios (range "
+                  "%.3g-%.3g), each a fresh process started the same way, POV-Ray %.3f-%.3f s, "
+                  "engine %.3f-%.3f s: `%s` against `%s`",
+                  pp.max_error, pp.pairs, pp.ratio.min, pp.ratio.max, pp.povray.min, pp.povray.max,
+                  pp.engine.min, pp.engine.max, pp.engine_command.c_str(),
+                  pp.povray_command.c_str());
+    return {"process to process: crosscheck render vs povray (1024x1024, same image)",
+            name,
+            pp.engine.median,
+            pp.povray.median,
+            pp.ratio.median,
+            buf};
+}
+
+// The two --perf scenes as files: complete-colored as committed with its image at 1024x1024,
+// and the generated 10^6-triangle, 16-light scene (its mesh as OBJ).
+void process_figures(const BenchOptions& o, const PovrayOptions& po, BenchResult& result,
+                     Progress& p) {
+    const WorkDir dir("bench-scenes");
+    nlohmann::json doc =
+        nlohmann::json::parse(read_file_bytes(o.scenes_dir / "complete-colored.json"));
+    doc["image"]["width"] = 1024;
+    doc["image"]["height"] = 1024;
+    const auto colored = dir.path() / "complete-colored.json";
+    write_text_file(colored, doc.dump(2));
+    const Scene mesh = make_bench_scene(1000000, 16, 1024, 1024);
+    const std::string mesh_name = scene_name(mesh.source);
+    const auto meshed = write_bench_scene_file(mesh, dir.path(), mesh_name);
+    for (const auto& [name, file] :
+         {std::pair{std::string("complete-colored"), colored}, std::pair{mesh_name, meshed}}) {
+        p.step("perf: process to process, " + name);
+        result.perf.push_back(process_figure(o, po, name, file));
+    }
+}
+
 void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
     PovrayOptions po = o.povray_options;
     po.threads = o.threads;
+    po.statistics = true;  // POV-Ray's own Trace Time, for trace to trace
+    if (o.povray && !o.crosscheck_executable.empty()) {
+        PovrayOptions plain = po;
+        plain.statistics = false;  // POV-Ray exactly as the references run it
+        process_figures(o, plain, result, p);
+    }
     RenderOptions ro;
     ro.threads = o.threads;
     // Engine vs POV-Ray, same image at 1024².
@@ -215,6 +298,7 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
         Timing te;
         double pov_seconds = 0, ratio = 0;
         std::string note;
+        std::optional<PerfFigure> trace_row;
         if (o.povray) {
             // Paired rounds. Load on a shared machine comes in bursts of seconds, longer than
             // an engine frame and shorter than the bench: each round times one POV-Ray run,
@@ -222,7 +306,10 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
             // divides POV-Ray's time by the engine's mean frame in that window, so both sides
             // are averaged over the same length of the same stretch of time. The figure is the
             // median of the rounds' ratios.
+            // The same rounds give trace to trace: the median render time (no BVH build) of
+            // the round's frames against POV-Ray's own Trace Time of its run.
             std::vector<double> pov_runs, engine_means, ratios;
+            std::vector<double> pov_trace, pov_parse, pov_bounding, engine_renders, trace_ratios;
             PovrayImage pov;
             int frames = 0;
             for (int r = 0; r < std::max(1, o.runs); ++r) {
@@ -234,16 +321,28 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
                 pov_runs.push_back(pov.seconds);
                 double window = 0;
                 int n = 0;
+                std::vector<double> renders;
                 do {
                     RenderStats run;
                     window += time_once([&] { (void)render(s, ro, &run); });
                     build_seconds.push_back(run.build_seconds);
+                    renders.push_back(run.seconds);
                     ++n;
                 } while (window < pov.seconds);
                 engine_means.push_back(window / n);
                 ratios.push_back(pov.seconds / (window / n));
                 frames += n;
+                const double render_median = summarize_seconds(renders).median;
+                engine_renders.push_back(render_median);
+                if (pov.times.trace > 0) {
+                    pov_trace.push_back(pov.times.trace);
+                    pov_parse.push_back(pov.times.parse);
+                    pov_bounding.push_back(pov.times.bounding);
+                    trace_ratios.push_back(pov.times.trace / render_median);
+                }
             }
+            trace_row = trace_to_trace(name, engine_renders, pov_trace, pov_parse, pov_bounding,
+                                       trace_ratios);
             te = summarize_seconds(engine_means);
             const Timing tp = summarize_seconds(pov_runs);
             const Timing tr = summarize_seconds(ratios);
@@ -271,8 +370,11 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
                 build_seconds.push_back(run.build_seconds);
             });
         }
-        result.perf.push_back({"engine vs POV-Ray (1024x1024, same image)", name, te.median,
-                               pov_seconds, ratio, note});
+        result.perf.push_back(
+            {"engine in-process frame (build + render) vs POV-Ray whole process "
+             "(1024x1024, same image)",
+             name, te.median, pov_seconds, ratio, note});
+        if (trace_row) result.perf.push_back(*trace_row);
         p.step("perf: engine vs bare Embree, " + name);
         const BareEmbree bare = bare_embree(s, o.threads, o.runs);
         const double engine_build = summarize_seconds(build_seconds).median;
@@ -439,6 +541,7 @@ BenchResult run_bench(const BenchOptions& o) {
         steps += sweep_steps(s, plans.back(), o);
     }
     if (o.perf) steps += 21 + (o.povray ? 2 * (std::max(1, o.runs) - 1) : 0);
+    if (o.perf && o.povray && !o.crosscheck_executable.empty()) steps += 2;  // process to process
     Progress p(steps);
     for (std::size_t i = 0; i < scenes.size(); ++i) sweep_scene(scenes[i], plans[i], o, result, p);
     if (o.perf) perf_figures(o, result, p);

@@ -5,8 +5,10 @@
 // measured against a converged reference: POV-Ray supersampled 8×8 (box-filtered), with 17×17
 // sub-lights for grid area lights; Cycles 8×8 where POV-Ray cannot express the scene; the
 // engine's own 8×8 where neither can (harness/bench_plan.h). A renderer that refuses a scene is
-// recorded with its reason. `--perf` adds side-by-side figures: engine vs POV-Ray on the same
-// image, engine vs bare Embree on the same rays, and scaling in pixels, triangles and lights.
+// recorded with its reason. `--perf` adds side-by-side figures, each ratio paired in one run:
+// engine vs POV-Ray on the same image (process to process, trace to trace, and the engine's
+// in-process frame against POV-Ray's whole process), engine vs bare Embree on the same rays, and
+// scaling in pixels, triangles and lights.
 #pragma once
 
 #include <filesystem>
@@ -28,6 +30,9 @@ struct BenchOptions {
     bool blender = true;  // Cycles' points, and its converged references where POV-Ray refuses
     bool perf = false;
     PovrayOptions povray_options;
+    // The crosscheck executable, for --perf's process-to-process pair (empty: that pair is left
+    // out).
+    std::filesystem::path crosscheck_executable;
     CyclesSweep cycles;  // its runs are separate from `runs`: Blender starts for every light
 };
 

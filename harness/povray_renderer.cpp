@@ -28,6 +28,7 @@ struct PovrayRun {
     Image image;
     std::string command;
     double seconds = 0;
+    PovrayTimes times;
 };
 
 // `antialias`: POV-Ray's anti-aliasing options; empty means -A (one ray at each pixel centre).
@@ -45,7 +46,7 @@ PovrayRun run_povray(const std::string& pov_text, int width, int height, bool ex
                                      "+H" + std::to_string(height),
                                      "-D",
                                      "-V",
-                                     "-GS",
+                                     options.statistics ? "+GS" : "-GS",
                                      "-GR"};
     if (antialias.empty()) {
         argv.insert(argv.end(), {"-A", "-J"});
@@ -71,7 +72,8 @@ PovrayRun run_povray(const std::string& pov_text, int width, int height, bool ex
         throw RendererFailure("povray exited successfully but wrote no image; stderr:\n" +
                               r.stderr_text);
     }
-    return {read_image(dir.path() / out), shell_quote(argv), r.seconds};
+    return {read_image(dir.path() / out), shell_quote(argv), r.seconds,
+            parse_povray_times(r.stdout_text + r.stderr_text)};
 }
 
 double next_power_of_two_at_least(double v) {
@@ -81,6 +83,15 @@ double next_power_of_two_at_least(double v) {
 }
 
 }  // namespace
+
+PovrayTimes parse_povray_times(const std::string& text) {
+    const auto seconds = [&](const char* label) {
+        const std::regex re(std::string(label) + R"(:[^(\n]*\(([0-9.]+) seconds\))");
+        std::smatch m;
+        return std::regex_search(text, m, re) ? std::stod(m[1]) : -1.0;
+    };
+    return {seconds("Parse Time"), seconds("Bounding Time"), seconds("Trace Time")};
+}
 
 std::string povray_version(const PovrayOptions& options) {
     ProcessSpec spec;
@@ -135,7 +146,7 @@ PovrayImage render_povray_image(const Scene& scene, int width, int height,
     PovrayRun run = run_povray(export_povray(scene, {1.0 / k}).text, width, height, false, options,
                                dir, antialias);
     for (float& v : run.image.pixels) v = static_cast<float>(v * k);
-    return {std::move(run.image), run.seconds, run.command, k};
+    return {std::move(run.image), run.seconds, run.command, k, run.times};
 }
 
 Reference render_povray_reference(const Scene& scene, const PovrayOptions& options) {

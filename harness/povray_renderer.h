@@ -22,7 +22,18 @@ struct PovrayOptions {
     std::string executable = "povray";
     std::chrono::seconds timeout{300};
     int threads = 0;  // 0: POV-Ray's default (every core)
+    // +GS instead of -GS: POV-Ray prints its statistics, with its own times (PovrayTimes).
+    bool statistics = false;
 };
+
+// POV-Ray's own account of a render's wall times, from its statistics (-1: not reported).
+struct PovrayTimes {
+    double parse = -1, bounding = -1, trace = -1;
+};
+
+// Reads "Parse Time", "Bounding Time" and "Trace Time" (their "(N seconds)") from POV-Ray's
+// statistics output.
+PovrayTimes parse_povray_times(const std::string& text);
 
 // Thrown when POV-Ray is missing, fails, crashes or hangs; the message carries its stderr.
 struct RendererFailure : std::runtime_error {
@@ -42,7 +53,8 @@ struct PovrayImage {
     Image image;
     double seconds = 0;  // wall time of the final POV-Ray run (parse, build and render)
     std::string command;
-    double k = 1;  // the light scale used (see above)
+    double k = 1;       // the light scale used (see above)
+    PovrayTimes times;  // of the final run, with PovrayOptions::statistics
 };
 
 // One POV-Ray render at width×height with the given anti-aliasing options (empty: -A), at the

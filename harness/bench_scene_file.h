@@ -1,0 +1,21 @@
+// A generated bench scene as files, for --perf's process-to-process pair, which runs
+// `crosscheck render` on a scene file: the JSON and, for each mesh, an OBJ beside it. Only what
+// the generated scenes hold is written (a perspective camera, point lights without falloff,
+// ambient, diffuse and highlight materials, spheres, planes and meshes); anything else throws
+// std::logic_error naming it.
+#pragma once
+
+#include <filesystem>
+
+#include "engine/scene.h"
+
+namespace cc {
+
+// Writes `<dir>/<stem>.json` (and `<dir>/<stem>-<object>.obj` per mesh) and returns the JSON's
+// path. Positions are written as the float32 values the engine and POV-Ray use, normals to 17
+// significant digits; tinyobjloader reads the normals back as float, so the scene loaded back
+// renders `scene`'s image to within float rounding of its normals.
+std::filesystem::path write_bench_scene_file(const Scene& scene, const std::filesystem::path& dir,
+                                             const std::string& stem);
+
+}  // namespace cc
