@@ -7,7 +7,6 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
-#include <OpenEXR/ImfThreading.h>
 #include <OpenImageIO/color.h>
 #include <OpenImageIO/fmath.h>
 #include <png.h>
@@ -20,7 +19,6 @@
 #include <ctime>
 #include <stdexcept>
 #include <system_error>
-#include <thread>
 #include <vector>
 
 #include "engine/atomic_file.h"
@@ -33,17 +31,6 @@ std::string lower_extension(const std::filesystem::path& file) {
     std::string ext = file.extension().string();
     for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return ext;
-}
-
-// OpenEXR's global thread pool, one thread per core, set up once: it deflates (ZIP) and
-// inflates blocks of rows in parallel. Without it OpenEXR works on the calling thread alone.
-int exr_threads() {
-    static const int threads = [] {
-        const int n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-        Imf::setGlobalThreadCount(n);
-        return n;
-    }();
-    return threads;
 }
 
 // "YYYY:MM:DD HH:MM:SS" in local time, the capture date OpenImageIO stamps into an EXR.
@@ -80,14 +67,16 @@ void write_exr(const Image& image, const std::filesystem::path& tmp, const Image
         header.channels().insert(name, Imf::Channel(Imf::FLOAT));
     Imf::addCapDate(header, cap_date());
     for (const auto& [key, value] : metadata) header.insert(key, Imf::StringAttribute(value));
-    Imf::OutputFile out(tmp.c_str(), header, exr_threads());
+    // On the calling thread: OpenEXR's thread pool made both the uncompressed and the ZIP write of
+    // a 1024² image slower here (docs/performance.md, section 2).
+    Imf::OutputFile out(tmp.c_str(), header, 0);
     out.setFrameBuffer(
         rgb_frame_buffer(const_cast<float*>(image.pixels.data()), header.dataWindow()));
     out.writePixels(image.height);
 }
 
 Image read_exr(const std::filesystem::path& file) {
-    Imf::InputFile in(file.c_str(), exr_threads());
+    Imf::InputFile in(file.c_str(), 0);
     const Imf::ChannelList& channels = in.header().channels();
     for (const char* name : {"R", "G", "B"}) {
         if (!channels.findChannel(name)) {

@@ -20,7 +20,7 @@ using ImageMetadata = std::map<std::string, std::string>;
 enum class PngValues { kSrgb, kAsStored };
 
 // ZIP (blocks of 16 rows, deflated) or none. At 1024² an uncompressed EXR is 12.6 MB and written
-// in a tenth of ZIP's time, which is longer than the render (docs/performance.md).
+// in a tenth of ZIP's time, which is longer than the render (docs/performance.md, section 2).
 enum class ExrCompression { kZip, kNone };
 
 struct ImageWriteOptions {

@@ -77,6 +77,7 @@ expect "povray crash stderr" 1 'parser blew up' -- "$B" refs --povray ./crashing
 expect "povray hangs" 1 'timed out after 2 s' -- "$B" refs --povray ./hanging-povray --timeout 2 --references refs "$S/lambert-point.json"
 expect "unwritable folder" 1 'cannot write' -- "$B" render "$S/lambert-point.json" -o /nonexistent-dir/x.exr
 expect "output under a file" 1 'Not a directory' -- "$B" render "$S/lambert-point.json" -o /etc/passwd/x.exr
+expect "unsupported output format" 2 'expected a file name ending in .exr or .png' -- "$B" render "$S/lambert-point.json" -o x.tif
 expect "malformed bench.json" 2 'badbench/bench.json: /points/0/median_s: got "fast", expected a number' -- "$B" report --bench badbench --out x.exr --scenes lambert-point --scenes-dir "$S" --references "$R" --no-attribution --no-stability
 expect "bad option" 2 'spp' -- "$B" render "$S/lambert-point.json" -o x.exr --spp 0
 [ -z "$(ls refs/povray 2>/dev/null)" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL a failed refs run wrote files"; }
