@@ -452,7 +452,7 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
     // mesh follows a run of the 10^3-triangle mesh, and the figure is the median of the pairs'
     // ratios. A frame is Embree's BVH build plus the render; the build is what grows with the
     // triangle count, and no engine on Embree has a faster one (LOW quality, its fastest: the
-    // README), so a second row gives the render alone, paired the same way.
+    // docs/performance.md), so a second row gives the render alone, paired the same way.
     const Scene smallest = make_bench_scene(1000, 1, 1024, 1024);
     auto frame_seconds = [&](const Scene& s, RenderStats* stats) {
         return time_once([&] { (void)render(s, ro, stats); });
