@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/exit_codes.h"
+#include "app/image_option.h"
 #include "app/print_compare.h"
 #include "app/renderer_command_option.h"
 #include "engine/image_io.h"
@@ -170,7 +171,8 @@ void add_check_command(CLI::App& app) {
     cmd->add_option("--references", args->references, "Folder of the references");
     cmd->add_option("--diff", args->diff,
                     "Write a heat map of |engine - reference| (OUT.<renderer>.png for each of "
-                    "several renderers)");
+                    "several renderers)")
+        ->check(writable_image());
     auto* image = cmd->add_option("--image", args->image,
                                   "Check this image (linear float EXR) instead of the engine's "
                                   "render: for renderers that cannot be run from a command line");

@@ -88,3 +88,9 @@ add_test(NAME report.renderer-command-crash
             --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
 set_tests_properties(report.renderer-command-crash PROPERTIES LABELS povray
     PASS_REGULAR_EXPRESSION "FAIL lambert-point vs povray: the renderer under test killed by signal 11")
+
+# The engine's image files (OpenEXR, libpng) against OpenImageIO, bit for bit (label unit).
+add_executable(image_io_tests ${CMAKE_CURRENT_SOURCE_DIR}/images/image_io_test.cpp)
+target_link_libraries(image_io_tests PRIVATE crosscheck_engine OpenImageIO::OpenImageIO GTest::gtest_main)
+target_include_directories(image_io_tests PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(image_io_tests PROPERTIES LABELS unit)
