@@ -614,7 +614,8 @@ void write_bench(const BenchResult& r, const std::filesystem::path& out) {
          "<p>Error (RMS against the scene's converged reference, named on each chart: POV-Ray "
          "supersampled 8x8, else Cycles 8x8, else the engine's own 8x8) against time (median of "
          "the runs: see the runs column of bench.csv; Cycles points are timed over fewer runs, "
-         "one Blender process per point, its start-up included), log-log; the grey line is the Pareto front.</p>\n"
+         "one Blender process per point, its start-up included), log-log; the grey line is the "
+         "Pareto front.</p>\n"
          "<div class=\"charts\">";
     for (const auto& s : bench_chart_scenes(r.points)) {
         h << "<div>" << bench_chart_svg(s, r.points) << "</div>\n";

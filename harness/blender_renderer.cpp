@@ -203,11 +203,21 @@ RenderedReference assemble_reference(const Scene& scene, const std::vector<Image
     return out;
 }
 
+// How a scene's reference samples: delta lights once at 1 spp, sampled lights over seeded runs.
+struct Sampling {
+    bool sampled;
+    int runs, spp;
+};
+
+Sampling sampling(const Scene& scene, const BlenderOptions& options) {
+    const bool sampled = has_sampled_lights(scene);
+    return {sampled, sampled ? options.sampled_runs : 1, sampled ? options.sampled_spp : 1};
+}
+
 }  // namespace
 
 int blender_reference_jobs(const Scene& scene, const BlenderOptions& options) {
-    const int runs = has_sampled_lights(scene) ? options.sampled_runs : 1;
-    return static_cast<int>(scene.lights.size()) * runs;
+    return static_cast<int>(scene.lights.size()) * sampling(scene, options).runs;
 }
 
 std::vector<ReferenceOutcome> render_blender_references(
@@ -227,9 +237,7 @@ std::vector<ReferenceOutcome> render_blender_references(
             continue;
         }
         batched.push_back(s);
-        const bool sampled = has_sampled_lights(scene);
-        const int runs = sampled ? options.sampled_runs : 1;
-        const int spp = sampled ? options.sampled_spp : 1;
+        const auto [sampled, runs, spp] = sampling(scene, options);
         const std::size_t first_data = data.size();
         for (int run = 0; run < runs; ++run) {
             data.push_back(export_blender(scene, {spp, sampled ? run + 1 : 0}));
@@ -260,8 +268,7 @@ std::vector<ReferenceOutcome> render_blender_references(
             data, jobs, options, options.timeout * static_cast<long>(batched.size()), on_job);
         for (const std::size_t s : batched) {
             const Scene& scene = *scenes[s];
-            const bool sampled = has_sampled_lights(scene);
-            const int runs = sampled ? options.sampled_runs : 1;
+            const Sampling how = sampling(scene, options);
             const auto begin = batch.images.begin() + static_cast<std::ptrdiff_t>(first_job[s]);
             const std::vector<Image> images(begin, begin + blender_reference_jobs(scene, options));
             nlohmann::json provenance = base;
@@ -273,8 +280,8 @@ std::vector<ReferenceOutcome> render_blender_references(
             provenance["commands"] = {batch.command};
             provenance["jobs"] = own;
             try {
-                outcomes[s].reference = assemble_reference(
-                    scene, images, runs, sampled ? options.sampled_spp : 1, provenance);
+                outcomes[s].reference =
+                    assemble_reference(scene, images, how.runs, how.spp, provenance);
             } catch (const RendererFailure& e) {
                 outcomes[s].failure = e.what();
             }

@@ -87,15 +87,21 @@ void statistical_entry(ReportEntry& e, const Scene& scene, const Reference& ref,
     e.images.reference = png_data_uri(ref.image);
 }
 
-ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine_seconds,
-                          const std::string& renderer, const ReportOptions& o) {
+// A row's scene, renderer and what is under test: the part every row has.
+ReportEntry row(const Scene& scene, const std::string& renderer, const ReportOptions& o) {
     ReportEntry e;
     e.scene = scene_name(scene.source);
     e.scene_file = scene.source.string();
     e.description = scene.meta.description;
     e.renderer = renderer;
-    e.engine_seconds = engine_seconds;
     if (o.under_test) e.under_test = "renderer under test";
+    return e;
+}
+
+ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine_seconds,
+                          const std::string& renderer, const ReportOptions& o) {
+    ReportEntry e = row(scene, renderer, o);
+    e.engine_seconds = engine_seconds;
     e.image_width = engine.width;
     e.images.engine = png_data_uri(engine);
     try {
@@ -186,12 +192,7 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
                 entries.push_back(compare_entry(scene, image, seconds, r, o));
                 continue;
             }
-            ReportEntry e;
-            e.scene = scene_name(scene.source);
-            e.scene_file = scene.source.string();
-            e.description = scene.meta.description;
-            e.renderer = r;
-            e.under_test = "renderer under test";
+            ReportEntry e = row(scene, r, o);
             e.status = "error";
             e.message = failure;
             entries.push_back(e);
