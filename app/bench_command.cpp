@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "harness/bench.h"
+#include "harness/bench/bench.h"
 
 namespace cc::app {
 namespace {

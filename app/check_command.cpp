@@ -10,13 +10,13 @@
 #include "app/renderer_command_option.h"
 #include "engine/image_io.h"
 #include "engine/integrator.h"
-#include "harness/blender_renderer.h"
-#include "harness/command_renderer.h"
-#include "harness/povray_renderer.h"  // RendererFailure
-#include "harness/reference_store.h"
-#include "harness/scene_check.h"
-#include "harness/statistical.h"
-#include "harness/suite.h"
+#include "harness/compare/scene_check.h"
+#include "harness/compare/statistical.h"
+#include "harness/references/blender_renderer.h"
+#include "harness/references/command_renderer.h"
+#include "harness/references/povray_renderer.h"  // RendererFailure
+#include "harness/references/suite.h"
+#include "harness/store/reference_store.h"
 
 namespace cc::app {
 namespace {
@@ -37,7 +37,7 @@ struct UnderTest {
     std::string name = "engine";
 };
 
-// A sampled reference (harness/statistical.h): the engine renders the scene with
+// A sampled reference (harness/compare/statistical.h): the engine renders the scene with
 // kEngineRuns seeds (each rect_area light's seed + 0..kEngineRuns−1), and the mean of those
 // renders is z-tested against the reference with both means' variances.
 constexpr int kEngineRuns = 8;

@@ -6,8 +6,8 @@
 #include "app/exit_codes.h"
 #include "app/image_option.h"
 #include "app/print_compare.h"
-#include "harness/compare.h"
-#include "harness/image_algorithms.h"
+#include "harness/compare/compare.h"
+#include "harness/compare/image_algorithms.h"
 
 namespace cc::app {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "engine/image.h"
-#include "harness/compare.h"
+#include "harness/compare/compare.h"
 
 namespace cc::app {
 

@@ -5,12 +5,12 @@
 #include <memory>
 
 #include "app/exit_codes.h"
-#include "harness/compare.h"
-#include "harness/povray_renderer.h"  // RendererFailure
-#include "harness/progress.h"
-#include "harness/reference_renderer.h"
-#include "harness/reference_store.h"
-#include "harness/suite.h"
+#include "harness/common/progress.h"
+#include "harness/compare/compare.h"
+#include "harness/references/povray_renderer.h"  // RendererFailure
+#include "harness/references/reference_renderer.h"
+#include "harness/references/suite.h"
+#include "harness/store/reference_store.h"
 
 namespace cc::app {
 namespace {

@@ -1,12 +1,12 @@
 // The --renderer-command option's check, for `check` and `report`: a command template with
-// {scene} and {out} (harness/command_renderer.h).
+// {scene} and {out} (harness/references/command_renderer.h).
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <stdexcept>
 #include <string>
 
-#include "harness/command_renderer.h"
+#include "harness/references/command_renderer.h"
 
 namespace cc::app {
 

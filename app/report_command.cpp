@@ -7,10 +7,10 @@
 
 #include "app/exit_codes.h"
 #include "app/renderer_command_option.h"
-#include "harness/bench_results.h"
-#include "harness/report_bench_section.h"
-#include "harness/report_runner.h"
-#include "harness/report_writer.h"
+#include "harness/bench/results.h"
+#include "harness/report/bench_section.h"
+#include "harness/report/runner.h"
+#include "harness/report/writer.h"
 
 namespace cc::app {
 namespace {

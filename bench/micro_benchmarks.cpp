@@ -9,8 +9,8 @@
 #include "engine/integrator.h"
 #include "engine/scene_loader.h"
 #include "engine/shading.h"
-#include "harness/bench_scenes.h"
-#include "harness/compare.h"
+#include "harness/common/generated_scenes.h"
+#include "harness/compare/compare.h"
 
 namespace cc {
 namespace {

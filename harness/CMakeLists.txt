@@ -1,55 +1,25 @@
-add_library(crosscheck_harness
-    attribution.cpp
-    bench.cpp
-    bench_bare_embree.cpp
-    bench_chart.cpp
-    bench_cycles.cpp
-    bench_measure.cpp
-    bench_plan.cpp
-    bench_process.cpp
-    bench_scene_file.cpp
-    bench_results.cpp
-    bench_scenes.cpp
-    bench_tessellation.cpp
-    blender_reference_renderer.cpp
-    blender_renderer.cpp
-    command_renderer.cpp
-    compare.cpp
-    data_uri.cpp
-    edges.cpp
-    gnuplot.cpp
-    image_algorithms_loader.cpp
-    povray_reference_renderer.cpp
-    povray_renderer.cpp
-    progress.cpp
-    reference_renderer.cpp
-    reference_store.cpp
-    report_bench_section.cpp
-    report_entry.cpp
-    report_runner.cpp
-    report_writer.cpp
-    scene_check.cpp
-    stability_charts.cpp
-    stability_geometry.cpp
-    stability_lighting.cpp
-    statistical.cpp
-    subprocess.cpp
-    suite.cpp
-    work_dir.cpp
-)
-target_link_libraries(crosscheck_harness
-    PUBLIC crosscheck_exporters crosscheck_engine nlohmann_json::nlohmann_json)
-target_compile_definitions(crosscheck_harness
-    PUBLIC CROSSCHECK_BLENDER_SCRIPT="${PROJECT_SOURCE_DIR}/exporters/blender/render_scene.py")
+# The harness, one library per folder, in the order data flows through them; each links only the
+# folders before it (tests/architecture/layers_test.sh checks the includes).
+#   process/     confined child processes and their work folders
+#   store/       the committed references and their provenance
+#   common/      terminal progress, HTML text, gnuplot charts, generated scenes
+#   compare/     images in, verdicts out: per-pixel, statistical, edges, a scene's tolerance
+#   references/  the renderers that make references (POV-Ray, Blender) and the renderer under
+#                test run as a command; the canonical suite and its declared renderers
+#   attribution/ the single-light and single-term variants of a failing scene
+#   stability/   the regimes where methods fail, and their series
+#   bench/       speed against accuracy
+#   report/      the HTML page, JUnit, results.json
+add_subdirectory(process)
+add_subdirectory(store)
+add_subdirectory(common)
+add_subdirectory(compare)
+add_subdirectory(references)
+add_subdirectory(attribution)
+add_subdirectory(stability)
+add_subdirectory(bench)
+add_subdirectory(report)
 
-# OpenImageIO's algorithms in a library of their own, loaded with dlopen by the commands that
-# compare images (harness/image_algorithms.h); nothing links it, so nothing else loads
-# OpenImageIO's dependencies.
-add_library(crosscheck_oiio SHARED image_algorithms_oiio.cpp ${PROJECT_SOURCE_DIR}/engine/image.cpp)
-target_include_directories(crosscheck_oiio PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(crosscheck_oiio PRIVATE OpenImageIO::OpenImageIO)
-set_target_properties(crosscheck_oiio PROPERTIES
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-target_link_libraries(crosscheck_harness PRIVATE ${CMAKE_DL_LIBS})
-add_dependencies(crosscheck_harness crosscheck_oiio)
+# Everything above, for the command line and the tests.
+add_library(crosscheck_harness INTERFACE)
+target_link_libraries(crosscheck_harness INTERFACE crosscheck_report)

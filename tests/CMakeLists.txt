@@ -32,7 +32,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz.cmake)
 
 # Reference regeneration killed at random moments (label stability; runs POV-Ray and Blender).
 add_executable(kill_tests ${CMAKE_CURRENT_SOURCE_DIR}/stability/kill_test.cpp)
-target_link_libraries(kill_tests PRIVATE crosscheck_harness GTest::gtest_main)
+target_link_libraries(kill_tests PRIVATE crosscheck_store GTest::gtest_main)
 target_compile_definitions(kill_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               CROSSCHECK_BINARY="$<TARGET_FILE:crosscheck>")
 add_dependencies(kill_tests crosscheck)
@@ -47,7 +47,7 @@ set_tests_properties(bad_input.command_line PROPERTIES LABELS unit)
 # The statistical comparison of sampled (area-light) scenes against committed Cycles references
 # neither flakes nor hides a 1 % bias (label blender: needs the references, not Blender).
 add_executable(statistical_tests ${CMAKE_CURRENT_SOURCE_DIR}/statistical/area_light_test.cpp)
-target_link_libraries(statistical_tests PRIVATE crosscheck_harness GTest::gtest_main)
+target_link_libraries(statistical_tests PRIVATE crosscheck_references GTest::gtest_main)
 target_compile_definitions(statistical_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(statistical_tests PROPERTIES LABELS blender)
 
@@ -55,7 +55,7 @@ gtest_discover_tests(statistical_tests PROPERTIES LABELS blender)
 # renderers): batched renders reproduce single renders bit for bit, and `crosscheck refs` on a
 # clean checkout writes nothing and exits 0.
 add_executable(batch_tests ${CMAKE_CURRENT_SOURCE_DIR}/references/batch_test.cpp)
-target_link_libraries(batch_tests PRIVATE crosscheck_harness GTest::gtest_main)
+target_link_libraries(batch_tests PRIVATE crosscheck_references GTest::gtest_main)
 target_compile_definitions(batch_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(batch_tests PROPERTIES LABELS "povray-drift;blender-drift"
                      RESOURCE_LOCK "povray;blender")
@@ -94,3 +94,9 @@ add_executable(image_io_tests ${CMAKE_CURRENT_SOURCE_DIR}/images/image_io_test.c
 target_link_libraries(image_io_tests PRIVATE crosscheck_engine OpenImageIO::OpenImageIO GTest::gtest_main)
 target_include_directories(image_io_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(image_io_tests PROPERTIES LABELS unit)
+
+# The folders are layers (label unit): every include runs down the chain scene → engine /
+# exporters → references → compare → report (docs/architecture.md).
+add_test(NAME architecture.layers
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layers_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture.layers PROPERTIES LABELS unit)

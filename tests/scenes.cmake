@@ -16,6 +16,6 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
 # Tolerances discriminate: perturbed scenes and deliberate engine faults must fail against the
 # committed references (label povray: needs the references, not POV-Ray).
 add_executable(tolerance_tests ${CMAKE_CURRENT_SOURCE_DIR}/discrimination/tolerance_test.cpp)
-target_link_libraries(tolerance_tests PRIVATE crosscheck_harness GTest::gtest_main)
+target_link_libraries(tolerance_tests PRIVATE crosscheck_compare GTest::gtest_main)
 target_compile_definitions(tolerance_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tolerance_tests PROPERTIES LABELS povray)

@@ -11,9 +11,9 @@
 #include "engine/integrator.h"
 #include "engine/scene_loader.h"
 #include "engine/sha256.h"
-#include "harness/edges.h"
-#include "harness/reference_store.h"
-#include "harness/scene_check.h"
+#include "harness/compare/edges.h"
+#include "harness/compare/scene_check.h"
+#include "harness/store/reference_store.h"
 
 namespace cc {
 namespace {

@@ -8,9 +8,9 @@
 
 #include "engine/integrator.h"
 #include "engine/scene_loader.h"
-#include "harness/bench_scene_file.h"
-#include "harness/bench_scenes.h"
-#include "harness/povray_renderer.h"
+#include "harness/bench/scene_file.h"
+#include "harness/common/generated_scenes.h"
+#include "harness/references/povray_renderer.h"
 #include "temp_dir.h"
 
 namespace cc {

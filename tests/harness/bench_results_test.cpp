@@ -1,4 +1,4 @@
-// The report's bench section reads bench.json back (harness/bench_results.h): what write_bench
+// The report's bench section reads bench.json back (harness/bench/results.h): what write_bench
 // writes reads back the same, no bench.json is a one-line note, and a malformed one is an error
 // naming the file and the JSON pointer. No bench is run.
 #include <gtest/gtest.h>
@@ -7,10 +7,10 @@
 #include <tuple>
 
 #include "engine/scene_loader.h"
-#include "harness/bench.h"
-#include "harness/bench_results.h"
-#include "harness/gnuplot.h"
-#include "harness/report_bench_section.h"
+#include "harness/bench/bench.h"
+#include "harness/bench/results.h"
+#include "harness/common/gnuplot.h"
+#include "harness/report/bench_section.h"
 #include "temp_dir.h"
 
 namespace cc {

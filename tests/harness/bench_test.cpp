@@ -7,12 +7,12 @@
 
 #include "engine/integrator.h"
 #include "engine/scene_loader.h"
-#include "harness/bench_bare_embree.h"
-#include "harness/bench_measure.h"
-#include "harness/bench_plan.h"
-#include "harness/bench_scenes.h"
-#include "harness/bench_tessellation.h"
-#include "harness/progress.h"
+#include "harness/bench/bare_embree.h"
+#include "harness/bench/measure.h"
+#include "harness/bench/plan.h"
+#include "harness/bench/tessellation.h"
+#include "harness/common/generated_scenes.h"
+#include "harness/common/progress.h"
 
 namespace cc {
 namespace {

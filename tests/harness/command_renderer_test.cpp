@@ -1,7 +1,7 @@
-// A renderer under test run as a command (harness/command_renderer.h): its image is read back;
-// a crash, a hang, no image or an unreadable one is a RendererFailure with its stderr; it can
+// A renderer under test run as a command (harness/references/command_renderer.h): its image is read
+// back; a crash, a hang, no image or an unreadable one is a RendererFailure with its stderr; it can
 // write only inside its own work folder.
-#include "harness/command_renderer.h"
+#include "harness/references/command_renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #include "engine/image_io.h"
-#include "harness/povray_renderer.h"  // RendererFailure
+#include "harness/references/povray_renderer.h"  // RendererFailure
 
 namespace cc {
 namespace {

@@ -1,6 +1,6 @@
 // compare_images against idiff's rules (harness-anchors.md §2, OpenImageIO 2.4.7.1's idiff.cpp
 // and imagebufalgo_compare.cpp) on small synthetic images, and write_difference_map.
-#include "harness/compare.h"
+#include "harness/compare/compare.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // render_povray_reference end to end with the installed POV-Ray (skipped when it is absent), and
 // its failures with a missing or failing executable (which need no POV-Ray).
-#include "harness/povray_renderer.h"
+#include "harness/references/povray_renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 
 #include "engine/atomic_file.h"
 #include "engine/scene_loader.h"
-#include "harness/subprocess.h"
+#include "harness/process/subprocess.h"
 #include "temp_dir.h"
 
 namespace cc {

@@ -7,8 +7,8 @@
 
 #include <filesystem>
 
-#include "harness/povray_renderer.h"
-#include "harness/subprocess.h"
+#include "harness/process/subprocess.h"
+#include "harness/references/povray_renderer.h"
 
 namespace cc {
 namespace {

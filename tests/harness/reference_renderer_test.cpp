@@ -1,6 +1,6 @@
 // The reference-renderer registry and the suite loader's check of meta.references (no renderer
 // needed).
-#include "harness/reference_renderer.h"
+#include "harness/references/reference_renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "engine/scene_error.h"
 #include "engine/sha256.h"
-#include "harness/suite.h"
+#include "harness/references/suite.h"
 #include "temp_dir.h"
 
 namespace cc {

@@ -1,6 +1,6 @@
 // References on disk: layout, bit-exact round trip with embedded provenance, missing and
 // corrupted references, and no temporary files left behind.
-#include "harness/reference_store.h"
+#include "harness/store/reference_store.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The report's rows: the one-line cause each row opens with, and the page's order (the cause
 // before the images) and heat-map scale label. The browser test checks the same page in Chromium.
-#include "harness/report_writer.h"
+#include "harness/report/writer.h"
 
 #include <gtest/gtest.h>
 

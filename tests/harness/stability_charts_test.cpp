@@ -1,6 +1,6 @@
 // The report's stability section: one charted series per regime of the stability tests
 // (issue 7 item 1), each with finite values, a verdict naming its assertion, and a chart.
-#include "harness/stability_charts.h"
+#include "harness/stability/charts.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/gnuplot.h"
+#include "harness/common/gnuplot.h"
 
 namespace cc {
 namespace {

@@ -1,5 +1,5 @@
 // run_process, find_executable and shell_quote, driven by /bin/sh -c scripts.
-#include "harness/subprocess.h"
+#include "harness/process/subprocess.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>

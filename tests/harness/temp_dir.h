@@ -1,6 +1,6 @@
 // A fresh folder under the system's temporary directory for one test, removed with its contents
-// when the test ends. Independent of harness/work_dir.h so that tests do not rely on the code
-// under test for their own scratch space.
+// when the test ends. Independent of harness/process/work_dir.h so that tests do not rely on the
+// code under test for their own scratch space.
 #pragma once
 
 #include <stdlib.h>

@@ -8,10 +8,10 @@
 #include <fstream>
 
 #include "../harness/temp_dir.h"
-#include "harness/blender_renderer.h"
-#include "harness/povray_renderer.h"
-#include "harness/subprocess.h"
-#include "harness/suite.h"
+#include "harness/process/subprocess.h"
+#include "harness/references/blender_renderer.h"
+#include "harness/references/povray_renderer.h"
+#include "harness/references/suite.h"
 
 namespace cc {
 namespace {

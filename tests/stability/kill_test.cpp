@@ -17,7 +17,7 @@
 #include <thread>
 
 #include "engine/sha256.h"
-#include "harness/reference_store.h"
+#include "harness/store/reference_store.h"
 
 namespace cc {
 namespace {

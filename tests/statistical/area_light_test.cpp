@@ -1,6 +1,6 @@
-// The statistical comparison (harness/statistical.h) of the sampled area-light scene against its
-// committed Cycles reference neither flakes nor hides bias: the true scene passes with several
-// independent sets of engine seeds, and a 1 % change of the light's power or size fails.
+// The statistical comparison (harness/compare/statistical.h) of the sampled area-light scene
+// against its committed Cycles reference neither flakes nor hides bias: the true scene passes with
+// several independent sets of engine seeds, and a 1 % change of the light's power or size fails.
 // Needs the committed reference only (label blender), not Blender.
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 
 #include "engine/integrator.h"
 #include "engine/scene_loader.h"
-#include "harness/blender_renderer.h"
-#include "harness/reference_store.h"
-#include "harness/statistical.h"
+#include "harness/compare/statistical.h"
+#include "harness/references/blender_renderer.h"
+#include "harness/store/reference_store.h"
 
 namespace cc {
 namespace {

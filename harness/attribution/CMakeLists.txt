@@ -1,0 +1,2 @@
+add_library(crosscheck_attribution attribution.cpp)
+target_link_libraries(crosscheck_attribution PUBLIC crosscheck_engine)

@@ -1,0 +1,159 @@
+#include "harness/attribution/attribution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace cc {
+namespace {
+
+double excess_diff(const Image& a, const Image& b, double noise, double* max_error) {
+    double s = 0, m = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        const double d = std::abs(double(a.pixels[i]) - double(b.pixels[i]));
+        s += std::max(0.0, d - noise);
+        m = std::max(m, d);
+    }
+    if (max_error) *max_error = m;
+    return s;
+}
+
+Image subtract(const Image& a, const Image& b) {
+    Image out = a;
+    for (std::size_t i = 0; i < out.pixels.size(); ++i) out.pixels[i] -= b.pixels[i];
+    return out;
+}
+
+// Scene variants that keep one part of the image. Each is a valid scene of the same model.
+Scene only_light(const Scene& s, std::size_t light) {
+    Scene v = s;
+    v.lights = {s.lights[light]};
+    v.ambient_light.reset();
+    v.background.reset();
+    for (auto& m : v.materials) m.ambient.reset();
+    return v;
+}
+
+Scene only_ambient(const Scene& s, bool keep_mirror) {
+    Scene v = s;
+    v.lights.clear();
+    v.background.reset();
+    for (auto& m : v.materials) {
+        m.diffuse.reset();
+        m.highlight.reset();
+        m.glossy.reset();
+        if (!keep_mirror) m.mirror.reset();
+    }
+    return v;
+}
+
+Scene only_background(const Scene& s, bool keep_mirror) {
+    Scene v = only_ambient(s, keep_mirror);
+    v.ambient_light.reset();
+    for (auto& m : v.materials) m.ambient.reset();
+    v.background = s.background;
+    return v;
+}
+
+Scene without_mirrors(const Scene& s) {
+    Scene v = s;
+    for (auto& m : v.materials) m.mirror.reset();
+    return v;
+}
+
+Scene only_term(const Scene& s, unsigned term) {
+    Scene v = without_mirrors(s);
+    v.background.reset();
+    for (auto& m : v.materials) {
+        if (!(term & kTermAmbient)) m.ambient.reset();
+        if (!(term & kTermDiffuse)) m.diffuse.reset();
+        if (!(term & kTermHighlight)) {
+            m.highlight.reset();
+            m.glossy.reset();
+        }
+    }
+    if (!(term & kTermAmbient)) v.ambient_light.reset();
+    return v;
+}
+
+bool any(const Scene& s, auto member) {
+    return std::any_of(s.materials.begin(), s.materials.end(),
+                       [&](const Material& m) { return (m.*member).has_value(); });
+}
+
+void normalise(std::vector<Share>& shares) {
+    double total = 0;
+    for (const auto& s : shares) total += s.share;
+    for (auto& s : shares) s.share = total > 0 ? s.share / total : 0;
+    std::sort(shares.begin(), shares.end(),
+              [](const Share& a, const Share& b) { return a.share > b.share; });
+}
+
+}  // namespace
+
+Attribution attribute(const Scene& scene, const RenderOptions& engine,
+                      const ReferenceRender& reference, double noise) {
+    // Every variant first, so the reference renderer gets them in one call.
+    struct Part {
+        std::vector<Share>* into;
+        std::string name;
+        Scene variant;
+    };
+    Attribution a;
+    std::vector<Part> parts;
+    for (std::size_t l = 0; l < scene.lights.size(); ++l) {
+        parts.push_back(
+            {&a.by_light, "light '" + scene.lights[l].name + "'", only_light(scene, l)});
+    }
+    const bool mirrors = any(scene, &Material::mirror);
+    if (scene.ambient_light && any(scene, &Material::ambient)) {
+        parts.push_back({&a.by_light, "ambient", only_ambient(scene, true)});
+        parts.push_back({&a.by_term, "ambient", only_term(scene, kTermAmbient)});
+    }
+    if (scene.background) {
+        parts.push_back({&a.by_light, "background", only_background(scene, true)});
+        parts.push_back({&a.by_term, "background", only_background(scene, false)});
+    }
+    if (any(scene, &Material::diffuse)) {
+        parts.push_back({&a.by_term, "diffuse", only_term(scene, kTermDiffuse)});
+    }
+    if (any(scene, &Material::highlight) || any(scene, &Material::glossy)) {
+        parts.push_back({&a.by_term, "highlight", only_term(scene, kTermHighlight)});
+    }
+    const Scene flat = without_mirrors(scene);
+    std::vector<const Scene*> variants;
+    for (const Part& p : parts) variants.push_back(&p.variant);
+    if (mirrors) {
+        variants.push_back(&scene);
+        variants.push_back(&flat);
+    }
+    const std::vector<Image> refs = reference(variants);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        Share s{parts[i].name, 0, 0};
+        s.share = excess_diff(render(parts[i].variant, engine), refs[i], noise, &s.max_error);
+        parts[i].into->push_back(s);
+    }
+    if (mirrors) {
+        // The mirror term is what the mirrors add: (full − no mirrors), engine minus reference.
+        const Image e = subtract(render(scene, engine), render(flat, engine));
+        const Image r = subtract(refs[parts.size()], refs[parts.size() + 1]);
+        Share s{"mirror", 0, 0};
+        s.share = excess_diff(e, r, 2 * noise, &s.max_error);
+        a.by_term.push_back(s);
+    }
+    normalise(a.by_light);
+    normalise(a.by_term);
+    return a;
+}
+
+std::string Attribution::summary() const {
+    if (by_term.empty() && by_light.empty()) return "no part of the model carries the difference";
+    char buf[256];
+    const Share& t = by_term.empty() ? Share{"?", 0, 0} : by_term.front();
+    const Share& l = by_light.empty() ? Share{"?", 0, 0} : by_light.front();
+    std::snprintf(buf, sizeof buf, "%s of %s (%.0f%% of the difference by term, %.0f%% by light)",
+                  t.part.c_str(), l.part.c_str(), 100 * t.share, 100 * l.share);
+    return buf;
+}
+
+}  // namespace cc

@@ -1,0 +1,11 @@
+// Text made safe inside HTML elements and attribute values (the report, the bench page, a
+// chart that failed to draw).
+#pragma once
+
+#include <string>
+
+namespace cc {
+
+std::string html_escape(const std::string& text);
+
+}  // namespace cc

@@ -1,0 +1,69 @@
+// The body of libcrosscheck_oiio.so (harness/compare/image_algorithms.h): everything crosscheck
+// asks of OpenImageIO's library. Built with hidden visibility, so its calls bind inside it.
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "harness/compare/image_algorithms.h"
+
+namespace cc {
+namespace {
+
+OIIO::ImageBuf wrap(const Image& image) {
+    OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT);
+    return OIIO::ImageBuf(spec, const_cast<float*>(image.pixels.data()));
+}
+
+OiioCompareStats compare(const Image& a, const Image& b, float fail, float warn) {
+    const OIIO::ImageBuf A = wrap(a), B = wrap(b);
+    // One call per threshold pair: compare() counts over `fail` and over `warn` in one pass.
+    const auto cr = OIIO::ImageBufAlgo::compare(A, B, fail, warn);
+    return {cr.meanerror, cr.rms_error, cr.PSNR, cr.maxerror, cr.maxx, cr.maxy, cr.maxc};
+}
+
+Image difference_map(const Image& a, const Image& b, double full_scale) {
+    const OIIO::ImageBuf A = wrap(a), B = wrap(b);
+    OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(A, B);
+    // Explicit weights: OIIO 2.4.7.1 pads the default weight only to the output's channel count
+    // and reads past it for the others.
+    const float ones[3] = {1.f, 1.f, 1.f};
+    OIIO::ImageBuf sum = OIIO::ImageBufAlgo::channel_sum(diff, ones);
+    const float scale = full_scale > 0 ? static_cast<float>(1.0 / (3 * full_scale)) : 1.f;
+    OIIO::ImageBuf scaled = OIIO::ImageBufAlgo::mul(sum, scale);
+    OIIO::ImageBuf map = OIIO::ImageBufAlgo::color_map(scaled, 0, "inferno");
+    if (map.has_error()) throw std::runtime_error("difference map: " + map.geterror());
+    Image out(a.width, a.height);
+    map.get_pixels(OIIO::ROI(0, a.width, 0, a.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
+                   out.pixels.data());
+    return out;
+}
+
+Image read_any_image(const std::filesystem::path& file) {
+    OIIO::ImageBuf buf(file.string());
+    if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
+        throw std::runtime_error(file.string() + ": cannot read image: " + buf.geterror());
+    }
+    const OIIO::ImageSpec& spec = buf.spec();
+    if (spec.nchannels < 3) {
+        throw std::runtime_error(file.string() + ": expected an RGB image, got " +
+                                 std::to_string(spec.nchannels) + " channel(s)");
+    }
+    Image image(spec.width, spec.height);
+    OIIO::ROI roi(0, spec.width, 0, spec.height, 0, 1, 0, 3);
+    if (!buf.get_pixels(roi, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
+        throw std::runtime_error(file.string() + ": cannot decode pixels: " + buf.geterror());
+    }
+    return image;
+}
+
+constexpr ImageAlgorithms kAlgorithms{compare, difference_map, read_any_image};
+
+}  // namespace
+}  // namespace cc
+
+extern "C" __attribute__((visibility("default"))) const cc::ImageAlgorithms*
+crosscheck_image_algorithms() {
+    return &cc::kAlgorithms;
+}

@@ -1,0 +1,2 @@
+add_library(crosscheck_process subprocess.cpp work_dir.cpp)
+target_link_libraries(crosscheck_process PUBLIC crosscheck_engine)

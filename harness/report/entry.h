@@ -1,0 +1,45 @@
+// One row of the report: a (scene, reference renderer) comparison and everything shown about it.
+// Serialised to results.json, so shards can be merged into one report.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "harness/compare/compare.h"
+
+namespace cc {
+
+struct ReportEntry {
+    std::string scene;  // name: the scene file's stem
+    std::string scene_file;
+    std::string description;
+    std::string renderer;  // "povray"
+    std::string renderer_version;
+    // "pass", "warn", "fail"; "missing" (no reference) and "error" (could not compare) count as
+    // failures.
+    std::string status;
+    std::string message;  // for missing/error
+    CompareResult metrics;
+    CompareThresholds thresholds;
+    std::string tolerance_reason;
+    double reference_max = 0;
+    double encoding_step = 0;
+    double engine_seconds = 0;
+    std::string under_test = "engine";  // or "renderer under test" (report --renderer-command)
+    int image_width = 0;
+    long long edge_pixels = 0;
+    long long shading_pixels = 0;
+    std::string attribution;  // one line: the term and the light carrying the difference
+    nlohmann::json attribution_detail = nlohmann::json::object();
+    double diff_full_scale = 0;
+    struct Images {
+        std::string engine, reference, diff, edges;  // data: URIs
+    } images;
+
+    bool failed() const { return status == "fail" || status == "missing" || status == "error"; }
+};
+
+nlohmann::json to_json(const ReportEntry& e);
+ReportEntry entry_from_json(const nlohmann::json& j);
+
+}  // namespace cc

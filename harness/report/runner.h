@@ -1,0 +1,34 @@
+// Renders every selected canonical scene with the engine and compares it with every available
+// reference: the rows of the report. Failing and warning rows get error attribution (which term,
+// which light) and an edge/shading split of the differing pixels.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/integrator.h"
+#include "harness/references/command_renderer.h"
+#include "harness/references/povray_renderer.h"
+#include "harness/report/entry.h"
+
+namespace cc {
+
+struct ReportOptions {
+    std::filesystem::path scenes_dir = "scenes";
+    std::filesystem::path references = "references";
+    std::string scene_glob = "*";          // on scene names (fnmatch)
+    std::vector<std::string> renderers;    // empty: every renderer each scene declares
+    int shard_index = 1, shard_count = 1;  // this shard takes scenes i, i+n, i+2n, … (1-based)
+    bool attribution = true;               // needs the reference renderer on PATH
+    PovrayOptions povray;
+    RenderOptions engine;  // a deliberate fault here shows what the report attributes
+    // Another renderer in the engine's place (report --renderer-command), run on each scene file.
+    std::optional<CommandRenderer> under_test;
+};
+
+// Throws SceneError for a malformed scene (before rendering anything).
+std::vector<ReportEntry> run_report(const ReportOptions& options);
+
+}  // namespace cc

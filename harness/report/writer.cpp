@@ -1,0 +1,333 @@
+#include "harness/report/writer.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "engine/atomic_file.h"
+#include "engine/sha256.h"
+#include "harness/common/html.h"
+#include "harness/compare/compare.h"
+#include "harness/report/data_uri.h"
+
+namespace cc {
+namespace {
+
+int rank(const ReportEntry& e) {
+    return e.failed() ? 0 : (e.status == "warn" ? 1 : 2);
+}
+
+std::string fmt(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+std::string failure_text(const ReportEntry& e) {
+    if (!e.message.empty()) return e.message;
+    const auto& m = e.metrics;
+    std::string s = "max error " + fmt("%.4g", m.max_error) + " at (" + std::to_string(m.max_x) +
+                    ", " + std::to_string(m.max_y) + "); " + std::to_string(m.n_fail) +
+                    " pixels (" + fmt("%.3g", 100 * m.fail_fraction()) + "%) over " +
+                    fmt("%.4g", e.thresholds.fail) + "; mean " + fmt("%.3g", m.mean_error) +
+                    ", RMS " + fmt("%.3g", m.rms_error) + "; " + std::to_string(e.edge_pixels) +
+                    " edge and " + std::to_string(e.shading_pixels) + " shading pixels";
+    if (!e.attribution.empty()) s += "; " + e.attribution;
+    return s;
+}
+
+std::string pixels_text(const ReportEntry& e) {
+    return std::to_string(e.edge_pixels) + " edge, " + std::to_string(e.shading_pixels) +
+           " shading pixels";
+}
+
+}  // namespace
+
+std::string row_cause(const ReportEntry& e) {
+    if (!e.message.empty()) return e.message;
+    const auto& m = e.metrics;
+    if (!e.failed() && m.n_fail > 0) {
+        return "explained by bound: " + std::to_string(m.n_fail) +
+               (m.n_fail == 1 ? " pixel (" : " pixels (") + fmt("%.3g", 100 * m.fail_fraction()) +
+               " %) over the fail threshold, within the " + fmt("%.3g", e.thresholds.fail_percent) +
+               " % and hard bound " + fmt("%.3g", e.thresholds.hard_fail) + " the scene states";
+    }
+    if (e.status == "pass") return "within tolerance";
+    // A sub-pixel shift is attributed to whichever terms the shifted pixels carry: the edge
+    // split names it first when most differing pixels are edges.
+    if (e.edge_pixels > e.shading_pixels) {
+        return "edge shift (" + pixels_text(e) + ")" +
+               (e.attribution.empty() ? "" : "; " + e.attribution);
+    }
+    if (!e.attribution.empty()) return e.attribution;
+    return "shading (" + pixels_text(e) + "); term and light not attributed";
+}
+
+namespace {
+
+// The inferno colour scale of the heat maps, as a 256×1 image.
+std::string colour_scale_uri() {
+    Image ramp(256, 1), zero(256, 1);
+    for (int x = 0; x < 256; ++x) {
+        const double v = x / 255.0;
+        ramp.set(x, 0, {v, v, v});
+    }
+    return display_png_data_uri(difference_map(ramp, zero, 1.0));
+}
+
+// What the top of a heat map's colour scale is (report_runner.cpp sets it): a label beside its
+// value and a sentence.
+std::pair<std::string, std::string> scale_top(const ReportEntry& e) {
+    if (e.diff_full_scale == e.metrics.max_error) return {"max", "the row's largest difference"};
+    if (e.diff_full_scale == e.thresholds.fail) {
+        return {"fail", "the fail threshold, above every difference"};
+    }
+    return {"", "its full scale"};
+}
+
+// The row's text, the cause first: what a reader came for, before the images.
+void info_cell(std::ostringstream& h, const ReportEntry& e) {
+    h << "<td class=\"info\"><div class=\"head\"><b class=\"name\">" << html_escape(e.scene)
+      << "</b> <span class=\"status\">" << html_escape(e.status) << "</span> <span "
+      << "class=\"small\">" << html_escape(e.renderer) << " " << html_escape(e.renderer_version)
+      << "</span></div>\n<div class=\"cause\">" << html_escape(row_cause(e)) << "</div>\n";
+    const auto& m = e.metrics;
+    const auto& t = e.thresholds;
+    if (e.message.empty()) {
+        // A grid of divs, not a table: the page's script and tests take #results' rows as
+        // every tr under it.
+        h << "<div class=\"metrics\"><span>max</span><span>" << fmt("%.3g", m.max_error)
+          << "</span><span>fail " << fmt("%.3g", t.fail) << " ("
+          << fmt("%.3g", e.encoding_step > 0 ? t.fail / e.encoding_step : 0) << " steps) · hard "
+          << fmt("%.3g", t.hard_fail) << "</span><span>over fail</span><span>"
+          << fmt("%.3g", 100 * m.fail_fraction()) << " %</span><span>"
+          << fmt("%.3g", t.fail_percent) << " % allowed</span></div>\n";
+    }
+    h << "<details" << (e.status == "pass" ? "" : " open") << "><summary>details</summary>";
+    if (e.message.empty()) {
+        h << "max at (" << m.max_x << ", " << m.max_y << "); mean " << fmt("%.3g", m.mean_error)
+          << ", RMS " << fmt("%.3g", m.rms_error) << ", PSNR " << fmt("%.1f", m.psnr) << " dB; "
+          << fmt("%.3g", 100 * m.warn_fraction()) << " % over warn; " << e.edge_pixels << " edge, "
+          << e.shading_pixels << " shading pixels";
+        if (e.attribution_detail.contains("by_term")) {
+            h << "<ul class=\"attr\">";
+            for (const char* kind : {"by_term", "by_light"}) {
+                for (const auto& sh : e.attribution_detail[kind]) {
+                    h << "<li>" << html_escape(sh["part"].get<std::string>()) << ": "
+                      << fmt("%.0f", 100 * sh["share"].get<double>()) << "%</li>";
+                }
+            }
+            h << "</ul>";
+        }
+    }
+    h << "<div class=\"small\">" << html_escape(e.tolerance_reason) << "</div><div "
+      << "class=\"desc\">" << html_escape(e.description) << "</div><div class=\"small\">engine "
+      << fmt("%.1f", 1000 * e.engine_seconds) << " ms</div></details></td>\n";
+}
+
+// The images, scaled to share the row's width (zoom: 4x, wrapping).
+void images_cell(std::ostringstream& h, const ReportEntry& e, const std::string& scale) {
+    h << "<td class=\"images\"><div class=\"imgs\" style=\"--w:" << e.image_width << "\">";
+    auto figure = [&](const std::string& src, const std::string& other, const std::string& alt,
+                      const std::string& caption, const std::string& below) {
+        if (src.empty()) return;
+        h << "<figure><img class=\"im" << (other.empty() ? "" : " swap") << "\" alt=\""
+          << html_escape(alt + " " + e.scene) << "\" src=\"" << src << "\"";
+        if (!other.empty()) h << " data-other=\"" << other << "\"";
+        h << ">" << below << "<figcaption>" << caption << "</figcaption></figure>";
+    };
+    figure(e.images.engine, e.images.reference, e.under_test, e.under_test, "");
+    figure(e.images.reference, e.images.engine, "reference", "reference", "");
+    const auto [top, top_sentence] = scale_top(e);
+    figure(
+        e.images.diff, "", "difference",
+        "|engine - reference|, mean over channels; linear from 0 to " + html_escape(top_sentence),
+        "<div class=\"scale\"><span>0</span><img alt=\"colour scale\" src=\"" + scale +
+            "\"><span class=\"scale-max\">" + fmt("%.3g", e.diff_full_scale) + "</span>" +
+            (top.empty() ? "" : "<span>= " + top + "</span>") + "</div>");
+    figure(e.images.edges, "", "edges", "edges (yellow) / shading (red)", "");
+    h << "</div></td>\n";
+}
+
+constexpr const char* kStyle = R"(
+body{font-family:system-ui,sans-serif;margin:1.2em;color:#222;background:#fafafa}
+h1{margin:.2em 0}
+.summary span{display:inline-block;padding:.2em .6em;margin-right:.4em;border-radius:.3em;font-weight:600}
+.s-fail{background:#f8d7da;color:#721c24}.s-warn{background:#fff3cd;color:#856404}.s-pass{background:#d4edda;color:#155724}
+.banner{background:#f8d7da;border:1px solid #f5c6cb;padding:.6em;margin:.8em 0;border-radius:.3em}
+.banner code{display:block;margin-top:.3em;white-space:pre-wrap;word-break:break-all}
+.controls{margin:.8em 0;display:flex;flex-wrap:wrap;align-items:center;gap:.4em 1em}
+table{border-collapse:collapse;width:100%}
+th,td{border-bottom:1px solid #ddd;padding:.4em;vertical-align:top;text-align:left;font-size:.9em}
+#results{table-layout:fixed}#results col.info{width:25em}
+tr.fail,tr.missing,tr.error{background:#fdecee}tr.warn{background:#fff9e6}
+td.info{overflow-wrap:anywhere}.name{font-size:1.1em}
+.status{font-weight:700;text-transform:uppercase;padding:0 .3em;border-radius:.2em;color:#fff;background:#2e7d32}
+tr.fail .status,tr.missing .status,tr.error .status{background:#b71c1c}tr.warn .status{background:#8d6e00}
+.cause{margin:.3em 0;font-weight:600}
+.metrics{display:grid;grid-template-columns:auto auto 1fr;gap:0 .7em}
+.metrics span:not(:nth-child(3n)){white-space:nowrap;overflow-wrap:normal}
+details summary{cursor:pointer;color:#555}
+.imgs{display:flex;gap:.6em;align-items:flex-start}
+.imgs figure{margin:0;min-width:0;flex:0 1 calc(var(--w)*2px)}
+tr.pass .imgs figure{flex-basis:calc(var(--w)*1px)}tr.pass figcaption{display:none}
+body.zoom .imgs{flex-wrap:wrap}body.zoom .imgs figure{flex-basis:calc(var(--w)*4px)}
+img.im{width:100%;image-rendering:pixelated;display:block;background:#000}
+img.swap{cursor:crosshair}
+figcaption{color:#555;font-size:.8em}
+.desc{color:#555}.small{color:#666;font-size:.85em}
+.scale{display:flex;align-items:center;gap:.3em;font-size:.8em}.scale img{flex:1;min-width:0;height:.8em}
+ul.attr{margin:.2em 0;padding-left:1.1em}
+.charts{display:flex;flex-wrap:wrap;gap:1em}.charts figure{margin:0}
+img.chart{width:520px;max-width:100%;image-rendering:auto;background:#fff}
+)";
+
+constexpr const char* kScript = R"(
+const rows=[...document.querySelectorAll('#results tbody tr')];
+function swap(img){const s=img.src;img.src=img.dataset.other;img.dataset.other=s;img.classList.toggle('swapped');}
+document.querySelectorAll('img.swap').forEach(i=>{i.addEventListener('mouseenter',()=>swap(i));i.addEventListener('mouseleave',()=>swap(i));});
+let held=false;
+document.addEventListener('keydown',e=>{if(e.key==='s'&&!held&&document.activeElement.id!=='filter'){held=true;document.querySelectorAll('img.swap').forEach(swap);}});
+document.addEventListener('keyup',e=>{if(e.key==='s'&&held){held=false;document.querySelectorAll('img.swap').forEach(swap);}});
+function applyFilter(){const t=document.getElementById('filter').value.toLowerCase();const st=document.getElementById('status').value;
+ let shown=0;rows.forEach(r=>{const ok=r.dataset.name.toLowerCase().includes(t)&&(st==='all'||r.dataset.group===st);r.style.display=ok?'':'none';if(ok)shown++;});
+ document.getElementById('shown').textContent=shown+' of '+rows.length+' shown';}
+document.getElementById('filter').addEventListener('input',applyFilter);
+document.getElementById('status').addEventListener('change',applyFilter);
+document.getElementById('zoom').addEventListener('change',e=>document.body.classList.toggle('zoom',e.target.checked));
+applyFilter();
+)";
+
+}  // namespace
+
+ReportSummary summarize(const std::vector<ReportEntry>& entries) {
+    ReportSummary s;
+    for (const auto& e : entries) {
+        if (e.failed()) {
+            ++s.fail;
+        } else if (e.status == "warn") {
+            ++s.warn;
+        } else {
+            ++s.pass;
+        }
+    }
+    return s;
+}
+
+void sort_for_report(std::vector<ReportEntry>& entries) {
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const ReportEntry& a, const ReportEntry& b) {
+                         if (rank(a) != rank(b)) return rank(a) < rank(b);
+                         if (a.scene != b.scene) return a.scene < b.scene;
+                         return a.renderer < b.renderer;
+                     });
+}
+
+void write_results_json(const std::vector<ReportEntry>& entries,
+                        const std::filesystem::path& file) {
+    nlohmann::json j = {{"crosscheck_results", 1}, {"entries", nlohmann::json::array()}};
+    for (const auto& e : entries) j["entries"].push_back(to_json(e));
+    write_text_file(file, j.dump(1) + "\n");
+}
+
+std::vector<ReportEntry> read_results_json(const std::filesystem::path& file) {
+    try {
+        const auto j = nlohmann::json::parse(read_file_bytes(file));
+        std::vector<ReportEntry> entries;
+        for (const auto& e : j.at("entries")) entries.push_back(entry_from_json(e));
+        return entries;
+    } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(file.string() + ": not a crosscheck results file: " + e.what());
+    }
+}
+
+void write_junit(const std::vector<ReportEntry>& entries, const std::filesystem::path& file) {
+    const ReportSummary s = summarize(entries);
+    std::ostringstream x;
+    x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"crosscheck\" tests=\""
+      << entries.size() << "\" failures=\"" << s.fail << "\">\n  <testsuite name=\"crosscheck\" "
+      << "tests=\"" << entries.size() << "\" failures=\"" << s.fail << "\">\n";
+    for (const auto& e : entries) {
+        x << "    <testcase classname=\"crosscheck." << html_escape(e.renderer) << "\" name=\""
+          << html_escape(e.scene) << "\" time=\"" << fmt("%.4f", e.engine_seconds) << "\"";
+        if (e.failed()) {
+            x << ">\n      <failure type=\"" << html_escape(e.status) << "\" message=\""
+              << html_escape(failure_text(e)) << "\">" << html_escape(e.tolerance_reason)
+              << "</failure>\n    </testcase>\n";
+        } else if (e.status == "warn") {
+            x << ">\n      <system-out>WARNING: " << html_escape(failure_text(e))
+              << "</system-out>\n    </testcase>\n";
+        } else {
+            x << "/>\n";
+        }
+    }
+    x << "  </testsuite>\n</testsuites>\n";
+    write_text_file(file, x.str());
+}
+
+void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::path& file,
+                const std::vector<StabilitySeries>& stability, const std::string& bench) {
+    const ReportSummary s = summarize(entries);
+    std::ostringstream h;
+    h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>crosscheck "
+         "report</title><style>"
+      << kStyle << "</style></head>\n<body>\n<h1>crosscheck report</h1>\n<div class=\"summary\">"
+      << entries.size() << " comparisons: <span class=\"s-fail\" id=\"n-fail\">" << s.fail
+      << " fail</span><span class=\"s-warn\" id=\"n-warn\">" << s.warn
+      << " warn</span><span class=\"s-pass\" id=\"n-pass\">" << s.pass << " pass</span></div>\n";
+
+    // The update command names only the failing scenes, per renderer.
+    std::map<std::string, std::vector<std::string>> failing;
+    for (const auto& e : entries) {
+        if (e.failed()) failing[e.renderer].push_back(e.scene_file);
+    }
+    if (!failing.empty()) {
+        h << "<div class=\"banner\" id=\"banner\"><b>Failing comparisons.</b> If the engine is "
+             "right and the references are stale, regenerate only the failing ones:";
+        for (const auto& [renderer, scenes] : failing) {
+            h << "<code>build/bin/crosscheck refs --renderer " << html_escape(renderer)
+              << " --force";
+            for (const auto& f : scenes) h << " " << html_escape(f);
+            h << "</code>";
+        }
+        h << "</div>\n";
+    }
+    h << "<div class=\"controls\"><input id=\"filter\" placeholder=\"filter by scene name\">"
+         "<select id=\"status\"><option value=\"all\">all</option><option value=\"fail\">"
+         "failures</option><option value=\"warn\">warnings</option><option value=\"pass\">"
+         "passes</option></select><label><input type=\"checkbox\" id=\"zoom\"> zoom 4x</label>"
+         "<span id=\"shown\"></span><span class=\"small\">Hover an image, or hold S, to swap "
+         "engine and reference.</span></div>\n"
+      << "<table id=\"results\"><colgroup><col class=\"info\"><col></colgroup><thead><tr><th>"
+         "scene, verdict, cause, metrics against the tolerance</th><th>engine, reference, "
+         "|engine - reference|, edges (yellow) / shading (red)</th></tr></thead>\n<tbody>\n";
+    const std::string scale = colour_scale_uri();
+    for (const auto& e : entries) {
+        const std::string group = e.failed() ? "fail" : e.status;
+        h << "<tr class=\"" << html_escape(e.status) << "\" data-name=\"" << html_escape(e.scene)
+          << "\" data-group=\"" << group << "\" data-renderer=\"" << html_escape(e.renderer)
+          << "\" data-max-error=\"" << fmt("%.17g", e.metrics.max_error) << "\">\n";
+        info_cell(h, e);
+        images_cell(h, e, scale);
+        h << "</tr>\n";
+    }
+    h << "</tbody></table>\n";
+    if (!stability.empty()) {
+        h << "<h2 id=\"stability\">Stability where methods fail</h2>\n<p class=\"small\">Each "
+             "regime measured on the engine; a dashed red line marks where the method breaks. "
+             "The assertions are in the <code>stability</code> tests.</p>\n<div "
+             "style=\"display:flex;flex-wrap:wrap;gap:1em\">";
+        for (const auto& series : stability) {
+            h << "<figure style=\"margin:0\">" << stability_chart_svg(series) << "<figcaption "
+              << "class=\"small\">" << html_escape(series.verdict) << "</figcaption></figure>\n";
+        }
+        h << "</div>\n";
+    }
+    h << bench << "<script>" << kScript << "</script>\n</body></html>\n";
+    write_text_file(file, h.str());
+}
+
+}  // namespace cc

@@ -1,0 +1,2 @@
+add_library(crosscheck_stability charts.cpp geometry.cpp lighting.cpp)
+target_link_libraries(crosscheck_stability PUBLIC crosscheck_compare crosscheck_common crosscheck_engine)

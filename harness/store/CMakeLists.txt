@@ -1,0 +1,2 @@
+add_library(crosscheck_store reference_store.cpp)
+target_link_libraries(crosscheck_store PUBLIC crosscheck_engine nlohmann_json::nlohmann_json)
