@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "engine/json_node.h"
 #include "engine/sha256.h"
@@ -316,7 +317,13 @@ TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
     }
     const auto& attrib = reader.GetAttrib();
     TriangleMesh mesh;
-    std::map<std::pair<int, int>, std::uint32_t> corner_index;
+    // Each distinct (vertex, normal) pair of the file becomes one vertex, numbered in the order
+    // the faces first use it. Keyed as one 64-bit integer in a hash map sized for the corners.
+    std::size_t corners = 0;
+    for (const auto& shape : reader.GetShapes()) corners += shape.mesh.indices.size();
+    std::unordered_map<std::uint64_t, std::uint32_t> corner_index;
+    corner_index.reserve(corners);
+    mesh.triangles.reserve(corners / 3);
     bool any_normals = false;
     for (const auto& shape : reader.GetShapes()) {
         for (const auto& idx : shape.mesh.indices) any_normals |= idx.normal_index >= 0;
@@ -337,8 +344,10 @@ TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
                     n.fail("an OBJ file with a normal on every vertex or on none (" +
                            file.string() + ")");
                 }
+                const std::uint64_t key = static_cast<std::uint64_t>(c.vertex_index) << 32 |
+                                          static_cast<std::uint32_t>(normal);
                 auto [it, inserted] = corner_index.try_emplace(
-                    {c.vertex_index, normal}, static_cast<std::uint32_t>(mesh.positions.size()));
+                    key, static_cast<std::uint32_t>(mesh.positions.size()));
                 if (inserted) {
                     const auto v = static_cast<std::size_t>(c.vertex_index) * 3;
                     mesh.positions.push_back(
