@@ -9,6 +9,7 @@ add_library(crosscheck_engine
     lights.cpp
     microfacet.cpp
     scene_loader.cpp
+    scene_writer.cpp
     sha256.cpp
     shapes.cpp
     transform.cpp

@@ -5,6 +5,7 @@ file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engi
 add_executable(engine_tests ${ENGINE_TEST_SOURCES})
 target_link_libraries(engine_tests
     PRIVATE crosscheck_engine GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(engine_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(engine_tests PROPERTIES LABELS unit)
 
 # Further test executables (e.g. the harness tests) go below, each with its own

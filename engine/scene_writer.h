@@ -1,0 +1,18 @@
+// Writes the scene model back as a scene file (docs/scene-format.md): the inverse of
+// scene_loader.h. Loading what it writes gives the same model: every field is written, numbers
+// in their shortest exact form, world-space geometry with no transforms, meshes inline.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "engine/scene.h"
+
+namespace cc {
+
+std::string write_scene_text(const Scene& scene);
+
+// Writes atomically (engine/atomic_file.h).
+void write_scene(const Scene& scene, const std::filesystem::path& file);
+
+}  // namespace cc
