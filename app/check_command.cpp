@@ -133,12 +133,18 @@ void run_check(const CheckArgs& args) {
         under_test.name = args.image;
     } else if (!args.renderer_command.empty()) {
         // A renderer under test that fails is the check's failure (exit 1), with its stderr.
+        // One that declines the scene is neither: exit 3, as it did, with its reason.
         try {
-            under_test.image = render_with_command(
-                {args.renderer_command, std::chrono::seconds(args.timeout)}, args.scene);
+            under_test.image =
+                render_with_command({args.renderer_command, std::chrono::seconds(args.timeout)},
+                                    args.scene, scene.image.width, scene.image.height);
         } catch (const RendererFailure& e) {
             std::fprintf(stderr, "%s: %s\n", args.scene.c_str(), e.what());
             throw ExitWith{kExitFailure};
+        } catch (const RendererNotSupported& e) {
+            std::printf("%s: not supported by the renderer under test: %s\n", args.scene.c_str(),
+                        e.what());
+            throw ExitWith{kExitNotSupported};
         }
         under_test.name = "the renderer under test";
     }

@@ -104,12 +104,28 @@ void run_report_command(const ReportArgs& args) {
     write_junit(entries,
                 args.junit.empty() ? out / "junit.xml" : std::filesystem::path(args.junit));
     const ReportSummary s = summarize(entries);
-    std::printf("report: %zu comparisons, %d fail, %d warn, %d pass -> %s\n", entries.size(),
-                s.fail, s.warn, s.pass, (out / "index.html").c_str());
+    std::printf("report: %zu comparisons, %d fail, %d warn, %d pass, %d not supported -> %s\n",
+                entries.size(), s.fail, s.warn, s.pass, s.not_supported,
+                (out / "index.html").c_str());
+    std::size_t under_test_runs = 0;
     for (const auto& e : entries) {
+        const auto& d = e.attribution_detail;
+        if (d.contains("under_test_runs") && !d.value("under_test_runs_reused", false)) {
+            under_test_runs += d["under_test_runs"].get<std::size_t>();
+        }
+        if (e.status == "not-supported") {
+            std::printf("  NOT SUPPORTED %s vs %s: %s\n", e.scene.c_str(), e.renderer.c_str(),
+                        e.message.c_str());
+        }
         if (!e.failed()) continue;
         std::printf("  FAIL %s vs %s: %s\n", e.scene.c_str(), e.renderer.c_str(),
                     e.message.empty() ? e.attribution.c_str() : e.message.c_str());
+    }
+    if (under_test_runs > 0) {
+        std::printf(
+            "attribution: %zu extra runs of the renderer under test (at most a failing scene's "
+            "lights + 8 each)\n",
+            under_test_runs);
     }
     if (s.fail > 0) throw ExitWith{kExitFailure};
 }

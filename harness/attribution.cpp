@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace cc {
 namespace {
@@ -89,54 +90,73 @@ void normalise(std::vector<Share>& shares) {
               [](const Share& a, const Share& b) { return a.share > b.share; });
 }
 
-}  // namespace
+// The variant scenes of attribution, in the order they are rendered: the parts, then (with
+// mirrors) the scene and the scene without its mirrors.
+struct Part {
+    bool by_light;
+    std::string name;
+    Scene variant;
+};
 
-Attribution attribute(const Scene& scene, const RenderOptions& engine,
-                      const ReferenceRender& reference, double noise) {
-    // Every variant first, so the reference renderer gets them in one call.
-    struct Part {
-        std::vector<Share>* into;
-        std::string name;
-        Scene variant;
-    };
-    Attribution a;
+struct Variants {
     std::vector<Part> parts;
+    std::optional<Scene> flat;  // the scene without mirrors, when it has any
+};
+
+Variants variants_of(const Scene& scene) {
+    Variants v;
+    auto& parts = v.parts;
     for (std::size_t l = 0; l < scene.lights.size(); ++l) {
-        parts.push_back(
-            {&a.by_light, "light '" + scene.lights[l].name + "'", only_light(scene, l)});
+        parts.push_back({true, "light '" + scene.lights[l].name + "'", only_light(scene, l)});
     }
-    const bool mirrors = any(scene, &Material::mirror);
     if (scene.ambient_light && any(scene, &Material::ambient)) {
-        parts.push_back({&a.by_light, "ambient", only_ambient(scene, true)});
-        parts.push_back({&a.by_term, "ambient", only_term(scene, kTermAmbient)});
+        parts.push_back({true, "ambient", only_ambient(scene, true)});
+        parts.push_back({false, "ambient", only_term(scene, kTermAmbient)});
     }
     if (scene.background) {
-        parts.push_back({&a.by_light, "background", only_background(scene, true)});
-        parts.push_back({&a.by_term, "background", only_background(scene, false)});
+        parts.push_back({true, "background", only_background(scene, true)});
+        parts.push_back({false, "background", only_background(scene, false)});
     }
     if (any(scene, &Material::diffuse)) {
-        parts.push_back({&a.by_term, "diffuse", only_term(scene, kTermDiffuse)});
+        parts.push_back({false, "diffuse", only_term(scene, kTermDiffuse)});
     }
     if (any(scene, &Material::highlight) || any(scene, &Material::glossy)) {
-        parts.push_back({&a.by_term, "highlight", only_term(scene, kTermHighlight)});
+        parts.push_back({false, "highlight", only_term(scene, kTermHighlight)});
     }
-    const Scene flat = without_mirrors(scene);
+    if (any(scene, &Material::mirror)) v.flat = without_mirrors(scene);
+    return v;
+}
+
+}  // namespace
+
+std::size_t attribution_runs(const Scene& scene) {
+    const Variants v = variants_of(scene);
+    return v.parts.size() + (v.flat ? 2 : 0);
+}
+
+Attribution attribute(const Scene& scene, const VariantRender& under_test,
+                      const ReferenceRender& reference, double noise) {
+    // Every variant first, so each renderer gets them in one call.
+    const Variants v = variants_of(scene);
     std::vector<const Scene*> variants;
-    for (const Part& p : parts) variants.push_back(&p.variant);
-    if (mirrors) {
+    for (const Part& p : v.parts) variants.push_back(&p.variant);
+    if (v.flat) {
         variants.push_back(&scene);
-        variants.push_back(&flat);
+        variants.push_back(&*v.flat);
     }
     const std::vector<Image> refs = reference(variants);
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-        Share s{parts[i].name, 0, 0};
-        s.share = excess_diff(render(parts[i].variant, engine), refs[i], noise, &s.max_error);
-        parts[i].into->push_back(s);
+    const std::vector<Image> tested = under_test(variants);
+    Attribution a;
+    for (std::size_t i = 0; i < v.parts.size(); ++i) {
+        Share s{v.parts[i].name, 0, 0};
+        s.share = excess_diff(tested[i], refs[i], noise, &s.max_error);
+        (v.parts[i].by_light ? a.by_light : a.by_term).push_back(s);
     }
-    if (mirrors) {
-        // The mirror term is what the mirrors add: (full − no mirrors), engine minus reference.
-        const Image e = subtract(render(scene, engine), render(flat, engine));
-        const Image r = subtract(refs[parts.size()], refs[parts.size() + 1]);
+    if (v.flat) {
+        // The mirror term is what the mirrors add: (full − no mirrors), tested minus reference.
+        const std::size_t n = v.parts.size();
+        const Image e = subtract(tested[n], tested[n + 1]);
+        const Image r = subtract(refs[n], refs[n + 1]);
         Share s{"mirror", 0, 0};
         s.share = excess_diff(e, r, 2 * noise, &s.max_error);
         a.by_term.push_back(s);
@@ -144,6 +164,16 @@ Attribution attribute(const Scene& scene, const RenderOptions& engine,
     normalise(a.by_light);
     normalise(a.by_term);
     return a;
+}
+
+Attribution attribute(const Scene& scene, const RenderOptions& engine,
+                      const ReferenceRender& reference, double noise) {
+    const auto render_all = [&](const std::vector<const Scene*>& variants) {
+        std::vector<Image> images;
+        for (const Scene* s : variants) images.push_back(render(*s, engine));
+        return images;
+    };
+    return attribute(scene, render_all, reference, noise);
 }
 
 std::string Attribution::summary() const {

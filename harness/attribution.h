@@ -31,12 +31,22 @@ struct Attribution {
     std::string summary() const;
 };
 
-// Renders the variant scenes with the reference renderer, in order, in one call (one Blender
-// process for all; POV-Ray processes in parallel).
-using ReferenceRender = std::function<std::vector<Image>(const std::vector<const Scene*>&)>;
+// Renders the variant scenes, in order, in one call: with the reference renderer (one Blender
+// process for all; POV-Ray processes in parallel), or with the renderer under test.
+using VariantRender = std::function<std::vector<Image>(const std::vector<const Scene*>&)>;
+using ReferenceRender = VariantRender;
 
-// `engine` renders with the options under test (a deliberate fault included); `noise` is the
-// per-channel difference attributed to no one (a step of the reference's encoding).
+// How many variant scenes attribution renders for `scene`: one a light, one for each of ambient
+// and background by light and by term, one for each of diffuse and highlight, two for mirrors
+// (with and without): at most the number of lights + 8.
+std::size_t attribution_runs(const Scene& scene);
+
+// `under_test` renders the variants as the renderer under test does; `noise` is the per-channel
+// difference attributed to no one (a step of the reference's encoding).
+Attribution attribute(const Scene& scene, const VariantRender& under_test,
+                      const ReferenceRender& reference, double noise);
+
+// The engine under test, with these options (a deliberate fault included).
 Attribution attribute(const Scene& scene, const RenderOptions& engine,
                       const ReferenceRender& reference, double noise);
 

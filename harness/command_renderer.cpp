@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "engine/image_io.h"
+#include "engine/scene_writer.h"
 #include "harness/povray_renderer.h"  // RendererFailure
 #include "harness/subprocess.h"
 #include "harness/work_dir.h"
@@ -20,6 +21,19 @@ void replace_all(std::string& text, std::string_view what, const std::string& wi
     }
 }
 
+// A failure's stderr, for a program that exited successfully.
+std::string stderr_part(const ProcessResult& r) {
+    return r.stderr_text.empty() ? "" : "; stderr:\n" + r.stderr_text;
+}
+
+// The reason a renderer gives for declining a scene: its stderr's first non-empty line.
+std::string first_line(const std::string& text) {
+    std::size_t start = text.find_first_not_of(" \t\r\n");
+    if (start == std::string::npos) return "the renderer under test gave no reason";
+    const std::size_t end = text.find_first_of("\r\n", start);
+    return text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
 }  // namespace
 
 void validate_command_template(const std::string& command) {
@@ -29,8 +43,8 @@ void validate_command_template(const std::string& command) {
     }
 }
 
-Image render_with_command(const CommandRenderer& renderer,
-                          const std::filesystem::path& scene_file) {
+Image render_with_command(const CommandRenderer& renderer, const std::filesystem::path& scene_file,
+                          int width, int height) {
     validate_command_template(renderer.command);
     const WorkDir dir("renderer-under-test");
     const auto out = dir.path() / "out.exr";
@@ -45,19 +59,50 @@ Image render_with_command(const CommandRenderer& renderer,
     spec.writable_only_under = dir.path();
     spec.timeout = renderer.timeout;
     const ProcessResult r = run_process(spec);
+    if (r.outcome == ProcessResult::Outcome::kExited && r.exit_code == kExitNotSupported) {
+        throw RendererNotSupported(first_line(r.stderr_text));
+    }
     if (!r.ok()) throw RendererFailure("the renderer under test " + r.describe());
     if (!std::filesystem::exists(out)) {
         throw RendererFailure(
-            "the renderer under test exited successfully but wrote no image at "
-            "{out}; stderr:\n" +
-            r.stderr_text);
+            "the renderer under test exited successfully but wrote no image at {out}" +
+            stderr_part(r));
     }
+    Image image;
     try {
-        return read_image(out);
+        image = read_image(out);
     } catch (const std::exception& e) {
         throw RendererFailure(std::string("the renderer under test wrote an unreadable image: ") +
-                              e.what());
+                              e.what() + stderr_part(r));
     }
+    if (image.width != width || image.height != height) {
+        throw RendererFailure("the renderer under test wrote a " + std::to_string(image.width) +
+                              "x" + std::to_string(image.height) + " image; the scene's image is " +
+                              std::to_string(width) + "x" + std::to_string(height) +
+                              stderr_part(r));
+    }
+    return image;
+}
+
+std::vector<Image> render_scenes_with_command(const CommandRenderer& renderer,
+                                              const std::vector<const Scene*>& scenes) {
+    const WorkDir dir("renderer-under-test-scenes");
+    std::vector<Image> images;
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+        Scene s = *scenes[i];
+        // A variant's material may keep no term; the format wants one, and a black diffuse
+        // adds nothing.
+        for (Material& m : s.materials) {
+            if (!m.ambient && !m.diffuse && !m.highlight && !m.glossy && !m.mirror) {
+                m.diffuse = Rgb{0, 0, 0};
+            }
+        }
+        const auto file =
+            dir.path() / (s.source.stem().string() + ".variant-" + std::to_string(i + 1) + ".json");
+        write_scene(s, file);
+        images.push_back(render_with_command(renderer, file, s.image.width, s.image.height));
+    }
+    return images;
 }
 
 }  // namespace cc

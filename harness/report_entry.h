@@ -16,7 +16,7 @@ struct ReportEntry {
     std::string renderer;  // "povray"
     std::string renderer_version;
     // "pass", "warn", "fail"; "missing" (no reference) and "error" (could not compare) count as
-    // failures.
+    // failures; "not-supported" (the renderer under test declined the scene) is neither.
     std::string status;
     std::string message;  // for missing/error
     CompareResult metrics;

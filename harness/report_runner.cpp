@@ -35,8 +35,15 @@ std::vector<std::string> compared_renderers(const Scene& scene, const ReportOpti
     return out;
 }
 
+// The renderer under test's images of one scene's attribution variants: rendered once, however
+// many of the scene's rows fail.
+struct TestedVariants {
+    std::optional<std::vector<Image>> images;
+};
+
 // Attribution with the row's own reference renderer: every variant scene in one call.
-void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o, double noise) {
+void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o, double noise,
+                     TestedVariants& tested) {
     ReferenceRendererSettings settings;
     settings.povray = o.povray.executable;
     settings.timeout = o.povray.timeout;
@@ -49,8 +56,14 @@ void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o,
         }
         return images;
     };
+    const bool reused = tested.images.has_value();
+    const auto render_tested = [&](const std::vector<const Scene*>& variants) {
+        if (!tested.images) tested.images = render_scenes_with_command(*o.under_test, variants);
+        return *tested.images;
+    };
     try {
-        const Attribution a = attribute(scene, o.engine, render_all, noise);
+        const Attribution a = o.under_test ? attribute(scene, render_tested, render_all, noise)
+                                           : attribute(scene, o.engine, render_all, noise);
         e.attribution = a.summary();
         auto shares = [](const std::vector<Share>& v) {
             nlohmann::json out = nlohmann::json::array();
@@ -60,6 +73,13 @@ void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o,
             return out;
         };
         e.attribution_detail = {{"by_term", shares(a.by_term)}, {"by_light", shares(a.by_light)}};
+        if (o.under_test) {
+            const std::size_t runs = attribution_runs(scene);
+            e.attribution += "; from " + std::to_string(runs) +
+                             " extra runs of the renderer under test (variant scenes)";
+            e.attribution_detail["under_test_runs"] = runs;
+            e.attribution_detail["under_test_runs_reused"] = reused;
+        }
     } catch (const std::exception& ex) {
         e.attribution = std::string("attribution failed: ") + ex.what();
     }
@@ -99,7 +119,8 @@ ReportEntry row(const Scene& scene, const std::string& renderer, const ReportOpt
 }
 
 ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine_seconds,
-                          const std::string& renderer, const ReportOptions& o) {
+                          const std::string& renderer, const ReportOptions& o,
+                          TestedVariants& tested) {
     ReportEntry e = row(scene, renderer, o);
     e.engine_seconds = engine_seconds;
     e.image_width = engine.width;
@@ -144,13 +165,7 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
         e.shading_pixels = split.shading_pixels;
         e.images.edges = display_png_data_uri(split.mask);
         if (o.attribution && c.result.verdict != Verdict::kPass) {
-            if (o.under_test) {
-                e.attribution =
-                    "not attributed: a renderer under test is not re-run on the "
-                    "single-light and single-term variants";
-            } else {
-                attribute_entry(e, scene, o, c.thresholds.warn);
-            }
+            attribute_entry(e, scene, o, c.thresholds.warn, tested);
         }
     } catch (const std::exception& ex) {
         e.status = "error";
@@ -175,12 +190,17 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
         progress.step(scene_name(scene.source));
         const auto t0 = std::chrono::steady_clock::now();
         Image image;
-        std::string failure;  // of the renderer under test: every row of the scene fails
+        std::string failure;   // of the renderer under test: every row of the scene fails
+        std::string declined;  // its reason for not rendering the scene: not supported
+        TestedVariants tested;
         if (o.under_test) {
             try {
-                image = render_with_command(*o.under_test, scene.source);
+                image = render_with_command(*o.under_test, scene.source, scene.image.width,
+                                            scene.image.height);
             } catch (const RendererFailure& e) {
                 failure = e.what();
+            } catch (const RendererNotSupported& e) {
+                declined = e.what();
             }
         } else {
             image = render(scene, o.engine);
@@ -188,13 +208,14 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         for (const auto& r : compared_renderers(scene, o)) {
-            if (failure.empty()) {
-                entries.push_back(compare_entry(scene, image, seconds, r, o));
+            if (failure.empty() && declined.empty()) {
+                entries.push_back(compare_entry(scene, image, seconds, r, o, tested));
                 continue;
             }
             ReportEntry e = row(scene, r, o);
-            e.status = "error";
-            e.message = failure;
+            e.status = failure.empty() ? "not-supported" : "error";
+            e.message =
+                failure.empty() ? "not supported by the renderer under test: " + declined : failure;
             entries.push_back(e);
         }
     }

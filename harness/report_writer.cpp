@@ -16,7 +16,8 @@ namespace cc {
 namespace {
 
 int rank(const ReportEntry& e) {
-    return e.failed() ? 0 : (e.status == "warn" ? 1 : 2);
+    if (e.failed()) return 0;
+    return e.status == "warn" ? 1 : (e.status == "not-supported" ? 2 : 3);
 }
 
 std::string fmt(const char* f, double v) {
@@ -156,6 +157,7 @@ body{font-family:system-ui,sans-serif;margin:1.2em;color:#222;background:#fafafa
 h1{margin:.2em 0}
 .summary span{display:inline-block;padding:.2em .6em;margin-right:.4em;border-radius:.3em;font-weight:600}
 .s-fail{background:#f8d7da;color:#721c24}.s-warn{background:#fff3cd;color:#856404}.s-pass{background:#d4edda;color:#155724}
+.s-unsupported{background:#e2e3e5;color:#383d41}
 .banner{background:#f8d7da;border:1px solid #f5c6cb;padding:.6em;margin:.8em 0;border-radius:.3em}
 .banner code{display:block;margin-top:.3em;white-space:pre-wrap;word-break:break-all}
 .controls{margin:.8em 0;display:flex;flex-wrap:wrap;align-items:center;gap:.4em 1em}
@@ -166,6 +168,7 @@ tr.fail,tr.missing,tr.error{background:#fdecee}tr.warn{background:#fff9e6}
 td.info{overflow-wrap:anywhere}.name{font-size:1.1em}
 .status{font-weight:700;text-transform:uppercase;padding:0 .3em;border-radius:.2em;color:#fff;background:#2e7d32}
 tr.fail .status,tr.missing .status,tr.error .status{background:#b71c1c}tr.warn .status{background:#8d6e00}
+tr.not-supported .status{background:#6c757d}
 .cause{margin:.3em 0;font-weight:600}
 .metrics{display:grid;grid-template-columns:auto auto 1fr;gap:0 .7em}
 .metrics span:not(:nth-child(3n)){white-space:nowrap;overflow-wrap:normal}
@@ -235,6 +238,8 @@ ReportSummary summarize(const std::vector<ReportEntry>& entries) {
             ++s.fail;
         } else if (e.status == "warn") {
             ++s.warn;
+        } else if (e.status == "not-supported") {
+            ++s.not_supported;
         } else {
             ++s.pass;
         }
@@ -285,6 +290,9 @@ void write_junit(const std::vector<ReportEntry>& entries, const std::filesystem:
         } else if (e.status == "warn") {
             x << ">\n      <system-out>WARNING: " << html_escape(failure_text(e))
               << "</system-out>\n    </testcase>\n";
+        } else if (e.status == "not-supported") {
+            x << ">\n      <skipped message=\"" << html_escape(e.message)
+              << "\"/>\n    </testcase>\n";
         } else {
             x << "/>\n";
         }
@@ -302,7 +310,12 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
       << kStyle << "</style></head>\n<body>\n<h1>crosscheck report</h1>\n<div class=\"summary\">"
       << entries.size() << " comparisons: <span class=\"s-fail\" id=\"n-fail\">" << s.fail
       << " fail</span><span class=\"s-warn\" id=\"n-warn\">" << s.warn
-      << " warn</span><span class=\"s-pass\" id=\"n-pass\">" << s.pass << " pass</span></div>\n";
+      << " warn</span><span class=\"s-pass\" id=\"n-pass\">" << s.pass << " pass</span>";
+    if (s.not_supported > 0) {
+        h << "<span class=\"s-unsupported\" id=\"n-not-supported\">" << s.not_supported
+          << " not supported</span>";
+    }
+    h << "</div>\n";
 
     // The update command names only the failing scenes, per renderer.
     std::map<std::string, std::vector<std::string>> failing;
@@ -323,7 +336,8 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
     h << "<div class=\"controls\"><input id=\"filter\" placeholder=\"filter by scene name\">"
          "<select id=\"status\"><option value=\"all\">all</option><option value=\"fail\">"
          "failures</option><option value=\"warn\">warnings</option><option value=\"pass\">"
-         "passes</option></select><label><input type=\"checkbox\" id=\"zoom\"> zoom 4x</label>"
+         "passes</option><option value=\"not-supported\">not "
+         "supported</option></select><label><input type=\"checkbox\" id=\"zoom\"> zoom 4x</label>"
          "<span id=\"shown\"></span><span class=\"small\">Hover an image, or hold S, to swap "
          "engine and reference.</span></div>\n"
       << "<table id=\"results\"><colgroup><col class=\"info\"><col></colgroup><thead><tr><th>"

@@ -13,6 +13,7 @@ namespace cc {
 
 struct ReportSummary {
     int pass = 0, warn = 0, fail = 0;  // missing and error count as fail
+    int not_supported = 0;
 };
 
 ReportSummary summarize(const std::vector<ReportEntry>& entries);

@@ -1,6 +1,7 @@
 // A renderer under test run as a command (harness/command_renderer.h): its image is read back;
-// a crash, a hang, no image or an unreadable one is a RendererFailure with its stderr; it can
-// write only inside its own work folder.
+// a crash, a hang, no image, an unreadable one or one of the wrong size is a RendererFailure with
+// its stderr; exit status 3 declines the scene (not supported); it can write only inside its own
+// work folder.
 #include "harness/command_renderer.h"
 
 #include <gtest/gtest.h>
@@ -18,9 +19,16 @@ const std::filesystem::path kSource = CROSSCHECK_SOURCE_DIR;
 const std::filesystem::path kScene = kSource / "scenes" / "lambert-point.json";
 const std::string kReference = (kSource / "references" / "povray" / "lambert-point.exr").string();
 
+// lambert-point's image size.
+constexpr int kWidth = 160, kHeight = 120;
+
+Image render(const std::string& command, int timeout = 30) {
+    return render_with_command({command, std::chrono::seconds(timeout)}, kScene, kWidth, kHeight);
+}
+
 std::string failure_of(const std::string& command, int timeout = 30) {
     try {
-        render_with_command({command, std::chrono::seconds(timeout)}, kScene);
+        render(command, timeout);
     } catch (const RendererFailure& e) {
         return e.what();
     }
@@ -29,8 +37,7 @@ std::string failure_of(const std::string& command, int timeout = 30) {
 
 TEST(CommandRenderer, ItsImageIsReadBack) {
     // A "renderer" that checks it was given the scene, then copies a known image to {out}.
-    const Image image =
-        render_with_command({"test -f {scene} && cp '" + kReference + "' {out}"}, kScene);
+    const Image image = render("test -f {scene} && cp '" + kReference + "' {out}");
     const Image want = read_image(kReference);
     ASSERT_EQ(image.pixels.size(), want.pixels.size());
     EXPECT_EQ(
@@ -42,13 +49,32 @@ TEST(CommandRenderer, FailuresAreReportedWithStderr) {
     EXPECT_NE(failure_of("echo 'bad scene' >&2; kill -SEGV $$ # {scene} {out}")
                   .find("killed by signal 11"),
               std::string::npos);
-    EXPECT_NE(failure_of("echo 'bad scene' >&2; exit 3 # {scene} {out}").find("bad scene"),
+    EXPECT_NE(failure_of("echo 'bad scene' >&2; exit 4 # {scene} {out}").find("bad scene"),
               std::string::npos);
     EXPECT_NE(failure_of("sleep 30 # {scene} {out}", 1).find("timed out"), std::string::npos);
     EXPECT_NE(failure_of("true {scene} {out}").find("wrote no image"), std::string::npos);
     EXPECT_NE(failure_of("echo garbage > {out} # {scene}").find("unreadable image"),
               std::string::npos);
     EXPECT_NE(failure_of("no-such-renderer {scene} {out}").find("not found"), std::string::npos);
+}
+
+TEST(CommandRenderer, AnImageOfTheWrongSizeFails) {
+    const std::string other = (kSource / "references" / "povray" / "phong-ramp.exr").string();
+    EXPECT_NE(failure_of("echo 'odd size' >&2; cp '" + other + "' {out} # {scene}")
+                  .find("wrote a 200x80 image; the scene's image is 160x120; stderr:\nodd size"),
+              std::string::npos);
+}
+
+TEST(CommandRenderer, ExitStatus3DeclinesTheSceneWithItsReason) {
+    try {
+        render("printf '\\nno spot lights here\\nmore detail\\n' >&2; exit 3 # {scene} {out}");
+        ADD_FAILURE() << "no exception";
+    } catch (const RendererNotSupported& e) {
+        EXPECT_STREQ(e.what(), "no spot lights here");
+    }
+    EXPECT_THROW(render("exit 3 # {scene} {out}"), RendererNotSupported);
+    // Any other status, and a crash, are failures.
+    EXPECT_THROW(render("exit 2 # {scene} {out}"), RendererFailure);
 }
 
 TEST(CommandRenderer, WritesOutsideItsFolderAreRefused) {
