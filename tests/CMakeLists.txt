@@ -20,7 +20,9 @@ file(GLOB HARNESS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/har
 add_executable(harness_tests ${HARNESS_TEST_SOURCES})
 target_link_libraries(harness_tests
     PRIVATE crosscheck_harness GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(harness_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(harness_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 CROSSCHECK_BINARY="$<TARGET_FILE:crosscheck>")
+add_dependencies(harness_tests crosscheck)
 gtest_discover_tests(harness_tests PROPERTIES LABELS unit)
 include(${CMAKE_CURRENT_SOURCE_DIR}/browser.cmake)
 

@@ -10,6 +10,9 @@
 #include <filesystem>
 
 #include "engine/image_io.h"
+#include "engine/integrator.h"
+#include "engine/scene_loader.h"
+#include "harness/attribution.h"
 #include "harness/povray_renderer.h"  // RendererFailure
 
 namespace cc {
@@ -85,6 +88,32 @@ TEST(CommandRenderer, WritesOutsideItsFolderAreRefused) {
             .find("exited with status"),
         std::string::npos);
     EXPECT_FALSE(std::filesystem::exists(outside));
+}
+
+// The engine run as the command on the attribution variants, written as scene files, renders
+// exactly what it renders of the models in process: no part carries any difference. The scenes
+// between them have ambient, background, mirrors, highlights and several lights.
+TEST(CommandRenderer, WrittenVariantScenesRenderAsTheirModels) {
+    const CommandRenderer engine{std::string(CROSSCHECK_BINARY) + " render {scene} -o {out}"};
+    for (const char* name : {"complete-colored", "mirror-recursion", "orthographic-nonsquare"}) {
+        const Scene scene = load_scene(kSource / "scenes" / (std::string(name) + ".json"));
+        std::size_t runs = 0;
+        const auto tested = [&](const std::vector<const Scene*>& variants) {
+            runs += variants.size();
+            return render_scenes_with_command(engine, variants);
+        };
+        const auto in_process = [](const std::vector<const Scene*>& variants) {
+            std::vector<Image> images;
+            for (const Scene* v : variants) images.push_back(cc::render(*v));
+            return images;
+        };
+        const Attribution a = attribute(scene, tested, in_process, 0);
+        EXPECT_EQ(runs, attribution_runs(scene)) << name;
+        EXPECT_FALSE(a.by_term.empty()) << name;
+        for (const auto* shares : {&a.by_term, &a.by_light}) {
+            for (const Share& s : *shares) EXPECT_EQ(s.max_error, 0) << name << ": " << s.part;
+        }
+    }
 }
 
 TEST(CommandRenderer, TheTemplateNeedsBothPlaceholders) {
