@@ -2,7 +2,9 @@
 
 #include <cstdio>
 #include <memory>
+#include <regex>
 
+#include "app/exit_codes.h"
 #include "app/image_option.h"
 #include "engine/image_io.h"
 #include "engine/integrator.h"
@@ -18,7 +20,26 @@ struct RenderArgs {
     int threads = 0;
     bool no_robust = false;
     bool allow_outside = false;
+    std::string without_term;
 };
+
+// --without-term TERM[:LIGHT]: the engine with a term (diffuse or highlight) left out for one
+// light (every light without LIGHT). A renderer with a known fault, for the worked example of
+// docs/testing-your-renderer.md.
+FaultInjection without_term(const std::string& spec) {
+    FaultInjection f;
+    if (spec.empty()) return f;
+    static const std::regex form(R"((diffuse|highlight)(:(.+))?)");
+    std::smatch m;
+    if (!std::regex_match(spec, m, form)) {
+        throw BadInput("--without-term " + spec + ": expected diffuse|highlight[:LIGHT]");
+    }
+    f.kind = FaultInjection::Kind::kScaleTerm;
+    f.term = m[1] == "diffuse" ? kTermDiffuse : kTermHighlight;
+    f.light = m[3];
+    f.factor = 0;
+    return f;
+}
 
 void run_render(const RenderArgs& args) {
     LoadOptions load;
@@ -28,6 +49,7 @@ void run_render(const RenderArgs& args) {
     options.supersampling = args.spp;
     options.threads = args.threads;
     options.embree.robust = !args.no_robust;
+    options.fault = without_term(args.without_term);
     RenderStats stats;
     const Image image = render(scene, options, &stats);
     const int n = args.spp > 0 ? args.spp : scene.image.supersampling;
@@ -69,6 +91,9 @@ void add_render_command(CLI::App& app) {
     cmd->add_flag("--no-robust", args->no_robust, "Build the Embree scene without ROBUST");
     cmd->add_flag("--allow-outside-paths", args->allow_outside,
                   "Allow mesh files outside the scene's folder");
+    cmd->add_option("--without-term", args->without_term,
+                    "Testing aid: leave out a term (diffuse|highlight[:LIGHT], every light "
+                    "without LIGHT), a renderer with a known fault");
     cmd->callback([args] { run_render(*args); });
 }
 

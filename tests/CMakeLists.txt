@@ -92,6 +92,30 @@ add_test(NAME report.renderer-command-crash
 set_tests_properties(report.renderer-command-crash PROPERTIES LABELS povray
     PASS_REGULAR_EXPRESSION "FAIL lambert-point vs povray: the renderer under test killed by signal 11")
 
+# The worked example of docs/testing-your-renderer.md, examples/renderer-under-test.sh: the engine
+# without the highlight of light 'green', declining grid area lights (exit status 3). It passes
+# phong-ramp (no light 'green'; label povray: needs the references, not POV-Ray), is "not
+# supported" on area-light-soft-shadows (povray), and fails complete-colored, the report naming
+# the term and the light from its own runs of the variant scenes (povray-drift: POV-Ray renders
+# the variants' references).
+set(EXAMPLE_RENDERER
+    "${PROJECT_SOURCE_DIR}/examples/renderer-under-test.sh $<TARGET_FILE:crosscheck> {scene} {out}")
+foreach(_case pass:phong-ramp not-supported:area-light-soft-shadows fail:complete-colored)
+    string(REPLACE ":" ";" _case "${_case}")
+    list(GET _case 0 _name)
+    list(GET _case 1 _scene)
+    add_test(NAME example-renderer.${_name}
+        COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/example-renderer-${_name}
+                --no-stability --scenes ${_scene} --renderer-command "${EXAMPLE_RENDERER}"
+                --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+endforeach()
+set_tests_properties(example-renderer.pass PROPERTIES LABELS povray
+    PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 1 pass, 0 not supported")
+set_tests_properties(example-renderer.not-supported PROPERTIES LABELS povray
+    PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 0 pass, 1 not supported")
+set_tests_properties(example-renderer.fail PROPERTIES LABELS povray-drift RESOURCE_LOCK povray
+    PASS_REGULAR_EXPRESSION "FAIL complete-colored vs povray: highlight of light 'green' \\(100% of the difference by term, 100% by light\\); from 7 extra runs of the renderer under test")
+
 # The engine's image files (OpenEXR, libpng) against OpenImageIO, bit for bit (label unit).
 add_executable(image_io_tests ${CMAKE_CURRENT_SOURCE_DIR}/images/image_io_test.cpp)
 target_link_libraries(image_io_tests PRIVATE crosscheck_engine OpenImageIO::OpenImageIO GTest::gtest_main)

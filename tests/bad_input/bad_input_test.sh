@@ -85,6 +85,7 @@ expect "unwritable folder" 1 'cannot write' -- "$B" render "$S/lambert-point.jso
 expect "output under a file" 1 'Not a directory' -- "$B" render "$S/lambert-point.json" -o /etc/passwd/x.exr
 expect "unsupported output format" 2 'expected a file name ending in .exr or .png' -- "$B" render "$S/lambert-point.json" -o x.tif
 expect "malformed bench.json" 2 'badbench/bench.json: /points/0/median_s: got "fast", expected a number' -- "$B" report --bench badbench --out x.exr --scenes lambert-point --scenes-dir "$S" --references "$R" --no-attribution --no-stability
+expect "unknown term to leave out" 2 'without-term bogus: expected diffuse\|highlight\[:LIGHT\]' -- "$B" render "$S/lambert-point.json" -o x.exr --without-term bogus
 expect "bad option" 2 'spp' -- "$B" render "$S/lambert-point.json" -o x.exr --spp 0
 [ -z "$(ls refs/povray 2>/dev/null)" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL a failed refs run wrote files"; }
 echo "$passed passed, $failed failed"
