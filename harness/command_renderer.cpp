@@ -1,5 +1,7 @@
 #include "harness/command_renderer.h"
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 #include "engine/image_io.h"
@@ -59,6 +61,13 @@ Image render_with_command(const CommandRenderer& renderer, const std::filesystem
     spec.writable_only_under = dir.path();
     spec.timeout = renderer.timeout;
     const ProcessResult r = run_process(spec);
+    // Outside its folder every file system is mounted read-only for it: a write there fails with
+    // EROFS, which a program that goes on regardless still names on stderr.
+    if (r.stderr_text.find(std::strerror(EROFS)) != std::string::npos) {
+        throw RendererFailure(
+            "the renderer under test tried to write outside its work folder (refused); it " +
+            r.describe());
+    }
     if (r.outcome == ProcessResult::Outcome::kExited && r.exit_code == kExitNotSupported) {
         throw RendererNotSupported(first_line(r.stderr_text));
     }

@@ -4,8 +4,9 @@
 // The command is a template with two placeholders, {scene} (the scene file's path) and {out}
 // (where it must write a linear float image, EXR), run through /bin/sh in a fresh work folder,
 // confined as the reference renderers are (it can write only in that folder; HOME and TMPDIR
-// point there), and killed after the timeout. A program that is missing, crashes, hangs, or
-// writes no readable image of the scene's size fails with its stderr: never a pass. A program
+// point there), and killed after the timeout. A program that is missing, crashes, hangs, writes
+// no readable image of the scene's size, or tries to write outside its folder (its stderr
+// naming the refusal, "Read-only file system") fails with its stderr: never a pass. A program
 // that exits with status 3 declares it cannot render the scene (a feature it does not have), the
 // first line of its stderr saying why: not supported, which is not a failure.
 #pragma once

@@ -91,6 +91,27 @@ add_test(NAME report.renderer-command-crash
             --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
 set_tests_properties(report.renderer-command-crash PROPERTIES LABELS povray
     PASS_REGULAR_EXPRESSION "FAIL lambert-point vs povray: the renderer under test killed by signal 11")
+# Each other way a renderer under test goes wrong fails its scene's row with its cause: missing,
+# hanging, writing nothing, garbage, an image of another size, a write outside its folder.
+set(_copy "cp ${PROJECT_SOURCE_DIR}/references/povray/phong-ramp.exr {out} # {scene}")
+foreach(_case
+        "missing@no-such-renderer {scene} {out}@not found"
+        "hang@sleep 60 # {scene} {out}@timed out after 1 s"
+        "nothing@true {scene} {out}@wrote no image at"
+        "garbage@echo garbage > {out} # {scene}@wrote an unreadable image"
+        "wrong-size@${_copy}@wrote a 200x80 image. the scene's image is 160x120"
+        "outside@touch /tmp/crosscheck-outside-probe || true && ${_copy}@tried to write outside its work folder")
+    string(REPLACE "@" ";" _case "${_case}")
+    list(GET _case 0 _name)
+    list(GET _case 1 _command)
+    list(GET _case 2 _cause)
+    add_test(NAME report.renderer-command-${_name}
+        COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/report-renderer-command-${_name}
+                --no-stability --scenes lambert-point --renderer-command "${_command}" --timeout 1
+                --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+    set_tests_properties(report.renderer-command-${_name} PROPERTIES LABELS povray
+        PASS_REGULAR_EXPRESSION "FAIL lambert-point vs povray: the renderer under test .*${_cause}")
+endforeach()
 
 # The worked example of docs/testing-your-renderer.md, examples/renderer-under-test.sh: the engine
 # without the highlight of light 'green', declining grid area lights (exit status 3). It passes

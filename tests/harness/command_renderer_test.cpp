@@ -80,14 +80,20 @@ TEST(CommandRenderer, ExitStatus3DeclinesTheSceneWithItsReason) {
     EXPECT_THROW(render("exit 2 # {scene} {out}"), RendererFailure);
 }
 
-TEST(CommandRenderer, WritesOutsideItsFolderAreRefused) {
+TEST(CommandRenderer, WritesOutsideItsFolderAreRefusedAndFail) {
     const auto outside = std::filesystem::temp_directory_path() / "crosscheck-command-escape";
     std::filesystem::remove(outside);
-    EXPECT_NE(
-        failure_of("touch '" + outside.string() + "' && cp '" + kReference + "' {out} # {scene}")
-            .find("exited with status"),
-        std::string::npos);
-    EXPECT_FALSE(std::filesystem::exists(outside));
+    const std::string copy = "cp '" + kReference + "' {out} # {scene}";
+    for (const std::string& command : {"touch '" + outside.string() + "' && " + copy,
+                                       // One that goes on after the refusal and writes a
+                                       // correct image still fails.
+                                       "touch '" + outside.string() + "'; " + copy}) {
+        const std::string failure = failure_of(command);
+        EXPECT_NE(failure.find("tried to write outside its work folder"), std::string::npos)
+            << failure;
+        EXPECT_NE(failure.find("Read-only file system"), std::string::npos) << failure;
+        EXPECT_FALSE(std::filesystem::exists(outside));
+    }
 }
 
 // The engine run as the command on the attribution variants, written as scene files, renders

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "temp_dir.h"
 
@@ -83,6 +84,34 @@ TEST(ReportHtml, TheRowOpensWithItsCauseAndItsScaleReadsTheLargestDifference) {
     EXPECT_NE(html.find("<span class=\"scale-max\">0.484</span><span>= max</span>", row),
               std::string::npos);
     EXPECT_NE(html.find("linear from 0 to the row&#39;s largest difference", row),
+              std::string::npos);
+}
+
+// A scene the renderer under test declines is counted apart: neither a failure nor a pass, after
+// the warnings, skipped in JUnit.
+TEST(ReportSummary, NotSupportedIsCountedApart) {
+    ReportEntry declined = compared("not-supported", 0, 0, 0);
+    declined.scene = "area-light-soft-shadows";
+    declined.message = "not supported by the renderer under test: no grid area lights";
+    std::vector<ReportEntry> entries = {declined, compared("pass", 0, 0, 0),
+                                        compared("warn", 2, 0, 2), compared("fail", 500, 0, 500)};
+    const ReportSummary s = summarize(entries);
+    EXPECT_EQ(s.fail, 1);
+    EXPECT_EQ(s.warn, 1);
+    EXPECT_EQ(s.pass, 1);
+    EXPECT_EQ(s.not_supported, 1);
+    EXPECT_FALSE(declined.failed());
+    sort_for_report(entries);
+    EXPECT_EQ(entries[2].status, "not-supported");
+    EXPECT_EQ(row_cause(declined), declined.message);
+    const testing::TempDir dir;
+    write_junit(entries, dir.path() / "junit.xml");
+    std::ifstream in(dir.path() / "junit.xml");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    EXPECT_NE(ss.str().find("failures=\"1\""), std::string::npos);
+    EXPECT_NE(ss.str().find("<skipped message=\"not supported by the renderer under test: no grid "
+                            "area lights\"/>"),
               std::string::npos);
 }
 
