@@ -3,7 +3,8 @@
 # the engine with a known fault (no highlight from the light named "green") and a feature gate
 # (grid area lights are declined: exit status 3 and a one-line reason on stderr).
 #
-#   crosscheck report --renderer-command 'examples/renderer-under-test.sh build/bin/crosscheck {scene} {out}'
+#   build/bin/crosscheck report --renderer-command \
+#       "$PWD/examples/renderer-under-test.sh $PWD/build/bin/crosscheck {scene} {out}"
 set -eu
 crosscheck=$1
 scene=$2
