@@ -182,9 +182,11 @@ void add_check_command(CLI::App& app) {
     auto* image = cmd->add_option("--image", args->image,
                                   "Check this image (linear float EXR) instead of the engine's "
                                   "render: for renderers that cannot be run from a command line");
-    cmd->add_option("--renderer-command", args->renderer_command,
-                    "Check another renderer: CMD with {scene} (the scene file) and {out} (the "
-                    "EXR it must write), run confined in a fresh folder")
+    cmd->add_option(
+           "--renderer-command", args->renderer_command,
+           "Check another renderer: CMD with {scene} (the scene file) and {out} (the "
+           "EXR it must write), run confined in a fresh folder; its exit status 3 declines the "
+           "scene (not supported: exit 3)")
         ->excludes(image)
         ->check(renderer_command_template());
     cmd->add_option("--timeout", args->timeout, "Seconds before --renderer-command is killed")

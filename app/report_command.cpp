@@ -154,9 +154,11 @@ void add_report_command(CLI::App& app) {
                     "exists (default out/bench; the bench is not re-run)");
     cmd->add_flag("--no-stability", args->no_stability,
                   "Leave out the stability section (its charts render a few small scenes)");
-    cmd->add_option("--renderer-command", args->renderer_command,
-                    "Put another renderer under test: CMD with {scene} (the scene file) and {out} "
-                    "(the EXR it must write), run once per scene, confined in a fresh folder")
+    cmd->add_option(
+           "--renderer-command", args->renderer_command,
+           "Put another renderer under test: CMD with {scene} (the scene file) and {out} "
+           "(the EXR it must write), run once per scene, confined in a fresh folder; exit status "
+           "3 declines a scene (not supported)")
         ->check(renderer_command_template());
     cmd->add_option("--timeout", args->timeout,
                     "Seconds before --renderer-command is killed, per scene")

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "engine/scene_loader.h"
 #include "harness/attribution.h"
@@ -35,10 +36,11 @@ std::vector<std::string> compared_renderers(const Scene& scene, const ReportOpti
     return out;
 }
 
-// The renderer under test's images of one scene's attribution variants: rendered once, however
-// many of the scene's rows fail.
+// The renderer under test's images of one scene's attribution variants, or why it could not make
+// them: run once, however many of the scene's rows fail.
 struct TestedVariants {
     std::optional<std::vector<Image>> images;
+    std::optional<std::string> failure;
 };
 
 // Attribution with the row's own reference renderer: every variant scene in one call.
@@ -58,7 +60,15 @@ void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o,
     };
     const bool reused = tested.images.has_value();
     const auto render_tested = [&](const std::vector<const Scene*>& variants) {
-        if (!tested.images) tested.images = render_scenes_with_command(*o.under_test, variants);
+        if (tested.failure) throw std::runtime_error(*tested.failure);
+        if (!tested.images) {
+            try {
+                tested.images = render_scenes_with_command(*o.under_test, variants);
+            } catch (const std::exception& ex) {
+                tested.failure = ex.what();
+                throw;
+            }
+        }
         return *tested.images;
     };
     try {

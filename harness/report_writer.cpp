@@ -310,12 +310,9 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
       << kStyle << "</style></head>\n<body>\n<h1>crosscheck report</h1>\n<div class=\"summary\">"
       << entries.size() << " comparisons: <span class=\"s-fail\" id=\"n-fail\">" << s.fail
       << " fail</span><span class=\"s-warn\" id=\"n-warn\">" << s.warn
-      << " warn</span><span class=\"s-pass\" id=\"n-pass\">" << s.pass << " pass</span>";
-    if (s.not_supported > 0) {
-        h << "<span class=\"s-unsupported\" id=\"n-not-supported\">" << s.not_supported
-          << " not supported</span>";
-    }
-    h << "</div>\n";
+      << " warn</span><span class=\"s-pass\" id=\"n-pass\">" << s.pass
+      << " pass</span><span class=\"s-unsupported\" id=\"n-not-supported\">" << s.not_supported
+      << " not supported</span></div>\n";
 
     // The update command names only the failing scenes, per renderer.
     std::map<std::string, std::vector<std::string>> failing;

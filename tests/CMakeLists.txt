@@ -134,6 +134,15 @@ set_tests_properties(example-renderer.pass PROPERTIES LABELS povray
     PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 1 pass, 0 not supported")
 set_tests_properties(example-renderer.not-supported PROPERTIES LABELS povray
     PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 0 pass, 1 not supported")
+# A renderer under test that fails on the variant scenes: the row says attribution failed, why.
+add_test(NAME report.renderer-command-variants-fail
+    COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/report-renderer-command-variants-fail
+            --no-stability --scenes complete-colored
+            --renderer-command "echo {scene} | grep -qv variant && $<TARGET_FILE:crosscheck> render {scene} -o {out} --without-term highlight:green"
+            --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(report.renderer-command-variants-fail PROPERTIES LABELS povray-drift
+    RESOURCE_LOCK povray
+    PASS_REGULAR_EXPRESSION "FAIL complete-colored vs povray: attribution failed: the renderer under test exited with status 1")
 set_tests_properties(example-renderer.fail PROPERTIES LABELS povray-drift RESOURCE_LOCK povray
     PASS_REGULAR_EXPRESSION "FAIL complete-colored vs povray: highlight of light 'green' \\(100% of the difference by term, 100% by light\\); from 7 extra runs of the renderer under test")
 
