@@ -122,6 +122,18 @@ TEST(CommandRenderer, WrittenVariantScenesRenderAsTheirModels) {
     }
 }
 
+// The runs attribution asks of a renderer under test are bounded by the scene: at most its lights
+// + 8, for every canonical scene.
+TEST(CommandRenderer, AttributionRunsAreAtMostTheLightsPlusEight) {
+    for (const auto& entry : std::filesystem::directory_iterator(kSource / "scenes")) {
+        if (entry.path().extension() != ".json") continue;
+        const Scene scene = load_scene(entry.path());
+        EXPECT_GE(attribution_runs(scene), scene.lights.size()) << entry.path();
+        EXPECT_LE(attribution_runs(scene), scene.lights.size() + 8) << entry.path();
+    }
+    EXPECT_EQ(attribution_runs(load_scene(kSource / "scenes" / "complete-colored.json")), 7u);
+}
+
 TEST(CommandRenderer, TheTemplateNeedsBothPlaceholders) {
     EXPECT_THROW(validate_command_template("render {scene}"), std::invalid_argument);
     EXPECT_THROW(validate_command_template("render -o {out}"), std::invalid_argument);
