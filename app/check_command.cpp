@@ -133,12 +133,18 @@ void run_check(const CheckArgs& args) {
         under_test.name = args.image;
     } else if (!args.renderer_command.empty()) {
         // A renderer under test that fails is the check's failure (exit 1), with its stderr.
+        // One that declines the scene is neither: exit 3, as it did, with its reason.
         try {
-            under_test.image = render_with_command(
-                {args.renderer_command, std::chrono::seconds(args.timeout)}, args.scene);
+            under_test.image =
+                render_with_command({args.renderer_command, std::chrono::seconds(args.timeout)},
+                                    args.scene, scene.image.width, scene.image.height);
         } catch (const RendererFailure& e) {
             std::fprintf(stderr, "%s: %s\n", args.scene.c_str(), e.what());
             throw ExitWith{kExitFailure};
+        } catch (const RendererNotSupported& e) {
+            std::printf("%s: not supported by the renderer under test: %s\n", args.scene.c_str(),
+                        e.what());
+            throw ExitWith{kExitNotSupported};
         }
         under_test.name = "the renderer under test";
     }
@@ -176,9 +182,11 @@ void add_check_command(CLI::App& app) {
     auto* image = cmd->add_option("--image", args->image,
                                   "Check this image (linear float EXR) instead of the engine's "
                                   "render: for renderers that cannot be run from a command line");
-    cmd->add_option("--renderer-command", args->renderer_command,
-                    "Check another renderer: CMD with {scene} (the scene file) and {out} (the "
-                    "EXR it must write), run confined in a fresh folder")
+    cmd->add_option(
+           "--renderer-command", args->renderer_command,
+           "Check another renderer: CMD with {scene} (the scene file) and {out} (the "
+           "EXR it must write), run confined in a fresh folder; its exit status 3 declines the "
+           "scene (not supported: exit 3)")
         ->excludes(image)
         ->check(renderer_command_template());
     cmd->add_option("--timeout", args->timeout, "Seconds before --renderer-command is killed")

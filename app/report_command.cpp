@@ -104,12 +104,28 @@ void run_report_command(const ReportArgs& args) {
     write_junit(entries,
                 args.junit.empty() ? out / "junit.xml" : std::filesystem::path(args.junit));
     const ReportSummary s = summarize(entries);
-    std::printf("report: %zu comparisons, %d fail, %d warn, %d pass -> %s\n", entries.size(),
-                s.fail, s.warn, s.pass, (out / "index.html").c_str());
+    std::printf("report: %zu comparisons, %d fail, %d warn, %d pass, %d not supported -> %s\n",
+                entries.size(), s.fail, s.warn, s.pass, s.not_supported,
+                (out / "index.html").c_str());
+    std::size_t under_test_runs = 0;
     for (const auto& e : entries) {
+        const auto& d = e.attribution_detail;
+        if (d.contains("under_test_runs") && !d.value("under_test_runs_reused", false)) {
+            under_test_runs += d["under_test_runs"].get<std::size_t>();
+        }
+        if (e.status == "not-supported") {
+            std::printf("  NOT SUPPORTED %s vs %s: %s\n", e.scene.c_str(), e.renderer.c_str(),
+                        e.message.c_str());
+        }
         if (!e.failed()) continue;
         std::printf("  FAIL %s vs %s: %s\n", e.scene.c_str(), e.renderer.c_str(),
                     e.message.empty() ? e.attribution.c_str() : e.message.c_str());
+    }
+    if (under_test_runs > 0) {
+        std::printf(
+            "attribution: %zu extra runs of the renderer under test (at most a failing scene's "
+            "lights + 8 each)\n",
+            under_test_runs);
     }
     if (s.fail > 0) throw ExitWith{kExitFailure};
 }
@@ -138,9 +154,11 @@ void add_report_command(CLI::App& app) {
                     "exists (default out/bench; the bench is not re-run)");
     cmd->add_flag("--no-stability", args->no_stability,
                   "Leave out the stability section (its charts render a few small scenes)");
-    cmd->add_option("--renderer-command", args->renderer_command,
-                    "Put another renderer under test: CMD with {scene} (the scene file) and {out} "
-                    "(the EXR it must write), run once per scene, confined in a fresh folder")
+    cmd->add_option(
+           "--renderer-command", args->renderer_command,
+           "Put another renderer under test: CMD with {scene} (the scene file) and {out} "
+           "(the EXR it must write), run once per scene, confined in a fresh folder; exit status "
+           "3 declines a scene (not supported)")
         ->check(renderer_command_template());
     cmd->add_option("--timeout", args->timeout,
                     "Seconds before --renderer-command is killed, per scene")

@@ -5,6 +5,7 @@ file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engi
 add_executable(engine_tests ${ENGINE_TEST_SOURCES})
 target_link_libraries(engine_tests
     PRIVATE crosscheck_engine GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(engine_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(engine_tests PROPERTIES LABELS unit)
 
 # Further test executables (e.g. the harness tests) go below, each with its own
@@ -19,7 +20,9 @@ file(GLOB HARNESS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/har
 add_executable(harness_tests ${HARNESS_TEST_SOURCES})
 target_link_libraries(harness_tests
     PRIVATE crosscheck_harness GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(harness_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(harness_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 CROSSCHECK_BINARY="$<TARGET_FILE:crosscheck>")
+add_dependencies(harness_tests crosscheck)
 gtest_discover_tests(harness_tests PROPERTIES LABELS unit)
 include(${CMAKE_CURRENT_SOURCE_DIR}/browser.cmake)
 
@@ -88,6 +91,60 @@ add_test(NAME report.renderer-command-crash
             --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
 set_tests_properties(report.renderer-command-crash PROPERTIES LABELS povray
     PASS_REGULAR_EXPRESSION "FAIL lambert-point vs povray: the renderer under test killed by signal 11")
+# Each other way a renderer under test goes wrong fails its scene's row with its cause: missing,
+# hanging, writing nothing, garbage, an image of another size, a write outside its folder.
+set(_copy "cp ${PROJECT_SOURCE_DIR}/references/povray/phong-ramp.exr {out} # {scene}")
+foreach(_case
+        "missing@no-such-renderer {scene} {out}@not found"
+        "hang@sleep 60 # {scene} {out}@timed out after 1 s"
+        "nothing@true {scene} {out}@wrote no image at"
+        "garbage@echo garbage > {out} # {scene}@wrote an unreadable image"
+        "wrong-size@${_copy}@wrote a 200x80 image. the scene's image is 160x120"
+        "outside@touch /tmp/crosscheck-outside-probe || true && ${_copy}@tried to write outside its work folder")
+    string(REPLACE "@" ";" _case "${_case}")
+    list(GET _case 0 _name)
+    list(GET _case 1 _command)
+    list(GET _case 2 _cause)
+    add_test(NAME report.renderer-command-${_name}
+        COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/report-renderer-command-${_name}
+                --no-stability --scenes lambert-point --renderer-command "${_command}" --timeout 1
+                --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+    set_tests_properties(report.renderer-command-${_name} PROPERTIES LABELS povray
+        PASS_REGULAR_EXPRESSION "FAIL lambert-point vs povray: the renderer under test .*${_cause}")
+endforeach()
+
+# The worked example of docs/testing-your-renderer.md, examples/renderer-under-test.sh: the engine
+# without the highlight of light 'green', declining grid area lights (exit status 3). It passes
+# phong-ramp (no light 'green'; label povray: needs the references, not POV-Ray), is "not
+# supported" on area-light-soft-shadows (povray), and fails complete-colored, the report naming
+# the term and the light from its own runs of the variant scenes (povray-drift: POV-Ray renders
+# the variants' references).
+set(EXAMPLE_RENDERER
+    "${PROJECT_SOURCE_DIR}/examples/renderer-under-test.sh $<TARGET_FILE:crosscheck> {scene} {out}")
+foreach(_case pass:phong-ramp not-supported:area-light-soft-shadows fail:complete-colored)
+    string(REPLACE ":" ";" _case "${_case}")
+    list(GET _case 0 _name)
+    list(GET _case 1 _scene)
+    add_test(NAME example-renderer.${_name}
+        COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/example-renderer-${_name}
+                --no-stability --scenes ${_scene} --renderer-command "${EXAMPLE_RENDERER}"
+                --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+endforeach()
+set_tests_properties(example-renderer.pass PROPERTIES LABELS povray
+    PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 1 pass, 0 not supported")
+set_tests_properties(example-renderer.not-supported PROPERTIES LABELS povray
+    PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 0 pass, 1 not supported")
+# A renderer under test that fails on the variant scenes: the row says attribution failed, why.
+add_test(NAME report.renderer-command-variants-fail
+    COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/report-renderer-command-variants-fail
+            --no-stability --scenes complete-colored
+            --renderer-command "echo {scene} | grep -qv variant && $<TARGET_FILE:crosscheck> render {scene} -o {out} --without-term highlight:green"
+            --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(report.renderer-command-variants-fail PROPERTIES LABELS povray-drift
+    RESOURCE_LOCK povray
+    PASS_REGULAR_EXPRESSION "FAIL complete-colored vs povray: attribution failed: the renderer under test exited with status 1")
+set_tests_properties(example-renderer.fail PROPERTIES LABELS povray-drift RESOURCE_LOCK povray
+    PASS_REGULAR_EXPRESSION "FAIL complete-colored vs povray: highlight of light 'green' \\(100% of the difference by term, 100% by light\\); from 7 extra runs of the renderer under test")
 
 # The engine's image files (OpenEXR, libpng) against OpenImageIO, bit for bit (label unit).
 add_executable(image_io_tests ${CMAKE_CURRENT_SOURCE_DIR}/images/image_io_test.cpp)
