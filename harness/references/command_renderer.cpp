@@ -6,9 +6,9 @@
 
 #include "engine/image_io.h"
 #include "engine/scene_writer.h"
-#include "harness/references/povray_renderer.h"  // RendererFailure
 #include "harness/process/subprocess.h"
 #include "harness/process/work_dir.h"
+#include "harness/references/povray_renderer.h"  // RendererFailure
 
 namespace cc {
 namespace {

@@ -1,7 +1,7 @@
-// A renderer under test run as a command (harness/references/command_renderer.h): its image is read back;
-// a crash, a hang, no image, an unreadable one or one of the wrong size is a RendererFailure with
-// its stderr; exit status 3 declines the scene (not supported); it can write only inside its own
-// work folder.
+// A renderer under test run as a command (harness/references/command_renderer.h): its image is read
+// back; a crash, a hang, no image, an unreadable one or one of the wrong size is a RendererFailure
+// with its stderr; exit status 3 declines the scene (not supported); it can write only inside its
+// own work folder.
 #include "harness/references/command_renderer.h"
 
 #include <gtest/gtest.h>
