@@ -37,12 +37,8 @@ struct UnderTest {
     std::string name = "engine";
 };
 
-// A sampled reference (harness/compare/statistical.h): the engine renders the scene with
-// kEngineRuns seeds (each rect_area light's seed + 0..kEngineRuns−1), and the mean of those
-// renders is z-tested against the reference with both means' variances.
-constexpr int kEngineRuns = 8;
-
-// Returns false when the comparison fails.
+// A sampled reference: the engine's seeded estimate z-tested against the reference with both
+// means' variances (harness/compare/statistical.h). Returns false when the comparison fails.
 bool run_statistical_check(const CheckArgs& args, const Scene& scene, const Reference& reference) {
     Image variance;
     try {
@@ -52,23 +48,14 @@ bool run_statistical_check(const CheckArgs& args, const Scene& scene, const Refe
     } catch (const std::exception& e) {
         throw BadInput(e.what());
     }
-    std::vector<Image> renders;
-    for (int run = 0; run < kEngineRuns; ++run) {
-        Scene s = scene;
-        for (Light& l : s.lights) {
-            if (auto* r = std::get_if<RectAreaLight>(&l.kind))
-                r->seed += static_cast<unsigned>(run);
-        }
-        renders.push_back(render(s));
-    }
-    const MeanVariance engine = mean_and_variance(renders);
+    const MeanVariance engine = seeded_engine_estimate(scene);
     if (engine.mean.width != reference.image.width ||
         engine.mean.height != reference.image.height) {
         throw BadInput(scene.source.string() + ": the reference's size differs; regenerate it");
     }
     const ZTestResult r = z_test(engine.mean, engine.variance, reference.image, variance);
     std::printf("%s vs %s (statistical, %d engine seeds): %s\n", scene_name(scene.source).c_str(),
-                args.renderer.c_str(), kEngineRuns, r.summary().c_str());
+                args.renderer.c_str(), kEngineSeeds, r.summary().c_str());
     return r.pass();
 }
 

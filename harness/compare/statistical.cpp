@@ -113,4 +113,16 @@ MeanVariance mean_and_variance(const std::vector<Image>& renders) {
     return out;
 }
 
+MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& options) {
+    std::vector<Image> renders;
+    for (unsigned run = 0; run < kEngineSeeds; ++run) {
+        Scene s = scene;
+        for (Light& l : s.lights) {
+            if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->seed += run;
+        }
+        renders.push_back(render(s, options));
+    }
+    return mean_and_variance(renders);
+}
+
 }  // namespace cc

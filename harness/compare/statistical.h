@@ -22,6 +22,8 @@
 #include <string>
 
 #include "engine/image.h"
+#include "engine/integrator.h"
+#include "engine/scene.h"
 
 namespace cc {
 
@@ -54,5 +56,11 @@ struct MeanVariance {
     Image mean, variance;
 };
 MeanVariance mean_and_variance(const std::vector<Image>& renders);
+
+// The engine's side of a comparison with a sampled reference: the scene rendered kEngineSeeds
+// times, each rect_area light's seed + 0, 1, …, kEngineSeeds − 1, and the mean and variance of
+// the mean of those renders.
+inline constexpr int kEngineSeeds = 8;
+MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& options = {});
 
 }  // namespace cc

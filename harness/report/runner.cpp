@@ -96,20 +96,12 @@ void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o,
 }
 
 // A sampled reference is judged by the statistical test (harness/compare/statistical.h), as
-// `crosscheck check` does: the engine's mean over 8 seeds against the reference and its variance.
+// `crosscheck check` does: the engine's seeded estimate against the reference and its variance.
 void statistical_entry(ReportEntry& e, const Scene& scene, const Reference& ref,
                        const ReportOptions& o) {
     const Image variance =
         read_variance(reference_paths(o.references, e.renderer, e.scene), ref.provenance);
-    std::vector<Image> renders;
-    for (unsigned run = 0; run < 8; ++run) {
-        Scene s = scene;
-        for (Light& l : s.lights) {
-            if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->seed += run;
-        }
-        renders.push_back(render(s, o.engine));
-    }
-    const MeanVariance m = mean_and_variance(renders);
+    const MeanVariance m = seeded_engine_estimate(scene, o.engine);
     const ZTestResult z = z_test(m.mean, m.variance, ref.image, variance);
     e.status = z.pass() ? "pass" : "fail";
     e.message = z.summary();
