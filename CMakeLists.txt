@@ -63,6 +63,9 @@ find_package(GTest REQUIRED)
 # The version stamped into every image and reference provenance.
 add_compile_definitions(CROSSCHECK_VERSION="${PROJECT_VERSION}")
 
+add_subdirectory(core)
+add_subdirectory(scene)
+add_subdirectory(image)
 add_subdirectory(engine)
 add_subdirectory(exporters)
 add_subdirectory(harness)

@@ -8,7 +8,6 @@
 #include "app/image_option.h"
 #include "app/print_compare.h"
 #include "app/renderer_command_option.h"
-#include "engine/image_io.h"
 #include "engine/integrator.h"
 #include "harness/compare/scene_check.h"
 #include "harness/compare/statistical.h"
@@ -17,6 +16,7 @@
 #include "harness/references/povray_renderer.h"  // RendererFailure
 #include "harness/references/suite.h"
 #include "harness/store/reference_store.h"
+#include "image/image_io.h"
 
 namespace cc::app {
 namespace {

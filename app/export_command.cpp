@@ -4,10 +4,10 @@
 #include <memory>
 
 #include "app/exit_codes.h"
-#include "engine/atomic_file.h"
-#include "engine/scene_loader.h"
+#include "core/atomic_file.h"
 #include "exporters/blender/blender_exporter.h"
 #include "exporters/povray/povray_exporter.h"
+#include "scene/scene_loader.h"
 
 namespace cc::app {
 namespace {

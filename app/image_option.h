@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "engine/image_io.h"
+#include "image/image_io.h"
 
 namespace cc::app {
 

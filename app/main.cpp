@@ -13,7 +13,7 @@
 #include "app/refs_command.h"
 #include "app/render_command.h"
 #include "app/report_command.h"
-#include "engine/scene_loader.h"
+#include "scene/scene_loader.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"crosscheck: cross-validation of local-illumination rendering", "crosscheck"};

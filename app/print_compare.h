@@ -1,7 +1,7 @@
 #pragma once
 
-#include "engine/image.h"
 #include "harness/compare/compare.h"
+#include "image/image.h"
 
 namespace cc::app {
 

@@ -6,9 +6,9 @@
 
 #include "app/exit_codes.h"
 #include "app/image_option.h"
-#include "engine/image_io.h"
 #include "engine/integrator.h"
-#include "engine/scene_loader.h"
+#include "image/image_io.h"
+#include "scene/scene_loader.h"
 
 namespace cc::app {
 namespace {

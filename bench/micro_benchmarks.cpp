@@ -7,10 +7,10 @@
 #include "engine/camera.h"
 #include "engine/embree_scene.h"
 #include "engine/integrator.h"
-#include "engine/scene_loader.h"
 #include "engine/shading.h"
 #include "harness/common/generated_scenes.h"
 #include "harness/compare/compare.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

@@ -9,7 +9,7 @@
 #pragma once
 
 #include "engine/ray.h"
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace cc {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "engine/ray.h"
-#include "engine/scene.h"
 #include "engine/shadow_packet.h"
+#include "scene/scene.h"
 
 namespace cc {
 

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "engine/embree_scene.h"
-#include "engine/image.h"
 #include "engine/packet_observer.h"
-#include "engine/scene.h"
 #include "engine/shading.h"
+#include "image/image.h"
+#include "scene/scene.h"
 
 namespace cc {
 

@@ -15,7 +15,7 @@
 
 #include <array>
 
-#include "engine/vec3.h"
+#include "core/vec3.h"
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
     !defined(CROSSCHECK_NO_LANE_CLONES)

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "engine/lanes.h"
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace cc {
 

@@ -9,7 +9,7 @@
 // coordinates are (v·X, v·Y, v·N).
 #pragma once
 
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace cc {
 

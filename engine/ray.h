@@ -1,6 +1,6 @@
 #pragma once
 
-#include "engine/vec3.h"
+#include "core/vec3.h"
 
 namespace cc {
 

@@ -20,7 +20,7 @@
 #include <numbers>
 
 #include "engine/microfacet.h"
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace cc {
 

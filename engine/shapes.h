@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "engine/ray.h"
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace cc {
 

@@ -12,8 +12,8 @@
 #include <optional>
 #include <string>
 
-#include "engine/scene.h"
 #include "exporters/povray/povray_exporter.h"  // UnsupportedFeature
+#include "scene/scene.h"
 
 namespace cc {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/image.h"
 #include "engine/integrator.h"
-#include "engine/scene.h"
+#include "image/image.h"
+#include "scene/scene.h"
 
 namespace cc {
 

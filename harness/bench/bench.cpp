@@ -5,13 +5,13 @@
 
 #include <ctime>
 
-#include "engine/scene_loader.h"
 #include "harness/bench/perf.h"
 #include "harness/bench/plan.h"
 #include "harness/bench/sweep.h"
 #include "harness/common/generated_scenes.h"
 #include "harness/common/progress.h"
 #include "harness/references/suite.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

@@ -4,7 +4,7 @@
 #include <map>
 #include <sstream>
 
-#include "engine/atomic_file.h"
+#include "core/atomic_file.h"
 #include "harness/common/gnuplot.h"
 #include "harness/process/work_dir.h"
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/image.h"
-#include "engine/scene.h"
 #include "harness/bench/point.h"
 #include "harness/references/blender_renderer.h"
+#include "image/image.h"
+#include "scene/scene.h"
 
 namespace cc {
 

@@ -7,10 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/atomic_file.h"
+#include "core/atomic_file.h"
+#include "core/sha256.h"
 #include "engine/integrator.h"
-#include "engine/scene_loader.h"
-#include "engine/sha256.h"
 #include "harness/bench/bare_embree.h"
 #include "harness/bench/measure.h"
 #include "harness/bench/process_timing.h"
@@ -19,6 +18,7 @@
 #include "harness/compare/compare.h"
 #include "harness/process/work_dir.h"
 #include "harness/references/suite.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/scene.h"
 #include "harness/bench/point.h"
+#include "scene/scene.h"
 
 namespace cc {
 

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <vector>
 
-#include "engine/image_io.h"
-#include "engine/scene_loader.h"
 #include "harness/process/subprocess.h"
 #include "harness/process/work_dir.h"
+#include "image/image_io.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

@@ -5,8 +5,8 @@
 #include <ctime>
 #include <nlohmann/json.hpp>
 
-#include "engine/json_node.h"
-#include "engine/sha256.h"
+#include "core/sha256.h"
+#include "scene/json_node.h"
 
 namespace cc {
 namespace {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/atomic_file.h"
+#include "core/atomic_file.h"
 
 namespace cc {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <filesystem>
 
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace cc {
 

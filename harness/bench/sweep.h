@@ -5,10 +5,10 @@
 // time–error Pareto front are marked.
 #pragma once
 
-#include "engine/scene.h"
 #include "harness/bench/bench.h"
 #include "harness/bench/plan.h"
 #include "harness/common/progress.h"
+#include "scene/scene.h"
 
 namespace cc {
 

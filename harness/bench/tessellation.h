@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/image.h"
 #include "harness/bench/point.h"
+#include "image/image.h"
 
 namespace cc {
 

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "engine/atomic_file.h"
+#include "core/atomic_file.h"
 #include "harness/bench/chart.h"
 #include "harness/common/html.h"
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace cc {
 

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "engine/sha256.h"
+#include "core/sha256.h"
 #include "harness/common/html.h"
 #include "harness/process/subprocess.h"
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/image_io.h"
 #include "harness/compare/image_algorithms.h"
+#include "image/image_io.h"
 
 namespace cc {
 

@@ -11,7 +11,7 @@
 // neighbourhood's range, but neither flips across an edge nor follows one global shift.
 #pragma once
 
-#include "engine/image.h"
+#include "image/image.h"
 
 namespace cc {
 

@@ -7,7 +7,7 @@
 
 #include <filesystem>
 
-#include "engine/image.h"
+#include "image/image.h"
 
 namespace cc {
 

@@ -4,10 +4,10 @@
 //   warn at half the fail threshold, with the same percentage.
 #pragma once
 
-#include "engine/image.h"
-#include "engine/scene.h"
 #include "harness/compare/compare.h"
 #include "harness/store/reference_store.h"
+#include "image/image.h"
+#include "scene/scene.h"
 
 namespace cc {
 

@@ -21,9 +21,9 @@
 
 #include <string>
 
-#include "engine/image.h"
 #include "engine/integrator.h"
-#include "engine/scene.h"
+#include "image/image.h"
+#include "scene/scene.h"
 
 namespace cc {
 

@@ -4,14 +4,14 @@
 #include <cstdlib>
 #include <regex>
 
-#include "engine/atomic_file.h"
-#include "engine/image_io.h"
-#include "engine/sha256.h"
+#include "core/atomic_file.h"
+#include "core/sha256.h"
 #include "exporters/blender/blender_exporter.h"
 #include "harness/compare/compare.h"
 #include "harness/process/subprocess.h"
 #include "harness/process/work_dir.h"
 #include "harness/references/povray_renderer.h"  // RendererFailure
+#include "image/image_io.h"
 
 namespace cc {
 namespace {

@@ -25,10 +25,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/image.h"
-#include "engine/scene.h"
 #include "exporters/blender/blender_exporter.h"
 #include "harness/store/reference_store.h"
+#include "image/image.h"
+#include "scene/scene.h"
 
 namespace cc {
 

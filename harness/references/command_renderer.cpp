@@ -4,11 +4,11 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "engine/image_io.h"
-#include "engine/scene_writer.h"
 #include "harness/process/subprocess.h"
 #include "harness/process/work_dir.h"
 #include "harness/references/povray_renderer.h"  // RendererFailure
+#include "image/image_io.h"
+#include "scene/scene_writer.h"
 
 namespace cc {
 namespace {

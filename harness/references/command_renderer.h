@@ -18,8 +18,8 @@
 
 #include <vector>
 
-#include "engine/image.h"
-#include "engine/scene.h"
+#include "image/image.h"
+#include "scene/scene.h"
 
 namespace cc {
 
@@ -45,7 +45,7 @@ Image render_with_command(const CommandRenderer& renderer, const std::filesystem
                           int width, int height);
 
 // The images `renderer` makes of scene models (error attribution's variants): each is written as
-// a scene file (engine/scene_writer.h) and rendered in turn. Throws as render_with_command does.
+// a scene file (scene/scene_writer.h) and rendered in turn. Throws as render_with_command does.
 std::vector<Image> render_scenes_with_command(const CommandRenderer& renderer,
                                               const std::vector<const Scene*>& scenes);
 

@@ -4,12 +4,12 @@
 #include <cstdlib>
 #include <regex>
 
-#include "engine/atomic_file.h"
-#include "engine/image_io.h"
+#include "core/atomic_file.h"
 #include "exporters/povray/povray_exporter.h"
 #include "harness/compare/compare.h"
 #include "harness/process/subprocess.h"
 #include "harness/process/work_dir.h"
+#include "image/image_io.h"
 
 namespace cc {
 namespace {

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/image.h"
-#include "engine/scene.h"
 #include "harness/store/reference_store.h"
+#include "image/image.h"
+#include "scene/scene.h"
 
 namespace cc {
 

@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/scene.h"
 #include "harness/store/reference_store.h"
+#include "scene/scene.h"
 
 namespace cc {
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "engine/scene_loader.h"
 #include "exporters/povray/povray_exporter.h"  // UnsupportedFeature
 #include "harness/references/reference_renderer.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 

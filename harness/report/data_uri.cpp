@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "engine/image_io.h"
+#include "image/image_io.h"
 
 namespace cc {
 

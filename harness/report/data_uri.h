@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "engine/image.h"
+#include "image/image.h"
 
 namespace cc {
 

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/scene_loader.h"
 #include "harness/attribution/attribution.h"
 #include "harness/common/progress.h"
 #include "harness/compare/edges.h"
@@ -20,6 +19,7 @@
 #include "harness/references/suite.h"
 #include "harness/report/data_uri.h"
 #include "harness/store/reference_store.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "engine/atomic_file.h"
-#include "engine/sha256.h"
+#include "core/atomic_file.h"
+#include "core/sha256.h"
 #include "harness/common/html.h"
 #include "harness/compare/compare.h"
 #include "harness/report/data_uri.h"

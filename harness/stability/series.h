@@ -7,8 +7,8 @@
 #include <numbers>
 #include <string>
 
-#include "engine/scene.h"
 #include "harness/stability/charts.h"
+#include "scene/scene.h"
 
 namespace cc::stability {
 

@@ -2,9 +2,9 @@
 
 #include <stdexcept>
 
-#include "engine/atomic_file.h"
-#include "engine/image_io.h"
-#include "engine/sha256.h"
+#include "core/atomic_file.h"
+#include "core/sha256.h"
+#include "image/image_io.h"
 
 namespace cc {
 

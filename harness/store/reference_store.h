@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/image.h"
+#include "image/image.h"
 
 namespace cc {
 

@@ -1,23 +1,28 @@
 #!/usr/bin/env bash
-# The folders are layers: scene model and engine → exporters → the harness's folders in the order
-# data flows through them → the command line. A file may include its own folder and the folders
-# listed for it below, never one further up the chain. Prints each include that breaks the rule.
+# The folders are layers: core → the scene model and images → the engine and the exporters → the
+# harness's folders in the order data flows through them → the command line. A file may include
+# its own folder and the folders listed for it below, never one further up the chain. Prints each
+# include that breaks the rule.
 set -euo pipefail
 root=${1:?usage: layers_test.sh SOURCE_DIR}
 cd "$root"
 
+base="core scene image engine"
 declare -A allowed=(
-    [engine]=""
-    [exporters]="engine"
-    [harness/process]="engine"
-    [harness/store]="engine"
-    [harness/common]="engine harness/process"
-    [harness/compare]="engine harness/store"
-    [harness/references]="engine exporters harness/process harness/store harness/common harness/compare"
-    [harness/attribution]="engine"
-    [harness/stability]="engine harness/process harness/common harness/compare"
-    [harness/bench]="engine exporters harness/process harness/store harness/common harness/compare harness/references"
-    [harness/report]="engine exporters harness/process harness/store harness/common harness/compare harness/references harness/attribution harness/stability harness/bench"
+    [core]=""
+    [scene]="core"
+    [image]="core"
+    [engine]="core scene image"
+    [exporters]="core scene"
+    [harness/process]="$base"
+    [harness/store]="$base"
+    [harness/common]="$base harness/process"
+    [harness/compare]="$base harness/store"
+    [harness/references]="$base exporters harness/process harness/store harness/common harness/compare"
+    [harness/attribution]="$base"
+    [harness/stability]="$base harness/process harness/common harness/compare"
+    [harness/bench]="$base exporters harness/process harness/store harness/common harness/compare harness/references"
+    [harness/report]="$base exporters harness/process harness/store harness/common harness/compare harness/references harness/attribution harness/stability harness/bench"
 )
 
 status=0

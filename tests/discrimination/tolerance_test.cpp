@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "core/sha256.h"
 #include "engine/integrator.h"
-#include "engine/scene_loader.h"
-#include "engine/sha256.h"
 #include "harness/compare/edges.h"
 #include "harness/compare/scene_check.h"
 #include "harness/store/reference_store.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

@@ -1,6 +1,6 @@
 // Image storage: the cleared and the uninitialised constructors, on both sides of the size
 // where buffers become huge-page aligned.
-#include "engine/image.h"
+#include "image/image.h"
 
 #include <gtest/gtest.h>
 

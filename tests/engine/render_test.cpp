@@ -10,7 +10,7 @@
 #include <string>
 
 #include "engine/integrator.h"
-#include "engine/scene_loader.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

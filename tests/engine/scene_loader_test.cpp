@@ -9,7 +9,7 @@
 #include <numbers>
 #include <string>
 
-#include "engine/scene_loader.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

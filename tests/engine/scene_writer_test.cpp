@@ -1,7 +1,7 @@
-// The scene writer is the loader's inverse (engine/scene_writer.h): over every canonical scene,
+// The scene writer is the loader's inverse (scene/scene_writer.h): over every canonical scene,
 // load → write → load gives the same model (the writer writes every field, so the same model
 // writes the same text) and the engine renders the written scene bit for bit as the original.
-#include "engine/scene_writer.h"
+#include "scene/scene_writer.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "engine/integrator.h"
-#include "engine/scene_loader.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

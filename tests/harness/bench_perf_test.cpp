@@ -7,10 +7,10 @@
 #include <cmath>
 
 #include "engine/integrator.h"
-#include "engine/scene_loader.h"
 #include "harness/bench/scene_file.h"
 #include "harness/common/generated_scenes.h"
 #include "harness/references/povray_renderer.h"
+#include "scene/scene_loader.h"
 #include "temp_dir.h"
 
 namespace cc {

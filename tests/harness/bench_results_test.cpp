@@ -6,11 +6,11 @@
 #include <fstream>
 #include <tuple>
 
-#include "engine/scene_loader.h"
 #include "harness/bench/bench.h"
 #include "harness/bench/results.h"
 #include "harness/common/gnuplot.h"
 #include "harness/report/bench_section.h"
+#include "scene/scene_loader.h"
 #include "temp_dir.h"
 
 namespace cc {

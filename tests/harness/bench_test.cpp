@@ -6,13 +6,13 @@
 #include <filesystem>
 
 #include "engine/integrator.h"
-#include "engine/scene_loader.h"
 #include "harness/bench/bare_embree.h"
 #include "harness/bench/measure.h"
 #include "harness/bench/plan.h"
 #include "harness/bench/tessellation.h"
 #include "harness/common/generated_scenes.h"
 #include "harness/common/progress.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

@@ -13,8 +13,8 @@
 
 #include "engine/lights.h"
 #include "engine/microfacet.h"
-#include "engine/scene_loader.h"
 #include "engine/shading.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/scene_loader.h"
-#include "engine/sha256.h"
+#include "core/sha256.h"
 #include "exporters/blender/blender_exporter.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

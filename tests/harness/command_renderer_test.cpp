@@ -9,11 +9,11 @@
 #include <cstring>
 #include <filesystem>
 
-#include "engine/image_io.h"
 #include "engine/integrator.h"
-#include "engine/scene_loader.h"
 #include "harness/attribution/attribution.h"
 #include "harness/references/povray_renderer.h"  // RendererFailure
+#include "image/image_io.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

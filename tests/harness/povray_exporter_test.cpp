@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/scene_loader.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

@@ -10,9 +10,9 @@
 #include <regex>
 #include <string>
 
-#include "engine/atomic_file.h"
-#include "engine/scene_loader.h"
+#include "core/atomic_file.h"
 #include "harness/process/subprocess.h"
+#include "scene/scene_loader.h"
 #include "temp_dir.h"
 
 namespace cc {

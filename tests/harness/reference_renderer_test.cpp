@@ -7,9 +7,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "engine/scene_error.h"
-#include "engine/sha256.h"
+#include "core/sha256.h"
 #include "harness/references/suite.h"
+#include "scene/scene_error.h"
 #include "temp_dir.h"
 
 namespace cc {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/image_io.h"
+#include "image/image_io.h"
 #include "temp_dir.h"
 
 namespace cc {

@@ -2,7 +2,7 @@
 // images before: the same pixels bit for bit in both directions, the same EXR channels,
 // compression and attributes. The only test executable besides the comparison's library that
 // links OpenImageIO.
-#include "engine/image_io.h"
+#include "image/image_io.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

@@ -16,7 +16,7 @@
 #include <set>
 #include <thread>
 
-#include "engine/sha256.h"
+#include "core/sha256.h"
 #include "harness/store/reference_store.h"
 
 namespace cc {

@@ -7,10 +7,10 @@
 #include <filesystem>
 
 #include "engine/integrator.h"
-#include "engine/scene_loader.h"
 #include "harness/compare/statistical.h"
 #include "harness/references/blender_renderer.h"
 #include "harness/store/reference_store.h"
+#include "scene/scene_loader.h"
 
 namespace cc {
 namespace {

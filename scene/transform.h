@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "engine/vec3.h"
+#include "core/vec3.h"
 
 namespace cc {
 

@@ -1,4 +1,4 @@
-#include "engine/image_io.h"
+#include "image/image_io.h"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -21,8 +21,8 @@
 #include <system_error>
 #include <vector>
 
-#include "engine/atomic_file.h"
-#include "engine/sha256.h"
+#include "core/atomic_file.h"
+#include "core/sha256.h"
 
 namespace cc {
 namespace {

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/vec3.h"
+#include "core/vec3.h"
 
 namespace cc {
 

@@ -1,4 +1,4 @@
-#include "engine/image.h"
+#include "image/image.h"
 
 #include <sys/mman.h>
 

@@ -1,12 +1,12 @@
-#include "engine/scene_writer.h"
+#include "scene/scene_writer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
-#include "engine/atomic_file.h"
-#include "engine/transform.h"
+#include "core/atomic_file.h"
+#include "scene/transform.h"
 
 namespace cc {
 namespace {

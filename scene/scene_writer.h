@@ -6,13 +6,13 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/scene.h"
+#include "scene/scene.h"
 
 namespace cc {
 
 std::string write_scene_text(const Scene& scene);
 
-// Writes atomically (engine/atomic_file.h).
+// Writes atomically (core/atomic_file.h).
 void write_scene(const Scene& scene, const std::filesystem::path& file);
 
 }  // namespace cc

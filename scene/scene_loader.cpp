@@ -1,4 +1,4 @@
-#include "engine/scene_loader.h"
+#include "scene/scene_loader.h"
 
 #include <tiny_obj_loader.h>
 
@@ -12,9 +12,9 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "engine/json_node.h"
-#include "engine/sha256.h"
-#include "engine/transform.h"
+#include "core/sha256.h"
+#include "scene/json_node.h"
+#include "scene/transform.h"
 
 namespace cc {
 namespace {

@@ -1,4 +1,4 @@
-#include "engine/json_node.h"
+#include "scene/json_node.h"
 
 namespace cc {
 

@@ -1,4 +1,4 @@
-#include "engine/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <unistd.h>
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "engine/scene.h"
-#include "engine/scene_error.h"
+#include "scene/scene.h"
+#include "scene/scene_error.h"
 
 namespace cc {
 

@@ -13,7 +13,7 @@
 #include <variant>
 #include <vector>
 
-#include "engine/vec3.h"
+#include "core/vec3.h"
 
 namespace cc {
 

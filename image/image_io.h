@@ -9,7 +9,7 @@
 #include <map>
 #include <string>
 
-#include "engine/image.h"
+#include "image/image.h"
 
 namespace cc {
 

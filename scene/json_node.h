@@ -13,8 +13,8 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/scene_error.h"
-#include "engine/vec3.h"
+#include "core/vec3.h"
+#include "scene/scene_error.h"
 
 namespace cc {
 
