@@ -12,6 +12,7 @@ add_library(crosscheck_engine
     sha256.cpp
     shapes.cpp
     transform.cpp
+    transparency.cpp
     ward.cpp
 )
 target_include_directories(crosscheck_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -16,13 +16,11 @@
 
 #include "engine/camera.h"
 #include "engine/lights.h"
+#include "engine/ray_counts.h"
+#include "engine/transparency.h"
 
 namespace cc {
 namespace {
-
-struct RayCounts {
-    std::uint64_t primary = 0, shadow = 0, reflection = 0;
-};
 
 // Per-light data computed once per render, not per pixel.
 struct PreparedLight {
@@ -356,8 +354,26 @@ class Tracer {
     std::vector<char> plain_;  // per material: shaded as MaterialSet::kPlain
 };
 
+// The packets of a tile: the packet integrator traces each as one; the transparency
+// integrator traces its rays one at a time, in the same order.
+void trace_rays(const Tracer& tracer, const Ray* rays, int count, Rgb* out, PacketScratch& scratch,
+                RayCounts& counts) {
+    tracer.trace_packet(rays, count, out, scratch, counts);
+}
+void trace_rays(const TransparencyTracer& tracer, const Ray* rays, int count, Rgb* out,
+                PacketScratch&, RayCounts& counts) {
+    for (int k = 0; k < count; ++k) out[k] = tracer.trace_primary(rays[k], counts);
+}
+std::size_t light_count(const Tracer& tracer) {
+    return tracer.light_count();
+}
+std::size_t light_count(const TransparencyTracer&) {
+    return 0;
+}
+
 // The pixels [x0, x1) × [y0, y1) of `image`.
-void render_tile(const Tracer& tracer, const CameraModel& camera, int N, int x0, int y0, int x1,
+template <typename AnyTracer>
+void render_tile(const AnyTracer& tracer, const CameraModel& camera, int N, int x0, int y0, int x1,
                  int y1, Image& image, RayCounts& counts) {
     const int sw = (x1 - x0) * N, sh = (y1 - y0) * N;
     std::vector<Rgb> samples(static_cast<std::size_t>(sw) * sh);
@@ -367,7 +383,7 @@ void render_tile(const Tracer& tracer, const CameraModel& camera, int N, int x0,
         sample_y(static_cast<std::size_t>(sh));
     for (int i = 0; i < sw; ++i) sample_x[i] = x0 + (i + 0.5) / N;
     for (int j = 0; j < sh; ++j) sample_y[j] = y0 + (j + 0.5) / N;
-    PacketScratch scratch(tracer.light_count());
+    PacketScratch scratch(light_count(tracer));
     std::array<Ray, 16> rays;
     std::array<Rgb, 16> values;
     std::array<int, 16> slot;
@@ -381,7 +397,7 @@ void render_tile(const Tracer& tracer, const CameraModel& camera, int N, int x0,
                 }
             }
             counts.primary += static_cast<std::uint64_t>(n);
-            tracer.trace_packet(rays.data(), n, values.data(), scratch, counts);
+            trace_rays(tracer, rays.data(), n, values.data(), scratch, counts);
             for (int k = 0; k < n; ++k) samples[slot[k]] = values[k];
         }
     }
@@ -413,7 +429,15 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     const int W = scene.image.width, H = scene.image.height;
     const int N = options.supersampling > 0 ? options.supersampling : scene.image.supersampling;
     const CameraModel camera(scene.camera, W, H);
-    const Tracer tracer(scene, geometry, options);
+    // Scenes with transmission or Fresnel mirrors take the transparency integrator; every
+    // other scene the packet integrator alone.
+    std::optional<Tracer> opaque;
+    std::optional<TransparencyTracer> transparent;
+    if (uses_transparency(scene)) {
+        transparent.emplace(scene, geometry, options);
+    } else {
+        opaque.emplace(scene, geometry, options);
+    }
     // Every pixel (of the band) is set by exactly one tile below, by the thread that renders it,
     // so the image is not cleared first (50 MB at 2048², a sixth of that frame).
     Image image = Image::uninitialized(W, H);
@@ -443,8 +467,13 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
                 for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty) {
                     for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
                         const int x0 = tx * kTile, y0 = ty * kTile;
-                        render_tile(tracer, camera, N, x0, y0, std::min(x0 + kTile, W),
-                                    std::min(y0 + kTile, rows.end), image, counts.local());
+                        const int x1 = std::min(x0 + kTile, W), y1 = std::min(y0 + kTile, rows.end);
+                        if (transparent) {
+                            render_tile(*transparent, camera, N, x0, y0, x1, y1, image,
+                                        counts.local());
+                        } else {
+                            render_tile(*opaque, camera, N, x0, y0, x1, y1, image, counts.local());
+                        }
                     }
                 }
             },
@@ -460,6 +489,7 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
             stats->primary_rays += c.primary;
             stats->shadow_rays += c.shadow;
             stats->reflection_rays += c.reflection;
+            stats->transmitted_rays += c.transmitted;
         });
     }
     return image;

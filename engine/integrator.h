@@ -58,7 +58,10 @@ struct RenderStats {
     std::uint64_t primary_rays = 0;
     std::uint64_t shadow_rays = 0;
     std::uint64_t reflection_rays = 0;
-    std::uint64_t total_rays() const { return primary_rays + shadow_rays + reflection_rays; }
+    std::uint64_t transmitted_rays = 0;  // transparency only (engine/transparency.h)
+    std::uint64_t total_rays() const {
+        return primary_rays + shadow_rays + reflection_rays + transmitted_rays;
+    }
 };
 
 Image render(const Scene& scene, const RenderOptions& options = {}, RenderStats* stats = nullptr);

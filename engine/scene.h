@@ -17,7 +17,8 @@
 
 namespace cc {
 
-inline constexpr int kSceneFormatVersion = 1;
+// The newest format; version 1 scenes (without transmission, Fresnel or interiors) load unchanged.
+inline constexpr int kSceneFormatVersion = 2;
 
 struct ImageSettings {
     int width = 0;
@@ -133,13 +134,35 @@ struct Glossy {
     std::optional<Vec3> tangent;
 };
 
+// POV-Ray's filter and transmit (povray-3.7-transparency.md §1): what lies behind the surface is
+// seen through the factor color·filter + transmit per channel (filter tinted by the surface
+// colour, transmit untinted); the surface's own ambient and diffuse terms are multiplied by
+// att = 1 − filter − transmit, its highlight and mirror are not. Nothing is clamped.
+struct Transmission {
+    Rgb color;  // the surface colour P that filter tints by (POV-Ray's pigment rgb)
+    double filter = 0;
+    double transmit = 0;
+    // POV-Ray's conserve_energy: the transmitted factor times min(1, 1 − reflectance) per
+    // channel, where the material has a mirror or a Fresnel mirror.
+    bool conserve_energy = false;
+};
+
+// POV-Ray's `reflection { min, max fresnel on }` (transparency sheet §3): the reflectance goes
+// from `min` at normal incidence (F = 0) to `max` at F = 1 with the unpolarised dielectric
+// Fresnel factor F of the relative index of refraction.
+struct FresnelMirror {
+    Rgb min, max;
+};
+
 struct Material {
     std::string name;
     std::optional<Rgb> ambient;  // ρa
     std::optional<Rgb> diffuse;  // ρd
     std::optional<Highlight> highlight;
     std::optional<Rgb> mirror;                    // ρm
-    std::optional<Glossy> glossy = std::nullopt;  // last: aggregate initialisers may omit it
+    std::optional<Glossy> glossy = std::nullopt;  // aggregate initialisers may omit the rest
+    std::optional<Transmission> transmission = std::nullopt;
+    std::optional<FresnelMirror> fresnel_mirror = std::nullopt;  // exclusive with mirror
 };
 
 struct Sphere {
@@ -159,10 +182,26 @@ struct TriangleMesh {
     std::vector<Vec3> normals;  // per vertex, unit length; empty for flat shading
 };
 
+// POV-Ray's fade inside an interior (transparency sheet §5), for a path of length d inside it:
+//   power ≥ 1000: exp(−(1 − color)·d/distance);  else color + (1 − color)/(1 + (d/distance)^power)
+struct InteriorFade {
+    double distance = 0;  // > 0
+    double power = 0;     // > 0
+    Rgb color;
+};
+
+// POV-Ray's `interior { ior fade_distance fade_power fade_color }`. An object without one has
+// POV-Ray's default interior: index 1, no fade.
+struct Interior {
+    double ior = 1;
+    std::optional<InteriorFade> fade;
+};
+
 struct Object {
     std::string name;
     int material = 0;  // index into Scene::materials
     std::variant<Sphere, Plane, TriangleMesh> shape;
+    std::optional<Interior> interior = std::nullopt;
 };
 
 // How closely the engine must agree with a reference, and why (idiff semantics, see compare.h).
@@ -197,5 +236,14 @@ struct Scene {
     std::vector<Material> materials;
     std::vector<Object> objects;
 };
+
+// True when a material transmits or has a Fresnel mirror: the scene then renders with the
+// transparency integrator (engine/transparency.h), every other scene with the opaque one.
+inline bool uses_transparency(const Scene& scene) {
+    for (const Material& m : scene.materials) {
+        if (m.transmission || m.fresnel_mirror) return true;
+    }
+    return false;
+}
 
 }  // namespace cc

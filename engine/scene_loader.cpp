@@ -25,10 +25,18 @@ struct Context {
     std::string file;
     std::filesystem::path dir;
     LoadOptions options;
-    std::string extra_hash_input;  // bytes of referenced mesh files, for the inputs hash
+    std::string extra_hash_input;       // bytes of referenced mesh files, for the inputs hash
+    int version = kSceneFormatVersion;  // the scene's crosscheck_scene
 };
 
 using Node = JsonNode<Context>;
+
+// A key that only a version 2 scene may use.
+void require_version_2(const Node& n) {
+    if (n.ctx().version < 2) {
+        n.fail_here("a key of scene format version 2 (the scene says \"crosscheck_scene\": 1)");
+    }
+}
 
 ImageSettings parse_image(const Node& n) {
     n.object({"width", "height", "supersampling"});
@@ -211,8 +219,21 @@ Glossy parse_glossy(const Node& n) {
     return g;
 }
 
+// "transmission": {"color", "filter", "transmit", "conserve_energy"} (version 2).
+Transmission parse_transmission(const Node& n) {
+    require_version_2(n);
+    n.object({"color", "filter", "transmit", "conserve_energy"});
+    Transmission t;
+    t.color = n["color"].rgb();
+    t.filter = n["filter"].number_in(0, 1, "a number in [0, 1]");
+    t.transmit = n["transmit"].number_in(0, 1, "a number in [0, 1]");
+    t.conserve_energy = n["conserve_energy"].boolean();
+    return t;
+}
+
 Material parse_material(const std::string& name, const Node& n) {
-    n.object({"ambient", "diffuse", "highlight", "glossy", "mirror"});
+    n.object(
+        {"ambient", "diffuse", "highlight", "glossy", "mirror", "transmission", "fresnel_mirror"});
     Material m;
     m.name = name;
     if (auto a = n.optional("ambient")) m.ambient = a->reflectance();
@@ -236,9 +257,18 @@ Material parse_material(const std::string& name, const Node& n) {
         m.highlight = hl;
     }
     if (auto g = n.optional("glossy")) m.glossy = parse_glossy(*g);
-    if (!m.ambient && !m.diffuse && !m.highlight && !m.glossy && !m.mirror) {
+    if (auto t = n.optional("transmission")) m.transmission = parse_transmission(*t);
+    if (auto f = n.optional("fresnel_mirror")) {
+        require_version_2(*f);
+        if (m.mirror) f->fail_here("\"mirror\" and \"fresnel_mirror\" are exclusive");
+        f->object({"min", "max"});
+        m.fresnel_mirror = FresnelMirror{(*f)["min"].reflectance(), (*f)["max"].reflectance()};
+    }
+    if (!m.ambient && !m.diffuse && !m.highlight && !m.glossy && !m.mirror && !m.transmission &&
+        !m.fresnel_mirror) {
         n.fail_here(
-            "a material must use at least one of: ambient, diffuse, highlight, glossy, mirror");
+            "a material must use at least one of: ambient, diffuse, highlight, glossy, mirror, "
+            "transmission, fresnel_mirror");
     }
     return m;
 }
@@ -395,6 +425,20 @@ TriangleMesh parse_inline_mesh(const Node& n) {
     return mesh;
 }
 
+// "interior": {"ior", "fade": {"distance", "power", "color"}} (version 2).
+Interior parse_interior(const Node& n) {
+    require_version_2(n);
+    n.object({"ior", "fade"});
+    Interior interior;
+    interior.ior = n["ior"].positive();
+    if (auto f = n.optional("fade")) {
+        f->object({"distance", "power", "color"});
+        interior.fade = InteriorFade{(*f)["distance"].positive(), (*f)["power"].positive(),
+                                     (*f)["color"].rgb()};
+    }
+    return interior;
+}
+
 Object parse_object(const Node& n, const std::map<std::string, int>& materials) {
     n.require_object();
     Object obj;
@@ -405,7 +449,7 @@ Object parse_object(const Node& n, const std::map<std::string, int>& materials) 
         if (!(std::abs(xf.determinant()) > 1e-300)) t->fail("an invertible transform");
     }
     if (type == "sphere") {
-        n.object({"name", "type", "material", "transform", "center", "radius"});
+        n.object({"name", "type", "material", "transform", "center", "radius", "interior"});
         Sphere s{n["center"].vec3(), n["radius"].positive()};
         if (n.has("transform")) {
             const double k = xf.similarity_scale();
@@ -419,7 +463,7 @@ Object parse_object(const Node& n, const std::map<std::string, int>& materials) 
         }
         obj.shape = s;
     } else if (type == "plane") {
-        n.object({"name", "type", "material", "transform", "normal", "offset"});
+        n.object({"name", "type", "material", "transform", "normal", "offset", "interior"});
         Plane p{normalize(n["normal"].direction()), n["offset"].number()};
         if (n.has("transform")) {
             const Vec3 on_plane = xf.point(p.normal * p.offset);
@@ -428,8 +472,8 @@ Object parse_object(const Node& n, const std::map<std::string, int>& materials) 
         }
         obj.shape = p;
     } else if (type == "mesh") {
-        n.object(
-            {"name", "type", "material", "transform", "positions", "triangles", "normals", "file"});
+        n.object({"name", "type", "material", "transform", "positions", "triangles", "normals",
+                  "file", "interior"});
         TriangleMesh mesh;
         if (n.has("file")) {
             for (const char* k : {"positions", "triangles", "normals"}) {
@@ -460,6 +504,7 @@ Object parse_object(const Node& n, const std::map<std::string, int>& materials) 
         material.fail("the name of a material (" + join_names(names) + ")");
     }
     obj.material = it->second;
+    if (auto i = n.optional("interior")) obj.interior = parse_interior(*i);
     return obj;
 }
 
@@ -489,6 +534,29 @@ std::vector<std::string> parse_references(const Node& n) {
     return names;
 }
 
+// An object whose material transmits or has a Fresnel mirror states its interior (its index of
+// refraction enters both); transparency is not modelled with area lights, whose shadow rays
+// through transparent objects are not verified against POV-Ray (transparency sheet §9).
+void require_interiors(const Node& objects, const Scene& scene) {
+    if (!uses_transparency(scene)) return;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        const Material& m = scene.materials[o.material];
+        if ((m.transmission || m.fresnel_mirror) && !o.interior) {
+            objects.array()[i]["interior"];  // throws: missing required key
+        }
+    }
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const auto& kind = scene.lights[i].kind;
+        if (std::holds_alternative<GridAreaLight>(kind) ||
+            std::holds_alternative<RectAreaLight>(kind)) {
+            throw SceneError(objects.ctx().file, "/lights/" + std::to_string(i) + "/type",
+                             "an area light in a scene with transmission or a Fresnel mirror "
+                             "(not modelled)");
+        }
+    }
+}
+
 template <typename T>
 void require_unique_names(const Node& list, const std::vector<T>& items) {
     std::set<std::string> seen;
@@ -511,10 +579,11 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     root.object({"$schema", "crosscheck_scene", "meta", "image", "camera", "ambient_light",
                  "background", "max_trace_level", "lights", "materials", "objects"});
     const Node version = root["crosscheck_scene"];
-    if (!version.raw().is_number_integer() ||
-        version.raw().get<long long>() != kSceneFormatVersion) {
-        version.fail("scene format version " + std::to_string(kSceneFormatVersion));
+    if (!version.raw().is_number_integer() || version.raw().get<long long>() < 1 ||
+        version.raw().get<long long>() > kSceneFormatVersion) {
+        version.fail("scene format version 1 or " + std::to_string(kSceneFormatVersion));
     }
+    ctx.version = static_cast<int>(version.raw().get<long long>());
     if (auto s = root.optional("$schema")) s->string();
 
     Scene scene;
@@ -555,13 +624,15 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     require_unique_names(objects, scene.objects);
 
     // Consistency: a scene states what it uses, and uses what it states.
-    const bool any_mirror = std::any_of(scene.materials.begin(), scene.materials.end(),
-                                        [](const Material& m) { return m.mirror.has_value(); });
+    const bool any_mirror = std::any_of(
+        scene.materials.begin(), scene.materials.end(),
+        [](const Material& m) { return m.mirror || m.fresnel_mirror || m.transmission; });
     if (auto mtl = root.optional("max_trace_level")) {
         scene.max_trace_level = mtl->integer(1, 256);
     } else if (any_mirror) {
-        root["max_trace_level"];  // throws: a mirror needs a stated trace depth
+        root["max_trace_level"];  // throws: a mirror or transmission needs a stated trace depth
     }
+    require_interiors(objects, scene);
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         if (scene.materials[i].ambient && !scene.ambient_light) {
             throw SceneError(

@@ -1,0 +1,168 @@
+#include "engine/transparency.h"
+
+#include <stdexcept>
+
+#include "engine/shading.h"
+
+namespace cc {
+
+TransparencyTracer::TransparencyTracer(const Scene& scene, const EmbreeScene& geometry,
+                                       const RenderOptions& options)
+    : scene_(scene), geometry_(geometry), terms_(options.terms) {
+    if (options.fault.kind != FaultInjection::Kind::kNone) {
+        throw std::invalid_argument("fault injection is not modelled with transparency");
+    }
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        if (!options.lights.empty() && !(i < options.lights.size() && options.lights[i])) continue;
+        const Light& l = scene.lights[i];
+        if (std::holds_alternative<GridAreaLight>(l.kind) ||
+            std::holds_alternative<RectAreaLight>(l.kind)) {
+            throw std::invalid_argument("light '" + l.name +
+                                        "': area lights are not modelled with transparency");
+        }
+        lights_.push_back(&l);
+    }
+    if (scene.ambient_light && (terms_ & kTermAmbient)) ambient_light_ = *scene.ambient_light;
+    if (terms_ & kTermBackground) background_ = scene.background.value_or(Rgb{});
+    for (Material m : scene.materials) {
+        if (m.transmission) {
+            const double att = opacity(*m.transmission);
+            if (m.ambient) m.ambient = *m.ambient * att;
+            if (m.diffuse) m.diffuse = *m.diffuse * att;
+        }
+        lit_.push_back(std::move(m));
+    }
+}
+
+double TransparencyTracer::ior(int object) const {
+    const auto& interior = scene_.objects[object].interior;
+    return interior ? interior->ior : 1.0;
+}
+
+const std::optional<InteriorFade>& TransparencyTracer::fade(int object) const {
+    static const std::optional<InteriorFade> kNone;
+    const auto& interior = scene_.objects[object].interior;
+    return interior ? interior->fade : kNone;
+}
+
+Rgb TransparencyTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
+    // The camera's interiors, in scene order (tracepixel.cpp InitRayContainerState).
+    InteriorList inside;
+    for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+        if (inside_object(scene_.objects[i], ray.origin)) inside.push_back(static_cast<int>(i));
+    }
+    return trace(ray, 0, false, inside, counts);
+}
+
+Rgb TransparencyTracer::trace(const Ray& ray, int level, bool continued, const InteriorList& inside,
+                              RayCounts& counts) const {
+    if (level >= scene_.max_trace_level) return {};
+    const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
+    if (!hit) return background_;
+    return shade(*hit, ray.direction, continued ? level : level + 1, inside, counts);
+}
+
+Rgb TransparencyTracer::filtered_light(Rgb light, const Vec3& p, const Vec3& L, double distance,
+                                       InteriorList inside, RayCounts& counts) const {
+    // Straight to the light, never refracted; every crossing with ε < t < remaining − ε
+    // counts, and the ray restarts at each hit (sheet §4, TracePointLightShadowRay). An opaque
+    // object stops the light; a transparent one multiplies it by filCol, and by its fade when
+    // the ray is inside its interior (depth: the distance from the previous hit). The list
+    // starts as the shaded ray's and toggles at every hit while the light is not black in all
+    // channels (ComputeShadowMedia).
+    Vec3 o = p;
+    double remaining = distance;
+    while (true) {
+        ++counts.shadow;
+        const RayInterval range = shadow_interval(o, remaining);
+        if (!(range.t_min < range.t_max)) return light;
+        const auto hit = geometry_.intersect({o, L}, range.t_min, range.t_max);
+        if (!hit) return light;
+        const Material& m = scene_.materials[scene_.objects[hit->object].material];
+        if (!m.transmission) return {};
+        Rgb k = filter_colour(*m.transmission);
+        const auto& f = fade(hit->object);
+        if (f && contains(inside, hit->object)) k = k * fade_factor(*f, hit->t);
+        light = light * k;
+        if (!(light.r < 1e-10 && light.g < 1e-10 && light.b < 1e-10)) {
+            if (contains(inside, hit->object)) {
+                inside.erase(std::find(inside.begin(), inside.end(), hit->object));
+            } else {
+                inside.push_back(hit->object);
+            }
+        }
+        o = hit->point;
+        remaining -= hit->t;
+    }
+}
+
+Rgb TransparencyTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
+                              const InteriorList& inside, RayCounts& counts) const {
+    const int object = hit.object;
+    const Material& m = scene_.materials[scene_.objects[object].material];
+    const Material& lit = lit_[scene_.objects[object].material];
+    // The normal facing the viewer: POV-Ray flips it when N·D > 0.
+    const Vec3 N = dot(hit.normal, D) > 0 ? -hit.normal : hit.normal;
+    const Vec3& p = hit.point;
+    const double c = -dot(D, N);
+    Rgb color;
+    if (lit.ambient && ambient_light_) color += *lit.ambient * *ambient_light_;  // att·ρa·Ia
+    if (m.diffuse || m.highlight || m.glossy) {
+        for (const Light* light : lights_) {
+            const auto a = light_arrival(*light, p);
+            if (!a || !(dot(N, a->to_light) >= kFrontSideThreshold)) continue;
+            Rgb S = a->intensity;
+            if (light->shadows) S = filtered_light(S, p, a->to_light, a->distance, inside, counts);
+            // A light whose colour is below 1e-10 in every channel adds nothing (trace.cpp).
+            if (!(std::abs(S.r) > 1e-10 || std::abs(S.g) > 1e-10 || std::abs(S.b) > 1e-10)) {
+                continue;
+            }
+            color += direct_light(lit, N, D, a->to_light, S, terms_);
+        }
+    }
+    // The reflectance: constant, or Fresnel of the relative index (sheet §3).
+    std::optional<Rgb> refl = m.mirror;
+    if (m.fresnel_mirror) {
+        const double n = fresnel_relative_ior(inside, object, [&](int o) { return ior(o); });
+        refl = fresnel_reflectance(*m.fresnel_mirror, n, c);
+    }
+    const Vec3 mirrored = normalize(D - N * (2 * dot(D, N)));
+    bool total_internal_reflection = false;
+    if (m.transmission) {
+        Rgb fil = filter_colour(*m.transmission);
+        if (m.transmission->conserve_energy && refl) {
+            // conserve_energy: filCol·min(1, 1 − refl) per channel (sheet §3).
+            fil = fil * Rgb{std::min(1.0, 1 - refl->r), std::min(1.0, 1 - refl->g),
+                            std::min(1.0, 1 - refl->b)};
+        }
+        // Spawned only if min(1, |grey(filCol)|) > adc_bailout = 0 (sheet §6).
+        if (std::min(1.0, std::abs(povray_grey(fil))) > 0) {
+            const Passage pass = pass_surface(inside, object, [&](int o) { return ior(o); });
+            Rgb seen;
+            ++counts.transmitted;
+            if (is_continuation(pass.eta)) {
+                seen = trace({p, D}, level, true, pass.after, counts);
+            } else if (const auto T = refract(D, N, pass.eta)) {
+                seen = trace({p, *T}, level, false, pass.after, counts);
+            } else {
+                // Total internal reflection: the mirror ray with the incoming ray's interiors,
+                // added without filCol; the surface's reflection is then skipped (sheet §2).
+                total_internal_reflection = true;
+                seen = trace({p, mirrored}, level, false, inside, counts);
+            }
+            // Fade only where the ray leaves the object's own interior, over this segment
+            // (sheet §5).
+            const auto& f = fade(object);
+            if (f && contains(inside, object)) seen = seen * fade_factor(*f, hit.t);
+            color += total_internal_reflection ? seen : fil * seen;
+        }
+    }
+    if (!total_internal_reflection && refl && !refl->is_black() && (terms_ & kTermMirror)) {
+        // ρm·I(R), R = D − 2(D·N)N from the hit point (conventions §2, ComputeReflection).
+        ++counts.reflection;
+        color += *refl * trace({p, mirrored}, level, false, inside, counts);
+    }
+    return color;
+}
+
+}  // namespace cc

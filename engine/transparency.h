@@ -1,0 +1,59 @@
+// The integrator of scenes with transmission or Fresnel mirrors (scene.h uses_transparency):
+// POV-Ray 3.7's recursive ray tracer for transparent surfaces, one ray at a time, in double
+// precision (povray-3.7-transparency.md, the "sheet"; POV-Ray backend/render/trace.cpp). Every
+// other scene is rendered by the packet integrator of integrator.cpp, unchanged.
+//
+// At a hit, with att = 1 − f − t and filCol = P·f + t (sheet §1, ComputeLightedTexture):
+//   C = att·ρa·Ia + Σ_l (att·ρd·⟨N·L⟩ + highlight)·S_l      S_l: the light through every
+//                                                          surface its shadow ray crosses (§4)
+//     + fade·filCol·T                                      T: the transmitted ray (§2, §5)
+//     + refl·R                                             R: the reflected ray, skipped after
+//                                                          total internal reflection (§2, §3)
+// adc_bailout is 0 (the exporter writes it): no ray is cut by its weight.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "engine/embree_scene.h"
+#include "engine/integrator.h"
+#include "engine/lights.h"
+#include "engine/ray_counts.h"
+#include "engine/scene.h"
+#include "engine/transparency_rules.h"
+
+namespace cc {
+
+class TransparencyTracer {
+  public:
+    // Throws std::invalid_argument for what it does not model: area lights, injected faults.
+    TransparencyTracer(const Scene& scene, const EmbreeScene& geometry,
+                       const RenderOptions& options);
+
+    // A camera ray: it starts inside the interiors of the objects that contain its origin.
+    Rgb trace_primary(const Ray& ray, RayCounts& counts) const;
+
+  private:
+    // POV-Ray's TraceRay (sheet §6): black once `level` reaches max_trace_level; a hit is
+    // shaded at level + 1, or at `level` for a continued (eta = 1) ray.
+    Rgb trace(const Ray& ray, int level, bool continued, const InteriorList& inside,
+              RayCounts& counts) const;
+    Rgb shade(const SurfaceHit& hit, const Vec3& D, int level, const InteriorList& inside,
+              RayCounts& counts) const;
+    // Light `intensity` after the shadow ray from p towards the light (sheet §4).
+    Rgb filtered_light(Rgb intensity, const Vec3& p, const Vec3& L, double distance,
+                       InteriorList inside, RayCounts& counts) const;
+    double ior(int object) const;
+    const std::optional<InteriorFade>& fade(int object) const;
+
+    const Scene& scene_;
+    const EmbreeScene& geometry_;
+    unsigned terms_;
+    std::vector<const Light*> lights_;
+    std::optional<Rgb> ambient_light_;
+    Rgb background_;
+    // Per material, its ambient and diffuse already multiplied by att (sheet §1).
+    std::vector<Material> lit_;
+};
+
+}  // namespace cc

@@ -1,0 +1,377 @@
+// Transparency (engine/transparency.h, engine/transparency_rules.h): the rules one by one, and
+// analytic images where a closed form exists. The per-pixel match with POV-Ray is in the
+// canonical scenes (scenes/glass-sphere.json and the others with transmission).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/integrator.h"
+#include "engine/scene_error.h"
+#include "engine/scene_loader.h"
+#include "engine/transparency_rules.h"
+
+namespace cc {
+namespace {
+
+using json = nlohmann::json;
+
+Scene scene_from(const json& j) {
+    return parse_scene(j.dump(), "/nonexistent/transparency_test.json");
+}
+
+double channel(const Image& image, int x, int y, int c) {
+    return image.pixels[image.index(x, y) + static_cast<std::size_t>(c)];
+}
+
+json transmission(const Rgb& color, double filter, double transmit) {
+    return {{"color", {color.r, color.g, color.b}},
+            {"filter", filter},
+            {"transmit", transmit},
+            {"conserve_energy", false}};
+}
+
+json sheet(const std::string& name, double z, const char* material, double ior = 1) {
+    return {{"name", name}, {"type", "plane"},      {"normal", {0, 0, 1}},
+            {"offset", z},  {"material", material}, {"interior", {{"ior", ior}}}};
+}
+
+// An orthographic camera looking down −z at sheets z = offset, against a background.
+json sheets_scene(const json& materials, const json& objects, int max_trace_level) {
+    return {{"crosscheck_scene", 2},
+            {"image", {{"width", 4}, {"height", 4}}},
+            {"camera",
+             {{"type", "orthographic"},
+              {"position", {0, 0, 5}},
+              {"look_at", {0, 0, 0}},
+              {"up", {0, 1, 0}},
+              {"view_width", 1}}},
+            {"background", {0.2, 0.5, 0.8}},
+            {"max_trace_level", max_trace_level},
+            {"lights", json::array()},
+            {"materials", materials},
+            {"objects", objects}};
+}
+
+// The image holds float32: `want` is rounded to float before the comparison.
+void expect_every_pixel(const Image& image, const Rgb& want, double tolerance = 0) {
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                ASSERT_NEAR(channel(image, x, y, c), static_cast<float>(want[c]), tolerance)
+                    << "pixel " << x << ", " << y << " channel " << c;
+            }
+        }
+    }
+}
+
+const Rgb kBackground{0.2, 0.5, 0.8};
+
+// ---------------------------------------------------------------------------------------------
+// Analytic images.
+
+TEST(TransparencyRender, TransmitOneSheetOfIorOneLeavesTheBackgroundUnchanged) {
+    const json m = {{"clear", {{"transmission", transmission({0.3, 0.6, 0.9}, 0, 1)}}}};
+    const Image image =
+        render(scene_from(sheets_scene(m, json::array({sheet("a", 0, "clear")}), 2)));
+    expect_every_pixel(image, kBackground);
+}
+
+TEST(TransparencyRender, FilterTintsByTheColourAndTransmitAddsUntinted) {
+    const Rgb P{1.0, 0.5, 0.25};
+    const json m = {{"tint", {{"transmission", transmission(P, 0.6, 0.3)}}}};
+    const Image image =
+        render(scene_from(sheets_scene(m, json::array({sheet("a", 0, "tint")}), 2)));
+    // filCol = P·f + t (transparency sheet §1).
+    expect_every_pixel(image, (P * 0.6 + Rgb{0.3, 0.3, 0.3}) * kBackground, 1e-7);
+}
+
+TEST(TransparencyRender, AmbientAndDiffuseAreScaledByOneMinusFilterMinusTransmit) {
+    // A lit sheet: att·(ρa·Ia + ρd·⟨N·L⟩·I) + filCol·background, att = 1 − f − t.
+    const Rgb P{0.8, 0.4, 0.2}, rho_d{0.4, 0.2, 0.1}, rho_a{0.1, 0.05, 0.025}, Ia{0.5, 0.5, 0.5};
+    json j = sheets_scene({{"lit",
+                            {{"ambient", {rho_a.r, rho_a.g, rho_a.b}},
+                             {"diffuse", {rho_d.r, rho_d.g, rho_d.b}},
+                             {"transmission", transmission(P, 0.3, 0.2)}}}},
+                          json::array({sheet("a", 0, "lit")}), 2);
+    j["ambient_light"] = {Ia.r, Ia.g, Ia.b};
+    j["lights"] = {{{"name", "sun"},
+                    {"type", "directional"},
+                    {"direction", {0, -0.6, -0.8}},
+                    {"intensity", {1, 1, 1}},
+                    {"shadows", true}}};
+    const Image image = render(scene_from(j));
+    const double att = 1 - 0.3 - 0.2, n_dot_l = 0.8;
+    const Rgb want =
+        (rho_a * Ia + rho_d * n_dot_l) * att + (P * 0.3 + Rgb{0.2, 0.2, 0.2}) * kBackground;
+    expect_every_pixel(image, want, 1e-7);
+}
+
+TEST(TransparencyRender, ASurfaceAtTheTraceLimitSeesBlackThroughItself) {
+    // Shaded at level max_trace_level = 1, every child ray is black, even one of ior 1
+    // (transparency sheet §6).
+    const json m = {{"clear", {{"transmission", transmission({1, 1, 1}, 0, 1)}}}};
+    const Image image =
+        render(scene_from(sheets_scene(m, json::array({sheet("a", 0, "clear")}), 1)));
+    expect_every_pixel(image, {0, 0, 0});
+}
+
+TEST(TransparencyRender, ContinuedRaysUseNoTraceLevel) {
+    // Three ior-1 sheets below max_trace_level 2: each crossing continues the ray at the same
+    // level, so the background is seen through all three.
+    const json m = {{"clear", {{"transmission", transmission({1, 1, 1}, 0, 1)}}}};
+    const json objects = {sheet("a", 0, "clear"), sheet("b", -1, "clear"), sheet("c", -2, "clear")};
+    expect_every_pixel(render(scene_from(sheets_scene(m, objects, 2))), kBackground);
+    // With refraction (a different ior behind each surface) each crossing takes a level; a
+    // perpendicular ray is not bent, so the result is black only from the trace limit.
+    const json refracting = {sheet("a", 0, "clear", 1.5), sheet("b", -1, "clear", 1.2)};
+    expect_every_pixel(render(scene_from(sheets_scene(m, refracting, 2))), {0, 0, 0});
+    expect_every_pixel(render(scene_from(sheets_scene(m, refracting, 3))), kBackground, 1e-7);
+}
+
+TEST(TransparencyRender, ShadowThroughATransmitHalfSphereIsAQuarter) {
+    // The shadow ray crosses both surfaces of a transmit-0.5 sphere: 0.5² (sheet §4), never
+    // refracted (ior 1.5). The camera looks straight down at the middle of the shadow.
+    const Rgb rho_d{0.6, 0.6, 0.6};
+    const json j = {
+        {"crosscheck_scene", 2},
+        {"image", {{"width", 4}, {"height", 4}}},
+        {"camera",
+         {{"type", "orthographic"},
+          {"position", {-1, 5, 0}},
+          {"look_at", {-1, 0, 0}},
+          {"up", {0, 0, -1}},
+          {"view_width", 0.2}}},
+        {"max_trace_level", 2},
+        {"lights",
+         {{{"name", "sun"},
+           {"type", "directional"},
+           {"direction", {-1, -1, 0}},
+           {"intensity", {1, 1, 1}},
+           {"shadows", true}}}},
+        {"materials",
+         {{"floor", {{"diffuse", {rho_d.r, rho_d.g, rho_d.b}}}},
+          {"glass", {{"transmission", transmission({1, 1, 1}, 0, 0.5)}}}}},
+        {"objects",
+         {{{"name", "floor"},
+           {"type", "plane"},
+           {"normal", {0, 1, 0}},
+           {"offset", 0},
+           {"material", "floor"}},
+          {{"name", "ball"},
+           {"type", "sphere"},
+           {"center", {0, 1, 0}},
+           {"radius", 0.5},
+           {"material", "glass"},
+           {"interior", {{"ior", 1.5}}}}}},
+    };
+    expect_every_pixel(render(scene_from(j)), rho_d * (std::sqrt(0.5) * 0.25), 1e-7);
+}
+
+TEST(TransparencyRender, ImageDoesNotDependOnTheThreadCount) {
+    // Nested Fresnel spheres, a faded one and a lit floor, in perspective.
+    json j = sheets_scene(
+        {{"glass",
+          {{"transmission", transmission({0.9, 1, 0.9}, 0.3, 0.6)},
+           {"fresnel_mirror", {{"min", {0, 0, 0}}, {"max", {1, 1, 1}}}}}},
+         {"floor", {{"diffuse", {0.6, 0.6, 0.6}}}}},
+        {{{"name", "outer"},
+          {"type", "sphere"},
+          {"center", {0, 0, 0}},
+          {"radius", 1},
+          {"material", "glass"},
+          {"interior", {{"ior", 1.33}}}},
+         {{"name", "inner"},
+          {"type", "sphere"},
+          {"center", {0.2, 0, 0}},
+          {"radius", 0.4},
+          {"material", "glass"},
+          {"interior",
+           {{"ior", 2}, {"fade", {{"distance", 0.3}, {"power", 2}, {"color", {1, 0.5, 0}}}}}}},
+         {{"name", "floor"},
+          {"type", "plane"},
+          {"normal", {0, 1, 0}},
+          {"offset", -1},
+          {"material", "floor"}}},
+        8);
+    j["image"] = {{"width", 48}, {"height", 32}};
+    j["camera"] = {{"type", "perspective"},
+                   {"position", {0, 1, 4}},
+                   {"look_at", {0, 0, 0}},
+                   {"up", {0, 1, 0}},
+                   {"fov_degrees", 50}};
+    j["lights"] = {{{"name", "key"},
+                    {"type", "point"},
+                    {"position", {2, 4, 3}},
+                    {"intensity", {1, 1, 1}},
+                    {"falloff", {{"type", "none"}}},
+                    {"shadows", true}}};
+    const Scene scene = scene_from(j);
+    RenderOptions one, two;
+    one.threads = 1;
+    two.threads = 2;
+    EXPECT_EQ(render(scene, one).pixels, render(scene, two).pixels);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The rules.
+
+double ior_table(int object) {
+    static const double kIor[] = {1.5, 2.0, 1.33};
+    return kIor[object];
+}
+
+TEST(TransparencyRules, InteriorListOfNestedAndOverlappingObjects) {
+    // Nested A (B B) A: 1/nA, nA/nB, nB/nA, nA/1 (sheet §7).
+    Passage p = pass_surface({}, 0, ior_table);
+    EXPECT_DOUBLE_EQ(p.eta, 1 / 1.5);
+    EXPECT_EQ(p.after, InteriorList{0});
+    p = pass_surface(p.after, 1, ior_table);
+    EXPECT_DOUBLE_EQ(p.eta, 1.5 / 2.0);
+    EXPECT_EQ(p.after, (InteriorList{0, 1}));
+    p = pass_surface(p.after, 1, ior_table);
+    EXPECT_DOUBLE_EQ(p.eta, 2.0 / 1.5);
+    p = pass_surface(p.after, 0, ior_table);
+    EXPECT_DOUBLE_EQ(p.eta, 1.5);
+    EXPECT_TRUE(p.after.empty());
+    // Overlapping A (B A) B: leaving A while B is last continues straight on.
+    p = pass_surface({0, 1}, 0, ior_table);
+    EXPECT_TRUE(is_continuation(p.eta));
+    EXPECT_EQ(p.after, InteriorList{1});
+}
+
+TEST(TransparencyRules, FresnelRelativeIorQuirkOnLeavingANestedObject) {
+    EXPECT_DOUBLE_EQ(fresnel_relative_ior({}, 0, ior_table), 1.5);
+    EXPECT_DOUBLE_EQ(fresnel_relative_ior({0}, 0, ior_table), 1 / 1.5);
+    EXPECT_DOUBLE_EQ(fresnel_relative_ior({0}, 1, ior_table), 2.0 / 1.5);
+    // Leaving B inside A: n(last)/n(B) with B last, so n = 1 (sheet §3).
+    EXPECT_DOUBLE_EQ(fresnel_relative_ior({0, 1}, 1, ior_table), 1.0);
+}
+
+TEST(TransparencyRules, FresnelAtNormalIncidenceAndBeyondTheCriticalAngle) {
+    const FresnelMirror f{{0, 0, 0}, {1, 1, 1}};
+    const double n = 1.5, r0 = (n - 1) * (n - 1) / ((n + 1) * (n + 1));
+    EXPECT_NEAR(fresnel_reflectance(f, n, 1.0).g, r0, 1e-15);
+    EXPECT_NEAR(fresnel_reflectance(f, n, 0.0).g, 1.0, 1e-15);  // grazing
+    // n < 1 beyond the critical angle (n² + c² − 1 ≤ 0): max.
+    EXPECT_EQ(fresnel_reflectance({{0.1, 0.1, 0.1}, {0.7, 0.8, 0.9}}, 0.7, 0.5),
+              (Rgb{0.7, 0.8, 0.9}));
+    // F between min and max.
+    const Rgb mixed = fresnel_reflectance({{0.2, 0.2, 0.2}, {1, 1, 1}}, n, 1.0);
+    EXPECT_NEAR(mixed.r, 0.2 + 0.8 * r0, 1e-15);
+}
+
+TEST(TransparencyRules, RefractionFollowsSnellAndReflectsTotallyBeyondTheCriticalAngle) {
+    const Vec3 N{0, 0, 1};
+    const double theta = 0.6, eta = 1 / 1.5;
+    const Vec3 D{std::sin(theta), 0, -std::cos(theta)};
+    const auto T = refract(D, N, eta);
+    ASSERT_TRUE(T.has_value());
+    EXPECT_NEAR(T->x, eta * std::sin(theta), 1e-15);  // sin θt = eta·sin θi
+    EXPECT_NEAR(length(*T), 1, 1e-15);
+    EXPECT_FALSE(refract({std::sin(1.0), 0, -std::cos(1.0)}, N, 1.5).has_value());  // 1.5·sin 1 > 1
+}
+
+TEST(TransparencyRules, FadeFormulas) {
+    const InteriorFade power2{0.5, 2, {0.2, 0.4, 0.6}};
+    // d = fd: fc + (1 − fc)/2.
+    EXPECT_NEAR(fade_factor(power2, 0.5).r, 0.2 + 0.8 / 2, 1e-15);
+    EXPECT_NEAR(fade_factor(power2, 1.0).b, 0.6 + 0.4 / 5, 1e-15);
+    // power ≥ 1000: exp(−(1 − fc)·d/fd), from 1000 itself.
+    const InteriorFade exponential{0.5, 1000, {0.2, 0.4, 0.6}};
+    EXPECT_NEAR(fade_factor(exponential, 1.0).g, std::exp(-0.6 * 2), 1e-15);
+}
+
+TEST(TransparencyRules, FilterColourAndOpacity) {
+    const Transmission t{{1.0, 0.5, 0.0}, 0.4, 0.2, false};
+    const Rgb f = filter_colour(t);
+    EXPECT_DOUBLE_EQ(f.r, 0.6);
+    EXPECT_DOUBLE_EQ(f.g, 0.4);
+    EXPECT_DOUBLE_EQ(f.b, 0.2);
+    EXPECT_DOUBLE_EQ(opacity(t), 1 - 0.4 - 0.2);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scene format version 2.
+
+json v2_scene() {
+    const json m = {{"glass",
+                     {{"transmission", transmission({1, 1, 1}, 0, 0.9)},
+                      {"fresnel_mirror", {{"min", {0, 0, 0}}, {"max", {1, 1, 1}}}}}}};
+    return sheets_scene(m, json::array({sheet("a", 0, "glass", 1.5)}), 3);
+}
+
+void expect_rejected(const json& j, const std::string& pointer, const std::string& expected) {
+    try {
+        scene_from(j);
+        ADD_FAILURE() << "accepted; expected a rejection at " << pointer;
+    } catch (const SceneError& e) {
+        EXPECT_EQ(e.json_path(), pointer) << e.what();
+        EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+}
+
+TEST(TransparencyFormat, VersionTwoSceneLoads) {
+    json j = v2_scene();
+    j["objects"][0]["interior"]["fade"] = {
+        {"distance", 0.5}, {"power", 2}, {"color", {0.1, 0.2, 0.3}}};
+    const Scene s = scene_from(j);
+    ASSERT_TRUE(s.materials[0].transmission.has_value());
+    EXPECT_EQ(s.materials[0].transmission->transmit, 0.9);
+    ASSERT_TRUE(s.materials[0].fresnel_mirror.has_value());
+    ASSERT_TRUE(s.objects[0].interior.has_value());
+    EXPECT_EQ(s.objects[0].interior->ior, 1.5);
+    EXPECT_EQ(s.objects[0].interior->fade->power, 2);
+    EXPECT_TRUE(uses_transparency(s));
+}
+
+TEST(TransparencyFormat, VersionOneSceneCannotUseVersionTwoKeys) {
+    json j = v2_scene();
+    j["crosscheck_scene"] = 1;
+    expect_rejected(j, "/materials/glass/transmission", "a key of scene format version 2");
+    j["materials"]["glass"] = {{"diffuse", {0.5, 0.5, 0.5}}};
+    expect_rejected(j, "/objects/0/interior", "a key of scene format version 2");
+}
+
+TEST(TransparencyFormat, ATransmittingObjectStatesItsInterior) {
+    json j = v2_scene();
+    j["objects"][0].erase("interior");
+    expect_rejected(j, "/objects/0/interior", "missing required key \"interior\"");
+}
+
+TEST(TransparencyFormat, EveryTransmissionKeyIsRequired) {
+    json j = v2_scene();
+    j["materials"]["glass"]["transmission"].erase("conserve_energy");
+    expect_rejected(j, "/materials/glass/transmission/conserve_energy", "missing required key");
+    j = v2_scene();
+    j["materials"]["glass"]["transmission"]["filter"] = 1.5;
+    expect_rejected(j, "/materials/glass/transmission/filter", "a number in [0, 1]");
+    j = v2_scene();
+    j["objects"][0]["interior"]["ior"] = 0;
+    expect_rejected(j, "/objects/0/interior/ior", "a number > 0");
+}
+
+TEST(TransparencyFormat, MirrorAndFresnelMirrorAreExclusive) {
+    json j = v2_scene();
+    j["materials"]["glass"]["mirror"] = {0.5, 0.5, 0.5};
+    expect_rejected(j, "/materials/glass/fresnel_mirror", "are exclusive");
+}
+
+TEST(TransparencyFormat, AreaLightsAreRefusedWithTransparency) {
+    json j = v2_scene();
+    j["lights"] = {{{"name", "panel"},
+                    {"type", "grid_area"},
+                    {"center", {0, 3, 3}},
+                    {"axis1", {1, 0, 0}},
+                    {"axis2", {0, 0, 1}},
+                    {"samples1", 2},
+                    {"samples2", 2},
+                    {"intensity", {1, 1, 1}},
+                    {"falloff", {{"type", "none"}}},
+                    {"shadows", true}}};
+    expect_rejected(j, "/lights/0/type", "an area light in a scene with transmission");
+}
+
+}  // namespace
+}  // namespace cc
