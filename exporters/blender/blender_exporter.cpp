@@ -136,6 +136,16 @@ class Writer {
                                      ": a Phong/Blinn-Phong highlight (Cycles has micro-facet "
                                      "lobes only; use \"glossy\")");
         }
+        if (m.transmission) {
+            throw UnsupportedFeature(who +
+                                     ": transmission (filter/transmit, refraction; Cycles' Glass "
+                                     "and Refraction BSDFs are sampled, not POV-Ray's model)");
+        }
+        if (m.fresnel_mirror) {
+            throw UnsupportedFeature(who +
+                                     ": a Fresnel mirror (POV-Ray's reflection { min, max "
+                                     "fresnel on }; Cycles' Fresnel lobes are sampled)");
+        }
         nlohmann::json out = {{"name", m.name}};
         if (m.mirror) {
             if (m.diffuse || m.glossy) {

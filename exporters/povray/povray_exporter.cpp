@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "engine/transparency_rules.h"
+
 namespace cc {
 namespace {
 
@@ -74,6 +76,7 @@ class Writer {
         : scene_(scene), scale_(options.light_scale) {}
 
     PovrayExport run() {
+        check_transparency();
         header();
         camera();
         for (const Light& l : scene_.lights) light(l);
@@ -225,8 +228,16 @@ class Writer {
         const std::string who = "material " + quoted(m.name);
         Rgb pigment{1, 1, 1};
         Rgb ambient = m.ambient.value_or(Rgb{});
-        if (m.diffuse) {
+        double diffuse = m.diffuse ? 1 : 0;
+        if (m.transmission) {
+            // rgbft <P, f, t>: POV-Ray's pigment is the colour filter tints by, so diffuse must
+            // be one number times it (POV-Ray's diffuse is a scalar times the pigment).
+            pigment = m.transmission->color;
+            if (m.diffuse) diffuse = diffuse_factor(*m.diffuse, pigment, who);
+        } else if (m.diffuse) {
             pigment = *m.diffuse;
+        }
+        if (m.diffuse || m.transmission) {
             for (int i = 0; i < 3; ++i) {
                 if (pigment[i] == 0 && ambient[i] > 0) {
                     throw UnsupportedFeature(
@@ -245,8 +256,9 @@ class Writer {
                                      "phong and specular highlights)");
         }
         std::ostringstream f;
-        f << "  pigment { " << rgb(pigment) << " }\n  finish {\n    ambient " << rgb(ambient)
-          << "\n    emission 0\n    diffuse " << (m.diffuse ? 1 : 0) << "\n    brilliance 1\n";
+        f << "  pigment { " << pigment_colour(m, pigment) << " }\n  finish {\n    ambient "
+          << rgb(ambient) << "\n    emission 0\n    diffuse " << num(diffuse)
+          << "\n    brilliance 1\n";
         double phong = 0, phong_size = 40, specular = 0, roughness = 0.05;
         if (m.highlight) {
             const Highlight& h = *m.highlight;
@@ -275,12 +287,87 @@ class Writer {
         }
         f << "    phong " << num(phong) << "\n    phong_size " << num(phong_size)
           << "\n    specular " << num(specular) << "\n    roughness " << num(roughness)
-          << "\n    metallic 0\n    reflection { " << rgb(m.mirror.value_or(Rgb{})) << " }\n  }\n";
+          << "\n    metallic 0\n    reflection { " << reflection(m) << " }\n";
+        if (m.transmission && m.transmission->conserve_energy) f << "    conserve_energy\n";
+        f << "  }\n";
         return f.str();
     }
 
+    // The k with ρd = k·P channel by channel, to 1e-12 relative; else the material is refused.
+    static double diffuse_factor(const Rgb& rho_d, const Rgb& P, const std::string& who) {
+        int j = 0;
+        for (int i = 1; i < 3; ++i) {
+            if (P[i] > P[j]) j = i;
+        }
+        const double k = P[j] > 0 ? rho_d[j] / P[j] : 0;
+        for (int i = 0; i < 3; ++i) {
+            if (!(std::abs(k * P[i] - rho_d[i]) <= 1e-12 * std::abs(rho_d[i]))) {
+                throw UnsupportedFeature(who +
+                                         ": a diffuse colour that is not one number times the "
+                                         "transmission colour (POV-Ray multiplies one pigment "
+                                         "by a scalar diffuse)");
+            }
+        }
+        return k;
+    }
+
+    static std::string pigment_colour(const Material& m, const Rgb& P) {
+        if (!m.transmission) return rgb(P);
+        return "rgbft <" + num(P.r) + ", " + num(P.g) + ", " + num(P.b) + ", " +
+               num(m.transmission->filter) + ", " + num(m.transmission->transmit) + ">";
+    }
+
+    // `reflection { rgb ρm }`, or `reflection { rgb min, rgb max fresnel on }` (transparency
+    // sheet §3, Parse_Finish).
+    static std::string reflection(const Material& m) {
+        if (m.fresnel_mirror) {
+            return rgb(m.fresnel_mirror->min) + ", " + rgb(m.fresnel_mirror->max) + " fresnel on";
+        }
+        return rgb(m.mirror.value_or(Rgb{}));
+    }
+
+    // `interior { ior … fade_distance … fade_power … fade_color … }` (transparency sheet §5);
+    // nothing for an object without one, which POV-Ray gives the default interior (ior 1).
+    static std::string interior(const Object& o) {
+        if (!o.interior) return "";
+        std::string s = "interior {\n  ior " + num(o.interior->ior) + "\n";
+        if (o.interior->fade) {
+            const InteriorFade& f = *o.interior->fade;
+            s += "  fade_distance " + num(f.distance) + "\n  fade_power " + num(f.power) +
+                 "\n  fade_color " + rgb(f.color) + "\n";
+        }
+        return s + "}\n";
+    }
+
+    // What POV-Ray's transparency does that is not verified (transparency sheet §8-9), refused.
+    void check_transparency() const {
+        if (!uses_transparency(scene_)) return;
+        const auto* camera = std::get_if<PerspectiveCamera>(&scene_.camera);
+        if (!camera) {
+            throw UnsupportedFeature(
+                "an orthographic camera with transparency (the interiors its rays start in are "
+                "not verified)");
+        }
+        int containing = 0;
+        for (const Object& o : scene_.objects) {
+            containing += inside_object(o, camera->position) ? 1 : 0;
+            if (std::holds_alternative<TriangleMesh>(o.shape) &&
+                scene_.materials[o.material].transmission) {
+                throw UnsupportedFeature("object " + quoted(o.name) +
+                                         ": a transmitting mesh (POV-Ray's mesh interiors are "
+                                         "not verified)");
+            }
+        }
+        if (containing > 1) {
+            throw UnsupportedFeature(
+                "a camera inside several objects with transparency (POV-Ray orders their "
+                "interiors by its bounding tree)");
+        }
+    }
+
     void object(const Object& o) {
-        const std::string texture = "texture {\n" + finish(scene_.materials[o.material]) + "}\n";
+        const std::string texture =
+            "texture {\n" + finish(scene_.materials[o.material]) + "}\n" + interior(o);
         out_ << "// object " << comment_safe(o.name) << "\n";
         if (const auto* s = std::get_if<Sphere>(&o.shape)) {
             out_ << "sphere {\n  " << vec(s->center) << ", " << num(s->radius) << "\n";

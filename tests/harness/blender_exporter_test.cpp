@@ -192,6 +192,16 @@ TEST(BlenderExport, RefusesWhatCyclesCannotReproduce) {
     j["materials"]["white"]["mirror"] = {0.5, 0.5, 0.5};
     j["max_trace_level"] = 2;
     expect_refused(j, "mirror combined with other terms");
+    j = base();
+    j["crosscheck_scene"] = 2;
+    j["max_trace_level"] = 2;
+    j["materials"]["white"]["transmission"] = {
+        {"color", {1, 1, 1}}, {"filter", 0}, {"transmit", 0.5}, {"conserve_energy", false}};
+    for (json& o : j["objects"]) o["interior"] = {{"ior", 1.5}};
+    expect_refused(j, "transmission");
+    j["materials"]["white"].erase("transmission");
+    j["materials"]["white"]["fresnel_mirror"] = {{"min", {0, 0, 0}}, {"max", {1, 1, 1}}};
+    expect_refused(j, "Fresnel mirror");
 }
 
 TEST(PovrayExport, RefusesTheBlenderOnlyFeatures) {

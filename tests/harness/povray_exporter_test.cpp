@@ -456,6 +456,73 @@ TEST(PovrayExporterTest, RefusesAmbientInAChannelWithoutDiffuse) {
     EXPECT_TRUE(contains(m, "ambient without diffuse")) << m;
 }
 
+// A version 2 scene: the ball transmits (filter 0.4, transmit 0.3, colour P) in an ior 1.5
+// interior with fade.
+json glass_scene() {
+    json j = base_scene();
+    j["crosscheck_scene"] = 2;
+    j["max_trace_level"] = 4;
+    j["materials"]["matte"]["transmission"] = {
+        {"color", {1, 0.5, 0.25}}, {"filter", 0.4}, {"transmit", 0.3}, {"conserve_energy", true}};
+    j["materials"]["matte"]["diffuse"] = {0.5, 0.25, 0.125};
+    j["materials"]["matte"]["fresnel_mirror"] = {{"min", {0, 0, 0}}, {"max", {1, 1, 1}}};
+    j["objects"][0]["interior"] = {
+        {"ior", 1.5}, {"fade", {{"distance", 0.5}, {"power", 2}, {"color", {0.1, 0.2, 0.3}}}}};
+    return j;
+}
+
+TEST(PovrayExporterTest, TransmissionIsAnRgbftPigmentWithAScalarDiffuse) {
+    const std::string pov = export_povray(scene_from(glass_scene())).text;
+    EXPECT_EQ(line_with(pov, "pigment"), "pigment { rgbft <1, 0.5, 0.25, 0.4, 0.3> }");
+    EXPECT_DOUBLE_EQ(scalar(pov, "diffuse"), 0.5);  // ρd = 0.5·P
+    EXPECT_EQ(line_with(pov, "reflection"),
+              "reflection { rgb <0, 0, 0>, rgb <1, 1, 1> fresnel on }");
+    EXPECT_EQ(line_with(pov, "conserve_energy"), "conserve_energy");
+    const std::string interior = block(pov, "interior");
+    EXPECT_DOUBLE_EQ(scalar(interior, "ior"), 1.5);
+    EXPECT_DOUBLE_EQ(scalar(interior, "fade_distance"), 0.5);
+    EXPECT_DOUBLE_EQ(scalar(interior, "fade_power"), 2);
+    expect_vec(vector_in(line_with(interior, "fade_color")), 0.1, 0.2, 0.3);
+}
+
+TEST(PovrayExporterTest, AnOpaqueSceneHasNoInteriorOrConserveEnergy) {
+    const std::string pov = export_povray(scene_from(base_scene())).text;
+    EXPECT_FALSE(contains(pov, "interior")) << pov;
+    EXPECT_FALSE(contains(pov, "conserve_energy")) << pov;
+    EXPECT_FALSE(contains(pov, "rgbft")) << pov;
+}
+
+TEST(PovrayExporterTest, RefusesWhatItsTransparencyCannotReproduce) {
+    json j = glass_scene();
+    j["materials"]["matte"]["diffuse"] = {0.5, 0.5, 0.5};
+    EXPECT_TRUE(contains(refusal(j), "not one number times the transmission colour"));
+    j = glass_scene();
+    j["camera"] = {{"type", "orthographic"},
+                   {"position", {0, 0, 5}},
+                   {"look_at", {0, 0, 0}},
+                   {"up", {0, 1, 0}},
+                   {"view_width", 2}};
+    EXPECT_TRUE(contains(refusal(j), "orthographic camera with transparency"));
+    j = glass_scene();
+    j["objects"].push_back({{"name", "tri"},
+                            {"type", "mesh"},
+                            {"positions", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}},
+                            {"triangles", {{0, 1, 2}}},
+                            {"material", "matte"},
+                            {"interior", {{"ior", 1}}}});
+    EXPECT_TRUE(contains(refusal(j), "a transmitting mesh"));
+    j = glass_scene();
+    for (double r : {6.0, 7.0}) {
+        j["objects"].push_back({{"name", "shell" + std::to_string(static_cast<int>(r))},
+                                {"type", "sphere"},
+                                {"center", {0, 0, 0}},
+                                {"radius", r},
+                                {"material", "matte"},
+                                {"interior", {{"ior", 1}}}});
+    }
+    EXPECT_TRUE(contains(refusal(j), "camera inside several objects"));
+}
+
 TEST(PovrayExporterTest, RefusesBlinnExponentZero) {
     json j = base_scene();
     j["materials"]["matte"]["highlight"] = {{"model", "blinn_phong"},
