@@ -39,6 +39,10 @@ edit exponent.json "j['materials']['white']['highlight']={'model':'phong','weigh
 edit missingmesh.json "j['objects']=[{'name':'m','type':'mesh','material':'white','file':'missing.obj'}]"
 edit brokenmesh.json "j['objects']=[{'name':'m','type':'mesh','material':'white','file':'broken.obj'}]"
 edit escape.json "j['objects']=[{'name':'m','type':'mesh','material':'white','file':'../../etc/passwd'}]"
+python3 -c "import json; j=json.load(open('$S/glass-sphere.json')); j['crosscheck_scene']=1; json.dump(j,open('v1transmission.json','w'))"
+python3 -c "import json; j=json.load(open('$S/glass-sphere.json')); j['materials']['glass']['transmission']['filter']=1.2; json.dump(j,open('filter.json','w'))"
+python3 -c "import json; j=json.load(open('$S/glass-sphere.json')); [o.pop('interior') for o in j['objects'] if o['name']=='glass']; json.dump(j,open('nointerior.json','w'))"
+python3 -c "import json; j=json.load(open('$S/glass-sphere.json')); j['meta']['references']=['povray','blender']; j.pop('ambient_light'); j.pop('background'); j['materials']={'glass': {'transmission': j['materials']['glass']['transmission']}}; j['objects']=[o for o in j['objects'] if o['name']=='glass']; json.dump(j,open('glassblender.json','w'))"
 sed 's/"radius": 1/"radius": NaN/' "$S/lambert-point.json" > nan.json
 sed 's/"radius": 1/"radius": 1e999/' "$S/lambert-point.json" > inf.json
 : > empty.json
@@ -69,6 +73,10 @@ expect "negative exponent" 2 '/highlight/exponent: got -1, expected a number >= 
 expect "missing mesh file" 2 '/objects/0/file: .*cannot read' -- "$B" render missingmesh.json -o x.exr
 expect "malformed mesh file" 2 'Vertex indices out of bounds' -- "$B" render brokenmesh.json -o x.exr
 expect "mesh path escapes" 2 'expected a path inside the scene' -- "$B" render escape.json -o x.exr
+expect "version 2 key in a version 1 scene" 2 'v1transmission.json: /materials/glass/transmission: a key of scene format version 2' -- "$B" render v1transmission.json -o x.exr
+expect "filter out of range" 2 '/materials/glass/transmission/filter: got 1.2, expected a number in \[0, 1\]' -- "$B" render filter.json -o x.exr
+expect "transmission without interior" 2 '/objects/5/interior: missing required key "interior"' -- "$B" render nointerior.json -o x.exr
+expect "Blender refuses transmission" 2 'glassblender.json: /meta/references/1: "blender" cannot reproduce this scene exactly: .*transmission' -- "$B" refs --references refs glassblender.json
 expect "missing scene" 2 'cannot read the scene file' -- "$B" render nothere.json -o x.exr
 expect "declared renderer refuses" 2 'refused.json: /meta/references/1: "povray" cannot reproduce this scene exactly: .*glossy' -- "$B" refs --references refs refused.json
 expect "unknown reference renderer" 2 '/meta/references/1: got "mitsuba", expected the name of a reference renderer' -- "$B" check unknownrenderer.json --references "$R"
