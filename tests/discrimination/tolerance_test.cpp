@@ -67,6 +67,14 @@ void move_one_percent(json& p, const Vec3& from) {
     p = {moved.x, moved.y, moved.z};
 }
 
+// The object of the scene named `name`.
+json& object_named(json& j, const std::string& name) {
+    for (json& o : j["objects"]) {
+        if (o["name"] == name) return o;
+    }
+    throw std::runtime_error("no object " + name);
+}
+
 class Discrimination : public testing::TestWithParam<Case> {};
 
 TEST_P(Discrimination, PerturbationFails) {
@@ -144,6 +152,30 @@ const Case kCases[] = {
      "complete-colored",
      {},
      {FaultInjection::Kind::kScaleTerm, kTermHighlight, "blue", 1.01}},
+    {"ior_1_5_to_1_515",
+     "glass-sphere",
+     [](json& j) { object_named(j, "glass")["interior"]["ior"] = 1.515; },
+     {}},
+    {"transmit_plus_1pct",
+     "glass-sphere",
+     [](json& j) { j["materials"]["glass"]["transmission"]["transmit"] = 0.9 * 1.01; },
+     {}},
+    {"transmit_minus_1pct",
+     "glass-sphere",
+     [](json& j) { j["materials"]["glass"]["transmission"]["transmit"] = 0.9 * 0.99; },
+     {}},
+    {"filter_plus_1pct",
+     "thin-sheet",
+     [](json& j) { j["materials"]["sheet"]["transmission"]["filter"] = 0.5 * 1.01; },
+     {}},
+    {"filter_minus_1pct",
+     "thin-sheet",
+     [](json& j) { j["materials"]["sheet"]["transmission"]["filter"] = 0.5 * 0.99; },
+     {}},
+    {"interior_fade_distance_plus_1pct",
+     "absorption",
+     [](json& j) { object_named(j, "fade-power-2")["interior"]["fade"]["distance"] = 0.6 * 1.01; },
+     {}},
 };
 
 INSTANTIATE_TEST_SUITE_P(CanonicalScenes, Discrimination, testing::ValuesIn(kCases),
