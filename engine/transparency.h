@@ -26,7 +26,7 @@ namespace cc {
 
 class TransparencyTracer {
   public:
-    // Throws std::invalid_argument for what it does not model: area lights, injected faults.
+    // Throws std::invalid_argument for area lights, which it does not model.
     TransparencyTracer(const Scene& scene, const EmbreeScene& geometry,
                        const RenderOptions& options);
 
@@ -43,12 +43,17 @@ class TransparencyTracer {
     // Light `intensity` after the shadow ray from p towards the light (sheet §4).
     Rgb filtered_light(Rgb intensity, const Vec3& p, const Vec3& L, double distance,
                        InteriorList inside, RayCounts& counts) const;
+    // The lit terms of one light (direct_light), with an injected fault where one applies.
+    Rgb direct(const Material& m, const Light& light, const Vec3& N, const Vec3& D, const Vec3& L,
+               const Rgb& S) const;
+    Rgb behind_fault(const Material& m, const Vec3& N, const LightArrival& a) const;
     double ior(int object) const;
     const std::optional<InteriorFade>& fade(int object) const;
 
     const Scene& scene_;
     const EmbreeScene& geometry_;
     unsigned terms_;
+    FaultInjection fault_;
     std::vector<const Light*> lights_;
     std::optional<Rgb> ambient_light_;
     Rgb background_;

@@ -87,25 +87,33 @@ TEST(TransparencyRender, FilterTintsByTheColourAndTransmitAddsUntinted) {
     expect_every_pixel(image, (P * 0.6 + Rgb{0.3, 0.3, 0.3}) * kBackground, 1e-7);
 }
 
-TEST(TransparencyRender, AmbientAndDiffuseAreScaledByOneMinusFilterMinusTransmit) {
-    // A lit sheet: att·(ρa·Ia + ρd·⟨N·L⟩·I) + filCol·background, att = 1 − f − t.
-    const Rgb P{0.8, 0.4, 0.2}, rho_d{0.4, 0.2, 0.1}, rho_a{0.1, 0.05, 0.025}, Ia{0.5, 0.5, 0.5};
+// A lit sheet under a sun at N·L = 0.8, filter 0.3 and transmit 0.2 of colour P.
+const Rgb kP{0.8, 0.4, 0.2}, kRhoD{0.4, 0.2, 0.1}, kRhoA{0.1, 0.05, 0.025}, kIa{0.5, 0.5, 0.5};
+Scene lit_sheet() {
     json j = sheets_scene({{"lit",
-                            {{"ambient", {rho_a.r, rho_a.g, rho_a.b}},
-                             {"diffuse", {rho_d.r, rho_d.g, rho_d.b}},
-                             {"transmission", transmission(P, 0.3, 0.2)}}}},
+                            {{"ambient", {kRhoA.r, kRhoA.g, kRhoA.b}},
+                             {"diffuse", {kRhoD.r, kRhoD.g, kRhoD.b}},
+                             {"transmission", transmission(kP, 0.3, 0.2)}}}},
                           json::array({sheet("a", 0, "lit")}), 2);
-    j["ambient_light"] = {Ia.r, Ia.g, Ia.b};
+    j["ambient_light"] = {kIa.r, kIa.g, kIa.b};
     j["lights"] = {{{"name", "sun"},
                     {"type", "directional"},
                     {"direction", {0, -0.6, -0.8}},
                     {"intensity", {1, 1, 1}},
                     {"shadows", true}}};
-    const Image image = render(scene_from(j));
+    return scene_from(j);
+}
+
+TEST(TransparencyRender, AmbientAndDiffuseAreScaledByOneMinusFilterMinusTransmit) {
+    // att·(ρa·Ia + ρd·⟨N·L⟩·I) + filCol·background, att = 1 − f − t.
     const double att = 1 - 0.3 - 0.2, n_dot_l = 0.8;
-    const Rgb want =
-        (rho_a * Ia + rho_d * n_dot_l) * att + (P * 0.3 + Rgb{0.2, 0.2, 0.2}) * kBackground;
-    expect_every_pixel(image, want, 1e-7);
+    const Rgb filtered = (kP * 0.3 + Rgb{0.2, 0.2, 0.2}) * kBackground;
+    expect_every_pixel(render(lit_sheet()), (kRhoA * kIa + kRhoD * n_dot_l) * att + filtered, 1e-7);
+    // An injected fault (the report's self-check) scales one light's diffuse here too.
+    RenderOptions faulty;
+    faulty.fault = {FaultInjection::Kind::kScaleTerm, kTermDiffuse, "sun", 2};
+    expect_every_pixel(render(lit_sheet(), faulty),
+                       (kRhoA * kIa + kRhoD * (2 * n_dot_l)) * att + filtered, 1e-7);
 }
 
 TEST(TransparencyRender, ASurfaceAtTheTraceLimitSeesBlackThroughItself) {
