@@ -5,6 +5,7 @@ add_library(crosscheck_engine
     lights.cpp
     microfacet.cpp
     shapes.cpp
+    transparency.cpp
     ward.cpp
 )
 target_link_libraries(crosscheck_engine PUBLIC crosscheck_scene crosscheck_image embree TBB::tbb)

@@ -201,6 +201,23 @@ json material_json(const Material& m) {
         }
         j["glossy"] = glossy;
     }
+    if (const auto& tr = m.transmission) {
+        j["transmission"] = {{"color", vec(tr->color)},
+                             {"filter", tr->filter},
+                             {"transmit", tr->transmit},
+                             {"conserve_energy", tr->conserve_energy}};
+    }
+    if (const auto& f = m.fresnel_mirror) {
+        j["fresnel_mirror"] = {{"min", vec(f->min)}, {"max", vec(f->max)}};
+    }
+    return j;
+}
+
+json interior_json(const Interior& interior) {
+    json j = {{"ior", interior.ior}};
+    if (const auto& f = interior.fade) {
+        j["fade"] = {{"distance", f->distance}, {"power", f->power}, {"color", vec(f->color)}};
+    }
     return j;
 }
 
@@ -261,6 +278,7 @@ std::string write_scene_text(const Scene& scene) {
         json obj = shape_json(o);
         obj["name"] = o.name;
         obj["material"] = scene.materials.at(static_cast<std::size_t>(o.material)).name;
+        if (o.interior) obj["interior"] = interior_json(*o.interior);
         j["objects"].push_back(obj);
     }
     return j.dump(1) + "\n";
