@@ -77,6 +77,9 @@ template <class... F>
 struct Visit : F... {
     using F::operator()...;
 };
+// Clang 14 (the fuzz preset) does not deduce an aggregate's template arguments by itself.
+template <class... F>
+Visit(F...) -> Visit<F...>;
 
 json camera_json(const Camera& camera) {
     const auto frame = [](const auto& c) {

@@ -82,22 +82,29 @@ PerfFigure process_figure(const BenchOptions& o, const PovrayOptions& po, const 
             buf};
 }
 
-// The two --perf scenes as files: complete-colored as committed with its image at 1024x1024,
+// The canonical scenes --perf compares with POV-Ray, each at 1024x1024: complete-colored (every
+// local term), and glass-sphere (refraction, transmission, filtered shadows: the transparency
+// integrator, one ray at a time).
+constexpr const char* kPerfCanonicalScenes[] = {"complete-colored", "glass-sphere"};
+
+// The --perf scenes as files: the canonical ones as committed with their image at 1024x1024,
 // and the generated 10^6-triangle, 16-light scene (its mesh as OBJ).
 void process_figures(const BenchOptions& o, const PovrayOptions& po, BenchResult& result,
                      Progress& p) {
     const WorkDir dir("bench-scenes");
-    nlohmann::json doc =
-        nlohmann::json::parse(read_file_bytes(o.scenes_dir / "complete-colored.json"));
-    doc["image"]["width"] = 1024;
-    doc["image"]["height"] = 1024;
-    const auto colored = dir.path() / "complete-colored.json";
-    write_text_file(colored, doc.dump(2));
+    std::vector<std::pair<std::string, std::filesystem::path>> files;
+    for (const char* name : kPerfCanonicalScenes) {
+        nlohmann::json doc =
+            nlohmann::json::parse(read_file_bytes(o.scenes_dir / (std::string(name) + ".json")));
+        doc["image"]["width"] = 1024;
+        doc["image"]["height"] = 1024;
+        files.emplace_back(name, dir.path() / (std::string(name) + ".json"));
+        write_text_file(files.back().second, doc.dump(2));
+    }
     const Scene mesh = make_bench_scene(1000000, 16, 1024, 1024);
     const std::string mesh_name = scene_name(mesh.source);
-    const auto meshed = write_bench_scene_file(mesh, dir.path(), mesh_name);
-    for (const auto& [name, file] :
-         {std::pair{std::string("complete-colored"), colored}, std::pair{mesh_name, meshed}}) {
+    files.emplace_back(mesh_name, write_bench_scene_file(mesh, dir.path(), mesh_name));
+    for (const auto& [name, file] : files) {
         p.step("perf: process to process, " + name);
         result.perf.push_back(process_figure(o, po, name, file));
     }
@@ -106,10 +113,11 @@ void process_figures(const BenchOptions& o, const PovrayOptions& po, BenchResult
 }  // namespace
 
 int perf_steps(const BenchOptions& o) {
-    // 21 items (2 scenes × 2, 2 stages, 4 sizes, 4 meshes, 7 light counts), each of the two
-    // POV-Ray comparisons' extra rounds, and the process-to-process pair.
-    int steps = 21 + (o.povray ? 2 * (std::max(1, o.runs) - 1) : 0);
-    if (o.povray && !o.crosscheck_executable.empty()) steps += 2;
+    // 22 items (3 scenes against POV-Ray, 2 of them against bare Embree, 2 stages, 4 sizes,
+    // 4 meshes, 7 light counts), each of the three POV-Ray comparisons' extra rounds, and the
+    // process-to-process pairs.
+    int steps = 22 + (o.povray ? 3 * (std::max(1, o.runs) - 1) : 0);
+    if (o.povray && !o.crosscheck_executable.empty()) steps += 3;
     return steps;
 }
 
@@ -126,12 +134,12 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
     ro.threads = o.threads;
     // Engine vs POV-Ray, same image at 1024².
     std::vector<Scene> scenes;
-    {
-        Scene s = load_scene(o.scenes_dir / "complete-colored.json");
+    for (const char* name : kPerfCanonicalScenes) {
+        Scene s = load_scene(o.scenes_dir / (std::string(name) + ".json"));
         s.image = {1024, 1024, 1};
         scenes.push_back(s);
-        scenes.push_back(make_bench_scene(1000000, 16, 1024, 1024));
     }
+    scenes.push_back(make_bench_scene(1000000, 16, 1024, 1024));
     for (const Scene& s : scenes) {
         const std::string name = scene_name(s.source);
         p.step("perf: engine vs POV-Ray, " + name);
@@ -221,6 +229,9 @@ void perf_figures(const BenchOptions& o, BenchResult& result, Progress& p) {
              "(1024x1024, same image)",
              name, te.median, pov_seconds, ratio, note});
         if (trace_row) result.perf.push_back(*trace_row);
+        // The bare-Embree replay records the packet integrator's rays; the transparency
+        // integrator traces one ray at a time and records none.
+        if (uses_transparency(s)) continue;
         p.step("perf: engine vs bare Embree, " + name);
         const BareEmbree bare = bare_embree(s, o.threads, o.runs);
         const double engine_build = summarize_seconds(build_seconds).median;
