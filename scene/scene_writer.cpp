@@ -261,7 +261,7 @@ json meta_json(const SceneMeta& meta) {
 
 }  // namespace
 
-std::string write_scene_text(const Scene& scene) {
+json scene_json(const Scene& scene) {
     json j = {{"crosscheck_scene", kSceneFormatVersion},
               {"meta", meta_json(scene.meta)},
               {"image",
@@ -284,7 +284,11 @@ std::string write_scene_text(const Scene& scene) {
         if (o.interior) obj["interior"] = interior_json(*o.interior);
         j["objects"].push_back(obj);
     }
-    return j.dump(1) + "\n";
+    return j;
+}
+
+std::string write_scene_text(const Scene& scene) {
+    return scene_json(scene).dump(1) + "\n";
 }
 
 void write_scene(const Scene& scene, const std::filesystem::path& file) {

@@ -4,11 +4,16 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "scene/scene.h"
 
 namespace cc {
+
+// The scene file's JSON document, for a caller that changes it before writing (the bench writes
+// its meshes as OBJ files beside it).
+nlohmann::json scene_json(const Scene& scene);
 
 std::string write_scene_text(const Scene& scene);
 

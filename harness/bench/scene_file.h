@@ -1,8 +1,8 @@
 // A generated bench scene as files, for --perf's process-to-process pair, which runs
-// `crosscheck render` on a scene file: the JSON and, for each mesh, an OBJ beside it. Only what
-// the generated scenes hold is written (a perspective camera, point lights without falloff,
-// ambient, diffuse and highlight materials, spheres, planes and meshes); anything else throws
-// std::logic_error naming it.
+// `crosscheck render` on a scene file: the JSON (scene/scene_writer.h) and, for each mesh, an OBJ
+// beside it. Only what the generated scenes hold is accepted (a perspective camera, point lights
+// without falloff, ambient, diffuse and highlight materials, spheres, planes and meshes);
+// anything else throws std::logic_error naming it.
 #pragma once
 
 #include <filesystem>
