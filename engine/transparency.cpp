@@ -1,5 +1,7 @@
 #include "engine/transparency.h"
 
+#include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include "engine/shading.h"
@@ -60,13 +62,16 @@ Rgb TransparencyTracer::trace(const Ray& ray, int level, bool continued, const I
 }
 
 Rgb TransparencyTracer::filtered_light(Rgb light, const Vec3& p, const Vec3& L, double distance,
-                                       InteriorList inside, RayCounts& counts) const {
+                                       const InteriorList& inside, RayCounts& counts) const {
     // Straight to the light, never refracted; every crossing with ε < t < remaining − ε
     // counts, and the ray restarts at each hit (sheet §4, TracePointLightShadowRay). An opaque
     // object stops the light; a transparent one multiplies it by filCol, and by its fade when
     // the ray is inside its interior (depth: the distance from the previous hit). The list
     // starts as the shaded ray's and toggles at every hit while the light is not black in all
     // channels (ComputeShadowMedia).
+    // The list is the shaded ray's until a crossing changes it, then a copy of its own: a
+    // shadow ray that meets no transparent surface copies nothing.
+    std::optional<InteriorList> own;
     Vec3 o = p;
     double remaining = distance;
     while (true) {
@@ -79,13 +84,15 @@ Rgb TransparencyTracer::filtered_light(Rgb light, const Vec3& p, const Vec3& L, 
         if (!m.transmission) return {};
         Rgb k = filter_colour(*m.transmission);
         const auto& f = fade(hit->object);
-        if (f && contains(inside, hit->object)) k = k * fade_factor(*f, hit->t);
+        const bool in_it = contains(own ? *own : inside, hit->object);
+        if (f && in_it) k = k * fade_factor(*f, hit->t);
         light = light * k;
         if (!(light.r < 1e-10 && light.g < 1e-10 && light.b < 1e-10)) {
-            if (contains(inside, hit->object)) {
-                inside.erase(std::find(inside.begin(), inside.end(), hit->object));
+            if (!own) own = inside;
+            if (in_it) {
+                own->erase(std::find(own->begin(), own->end(), hit->object));
             } else {
-                inside.push_back(hit->object);
+                own->push_back(hit->object);
             }
         }
         o = hit->point;

@@ -42,7 +42,7 @@ class TransparencyTracer {
               RayCounts& counts) const;
     // Light `intensity` after the shadow ray from p towards the light (sheet §4).
     Rgb filtered_light(Rgb intensity, const Vec3& p, const Vec3& L, double distance,
-                       InteriorList inside, RayCounts& counts) const;
+                       const InteriorList& inside, RayCounts& counts) const;
     // The lit terms of one light (direct_light), with an injected fault where one applies.
     Rgb direct(const Material& m, const Light& light, const Vec3& N, const Vec3& D, const Vec3& L,
                const Rgb& S) const;
