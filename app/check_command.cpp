@@ -85,12 +85,18 @@ bool check_renderer(const CheckArgs& args, const Scene& scene, const UnderTest& 
     const Image engine = under_test.image ? *under_test.image : render(scene);
     SceneCheck c;
     try {
-        c = check_against(scene, engine, *reference);
+        c = check_against(scene, engine, *reference, known_bound(scene, args.renderer));
     } catch (const std::exception& e) {
         throw BadInput(e.what());
     }
     std::printf("%s vs %s (%s; tolerance: %s)\n", name.c_str(), args.renderer.c_str(),
                 under_test.name.c_str(), scene.meta.tolerance->reason.c_str());
+    if (c.explained.pixels > 0) {
+        std::printf(
+            "  %lld pixels over fail explained by the shadow-cache bound (largest error "
+            "%g), left out of the figures below\n",
+            c.explained.pixels, c.explained.max_error);
+    }
     print_compare(c.result, c.thresholds, engine, reference->image);
     if (!args.diff.empty()) {
         write_difference_map(engine, reference->image, c.thresholds.fail * 4, args.diff);

@@ -21,6 +21,7 @@ struct RenderArgs {
     bool no_robust = false;
     bool allow_outside = false;
     std::string without_term;
+    std::string cache_bound;  // --shadow-cache-bound: where to write shadow_cache_bound's image
 };
 
 // --without-term TERM[:LIGHT]: the engine with a term (diffuse or highlight) left out for one
@@ -61,6 +62,13 @@ void run_render(const RenderArgs& args) {
                                              " robust=" + (options.embree.robust ? "on" : "off")}},
                 // Uncompressed: ZIP would take longer than the render (image_io.h).
                 {.exr = ExrCompression::kNone});
+    if (!args.cache_bound.empty()) {
+        write_image(shadow_cache_bound(scene, options), args.cache_bound,
+                    {{"crosscheck:version", CROSSCHECK_VERSION},
+                     {"crosscheck:scene", scene.source.filename().string()},
+                     {"crosscheck:content", "shadow_cache_bound (engine/integrator.h)"}},
+                    {.exr = ExrCompression::kNone});
+    }
     const double mrays =
         stats.seconds > 0 ? static_cast<double>(stats.total_rays()) / stats.seconds / 1e6 : 0;
     std::printf(
@@ -94,6 +102,10 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--without-term", args->without_term,
                     "Testing aid: leave out a term (diffuse|highlight[:LIGHT], every light "
                     "without LIGHT), a renderer with a known fault");
+    cmd->add_option("--shadow-cache-bound", args->cache_bound,
+                    "Also write, per pixel, how much darker POV-Ray's image may be where its "
+                    "last-occluder shadow cache can block a shadow ray (linear EXR)")
+        ->check(writable_image());
     cmd->callback([args] { run_render(*args); });
 }
 

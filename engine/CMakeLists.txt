@@ -2,6 +2,7 @@ add_library(crosscheck_engine
     camera.cpp
     embree_scene.cpp
     integrator.cpp
+    shadow_ambiguity.cpp
     lights.cpp
     microfacet.cpp
     shapes.cpp

@@ -17,6 +17,7 @@
 #include "engine/camera.h"
 #include "engine/lights.h"
 #include "engine/ray_counts.h"
+#include "engine/shadow_ambiguity.h"
 #include "engine/transparency.h"
 
 namespace cc {
@@ -48,24 +49,36 @@ struct PacketScratch {
 // (mirror recursion) and the packet path (primary rays), so both compute the same terms.
 class Tracer {
   public:
-    Tracer(const Scene& scene, const EmbreeScene& geometry, const RenderOptions& options)
+    // kImage: the image; kCacheBound: shadow_cache_bound's terms instead (no ambient, no
+    // background, each light weighted by its samples the shadow cache may block), through trace().
+    enum class Mode { kImage, kCacheBound };
+
+    Tracer(const Scene& scene, const EmbreeScene& geometry, const RenderOptions& options,
+           Mode mode = Mode::kImage)
         : scene_(scene),
           geometry_(geometry),
           terms_(options.terms),
           fault_(options.fault),
-          observer_(options.observer) {
+          observer_(options.observer),
+          cache_bound_(mode == Mode::kCacheBound) {
         for (std::size_t i = 0; i < scene.lights.size(); ++i) {
             if (!options.lights.empty() && !(i < options.lights.size() && options.lights[i])) {
                 continue;
             }
+            if (cache_bound_ && !scene.lights[i].shadows) continue;  // nothing to block
             PreparedLight p{&scene.lights[i], {}};
             if (const auto* a = std::get_if<GridAreaLight>(&scene.lights[i].kind)) {
                 p.area_samples = grid_area_samples(*a);
             }
             lights_.push_back(std::move(p));
         }
-        if (scene.ambient_light && (terms_ & kTermAmbient)) ambient_light_ = *scene.ambient_light;
-        if (terms_ & kTermBackground) background_ = scene.background.value_or(Rgb{});
+        if (cache_bound_) fault_ = {};
+        if (scene.ambient_light && (terms_ & kTermAmbient) && !cache_bound_) {
+            ambient_light_ = *scene.ambient_light;
+        }
+        if ((terms_ & kTermBackground) && !cache_bound_) {
+            background_ = scene.background.value_or(Rgb{});
+        }
         // MaterialSet::kPlain (shading.h) where nothing but a plain material's terms can be met:
         // no fault to inject, no sampled light, no mirror (its reflected ray is a call).
         const bool sampled =
@@ -90,7 +103,8 @@ class Tracer {
             *hit, N, ray.direction, level, counts,
             [&](std::size_t i) { return light_arrival(*lights_[i].light, hit->point); },
             [&](std::size_t i, const LightArrival& a) {
-                return visibility(lights_[i], *hit, a, counts);
+                return cache_bound_ ? cache_blockable(lights_[i], *hit, a)
+                                    : visibility(lights_[i], *hit, a, counts);
             },
             c);
         return c;
@@ -205,6 +219,7 @@ class Tracer {
         const auto* rect =
             kSet == MaterialSet::kAny ? std::get_if<RectAreaLight>(&light.kind) : nullptr;
         if (rect) {
+            if (cache_bound_) return {};
             // Sampled area light: each stratum is a point light (lights.h rect_area_arrivals),
             // with its own shadow ray (not counted in RenderStats).
             Rgb sum;
@@ -268,6 +283,25 @@ class Tracer {
             if (d > 0 && !blocked(from, to / d, d, counts)) v += s.weight;
         }
         return v;
+    }
+
+    // The weight of light pl's shadow samples at `from` that POV-Ray's cache may block though
+    // visibility() counts them as seen.
+    double cache_blockable(const PreparedLight& pl, const SurfaceHit& from,
+                           const LightArrival& a) const {
+        if (pl.area_samples.empty()) {
+            return cache_may_block(geometry_, from.point, a.to_light, a.distance, from.object) ? 1
+                                                                                               : 0;
+        }
+        double w = 0;
+        for (const ShadowSample& s : pl.area_samples) {
+            const Vec3 to = s.position - from.point;
+            const double d = length(to);
+            if (d > 0 && cache_may_block(geometry_, from.point, to / d, d, from.object)) {
+                w += s.weight;
+            }
+        }
+        return w;
     }
 
     // The shadow rays of a packet start at its hits, whichever light they aim at.
@@ -352,6 +386,12 @@ class Tracer {
     std::optional<Rgb> ambient_light_;
     Rgb background_;
     std::vector<char> plain_;  // per material: shaded as MaterialSet::kPlain
+    bool cache_bound_;
+};
+
+// shadow_cache_bound's tracer: every primary ray traced alone through Tracer::trace.
+struct CacheBoundTracer {
+    const Tracer& tracer;
 };
 
 // The packets of a tile: the packet integrator traces each as one; the transparency
@@ -363,6 +403,13 @@ void trace_rays(const Tracer& tracer, const Ray* rays, int count, Rgb* out, Pack
 void trace_rays(const TransparencyTracer& tracer, const Ray* rays, int count, Rgb* out,
                 PacketScratch&, RayCounts& counts) {
     for (int k = 0; k < count; ++k) out[k] = tracer.trace_primary(rays[k], counts);
+}
+void trace_rays(const CacheBoundTracer& bound, const Ray* rays, int count, Rgb* out, PacketScratch&,
+                RayCounts& counts) {
+    for (int k = 0; k < count; ++k) out[k] = bound.tracer.trace(rays[k], 1, counts);
+}
+std::size_t light_count(const CacheBoundTracer&) {
+    return 0;
 }
 std::size_t light_count(const Tracer& tracer) {
     return tracer.light_count();
@@ -414,9 +461,8 @@ void render_tile(const AnyTracer& tracer, const CameraModel& camera, int N, int 
     }
 }
 
-}  // namespace
-
-Image render(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
+Image render_as(const Scene& scene, const RenderOptions& options, RenderStats* stats,
+                Tracer::Mode mode) {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
@@ -433,10 +479,12 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     // other scene the packet integrator alone.
     std::optional<Tracer> opaque;
     std::optional<TransparencyTracer> transparent;
+    const bool cache_bound = mode == Tracer::Mode::kCacheBound;
     if (uses_transparency(scene)) {
+        if (cache_bound) return Image(W, H);
         transparent.emplace(scene, geometry, options);
     } else {
-        opaque.emplace(scene, geometry, options);
+        opaque.emplace(scene, geometry, options, mode);
     }
     // Every pixel (of the band) is set by exactly one tile below, by the thread that renders it,
     // so the image is not cleared first (50 MB at 2048², a sixth of that frame).
@@ -471,6 +519,9 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
                         if (transparent) {
                             render_tile(*transparent, camera, N, x0, y0, x1, y1, image,
                                         counts.local());
+                        } else if (cache_bound) {
+                            render_tile(CacheBoundTracer{*opaque}, camera, N, x0, y0, x1, y1, image,
+                                        counts.local());
                         } else {
                             render_tile(*opaque, camera, N, x0, y0, x1, y1, image, counts.local());
                         }
@@ -493,6 +544,16 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
         });
     }
     return image;
+}
+
+}  // namespace
+
+Image render(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
+    return render_as(scene, options, stats, Tracer::Mode::kImage);
+}
+
+Image shadow_cache_bound(const Scene& scene, const RenderOptions& options) {
+    return render_as(scene, options, nullptr, Tracer::Mode::kCacheBound);
 }
 
 }  // namespace cc

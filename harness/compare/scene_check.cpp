@@ -18,7 +18,14 @@ CompareThresholds thresholds_for(const Tolerance& tolerance, const Reference& re
     return t;
 }
 
-SceneCheck check_against(const Scene& scene, const Image& engine, const Reference& reference) {
+DifferenceBound known_bound(const Scene& scene, const std::string& renderer,
+                            const RenderOptions& engine) {
+    if (renderer != "povray") return {};
+    return [&scene, engine] { return shadow_cache_bound(scene, engine); };
+}
+
+SceneCheck check_against(const Scene& scene, const Image& engine, const Reference& reference,
+                         const DifferenceBound& bound) {
     if (!scene.meta.tolerance) {
         throw std::runtime_error(scene.source.string() +
                                  ": the scene states no meta.tolerance to compare under");
@@ -32,6 +39,11 @@ SceneCheck check_against(const Scene& scene, const Image& engine, const Referenc
     SceneCheck c;
     c.thresholds = thresholds_for(*scene.meta.tolerance, reference);
     c.result = compare_images(engine, reference.image, c.thresholds);
+    if (c.result.n_fail > 0 && bound) {
+        const Image excused =
+            excuse_explained(engine, reference.image, bound(), c.thresholds.fail, c.explained);
+        if (c.explained.pixels > 0) c.result = compare_images(engine, excused, c.thresholds);
+    }
     c.reference_max = max_value(reference.image);
     c.encoding_step = reference.provenance["encoding_step"].get<double>();
     return c;

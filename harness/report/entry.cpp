@@ -37,6 +37,7 @@ nlohmann::json to_json(const ReportEntry& e) {
           {"n_fail", m.n_fail},
           {"n_warn", m.n_warn},
           {"n_pixels", m.n_pixels}}},
+        {"explained", {{"pixels", e.explained_pixels}, {"max_error", e.explained_max_error}}},
         {"thresholds",
          {{"fail", t.fail},
           {"fail_percent", t.fail_percent},
@@ -82,6 +83,10 @@ ReportEntry entry_from_json(const nlohmann::json& j) {
     e.metrics.n_fail = m.at("n_fail");
     e.metrics.n_warn = m.at("n_warn");
     e.metrics.n_pixels = m.at("n_pixels");
+    if (j.contains("explained")) {
+        e.explained_pixels = j["explained"].at("pixels");
+        e.explained_max_error = j["explained"].at("max_error");
+    }
     const auto& t = j.at("thresholds");
     e.thresholds.fail = t.at("fail");
     e.thresholds.fail_percent = t.at("fail_percent");

@@ -18,8 +18,12 @@ struct ReportEntry {
     // "pass", "warn", "fail"; "missing" (no reference) and "error" (could not compare) count as
     // failures; "not-supported" (the renderer under test declined the scene) is neither.
     std::string status;
-    std::string message;  // for missing/error
-    CompareResult metrics;
+    std::string message;    // for missing/error
+    CompareResult metrics;  // of the pixels a computed bound does not explain
+    // Pixels over the fail threshold explained by a computed bound (harness/compare/explained.h),
+    // and the largest difference among them.
+    long long explained_pixels = 0;
+    double explained_max_error = 0;
     CompareThresholds thresholds;
     std::string tolerance_reason;
     double reference_max = 0;

@@ -148,8 +148,11 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
             statistical_entry(e, scene, *ref, o);
             return e;
         }
-        const SceneCheck c = check_against(scene, engine, *ref);
+        const SceneCheck c =
+            check_against(scene, engine, *ref, known_bound(scene, renderer, o.engine));
         e.metrics = c.result;
+        e.explained_pixels = c.explained.pixels;
+        e.explained_max_error = c.explained.max_error;
         e.thresholds = c.thresholds;
         e.tolerance_reason = scene.meta.tolerance->reason;
         e.reference_max = c.reference_max;

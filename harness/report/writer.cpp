@@ -50,12 +50,20 @@ std::string pixels_text(const ReportEntry& e) {
 std::string row_cause(const ReportEntry& e) {
     if (!e.message.empty()) return e.message;
     const auto& m = e.metrics;
+    std::string explained;
+    if (e.explained_pixels > 0) {
+        explained = "explained by the shadow-cache bound: " + std::to_string(e.explained_pixels) +
+                    (e.explained_pixels == 1 ? " pixel" : " pixels") + " over the fail threshold " +
+                    "(largest difference " + fmt("%.3g", e.explained_max_error) + ")";
+    }
     if (!e.failed() && m.n_fail > 0) {
-        return "explained by bound: " + std::to_string(m.n_fail) +
+        return (explained.empty() ? "" : explained + "; ") +
+               "within the allowance: " + std::to_string(m.n_fail) +
                (m.n_fail == 1 ? " pixel (" : " pixels (") + fmt("%.3g", 100 * m.fail_fraction()) +
                " %) over the fail threshold, within the " + fmt("%.3g", e.thresholds.fail_percent) +
                " % and hard bound " + fmt("%.3g", e.thresholds.hard_fail) + " the scene states";
     }
+    if (e.status == "pass" && !explained.empty()) return explained;
     if (e.status == "pass") return "within tolerance";
     // A sub-pixel shift is attributed to whichever terms the shifted pixels carry: the edge
     // split names it first when most differing pixels are edges.
@@ -105,7 +113,12 @@ void info_cell(std::ostringstream& h, const ReportEntry& e) {
           << fmt("%.3g", e.encoding_step > 0 ? t.fail / e.encoding_step : 0) << " steps) · hard "
           << fmt("%.3g", t.hard_fail) << "</span><span>over fail</span><span>"
           << fmt("%.3g", 100 * m.fail_fraction()) << " %</span><span>"
-          << fmt("%.3g", t.fail_percent) << " % allowed</span></div>\n";
+          << fmt("%.3g", t.fail_percent) << " % allowed</span>";
+        if (e.explained_pixels > 0) {
+            h << "<span>explained</span><span>" << e.explained_pixels << " px</span><span>by the "
+              << "shadow-cache bound, up to " << fmt("%.3g", e.explained_max_error) << "</span>";
+        }
+        h << "</div>\n";
     }
     h << "<details" << (e.status == "pass" ? "" : " open") << "><summary>details</summary>";
     if (e.message.empty()) {

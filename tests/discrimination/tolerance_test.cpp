@@ -55,9 +55,12 @@ Rendered render_case(const Case& c) {
     return {std::move(scene), std::move(*reference), std::move(engine)};
 }
 
+// Under the scene's tolerance, with the pixels POV-Ray's shadow cache explains excused as the
+// report excuses them.
 Verdict verdict_of(const Case& c) {
     const Rendered r = render_case(c);
-    return check_against(r.scene, r.engine, r.reference).result.verdict;
+    return check_against(r.scene, r.engine, r.reference, known_bound(r.scene, "povray"))
+        .result.verdict;
 }
 
 // Moves a point away from `from` so that its distance grows by 1%.
@@ -126,6 +129,18 @@ const Case kCases[] = {
          move_one_percent(j["lights"][0]["center"], {0, 1, 0});
      },
      {}},
+    {"area_light_intensity_plus_1pct",
+     "area-light-soft-shadows",
+     [](json& j) {
+         j["lights"][0]["intensity"] = {1.01, 1.01, 1.01};
+     },
+     {}},
+    {"area_light_intensity_minus_1pct",
+     "area-light-soft-shadows",
+     [](json& j) {
+         j["lights"][0]["intensity"] = {0.99, 0.99, 0.99};
+     },
+     {}},
     {"fade_distance_plus_1pct",
      "fade-distances",
      [](json& j) { j["lights"][0]["falloff"]["distance"] = 3.03; },
@@ -188,6 +203,19 @@ INSTANTIATE_TEST_SUITE_P(CanonicalScenes, Discrimination, testing::ValuesIn(kCas
 
 namespace cc {
 namespace {
+
+// The area-light scene's default tolerance holds only because the shadow-cache bound explains
+// its terminator pixels: without the bound it fails, with it every pixel over fail is explained.
+TEST(ShadowCacheBound, IsWhatLetsTheAreaLightSceneMeetTheDefaultTolerance) {
+    const Rendered r = render_case({"unchanged", "area-light-soft-shadows", {}, {}});
+    EXPECT_EQ(check_against(r.scene, r.engine, r.reference).result.verdict, Verdict::kFail);
+    const SceneCheck c =
+        check_against(r.scene, r.engine, r.reference, known_bound(r.scene, "povray"));
+    EXPECT_EQ(c.result.verdict, Verdict::kPass);
+    EXPECT_EQ(c.result.n_fail, 0);
+    EXPECT_GT(c.explained.pixels, 0);
+    EXPECT_LT(c.explained.pixels, 20) << "the bound should excuse the terminator only";
+}
 
 EdgeSplit split_for(const Case& c) {
     const Rendered r = render_case(c);

@@ -49,9 +49,21 @@ TEST(ReportCause, WithoutAttributionTheSplitIsTheCause) {
               "shading (100 edge, 400 shading pixels); term and light not attributed");
 }
 
-TEST(ReportCause, PixelsOverFailInAPassingRowAreExplainedByTheBound) {
+TEST(ReportCause, PixelsOverFailInAPassingRowAreWithinTheAllowance) {
     const std::string c = row_cause(compared("pass", 1, 0, 1));
-    EXPECT_EQ(c.rfind("explained by bound: 1 pixel (0.1 %) over the fail threshold", 0), 0u) << c;
+    EXPECT_EQ(c.rfind("within the allowance: 1 pixel (0.1 %) over the fail threshold", 0), 0u) << c;
+}
+
+TEST(ReportCause, PixelsExplainedByTheShadowCacheBoundAreNamedFirst) {
+    ReportEntry e = compared("pass", 0, 0, 0);
+    e.explained_pixels = 7;
+    e.explained_max_error = 0.0074;
+    EXPECT_EQ(row_cause(e),
+              "explained by the shadow-cache bound: 7 pixels over the fail threshold (largest "
+              "difference 0.0074)");
+    e.metrics.n_fail = 1;
+    EXPECT_EQ(row_cause(e).rfind("explained by the shadow-cache bound: 7 pixels", 0), 0u);
+    EXPECT_NE(row_cause(e).find("; within the allowance: 1 pixel"), std::string::npos);
 }
 
 TEST(ReportCause, PassingAndMessageRows) {
