@@ -157,3 +157,15 @@ gtest_discover_tests(image_io_tests PROPERTIES LABELS unit)
 add_test(NAME architecture.layers
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layers_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.layers PROPERTIES LABELS unit)
+
+# Scenes written from the documentation alone, against POV-Ray equivalents written by hand
+# (tests/docs_alone/run.sh): one test per scene, label povray-drift (runs POV-Ray).
+file(GLOB _docs_alone_scenes ${CMAKE_CURRENT_SOURCE_DIR}/docs_alone/*.json)
+foreach(_file ${_docs_alone_scenes})
+    get_filename_component(_name ${_file} NAME_WE)
+    add_test(NAME docs-alone.${_name}
+             COMMAND env OUT=${CMAKE_CURRENT_BINARY_DIR}/docs_alone WT=1
+                     bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_alone/run.sh $<TARGET_FILE:crosscheck>
+                     ${_name})
+    set_tests_properties(docs-alone.${_name} PROPERTIES LABELS povray-drift RESOURCE_LOCK povray)
+endforeach()
