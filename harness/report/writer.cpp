@@ -169,6 +169,7 @@ void images_cell(std::ostringstream& h, const ReportEntry& e, const std::string&
 constexpr const char* kStyle = R"(
 body{font-family:system-ui,sans-serif;margin:1.2em;color:#222;background:#fafafa}
 h1{margin:.2em 0}
+.s-explained{background:#e8eef8}
 .summary span{display:inline-block;padding:.2em .6em;margin-right:.4em;border-radius:.3em;font-weight:600}
 .s-fail{background:#f8d7da;color:#721c24}.s-warn{background:#fff3cd;color:#856404}.s-pass{background:#d4edda;color:#155724}
 .s-unsupported{background:#e2e3e5;color:#383d41}
@@ -300,7 +301,18 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
       << " fail</span><span class=\"s-warn\" id=\"n-warn\">" << s.warn
       << " warn</span><span class=\"s-pass\" id=\"n-pass\">" << s.pass
       << " pass</span><span class=\"s-unsupported\" id=\"n-not-supported\">" << s.not_supported
-      << " not supported</span></div>\n";
+      << " not supported</span>";
+    long long explained = 0, explained_rows = 0;
+    for (const auto& e : entries) {
+        explained += e.explained_pixels;
+        explained_rows += e.explained_pixels > 0;
+    }
+    if (explained > 0) {
+        h << " <span class=\"s-explained\" id=\"n-explained\">" << explained
+          << " pixels explained by the shadow-cache bound, in " << explained_rows
+          << (explained_rows == 1 ? " comparison" : " comparisons") << "</span>";
+    }
+    h << "</div>\n";
 
     // The update command names only the failing scenes, per renderer.
     std::map<std::string, std::vector<std::string>> failing;

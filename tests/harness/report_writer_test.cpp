@@ -73,6 +73,25 @@ TEST(ReportCause, PassingAndMessageRows) {
     EXPECT_EQ(row_cause(missing), "no povray reference");
 }
 
+TEST(ReportHtml, TheSummaryCountsThePixelsTheBoundExplains) {
+    ReportEntry e = compared("pass", 0, 0, 0);
+    e.explained_pixels = 7;
+    e.explained_max_error = 0.0074;
+    const testing::TempDir dir;
+    write_html({e, compared("pass", 0, 0, 0)}, dir.path() / "index.html");
+    std::ifstream in(dir.path() / "index.html");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string html = ss.str();
+    EXPECT_NE(html.find("7 pixels explained by the shadow-cache bound, in 1 comparison</span>"),
+              std::string::npos);
+    EXPECT_NE(html.find("<span>explained</span><span>7 px</span>"), std::string::npos);
+    // Serialised with the row, so merged shards keep it.
+    const ReportEntry back = entry_from_json(to_json(e));
+    EXPECT_EQ(back.explained_pixels, 7);
+    EXPECT_EQ(back.explained_max_error, 0.0074);
+}
+
 TEST(ReportHtml, TheRowOpensWithItsCauseAndItsScaleReadsTheLargestDifference) {
     ReportEntry e = compared("fail", 500, 100, 400, kSpot);
     e.image_width = 2;
