@@ -4,6 +4,7 @@ add_library(crosscheck_engine
     integrator.cpp
     shadow_ambiguity.cpp
     lights.cpp
+    environment.cpp
     microfacet.cpp
     shapes.cpp
     transparency.cpp

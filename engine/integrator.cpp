@@ -15,6 +15,7 @@
 #include <string>
 
 #include "engine/camera.h"
+#include "engine/environment.h"
 #include "engine/lights.h"
 #include "engine/ray_counts.h"
 #include "engine/shadow_ambiguity.h"
@@ -79,6 +80,11 @@ class Tracer {
         if ((terms_ & kTermBackground) && !cache_bound_) {
             background_ = scene.background.value_or(Rgb{});
         }
+        if (scene.environment && !cache_bound_) {
+            environment_.emplace(*scene.environment);
+            camera_sees_environment_ =
+                scene.environment->visible_to_camera && (terms_ & kTermBackground);
+        }
         // MaterialSet::kPlain (shading.h) where nothing but a plain material's terms can be met:
         // no fault to inject, no sampled light, no mirror (its reflected ray is a call).
         const bool sampled =
@@ -87,7 +93,7 @@ class Tracer {
             });
         for (const Material& m : scene.materials) {
             plain_.push_back(fault_.kind == FaultInjection::Kind::kNone && !sampled &&
-                             is_plain_material(m) && !m.mirror);
+                             !environment_ && is_plain_material(m) && !m.mirror);
         }
     }
 
@@ -145,7 +151,8 @@ class Tracer {
         }
         for (int k = 0; k < count; ++k) {
             if (!hits[k]) {
-                out[k] = background_;
+                out[k] = camera_sees_environment_ ? environment_->radiance(rays[k].direction)
+                                                  : background_;
                 continue;
             }
             // data() + offset: with no lights the vectors are empty and [0] would bind a null
@@ -198,6 +205,9 @@ class Tracer {
                     m, lights_[i], hit, N, D, [&] { return arrival_of(i); },
                     [&](const LightArrival& a) { return visibility_of(i, a); });
             }
+        }
+        if (kSet == MaterialSet::kAny && environment_ && (m.diffuse || m.highlight || m.glossy)) {
+            c += environment_direct(*environment_, geometry_, m, hit, N, D, terms_);
         }
         if (kSet == MaterialSet::kAny && m.mirror && (terms_ & kTermMirror) &&
             level < scene_.max_trace_level) {
@@ -387,6 +397,8 @@ class Tracer {
     Rgb background_;
     std::vector<char> plain_;  // per material: shaded as MaterialSet::kPlain
     bool cache_bound_;
+    std::optional<EnvironmentLight> environment_;
+    bool camera_sees_environment_ = false;  // camera rays that miss see the environment
 };
 
 // shadow_cache_bound's tracer: every primary ray traced alone through Tracer::trace.

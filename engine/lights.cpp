@@ -232,24 +232,28 @@ std::uint64_t bits(double v) {
     return u;
 }
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+}  // namespace
+
+std::uint64_t mix_key(std::uint64_t h, std::uint64_t v) {
     return (h ^ v) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL;
 }
 
-}  // namespace
+std::uint64_t point_key(std::uint64_t seed, const Vec3& p) {
+    return mix_key(mix_key(mix_key(seed, bits(p.x)), bits(p.y)), bits(p.z));
+}
 
 std::vector<LightArrival> rect_area_arrivals(const Light& light, const RectAreaLight& rect,
                                              const Vec3& p) {
     const int n = rect.samples;
     const Vec3 normal = normalize(cross(rect.axis1, rect.axis2));
     const double inv = 1.0 / (static_cast<double>(n) * n);
-    std::uint64_t key = mix(mix(mix(rect.seed, bits(p.x)), bits(p.y)), bits(p.z));
+    const std::uint64_t key = point_key(rect.seed, p);
     std::vector<LightArrival> out;
     out.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
     for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
-            const std::uint64_t k =
-                mix(key, static_cast<std::uint64_t>(j) * 65536u + static_cast<std::uint64_t>(i));
+            const std::uint64_t k = mix_key(
+                key, static_cast<std::uint64_t>(j) * 65536u + static_cast<std::uint64_t>(i));
             const double u = (i + hash_uniform(2 * k)) / n - 0.5;
             const double v = (j + hash_uniform(2 * k + 1)) / n - 0.5;
             const Vec3 to = rect.center + rect.axis1 * u + rect.axis2 * v - p;

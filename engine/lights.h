@@ -72,7 +72,12 @@ std::vector<LightArrival> rect_area_arrivals(const Light& light, const RectAreaL
                                              const Vec3& p);
 
 // Deterministic uniform numbers in [0, 1) from a 64-bit key (splitmix64 finaliser,
-// Steele et al. 2014); used for the area-light jitter.
+// Steele et al. 2014); used for the area-light jitter and the environment's directions.
 double hash_uniform(std::uint64_t key);
+
+// The key of a sampled light's numbers at point p: from the light's seed and p's bits, so that
+// they depend on neither the thread nor the pixel order. mix_key derives one key per sample.
+std::uint64_t mix_key(std::uint64_t key, std::uint64_t value);
+std::uint64_t point_key(std::uint64_t seed, const Vec3& p);
 
 }  // namespace cc

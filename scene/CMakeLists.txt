@@ -2,5 +2,5 @@
 add_library(crosscheck_scene json_node.cpp scene_loader.cpp scene_writer.cpp transform.cpp)
 target_link_libraries(crosscheck_scene
     # nlohmann: json_node.h, the reader of the project's JSON inputs, is part of the interface.
-    PUBLIC crosscheck_core nlohmann_json::nlohmann_json
+    PUBLIC crosscheck_core crosscheck_image nlohmann_json::nlohmann_json
     PRIVATE tinyobjloader::tinyobjloader)

@@ -14,11 +14,13 @@
 #include <vector>
 
 #include "core/vec3.h"
+#include "image/image.h"
 
 namespace cc {
 
-// The newest format; version 1 scenes (without transmission, Fresnel or interiors) load unchanged.
-inline constexpr int kSceneFormatVersion = 2;
+// The newest format. Version 1 scenes (without transmission, Fresnel or interiors) and version 2
+// scenes (without an environment) load unchanged.
+inline constexpr int kSceneFormatVersion = 3;
 
 struct ImageSettings {
     int width = 0;
@@ -223,6 +225,27 @@ struct SceneMeta {
     std::vector<std::string> references;
 };
 
+// How an environment's direct light is estimated at a surface point, per sample: the map's
+// importance sampling and the cosine-weighted BSDF direction, combined by the power heuristic
+// (Cycles' world light with an importance map), or the BSDF direction alone (Cycles' world
+// sampling NONE).
+enum class EnvironmentSampling { kImportance, kBsdf };
+
+// Version 3. An equirectangular map lighting the scene from infinitely far away, looked up as
+// Cycles 3.4's Environment Texture with Closest interpolation (piecewise constant per texel,
+// blender-3.4-cycles-environment-gi.md §1): radiance strength·map(texel of R(−rotation)·d) from
+// direction d, R the right-handed rotation about +y (engine/environment.h has the formulas).
+struct Environment {
+    std::filesystem::path file;  // as the scene names it, relative to the scene's folder
+    Image map;                   // linear RGB, width = 2·height, row 0 at the top of the file
+    double strength = 1;
+    double rotation_degrees = 0;
+    bool visible_to_camera = true;  // camera rays that miss see the map; else `background`
+    EnvironmentSampling sampling = EnvironmentSampling::kImportance;
+    int samples = 1;  // directions per strategy per shading point
+    std::uint64_t seed = 0;
+};
+
 struct Scene {
     std::filesystem::path source;  // the file it was read from
     std::string source_sha256;     // hash of the file's bytes
@@ -231,7 +254,8 @@ struct Scene {
     Camera camera;
     std::optional<Rgb> ambient_light;  // Ia
     std::optional<Rgb> background;     // colour of rays that hit nothing; black when absent
-    int max_trace_level = 1;           // POV-Ray semantics: the primary ray is level 1
+    std::optional<Environment> environment;
+    int max_trace_level = 1;  // POV-Ray semantics: the primary ray is level 1
     std::vector<Light> lights;
     std::vector<Material> materials;
     std::vector<Object> objects;

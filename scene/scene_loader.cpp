@@ -3,6 +3,7 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
@@ -13,6 +14,7 @@
 #include <unordered_map>
 
 #include "core/sha256.h"
+#include "image/image_io.h"
 #include "scene/json_node.h"
 #include "scene/transform.h"
 
@@ -32,11 +34,16 @@ struct Context {
 
 using Node = JsonNode<Context>;
 
-// A key that only a version 2 scene may use.
-void require_version_2(const Node& n) {
-    if (n.ctx().version < 2) {
-        n.fail_here("a key of scene format version 2 (the scene says \"crosscheck_scene\": 1)");
+// A key that only a scene of format `version` or newer may use.
+void require_version(const Node& n, int version) {
+    if (n.ctx().version < version) {
+        n.fail_here("a key of scene format version " + std::to_string(version) +
+                    " (the scene says \"crosscheck_scene\": " + std::to_string(n.ctx().version) +
+                    ")");
     }
+}
+void require_version_2(const Node& n) {
+    require_version(n, 2);
 }
 
 ImageSettings parse_image(const Node& n) {
@@ -304,7 +311,7 @@ Affine parse_transform(const Node& n) {
     return total;
 }
 
-std::filesystem::path resolve_mesh_path(const Node& n) {
+std::filesystem::path resolve_input_path(const Node& n) {
     const Context& ctx = n.ctx();
     const std::filesystem::path given = n.non_empty_string();
     const std::filesystem::path full = std::filesystem::weakly_canonical(ctx.dir / given);
@@ -488,7 +495,7 @@ Object parse_object(const Node& n, const std::map<std::string, int>& materials) 
             for (const char* k : {"positions", "triangles", "normals"}) {
                 if (n.has(k)) n[k].fail_here("\"file\" and inline arrays are exclusive");
             }
-            mesh = read_obj(n["file"], resolve_mesh_path(n["file"]));
+            mesh = read_obj(n["file"], resolve_input_path(n["file"]));
         } else {
             mesh = parse_inline_mesh(n);
         }
@@ -566,6 +573,91 @@ void require_interiors(const Node& objects, const Scene& scene) {
     }
 }
 
+// An equirectangular float EXR, every texel finite and ≥ 0, width = 2·height; its bytes join the
+// scene's inputs hash.
+Image read_environment_map(const Node& n, const std::filesystem::path& file) {
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    if (ext != ".exr") n.fail("a float EXR file (linear radiance)");
+    Image map;
+    try {
+        map = read_image(file);
+    } catch (const std::exception& e) {
+        n.fail(std::string("a readable float EXR file (") + e.what() + ")");
+    }
+    if (map.width != 2 * map.height) {
+        n.fail("an equirectangular map, width = 2 x height (" + file.string() + " is " +
+               std::to_string(map.width) + "x" + std::to_string(map.height) + ")");
+    }
+    for (std::size_t i = 0; i < map.pixels.size(); ++i) {
+        const float v = map.pixels[i];
+        if (!(std::isfinite(v) && v >= 0)) {
+            const std::size_t texel = i / 3;
+            n.fail("a map of finite radiances >= 0 (" + file.string() + " has " +
+                   std::to_string(v) + " at texel (" + std::to_string(texel % map.width) + ", " +
+                   std::to_string(texel / map.width) + ") channel " + std::to_string(i % 3) + ")");
+        }
+    }
+    // The texels, not the file's bytes, join the inputs hash: the same radiances written by
+    // another encoder are the same scene.
+    n.ctx().extra_hash_input += file.filename().string() + '\0' +
+                                std::string(reinterpret_cast<const char*>(map.pixels.data()),
+                                            map.pixels.size() * sizeof(float)) +
+                                '\0';
+    return map;
+}
+
+Environment parse_environment(const Node& n) {
+    require_version(n, 3);
+    n.object({"file", "strength", "rotation_degrees", "interpolation", "visible_to_camera",
+              "sampling", "samples", "seed"});
+    Environment e;
+    const Node file = n["file"];
+    e.file = file.non_empty_string();
+    e.map = read_environment_map(file, resolve_input_path(file));
+    e.strength = n["strength"].non_negative();
+    e.rotation_degrees = n["rotation_degrees"].number_in(-360, 360, "a number in [-360, 360]");
+    const Node interpolation = n["interpolation"];
+    if (interpolation.string() != "closest") {
+        interpolation.fail(
+            "\"closest\" (piecewise constant per texel: the only interpolation "
+            "whose integral over a texel is exact)");
+    }
+    e.visible_to_camera = n["visible_to_camera"].boolean();
+    const Node sampling = n["sampling"];
+    const std::string how = sampling.string();
+    if (how == "importance") {
+        e.sampling = EnvironmentSampling::kImportance;
+    } else if (how == "bsdf") {
+        e.sampling = EnvironmentSampling::kBsdf;
+    } else {
+        sampling.fail("\"importance\" or \"bsdf\"");
+    }
+    e.samples = n["samples"].integer(1, 65536);
+    e.seed = static_cast<std::uint64_t>(n["seed"].integer(0, 2147483647));
+    return e;
+}
+
+// What an environment scene cannot have yet: the engine's environment light is estimated at
+// opaque surfaces only, and seen by camera rays only.
+void require_environment_compatible(const Node& root, const Scene& scene) {
+    if (!scene.environment) return;
+    for (const Material& m : scene.materials) {
+        if (m.mirror || m.transmission || m.fresnel_mirror) {
+            throw SceneError(root.ctx().file, "/materials/" + escape_pointer_token(m.name),
+                             "a mirror or a transmitting material in a scene with an "
+                             "environment (reflected and transmitted rays do not see it: not "
+                             "modelled)");
+        }
+    }
+    if (scene.environment->visible_to_camera && scene.background) {
+        throw SceneError(root.ctx().file, "/background",
+                         "no background where the environment is visible to the camera (every "
+                         "ray that misses sees the environment)");
+    }
+}
+
 template <typename T>
 void require_unique_names(const Node& list, const std::vector<T>& items) {
     std::set<std::string> seen;
@@ -586,11 +678,11 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
 
     const Node root(doc, "", ctx);
     root.object({"$schema", "crosscheck_scene", "meta", "image", "camera", "ambient_light",
-                 "background", "max_trace_level", "lights", "materials", "objects"});
+                 "background", "environment", "max_trace_level", "lights", "materials", "objects"});
     const Node version = root["crosscheck_scene"];
     if (!version.raw().is_number_integer() || version.raw().get<long long>() < 1 ||
         version.raw().get<long long>() > kSceneFormatVersion) {
-        version.fail("scene format version 1 or " + std::to_string(kSceneFormatVersion));
+        version.fail("scene format version 1, 2 or " + std::to_string(kSceneFormatVersion));
     }
     ctx.version = static_cast<int>(version.raw().get<long long>());
     if (auto s = root.optional("$schema")) s->string();
@@ -611,6 +703,7 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     scene.camera = parse_camera(root["camera"]);
     if (auto a = root.optional("ambient_light")) scene.ambient_light = a->rgb();
     if (auto b = root.optional("background")) scene.background = b->rgb();
+    if (auto e = root.optional("environment")) scene.environment = parse_environment(*e);
 
     const Node lights = root["lights"];
     for (const Node& l : lights.array()) scene.lights.push_back(parse_light(l));
@@ -642,6 +735,7 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
         root["max_trace_level"];  // throws: a mirror or transmission needs a stated trace depth
     }
     require_interiors(objects, scene);
+    require_environment_compatible(root, scene);
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         if (scene.materials[i].ambient && !scene.ambient_light) {
             throw SceneError(

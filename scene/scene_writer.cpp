@@ -275,6 +275,19 @@ json scene_json(const Scene& scene) {
               {"objects", json::array()}};
     if (scene.ambient_light) j["ambient_light"] = vec(*scene.ambient_light);
     if (scene.background) j["background"] = vec(*scene.background);
+    if (const auto& e = scene.environment) {
+        const std::filesystem::path dir =
+            scene.source.has_parent_path() ? scene.source.parent_path() : ".";
+        j["environment"] = {
+            {"file", std::filesystem::weakly_canonical(std::filesystem::absolute(dir / e->file))},
+            {"strength", e->strength},
+            {"rotation_degrees", e->rotation_degrees},
+            {"interpolation", "closest"},
+            {"visible_to_camera", e->visible_to_camera},
+            {"sampling", e->sampling == EnvironmentSampling::kImportance ? "importance" : "bsdf"},
+            {"samples", e->samples},
+            {"seed", e->seed}};
+    }
     for (const Light& l : scene.lights) j["lights"].push_back(light_json(l));
     for (const Material& m : scene.materials) j["materials"][m.name] = material_json(m);
     for (const Object& o : scene.objects) {

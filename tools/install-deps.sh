@@ -38,9 +38,27 @@ if [ ${#missing[@]} -gt 0 ]; then
   echo "install-deps: done" >&2
 fi
 
+root="$(cd "$(dirname "$0")/.." && pwd)"
+
+# The environment maps the scenes are lit by: Debian's blender package ships CC0 equirectangular
+# studio lights (1024x512 float EXR, license.txt beside them). A scene names files inside its own
+# folder and a map must have no negative texel, so each is written to scenes/maps/ (not
+# committed: the package is its source) clamped at 0: their lossy DWAB compression leaves texels
+# down to -0.004. Written with ZIP, which is lossless.
+maps=/usr/share/blender/datafiles/studiolights/world
+mkdir -p "$root/scenes/maps"
+cmp -s "$maps/license.txt" "$root/scenes/maps/license.txt" ||
+  cp "$maps/license.txt" "$root/scenes/maps/license.txt"
+for f in "$maps"/*.exr; do
+  out="$root/scenes/maps/${f##*/}"
+  if [ ! -f "$out" ] || [ "$f" -nt "$out" ]; then
+    oiiotool "$f" --clamp:min=0 -d float --compression zip -o "$out.tmp.exr"
+    mv "$out.tmp.exr" "$out"
+  fi
+done
+
 # The browser test drives Debian's Chromium with playwright-core (no browser download), pinned
 # by tests/browser/package-lock.json.
-root="$(cd "$(dirname "$0")/.." && pwd)"
 if [ ! -d "$root/tests/browser/node_modules/playwright-core" ]; then
   echo "install-deps: npm ci in tests/browser" >&2
   (cd "$root/tests/browser" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)

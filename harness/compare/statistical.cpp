@@ -120,6 +120,7 @@ MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& opt
         for (Light& l : s.lights) {
             if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->seed += run;
         }
+        if (s.environment) s.environment->seed += run;
         renders.push_back(render(s, options));
     }
     return mean_and_variance(renders);

@@ -10,7 +10,7 @@ cd "$root"
 base="core scene image engine"
 declare -A allowed=(
     [core]=""
-    [scene]="core"
+    [scene]="core image"
     [image]="core"
     [engine]="core scene image"
     [exporters]="core scene"

@@ -366,10 +366,10 @@ TEST(SceneLoaderTest, NormalsCountMismatch) {
 
 TEST(SceneLoaderTest, WrongFormatVersion) {
     json j = base_scene();
-    j["crosscheck_scene"] = 3;
-    expect_rejected(j, "/crosscheck_scene", "scene format version 1 or 2");
+    j["crosscheck_scene"] = 4;
+    expect_rejected(j, "/crosscheck_scene", "scene format version 1, 2 or 3");
     j["crosscheck_scene"] = 0;
-    expect_rejected(j, "/crosscheck_scene", "scene format version 1 or 2");
+    expect_rejected(j, "/crosscheck_scene", "scene format version 1, 2 or 3");
 }
 
 TEST(SceneLoaderTest, MaterialWithoutTerms) {

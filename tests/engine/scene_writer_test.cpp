@@ -40,7 +40,9 @@ TEST_P(SceneWriterRoundTrip, LoadWriteLoadIsTheSameSceneAndRender) {
     const std::string text = write_scene_text(original);
     const auto written = std::filesystem::path(testing::TempDir()) / GetParam().filename();
     write_scene(original, written);
-    const Scene reloaded = load_scene(written);
+    LoadOptions elsewhere;  // an environment's map keeps its folder (scene_writer.h)
+    elsewhere.allow_paths_outside_scene_dir = true;
+    const Scene reloaded = load_scene(written, elsewhere);
     EXPECT_EQ(write_scene_text(reloaded), text);
     EXPECT_TRUE(same_bits(render(reloaded), render(original)));
     std::filesystem::remove(written);

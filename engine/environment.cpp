@@ -1,0 +1,144 @@
+#include "engine/environment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "engine/lights.h"
+
+namespace cc {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// The index i with cdf[i] ≤ x < cdf[i + 1] among entries of non-zero width, and where x lies
+// within it, in [0, 1).
+std::pair<int, double> invert(const double* cdf, int n, double x) {
+    const double* it = std::upper_bound(cdf, cdf + n + 1, x);
+    int i = static_cast<int>(it - cdf) - 1;
+    i = std::clamp(i, 0, n - 1);
+    while (i > 0 && !(cdf[i + 1] > cdf[i])) --i;  // x at the very top: the last non-empty entry
+    const double width = cdf[i + 1] - cdf[i];
+    return {i, width > 0 ? std::clamp((x - cdf[i]) / width, 0.0, std::nextafter(1.0, 0.0)) : 0};
+}
+
+}  // namespace
+
+EnvironmentLight::EnvironmentLight(const Environment& environment)
+    : env_(environment),
+      width_(environment.map.width),
+      height_(environment.map.height),
+      cos_g_(std::cos(environment.rotation_degrees * kPi / 180)),
+      sin_g_(std::sin(environment.rotation_degrees * kPi / 180)) {
+    row_cdf_.assign(static_cast<std::size_t>(height_) + 1, 0.0);
+    column_cdf_.assign(static_cast<std::size_t>(height_) * (width_ + 1), 0.0);
+    for (int r = 0; r < height_; ++r) {
+        double* cdf = column_cdf_.data() + static_cast<std::size_t>(r) * (width_ + 1);
+        for (int c = 0; c < width_; ++c) cdf[c + 1] = cdf[c] + weight(c, r);
+        row_cdf_[r + 1] = row_cdf_[r] + cdf[width_];
+    }
+    total_ = row_cdf_[height_];
+}
+
+double EnvironmentLight::weight(int column, int row) const {
+    const Rgb t = env_.map.at(column, row);
+    return (t.r + t.g + t.b) / 3 * std::sin(kPi * (row + 0.5) / height_);
+}
+
+EnvironmentLight::Texel EnvironmentLight::texel_of(const Vec3& d) const {
+    // d_r = R_y(−γ)·d, then Blender's frame b = (x, −z, y).
+    const Vec3 r{d.x * cos_g_ - d.z * sin_g_, d.y, d.x * sin_g_ + d.z * cos_g_};
+    const double bx = r.x, by = -r.z, bz = r.y;
+    const double u = 0.5 - std::atan2(by, bx) / (2 * kPi);
+    const double theta = std::acos(std::clamp(bz, -1.0, 1.0));
+    const double v = 1 - theta / kPi;
+    const auto wrap = [](long long i, int n) { return static_cast<int>(((i % n) + n) % n); };
+    Texel t;
+    t.column = wrap(static_cast<long long>(std::floor(u * width_)), width_);
+    t.row = height_ - 1 - wrap(static_cast<long long>(std::floor(v * height_)), height_);
+    t.sin_theta = std::sin(theta);
+    return t;
+}
+
+Rgb EnvironmentLight::radiance(const Vec3& d) const {
+    const Texel t = texel_of(d);
+    return env_.map.at(t.column, t.row) * env_.strength;
+}
+
+double EnvironmentLight::pdf(const Vec3& d) const {
+    if (!(total_ > 0)) return 0;
+    const Texel t = texel_of(d);
+    if (!(t.sin_theta > 0)) return 0;
+    return weight(t.column, t.row) * width_ * height_ / (total_ * 2 * kPi * kPi * t.sin_theta);
+}
+
+std::optional<EnvironmentLight::Sample> EnvironmentLight::sample(double xi1, double xi2) const {
+    if (!(total_ > 0)) return std::nullopt;
+    const auto [row, eta] = invert(row_cdf_.data(), height_, xi1 * total_);
+    const double* cdf = column_cdf_.data() + static_cast<std::size_t>(row) * (width_ + 1);
+    const auto [column, zeta] = invert(cdf, width_, xi2 * cdf[width_]);
+    // File row r spans θ ∈ [rπ/H, (r+1)π/H]; column c spans u ∈ [c/W, (c+1)/W), φ = π − 2πu.
+    const double theta = kPi * (row + eta) / height_;
+    const double phi = kPi - 2 * kPi * (column + zeta) / width_;
+    const double st = std::sin(theta);
+    const Vec3 b{st * std::cos(phi), st * std::sin(phi), std::cos(theta)};
+    const Vec3 r{b.x, b.z, -b.y};  // back from Blender's frame
+    const Vec3 d{r.x * cos_g_ + r.z * sin_g_, r.y, -r.x * sin_g_ + r.z * cos_g_};  // R_y(γ)
+    if (!(st > 0)) return std::nullopt;
+    return Sample{d, weight(column, row) * width_ * height_ / (total_ * 2 * kPi * kPi * st)};
+}
+
+namespace {
+
+// A direction about unit N with density cos θ/π, from (ξ1, ξ2) (Malley's method: a uniform point
+// on the unit disc lifted to the hemisphere).
+Vec3 cosine_direction(const Vec3& N, double xi1, double xi2) {
+    const Vec3 a = std::abs(N.x) > 0.9 ? Vec3{0, 1, 0} : Vec3{1, 0, 0};
+    const Vec3 t = normalize(cross(a, N));
+    const Vec3 s = cross(N, t);
+    const double radius = std::sqrt(xi1), phi = 2 * kPi * xi2;
+    const double x = radius * std::cos(phi), y = radius * std::sin(phi);
+    const double z = std::sqrt(std::max(0.0, 1 - xi1));
+    return normalize(t * x + s * y + N * z);
+}
+
+}  // namespace
+
+Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometry,
+                       const Material& material, const SurfaceHit& hit, const Vec3& N,
+                       const Vec3& D, unsigned terms) {
+    const Environment& env = light.environment();
+    const bool importance = env.sampling == EnvironmentSampling::kImportance;
+    const Vec3& p = hit.point;
+    const double epsilon = shadow_epsilon(p);
+    const std::uint64_t key = point_key(env.seed, p);
+    // f(ω)/p: the integrand over a density, where ω reaches the front side unshadowed.
+    auto term = [&](const Vec3& w, double weight_over_pdf) -> Rgb {
+        if (!(dot(N, w) >= kFrontSideThreshold)) return {};
+        if (geometry.occluded({p, w}, epsilon, INFINITY, hit.object)) return {};
+        return direct_light(material, N, D, w, light.radiance(w) * (1 / kPi), terms) *
+               weight_over_pdf;
+    };
+    Rgb sum;
+    for (int i = 0; i < env.samples; ++i) {
+        const std::uint64_t k = mix_key(key, static_cast<std::uint64_t>(i));
+        const Vec3 wb = cosine_direction(N, hash_uniform(4 * k), hash_uniform(4 * k + 1));
+        const double pb = std::max(0.0, dot(N, wb)) / kPi;
+        if (!importance) {
+            if (pb > 0) sum += term(wb, 1 / pb);
+            continue;
+        }
+        if (pb > 0) {
+            const double pl = light.pdf(wb);
+            sum += term(wb, pb / (pb * pb + pl * pl));  // w_b/p_b = p_b/(p_b² + p_l²)
+        }
+        if (const auto s = light.sample(hash_uniform(4 * k + 2), hash_uniform(4 * k + 3))) {
+            const double pl = s->pdf;
+            const double pbl = std::max(0.0, dot(N, s->direction)) / kPi;
+            sum += term(s->direction, pl / (pl * pl + pbl * pbl));
+        }
+    }
+    return sum * (1.0 / env.samples);
+}
+
+}  // namespace cc

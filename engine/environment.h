@@ -1,0 +1,76 @@
+// The environment light (scene.h Environment), looked up and sampled as Cycles 3.4 looks up and
+// samples its world (blender-3.4-cycles-environment-gi.md, "the sheet", §1–2).
+//
+// Lookup of a scene direction d, γ the scene's rotation, R_y the right-handed rotation about +y:
+//   d_r = R_y(−γ)·d;  b = (d_r.x, −d_r.z, d_r.y)            (Blender's frame, +z up)
+//   u = ½ − atan2(b.y, b.x)/(2π),  v = 1 − acos(b.z)/π     (direction_to_equirectangular)
+//   Closest: column ⌊u·W⌋ mod W, file row H−1 − (⌊v·H⌋ mod H); radiance = strength·texel.
+// So +y is the top row, −y the bottom row, and with γ = 0 the scene's +x is the image's centre
+// column and −z (away from a camera on +z) is u = 0.25.
+//
+// Importance sampling, one cell per texel (Cycles builds a finer map, with the same integral):
+// cell weight f = mean(R, G, B)·sin θ_r, θ_r = π(r + ½)/H at the row's centre; a row by the
+// marginal CDF, a column by the row's CDF, a point uniform in (u, v) within the texel. Per solid
+// angle (dω = 2π² sin θ du dv):
+//   p(ω) = f·W·H / (Σf · 2π² sin θ(ω))                      (sheet §2, background_map_pdf)
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "engine/embree_scene.h"
+#include "engine/shading.h"
+#include "scene/scene.h"
+
+namespace cc {
+
+class EnvironmentLight {
+  public:
+    explicit EnvironmentLight(const Environment& environment);
+
+    const Environment& environment() const { return env_; }
+
+    // strength·texel seen along unit d.
+    Rgb radiance(const Vec3& d) const;
+
+    struct Sample {
+        Vec3 direction;  // unit
+        double pdf = 0;  // per solid angle
+    };
+    // A direction drawn by the importance map from (ξ1, ξ2) ∈ [0, 1)²; nullopt when the map is
+    // black everywhere (nothing to sample).
+    std::optional<Sample> sample(double xi1, double xi2) const;
+    // The importance map's density at unit d, per solid angle (0 at the poles, where sin θ = 0).
+    double pdf(const Vec3& d) const;
+
+  private:
+    struct Texel {
+        int column = 0, row = 0;  // row counted from the top of the file
+        double sin_theta = 0;     // at d itself
+    };
+    Texel texel_of(const Vec3& d) const;
+    double weight(int column, int row) const;
+
+    const Environment& env_;
+    int width_, height_;
+    double cos_g_, sin_g_;
+    std::vector<double> row_cdf_;     // height_ + 1 entries, from 0 to total_
+    std::vector<double> column_cdf_;  // per row, width_ + 1 entries, from 0 to the row's sum
+    double total_ = 0;
+};
+
+// The environment's direct light at a surface point, the lecture's local model with the map as a
+// continuum of directional lights: a solid angle dω of radiance L is a directional light of
+// intensity L·dω/π (under it a Lambert surface gives ρd·L·cos θ·dω/π, Cycles' (ρd/π)·L·cos θ·dω):
+//   E = ∫ direct_light(m, N, D, ω, L(ω)/π)·V(ω) dω,
+// V(ω) the shadow ray along ω (t > ε, no far end: as a directional light's). Estimated with n =
+// `samples` directions per strategy, their numbers from a hash of (seed, p, sample):
+//   bsdf:        E ≈ (1/n) Σ f(ω_b)/p_b(ω_b),  ω_b cosine-weighted about N, p_b = cos θ/π
+//   importance:  E ≈ (1/n) Σ [f(ω_l)·w_l/p_l(ω_l) + f(ω_b)·w_b/p_b(ω_b)],
+//                w_l = p_l²/(p_l² + p_b²), w_b = p_b²/(p_b² + p_l²)   (power heuristic, sheet §2)
+// Directions behind N contribute nothing.
+Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometry,
+                       const Material& material, const SurfaceHit& hit, const Vec3& N,
+                       const Vec3& D, unsigned terms);
+
+}  // namespace cc
