@@ -106,7 +106,7 @@ Vec3 cosine_direction(const Vec3& N, double xi1, double xi2) {
 
 Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometry,
                        const Material& material, const SurfaceHit& hit, const Vec3& N,
-                       const Vec3& D, unsigned terms) {
+                       const Vec3& D, unsigned terms, RayCounts& counts) {
     const Environment& env = light.environment();
     const bool importance = env.sampling == EnvironmentSampling::kImportance;
     const Vec3& p = hit.point;
@@ -115,6 +115,7 @@ Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometr
     // f(ω)/p: the integrand over a density, where ω reaches the front side unshadowed.
     auto term = [&](const Vec3& w, double weight_over_pdf) -> Rgb {
         if (!(dot(N, w) >= kFrontSideThreshold)) return {};
+        ++counts.shadow;
         if (geometry.occluded({p, w}, epsilon, INFINITY, hit.object)) return {};
         return direct_light(material, N, D, w, light.radiance(w) * (1 / kPi), terms) *
                weight_over_pdf;

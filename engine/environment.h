@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "engine/embree_scene.h"
+#include "engine/ray_counts.h"
 #include "engine/shading.h"
 #include "scene/scene.h"
 
@@ -68,9 +69,9 @@ class EnvironmentLight {
 //   bsdf:        E ≈ (1/n) Σ f(ω_b)/p_b(ω_b),  ω_b cosine-weighted about N, p_b = cos θ/π
 //   importance:  E ≈ (1/n) Σ [f(ω_l)·w_l/p_l(ω_l) + f(ω_b)·w_b/p_b(ω_b)],
 //                w_l = p_l²/(p_l² + p_b²), w_b = p_b²/(p_b² + p_l²)   (power heuristic, sheet §2)
-// Directions behind N contribute nothing.
+// Directions behind N contribute nothing. Each shadow ray is counted in counts.shadow.
 Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometry,
                        const Material& material, const SurfaceHit& hit, const Vec3& N,
-                       const Vec3& D, unsigned terms);
+                       const Vec3& D, unsigned terms, RayCounts& counts);
 
 }  // namespace cc

@@ -207,7 +207,7 @@ class Tracer {
             }
         }
         if (kSet == MaterialSet::kAny && environment_ && (m.diffuse || m.highlight || m.glossy)) {
-            c += environment_direct(*environment_, geometry_, m, hit, N, D, terms_);
+            c += environment_direct(*environment_, geometry_, m, hit, N, D, terms_, counts);
         }
         if (kSet == MaterialSet::kAny && m.mirror && (terms_ & kTermMirror) &&
             level < scene_.max_trace_level) {

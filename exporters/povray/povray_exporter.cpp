@@ -76,6 +76,11 @@ class Writer {
         : scene_(scene), scale_(options.light_scale) {}
 
     PovrayExport run() {
+        if (scene_.environment) {
+            throw UnsupportedFeature(
+                "an environment light (POV-Ray lights a scene by an image only through radiosity, "
+                "an approximation)");
+        }
         check_transparency();
         header();
         camera();

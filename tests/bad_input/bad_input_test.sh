@@ -43,6 +43,14 @@ python3 -c "import json; j=json.load(open('$S/glass-sphere.json')); j['crosschec
 python3 -c "import json; j=json.load(open('$S/glass-sphere.json')); j['materials']['glass']['transmission']['filter']=1.2; json.dump(j,open('filter.json','w'))"
 python3 -c "import json; j=json.load(open('$S/glass-sphere.json')); [o.pop('interior') for o in j['objects'] if o['name']=='glass']; json.dump(j,open('nointerior.json','w'))"
 python3 -c "import json; j=json.load(open('$S/glass-sphere.json')); j['meta']['references']=['povray','blender']; j.pop('ambient_light'); j.pop('background'); j['materials']={'glass': {'transmission': j['materials']['glass']['transmission']}}; j['objects']=[o for o in j['objects'] if o['name']=='glass']; json.dump(j,open('glassblender.json','w'))"
+envscene() {  # envscene OUT MAP: lambert-point lit by the map MAP instead of its lights
+  python3 -c "import json; j=json.load(open('$S/lambert-point.json')); j['crosscheck_scene']=3; j['meta'].pop('tolerance'); j['meta'].pop('references'); j['environment']={'file':'$2','strength':1,'rotation_degrees':0,'interpolation':'closest','visible_to_camera':False,'sampling':'importance','samples':1,'seed':0}; json.dump(j,open('$1','w'))"
+}
+oiiotool --pattern constant:color=0.5,-0.01,0.5 8x4 3 -d float -o negative.exr
+oiiotool --pattern constant:color=0.5,0.5,0.5 8x8 3 -d float -o square.exr
+envscene envmissing.json missing.exr
+envscene envnegative.json negative.exr
+envscene envsquare.json square.exr
 sed 's/"radius": 1/"radius": NaN/' "$S/lambert-point.json" > nan.json
 sed 's/"radius": 1/"radius": 1e999/' "$S/lambert-point.json" > inf.json
 : > empty.json
@@ -73,6 +81,9 @@ expect "negative exponent" 2 '/highlight/exponent: got -1, expected a number >= 
 expect "missing mesh file" 2 '/objects/0/file: .*cannot read' -- "$B" render missingmesh.json -o x.exr
 expect "malformed mesh file" 2 'Vertex indices out of bounds' -- "$B" render brokenmesh.json -o x.exr
 expect "mesh path escapes" 2 'expected a path inside the scene' -- "$B" render escape.json -o x.exr
+expect "environment map missing" 2 '/environment/file: got "missing.exr", expected a readable float EXR file' -- "$B" render envmissing.json -o x.exr
+expect "environment map negative" 2 'expected a map of finite radiances >= 0 \(.*negative.exr has -0.010000 at texel \(0, 0\) channel 1\)' -- "$B" render envnegative.json -o x.exr
+expect "environment map not 2:1" 2 'expected an equirectangular map, width = 2 x height \(.*square.exr is 8x8\)' -- "$B" render envsquare.json -o x.exr
 expect "version 2 key in a version 1 scene" 2 'v1transmission.json: /materials/glass/transmission: a key of scene format version 2' -- "$B" render v1transmission.json -o x.exr
 expect "filter out of range" 2 '/materials/glass/transmission/filter: got 1.2, expected a number in \[0, 1\]' -- "$B" render filter.json -o x.exr
 expect "transmission without interior" 2 '/objects/5/interior: missing required key "interior"' -- "$B" render nointerior.json -o x.exr

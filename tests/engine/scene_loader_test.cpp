@@ -5,10 +5,12 @@
 #include <unistd.h>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 
+#include "image/image_io.h"
 #include "scene/scene_loader.h"
 
 namespace cc {
@@ -624,6 +626,102 @@ TEST(SceneLoaderTest, MeshOverTheTriangleLimitIsRejected) {
     }
     options.max_triangles = 3;
     EXPECT_NO_THROW((void)parse_scene(text, "/nonexistent/huge.json", options));
+}
+
+}  // namespace
+}  // namespace cc
+
+namespace cc {
+namespace {
+
+// Version 3: an environment whose map lies beside the scene, in a fresh folder.
+class EnvironmentLoading : public testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("crosscheck-loader-env-" + std::to_string(::getpid()) + "-" +
+                testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(dir_);
+        Image sky(8, 4);
+        for (float& v : sky.pixels) v = 0.5f;
+        write_image(sky, dir_ / "sky.exr");
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    json scene(const json& environment) const {
+        json j = base_scene();
+        j["crosscheck_scene"] = 3;
+        j["environment"] = environment;
+        return j;
+    }
+    static json environment(const std::string& file = "sky.exr") {
+        return {{"file", file},
+                {"strength", 1},
+                {"rotation_degrees", 0},
+                {"interpolation", "closest"},
+                {"visible_to_camera", true},
+                {"sampling", "importance"},
+                {"samples", 4},
+                {"seed", 1}};
+    }
+    void expect_map_rejected(const Image& map, const std::string& name,
+                             const std::string& expected) const {
+        write_image(map, dir_ / name);
+        expect_rejected(scene(environment(name)), "/environment/file", expected,
+                        dir_ / "scene.json");
+    }
+    fs::path dir_;
+};
+
+TEST_F(EnvironmentLoading, AValidMapLoadsWithItsTexels) {
+    const Scene s = parse_scene(scene(environment()).dump(), dir_ / "scene.json");
+    ASSERT_TRUE(s.environment);
+    EXPECT_EQ(s.environment->map.width, 8);
+    EXPECT_EQ(s.environment->map.at(3, 2).g, 0.5f);
+    // The texels are part of the inputs hash.
+    Image brighter(8, 4);
+    for (float& v : brighter.pixels) v = 0.6f;
+    write_image(brighter, dir_ / "sky.exr");
+    EXPECT_NE(parse_scene(scene(environment()).dump(), dir_ / "scene.json").source_sha256,
+              s.source_sha256);
+}
+
+TEST_F(EnvironmentLoading, BadMapsAreRejectedNamingTheFile) {
+    expect_rejected(scene(environment("none.exr")), "/environment/file", "a readable float EXR",
+                    dir_ / "scene.json");
+    expect_map_rejected(Image(4, 4), "square.exr", "width = 2 x height");
+    Image negative(8, 4);
+    negative.pixels[3 * (2 * 8 + 5) + 1] = -0.25f;
+    expect_map_rejected(negative, "negative.exr", "-0.250000 at texel (5, 2) channel 1");
+    Image nan(8, 4);
+    nan.pixels[0] = std::numeric_limits<float>::quiet_NaN();
+    expect_map_rejected(nan, "nan.exr", "a map of finite radiances >= 0");
+    write_image(Image(8, 4), dir_ / "sky.png");
+    expect_rejected(scene(environment("sky.png")), "/environment/file", "a float EXR file",
+                    dir_ / "scene.json");
+    expect_rejected(scene(environment("../outside.exr")), "/environment/file",
+                    "a path inside the scene's folder", dir_ / "scene.json");
+}
+
+TEST_F(EnvironmentLoading, EveryKeyIsStatedAndChecked) {
+    json j = scene(environment());
+    j["environment"].erase("sampling");
+    expect_rejected(j, "/environment/sampling", "missing required key", dir_ / "scene.json");
+    j = scene(environment());
+    j["environment"]["interpolation"] = "linear";
+    expect_rejected(j, "/environment/interpolation", "\"closest\"", dir_ / "scene.json");
+    j = scene(environment());
+    j["crosscheck_scene"] = 2;
+    expect_rejected(j, "/environment", "a key of scene format version 3", dir_ / "scene.json");
+    j = scene(environment());
+    j["background"] = {0.1, 0.1, 0.1};
+    expect_rejected(j, "/background", "no background where the environment is visible",
+                    dir_ / "scene.json");
+    j = scene(environment());
+    j["materials"]["red"]["mirror"] = {0.5, 0.5, 0.5};
+    j["max_trace_level"] = 2;
+    expect_rejected(j, "/materials/red", "a mirror or a transmitting material",
+                    dir_ / "scene.json");
 }
 
 }  // namespace

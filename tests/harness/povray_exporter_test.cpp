@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "image/image_io.h"
 #include "scene/scene_loader.h"
+#include "temp_dir.h"
 
 namespace cc {
 namespace {
@@ -683,6 +685,34 @@ TEST(PovrayExporterTest, LightScaleAppliesOnTopOfTheInverseSquareCompensation) {
     ASSERT_EQ(c1.size(), 3u);
     ASSERT_EQ(c8.size(), 3u);
     EXPECT_DOUBLE_EQ(c8[0], c1[0] * 0.125);
+}
+
+}  // namespace
+}  // namespace cc
+
+namespace cc {
+namespace {
+
+TEST(PovrayExporterTest, RefusesAnEnvironmentLight) {
+    const testing::TempDir dir;
+    write_image(Image(4, 2), dir.path() / "sky.exr");
+    json j = base_scene();
+    j["crosscheck_scene"] = 3;
+    j["environment"] = {{"file", "sky.exr"},
+                        {"strength", 1},
+                        {"rotation_degrees", 0},
+                        {"interpolation", "closest"},
+                        {"visible_to_camera", false},
+                        {"sampling", "importance"},
+                        {"samples", 1},
+                        {"seed", 0}};
+    const Scene scene = parse_scene(j.dump(), dir.path() / "scene.json");
+    try {
+        export_povray(scene);
+        ADD_FAILURE() << "the export was not refused";
+    } catch (const UnsupportedFeature& e) {
+        EXPECT_TRUE(contains(e.what(), "an environment light")) << e.what();
+    }
 }
 
 }  // namespace
