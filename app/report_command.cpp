@@ -9,6 +9,7 @@
 #include "app/renderer_command_option.h"
 #include "harness/bench/results.h"
 #include "harness/report/bench_section.h"
+#include "harness/report/local_global.h"
 #include "harness/report/runner.h"
 #include "harness/report/writer.h"
 
@@ -99,8 +100,11 @@ void run_report_command(const ReportArgs& args) {
     const std::filesystem::path out = args.out;
     std::filesystem::create_directories(out);
     write_results_json(entries, out / "results.json");
+    const std::string local_global = local_global_section_html(
+        render_local_global(std::filesystem::path(args.scenes_dir) / "global"));
     write_html(entries, out / "index.html",
-               args.no_stability ? std::vector<StabilitySeries>{} : run_stability_series(), bench);
+               args.no_stability ? std::vector<StabilitySeries>{} : run_stability_series(), bench,
+               local_global);
     write_junit(entries,
                 args.junit.empty() ? out / "junit.xml" : std::filesystem::path(args.junit));
     const ReportSummary s = summarize(entries);

@@ -5,6 +5,7 @@ add_library(crosscheck_engine
     shadow_ambiguity.cpp
     lights.cpp
     environment.cpp
+    path_tracer.cpp
     microfacet.cpp
     shapes.cpp
     transparency.cpp

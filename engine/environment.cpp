@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "engine/lights.h"
+#include "engine/sampling.h"
 
 namespace cc {
 namespace {
@@ -88,22 +89,6 @@ std::optional<EnvironmentLight::Sample> EnvironmentLight::sample(double xi1, dou
     return Sample{d, weight(column, row) * width_ * height_ / (total_ * 2 * kPi * kPi * st)};
 }
 
-namespace {
-
-// A direction about unit N with density cos θ/π, from (ξ1, ξ2) (Malley's method: a uniform point
-// on the unit disc lifted to the hemisphere).
-Vec3 cosine_direction(const Vec3& N, double xi1, double xi2) {
-    const Vec3 a = std::abs(N.x) > 0.9 ? Vec3{0, 1, 0} : Vec3{1, 0, 0};
-    const Vec3 t = normalize(cross(a, N));
-    const Vec3 s = cross(N, t);
-    const double radius = std::sqrt(xi1), phi = 2 * kPi * xi2;
-    const double x = radius * std::cos(phi), y = radius * std::sin(phi);
-    const double z = std::sqrt(std::max(0.0, 1 - xi1));
-    return normalize(t * x + s * y + N * z);
-}
-
-}  // namespace
-
 Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometry,
                        const Material& material, const SurfaceHit& hit, const Vec3& N,
                        const Vec3& D, unsigned terms, RayCounts& counts) {
@@ -131,12 +116,12 @@ Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometr
         }
         if (pb > 0) {
             const double pl = light.pdf(wb);
-            sum += term(wb, pb / (pb * pb + pl * pl));  // w_b/p_b = p_b/(p_b² + p_l²)
+            sum += term(wb, power_weight_over_pdf(pb, pl));
         }
         if (const auto s = light.sample(hash_uniform(4 * k + 2), hash_uniform(4 * k + 3))) {
             const double pl = s->pdf;
             const double pbl = std::max(0.0, dot(N, s->direction)) / kPi;
-            sum += term(s->direction, pl / (pl * pl + pbl * pbl));
+            sum += term(s->direction, power_weight_over_pdf(pl, pbl));
         }
     }
     return sum * (1.0 / env.samples);

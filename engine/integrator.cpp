@@ -17,6 +17,7 @@
 #include "engine/camera.h"
 #include "engine/environment.h"
 #include "engine/lights.h"
+#include "engine/path_tracer.h"
 #include "engine/ray_counts.h"
 #include "engine/shadow_ambiguity.h"
 #include "engine/transparency.h"
@@ -429,6 +430,13 @@ std::size_t light_count(const Tracer& tracer) {
 std::size_t light_count(const TransparencyTracer&) {
     return 0;
 }
+void trace_rays(const PathTracer& tracer, const Ray* rays, int count, Rgb* out, PacketScratch&,
+                RayCounts& counts) {
+    for (int k = 0; k < count; ++k) out[k] = tracer.trace_primary(rays[k], counts);
+}
+std::size_t light_count(const PathTracer&) {
+    return 0;
+}
 
 // The pixels [x0, x1) × [y0, y1) of `image`.
 template <typename AnyTracer>
@@ -487,12 +495,16 @@ Image render_as(const Scene& scene, const RenderOptions& options, RenderStats* s
     const int W = scene.image.width, H = scene.image.height;
     const int N = options.supersampling > 0 ? options.supersampling : scene.image.supersampling;
     const CameraModel camera(scene.camera, W, H);
-    // Scenes with transmission or Fresnel mirrors take the transparency integrator; every
-    // other scene the packet integrator alone.
+    // Scenes with global illumination take the path tracer, scenes with transmission or Fresnel
+    // mirrors the transparency integrator; every other scene the packet integrator alone.
     std::optional<Tracer> opaque;
     std::optional<TransparencyTracer> transparent;
     const bool cache_bound = mode == Tracer::Mode::kCacheBound;
-    if (uses_transparency(scene)) {
+    std::optional<PathTracer> paths;  // scenes with global illumination
+    if (scene.global_illumination) {
+        if (cache_bound) return Image(W, H);
+        paths.emplace(scene, geometry, options);
+    } else if (uses_transparency(scene)) {
         if (cache_bound) return Image(W, H);
         transparent.emplace(scene, geometry, options);
     } else {
@@ -528,7 +540,9 @@ Image render_as(const Scene& scene, const RenderOptions& options, RenderStats* s
                     for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
                         const int x0 = tx * kTile, y0 = ty * kTile;
                         const int x1 = std::min(x0 + kTile, W), y1 = std::min(y0 + kTile, rows.end);
-                        if (transparent) {
+                        if (paths) {
+                            render_tile(*paths, camera, N, x0, y0, x1, y1, image, counts.local());
+                        } else if (transparent) {
                             render_tile(*transparent, camera, N, x0, y0, x1, y1, image,
                                         counts.local());
                         } else if (cache_bound) {

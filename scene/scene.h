@@ -165,6 +165,9 @@ struct Material {
     std::optional<Glossy> glossy = std::nullopt;  // aggregate initialisers may omit the rest
     std::optional<Transmission> transmission = std::nullopt;
     std::optional<FresnelMirror> fresnel_mirror = std::nullopt;  // exclusive with mirror
+    // Version 3, with global illumination only: the radiance the surface emits from its side
+    // facing the ray (Cycles' Emission shader).
+    std::optional<Rgb> emission = std::nullopt;
 };
 
 struct Sphere {
@@ -246,6 +249,15 @@ struct Environment {
     std::uint64_t seed = 0;
 };
 
+// Version 3. Path tracing instead of the local model (engine/path_tracer.h): `samples` paths per
+// camera ray, each with next-event estimation at its first bounces + 1 hits, as Cycles'
+// max_bounces = bounces (blender-3.4-cycles-environment-gi.md §4), without Russian roulette.
+struct GlobalIllumination {
+    int bounces = 0;
+    int samples = 1;
+    std::uint64_t seed = 0;
+};
+
 struct Scene {
     std::filesystem::path source;  // the file it was read from
     std::string source_sha256;     // hash of the file's bytes
@@ -255,6 +267,7 @@ struct Scene {
     std::optional<Rgb> ambient_light;  // Ia
     std::optional<Rgb> background;     // colour of rays that hit nothing; black when absent
     std::optional<Environment> environment;
+    std::optional<GlobalIllumination> global_illumination;
     int max_trace_level = 1;  // POV-Ray semantics: the primary ray is level 1
     std::vector<Light> lights;
     std::vector<Material> materials;

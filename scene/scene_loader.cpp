@@ -240,8 +240,8 @@ Transmission parse_transmission(const Node& n) {
 }
 
 Material parse_material(const std::string& name, const Node& n) {
-    n.object(
-        {"ambient", "diffuse", "highlight", "glossy", "mirror", "transmission", "fresnel_mirror"});
+    n.object({"ambient", "diffuse", "highlight", "glossy", "mirror", "transmission",
+              "fresnel_mirror", "emission"});
     Material m;
     m.name = name;
     if (auto a = n.optional("ambient")) m.ambient = a->reflectance();
@@ -272,11 +272,15 @@ Material parse_material(const std::string& name, const Node& n) {
         f->object({"min", "max"});
         m.fresnel_mirror = FresnelMirror{(*f)["min"].reflectance(), (*f)["max"].reflectance()};
     }
+    if (auto e = n.optional("emission")) {
+        require_version(*e, 3);
+        m.emission = e->rgb();
+    }
     if (!m.ambient && !m.diffuse && !m.highlight && !m.glossy && !m.mirror && !m.transmission &&
-        !m.fresnel_mirror) {
+        !m.fresnel_mirror && !m.emission) {
         n.fail_here(
             "a material must use at least one of: ambient, diffuse, highlight, glossy, mirror, "
-            "transmission, fresnel_mirror");
+            "transmission, fresnel_mirror, emission");
     }
     return m;
 }
@@ -639,6 +643,51 @@ Environment parse_environment(const Node& n) {
     return e;
 }
 
+GlobalIllumination parse_global_illumination(const Node& n) {
+    require_version(n, 3);
+    n.object({"bounces", "samples", "seed"});
+    GlobalIllumination g;
+    g.bounces = n["bounces"].integer(0, 1024);
+    g.samples = n["samples"].integer(1, 65536);
+    g.seed = static_cast<std::uint64_t>(n["seed"].integer(0, 2147483647));
+    return g;
+}
+
+// Path tracing needs every material to be a BRDF: Lambert and the glossy lobes, and emission.
+// The local model's stand-ins (ambient for indirect light, the Phong and Blinn–Phong highlights)
+// are not, and mirrors and transmission are not modelled in paths. Emission lights the scene
+// only through paths.
+void require_global_illumination_compatible(const Node& root, const Scene& scene) {
+    for (const Material& m : scene.materials) {
+        const std::string at = "/materials/" + escape_pointer_token(m.name);
+        if (!scene.global_illumination) {
+            if (m.emission) {
+                throw SceneError(root.ctx().file, at + "/emission",
+                                 "emission in a scene without global_illumination (emission "
+                                 "lights other surfaces only through paths)");
+            }
+            continue;
+        }
+        const char* term = m.ambient          ? "ambient"
+                           : m.highlight      ? "highlight"
+                           : m.mirror         ? "mirror"
+                           : m.transmission   ? "transmission"
+                           : m.fresnel_mirror ? "fresnel_mirror"
+                                              : nullptr;
+        if (term) {
+            throw SceneError(root.ctx().file, at + "/" + term,
+                             std::string("a term that is not a BRDF in a scene with "
+                                         "global_illumination (path tracing takes diffuse, "
+                                         "glossy and emission)"));
+        }
+    }
+    if (scene.global_illumination && scene.ambient_light) {
+        throw SceneError(root.ctx().file, "/ambient_light",
+                         "no ambient_light with global_illumination (paths compute the "
+                         "indirect light it stands in for)");
+    }
+}
+
 // What an environment scene cannot have yet: the engine's environment light is estimated at
 // opaque surfaces only, and seen by camera rays only.
 void require_environment_compatible(const Node& root, const Scene& scene) {
@@ -678,7 +727,8 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
 
     const Node root(doc, "", ctx);
     root.object({"$schema", "crosscheck_scene", "meta", "image", "camera", "ambient_light",
-                 "background", "environment", "max_trace_level", "lights", "materials", "objects"});
+                 "background", "environment", "global_illumination", "max_trace_level", "lights",
+                 "materials", "objects"});
     const Node version = root["crosscheck_scene"];
     if (!version.raw().is_number_integer() || version.raw().get<long long>() < 1 ||
         version.raw().get<long long>() > kSceneFormatVersion) {
@@ -704,6 +754,9 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     if (auto a = root.optional("ambient_light")) scene.ambient_light = a->rgb();
     if (auto b = root.optional("background")) scene.background = b->rgb();
     if (auto e = root.optional("environment")) scene.environment = parse_environment(*e);
+    if (auto g = root.optional("global_illumination")) {
+        scene.global_illumination = parse_global_illumination(*g);
+    }
 
     const Node lights = root["lights"];
     for (const Node& l : lights.array()) scene.lights.push_back(parse_light(l));
@@ -736,6 +789,7 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     }
     require_interiors(objects, scene);
     require_environment_compatible(root, scene);
+    require_global_illumination_compatible(root, scene);
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         if (scene.materials[i].ambient && !scene.ambient_light) {
             throw SceneError(

@@ -213,6 +213,7 @@ json material_json(const Material& m) {
     if (const auto& f = m.fresnel_mirror) {
         j["fresnel_mirror"] = {{"min", vec(f->min)}, {"max", vec(f->max)}};
     }
+    if (m.emission) j["emission"] = vec(*m.emission);
     return j;
 }
 
@@ -287,6 +288,10 @@ json scene_json(const Scene& scene) {
             {"sampling", e->sampling == EnvironmentSampling::kImportance ? "importance" : "bsdf"},
             {"samples", e->samples},
             {"seed", e->seed}};
+    }
+    if (const auto& g = scene.global_illumination) {
+        j["global_illumination"] = {
+            {"bounces", g->bounces}, {"samples", g->samples}, {"seed", g->seed}};
     }
     for (const Light& l : scene.lights) j["lights"].push_back(light_json(l));
     for (const Material& m : scene.materials) j["materials"][m.name] = material_json(m);

@@ -308,6 +308,12 @@ bool has_sampled_lights(const Scene& scene) {
 }
 
 nlohmann::json export_blender(const Scene& scene, const BlenderExportOptions& options) {
+    if (scene.global_illumination) {
+        // Cycles' bounces and emission map exactly (the GI fact sheet §4); the exporter does not
+        // write them yet.
+        throw UnsupportedFeature(
+            "global illumination (path tracing; its Cycles mapping is not written yet)");
+    }
     return Writer(scene, options).run();
 }
 

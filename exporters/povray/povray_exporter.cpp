@@ -81,6 +81,10 @@ class Writer {
                 "an environment light (POV-Ray lights a scene by an image only through radiosity, "
                 "an approximation)");
         }
+        if (scene_.global_illumination) {
+            throw UnsupportedFeature(
+                "global illumination (POV-Ray's radiosity is an approximation)");
+        }
         check_transparency();
         header();
         camera();

@@ -291,7 +291,8 @@ void write_junit(const std::vector<ReportEntry>& entries, const std::filesystem:
 }
 
 void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::path& file,
-                const std::vector<StabilitySeries>& stability, const std::string& bench) {
+                const std::vector<StabilitySeries>& stability, const std::string& bench,
+                const std::string& local_global) {
     const ReportSummary s = summarize(entries);
     std::ostringstream h;
     h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>crosscheck "
@@ -362,7 +363,7 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
         }
         h << "</div>\n";
     }
-    h << bench << "<script>" << kScript << "</script>\n</body></html>\n";
+    h << local_global << bench << "<script>" << kScript << "</script>\n</body></html>\n";
     write_text_file(file, h.str());
 }
 

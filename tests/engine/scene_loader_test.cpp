@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -722,6 +723,54 @@ TEST_F(EnvironmentLoading, EveryKeyIsStatedAndChecked) {
     j["max_trace_level"] = 2;
     expect_rejected(j, "/materials/red", "a mirror or a transmitting material",
                     dir_ / "scene.json");
+}
+
+}  // namespace
+}  // namespace cc
+
+namespace cc {
+namespace {
+
+json gi_base() {
+    json j = base_scene();
+    j["crosscheck_scene"] = 3;
+    j["global_illumination"] = {{"bounces", 2}, {"samples", 4}, {"seed", 1}};
+    j.erase("ambient_light");
+    for (auto& [name, m] : j["materials"].items()) {
+        m.erase("ambient");
+        m.erase("highlight");
+    }
+    return j;
+}
+
+TEST(SceneLoaderTest, GlobalIlluminationTakesBrdfsOnly) {
+    EXPECT_TRUE(parse_scene(gi_base().dump(), kFile).global_illumination);
+    json j = gi_base();
+    j["global_illumination"].erase("bounces");
+    expect_rejected(j, "/global_illumination/bounces", "missing required key");
+    j = gi_base();
+    j["materials"]["red"]["highlight"] = {{"model", "phong"},
+                                          {"weight", {0.5, 0.5, 0.5}},
+                                          {"exponent", 10},
+                                          {"times_n_dot_l", false}};
+    expect_rejected(j, "/materials/red/highlight", "a term that is not a BRDF");
+    j = gi_base();
+    j["ambient_light"] = {0.1, 0.1, 0.1};
+    expect_rejected(j, "/ambient_light", "no ambient_light with global_illumination");
+    j = gi_base();
+    j["crosscheck_scene"] = 2;
+    expect_rejected(j, "/global_illumination", "a key of scene format version 3");
+}
+
+TEST(SceneLoaderTest, EmissionNeedsGlobalIllumination) {
+    json j = gi_base();
+    j["materials"]["red"]["emission"] = {1, 1, 1};
+    const Scene s = parse_scene(j.dump(), kFile);
+    EXPECT_TRUE(std::any_of(s.materials.begin(), s.materials.end(),
+                            [](const Material& m) { return m.name == "red" && m.emission; }));
+    j.erase("global_illumination");
+    expect_rejected(j, "/materials/red/emission",
+                    "emission in a scene without global_illumination");
 }
 
 }  // namespace

@@ -1,0 +1,33 @@
+// The report's "Local and global illumination" section: for each scene with global_illumination
+// in a folder (scenes/global), the engine's local image (the lecture's model: the same scene
+// without global_illumination, direct light with shadows), its global image (path-traced), and
+// the difference global − local as a heat map, with its share of the global image's energy,
+//   share = Σ_pixels Σ_c (global − local) / Σ_pixels Σ_c global,
+// what local illumination misses: indirect light and colour bleeding.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+#include "scene/scene.h"
+
+namespace cc {
+
+struct LocalGlobal {
+    std::string scene;  // the file's stem
+    std::string description;
+    int bounces = 0;
+    Image local, global;
+    double missing_share = 0;  // of the global image's energy, the part local leaves out
+};
+
+// Renders both images of every scene with global_illumination in `dir` (none: empty), showing
+// progress on a terminal.
+std::vector<LocalGlobal> render_local_global(const std::filesystem::path& dir);
+
+// The section's HTML (empty for no scenes).
+std::string local_global_section_html(const std::vector<LocalGlobal>& rows);
+
+}  // namespace cc

@@ -1,0 +1,108 @@
+// The path tracer (engine/path_tracer.h) against closed forms: the inside of a closed diffuse
+// sphere with uniform emission Le and albedo a is Le·(1 + a + … + a^(B+1)) with B bounces
+// (Cycles' max_bounces, blender-3.4-cycles-environment-gi.md §4), to float rounding, since every
+// cosine-weighted path stays inside and carries exactly a per bounce; a closed sphere lets no
+// light in; a white convex object under a constant world is exactly the world's radiance.
+#include "engine/path_tracer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "scene/scene_loader.h"
+
+namespace cc {
+namespace {
+
+using json = nlohmann::json;
+
+json gi_scene(int bounces, const json& material, const json& camera_position) {
+    return {{"crosscheck_scene", 3},
+            {"image", {{"width", 16}, {"height", 12}}},
+            {"camera",
+             {{"type", "perspective"},
+              {"position", camera_position},
+              {"look_at", {0, 0, -1}},
+              {"up", {0, 1, 0}},
+              {"fov_degrees", 60}}},
+            {"global_illumination", {{"bounces", bounces}, {"samples", 2}, {"seed", 1}}},
+            {"lights", json::array()},
+            {"materials", {{"wall", material}}},
+            {"objects",
+             {{{"name", "enclosure"},
+               {"type", "sphere"},
+               {"center", {0, 0, 0}},
+               {"radius", 2},
+               {"material", "wall"}}}}};
+}
+
+Scene load(const json& j) {
+    return parse_scene(j.dump(), "/nonexistent/gi.json");
+}
+
+TEST(PathTracer, InsideAClosedEmittingSphereIsTheGeometricSeries) {
+    const double a = 0.5;
+    for (int bounces : {0, 1, 2, 3, 8}) {
+        const Scene s =
+            load(gi_scene(bounces, {{"diffuse", {a, a, a}}, {"emission", {1, 1, 1}}}, {0, 0, 0.5}));
+        double model = 0;
+        for (int k = 0; k <= bounces + 1; ++k) model += std::pow(a, k);
+        const Image image = render(s);
+        for (float v : image.pixels) EXPECT_NEAR(v, model, 1e-6 * model) << bounces << " bounces";
+    }
+}
+
+TEST(PathTracer, AClosedSphereLetsNoLightIn) {
+    json j = gi_scene(4, {{"diffuse", {0.9, 0.9, 0.9}}}, {0, 0, 0.5});
+    j["background"] = {1000, 1000, 1000};  // the world outside, as Cycles' world colour
+    const Image image = render(load(j));
+    for (float v : image.pixels) EXPECT_EQ(v, 0.f);
+}
+
+// A white sphere seen from outside under a uniform world: every path escapes at its first bounce
+// and sees the world, so the sphere vanishes into it.
+TEST(PathTracer, AWhiteConvexObjectUnderAUniformWorldIsTheWorld) {
+    json j = gi_scene(3, {{"diffuse", {1, 1, 1}}}, {0, 0, 6});
+    j["background"] = {0.25, 0.5, 1.0};
+    const Image image = render(load(j));
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            const Rgb c = image.at(x, y);
+            EXPECT_NEAR(c.r, 0.25, 1e-6);
+            EXPECT_NEAR(c.g, 0.5, 1e-6);
+            EXPECT_NEAR(c.b, 1.0, 1e-6);
+        }
+    }
+}
+
+TEST(PathTracer, IsTheSameImageOnOneThreadAsOnAll) {
+    json j = gi_scene(2, {{"diffuse", {0.7, 0.6, 0.5}}}, {0, 0, 6});
+    j["lights"] = {{{"name", "key"},
+                    {"type", "point"},
+                    {"position", {3, 4, 5}},
+                    {"intensity", {20, 20, 20}},
+                    {"falloff", {{"type", "inverse_square"}}},
+                    {"shadows", true}}};
+    j["objects"].push_back({{"name", "floor"},
+                            {"type", "plane"},
+                            {"normal", {0, 1, 0}},
+                            {"offset", -2},
+                            {"material", "wall"}});
+    const Scene s = load(j);
+    RenderOptions one;
+    one.threads = 1;
+    const Image a = render(s, one), b = render(s);
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)), 0);
+    double sum = 0;
+    for (float v : a.pixels) {
+        EXPECT_TRUE(std::isfinite(v));
+        sum += v;
+    }
+    EXPECT_GT(sum, 0);
+}
+
+}  // namespace
+}  // namespace cc

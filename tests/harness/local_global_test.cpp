@@ -1,0 +1,29 @@
+// The report's local-and-global section (harness/report/local_global.h) on the shipped scenes of
+// scenes/global: local illumination leaves out a share of the energy that grows with the bounce
+// count, and the section shows each scene's three images.
+#include "harness/report/local_global.h"
+
+#include <gtest/gtest.h>
+
+namespace cc {
+namespace {
+
+TEST(LocalGlobal, LocalLeavesOutMoreWithEveryBounce) {
+    const auto rows =
+        render_local_global(std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" / "global");
+    ASSERT_EQ(rows.size(), 3u);  // cornell-box-1, -2, -8, in name order
+    double previous = 0;
+    for (const LocalGlobal& r : rows) {
+        EXPECT_GT(r.missing_share, previous) << r.scene;
+        EXPECT_LT(r.missing_share, 1) << r.scene;
+        previous = r.missing_share;
+    }
+    const std::string html = local_global_section_html(rows);
+    EXPECT_NE(html.find("<h2 id=\"local-global\">"), std::string::npos);
+    EXPECT_NE(html.find("data-scene=\"cornell-box-8\""), std::string::npos);
+    EXPECT_NE(html.find("global, 1 bounce<"), std::string::npos);
+    EXPECT_EQ(local_global_section_html({}), "");
+}
+
+}  // namespace
+}  // namespace cc
