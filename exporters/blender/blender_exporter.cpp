@@ -69,6 +69,7 @@ class Writer {
         nlohmann::json lights = nlohmann::json::array();
         for (const Light& l : scene_.lights) lights.push_back(light(l));
         out["lights"] = lights;
+        if (scene_.environment) out["environment"] = environment(*scene_.environment);
         return out;
     }
 
@@ -84,7 +85,11 @@ class Writer {
                 "the ambient term (ambient_light / material ambient): Cycles has no shadow-free "
                 "constant light");
         }
-        if (scene_.background && max_channel(*scene_.background) > 0) {
+        // With an environment hidden from the camera, the background is what camera rays see
+        // (the world's Mix by Is Camera Ray), and it lights nothing.
+        const bool background_seen_only =
+            scene_.environment && !scene_.environment->visible_to_camera;
+        if (scene_.background && max_channel(*scene_.background) > 0 && !background_seen_only) {
             throw UnsupportedFeature(
                 "a non-black background: Cycles' world colour also lights every surface");
         }
@@ -106,6 +111,21 @@ class Writer {
                 "a rect_area light in a scene with mirrors: Cycles shows the emitter in the "
                 "mirror, the engine does not");
         }
+    }
+
+    // The world (render_scene.py environment_world). Cycles' Mapping (POINT) with rotation z = α
+    // looks up tex(R_z(α)·d_b) (environment-gi §1); the engine looks up R_y(−γ)·d, which is
+    // R_z(−γ)·d_b in Blender's frame: α = −γ. MANUAL sampling at resolution W builds a W × W/2
+    // importance map, one cell per texel of the 2:1 map (§2); NONE leaves the world to BSDF rays.
+    nlohmann::json environment(const Environment& e) const {
+        const Rgb background = scene_.background.value_or(Rgb{});
+        return {{"file", options_.environment_file},
+                {"strength", e.strength},
+                {"rotation_z_radians", -e.rotation_degrees * kPi / 180},
+                {"visible_to_camera", e.visible_to_camera},
+                {"background", arr({background.r, background.g, background.b})},
+                {"sampling", e.sampling == EnvironmentSampling::kImportance ? "MANUAL" : "NONE"},
+                {"map_resolution", e.map.width}};
     }
 
     nlohmann::json camera() const {
@@ -302,9 +322,10 @@ double blender_area_power(double intensity) {
 }
 
 bool has_sampled_lights(const Scene& scene) {
-    return std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) {
-        return std::holds_alternative<RectAreaLight>(l.kind);
-    });
+    return scene.environment ||
+           std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) {
+               return std::holds_alternative<RectAreaLight>(l.kind);
+           });
 }
 
 nlohmann::json export_blender(const Scene& scene, const BlenderExportOptions& options) {

@@ -4,7 +4,11 @@
 // (docs/blender-mapping.md):
 //   point and spot power P = 4π²·I, sun strength π·E, rectangle power 4π·I (radiance π·I/A);
 //   Lambert ρd → Diffuse BSDF ρd; glossy lobe weight w → Glossy / Anisotropic BSDF colour w
-//   (the engine's π·f_r·cos θi·I/d² is then Cycles' pixel exactly); mirror ρm → Sharp glossy.
+//   (the engine's π·f_r·cos θi·I/d² is then Cycles' pixel exactly); mirror ρm → Sharp glossy;
+//   the environment → the world: Texture Coordinate (Generated) → Mapping (POINT, rotation z =
+//   −γ) → Environment Texture (Closest, Linear colour space) → Background (strength)
+//   (blender-3.4-cycles-environment-gi.md §1–2; the engine looks up R_y(−γ)·d, i.e. R_z(−γ)·d_b
+//   in Blender's frame, and Mapping rotation α looks up R_z(α)·d_b).
 // What Cycles cannot reproduce exactly is refused with UnsupportedFeature naming the feature.
 #pragma once
 
@@ -28,7 +32,8 @@ double blender_point_power(double intensity);
 double blender_sun_strength(double irradiance);
 double blender_area_power(double intensity);
 
-// True when the scene has a sampled light (rect_area): its reference needs many samples.
+// True when the scene has a sampled light (rect_area, or an environment): its reference needs
+// many samples.
 bool has_sampled_lights(const Scene& scene);
 
 // Cycles' pixel filter. The references sample pixel centres (BLACKMAN_HARRIS of width 0.01,
@@ -41,9 +46,13 @@ struct BlenderExportOptions {
     int seed = 0;
     BlenderPixelFilter filter = BlenderPixelFilter::kBlackmanHarris;
     double filter_width = 0.01;  // pixels
+    // The name under which the environment's map is written into Blender's job folder: a plain
+    // file name, never the scene's path (the script opens only files of its current folder).
+    std::string environment_file = "environment.exr";
 };
 
-// The whole scene as data (every light; the script renders one light per run, chosen by index).
+// The whole scene as data (every light; the script renders one light per run, chosen by index,
+// or the environment alone as the light "world", a world job).
 nlohmann::json export_blender(const Scene& scene, const BlenderExportOptions& options = {});
 
 }  // namespace cc

@@ -6,7 +6,9 @@ Run as:  blender -b --factory-startup --python-exit-code 1 -P render_scene.py --
 DATA is the JSON written by `crosscheck export blender` (Blender frame, +z up, Blender units).
 The script only reads values from it: no string from the data is ever evaluated. LIGHT is the
 index of the one light to render (Cycles samples one light per sample, so crosscheck renders
-each light alone and adds the images); without it the data must have exactly one light.
+each light alone and adds the images); without it the data must have exactly one light. LIGHT
+"world" renders the light of the data's environment alone (no lamps; camera rays see black),
+"background" what camera rays see of it alone (surfaces black); every lamp job has a black world.
 
 JOBS renders many images in one Blender process: {"format": "crosscheck-blender-jobs",
 "jobs": [{"data": DATA, "light": LIGHT, "out": OUT.exr}, ...]}, file names in the current
@@ -16,6 +18,7 @@ Any error raises, and --python-exit-code 1 turns it into exit status 1.
 """
 import json
 import math
+import os
 import sys
 
 import bpy
@@ -72,6 +75,15 @@ def settings(scene, data):
     c.caustics_refractive = False
     c.use_guiding = False
     c.use_fast_gi = False
+    # blender-3.4-cycles-environment-gi.md §2 "Settings to fix" and §4: no Russian roulette
+    # (min_light_bounces >= max_bounces disables it exactly), the sampler fixed.
+    c.min_light_bounces = glossy
+    c.min_transparent_bounces = 0
+    c.sampling_pattern = "PROGRESSIVE_MULTI_JITTER"
+    c.scrambling_distance = 1.0
+    c.auto_scrambling_distance = False
+    c.use_layer_samples = "IGNORE"
+    c.time_limit = 0.0
     pixel_filter = data["pixel_filter"]
     if pixel_filter["type"] not in ("BLACKMAN_HARRIS", "BOX"):
         fail("unknown pixel filter")
@@ -100,6 +112,69 @@ def settings(scene, data):
     world.use_nodes = False
     world.color = (0.0, 0.0, 0.0)
     scene.world = world
+
+
+def environment_world(env, job):
+    """The environment as Cycles' world (environment-gi §1-2), split in two so that the lighting
+    and what the camera sees are rendered apart:
+      "world":      the map lights the scene; camera rays see black.
+      "background": camera rays see strength·map (visible_to_camera) or the background colour;
+                    every other ray sees black, so surfaces are black.
+    The map: Texture Coordinate (Generated, the ray direction for the world) -> Mapping (POINT,
+    rotation z; looks up tex(R_z(rz)·d)) -> Environment Texture (equirectangular, Closest:
+    piecewise constant per texel) -> Background (strength). The split is a Mix Shader by Light
+    Path > Is Camera Ray (factor 1 for camera rays: input 2)."""
+    w = bpy.data.worlds.new("environment")
+    w.use_nodes = True
+    nt = w.node_tree
+    nt.nodes.clear()
+    out = nt.nodes.new("ShaderNodeOutputWorld")
+    tc = nt.nodes.new("ShaderNodeTexCoord")
+    mp = nt.nodes.new("ShaderNodeMapping")
+    mp.vector_type = "POINT"
+    mp.inputs["Rotation"].default_value = (0.0, 0.0, number(env["rotation_z_radians"]))
+    tex = nt.nodes.new("ShaderNodeTexEnvironment")
+    # A file of the job folder (the current one) only: plain_file_name refuses any path.
+    img = bpy.data.images.load(os.path.join(os.getcwd(), plain_file_name(env["file"])),
+                               check_existing=False)
+    img.colorspace_settings.name = "Linear"  # a float EXR used unconverted
+    tex.image = img
+    tex.interpolation = "Closest"
+    tex.projection = "EQUIRECTANGULAR"
+    bg = nt.nodes.new("ShaderNodeBackground")
+    bg.inputs["Strength"].default_value = number(env["strength"])
+    nt.links.new(tc.outputs["Generated"], mp.inputs["Vector"])
+    nt.links.new(mp.outputs["Vector"], tex.inputs["Vector"])
+    nt.links.new(tex.outputs["Color"], bg.inputs["Color"])
+
+    def background(color):
+        node = nt.nodes.new("ShaderNodeBackground")
+        node.inputs["Color"].default_value = tuple(color) + (1.0,)
+        node.inputs["Strength"].default_value = 1.0
+        return node.outputs["Background"]
+
+    black = background((0.0, 0.0, 0.0))
+    lp = nt.nodes.new("ShaderNodeLightPath")
+    mix = nt.nodes.new("ShaderNodeMixShader")
+    nt.links.new(lp.outputs["Is Camera Ray"], mix.inputs["Fac"])
+    if job == "world":
+        nt.links.new(bg.outputs["Background"], mix.inputs[1])
+        nt.links.new(black, mix.inputs[2])
+        sampling = env["sampling"]
+        if sampling not in ("MANUAL", "NONE"):
+            fail("unknown world sampling")
+    else:
+        seen = bg.outputs["Background"] if bool(env["visible_to_camera"]) else background(
+            vec(env["background"]))
+        nt.links.new(black, mix.inputs[1])
+        nt.links.new(seen, mix.inputs[2])
+        sampling = "NONE"  # nothing but camera rays sees it
+    nt.links.new(mix.outputs["Shader"], out.inputs["Surface"])
+    w.cycles.sampling_method = sampling
+    w.cycles.sample_map_resolution = int(env["map_resolution"])
+    w.cycles.max_bounces = 1024
+    w.cycles.is_caustics_light = False
+    return w
 
 
 def frame(position, forward, up_hint):
@@ -290,7 +365,13 @@ def render(data, light_index, out):
     if data.get("format") != FORMAT:
         fail("not crosscheck Blender data")
     lights = data["lights"]
-    if light_index is not None:
+    env = None
+    if light_index in ("world", "background"):
+        env = data.get("environment")
+        if not isinstance(env, dict):
+            fail("an environment job for data without an environment")
+        lights = []
+    elif light_index is not None:
         if isinstance(light_index, bool) or not isinstance(light_index, int) or not (
                 0 <= light_index < len(lights)):
             fail("light index out of range")
@@ -300,6 +381,8 @@ def render(data, light_index, out):
     bpy.ops.wm.read_factory_settings(use_empty=True)
     scene = bpy.context.scene
     settings(scene, data)
+    if env is not None:
+        scene.world = environment_world(env, light_index)
     camera(scene, data["camera"])
     materials = [material(i, m) for i, m in enumerate(data["materials"])]
     for i, o in enumerate(data["objects"]):
@@ -331,7 +414,10 @@ def main():
                 data[name] = read_json(name)
             render(data[name], job["light"], plain_file_name(job["out"]))
         return
-    render(read_json(argv[0]), int(argv[2]) if len(argv) == 3 else None, argv[1])
+    light = None
+    if len(argv) == 3:
+        light = argv[2] if argv[2] in ("world", "background") else int(argv[2])
+    render(read_json(argv[0]), light, argv[1])
 
 
 main()

@@ -27,13 +27,61 @@ std::vector<double> reported_frame_seconds(const std::string& log) {
     return out;
 }
 
-// One Cycles render of a batch: light `light` of the exported data `data` (an index into the
-// batch's data), named `label` in progress and messages.
+// What a job renders: one lamp, the environment's light (the script's "world" job: camera rays
+// see black) or what camera rays see of the environment ("background": surfaces black).
+enum class JobKind { kLamp, kWorld, kBackground };
+
+// One Cycles render of a batch: `kind` (for a lamp, light `light`) of the exported data `data`
+// (an index into the batch's data), named `label` in progress and messages.
 struct BlenderJob {
     std::size_t data = 0;
     std::size_t light = 0;
     std::string label;
+    JobKind kind = JobKind::kLamp;
 };
+
+// The number of seeded images a scene's lighting takes per seed: one per lamp, one for the
+// environment's light. An environment scene's camera-seen background is one more image, at
+// 1 spp: Cycles' directly seen background is deterministic only at 1 spp (environment-gi §1,
+// "Caveat for spp > 1": its filter-table quirk moves ~1/1023 of the samples per axis by up to
+// ½ px, which on a high-contrast map changes the mean of background pixels the engine looks up
+// exactly; §5 item 5).
+std::size_t light_jobs(const Scene& scene) {
+    return scene.lights.size() + (scene.environment ? 1 : 0);
+}
+
+// The kind of the job for light `light` of light_jobs(scene).
+JobKind job_kind(const Scene& scene, std::size_t light) {
+    return light < scene.lights.size() ? JobKind::kLamp : JobKind::kWorld;
+}
+
+nlohmann::json job_light(const BlenderJob& job) {
+    switch (job.kind) {
+        case JobKind::kWorld:
+            return "world";
+        case JobKind::kBackground:
+            return "background";
+        case JobKind::kLamp:
+            break;
+    }
+    return job.light;
+}
+
+// A job's label part naming what it renders.
+std::string light_label(const Scene& scene, std::size_t light) {
+    return light < scene.lights.size() ? "light " + scene.lights[light].name : "environment";
+}
+
+// An environment map to write into the job folder under a plain file name.
+struct BlenderFile {
+    std::string name;
+    const Image* image = nullptr;
+};
+
+// The environment map's file name in the job folder for the scene of index `scene`.
+std::string environment_file(std::size_t scene) {
+    return "environment" + std::to_string(scene) + ".exr";
+}
 
 struct BlenderBatch {
     std::vector<Image> images;          // one per job
@@ -44,7 +92,10 @@ struct BlenderBatch {
 
 // Runs every job in one Blender process: the script reads jobs.json, and for each job resets
 // Blender to its factory state, builds the scene from data<d>.json and renders out<i>.exr.
+// The environment maps are written there from the loaded scene (the texels the engine looks up),
+// so Blender reads no file outside the folder.
 BlenderBatch run_blender_batch(const std::vector<nlohmann::json>& data,
+                               const std::vector<BlenderFile>& files,
                                const std::vector<BlenderJob>& jobs, const BlenderOptions& o,
                                std::chrono::seconds timeout,
                                const std::function<void(const std::string&)>& on_job) {
@@ -53,9 +104,10 @@ BlenderBatch run_blender_batch(const std::vector<nlohmann::json>& data,
     for (std::size_t d = 0; d < data.size(); ++d) {
         write_text_file(dir.path() / ("data" + std::to_string(d) + ".json"), data[d].dump() + "\n");
     }
+    for (const BlenderFile& f : files) write_image(*f.image, dir.path() / f.name);
     for (std::size_t i = 0; i < jobs.size(); ++i) {
         list.push_back({{"data", "data" + std::to_string(jobs[i].data) + ".json"},
-                        {"light", jobs[i].light},
+                        {"light", job_light(jobs[i])},
                         {"out", "out" + std::to_string(i) + ".exr"}});
     }
     write_text_file(
@@ -152,7 +204,7 @@ RenderedReference assemble_reference(const Scene& scene, const std::vector<Image
     const std::size_t n = static_cast<std::size_t>(scene.image.width) * scene.image.height * 3;
     std::vector<double> mean(n, 0.0), variance(n, 0.0);
     std::size_t job = 0;
-    for (std::size_t light = 0; light < scene.lights.size(); ++light) {
+    for (std::size_t light = 0; light < light_jobs(scene); ++light) {
         std::vector<double> sum(n, 0.0), sum2(n, 0.0);
         for (int run = 0; run < runs; ++run) {
             const Image& image = images[job++];
@@ -173,6 +225,13 @@ RenderedReference assemble_reference(const Scene& scene, const std::vector<Image
             }
         }
     }
+    if (scene.environment) {  // the deterministic camera-seen background: no variance
+        const Image& image = images[job++];
+        if (image.width != scene.image.width || image.height != scene.image.height) {
+            throw RendererFailure("blender wrote an image of the wrong size");
+        }
+        for (std::size_t i = 0; i < n; ++i) mean[i] += image.pixels[i];
+    }
     RenderedReference out;
     Image& image = out.reference.image;
     image = Image(scene.image.width, scene.image.height);
@@ -181,7 +240,13 @@ RenderedReference assemble_reference(const Scene& scene, const std::vector<Image
     nlohmann::json provenance = provenance_base;
     provenance["scene"] = scene.source.filename().string();
     provenance["scene_sha256"] = scene.source_sha256;
-    provenance["lights_rendered_separately"] = scene.lights.size();
+    provenance["lights_rendered_separately"] = light_jobs(scene);
+    if (scene.environment) {
+        provenance["environment"] =
+            "the environment's light rendered alone (no lamps, camera rays see black) with the "
+            "runs' seeds and samples, plus what camera rays see of it alone at 1 spp (one "
+            "deterministic render, no variance); each lamp with a black world; images added";
+    }
     provenance["samples_per_pixel"] = spp;
     provenance["runs"] = runs;
     if (runs > 1) {
@@ -211,13 +276,15 @@ struct Sampling {
 
 Sampling sampling(const Scene& scene, const BlenderOptions& options) {
     const bool sampled = has_sampled_lights(scene);
-    return {sampled, sampled ? options.sampled_runs : 1, sampled ? options.sampled_spp : 1};
+    const int spp = scene.environment ? options.environment_spp : options.sampled_spp;
+    return {sampled, sampled ? options.sampled_runs : 1, sampled ? spp : 1};
 }
 
 }  // namespace
 
 int blender_reference_jobs(const Scene& scene, const BlenderOptions& options) {
-    return static_cast<int>(scene.lights.size()) * sampling(scene, options).runs;
+    return static_cast<int>(light_jobs(scene)) * sampling(scene, options).runs +
+           (scene.environment ? 1 : 0);
 }
 
 std::vector<ReferenceOutcome> render_blender_references(
@@ -226,6 +293,7 @@ std::vector<ReferenceOutcome> render_blender_references(
     std::vector<ReferenceOutcome> outcomes(scenes.size());
     std::vector<nlohmann::json> data;
     std::vector<BlenderJob> jobs;
+    std::vector<BlenderFile> files;
     std::vector<std::size_t> first_job(scenes.size(), 0);
     std::vector<std::size_t> batched;  // the scenes Blender renders
     for (std::size_t s = 0; s < scenes.size(); ++s) {
@@ -239,17 +307,31 @@ std::vector<ReferenceOutcome> render_blender_references(
         batched.push_back(s);
         const auto [sampled, runs, spp] = sampling(scene, options);
         const std::size_t first_data = data.size();
+        BlenderExportOptions export_options;
+        export_options.samples = spp;
+        export_options.environment_file = environment_file(s);
+        if (scene.environment)
+            files.push_back({export_options.environment_file, &scene.environment->map});
         for (int run = 0; run < runs; ++run) {
-            data.push_back(export_blender(scene, {spp, sampled ? run + 1 : 0}));
+            export_options.seed = sampled ? run + 1 : 0;
+            data.push_back(export_blender(scene, export_options));
         }
         first_job[s] = jobs.size();
         const std::string name = scene.source.stem().string();
-        for (std::size_t light = 0; light < scene.lights.size(); ++light) {
+        for (std::size_t light = 0; light < light_jobs(scene); ++light) {
             for (int run = 0; run < runs; ++run) {
                 jobs.push_back({first_data + static_cast<std::size_t>(run), light,
-                                name + ": blender, light " + scene.lights[light].name +
-                                    (sampled ? ", seed " + std::to_string(run + 1) : "")});
+                                name + ": blender, " + light_label(scene, light) +
+                                    (sampled ? ", seed " + std::to_string(run + 1) : ""),
+                                job_kind(scene, light)});
             }
+        }
+        if (scene.environment) {
+            export_options.samples = 1;
+            export_options.seed = 0;
+            data.push_back(export_blender(scene, export_options));
+            jobs.push_back({data.size() - 1, 0, name + ": blender, environment seen by the camera",
+                            JobKind::kBackground});
         }
     }
     if (batched.empty()) return outcomes;
@@ -264,8 +346,9 @@ std::vector<ReferenceOutcome> render_blender_references(
             {"encoding", "32-bit float OpenEXR, one Cycles render per light, summed in double"},
             {"approximations", nlohmann::json::array()},
         };
-        const BlenderBatch batch = run_blender_batch(
-            data, jobs, options, options.timeout * static_cast<long>(batched.size()), on_job);
+        const BlenderBatch batch =
+            run_blender_batch(data, files, jobs, options,
+                              options.timeout * static_cast<long>(batched.size()), on_job);
         for (const std::size_t s : batched) {
             const Scene& scene = *scenes[s];
             const Sampling how = sampling(scene, options);
@@ -274,11 +357,14 @@ std::vector<ReferenceOutcome> render_blender_references(
             nlohmann::json provenance = base;
             // The one Blender process, and which of its jobs made this reference.
             nlohmann::json own = nlohmann::json::array();
+            double seconds = 0;  // Blender's own frame times (render and saving) of those jobs
             for (std::size_t j = first_job[s]; j < first_job[s] + images.size(); ++j) {
                 own.push_back(jobs[j].label);
+                seconds += batch.frame_seconds[j];
             }
             provenance["commands"] = {batch.command};
             provenance["jobs"] = own;
+            if (how.sampled) provenance["blender_frame_seconds"] = seconds;
             try {
                 outcomes[s].reference =
                     assemble_reference(scene, images, how.runs, how.spp, provenance);
@@ -301,14 +387,23 @@ RenderedReference render_blender_reference(const Scene& scene, const BlenderOpti
 
 CyclesImage render_cycles_image(const Scene& scene, const BlenderExportOptions& export_options,
                                 const BlenderOptions& options) {
-    const nlohmann::json data = export_blender(scene, export_options);  // refuses first
+    BlenderExportOptions with_file = export_options;
+    with_file.environment_file = environment_file(0);
+    const nlohmann::json data = export_blender(scene, with_file);  // refuses first
     std::vector<BlenderJob> jobs;
-    for (std::size_t light = 0; light < scene.lights.size(); ++light) {
-        jobs.push_back(
-            {0, light,
-             scene.source.stem().string() + ": cycles, light " + scene.lights[light].name});
+    for (std::size_t light = 0; light < light_jobs(scene); ++light) {
+        jobs.push_back({0, light,
+                        scene.source.stem().string() + ": cycles, " + light_label(scene, light),
+                        job_kind(scene, light)});
     }
-    const BlenderBatch batch = run_blender_batch({data}, jobs, options, options.timeout, {});
+    if (scene.environment) {
+        jobs.push_back({0, 0,
+                        scene.source.stem().string() + ": cycles, environment seen by the camera",
+                        JobKind::kBackground});
+    }
+    std::vector<BlenderFile> files;
+    if (scene.environment) files.push_back({with_file.environment_file, &scene.environment->map});
+    const BlenderBatch batch = run_blender_batch({data}, files, jobs, options, options.timeout, {});
     CyclesImage out;
     out.image = Image(scene.image.width, scene.image.height);
     out.seconds = batch.seconds;

@@ -12,7 +12,8 @@
 // and ≤ 1.4e-4 of the pixel value on glossy peaks, so 5e-5 of the maximum is the unit in which
 // the scenes' tolerances are stated (2 steps = the acceptance bound 1e-4 of the maximum).
 //
-// Sampled lights (rect_area): `runs` renders per light with seeds 1..runs at `samples` spp; the
+// Sampled lights (rect_area, an environment): `runs` renders per light with seeds 1..runs at
+// `samples` spp; an environment's camera-seen background is one more render at 1 spp; the
 // reference is their mean, and a per-pixel variance image (of the mean: the runs' sample
 // variance / runs) is stored beside it for the statistical test (harness/compare/statistical.h).
 #pragma once
@@ -42,6 +43,10 @@ struct BlenderOptions {
     std::filesystem::path script = CROSSCHECK_BLENDER_SCRIPT;
     std::chrono::seconds timeout{600};
     int sampled_spp = 512;  // per run, for scenes with sampled lights
+    // Per run, for scenes with an environment: 4× the area light's, so that a 1 % change of the
+    // environment's strength or of an albedo fails the z-test in both directions
+    // (tests/statistical/environment_test.cpp, docs/blender-mapping.md §5).
+    int environment_spp = 2048;
     int sampled_runs = 8;
 };
 

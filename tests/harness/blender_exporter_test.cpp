@@ -11,6 +11,7 @@
 #include <numbers>
 #include <string>
 
+#include "core/sha256.h"
 #include "engine/lights.h"
 #include "engine/microfacet.h"
 #include "engine/shading.h"
@@ -202,6 +203,46 @@ TEST(BlenderExport, RefusesWhatCyclesCannotReproduce) {
     j["materials"]["white"].erase("transmission");
     j["materials"]["white"]["fresnel_mirror"] = {{"min", {0, 0, 0}}, {"max", {1, 1, 1}}};
     expect_refused(j, "Fresnel mirror");
+}
+
+// A canonical environment scene (its map written by tools/install-deps.sh), edited as JSON.
+json environment_scene() {
+    return json::parse(read_file_bytes(std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" /
+                                       "env-glossy-sunset.json"));
+}
+
+Scene environment_scene_from(const json& j) {
+    return parse_scene(j.dump(), std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" /
+                                     "blender_exporter_test.json");
+}
+
+TEST(BlenderExport, EnvironmentIsTheWorld) {
+    // environment-gi §1: Mapping rotation z = α looks up R_z(α)·d_b; the engine looks up
+    // R_y(−γ)·d = R_z(−γ)·d_b, so α = −γ. §2: MANUAL at the map's width, one cell per texel.
+    json j = environment_scene();
+    const Scene scene = environment_scene_from(j);
+    BlenderExportOptions o;
+    o.environment_file = "environment3.exr";
+    const json e = export_blender(scene, o)["environment"];
+    EXPECT_EQ(e["file"], "environment3.exr");
+    EXPECT_EQ(e["strength"], 1.0);
+    EXPECT_NEAR(e["rotation_z_radians"].get<double>(), -kPi / 2, 1e-15);
+    EXPECT_EQ(e["visible_to_camera"], false);
+    EXPECT_EQ(e["background"], json({0.0, 0.0, 0.0}));
+    EXPECT_EQ(e["sampling"], "MANUAL");
+    EXPECT_EQ(e["map_resolution"], scene.environment->map.width);
+    EXPECT_TRUE(has_sampled_lights(scene));
+    // The data names no file but the plain one the job folder holds.
+    EXPECT_EQ(export_blender(scene, o).dump().find("maps/"), std::string::npos);
+
+    j["environment"]["sampling"] = "bsdf";
+    j["environment"]["visible_to_camera"] = true;
+    EXPECT_EQ(export_blender(environment_scene_from(j))["environment"]["sampling"], "NONE");
+    // Hidden from the camera, the background is only seen (the Mix by Is Camera Ray).
+    j["environment"]["visible_to_camera"] = false;
+    j["background"] = {0.2, 0.3, 0.4};
+    EXPECT_EQ(export_blender(environment_scene_from(j))["environment"]["background"],
+              json({0.2, 0.3, 0.4}));
 }
 
 TEST(PovrayExport, RefusesTheBlenderOnlyFeatures) {

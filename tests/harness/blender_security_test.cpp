@@ -31,5 +31,18 @@ TEST(BlenderSecurity, HostileNamesStayData) {
     EXPECT_EQ(nlohmann::json::parse(data.dump()), data);
 }
 
+TEST(BlenderSecurity, TheEnvironmentMapIsAPlainFileOfTheJobFolder) {
+    // The data names the map by the plain name the renderer writes it under in Blender's job
+    // folder, never by the scene's path; the script opens no other name.
+    const auto file =
+        std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" / "env-lambert-forest.json";
+    const Scene scene = load_scene(file);
+    const nlohmann::json data = export_blender(scene);
+    EXPECT_EQ(data["environment"]["file"], "environment.exr");
+    EXPECT_EQ(data.dump().find("forest"), std::string::npos);
+    const std::string script = read_file_bytes(CROSSCHECK_BLENDER_SCRIPT);
+    EXPECT_NE(script.find("plain_file_name(env[\"file\"])"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace cc

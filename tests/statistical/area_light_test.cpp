@@ -11,26 +11,23 @@
 #include "harness/references/blender_renderer.h"
 #include "harness/store/reference_store.h"
 #include "scene/scene_loader.h"
+#include "tests/statistical/committed_reference.h"
 
 namespace cc {
 namespace {
 
 const std::filesystem::path kSource = CROSSCHECK_SOURCE_DIR;
 
-struct Fixture {
+struct Fixture : CommittedStatisticalReference {
     Scene scene;
-    Reference reference;
-    Image variance;
 };
 
 const Fixture& fixture() {
     static const Fixture f = [] {
         Fixture x;
+        static_cast<CommittedStatisticalReference&>(x) =
+            committed_blender_reference("blender-area-light");
         x.scene = load_scene(kSource / "scenes" / "blender-area-light.json");
-        const ReferencePaths paths =
-            reference_paths(kSource / "references", "blender", "blender-area-light");
-        x.reference = *read_reference(paths);
-        x.variance = read_variance(paths, x.reference.provenance);
         return x;
     }();
     return f;
