@@ -1,0 +1,72 @@
+// The statistical comparison (harness/compare/statistical.h) of the environment-lit scene
+// env-lambert-forest against its committed Cycles reference neither flakes nor hides bias: the
+// true scene passes for 20 disjoint sets of 8 engine seeds (environment seed 1 + 8k, k = 0..19,
+// each set as `crosscheck check` draws it), and a 1 % change of the environment's strength or of
+// the sphere's albedo fails. Needs the committed reference only (label blender), not Blender.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "core/sha256.h"
+#include "harness/compare/statistical.h"
+#include "scene/scene_loader.h"
+#include "tests/statistical/committed_reference.h"
+
+namespace cc {
+namespace {
+
+using json = nlohmann::json;
+
+const std::filesystem::path kSource = CROSSCHECK_SOURCE_DIR;
+const std::filesystem::path kScene = kSource / "scenes" / "env-lambert-forest.json";
+
+const CommittedStatisticalReference& fixture() {
+    static const CommittedStatisticalReference f =
+        committed_blender_reference("env-lambert-forest");
+    return f;
+}
+
+// The scene with `edit` applied to its JSON, the engine's 8-seed estimate from environment seed
+// `seed` on, z-tested against the committed reference.
+ZTestResult test_scene(const std::function<void(json&)>& edit, unsigned seed) {
+    json j = json::parse(read_file_bytes(kScene));
+    j["environment"]["seed"] = seed;
+    if (edit) edit(j);
+    const Scene scene = parse_scene(j.dump(), kScene);
+    const MeanVariance m = seeded_engine_estimate(scene);
+    const ZTestResult r = z_test(m.mean, m.variance, fixture().reference.image, fixture().variance);
+    std::printf("environment seed %u: %s\n", seed, r.summary().c_str());  // the figures, for docs
+    return r;
+}
+
+TEST(EnvironmentStatistics, TrueScenePassesFor20SeedSets) {
+    for (unsigned k = 0; k < 20; ++k) {
+        const ZTestResult r = test_scene({}, 1 + 8 * k);
+        EXPECT_TRUE(r.pass()) << "seed " << 1 + 8 * k << ": " << r.summary();
+    }
+}
+
+TEST(EnvironmentStatistics, StrengthOnePercentOffFails) {
+    for (double f : {1.01, 0.99}) {
+        const ZTestResult r = test_scene([f](json& j) { j["environment"]["strength"] = f; }, 1);
+        EXPECT_FALSE(r.pass()) << f << ": " << r.summary();
+    }
+}
+
+TEST(EnvironmentStatistics, AlbedoOnePercentOffFails) {
+    for (double f : {1.01, 0.99}) {
+        const ZTestResult r = test_scene(
+            [f](json& j) {
+                const double rho = 0.8 * f;
+                j["materials"]["white"]["diffuse"] = {rho, rho, rho};
+            },
+            1);
+        EXPECT_FALSE(r.pass()) << f << ": " << r.summary();
+    }
+}
+
+}  // namespace
+}  // namespace cc
