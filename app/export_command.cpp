@@ -7,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "exporters/blender/blender_exporter.h"
 #include "exporters/povray/povray_exporter.h"
+#include "image/image_io.h"
 #include "scene/scene_loader.h"
 
 namespace cc::app {
@@ -29,6 +30,14 @@ void run_blender_export(const ExportArgs& args) {
         throw BadInput(args.scene + ": cannot export to Blender exactly: " + e.what());
     }
     write_text_file(args.output, data.dump(1) + "\n");
+    if (scene.environment) {
+        // The data names the map by a plain file name of the folder Blender runs in (the script
+        // opens no other): the loaded texels are written beside the data under that name.
+        const std::filesystem::path map = std::filesystem::path(args.output).parent_path() /
+                                          data["environment"]["file"].get<std::string>();
+        write_image(scene.environment->map, map);
+        std::printf("environment map: %s\n", map.string().c_str());
+    }
 }
 
 void run_povray_export(const ExportArgs& args) {

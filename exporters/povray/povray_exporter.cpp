@@ -76,6 +76,11 @@ class Writer {
         : scene_(scene), scale_(options.light_scale) {}
 
     PovrayExport run() {
+        if (scene_.environment) {
+            throw UnsupportedFeature(
+                "an environment light (POV-Ray has no equivalent of the importance-sampled "
+                "equirectangular map; its reference is Blender's)");
+        }
         check_transparency();
         header();
         camera();

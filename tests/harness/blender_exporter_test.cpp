@@ -243,6 +243,13 @@ TEST(BlenderExport, EnvironmentIsTheWorld) {
     j["background"] = {0.2, 0.3, 0.4};
     EXPECT_EQ(export_blender(environment_scene_from(j))["environment"]["background"],
               json({0.2, 0.3, 0.4}));
+    // POV-Ray has no such light: refused, not dropped.
+    try {
+        export_povray(environment_scene_from(j));
+        FAIL() << "exported an environment to POV-Ray";
+    } catch (const UnsupportedFeature& refused) {
+        EXPECT_NE(std::string(refused.what()).find("environment light"), std::string::npos);
+    }
 }
 
 TEST(PovrayExport, RefusesTheBlenderOnlyFeatures) {
