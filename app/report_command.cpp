@@ -100,8 +100,8 @@ void run_report_command(const ReportArgs& args) {
     const std::filesystem::path out = args.out;
     std::filesystem::create_directories(out);
     write_results_json(entries, out / "results.json");
-    const std::string local_global = local_global_section_html(
-        render_local_global(std::filesystem::path(args.scenes_dir) / "global"));
+    const std::string local_global =
+        local_global_section_html(render_local_global(std::filesystem::path(args.scenes_dir)));
     write_html(entries, out / "index.html",
                args.no_stability ? std::vector<StabilitySeries>{} : run_stability_series(), bench,
                local_global);

@@ -47,11 +47,12 @@ add_test(NAME bad_input.command_line
             ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/references)
 set_tests_properties(bad_input.command_line PROPERTIES LABELS unit)
 
-# The statistical comparison of sampled (area-light, environment) scenes against committed Cycles
+# The statistical comparison of sampled (area-light, environment, global-illumination) scenes against committed Cycles
 # references neither flakes nor hides a 1 % bias (label blender: needs the references, not
 # Blender).
 add_executable(statistical_tests ${CMAKE_CURRENT_SOURCE_DIR}/statistical/area_light_test.cpp
-                                 ${CMAKE_CURRENT_SOURCE_DIR}/statistical/environment_test.cpp)
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/statistical/environment_test.cpp
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/statistical/global_illumination_test.cpp)
 target_link_libraries(statistical_tests PRIVATE crosscheck_references GTest::gtest_main)
 target_compile_definitions(statistical_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(statistical_tests PROPERTIES LABELS blender)

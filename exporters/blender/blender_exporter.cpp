@@ -322,20 +322,42 @@ double blender_area_power(double intensity) {
 }
 
 bool has_sampled_lights(const Scene& scene) {
-    return scene.environment ||
+    return scene.environment || scene.global_illumination ||
            std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) {
                return std::holds_alternative<RectAreaLight>(l.kind);
            });
 }
 
-nlohmann::json export_blender(const Scene& scene, const BlenderExportOptions& options) {
-    if (scene.global_illumination) {
-        // Cycles' bounces and emission map exactly (the GI fact sheet §4); the exporter does not
-        // write them yet.
-        throw UnsupportedFeature(
-            "global illumination (path tracing; its Cycles mapping is not written yet)");
+// What global illumination may have for Cycles. Every light is rendered alone and the images are
+// added, so emission and a world colour, which every job would render, are refused; Cycles'
+// caustics filter drops glossy closures after a diffuse bounce, so glossy lobes are refused; an
+// environment with paths is not verified.
+void refuse_global_illumination_features(const Scene& scene) {
+    if (!scene.global_illumination) return;
+    for (const Material& m : scene.materials) {
+        if (m.emission) {
+            throw UnsupportedFeature("material '" + m.name +
+                                     "': emission with global illumination (each light is "
+                                     "rendered alone; emission would be counted in every job)");
+        }
+        if (m.glossy) {
+            throw UnsupportedFeature("material '" + m.name +
+                                     "': a glossy lobe with global illumination (Cycles' caustics "
+                                     "filter drops glossy closures after a diffuse bounce)");
+        }
     }
-    return Writer(scene, options).run();
+    if (scene.environment) {
+        throw UnsupportedFeature("an environment with global illumination (not verified)");
+    }
+}
+
+nlohmann::json export_blender(const Scene& scene, const BlenderExportOptions& options) {
+    refuse_global_illumination_features(scene);
+    nlohmann::json out = Writer(scene, options).run();
+    // Cycles' max_bounces = the scene's bounces, with every type limit and min_light_bounces the
+    // same: no Russian roulette (environment-gi §4, "Exact settings for N indirect bounces").
+    if (scene.global_illumination) out["bounces"] = scene.global_illumination->bounces;
+    return out;
 }
 
 }  // namespace cc

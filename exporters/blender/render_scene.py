@@ -67,6 +67,11 @@ def settings(scene, data):
     c.transmission_bounces = 0
     c.transparent_max_bounces = 0
     c.volume_bounces = 0
+    # Global illumination: every limit at the scene's bounce count (environment-gi §4).
+    bounces = int(data.get("bounces", -1))
+    if bounces >= 0:
+        c.max_bounces = c.diffuse_bounces = c.glossy_bounces = bounces
+        c.transmission_bounces = c.transparent_max_bounces = bounces
     c.light_sampling_threshold = 0.0
     c.sample_clamp_direct = 0.0
     c.sample_clamp_indirect = 0.0
@@ -77,8 +82,8 @@ def settings(scene, data):
     c.use_fast_gi = False
     # blender-3.4-cycles-environment-gi.md §2 "Settings to fix" and §4: no Russian roulette
     # (min_light_bounces >= max_bounces disables it exactly), the sampler fixed.
-    c.min_light_bounces = glossy
-    c.min_transparent_bounces = 0
+    c.min_light_bounces = max(glossy, bounces)
+    c.min_transparent_bounces = max(0, bounces)
     c.sampling_pattern = "PROGRESSIVE_MULTI_JITTER"
     c.scrambling_distance = 1.0
     c.auto_scrambling_distance = False

@@ -121,6 +121,7 @@ MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& opt
             if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->seed += run;
         }
         if (s.environment) s.environment->seed += run;
+        if (s.global_illumination) s.global_illumination->seed += run;
         renders.push_back(render(s, options));
     }
     return mean_and_variance(renders);

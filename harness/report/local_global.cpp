@@ -52,8 +52,8 @@ std::string local_global_section_html(const std::vector<LocalGlobal>& rows) {
          "engine's local image (direct light with shadows, the lecture's model) beside its "
          "path-traced global image; the heat map is global − local, from 0 to its largest value; "
          "the share is that difference's part of the global image's energy: the indirect light "
-         "and colour bleeding local illumination leaves out. No Cycles reference yet: the "
-         "Blender exporter does not write global illumination.</p>\n";
+         "and colour bleeding local illumination leaves out. The global image's comparison "
+         "with Cycles is the scene's row above.</p>\n";
     h << "<div style=\"display:flex;flex-wrap:wrap;gap:1.5em\">";
     for (const LocalGlobal& r : rows) {
         double top = 0;

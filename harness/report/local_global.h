@@ -1,5 +1,5 @@
 // The report's "Local and global illumination" section: for each scene with global_illumination
-// in a folder (scenes/global), the engine's local image (the lecture's model: the same scene
+// in a folder (the canonical suite), the engine's local image (the lecture's model: the same scene
 // without global_illumination, direct light with shadows), its global image (path-traced), and
 // the difference global − local as a heat map, with its share of the global image's energy,
 //   share = Σ_pixels Σ_c (global − local) / Σ_pixels Σ_c global,

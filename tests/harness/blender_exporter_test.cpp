@@ -292,3 +292,27 @@ TEST(PovrayExport, RefusesTheBlenderOnlyFeatures) {
 
 }  // namespace
 }  // namespace cc
+
+namespace cc {
+namespace {
+
+// Global illumination: every Cycles bounce limit at the scene's count (render_scene.py), and what
+// the per-light job split cannot reproduce refused.
+TEST(BlenderExport, GlobalIlluminationWritesItsBounceCountOrRefuses) {
+    json j = base();
+    j["crosscheck_scene"] = 3;
+    j["global_illumination"] = {{"bounces", 3}, {"samples", 4}, {"seed", 1}};
+    EXPECT_EQ(export_blender(scene_from(j))["bounces"], 3);
+    EXPECT_TRUE(has_sampled_lights(scene_from(j)));
+    json emitting = j;
+    emitting["materials"]["white"]["emission"] = {1, 1, 1};
+    expect_refused(emitting, "emission with global illumination");
+    json glossy = j;
+    glossy["materials"]["white"]["glossy"] = {
+        {"model", "ggx"}, {"weight", {0.5, 0.5, 0.5}}, {"roughness", 0.3}};
+    expect_refused(glossy, "a glossy lobe with global illumination");
+    EXPECT_FALSE(export_blender(scene_from(base())).contains("bounces"));
+}
+
+}  // namespace
+}  // namespace cc

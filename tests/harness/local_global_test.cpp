@@ -1,6 +1,6 @@
-// The report's local-and-global section (harness/report/local_global.h) on the shipped scenes of
-// scenes/global: local illumination leaves out a share of the energy that grows with the bounce
-// count, and the section shows each scene's three images.
+// The report's local-and-global section (harness/report/local_global.h) on the canonical
+// suite's global-illumination scenes: local illumination leaves out a share of the energy that
+// grows with the bounce count, and the section shows each scene's three images.
 #include "harness/report/local_global.h"
 
 #include <gtest/gtest.h>
@@ -9,8 +9,7 @@ namespace cc {
 namespace {
 
 TEST(LocalGlobal, LocalLeavesOutMoreWithEveryBounce) {
-    const auto rows =
-        render_local_global(std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" / "global");
+    const auto rows = render_local_global(std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes");
     ASSERT_EQ(rows.size(), 3u);  // cornell-box-1, -2, -8, in name order
     double previous = 0;
     for (const LocalGlobal& r : rows) {

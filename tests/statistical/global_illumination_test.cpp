@@ -1,0 +1,69 @@
+// The statistical comparison (harness/compare/statistical.h) of the path-traced Cornell box
+// cornell-box-1 (one bounce) against its committed Cycles reference: the true scene passes for 20
+// disjoint sets of 8 engine seeds (path seed 1 + 8k, k = 0..19), and one bounce more or less, or
+// the white walls' albedo 1 % off, fails. Needs the committed reference only (label blender).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "core/sha256.h"
+#include "harness/compare/statistical.h"
+#include "scene/scene_loader.h"
+#include "tests/statistical/committed_reference.h"
+
+namespace cc {
+namespace {
+
+using json = nlohmann::json;
+
+const std::filesystem::path kScene =
+    std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" / "cornell-box-1.json";
+
+const CommittedStatisticalReference& fixture() {
+    static const CommittedStatisticalReference f = committed_blender_reference("cornell-box-1");
+    return f;
+}
+
+ZTestResult test_scene(const std::function<void(json&)>& edit, unsigned seed) {
+    json j = json::parse(read_file_bytes(kScene));
+    j["global_illumination"]["seed"] = seed;
+    if (edit) edit(j);
+    const Scene scene = parse_scene(j.dump(), kScene);
+    const MeanVariance m = seeded_engine_estimate(scene);
+    const ZTestResult r = z_test(m.mean, m.variance, fixture().reference.image, fixture().variance);
+    std::printf("path seed %u: %s\n", seed, r.summary().c_str());
+    return r;
+}
+
+TEST(GlobalIlluminationStatistics, TrueScenePassesFor20SeedSets) {
+    for (unsigned k = 0; k < 20; ++k) {
+        const ZTestResult r = test_scene({}, 1 + 8 * k);
+        EXPECT_TRUE(r.pass()) << "seed " << 1 + 8 * k << ": " << r.summary();
+    }
+}
+
+TEST(GlobalIlluminationStatistics, OneBounceMoreOrLessFails) {
+    for (int bounces : {0, 2}) {
+        const ZTestResult r =
+            test_scene([bounces](json& j) { j["global_illumination"]["bounces"] = bounces; }, 1);
+        EXPECT_FALSE(r.pass()) << bounces << " bounces: " << r.summary();
+    }
+}
+
+TEST(GlobalIlluminationStatistics, AlbedoOnePercentOffFails) {
+    for (double f : {1.01, 0.99}) {
+        const ZTestResult r = test_scene(
+            [f](json& j) {
+                const double rho = 0.73 * f;
+                j["materials"]["white"]["diffuse"] = {rho, rho, rho};
+            },
+            1);
+        EXPECT_FALSE(r.pass()) << f << ": " << r.summary();
+    }
+}
+
+}  // namespace
+}  // namespace cc
