@@ -37,9 +37,11 @@ Scene with_area_samples(Scene s, int n) {
 }
 
 // The converged reference (conventions §5 c): POV-Ray at 8× the resolution, box-filtered 8×8,
-// with 17×17 sub-lights; or Cycles the same way; or the engine's own 8×8 with 17×17.
+// with 17×17 sub-lights; or Cycles the same way; or the engine's own 8×8 with 17×17 (a path-traced
+// scene's own light samples: its 64 paths per sub-pixel already average them).
 Image converged(const Scene& scene, BenchReference kind, const BenchOptions& o) {
-    const Scene s = has_area_light(scene) ? with_area_samples(scene, 17) : scene;
+    const Scene s =
+        has_area_light(scene) && !scene.global_illumination ? with_area_samples(scene, 17) : scene;
     constexpr int kN = 8;
     switch (kind) {
         case BenchReference::kPovray:
@@ -76,6 +78,26 @@ void mark_pareto(std::vector<BenchPoint>& points, std::size_t from) {
 constexpr int kAreaSampleGrids[] = {2, 3, 5, 9, 17};
 constexpr int kSupersampling[] = {1, 2, 4, 8};
 constexpr bool kRobust[] = {true, false};
+// Path-traced scenes: their paths per camera ray are the knob.
+constexpr int kPathCounts[] = {1, 4, 16, 64, 256};
+
+// Scenes whose Monte Carlo noise, not the pixel's footprint, limits their accuracy (an
+// environment, paths): swept over their sample counts at one ray per pixel, robust on.
+bool monte_carlo_scene(const Scene& s) {
+    return s.environment || s.global_illumination;
+}
+std::vector<int> supersampling_of(const Scene& s) {
+    if (monte_carlo_scene(s)) return {1};
+    return std::vector<int>(std::begin(kSupersampling), std::end(kSupersampling));
+}
+std::vector<bool> robust_of(const Scene& s) {
+    if (monte_carlo_scene(s)) return {true};
+    return std::vector<bool>(std::begin(kRobust), std::end(kRobust));
+}
+Scene with_paths(Scene s, int n) {
+    s.global_illumination->samples = n;
+    return s;
+}
 const std::vector<std::pair<std::string, std::vector<std::string>>>& povray_modes() {
     static const std::vector<std::pair<std::string, std::vector<std::string>>> modes = {
         {"-A (1 ray)", {"-A", "-J"}},
@@ -92,8 +114,10 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& povray_mode
 // n" ends at n.
 int sweep_steps(const Scene& scene, const BenchPlan& plan, const BenchOptions& o) {
     const std::string name = scene_name(scene.source);
-    const std::size_t variants = has_area_light(scene) ? std::size(kAreaSampleGrids) : 1;
-    std::size_t n = 1 + variants * std::size(kSupersampling) * std::size(kRobust);
+    const std::size_t variants = scene.global_illumination ? std::size(kPathCounts)
+                                 : has_area_light(scene)   ? std::size(kAreaSampleGrids)
+                                                           : 1;
+    std::size_t n = 1 + variants * supersampling_of(scene).size() * robust_of(scene).size();
     if (name == kTessellationSceneName) {
         const TessellationSweep ts;
         n += ts.segments.size() * ts.spp.size();
@@ -118,7 +142,14 @@ void sweep_scene(const Scene& scene, const BenchPlan& plan, const BenchOptions& 
     };
     std::vector<Scene> variants = {scene};
     std::vector<std::string> variant_names = {""};
-    if (has_area_light(scene)) {
+    if (scene.global_illumination) {
+        variants.clear();
+        variant_names.clear();
+        for (const int n : kPathCounts) {
+            variants.push_back(with_paths(scene, n));
+            variant_names.push_back(", " + std::to_string(n) + " paths");
+        }
+    } else if (has_area_light(scene)) {
         variants.clear();
         variant_names.clear();
         for (const int n : kAreaSampleGrids) {
@@ -127,8 +158,8 @@ void sweep_scene(const Scene& scene, const BenchPlan& plan, const BenchOptions& 
         }
     }
     for (std::size_t v = 0; v < variants.size(); ++v) {
-        for (const int spp : kSupersampling) {
-            for (const bool robust : kRobust) {
+        for (const int spp : supersampling_of(scene)) {
+            for (const bool robust : robust_of(scene)) {
                 p.step(name + ": engine spp " + std::to_string(spp));
                 RenderOptions ro;
                 ro.supersampling = spp;
