@@ -78,16 +78,16 @@ void mark_pareto(std::vector<BenchPoint>& points, std::size_t from) {
 constexpr int kAreaSampleGrids[] = {2, 3, 5, 9, 17};
 constexpr int kSupersampling[] = {1, 2, 4, 8};
 constexpr bool kRobust[] = {true, false};
-// Path-traced scenes: their paths per camera ray are the knob.
-constexpr int kPathCounts[] = {1, 4, 16, 64, 256};
+// Path-traced scenes: their paths per camera ray are the knob, beside the rays per pixel (the
+// converged reference averages each pixel's footprint, so one ray per pixel never reaches it).
+constexpr int kPathCounts[] = {1, 4, 16, 64};
 
-// Scenes whose Monte Carlo noise, not the pixel's footprint, limits their accuracy (an
-// environment, paths): swept over their sample counts at one ray per pixel, robust on.
+// Scenes whose Monte Carlo estimate is the engine's cost (an environment, paths): swept with
+// robust on only, the flag's effect being on ray casting alone.
 bool monte_carlo_scene(const Scene& s) {
     return s.environment || s.global_illumination;
 }
-std::vector<int> supersampling_of(const Scene& s) {
-    if (monte_carlo_scene(s)) return {1};
+std::vector<int> supersampling_of(const Scene&) {
     return std::vector<int>(std::begin(kSupersampling), std::end(kSupersampling));
 }
 std::vector<bool> robust_of(const Scene& s) {
