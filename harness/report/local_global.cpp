@@ -10,11 +10,13 @@
 #include "harness/compare/compare.h"
 #include "harness/references/suite.h"
 #include "harness/report/data_uri.h"
+#include "harness/store/reference_store.h"
 #include "scene/scene_loader.h"
 
 namespace cc {
 
-std::vector<LocalGlobal> render_local_global(const std::filesystem::path& dir) {
+std::vector<LocalGlobal> render_local_global(const std::filesystem::path& dir,
+                                             const std::filesystem::path& references) {
     std::vector<Scene> scenes;
     if (std::filesystem::is_directory(dir)) {
         for (const auto& file : list_scenes(dir)) {
@@ -34,6 +36,11 @@ std::vector<LocalGlobal> render_local_global(const std::filesystem::path& dir) {
         Scene local = scene;
         local.global_illumination.reset();
         r.local = render(local);
+        if (!references.empty()) {
+            if (auto ref = read_reference(reference_paths(references, "blender", r.scene))) {
+                r.cycles = std::move(ref->image);
+            }
+        }
         double missing = 0, total = 0;
         for (std::size_t i = 0; i < r.global.pixels.size(); ++i) {
             missing += static_cast<double>(r.global.pixels[i]) - r.local.pixels[i];
@@ -52,8 +59,8 @@ std::string local_global_section_html(const std::vector<LocalGlobal>& rows) {
          "engine's local image (direct light with shadows, the lecture's model) beside its "
          "path-traced global image; the heat map is global − local, from 0 to its largest value; "
          "the share is that difference's part of the global image's energy: the indirect light "
-         "and colour bleeding local illumination leaves out. The global image's comparison "
-         "with Cycles is the scene's row above.</p>\n";
+         "and colour bleeding local illumination leaves out. Beside them, the committed Cycles "
+         "reference; the global image's z-test against it is the scene's row above.</p>\n";
     h << "<div style=\"display:flex;flex-wrap:wrap;gap:1.5em\">";
     for (const LocalGlobal& r : rows) {
         double top = 0;
@@ -69,8 +76,10 @@ std::string local_global_section_html(const std::vector<LocalGlobal>& rows) {
              {std::pair<std::string, std::string>{"local", png_data_uri(r.local)},
               {"global, " + std::to_string(r.bounces) + (r.bounces == 1 ? " bounce" : " bounces"),
                png_data_uri(r.global)},
+              {"Cycles 3.4", r.cycles ? png_data_uri(*r.cycles) : std::string()},
               {"global − local",
                display_png_data_uri(difference_map(r.global, r.local, std::max(top, 1e-12)))}}) {
+            if (uri.empty()) continue;  // no committed Cycles reference
             h << "<figure><img class=\"im\" alt=\"" << html_escape(label + " " + r.scene)
               << "\" src=\"" << uri << "\"><figcaption class=\"small\">" << html_escape(label)
               << "</figcaption></figure>";

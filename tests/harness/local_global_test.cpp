@@ -9,18 +9,21 @@ namespace cc {
 namespace {
 
 TEST(LocalGlobal, LocalLeavesOutMoreWithEveryBounce) {
-    const auto rows = render_local_global(std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes");
+    const std::filesystem::path source = CROSSCHECK_SOURCE_DIR;
+    const auto rows = render_local_global(source / "scenes", source / "references");
     ASSERT_EQ(rows.size(), 3u);  // cornell-box-1, -2, -8, in name order
     double previous = 0;
     for (const LocalGlobal& r : rows) {
         EXPECT_GT(r.missing_share, previous) << r.scene;
         EXPECT_LT(r.missing_share, 1) << r.scene;
         previous = r.missing_share;
+        EXPECT_TRUE(r.cycles) << r.scene << ": its Cycles reference is shown beside it";
     }
     const std::string html = local_global_section_html(rows);
     EXPECT_NE(html.find("<h2 id=\"local-global\">"), std::string::npos);
     EXPECT_NE(html.find("data-scene=\"cornell-box-8\""), std::string::npos);
     EXPECT_NE(html.find("global, 1 bounce<"), std::string::npos);
+    EXPECT_NE(html.find("Cycles 3.4<"), std::string::npos);
     EXPECT_EQ(local_global_section_html({}), "");
 }
 
