@@ -101,7 +101,7 @@ void run_report_command(const ReportArgs& args) {
     std::filesystem::create_directories(out);
     write_results_json(entries, out / "results.json");
     const std::string local_global =
-        local_global_section_html(render_local_global(std::filesystem::path(args.scenes_dir)));
+        local_global_section_html(render_local_global(args.scenes_dir, args.references));
     write_html(entries, out / "index.html",
                args.no_stability ? std::vector<StabilitySeries>{} : run_stability_series(), bench,
                local_global);
