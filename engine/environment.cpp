@@ -46,6 +46,10 @@ double EnvironmentLight::weight(int column, int row) const {
     return (t.r + t.g + t.b) / 3 * std::sin(kPi * (row + 0.5) / height_);
 }
 
+double EnvironmentLight::density(int column, int row, double sin_theta) const {
+    return weight(column, row) * width_ * height_ / (total_ * 2 * kPi * kPi * sin_theta);
+}
+
 EnvironmentLight::Texel EnvironmentLight::texel_of(const Vec3& d) const {
     // d_r = R_y(−γ)·d, then Blender's frame b = (x, −z, y).
     const Vec3 r{d.x * cos_g_ - d.z * sin_g_, d.y, d.x * sin_g_ + d.z * cos_g_};
@@ -70,7 +74,7 @@ double EnvironmentLight::pdf(const Vec3& d) const {
     if (!(total_ > 0)) return 0;
     const Texel t = texel_of(d);
     if (!(t.sin_theta > 0)) return 0;
-    return weight(t.column, t.row) * width_ * height_ / (total_ * 2 * kPi * kPi * t.sin_theta);
+    return density(t.column, t.row, t.sin_theta);
 }
 
 std::optional<EnvironmentLight::Sample> EnvironmentLight::sample(double xi1, double xi2) const {
@@ -86,7 +90,7 @@ std::optional<EnvironmentLight::Sample> EnvironmentLight::sample(double xi1, dou
     const Vec3 r{b.x, b.z, -b.y};  // back from Blender's frame
     const Vec3 d{r.x * cos_g_ + r.z * sin_g_, r.y, -r.x * sin_g_ + r.z * cos_g_};  // R_y(γ)
     if (!(st > 0)) return std::nullopt;
-    return Sample{d, weight(column, row) * width_ * height_ / (total_ * 2 * kPi * kPi * st)};
+    return Sample{d, density(column, row, st)};
 }
 
 Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometry,

@@ -51,6 +51,8 @@ class EnvironmentLight {
     };
     Texel texel_of(const Vec3& d) const;
     double weight(int column, int row) const;
+    // p(ω) for a direction in texel (column, row) with sin θ(ω) = sin_theta > 0.
+    double density(int column, int row, double sin_theta) const;
 
     const Environment& env_;
     int width_, height_;

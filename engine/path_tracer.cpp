@@ -1,6 +1,5 @@
 #include "engine/path_tracer.h"
 
-#include <cstring>
 #include <numbers>
 
 #include "engine/sampling.h"
@@ -10,12 +9,6 @@ namespace cc {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-std::uint64_t bits_of(double v) {
-    std::uint64_t u = 0;
-    std::memcpy(&u, &v, sizeof u);
-    return u;
-}
 
 }  // namespace
 
@@ -132,8 +125,7 @@ Rgb PathTracer::path(const Ray& camera_ray, std::uint64_t key, RayCounts& counts
 }
 
 Rgb PathTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
-    std::uint64_t key = mix_key(point_key(gi_.seed, ray.origin), bits_of(ray.direction.x));
-    key = mix_key(mix_key(key, bits_of(ray.direction.y)), bits_of(ray.direction.z));
+    const std::uint64_t key = point_key(point_key(gi_.seed, ray.origin), ray.direction);
     Rgb sum;
     for (int i = 0; i < gi_.samples; ++i) {
         sum += path(ray, mix_key(key, static_cast<std::uint64_t>(i) + 0x5bd1e995ULL), counts);

@@ -5,14 +5,10 @@
 // the sphere's albedo fails. Needs the committed reference only (label blender), not Blender.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "core/sha256.h"
-#include "harness/compare/statistical.h"
-#include "scene/scene_loader.h"
 #include "tests/statistical/committed_reference.h"
 
 namespace cc {
@@ -32,14 +28,14 @@ const CommittedStatisticalReference& fixture() {
 // The scene with `edit` applied to its JSON, the engine's 8-seed estimate from environment seed
 // `seed` on, z-tested against the committed reference.
 ZTestResult test_scene(const std::function<void(json&)>& edit, unsigned seed) {
-    json j = json::parse(read_file_bytes(kScene));
-    j["environment"]["seed"] = seed;
-    if (edit) edit(j);
-    const Scene scene = parse_scene(j.dump(), kScene);
-    const MeanVariance m = seeded_engine_estimate(scene);
-    const ZTestResult r = z_test(m.mean, m.variance, fixture().reference.image, fixture().variance);
-    std::printf("environment seed %u: %s\n", seed, r.summary().c_str());  // the figures, for docs
-    return r;
+    const std::string label = "environment seed " + std::to_string(seed);
+    return z_test_edited(
+        kScene, fixture(),
+        [&](json& j) {
+            j["environment"]["seed"] = seed;
+            if (edit) edit(j);
+        },
+        label.c_str());
 }
 
 TEST(EnvironmentStatistics, TrueScenePassesFor20SeedSets) {

@@ -4,14 +4,10 @@
 // the white walls' albedo 1 % off, fails. Needs the committed reference only (label blender).
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "core/sha256.h"
-#include "harness/compare/statistical.h"
-#include "scene/scene_loader.h"
 #include "tests/statistical/committed_reference.h"
 
 namespace cc {
@@ -28,14 +24,14 @@ const CommittedStatisticalReference& fixture() {
 }
 
 ZTestResult test_scene(const std::function<void(json&)>& edit, unsigned seed) {
-    json j = json::parse(read_file_bytes(kScene));
-    j["global_illumination"]["seed"] = seed;
-    if (edit) edit(j);
-    const Scene scene = parse_scene(j.dump(), kScene);
-    const MeanVariance m = seeded_engine_estimate(scene);
-    const ZTestResult r = z_test(m.mean, m.variance, fixture().reference.image, fixture().variance);
-    std::printf("path seed %u: %s\n", seed, r.summary().c_str());
-    return r;
+    const std::string label = "path seed " + std::to_string(seed);
+    return z_test_edited(
+        kScene, fixture(),
+        [&](json& j) {
+            j["global_illumination"]["seed"] = seed;
+            if (edit) edit(j);
+        },
+        label.c_str());
 }
 
 TEST(GlobalIlluminationStatistics, TrueScenePassesFor20SeedSets) {
