@@ -92,6 +92,7 @@ void plan(RendererPass& pass, const std::vector<const Scene*>& scenes, const Ref
         }
         nlohmann::json key = inputs;
         key["scene_sha256"] = scene.source_sha256;
+        key.update(pass.renderer->scene_inputs(scene));
         const auto old = read_provenance(paths);
         if (!args.force && old && unchanged(*old, key)) {
             ++pass.tally.unchanged;

@@ -77,6 +77,12 @@ double EnvironmentLight::pdf(const Vec3& d) const {
     return density(t.column, t.row, t.sin_theta);
 }
 
+EnvironmentLight::Lookup EnvironmentLight::lookup(const Vec3& d) const {
+    const Texel t = texel_of(d);
+    const double p = total_ > 0 && t.sin_theta > 0 ? density(t.column, t.row, t.sin_theta) : 0;
+    return {env_.map.at(t.column, t.row) * env_.strength, p};
+}
+
 std::optional<EnvironmentLight::Sample> EnvironmentLight::sample(double xi1, double xi2) const {
     if (!(total_ > 0)) return std::nullopt;
     const auto [row, eta] = invert(row_cdf_.data(), height_, xi1 * total_);
@@ -90,7 +96,7 @@ std::optional<EnvironmentLight::Sample> EnvironmentLight::sample(double xi1, dou
     const Vec3 r{b.x, b.z, -b.y};  // back from Blender's frame
     const Vec3 d{r.x * cos_g_ + r.z * sin_g_, r.y, -r.x * sin_g_ + r.z * cos_g_};  // R_y(γ)
     if (!(st > 0)) return std::nullopt;
-    return Sample{d, density(column, row, st)};
+    return Sample{d, density(column, row, st), env_.map.at(column, row) * env_.strength};
 }
 
 Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometry,
@@ -101,31 +107,36 @@ Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometr
     const Vec3& p = hit.point;
     const double epsilon = shadow_epsilon(p);
     const std::uint64_t key = point_key(env.seed, p);
-    // f(ω)/p: the integrand over a density, where ω reaches the front side unshadowed.
-    auto term = [&](const Vec3& w, double weight_over_pdf) -> Rgb {
+    // f(ω)/p: the integrand over a density, where ω of radiance L reaches the front side
+    // unshadowed.
+    auto term = [&](const Vec3& w, const Rgb& L, double weight_over_pdf) -> Rgb {
         if (!(dot(N, w) >= kFrontSideThreshold)) return {};
         ++counts.shadow;
         if (geometry.occluded({p, w}, epsilon, INFINITY, hit.object)) return {};
-        return direct_light(material, N, D, w, light.radiance(w) * (1 / kPi), terms) *
-               weight_over_pdf;
+        return direct_light(material, N, D, w, L * (1 / kPi), terms) * weight_over_pdf;
     };
+    // The samples of each strategy are one rotated Hammersley set, its shift drawn per point.
+    const Uniform2 bsdf_shift{hash_uniform(4 * key), hash_uniform(4 * key + 1)};
+    const Uniform2 light_shift{hash_uniform(4 * key + 2), hash_uniform(4 * key + 3)};
+    const auto n = static_cast<std::uint32_t>(env.samples);
     Rgb sum;
-    for (int i = 0; i < env.samples; ++i) {
-        const std::uint64_t k = mix_key(key, static_cast<std::uint64_t>(i));
-        const Vec3 wb = cosine_direction(N, hash_uniform(4 * k), hash_uniform(4 * k + 1));
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const Uniform2 xb = rotated_hammersley(i, n, bsdf_shift);
+        const Vec3 wb = cosine_direction(N, xb.x1, xb.x2);
         const double pb = std::max(0.0, dot(N, wb)) / kPi;
         if (!importance) {
-            if (pb > 0) sum += term(wb, 1 / pb);
+            if (pb > 0) sum += term(wb, light.radiance(wb), 1 / pb);
             continue;
         }
         if (pb > 0) {
-            const double pl = light.pdf(wb);
-            sum += term(wb, power_weight_over_pdf(pb, pl));
+            const EnvironmentLight::Lookup at = light.lookup(wb);
+            sum += term(wb, at.radiance, power_weight_over_pdf(pb, at.pdf));
         }
-        if (const auto s = light.sample(hash_uniform(4 * k + 2), hash_uniform(4 * k + 3))) {
+        const Uniform2 xl = rotated_hammersley(i, n, light_shift);
+        if (const auto s = light.sample(xl.x1, xl.x2)) {
             const double pl = s->pdf;
             const double pbl = std::max(0.0, dot(N, s->direction)) / kPi;
-            sum += term(s->direction, power_weight_over_pdf(pl, pbl));
+            sum += term(s->direction, s->radiance, power_weight_over_pdf(pl, pbl));
         }
     }
     return sum * (1.0 / env.samples);

@@ -37,12 +37,20 @@ class EnvironmentLight {
     struct Sample {
         Vec3 direction;  // unit
         double pdf = 0;  // per solid angle
+        Rgb radiance;    // strength·texel of the cell drawn
     };
     // A direction drawn by the importance map from (ξ1, ξ2) ∈ [0, 1)²; nullopt when the map is
     // black everywhere (nothing to sample).
     std::optional<Sample> sample(double xi1, double xi2) const;
     // The importance map's density at unit d, per solid angle (0 at the poles, where sin θ = 0).
     double pdf(const Vec3& d) const;
+
+    // radiance(d) and pdf(d) from one texel search.
+    struct Lookup {
+        Rgb radiance;
+        double pdf = 0;
+    };
+    Lookup lookup(const Vec3& d) const;
 
   private:
     struct Texel {
@@ -67,7 +75,8 @@ class EnvironmentLight {
 // intensity L·dω/π (under it a Lambert surface gives ρd·L·cos θ·dω/π, Cycles' (ρd/π)·L·cos θ·dω):
 //   E = ∫ direct_light(m, N, D, ω, L(ω)/π)·V(ω) dω,
 // V(ω) the shadow ray along ω (t > ε, no far end: as a directional light's). Estimated with n =
-// `samples` directions per strategy, their numbers from a hash of (seed, p, sample):
+// `samples` directions per strategy, each strategy's n numbers a rotated Hammersley set
+// (engine/sampling.h) whose shift is a hash of (seed, p):
 //   bsdf:        E ≈ (1/n) Σ f(ω_b)/p_b(ω_b),  ω_b cosine-weighted about N, p_b = cos θ/π
 //   importance:  E ≈ (1/n) Σ [f(ω_l)·w_l/p_l(ω_l) + f(ω_b)·w_b/p_b(ω_b)],
 //                w_l = p_l²/(p_l² + p_b²), w_b = p_b²/(p_b² + p_l²)   (power heuristic, sheet §2)

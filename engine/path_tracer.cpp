@@ -36,8 +36,8 @@ bool PathTracer::blocked(const SurfaceHit& from, const Vec3& direction, double d
     return geometry_.occluded({from.point, direction}, range.t_min, range.t_max, from.object);
 }
 
-Rgb PathTracer::next_event(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
-                           std::uint64_t key, RayCounts& counts) const {
+Rgb PathTracer::lights_estimate(const Material& m, const SurfaceHit& hit, const Vec3& N,
+                                const Vec3& D, RayCounts& counts) const {
     const Vec3& p = hit.point;
     Rgb sum;
     for (const PreparedLight& pl : lights_) {
@@ -66,71 +66,100 @@ Rgb PathTracer::next_event(const Material& m, const SurfaceHit& hit, const Vec3&
         if (visibility > 0)
             sum += direct_light(m, N, D, a->to_light, a->intensity, terms_) * visibility;
     }
-    if (environment_ && environment_->environment().sampling == EnvironmentSampling::kImportance) {
-        // One importance sample of the map, weighted against the BSDF direction (whose miss adds
-        // the other half of the power heuristic in path()).
-        if (const auto s =
-                environment_->sample(hash_uniform(4 * key + 2), hash_uniform(4 * key + 3))) {
-            const double cos = dot(N, s->direction);
-            if (cos >= kFrontSideThreshold && !blocked(hit, s->direction, INFINITY, counts)) {
-                const Rgb L = environment_->radiance(s->direction) * (1 / kPi);
-                sum += direct_light(m, N, D, s->direction, L, terms_) *
-                       power_weight_over_pdf(s->pdf, cos / kPi);
-            }
-        }
-    }
     return sum;
 }
 
-Rgb PathTracer::path(const Ray& camera_ray, std::uint64_t key, RayCounts& counts) const {
-    Rgb radiance, throughput{1, 1, 1};
-    Ray ray = camera_ray;
-    double bsdf_pdf = 0;  // the density of the direction that reached the current hit
-    for (int k = 0; k <= gi_.bounces + 1; ++k) {
+Rgb PathTracer::environment_sample(const Material& m, const SurfaceHit& hit, const Vec3& N,
+                                   const Vec3& D, const Uniform2& xi, RayCounts& counts) const {
+    if (!environment_ || environment_->environment().sampling != EnvironmentSampling::kImportance)
+        return {};
+    // One importance sample of the map, weighted against the BSDF direction (whose miss adds the
+    // other half of the power heuristic in continue_path()).
+    const auto s = environment_->sample(xi.x1, xi.x2);
+    if (!s) return {};
+    const double cos = dot(N, s->direction);
+    if (!(cos >= kFrontSideThreshold) || blocked(hit, s->direction, INFINITY, counts)) return {};
+    return direct_light(m, N, D, s->direction, s->radiance * (1 / kPi), terms_) *
+           power_weight_over_pdf(s->pdf, cos / kPi);
+}
+
+Rgb PathTracer::missed(const Vec3& direction, double bsdf_pdf) const {
+    if (!environment_) return background_;
+    if (environment_->environment().sampling != EnvironmentSampling::kImportance)
+        return environment_->radiance(direction);
+    const EnvironmentLight::Lookup at = environment_->lookup(direction);
+    return at.radiance * (power_weight_over_pdf(bsdf_pdf, at.pdf) * bsdf_pdf);
+}
+
+std::optional<PathTracer::Continuation> PathTracer::scatter(const Material& m, const Vec3& N,
+                                                            const Vec3& D,
+                                                            const Uniform2& xi) const {
+    const Vec3 w = cosine_direction(N, xi.x1, xi.x2);
+    const double cos = dot(N, w);
+    if (!(cos >= kFrontSideThreshold)) return std::nullopt;
+    const Rgb weight = direct_light(m, N, D, w, {1, 1, 1}, terms_) * (1 / cos);
+    if (!(weight.r > 0 || weight.g > 0 || weight.b > 0)) return std::nullopt;
+    return Continuation{w, weight, cos / kPi};
+}
+
+Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t key,
+                              RayCounts& counts) const {
+    Rgb radiance;
+    for (int k = 1; k <= gi_.bounces + 1; ++k) {
         const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
-        if (!hit) {
-            if (k == 0 && environment_ && environment_->environment().visible_to_camera &&
-                (terms_ & kTermBackground)) {
-                radiance += environment_->radiance(ray.direction);
-            } else if (k > 0 && environment_) {
-                const bool weighted =
-                    environment_->environment().sampling == EnvironmentSampling::kImportance;
-                const double w =
-                    weighted ? power_weight_over_pdf(bsdf_pdf, environment_->pdf(ray.direction)) *
-                                   bsdf_pdf
-                             : 1;
-                radiance += throughput * environment_->radiance(ray.direction) * w;
-            } else {
-                radiance += throughput * background_;
-            }
-            break;
-        }
+        if (!hit) return radiance + throughput * missed(ray.direction, bsdf_pdf);
         const Vec3 D = ray.direction;
         const Vec3 N = dot(hit->normal, D) > 0 ? -hit->normal : hit->normal;
         const Material& m = scene_.materials[scene_.objects[hit->object].material];
         if (m.emission) radiance += throughput * *m.emission;
         if (k == gi_.bounces + 1) break;
         const std::uint64_t vertex = mix_key(key, static_cast<std::uint64_t>(k));
-        radiance += throughput * next_event(m, *hit, N, D, vertex, counts);
-        const Vec3 w = cosine_direction(N, hash_uniform(4 * vertex), hash_uniform(4 * vertex + 1));
-        const double cos = dot(N, w);
-        if (!(cos >= kFrontSideThreshold)) break;
-        throughput = throughput * direct_light(m, N, D, w, {1, 1, 1}, terms_) * (1 / cos);
-        if (!(throughput.r > 0 || throughput.g > 0 || throughput.b > 0)) break;
-        bsdf_pdf = cos / kPi;
-        ray = {hit->point, w};
+        const Rgb direct =
+            lights_estimate(m, *hit, N, D, counts) +
+            environment_sample(m, *hit, N, D,
+                               {hash_uniform(4 * vertex + 2), hash_uniform(4 * vertex + 3)},
+                               counts);
+        radiance += throughput * direct;
+        const auto next =
+            scatter(m, N, D, {hash_uniform(4 * vertex), hash_uniform(4 * vertex + 1)});
+        if (!next) break;
+        throughput = throughput * next->weight;
+        bsdf_pdf = next->pdf;
+        ray = {hit->point, next->direction};
         ++counts.reflection;
     }
     return radiance;
 }
 
 Rgb PathTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
-    const std::uint64_t key = point_key(point_key(gi_.seed, ray.origin), ray.direction);
-    Rgb sum;
-    for (int i = 0; i < gi_.samples; ++i) {
-        sum += path(ray, mix_key(key, static_cast<std::uint64_t>(i) + 0x5bd1e995ULL), counts);
+    const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
+    if (!hit) {
+        const bool sees_map = environment_ && environment_->environment().visible_to_camera &&
+                              (terms_ & kTermBackground);
+        return sees_map ? environment_->radiance(ray.direction) : background_;
     }
-    return sum * (1.0 / gi_.samples);
+    const Vec3 D = ray.direction;
+    const Vec3 N = dot(hit->normal, D) > 0 ? -hit->normal : hit->normal;
+    const Material& m = scene_.materials[scene_.objects[hit->object].material];
+    Rgb radiance = m.emission ? *m.emission : Rgb{};
+    // x_0 is the same hit for every path of this ray: its lights' estimate (a function of the
+    // point) is computed once; the environment's light samples and the first directions are each
+    // one rotated Hammersley set over the paths.
+    radiance += lights_estimate(m, *hit, N, D, counts);
+    const std::uint64_t key = point_key(point_key(gi_.seed, ray.origin), ray.direction);
+    const Uniform2 light_shift{hash_uniform(4 * key + 2), hash_uniform(4 * key + 3)};
+    const Uniform2 bsdf_shift{hash_uniform(4 * key), hash_uniform(4 * key + 1)};
+    const auto n = static_cast<std::uint32_t>(gi_.samples);
+    Rgb paths;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        paths += environment_sample(m, *hit, N, D, rotated_hammersley(i, n, light_shift), counts);
+        const auto next = scatter(m, N, D, rotated_hammersley(i, n, bsdf_shift));
+        if (!next) continue;
+        ++counts.reflection;
+        paths += continue_path({hit->point, next->direction}, next->weight, next->pdf,
+                               mix_key(key, i + 0x5bd1e995ULL), counts);
+    }
+    return radiance + paths * (1.0 / n);
 }
 
 }  // namespace cc

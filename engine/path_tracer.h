@@ -11,8 +11,11 @@
 //     the environment (weighted against its importance sample by the power heuristic, as in
 //     engine/environment.h) or the background.
 // No Russian roulette: every path runs to its last bounce (Cycles with min_light_bounces ≥
-// max_bounces). Each camera ray traces `samples` paths, their numbers from a hash of (seed, ray,
-// path, hit): deterministic and independent of the thread count.
+// max_bounces). Each camera ray traces `samples` paths from its first hit x_0, whose lights other
+// than the environment are estimated once (their estimate is a function of the point); the paths'
+// first directions, and their importance samples of the environment at x_0, are each one rotated
+// Hammersley set (engine/sampling.h) shifted by a hash of (seed, ray); later hits take their
+// numbers from a hash of (seed, ray, path, hit): deterministic and independent of the threads.
 #pragma once
 
 #include <optional>
@@ -23,6 +26,7 @@
 #include "engine/integrator.h"
 #include "engine/lights.h"
 #include "engine/ray_counts.h"
+#include "engine/sampling.h"
 #include "scene/scene.h"
 
 namespace cc {
@@ -35,10 +39,25 @@ class PathTracer {
     Rgb trace_primary(const Ray& ray, RayCounts& counts) const;
 
   private:
-    Rgb path(const Ray& camera_ray, std::uint64_t key, RayCounts& counts) const;
-    // Every light's next-event estimate at a hit (not the emission).
-    Rgb next_event(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
-                   std::uint64_t key, RayCounts& counts) const;
+    struct Continuation {
+        Vec3 direction;
+        Rgb weight;  // π·f_r(ω): the throughput's factor
+        double pdf;  // cos θ/π
+    };
+    // The paths after x_0: from the ray leaving x_{k−1} (k ≥ 1) with the throughput so far.
+    Rgb continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t key,
+                      RayCounts& counts) const;
+    // Every light's next-event estimate at a hit but the environment's (not the emission).
+    Rgb lights_estimate(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
+                        RayCounts& counts) const;
+    // One importance sample of the environment from ξ, MIS-weighted; 0 without one.
+    Rgb environment_sample(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
+                           const Uniform2& xi, RayCounts& counts) const;
+    // What a path direction that hits nothing sees, reached with BSDF density bsdf_pdf.
+    Rgb missed(const Vec3& direction, double bsdf_pdf) const;
+    // The cosine-weighted continuation from ξ; none below the surface or with zero weight.
+    std::optional<Continuation> scatter(const Material& m, const Vec3& N, const Vec3& D,
+                                        const Uniform2& xi) const;
     bool blocked(const SurfaceHit& from, const Vec3& direction, double distance,
                  RayCounts& counts) const;
 

@@ -14,7 +14,9 @@ Image cycles_converged(const Scene& scene, const CyclesSweep& sweep) {
     big.image.width *= kN;
     big.image.height *= kN;
     BlenderExportOptions e;
-    e.samples = has_sampled_lights(scene) ? sweep.converged_sampled_spp : 1;
+    e.samples = scene.environment || scene.global_illumination ? sweep.converged_monte_carlo_spp
+                : has_sampled_lights(scene)                    ? sweep.converged_sampled_spp
+                                                               : 1;
     e.seed = 1;
     return box_filter(render_cycles_image(big, e, sweep.blender).image, kN);
 }

@@ -20,11 +20,15 @@ struct CyclesSweep {
     std::vector<int> samples = {1, 16, 256};  // a few: each is a Blender start per light
     int runs = 1;
     int converged_sampled_spp = 16;  // per sub-pixel of the 8×8 grid, for sampled lights only
+    // Per sub-pixel for an environment or paths, whose points reach Cycles' own 1024-sample error:
+    // the converged image's noise is then well below the error it measures.
+    int converged_monte_carlo_spp = 256;
     BlenderOptions blender;
 };
 
 // 8× the resolution at pixel centres (1 sample for delta lights, converged_sampled_spp for
-// sampled ones), box-filtered 8×8: the engine's 8×8 sub-pixel grid, as POV-Ray's reference.
+// sampled ones, converged_monte_carlo_spp with an environment or paths), box-filtered 8×8: the
+// engine's 8×8 sub-pixel grid, as POV-Ray's reference.
 Image cycles_converged(const Scene& scene, const CyclesSweep& sweep);
 
 // One point per sample count: seed 1, box filter of width 1 px, the error against `reference`

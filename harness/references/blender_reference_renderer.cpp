@@ -20,6 +20,10 @@ class BlenderReferenceRenderer final : public ReferenceRenderer {
                 {"script_sha256", blender_script_sha256(options_)}};
     }
 
+    nlohmann::json scene_inputs(const Scene& scene) const override {
+        return blender_sampling_inputs(scene, options_);
+    }
+
     std::vector<ReferenceOutcome> render(
         const std::vector<const Scene*>& scenes,
         const std::function<void(const std::string&)>& step) override {

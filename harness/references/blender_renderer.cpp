@@ -282,6 +282,11 @@ Sampling sampling(const Scene& scene, const BlenderOptions& options) {
 
 }  // namespace
 
+nlohmann::json blender_sampling_inputs(const Scene& scene, const BlenderOptions& options) {
+    const Sampling s = sampling(scene, options);
+    return {{"samples_per_pixel", s.spp}, {"runs", s.runs}};
+}
+
 int blender_reference_jobs(const Scene& scene, const BlenderOptions& options) {
     return static_cast<int>(light_jobs(scene)) * sampling(scene, options).runs +
            (scene.environment ? 1 : 0);

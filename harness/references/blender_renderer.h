@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,10 +44,11 @@ struct BlenderOptions {
     std::filesystem::path script = CROSSCHECK_BLENDER_SCRIPT;
     std::chrono::seconds timeout{600};
     int sampled_spp = 512;  // per run, for scenes with sampled lights
-    // Per run, for scenes with an environment: 4× the area light's, so that a 1 % change of the
-    // environment's strength or of an albedo fails the z-test in both directions
-    // (tests/statistical/environment_test.cpp, docs/blender-mapping.md §5).
-    int environment_spp = 2048;
+    // Per run, for scenes with an environment: 8× the area light's, so that a 1 % change of the
+    // environment's strength or of an albedo fails the z-test in both directions, and so that the
+    // reference's own noise is a small part of the global test's variance, which then passes for
+    // 20 engine seed sets (tests/statistical/environment_test.cpp, docs/blender-mapping.md §5).
+    int environment_spp = 4096;
     int sampled_runs = 8;
 };
 
@@ -64,6 +66,10 @@ std::string blender_script_sha256(const BlenderOptions& options);
 std::vector<ReferenceOutcome> render_blender_references(
     const std::vector<const Scene*>& scenes, const BlenderOptions& options,
     const std::function<void(const std::string&)>& on_job = {});
+
+// The sample count per pixel and the number of seeded runs of the scene's reference, as its
+// provenance records them ("samples_per_pixel", "runs").
+nlohmann::json blender_sampling_inputs(const Scene& scene, const BlenderOptions& options);
 
 // The number of Blender jobs (lights × seeds) the reference of `scene` takes.
 int blender_reference_jobs(const Scene& scene, const BlenderOptions& options);

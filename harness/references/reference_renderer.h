@@ -31,6 +31,13 @@ class ReferenceRenderer {
     // scene's hash is current. May run the renderer (for its version); throws RendererFailure.
     virtual nlohmann::json inputs() = 0;
 
+    // The inputs of one scene's reference besides its hash and inputs(): how it samples, for a
+    // renderer whose sample counts are settings. Each key is compared with the provenance's.
+    virtual nlohmann::json scene_inputs(const Scene& scene) const {
+        (void)scene;
+        return nlohmann::json::object();
+    }
+
     // The references of `scenes`, in order: each, or why it could not be made. `step` is called
     // with a label as each unit of work starts (progress), possibly from several threads.
     virtual std::vector<ReferenceOutcome> render(

@@ -1,6 +1,6 @@
 // The statistical comparison (harness/compare/statistical.h) of the path-traced Cornell box
 // cornell-box-1 (one bounce) against its committed Cycles reference: the true scene passes for 20
-// disjoint sets of 8 engine seeds (path seed 1 + 8k, k = 0..19), and one bounce more or less, or
+// disjoint sets of 8 engine seeds (path and panel-light seed 1 + 8k, k = 0..19), and one bounce more or less, or
 // the white walls' albedo 1 % off, fails. Needs the committed reference only (label blender).
 #include <gtest/gtest.h>
 
@@ -24,11 +24,12 @@ const CommittedStatisticalReference& fixture() {
 }
 
 ZTestResult test_scene(const std::function<void(json&)>& edit, unsigned seed) {
-    const std::string label = "path seed " + std::to_string(seed);
+    const std::string label = "path and light seed " + std::to_string(seed);
     return z_test_edited(
         kScene, fixture(),
         [&](json& j) {
             j["global_illumination"]["seed"] = seed;
+            j["lights"][0]["seed"] = seed;
             if (edit) edit(j);
         },
         label.c_str());
