@@ -244,27 +244,10 @@ std::uint64_t point_key(std::uint64_t seed, const Vec3& p) {
 
 std::vector<LightArrival> rect_area_arrivals(const Light& light, const RectAreaLight& rect,
                                              const Vec3& p) {
-    const int n = rect.samples;
-    const Vec3 normal = normalize(cross(rect.axis1, rect.axis2));
-    const double inv = 1.0 / (static_cast<double>(n) * n);
-    const std::uint64_t key = point_key(rect.seed, p);
     std::vector<LightArrival> out;
-    out.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
-    for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-            const std::uint64_t k = mix_key(
-                key, static_cast<std::uint64_t>(j) * 65536u + static_cast<std::uint64_t>(i));
-            const double u = (i + hash_uniform(2 * k)) / n - 0.5;
-            const double v = (j + hash_uniform(2 * k + 1)) / n - 0.5;
-            const Vec3 to = rect.center + rect.axis1 * u + rect.axis2 * v - p;
-            const double d = length(to);
-            if (!(d > 0)) continue;
-            const Vec3 L = to / d;
-            const double cos_light = -dot(normal, L);
-            if (!(cos_light > 0)) continue;
-            out.push_back({L, d, light.intensity * (cos_light * inv / (d * d))});
-        }
-    }
+    out.reserve(static_cast<std::size_t>(rect.samples) * static_cast<std::size_t>(rect.samples));
+    for_each_rect_area_arrival(light, rect, p, point_key(rect.seed, p),
+                               [&](const LightArrival& a) { out.push_back(a); });
     return out;
 }
 

@@ -80,4 +80,30 @@ double hash_uniform(std::uint64_t key);
 std::uint64_t mix_key(std::uint64_t key, std::uint64_t value);
 std::uint64_t point_key(std::uint64_t seed, const Vec3& p);
 
+// f(arrival) for each arrival rect_area_arrivals(light, rect, p) lists, in its order, with the
+// strata's ξ from a hash of `key` (there point_key(seed, p); the path tracer mixes in the path, so
+// that each of the paths sharing a point jitters the strata anew), without building the list.
+template <class F>
+void for_each_rect_area_arrival(const Light& light, const RectAreaLight& rect, const Vec3& p,
+                                std::uint64_t key, F&& f) {
+    const int n = rect.samples;
+    const Vec3 normal = normalize(cross(rect.axis1, rect.axis2));
+    const double inv = 1.0 / (static_cast<double>(n) * n);
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+            const std::uint64_t k = mix_key(
+                key, static_cast<std::uint64_t>(j) * 65536u + static_cast<std::uint64_t>(i));
+            const double u = (i + hash_uniform(2 * k)) / n - 0.5;
+            const double v = (j + hash_uniform(2 * k + 1)) / n - 0.5;
+            const Vec3 to = rect.center + rect.axis1 * u + rect.axis2 * v - p;
+            const double d = length(to);
+            if (!(d > 0)) continue;
+            const Vec3 L = to / d;
+            const double cos_light = -dot(normal, L);
+            if (!(cos_light > 0)) continue;
+            f(LightArrival{L, d, light.intensity * (cos_light * inv / (d * d))});
+        }
+    }
+}
+
 }  // namespace cc

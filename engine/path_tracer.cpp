@@ -1,5 +1,6 @@
 #include "engine/path_tracer.h"
 
+#include <algorithm>
 #include <numbers>
 
 #include "engine/sampling.h"
@@ -27,6 +28,10 @@ PathTracer::PathTracer(const Scene& scene, const EmbreeScene& geometry,
     }
     if (scene.environment) environment_.emplace(*scene.environment);
     if (terms_ & kTermBackground) background_ = scene.background.value_or(Rgb{});
+    const bool emitters = std::any_of(scene.materials.begin(), scene.materials.end(),
+                                      [](const Material& m) { return m.emission.has_value(); });
+    last_hit_adds_ =
+        emitters || environment_ || background_.r > 0 || background_.g > 0 || background_.b > 0;
 }
 
 bool PathTracer::blocked(const SurfaceHit& from, const Vec3& direction, double distance,
@@ -36,20 +41,13 @@ bool PathTracer::blocked(const SurfaceHit& from, const Vec3& direction, double d
     return geometry_.occluded({from.point, direction}, range.t_min, range.t_max, from.object);
 }
 
-Rgb PathTracer::lights_estimate(const Material& m, const SurfaceHit& hit, const Vec3& N,
-                                const Vec3& D, RayCounts& counts) const {
+Rgb PathTracer::fixed_lights(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
+                             RayCounts& counts) const {
     const Vec3& p = hit.point;
     Rgb sum;
     for (const PreparedLight& pl : lights_) {
         const Light& light = *pl.light;
-        if (const auto* rect = std::get_if<RectAreaLight>(&light.kind)) {
-            for (const LightArrival& a : rect_area_arrivals(light, *rect, p)) {
-                if (dot(N, a.to_light) < kFrontSideThreshold) continue;
-                if (light.shadows && blocked(hit, a.to_light, a.distance, counts)) continue;
-                sum += direct_light(m, N, D, a.to_light, a.intensity, terms_);
-            }
-            continue;
-        }
+        if (std::holds_alternative<RectAreaLight>(light.kind)) continue;
         const std::optional<LightArrival> a = light_arrival(light, p);
         if (!a || dot(N, a->to_light) < kFrontSideThreshold) continue;
         double visibility = 1;
@@ -65,6 +63,23 @@ Rgb PathTracer::lights_estimate(const Material& m, const SurfaceHit& hit, const 
         }
         if (visibility > 0)
             sum += direct_light(m, N, D, a->to_light, a->intensity, terms_) * visibility;
+    }
+    return sum;
+}
+
+Rgb PathTracer::rect_lights(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
+                            std::uint64_t path, RayCounts& counts) const {
+    Rgb sum;
+    for (const PreparedLight& pl : lights_) {
+        const Light& light = *pl.light;
+        const auto* rect = std::get_if<RectAreaLight>(&light.kind);
+        if (!rect) continue;
+        const std::uint64_t key = mix_key(point_key(rect->seed, hit.point), path);
+        for_each_rect_area_arrival(light, *rect, hit.point, key, [&](const LightArrival& a) {
+            if (dot(N, a.to_light) < kFrontSideThreshold) return;
+            if (light.shadows && blocked(hit, a.to_light, a.distance, counts)) return;
+            sum += direct_light(m, N, D, a.to_light, a.intensity, terms_);
+        });
     }
     return sum;
 }
@@ -102,8 +117,8 @@ std::optional<PathTracer::Continuation> PathTracer::scatter(const Material& m, c
     return Continuation{w, weight, cos / kPi};
 }
 
-Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t key,
-                              RayCounts& counts) const {
+Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t path,
+                              std::uint64_t key, RayCounts& counts) const {
     Rgb radiance;
     for (int k = 1; k <= gi_.bounces + 1; ++k) {
         const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
@@ -115,11 +130,12 @@ Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uin
         if (k == gi_.bounces + 1) break;
         const std::uint64_t vertex = mix_key(key, static_cast<std::uint64_t>(k));
         const Rgb direct =
-            lights_estimate(m, *hit, N, D, counts) +
+            fixed_lights(m, *hit, N, D, counts) + rect_lights(m, *hit, N, D, path, counts) +
             environment_sample(m, *hit, N, D,
                                {hash_uniform(4 * vertex + 2), hash_uniform(4 * vertex + 3)},
                                counts);
         radiance += throughput * direct;
+        if (k == gi_.bounces && !last_hit_adds_) break;
         const auto next =
             scatter(m, N, D, {hash_uniform(4 * vertex), hash_uniform(4 * vertex + 1)});
         if (!next) break;
@@ -142,21 +158,24 @@ Rgb PathTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
     const Vec3 N = dot(hit->normal, D) > 0 ? -hit->normal : hit->normal;
     const Material& m = scene_.materials[scene_.objects[hit->object].material];
     Rgb radiance = m.emission ? *m.emission : Rgb{};
-    // x_0 is the same hit for every path of this ray: its lights' estimate (a function of the
-    // point) is computed once; the environment's light samples and the first directions are each
-    // one rotated Hammersley set over the paths.
-    radiance += lights_estimate(m, *hit, N, D, counts);
+    // x_0 is the same hit for every path of this ray: the lights without samples (a function of
+    // the point) are estimated once; each path jitters the rect_area strata anew, and the
+    // environment's light samples and the first directions are each one rotated Hammersley set
+    // over the paths.
+    radiance += fixed_lights(m, *hit, N, D, counts);
     const std::uint64_t key = point_key(point_key(gi_.seed, ray.origin), ray.direction);
     const Uniform2 light_shift{hash_uniform(4 * key + 2), hash_uniform(4 * key + 3)};
     const Uniform2 bsdf_shift{hash_uniform(4 * key), hash_uniform(4 * key + 1)};
     const auto n = static_cast<std::uint32_t>(gi_.samples);
     Rgb paths;
     for (std::uint32_t i = 0; i < n; ++i) {
-        paths += environment_sample(m, *hit, N, D, rotated_hammersley(i, n, light_shift), counts);
+        paths += rect_lights(m, *hit, N, D, i, counts) +
+                 environment_sample(m, *hit, N, D, rotated_hammersley(i, n, light_shift), counts);
+        if (gi_.bounces == 0 && !last_hit_adds_) continue;
         const auto next = scatter(m, N, D, rotated_hammersley(i, n, bsdf_shift));
         if (!next) continue;
         ++counts.reflection;
-        paths += continue_path({hit->point, next->direction}, next->weight, next->pdf,
+        paths += continue_path({hit->point, next->direction}, next->weight, next->pdf, i,
                                mix_key(key, i + 0x5bd1e995ULL), counts);
     }
     return radiance + paths * (1.0 / n);

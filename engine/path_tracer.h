@@ -11,11 +11,12 @@
 //     the environment (weighted against its importance sample by the power heuristic, as in
 //     engine/environment.h) or the background.
 // No Russian roulette: every path runs to its last bounce (Cycles with min_light_bounces ≥
-// max_bounces). Each camera ray traces `samples` paths from its first hit x_0, whose lights other
-// than the environment are estimated once (their estimate is a function of the point); the paths'
-// first directions, and their importance samples of the environment at x_0, are each one rotated
-// Hammersley set (engine/sampling.h) shifted by a hash of (seed, ray); later hits take their
-// numbers from a hash of (seed, ray, path, hit): deterministic and independent of the threads.
+// max_bounces). Each camera ray traces `samples` paths from its first hit x_0: the lights without
+// samples are estimated there once (a function of the point), the rect_area strata once per path
+// (jittered by a hash of the light's seed, the point and the path); the paths' first directions,
+// and their importance samples of the environment at x_0, are each one rotated Hammersley set
+// (engine/sampling.h) shifted by a hash of (seed, ray); later hits take their numbers from a hash
+// of (seed, ray, path, hit): deterministic and independent of the threads.
 #pragma once
 
 #include <optional>
@@ -44,12 +45,17 @@ class PathTracer {
         Rgb weight;  // π·f_r(ω): the throughput's factor
         double pdf;  // cos θ/π
     };
-    // The paths after x_0: from the ray leaving x_{k−1} (k ≥ 1) with the throughput so far.
-    Rgb continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t key,
-                      RayCounts& counts) const;
-    // Every light's next-event estimate at a hit but the environment's (not the emission).
-    Rgb lights_estimate(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
-                        RayCounts& counts) const;
+    // Path number `path` after x_0: from the ray leaving x_{k−1} (k ≥ 1) with the throughput so
+    // far, its numbers from `key`.
+    Rgb continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t path,
+                      std::uint64_t key, RayCounts& counts) const;
+    // The next-event estimate at a hit of the lights without samples: point, spot, directional
+    // and grid area lights (a function of the point).
+    Rgb fixed_lights(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
+                     RayCounts& counts) const;
+    // The rect_area lights' strata at a hit, jittered by a hash of (seed, point, path).
+    Rgb rect_lights(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
+                    std::uint64_t path, RayCounts& counts) const;
     // One importance sample of the environment from ξ, MIS-weighted; 0 without one.
     Rgb environment_sample(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
                            const Uniform2& xi, RayCounts& counts) const;
@@ -73,6 +79,9 @@ class PathTracer {
     std::vector<PreparedLight> lights_;
     std::optional<EnvironmentLight> environment_;
     Rgb background_;
+    // Whether x_{B+1} can add anything (an emitter, the environment or a background): without
+    // one, the paths end at x_B, whose continuation would only find zero.
+    bool last_hit_adds_ = false;
 };
 
 }  // namespace cc
