@@ -89,9 +89,8 @@ class Tracer {
         // MaterialSet::kPlain (shading.h) where nothing but a plain material's terms can be met:
         // no fault to inject, no sampled light, no mirror (its reflected ray is a call).
         const bool sampled =
-            std::any_of(lights_.begin(), lights_.end(), [](const PreparedLight& p) {
-                return std::holds_alternative<RectAreaLight>(p.light->kind);
-            });
+            std::any_of(lights_.begin(), lights_.end(),
+                        [](const PreparedLight& p) { return is_sampled_light(*p.light); });
         for (const Material& m : scene.materials) {
             plain_.push_back(fault_.kind == FaultInjection::Kind::kNone && !sampled &&
                              !environment_ && is_plain_material(m) && !m.mirror);
@@ -221,7 +220,7 @@ class Tracer {
         return c;
     }
 
-    // With kSet = kPlain, the light is not a rect area light and no fault is injected (plain_).
+    // With kSet = kPlain, the light is not a sampled light and no fault is injected (plain_).
     template <MaterialSet kSet, typename Arrival, typename Visibility>
     Rgb direct(const Material& m, const PreparedLight& pl, const SurfaceHit& hit, const Vec3& N,
                const Vec3& D, const Arrival& arrival_of, const Visibility& visibility_of) const {
@@ -231,18 +230,17 @@ class Tracer {
             kSet == MaterialSet::kAny ? std::get_if<RectAreaLight>(&light.kind) : nullptr;
         if (rect) {
             if (cache_bound_) return {};
-            // Sampled area light: each stratum is a point light (lights.h rect_area_arrivals),
-            // with its own shadow ray (not counted in RenderStats).
+            return strata_light(m, light, hit, N, D, rect_area_arrivals(light, *rect, p));
+        }
+        const auto* field =
+            kSet == MaterialSet::kAny ? std::get_if<LightFieldLight>(&light.kind) : nullptr;
+        if (field) {
+            if (cache_bound_) return {};
+            // Cell by cell, each cell's strata summed as a rect_area light's (lights.h).
             Rgb sum;
-            for (const LightArrival& a : rect_area_arrivals(light, *rect, p)) {
-                if (dot(N, a.to_light) < kFrontSideThreshold) continue;
-                if (light.shadows) {
-                    const RayInterval range = shadow_interval(p, a.distance);
-                    if (geometry_.occluded({p, a.to_light}, range.t_min, range.t_max, hit.object)) {
-                        continue;
-                    }
-                }
-                sum += direct_light(m, N, D, a.to_light, a.intensity, terms_);
+            const int cells = field->table.u_cells * field->table.v_cells;
+            for (int c = 0; c < cells; ++c) {
+                sum += strata_light(m, light, hit, N, D, light_field_arrivals(light, *field, c, p));
             }
             return sum;
         }
@@ -264,6 +262,25 @@ class Tracer {
         }
         return direct_light<kSet>(m, N, D, arrival->to_light, arrival->intensity, terms_) *
                visibility;
+    }
+
+    // A sampled light's strata: each is a point light (lights.h rect_area_arrivals), with its own
+    // shadow ray (not counted in RenderStats).
+    Rgb strata_light(const Material& m, const Light& light, const SurfaceHit& hit, const Vec3& N,
+                     const Vec3& D, const std::vector<LightArrival>& arrivals) const {
+        const Vec3& p = hit.point;
+        Rgb sum;
+        for (const LightArrival& a : arrivals) {
+            if (dot(N, a.to_light) < kFrontSideThreshold) continue;
+            if (light.shadows) {
+                const RayInterval range = shadow_interval(p, a.distance);
+                if (geometry_.occluded({p, a.to_light}, range.t_min, range.t_max, hit.object)) {
+                    continue;
+                }
+            }
+            sum += direct_light(m, N, D, a.to_light, a.intensity, terms_);
+        }
+        return sum;
     }
 
     Rgb faulty_direct(const Material& m, const Vec3& N, const Vec3& D,

@@ -1,5 +1,6 @@
 #include "engine/lights.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -82,8 +83,8 @@ std::optional<LightArrival> light_arrival(const Light& light, const Vec3& p) {
     return std::visit(
         [&](const auto& k) -> std::optional<LightArrival> {
             using T = std::decay_t<decltype(k)>;
-            if constexpr (std::is_same_v<T, RectAreaLight>) {
-                return std::nullopt;  // sampled by rect_area_arrivals
+            if constexpr (std::is_same_v<T, RectAreaLight> || std::is_same_v<T, LightFieldLight>) {
+                return std::nullopt;  // sampled by rect_area_arrivals, light_field_arrivals
             } else if constexpr (std::is_same_v<T, DirectionalLight>) {
                 return LightArrival{-k.direction, std::numeric_limits<double>::infinity(),
                                     light.intensity};
@@ -141,8 +142,8 @@ void light_arrivals(const Light& light, const PointLanes& points, ArrivalLanes& 
     std::visit(
         [&](const auto& k) {
             using T = std::decay_t<decltype(k)>;
-            if constexpr (std::is_same_v<T, RectAreaLight>) {
-                out.reaches.fill(false);  // sampled by rect_area_arrivals
+            if constexpr (std::is_same_v<T, RectAreaLight> || std::is_same_v<T, LightFieldLight>) {
+                out.reaches.fill(false);  // sampled by rect_area_arrivals, light_field_arrivals
             } else if constexpr (std::is_same_v<T, DirectionalLight>) {
                 for (int i = 0; i < kLanes; ++i) {
                     out.to_light.set(i, -k.direction);
@@ -242,8 +243,13 @@ std::uint64_t point_key(std::uint64_t seed, const Vec3& p) {
     return mix_key(mix_key(mix_key(seed, bits(p.x)), bits(p.y)), bits(p.z));
 }
 
-std::vector<LightArrival> rect_area_arrivals(const Light& light, const RectAreaLight& rect,
-                                             const Vec3& p) {
+namespace {
+
+// The strata of rect_area_arrivals. emitted(L, I) sets the intensity I of the stratum seen along
+// L, or returns false when it sends nothing.
+template <typename Emitted>
+std::vector<LightArrival> rectangle_strata(const RectAreaLight& rect, const Vec3& p,
+                                           const Emitted& emitted) {
     const int n = rect.samples;
     const Vec3 normal = normalize(cross(rect.axis1, rect.axis2));
     const double inv = 1.0 / (static_cast<double>(n) * n);
@@ -262,10 +268,52 @@ std::vector<LightArrival> rect_area_arrivals(const Light& light, const RectAreaL
             const Vec3 L = to / d;
             const double cos_light = -dot(normal, L);
             if (!(cos_light > 0)) continue;
-            out.push_back({L, d, light.intensity * (cos_light * inv / (d * d))});
+            Rgb intensity;
+            if (!emitted(L, intensity)) continue;
+            out.push_back({L, d, intensity * (cos_light * inv / (d * d))});
         }
     }
     return out;
+}
+
+}  // namespace
+
+std::vector<LightArrival> rect_area_arrivals(const Light& light, const RectAreaLight& rect,
+                                             const Vec3& p) {
+    return rectangle_strata(rect, p, [&](const Vec3&, Rgb& intensity) {
+        intensity = light.intensity;
+        return true;
+    });
+}
+
+const Rgb& light_field_radiance(const LightFieldLight& field, int cell, const Vec3& omega) {
+    const LightFieldTable& t = field.table;
+    int itheta = 0, iphi = 0;
+    if (t.theta_cells > 1) {
+        const Vec3 n = normalize(cross(field.axis1, field.axis2));
+        const double theta = std::acos(std::clamp(dot(omega, n), -1.0, 1.0));
+        itheta = std::min(static_cast<int>(theta * t.theta_cells / (std::numbers::pi / 2)),
+                          t.theta_cells - 1);
+    }
+    if (t.phi_cells > 1) {
+        double phi =
+            std::atan2(dot(omega, normalize(field.axis2)), dot(omega, normalize(field.axis1)));
+        if (phi < 0) phi += 2 * std::numbers::pi;
+        iphi = static_cast<int>(phi * t.phi_cells / (2 * std::numbers::pi));
+        if (iphi >= t.phi_cells) iphi = 0;
+    }
+    return t.at(cell % t.u_cells, cell / t.u_cells, itheta, iphi);
+}
+
+std::vector<LightArrival> light_field_arrivals(const Light& light, const LightFieldLight& field,
+                                               int cell, const Vec3& p) {
+    const Rgb cell_intensity = light_field_cell_intensity(light.intensity, field);
+    return rectangle_strata(light_field_cell(field, cell), p, [&](const Vec3& L, Rgb& intensity) {
+        const Rgb& T = light_field_radiance(field, cell, -L);
+        if (T.r == 0 && T.g == 0 && T.b == 0) return false;
+        intensity = cell_intensity * T;
+        return true;
+    });
 }
 
 }  // namespace cc

@@ -29,7 +29,8 @@ double falloff_factor(const Falloff& falloff, double d);
 double spot_factor(const SpotProfile& profile, const Vec3& axis, const Vec3& to_light);
 
 // nullopt when the light sends nothing to p (outside a spot cone, or at the light itself).
-// Rectangular area lights have no single arrival (nullopt): use rect_area_arrivals.
+// Rectangular area lights and light fields have no single arrival (nullopt): use
+// rect_area_arrivals and light_field_arrivals.
 std::optional<LightArrival> light_arrival(const Light& light, const Vec3& p);
 
 // A light's arrivals at the points of a packet, lane by lane (engine/lanes.h).
@@ -70,6 +71,27 @@ std::vector<ShadowSample> grid_area_samples(const GridAreaLight& light);
 // Strata facing away from p are left out.
 std::vector<LightArrival> rect_area_arrivals(const Light& light, const RectAreaLight& rect,
                                              const Vec3& p);
+
+// A light field (scene.h LightFieldLight) is sampled cell by cell of its nu × nv positions, so
+// that its strata are aligned to the table's cells: position cell c is the rect_area light
+// scene.h light_field_cell(field, c) of intensity light_field_cell_intensity(I, field).
+
+// The table entry T of position cell c for the unit direction ω emitted from the light (towards
+// the shaded point), Closest interpolation, with n_l = normalize(A1 × A2), Â1, Â2 the unit axes:
+//   θ = acos(clamp(ω·n_l, −1, 1)),         iθ = min(⌊θ·nθ/(π/2)⌋, nθ − 1)
+//   φ = atan2(ω·Â2, ω·Â1), + 2π if < 0,    iφ = ⌊φ·nφ/(2π)⌋, and 0 where that is nφ
+// (φ = 2π after rounding is φ = 0). A table with nθ = 1 (nφ = 1) takes no acos (atan2).
+const Rgb& light_field_radiance(const LightFieldLight& field, int cell, const Vec3& omega);
+
+// Position cell c's arrivals at p: those of rect_area_arrivals for light_field_cell(field, c)
+// with intensity I_c, stratum by stratum with the same points, each intensity multiplied by
+// T(c, ω), ω = −L its emitted direction:
+//   I_c ⊙ T(c, ω) · ⟨n_l·ω⟩/(n²·d²)
+// the Monte Carlo estimate of ∫ L(u, v, ω) cos θ' /d² dA over the cell, in the lecture's units
+// (L = (π·I/A) ⊙ T). Strata where T is 0 in every channel are left out: they send nothing and
+// need no shadow ray. With T ≡ 1 the arrivals are rect_area_arrivals' to the bit.
+std::vector<LightArrival> light_field_arrivals(const Light& light, const LightFieldLight& field,
+                                               int cell, const Vec3& p);
 
 // Deterministic uniform numbers in [0, 1) from a 64-bit key (splitmix64 finaliser,
 // Steele et al. 2014); used for the area-light jitter and the environment's directions.

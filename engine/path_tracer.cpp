@@ -42,12 +42,21 @@ Rgb PathTracer::next_event(const Material& m, const SurfaceHit& hit, const Vec3&
     Rgb sum;
     for (const PreparedLight& pl : lights_) {
         const Light& light = *pl.light;
-        if (const auto* rect = std::get_if<RectAreaLight>(&light.kind)) {
-            for (const LightArrival& a : rect_area_arrivals(light, *rect, p)) {
+        // Each stratum of a sampled light is a point light with its own shadow ray, added to sum.
+        const auto strata = [&](const std::vector<LightArrival>& arrivals) {
+            for (const LightArrival& a : arrivals) {
                 if (dot(N, a.to_light) < kFrontSideThreshold) continue;
                 if (light.shadows && blocked(hit, a.to_light, a.distance, counts)) continue;
                 sum += direct_light(m, N, D, a.to_light, a.intensity, terms_);
             }
+        };
+        if (const auto* rect = std::get_if<RectAreaLight>(&light.kind)) {
+            strata(rect_area_arrivals(light, *rect, p));
+            continue;
+        }
+        if (const auto* field = std::get_if<LightFieldLight>(&light.kind)) {
+            const int cells = field->table.u_cells * field->table.v_cells;
+            for (int c = 0; c < cells; ++c) strata(light_field_arrivals(light, *field, c, p));
             continue;
         }
         const std::optional<LightArrival> a = light_arrival(light, p);

@@ -14,8 +14,7 @@ TransparencyTracer::TransparencyTracer(const Scene& scene, const EmbreeScene& ge
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         if (!options.lights.empty() && !(i < options.lights.size() && options.lights[i])) continue;
         const Light& l = scene.lights[i];
-        if (std::holds_alternative<GridAreaLight>(l.kind) ||
-            std::holds_alternative<RectAreaLight>(l.kind)) {
+        if (std::holds_alternative<GridAreaLight>(l.kind) || is_sampled_light(l)) {
             throw std::invalid_argument("light '" + l.name +
                                         "': area lights are not modelled with transparency");
         }

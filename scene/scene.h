@@ -18,9 +18,9 @@
 
 namespace cc {
 
-// The newest format. Version 1 scenes (without transmission, Fresnel or interiors) and version 2
-// scenes (without an environment) load unchanged.
-inline constexpr int kSceneFormatVersion = 3;
+// The newest format. Version 1 scenes (without transmission, Fresnel or interiors), version 2
+// scenes (without an environment) and version 3 scenes (without a light field) load unchanged.
+inline constexpr int kSceneFormatVersion = 4;
 
 struct ImageSettings {
     int width = 0;
@@ -103,12 +103,64 @@ struct RectAreaLight {
     std::uint64_t seed = 0;
 };
 
+// Version 4. A light field's radiance table: relative radiance T ≥ 0 per cell of position (u, v)
+// on the rectangle and of direction (θ, φ) in its frame, looked up with Closest interpolation
+// (piecewise constant per cell). Entry index ((iv·nu + iu)·nθ + iθ)·nφ + iφ.
+struct LightFieldTable {
+    int u_cells = 1, v_cells = 1, theta_cells = 1, phi_cells = 1;  // nu, nv, nθ, nφ
+    std::vector<Rgb> radiance;
+
+    const Rgb& at(int iu, int iv, int itheta, int iphi) const {
+        return radiance[((static_cast<std::size_t>(iv) * u_cells + iu) * theta_cells + itheta) *
+                            phi_cells +
+                        iphi];
+    }
+};
+
+// Version 4. A one-sided rectangular emitter like RectAreaLight (the same rectangle, normal and
+// sampling) whose radiance varies with position and direction:
+//   L(u, v, θ, φ) = (π·I/A) ⊙ T(cell of u, v, θ, φ)
+// with u, v ∈ [0, 1) from corner C − A1/2 − A2/2 along A1 and A2, θ ∈ [0, π/2] the angle of the
+// emitted direction ω from n_l = normalize(A1 × A2), φ ∈ [0, 2π) its azimuth from A1 towards
+// A2: φ = atan2(ω·Â2, ω·Â1). Cells are uniform in u, v, θ and φ (engine/lights.h has the rule).
+// A constant table T ≡ 1 is the rect_area light of intensity I.
+struct LightFieldLight {
+    Vec3 center, axis1, axis2;
+    int samples = 1;  // n×n strata per position cell
+    std::uint64_t seed = 0;
+    LightFieldTable table;
+};
+
 struct Light {
     std::string name;
     Rgb intensity;
     bool shadows = false;
-    std::variant<PointLight, SpotLight, DirectionalLight, GridAreaLight, RectAreaLight> kind;
+    std::variant<PointLight, SpotLight, DirectionalLight, GridAreaLight, RectAreaLight,
+                 LightFieldLight>
+        kind;
 };
+
+// A light field's position cell c = b·nu + a (a along A1, b along A2) as a rect_area light: the
+// sub-rectangle C_c = C + ((a + ½)/nu − ½)·A1 + ((b + ½)/nv − ½)·A2 with axes A1/nu and A2/nv,
+// the light's samples and the seed seed + c·2³² (a scene's seeds are below 2³¹, so the cells'
+// seeds stay apart when a harness adds a run number to the seed). Of intensity
+// I_c = I·(1/(nu·nv)) its radiance π·I_c/(A/(nu·nv)) is the whole light's π·I/A.
+inline RectAreaLight light_field_cell(const LightFieldLight& field, int cell) {
+    const int nu = field.table.u_cells, nv = field.table.v_cells;
+    const int a = cell % nu, b = cell / nu;
+    const double u = (a + 0.5) / nu - 0.5, v = (b + 0.5) / nv - 0.5;
+    return {field.center + field.axis1 * u + field.axis2 * v, field.axis1 / nu, field.axis2 / nv,
+            field.samples, field.seed + (static_cast<std::uint64_t>(cell) << 32)};
+}
+inline Rgb light_field_cell_intensity(const Rgb& intensity, const LightFieldLight& field) {
+    return intensity * (1.0 / (static_cast<double>(field.table.u_cells) * field.table.v_cells));
+}
+
+// True for the lights sampled per shading point (rect_area, light_field).
+inline bool is_sampled_light(const Light& light) {
+    return std::holds_alternative<RectAreaLight>(light.kind) ||
+           std::holds_alternative<LightFieldLight>(light.kind);
+}
 
 enum class HighlightModel { kPhong, kBlinnPhong };
 

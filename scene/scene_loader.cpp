@@ -34,10 +34,10 @@ struct Context {
 
 using Node = JsonNode<Context>;
 
-// A key that only a scene of format `version` or newer may use.
-void require_version(const Node& n, int version) {
+// A key (or, as `what` says, a value) that only a scene of format `version` or newer may use.
+void require_version(const Node& n, int version, const std::string& what = "a key") {
     if (n.ctx().version < version) {
-        n.fail_here("a key of scene format version " + std::to_string(version) +
+        n.fail_here(what + " of scene format version " + std::to_string(version) +
                     " (the scene says \"crosscheck_scene\": " + std::to_string(n.ctx().version) +
                     ")");
     }
@@ -133,6 +133,62 @@ SpotProfile parse_spot_profile(const Node& n) {
     n["type"].fail("\"povray\" or \"blender\"");
 }
 
+// The rectangle, samples and seed of a rect_area or light_field light.
+RectAreaLight parse_rectangle(const Node& n) {
+    RectAreaLight a;
+    a.center = n["center"].vec3();
+    a.axis1 = n["axis1"].direction();
+    a.axis2 = n["axis2"].direction();
+    if (std::abs(dot(a.axis1, a.axis2)) > 1e-9 * length(a.axis1) * length(a.axis2)) {
+        n["axis2"].fail("a vector perpendicular to axis1 (the light is a rectangle)");
+    }
+    a.samples = n["samples"].integer(1, 256);
+    a.seed = static_cast<std::uint64_t>(n["seed"].integer(0, 2147483647));
+    return a;
+}
+
+// The most entries a light field's inline table may have.
+constexpr int kMaxLightFieldEntries = 65536;
+
+// "table": {"u_cells", "v_cells", "theta_cells", "phi_cells", "radiance": [[r, g, b], ...]},
+// the entries in the order of LightFieldTable::at, each finite and >= 0.
+LightFieldTable parse_light_field_table(const Node& n) {
+    n.object({"u_cells", "v_cells", "theta_cells", "phi_cells", "radiance"});
+    LightFieldTable t;
+    t.u_cells = n["u_cells"].integer(1, 64);
+    t.v_cells = n["v_cells"].integer(1, 64);
+    t.theta_cells = n["theta_cells"].integer(1, 90);
+    t.phi_cells = n["phi_cells"].integer(1, 360);
+    const long long entries =
+        static_cast<long long>(t.u_cells) * t.v_cells * t.theta_cells * t.phi_cells;
+    if (entries > kMaxLightFieldEntries) {
+        n.fail_here("a table of at most " + std::to_string(kMaxLightFieldEntries) +
+                    " entries (u_cells x v_cells x theta_cells x phi_cells = " +
+                    std::to_string(entries) + ")");
+    }
+    const Node radiance = n["radiance"];
+    if (!radiance.raw().is_array() || radiance.raw().size() != static_cast<std::size_t>(entries)) {
+        radiance.fail("an array of " + std::to_string(entries) +
+                      " [r, g, b] entries (u_cells x v_cells x theta_cells x phi_cells)");
+    }
+    t.radiance.reserve(static_cast<std::size_t>(entries));
+    for (const Node& e : radiance.array()) t.radiance.push_back(e.rgb());
+    return t;
+}
+
+// Version 4: a rect_area rectangle with a radiance table over position and direction.
+LightFieldLight parse_light_field(const Node& n) {
+    require_version(n["type"], 4, "\"light_field\" is a light type");
+    n.object({"name", "type", "intensity", "shadows", "center", "axis1", "axis2", "samples", "seed",
+              "interpolation", "table"});
+    const RectAreaLight r = parse_rectangle(n);
+    const Node interpolation = n["interpolation"];
+    if (interpolation.string() != "closest") {
+        interpolation.fail("\"closest\" (the radiance is piecewise constant per table cell)");
+    }
+    return {r.center, r.axis1, r.axis2, r.samples, r.seed, parse_light_field_table(n["table"])};
+}
+
 Light parse_light(const Node& n) {
     n.require_object();
     Light light;
@@ -169,18 +225,13 @@ Light parse_light(const Node& n) {
     } else if (type == "rect_area") {
         n.object({"name", "type", "intensity", "shadows", "center", "axis1", "axis2", "samples",
                   "seed"});
-        RectAreaLight a;
-        a.center = n["center"].vec3();
-        a.axis1 = n["axis1"].direction();
-        a.axis2 = n["axis2"].direction();
-        if (std::abs(dot(a.axis1, a.axis2)) > 1e-9 * length(a.axis1) * length(a.axis2)) {
-            n["axis2"].fail("a vector perpendicular to axis1 (the light is a rectangle)");
-        }
-        a.samples = n["samples"].integer(1, 256);
-        a.seed = static_cast<std::uint64_t>(n["seed"].integer(0, 2147483647));
-        light.kind = a;
+        light.kind = parse_rectangle(n);
+    } else if (type == "light_field") {
+        light.kind = parse_light_field(n);
     } else {
-        n["type"].fail("\"point\", \"spot\", \"directional\", \"grid_area\" or \"rect_area\"");
+        n["type"].fail(
+            "\"point\", \"spot\", \"directional\", \"grid_area\", \"rect_area\" or "
+            "\"light_field\"");
     }
     light.name = n["name"].non_empty_string();
     light.intensity = n["intensity"].rgb();
@@ -568,8 +619,7 @@ void require_interiors(const Node& objects, const Scene& scene) {
     }
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const auto& kind = scene.lights[i].kind;
-        if (std::holds_alternative<GridAreaLight>(kind) ||
-            std::holds_alternative<RectAreaLight>(kind)) {
+        if (std::holds_alternative<GridAreaLight>(kind) || is_sampled_light(scene.lights[i])) {
             throw SceneError(objects.ctx().file, "/lights/" + std::to_string(i) + "/type",
                              "an area light in a scene with transmission or a Fresnel mirror "
                              "(not modelled)");
@@ -732,7 +782,7 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     const Node version = root["crosscheck_scene"];
     if (!version.raw().is_number_integer() || version.raw().get<long long>() < 1 ||
         version.raw().get<long long>() > kSceneFormatVersion) {
-        version.fail("scene format version 1, 2 or " + std::to_string(kSceneFormatVersion));
+        version.fail("scene format version 1, 2, 3 or " + std::to_string(kSceneFormatVersion));
     }
     ctx.version = static_cast<int>(version.raw().get<long long>());
     if (auto s = root.optional("$schema")) s->string();

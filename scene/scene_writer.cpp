@@ -130,6 +130,13 @@ json profile_json(const SpotProfile& profile) {
                       profile);
 }
 
+// The keys of a rect_area light, which a light_field light shares.
+template <typename T>
+json rectangle_json(const char* type, const T& l) {
+    return json{{"type", type},          {"center", vec(l.center)}, {"axis1", vec(l.axis1)},
+                {"axis2", vec(l.axis2)}, {"samples", l.samples},    {"seed", l.seed}};
+}
+
 json light_json(const Light& light) {
     json j =
         std::visit(Visit{[](const PointLight& l) {
@@ -156,10 +163,18 @@ json light_json(const Light& light) {
                                          {"samples2", l.n2},
                                          {"falloff", falloff_json(l.falloff)}};
                          },
-                         [](const RectAreaLight& l) {
-                             return json{{"type", "rect_area"},   {"center", vec(l.center)},
-                                         {"axis1", vec(l.axis1)}, {"axis2", vec(l.axis2)},
-                                         {"samples", l.samples},  {"seed", l.seed}};
+                         [](const RectAreaLight& l) { return rectangle_json("rect_area", l); },
+                         [](const LightFieldLight& l) {
+                             json out = rectangle_json("light_field", l);
+                             json radiance = json::array();
+                             for (const Rgb& c : l.table.radiance) radiance.push_back(vec(c));
+                             out["interpolation"] = "closest";
+                             out["table"] = {{"u_cells", l.table.u_cells},
+                                             {"v_cells", l.table.v_cells},
+                                             {"theta_cells", l.table.theta_cells},
+                                             {"phi_cells", l.table.phi_cells},
+                                             {"radiance", radiance}};
+                             return out;
                          }},
                    light.kind);
     j["name"] = light.name;

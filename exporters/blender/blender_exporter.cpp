@@ -67,7 +67,13 @@ class Writer {
         for (const Object& o : scene_.objects) objects.push_back(object(o));
         out["objects"] = objects;
         nlohmann::json lights = nlohmann::json::array();
-        for (const Light& l : scene_.lights) lights.push_back(light(l));
+        for (const Light& l : scene_.lights) {
+            if (const auto* f = std::get_if<LightFieldLight>(&l.kind)) {
+                for (nlohmann::json& lamp : light_field_lamps(l, *f)) lights.push_back(lamp);
+            } else {
+                lights.push_back(light(l));
+            }
+        }
         out["lights"] = lights;
         if (scene_.environment) out["environment"] = environment(*scene_.environment);
         return out;
@@ -104,12 +110,11 @@ class Writer {
                 "glossy lobes in a scene with mirror reflections: Cycles' glossy bounces would "
                 "add indirect glossy light the local model leaves out");
         }
-        if (mirror && std::any_of(scene_.lights.begin(), scene_.lights.end(), [](const Light& l) {
-                return std::holds_alternative<RectAreaLight>(l.kind);
-            })) {
+        if (mirror && std::any_of(scene_.lights.begin(), scene_.lights.end(),
+                                  [](const Light& l) { return is_sampled_light(l); })) {
             throw UnsupportedFeature(
-                "a rect_area light in a scene with mirrors: Cycles shows the emitter in the "
-                "mirror, the engine does not");
+                "a rect_area or light_field light in a scene with mirrors: Cycles shows the "
+                "emitter in the mirror, the engine does not");
         }
     }
 
@@ -281,20 +286,58 @@ class Writer {
                     throw UnsupportedFeature(who +
                                              ": a POV-Ray grid area light (use rect_area for a "
                                              "physical area light)");
+                } else if constexpr (std::is_same_v<T, RectAreaLight>) {
+                    area(k, s, out);
                 } else {
-                    // Blender's area light emits along its local −Z with size along X and
-                    // size_y along Y: X = axis2, Y = axis1 gives −Z = normalize(axis1 × axis2).
-                    out["type"] = "AREA";
-                    out["position"] = bl(k.center);
-                    out["x_axis"] = bl(normalize(k.axis2));
-                    out["y_axis"] = bl(normalize(k.axis1));
-                    out["size"] = length(k.axis2);
-                    out["size_y"] = length(k.axis1);
-                    out["energy"] = blender_area_power(s);
+                    throw UnsupportedFeature(who +
+                                             ": a light field (exported by light_field_lamps)");
                 }
             },
             l.kind);
         return out;
+    }
+
+    // Blender's area light emits along its local −Z with size along X and size_y along Y:
+    // X = axis2, Y = axis1 gives −Z = normalize(axis1 × axis2). Power 4π·s for the intensity
+    // scale s (radiance π·s/A).
+    static void area(const RectAreaLight& k, double s, nlohmann::json& out) {
+        out["type"] = "AREA";
+        out["position"] = bl(k.center);
+        out["x_axis"] = bl(normalize(k.axis2));
+        out["y_axis"] = bl(normalize(k.axis1));
+        out["size"] = length(k.axis2);
+        out["size_y"] = length(k.axis1);
+        out["energy"] = blender_area_power(s);
+    }
+
+    // A light field whose table is constant over direction in each position cell is the sum of
+    // its cells' rect_area lights (scene.h light_field_cell, intensity I_c ⊙ T_c: the engine's
+    // arrivals are theirs to the bit, tests/engine/light_field_test.cpp): one AREA lamp per cell
+    // that emits, in cell order. A table that varies with direction is refused.
+    std::vector<nlohmann::json> light_field_lamps(const Light& l, const LightFieldLight& f) const {
+        const std::string who = "light " + quoted(l.name);
+        if (varies_with_direction(f.table)) {
+            throw UnsupportedFeature(
+                who +
+                ": a light field whose radiance varies with direction (light_field: Cycles' "
+                "lamps emit the same radiance in every direction, and the fixed script "
+                "render_scene.py builds no emitting mesh whose strength a radiance table drives)");
+        }
+        std::vector<nlohmann::json> lamps;
+        const LightFieldTable& t = f.table;
+        for (int c = 0; c < t.u_cells * t.v_cells; ++c) {
+            const Rgb& T = t.at(c % t.u_cells, c / t.u_cells, 0, 0);
+            if (max_channel(T) == 0) continue;
+            const Rgb I = light_field_cell_intensity(l.intensity, f) * T;
+            const double s = max_channel(I);
+            const Rgb color = s > 0 ? I * (1 / s) : Rgb{};
+            nlohmann::json out = {{"name", l.name + " cell " + std::to_string(c)},
+                                  {"color", arr({color.r, color.g, color.b})},
+                                  {"cast_shadow", l.shadows}};
+            area(light_field_cell(f, c), s, out);
+            lamps.push_back(out);
+        }
+        return lamps;
     }
 
     const Scene& scene_;
@@ -321,11 +364,33 @@ double blender_area_power(double intensity) {
     return 4 * kPi * intensity;
 }
 
+bool varies_with_direction(const LightFieldTable& t) {
+    for (int iv = 0; iv < t.v_cells; ++iv) {
+        for (int iu = 0; iu < t.u_cells; ++iu) {
+            for (int it = 0; it < t.theta_cells; ++it) {
+                for (int ip = 0; ip < t.phi_cells; ++ip) {
+                    if (!(t.at(iu, iv, it, ip) == t.at(iu, iv, 0, 0))) return true;
+                }
+            }
+        }
+    }
+    return false;
+}
+
+std::size_t blender_lamps(const Light& light) {
+    const auto* f = std::get_if<LightFieldLight>(&light.kind);
+    if (!f) return 1;
+    std::size_t n = 0;
+    for (int c = 0; c < f->table.u_cells * f->table.v_cells; ++c) {
+        n += max_channel(f->table.at(c % f->table.u_cells, c / f->table.u_cells, 0, 0)) > 0;
+    }
+    return n;
+}
+
 bool has_sampled_lights(const Scene& scene) {
     return scene.environment || scene.global_illumination ||
-           std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) {
-               return std::holds_alternative<RectAreaLight>(l.kind);
-           });
+           std::any_of(scene.lights.begin(), scene.lights.end(),
+                       [](const Light& l) { return is_sampled_light(l); });
 }
 
 // What global illumination may have for Cycles. Every light is rendered alone and the images are

@@ -3,6 +3,8 @@
 // code. The data is JSON in Blender's frame (+z up: (x, y, z) → (x, −z, y)) and units
 // (docs/blender-mapping.md):
 //   point and spot power P = 4π²·I, sun strength π·E, rectangle power 4π·I (radiance π·I/A);
+//   a light field constant over direction in each position cell → one rectangle per cell
+//   (scene.h light_field_cell) of intensity I_c ⊙ T_c;
 //   Lambert ρd → Diffuse BSDF ρd; glossy lobe weight w → Glossy / Anisotropic BSDF colour w
 //   (the engine's π·f_r·cos θi·I/d² is then Cycles' pixel exactly); mirror ρm → Sharp glossy;
 //   the environment → the world: Texture Coordinate (Generated) → Mapping (POINT, rotation z =
@@ -32,8 +34,15 @@ double blender_point_power(double intensity);
 double blender_sun_strength(double irradiance);
 double blender_area_power(double intensity);
 
-// True when the scene has a sampled light (rect_area, or an environment): its reference needs
-// many samples.
+// True when a light field's radiance table differs between two directions of one position cell.
+bool varies_with_direction(const LightFieldTable& table);
+
+// The Cycles lamps a light is exported as: one, or for a light field (constant over direction in
+// each position cell) one AREA lamp per position cell whose radiance is not black, in cell order.
+std::size_t blender_lamps(const Light& light);
+
+// True when the scene has a sampled light (rect_area, light_field, or an environment): its
+// reference needs many samples.
 bool has_sampled_lights(const Scene& scene);
 
 // Cycles' pixel filter. The references sample pixel centres (BLACKMAN_HARRIS of width 0.01,

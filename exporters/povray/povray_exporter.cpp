@@ -212,6 +212,11 @@ class Writer {
                     throw UnsupportedFeature("light " + quoted(l.name) +
                                              ": a physical rectangular area light (rect_area; "
                                              "POV-Ray has grid area lights only)");
+                } else if constexpr (std::is_same_v<T, LightFieldLight>) {
+                    throw UnsupportedFeature("light " + quoted(l.name) +
+                                             ": a light field (light_field: radiance varying with "
+                                             "position and direction; POV-Ray's lights emit the "
+                                             "same in every direction)");
                 } else {
                     position = k.center;
                     factor = falloff(k.falloff, k.center, l, fade);

@@ -74,8 +74,8 @@ void load_into_cache(const RecordedPacket* first, const RecordedPacket* last) {
 BareEmbree bare_embree(const Scene& s, int threads, int runs) {
     BareEmbree out;
     for (const Light& l : s.lights) {
-        if (std::holds_alternative<RectAreaLight>(l.kind) && l.shadows) {
-            out.left_out.push_back("rect_area light " + l.name +
+        if (is_sampled_light(l) && l.shadows) {
+            out.left_out.push_back("sampled light " + l.name +
                                    "'s shadow rays (traced one by one, not counted)");
         }
     }

@@ -119,6 +119,7 @@ MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& opt
         Scene s = scene;
         for (Light& l : s.lights) {
             if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->seed += run;
+            if (auto* f = std::get_if<LightFieldLight>(&l.kind)) f->seed += run;
         }
         if (s.environment) s.environment->seed += run;
         if (s.global_illumination) s.global_illumination->seed += run;

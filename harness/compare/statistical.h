@@ -58,8 +58,8 @@ struct MeanVariance {
 MeanVariance mean_and_variance(const std::vector<Image>& renders);
 
 // The engine's side of a comparison with a sampled reference: the scene rendered kEngineSeeds
-// times, the seeds of each rect_area light, the environment and the paths + 0, 1, …,
-// kEngineSeeds − 1, and the mean and variance of the mean of those renders.
+// times, the seeds of each rect_area and light_field light, the environment and the paths + 0, 1,
+// …, kEngineSeeds − 1, and the mean and variance of the mean of those renders.
 inline constexpr int kEngineSeeds = 8;
 MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& options = {});
 

@@ -40,6 +40,14 @@ struct BlenderJob {
     JobKind kind = JobKind::kLamp;
 };
 
+// The Cycles lamps of a scene's lights (blender_exporter.h blender_lamps: one per light, one per
+// emitting position cell of a light field), in the order of the exported data's "lights".
+std::size_t lamps(const Scene& scene) {
+    std::size_t n = 0;
+    for (const Light& l : scene.lights) n += blender_lamps(l);
+    return n;
+}
+
 // The number of seeded images a scene's lighting takes per seed: one per lamp, one for the
 // environment's light. An environment scene's camera-seen background is one more image, at
 // 1 spp: Cycles' directly seen background is deterministic only at 1 spp (environment-gi §1,
@@ -47,12 +55,12 @@ struct BlenderJob {
 // ½ px, which on a high-contrast map changes the mean of background pixels the engine looks up
 // exactly; §5 item 5).
 std::size_t light_jobs(const Scene& scene) {
-    return scene.lights.size() + (scene.environment ? 1 : 0);
+    return lamps(scene) + (scene.environment ? 1 : 0);
 }
 
 // The kind of the job for light `light` of light_jobs(scene).
 JobKind job_kind(const Scene& scene, std::size_t light) {
-    return light < scene.lights.size() ? JobKind::kLamp : JobKind::kWorld;
+    return light < lamps(scene) ? JobKind::kLamp : JobKind::kWorld;
 }
 
 nlohmann::json job_light(const BlenderJob& job) {
@@ -67,9 +75,17 @@ nlohmann::json job_light(const BlenderJob& job) {
     return job.light;
 }
 
-// A job's label part naming what it renders.
-std::string light_label(const Scene& scene, std::size_t light) {
-    return light < scene.lights.size() ? "light " + scene.lights[light].name : "environment";
+// A job's label part naming what it renders: the light of lamp `lamp` (with the lamp's number
+// among the light's when it has several), or the environment.
+std::string light_label(const Scene& scene, std::size_t lamp) {
+    for (const Light& l : scene.lights) {
+        const std::size_t n = blender_lamps(l);
+        if (lamp < n) {
+            return "light " + l.name + (n > 1 ? ", lamp " + std::to_string(lamp + 1) : "");
+        }
+        lamp -= n;
+    }
+    return "environment";
 }
 
 // An environment map to write into the job folder under a plain file name.

@@ -369,10 +369,10 @@ TEST(SceneLoaderTest, NormalsCountMismatch) {
 
 TEST(SceneLoaderTest, WrongFormatVersion) {
     json j = base_scene();
-    j["crosscheck_scene"] = 4;
-    expect_rejected(j, "/crosscheck_scene", "scene format version 1, 2 or 3");
+    j["crosscheck_scene"] = 5;
+    expect_rejected(j, "/crosscheck_scene", "scene format version 1, 2, 3 or 4");
     j["crosscheck_scene"] = 0;
-    expect_rejected(j, "/crosscheck_scene", "scene format version 1, 2 or 3");
+    expect_rejected(j, "/crosscheck_scene", "scene format version 1, 2, 3 or 4");
 }
 
 TEST(SceneLoaderTest, MaterialWithoutTerms) {
@@ -396,7 +396,8 @@ TEST(SceneLoaderTest, UnknownEnumValues) {
     j = base_scene();
     j["lights"][0]["type"] = "laser";
     expect_rejected(j, "/lights/0/type",
-                    "\"point\", \"spot\", \"directional\", \"grid_area\" or \"rect_area\"");
+                    "\"point\", \"spot\", \"directional\", \"grid_area\", \"rect_area\" or "
+                    "\"light_field\"");
     j = base_scene();
     j["materials"]["red"]["highlight"]["model"] = "cook_torrance";
     expect_rejected(j, "/materials/red/highlight/model", "\"phong\" or \"blinn_phong\"");
