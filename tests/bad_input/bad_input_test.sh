@@ -51,6 +51,13 @@ oiiotool --pattern constant:color=0.5,0.5,0.5 8x8 3 -d float -o square.exr
 envscene envmissing.json missing.exr
 envscene envnegative.json negative.exr
 envscene envsquare.json square.exr
+lightfield() {  # lightfield OUT PYTHON-STATEMENT: lightfield-panel with one change
+  python3 -c "import json; j=json.load(open('$S/lightfield-panel.json')); t=j['lights'][0]['table']; $2; json.dump(j,open('$1','w'))"
+}
+lightfield lfnegative.json "t['radiance'][4][2]=-0.25"
+lightfield lfsize.json "t['radiance'].pop()"
+lightfield lfversion.json "j['crosscheck_scene']=3"
+lightfield lfdirection.json "t['theta_cells']=2; t['radiance']=[e for e in t['radiance'] for k in (0, 1)]; t['radiance'][1]=[0, 0, 0]"
 sed 's/"radius": 1/"radius": NaN/' "$S/lambert-point.json" > nan.json
 sed 's/"radius": 1/"radius": 1e999/' "$S/lambert-point.json" > inf.json
 : > empty.json
@@ -84,6 +91,10 @@ expect "mesh path escapes" 2 'expected a path inside the scene' -- "$B" render e
 expect "environment map missing" 2 '/environment/file: got "missing.exr", expected a readable float EXR file' -- "$B" render envmissing.json -o x.exr
 expect "environment map negative" 2 'expected a map of finite radiances >= 0 \(.*negative.exr has -0.010000 at texel \(0, 0\) channel 1\)' -- "$B" render envnegative.json -o x.exr
 expect "environment map not 2:1" 2 'expected an equirectangular map, width = 2 x height \(.*square.exr is 8x8\)' -- "$B" render envsquare.json -o x.exr
+expect "light field table negative" 2 'lfnegative.json: /lights/0/table/radiance/4/2: got -0.25, expected a number >= 0' -- "$B" render lfnegative.json -o x.exr
+expect "light field table size" 2 '/lights/0/table/radiance: got .*, expected an array of 6 \[r, g, b\] entries' -- "$B" render lfsize.json -o x.exr
+expect "light field in a version 3 scene" 2 'lfversion.json: /lights/0/type: "light_field" is a light type of scene format version 4' -- "$B" render lfversion.json -o x.exr
+expect "Blender refuses a direction-dependent light field" 2 'lfdirection.json: /meta/references/0: "blender" cannot reproduce this scene exactly: .*a light field whose radiance varies with direction' -- "$B" refs --references refs lfdirection.json
 expect "version 2 key in a version 1 scene" 2 'v1transmission.json: /materials/glass/transmission: a key of scene format version 2' -- "$B" render v1transmission.json -o x.exr
 expect "filter out of range" 2 '/materials/glass/transmission/filter: got 1.2, expected a number in \[0, 1\]' -- "$B" render filter.json -o x.exr
 expect "transmission without interior" 2 '/objects/5/interior: missing required key "interior"' -- "$B" render nointerior.json -o x.exr
