@@ -109,9 +109,9 @@ TEST(LightField, ConstantTableIsTheRectAreaLightToTheBit) {
 }
 
 // (b) T depends on the position cell only: the light field is the sum of its cells' rect_area
-// lights (scene.h light_field_cell, intensity I_c ⊙ T_c), arrival for arrival and pixel for
-// pixel (the engine adds a light field's cells in the order of the lights of the sum). A cell of
-// zero radiance sends nothing and casts no shadow ray.
+// lights (scene.h light_field_cell, intensity I_c ⊙ T_c), arrival for arrival, and pixel for
+// pixel in a scene lit by it alone (the engine adds a light field's cells in the order of the
+// lights of the sum, from 0). A cell of zero radiance sends nothing and casts no shadow ray.
 TEST(LightField, PositionTableIsTheSumOfItsCellsRectAreaLights) {
     const Rgb I{2, 1, 0.5};
     const auto T = [](int iu, int iv) {
