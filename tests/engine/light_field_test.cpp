@@ -189,6 +189,34 @@ TEST(LightField, AgainstTheSquareFormFactor) {
     }
 }
 
+// θ from the normal: with nθ = 2 the cells meet at 45°. Below the centre of a square of half
+// side s at height h ≥ s·√2 every point of it is within 45° of the normal, so T = (1, 0) is the
+// rect_area light there (to the bit) and T = (0, 1) sends nothing; from a point 3h to the side
+// every point is beyond 45°, and the two swap.
+TEST(LightField, ThetaCellsMeetAtTheirAngle) {
+    const double s = 0.5, h = 0.8;
+    ASSERT_GE(h, s * std::sqrt(2.0));
+    const auto make = [&](const Rgb& near, const Rgb& far) {
+        Light l = light_field({1, 2, 3}, 1, 1, 2, 1, 8, 4,
+                              [&](int, int, int it, int) { return it == 0 ? near : far; });
+        auto& f = std::get<LightFieldLight>(l.kind);
+        f.center = {0, h, 0};
+        f.axis1 = {2 * s, 0, 0};
+        f.axis2 = {0, 0, 2 * s};
+        return l;
+    };
+    const Light inner = make({1, 1, 1}, {0, 0, 0}), outer = make({0, 0, 0}, {1, 1, 1});
+    const Light rect = rect_of(inner, inner.intensity);
+    const RectAreaLight& r = std::get<RectAreaLight>(rect.kind);
+    const Vec3 below{0, 0, 0}, aside{3 * h, 0, 0};
+    expect_same_arrivals(light_field_arrivals(inner, field_of(inner), 0, below),
+                         rect_area_arrivals(rect, r, below));
+    EXPECT_TRUE(light_field_arrivals(outer, field_of(outer), 0, below).empty());
+    EXPECT_TRUE(light_field_arrivals(inner, field_of(inner), 0, aside).empty());
+    expect_same_arrivals(light_field_arrivals(outer, field_of(outer), 0, aside),
+                         rect_area_arrivals(rect, r, aside));
+}
+
 // The cell rule: θ from the normal in nθ equal steps of π/(2nθ), φ from A1 towards A2 in nφ
 // equal steps of 2π/nφ.
 TEST(LightField, CellOfADirection) {
