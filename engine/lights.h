@@ -29,7 +29,8 @@ double falloff_factor(const Falloff& falloff, double d);
 double spot_factor(const SpotProfile& profile, const Vec3& axis, const Vec3& to_light);
 
 // nullopt when the light sends nothing to p (outside a spot cone, or at the light itself).
-// Rectangular area lights have no single arrival (nullopt): use rect_area_arrivals.
+// Rectangular area lights and light fields have no single arrival (nullopt): use
+// rect_area_arrivals and light_field_arrivals.
 std::optional<LightArrival> light_arrival(const Light& light, const Vec3& p);
 
 // A light's arrivals at the points of a packet, lane by lane (engine/lanes.h).
@@ -71,6 +72,44 @@ std::vector<ShadowSample> grid_area_samples(const GridAreaLight& light);
 std::vector<LightArrival> rect_area_arrivals(const Light& light, const RectAreaLight& rect,
                                              const Vec3& p);
 
+// A light field (scene.h LightFieldLight) is sampled cell by cell of its nu × nv positions, so
+// that its strata are aligned to the table's cells: position cell c is the rect_area light
+// scene.h light_field_cell(field, c) of intensity light_field_cell_intensity(I, field).
+
+// The table entry T of position cell c for the unit direction ω emitted from the light (towards
+// the shaded point), Closest interpolation, with n_l = normalize(A1 × A2), Â1, Â2 the unit axes:
+//   θ = acos(clamp(ω·n_l, −1, 1)),         iθ = min(⌊θ·nθ/(π/2)⌋, nθ − 1)
+//   φ = atan2(ω·Â2, ω·Â1), + 2π if < 0,    iφ = ⌊φ·nφ/(2π)⌋, and 0 where that is nφ
+// (φ = 2π after rounding is φ = 0). A table with nθ = 1 (nφ = 1) takes no acos (atan2).
+const Rgb& light_field_radiance(const LightFieldLight& field, int cell, const Vec3& omega);
+
+// Position cell c's arrivals at p: those of rect_area_arrivals for light_field_cell(field, c)
+// with intensity I_c, stratum by stratum with the same points, each intensity multiplied by
+// T(c, ω), ω = −L its emitted direction:
+//   I_c ⊙ T(c, ω) · ⟨n_l·ω⟩/(n²·d²)
+// the Monte Carlo estimate of ∫ L(u, v, ω) cos θ' /d² dA over the cell, in the lecture's units
+// (L = (π·I/A) ⊙ T). Strata where T is 0 in every channel are left out: they send nothing and
+// need no shadow ray. With T ≡ 1 the arrivals are rect_area_arrivals' to the bit.
+std::vector<LightArrival> light_field_arrivals(const Light& light, const LightFieldLight& field,
+                                               int cell, const Vec3& p);
+
+// The emitted(L, I) of for_each_rectangle_stratum for a rect_area light (I, always) and for
+// position cell c of a light field (I_c ⊙ T(c, −L), nothing where T is 0).
+struct RectAreaEmission {
+    const Light& light;
+    bool operator()(const Vec3&, Rgb& intensity) const {
+        intensity = light.intensity;
+        return true;
+    }
+};
+struct LightFieldEmission {
+    LightFieldEmission(const Light& light, const LightFieldLight& field, int cell);
+    bool operator()(const Vec3& L, Rgb& intensity) const;
+    const LightFieldLight& field;
+    int cell;
+    Rgb cell_intensity;
+};
+
 // Deterministic uniform numbers in [0, 1) from a 64-bit key (splitmix64 finaliser,
 // Steele et al. 2014); used for the area-light jitter and the environment's directions.
 double hash_uniform(std::uint64_t key);
@@ -80,12 +119,14 @@ double hash_uniform(std::uint64_t key);
 std::uint64_t mix_key(std::uint64_t key, std::uint64_t value);
 std::uint64_t point_key(std::uint64_t seed, const Vec3& p);
 
-// f(arrival) for each arrival rect_area_arrivals(light, rect, p) lists, in its order, with the
-// strata's ξ from a hash of `key` (there point_key(seed, p); the path tracer mixes in the path, so
-// that each of the paths sharing a point jitters the strata anew), without building the list.
-template <class F>
-void for_each_rect_area_arrival(const Light& light, const RectAreaLight& rect, const Vec3& p,
-                                std::uint64_t key, F&& f) {
+// f(arrival) for each stratum of a rectangle's samples×samples grid (rect_area_arrivals), in its
+// order, with the strata's ξ from a hash of `key` (there point_key(seed, p); the path tracer mixes
+// in the path, so that each of the paths sharing a point jitters the strata anew), without
+// building a list. emitted(L, I) sets the intensity I of the stratum seen along L, or returns
+// false when it sends nothing.
+template <class Emitted, class F>
+void for_each_rectangle_stratum(const RectAreaLight& rect, const Vec3& p, std::uint64_t key,
+                                const Emitted& emitted, F&& f) {
     const int n = rect.samples;
     const Vec3 normal = normalize(cross(rect.axis1, rect.axis2));
     const double inv = 1.0 / (static_cast<double>(n) * n);
@@ -101,7 +142,9 @@ void for_each_rect_area_arrival(const Light& light, const RectAreaLight& rect, c
             const Vec3 L = to / d;
             const double cos_light = -dot(normal, L);
             if (!(cos_light > 0)) continue;
-            f(LightArrival{L, d, light.intensity * (cos_light * inv / (d * d))});
+            Rgb intensity;
+            if (!emitted(L, intensity)) continue;
+            f(LightArrival{L, d, intensity * (cos_light * inv / (d * d))});
         }
     }
 }

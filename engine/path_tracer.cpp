@@ -47,7 +47,9 @@ Rgb PathTracer::fixed_lights(const Material& m, const SurfaceHit& hit, const Vec
     Rgb sum;
     for (const PreparedLight& pl : lights_) {
         const Light& light = *pl.light;
-        if (std::holds_alternative<RectAreaLight>(light.kind)) continue;
+        if (std::holds_alternative<RectAreaLight>(light.kind) ||
+            std::holds_alternative<LightFieldLight>(light.kind))
+            continue;
         const std::optional<LightArrival> a = light_arrival(light, p);
         if (!a || dot(N, a->to_light) < kFrontSideThreshold) continue;
         double visibility = 1;
@@ -72,14 +74,25 @@ Rgb PathTracer::rect_lights(const Material& m, const SurfaceHit& hit, const Vec3
     Rgb sum;
     for (const PreparedLight& pl : lights_) {
         const Light& light = *pl.light;
-        const auto* rect = std::get_if<RectAreaLight>(&light.kind);
-        if (!rect) continue;
-        const std::uint64_t key = mix_key(point_key(rect->seed, hit.point), path);
-        for_each_rect_area_arrival(light, *rect, hit.point, key, [&](const LightArrival& a) {
+        // Each stratum is a point light with its own shadow ray, added to sum.
+        const auto add = [&](const LightArrival& a) {
             if (dot(N, a.to_light) < kFrontSideThreshold) return;
             if (light.shadows && blocked(hit, a.to_light, a.distance, counts)) return;
             sum += direct_light(m, N, D, a.to_light, a.intensity, terms_);
-        });
+        };
+        const auto key = [&](const RectAreaLight& r) {
+            return mix_key(point_key(r.seed, hit.point), path);
+        };
+        if (const auto* rect = std::get_if<RectAreaLight>(&light.kind)) {
+            for_each_rectangle_stratum(*rect, hit.point, key(*rect), RectAreaEmission{light}, add);
+        } else if (const auto* field = std::get_if<LightFieldLight>(&light.kind)) {
+            const int cells = field->table.u_cells * field->table.v_cells;
+            for (int c = 0; c < cells; ++c) {
+                const RectAreaLight cell = light_field_cell(*field, c);
+                for_each_rectangle_stratum(cell, hit.point, key(cell),
+                                           LightFieldEmission(light, *field, c), add);
+            }
+        }
     }
     return sum;
 }
