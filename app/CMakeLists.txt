@@ -8,5 +8,6 @@ add_executable(crosscheck
     refs_command.cpp
     report_command.cpp
     render_command.cpp
+    tabulate_command.cpp
 )
 target_link_libraries(crosscheck PRIVATE crosscheck_harness CLI11::CLI11)

@@ -13,6 +13,7 @@
 #include "app/refs_command.h"
 #include "app/render_command.h"
 #include "app/report_command.h"
+#include "app/tabulate_command.h"
 #include "scene/scene_loader.h"
 
 int main(int argc, char** argv) {
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
     cc::app::add_check_command(app);
     cc::app::add_report_command(app);
     cc::app::add_bench_command(app);
+    cc::app::add_tabulate_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -6,6 +6,8 @@ add_library(crosscheck_engine
     lights.cpp
     environment.cpp
     path_tracer.cpp
+    measured.cpp
+    merl_tabulation.cpp
     microfacet.cpp
     shapes.cpp
     transparency.cpp

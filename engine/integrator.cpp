@@ -200,14 +200,15 @@ class Tracer {
         const Vec3& p = hit.point;
         Rgb c;
         if (m.ambient && ambient_light_) c += *m.ambient * *ambient_light_;  // ρa·Ia
-        if (m.diffuse || m.highlight || m.glossy) {
+        if (m.diffuse || m.highlight || m.glossy || m.measured) {
             for (std::size_t i = 0; i < lights_.size(); ++i) {
                 c += direct<kSet>(
                     m, lights_[i], hit, N, D, [&] { return arrival_of(i); },
                     [&](const LightArrival& a) { return visibility_of(i, a); });
             }
         }
-        if (kSet == MaterialSet::kAny && environment_ && (m.diffuse || m.highlight || m.glossy)) {
+        if (kSet == MaterialSet::kAny && environment_ &&
+            (m.diffuse || m.highlight || m.glossy || m.measured)) {
             c += environment_direct(*environment_, geometry_, m, hit, N, D, terms_, counts);
         }
         if (kSet == MaterialSet::kAny && m.mirror && (terms_ & kTermMirror) &&

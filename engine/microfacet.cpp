@@ -47,6 +47,10 @@ TangentFrame tangent_frame(const Vec3& N, const Vec3& T) {
     return {cross(Y, N), Y, N};
 }
 
+TangentFrame isotropic_frame(const Vec3& N) {
+    return tangent_frame(N, std::abs(N.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0});
+}
+
 double ggx_eval(double alpha_x, double alpha_y, const TangentFrame& f, const Vec3& V,
                 const Vec3& L) {
     if (alpha_x * alpha_y <= 1e-7) return 0;
@@ -106,14 +110,7 @@ double ashikhmin_shirley_eval(double alpha_x, double alpha_y, const TangentFrame
 }
 
 double glossy_eval(const Glossy& g, const Vec3& N, const Vec3& V, const Vec3& L) {
-    TangentFrame f{{}, {}, N};
-    if (g.tangent) {
-        f = tangent_frame(N, *g.tangent);
-    } else {
-        // Isotropic: any frame around N gives the same value.
-        const Vec3 a = std::abs(N.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-        f = tangent_frame(N, a);
-    }
+    const TangentFrame f = g.tangent ? tangent_frame(N, *g.tangent) : isotropic_frame(N);
     switch (g.model) {
         case GlossyModel::kGgx:
             return ggx_eval(g.alpha_x, g.alpha_y, f, V, L);

@@ -20,6 +20,10 @@ struct TangentFrame {
 // Cycles' make_orthonormals_tangent(N, T): Y = normalize(N × T), X = Y × N.
 TangentFrame tangent_frame(const Vec3& N, const Vec3& T);
 
+// The frame of isotropic lobes, whose value does not depend on it: tangent_frame(N, T) with
+// T = +x, or +y where |N.x| ≥ 0.9.
+TangentFrame isotropic_frame(const Vec3& N);
+
 // GGX (Walter et al. 2007, eqs. 33–34; Cycles bsdf_microfacet_ggx_eval_reflect):
 //   isotropic   D = α²/(π cos⁴θm (α² + tan²θm)²)
 //   anisotropic D = 1/(π αx αy cos⁴θm (1 + (mx/(mz αx))² + (my/(mz αy))²)²)

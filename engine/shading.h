@@ -10,6 +10,8 @@
 //
 //   glossy     weight·π·f_r(V, L)·⟨N·L⟩·I  (micro-facet or Ward lobe, engine/microfacet.h;
 //              π·f_r in the lecture's units, docs/blender-mapping.md); part of kTermHighlight
+//   measured   weight ⊙ π·f_r(V, L)·⟨N·L⟩·I, f_r per channel from a MERL table
+//              (engine/measured.h); part of kTermHighlight
 //
 // A light contributes only when it is on the front side, N·L ≥ 1e-10 (POV-Ray's test), so a
 // highlight never shows from a light behind the surface.
@@ -19,6 +21,7 @@
 #include <cstdint>
 #include <numbers>
 
+#include "engine/measured.h"
 #include "engine/microfacet.h"
 #include "scene/scene.h"
 
@@ -67,7 +70,7 @@ inline double power(double x, double n) {
 enum class MaterialSet { kAny, kPlain };
 
 inline bool is_plain_material(const Material& m) {
-    return !m.glossy && (!m.highlight || is_whole_exponent(m.highlight->exponent));
+    return !m.glossy && !m.measured && (!m.highlight || is_whole_exponent(m.highlight->exponent));
 }
 
 // The highlight factor alone (without ρs and I): ⟨R·V⟩ⁿ or ⟨N·H⟩ⁿ, times ⟨N·L⟩ if asked.
@@ -107,6 +110,9 @@ inline Rgb direct_light(const Material& m, const Vec3& N, const Vec3& D, const V
     if constexpr (kSet == MaterialSet::kAny) {
         if (m.glossy && (terms & kTermHighlight)) {
             c += m.glossy->weight * (std::numbers::pi * glossy_eval(*m.glossy, N, -D, L));
+        }
+        if (m.measured && (terms & kTermHighlight)) {
+            c += m.measured->weight * measured_eval(*m.measured, N, -D, L) * std::numbers::pi;
         }
     }
     return c * I;

@@ -136,7 +136,7 @@ Rgb TransparencyTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
     const double c = -dot(D, N);
     Rgb color;
     if (lit.ambient && ambient_light_) color += *lit.ambient * *ambient_light_;  // att·ρa·Ia
-    if (m.diffuse || m.highlight || m.glossy) {
+    if (m.diffuse || m.highlight || m.glossy || m.measured) {
         for (const Light* light : lights_) {
             const auto a = light_arrival(*light, p);
             if (!a) continue;

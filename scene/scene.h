@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,12 +16,14 @@
 
 #include "core/vec3.h"
 #include "image/image.h"
+#include "scene/merl_table.h"
 
 namespace cc {
 
-// The newest format. Version 1 scenes (without transmission, Fresnel or interiors) and version 2
-// scenes (without an environment) load unchanged.
-inline constexpr int kSceneFormatVersion = 3;
+// The newest format. Version 1 scenes (without transmission, Fresnel or interiors), version 2
+// scenes (without an environment) and version 3 scenes (without measured materials) load
+// unchanged.
+inline constexpr int kSceneFormatVersion = 4;
 
 struct ImageSettings {
     int width = 0;
@@ -136,6 +139,22 @@ struct Glossy {
     std::optional<Vec3> tangent;
 };
 
+// How a measured table is read between its entries (engine/measured.h has the formulas).
+enum class MeasuredLookup {
+    kNearest,    // MERL's reference lookup: the entry of the cell holding the query
+    kTrilinear,  // trilinear in the cell's index coordinates, between its 8 corner entries
+};
+
+// Version 4. A measured isotropic BRDF tabulated in MERL's layout (scene/merl_table.h). The term
+// a light adds is weight ⊙ π·f_r(V, L)·⟨N·L⟩·I, f_r per channel from the table, as the glossy
+// lobes; an unmeasured (negative) entry reads as f_r = 0.
+struct Measured {
+    std::filesystem::path file;  // as the scene names it, relative to the scene's folder
+    std::shared_ptr<const MerlTable> table;  // shared: scene variants copy materials
+    MeasuredLookup lookup = MeasuredLookup::kTrilinear;
+    Rgb weight;
+};
+
 // POV-Ray's filter and transmit (povray-3.7-transparency.md §1): what lies behind the surface is
 // seen through the factor color·filter + transmit per channel (filter tinted by the surface
 // colour, transmit untinted); the surface's own ambient and diffuse terms are multiplied by
@@ -168,6 +187,7 @@ struct Material {
     // Version 3, with global illumination only: the radiance the surface emits from its side
     // facing the ray (Cycles' Emission shader).
     std::optional<Rgb> emission = std::nullopt;
+    std::optional<Measured> measured = std::nullopt;  // version 4
 };
 
 struct Sphere {

@@ -11,11 +11,13 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <unordered_map>
 
 #include "core/sha256.h"
 #include "image/image_io.h"
 #include "scene/json_node.h"
+#include "scene/merl_table.h"
 #include "scene/transform.h"
 
 namespace cc {
@@ -44,6 +46,21 @@ void require_version(const Node& n, int version) {
 }
 void require_version_2(const Node& n) {
     require_version(n, 2);
+}
+
+// A string naming one of `choices`, or a failure listing them ("\"a\", \"b\" or \"c\"").
+template <typename E>
+E one_of(const Node& n, std::initializer_list<std::pair<std::string_view, E>> choices) {
+    const std::string name = n.string();
+    std::string expected;
+    std::size_t i = 0;
+    for (const auto& [text, value] : choices) {
+        if (name == text) return value;
+        expected += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ");
+        expected += "\"" + std::string(text) + "\"";
+        ++i;
+    }
+    n.fail(expected);
 }
 
 ImageSettings parse_image(const Node& n) {
@@ -239,9 +256,38 @@ Transmission parse_transmission(const Node& n) {
     return t;
 }
 
+std::filesystem::path resolve_input_path(const Node& n);
+
+// "measured": {"file", "lookup", "weight"} (version 4): a MERL table inside the scene's folder,
+// every check of scene/merl_table.h; the hash of its bytes joins the scene's inputs hash.
+Measured parse_measured(const Node& n) {
+    require_version(n, 4);
+    n.object({"file", "lookup", "weight"});
+    Measured m;
+    const Node file = n["file"];
+    m.file = file.non_empty_string();
+    const std::filesystem::path full = resolve_input_path(file);
+    std::string bytes;
+    try {
+        bytes = read_file_bytes(full);
+    } catch (const std::exception&) {
+        file.fail("a readable MERL table (cannot read " + full.string() + ")");
+    }
+    try {
+        m.table = std::make_shared<const MerlTable>(parse_merl_table(bytes));
+    } catch (const MerlTableError& e) {
+        file.fail("a MERL table (" + full.string() + ": " + e.what() + ")");
+    }
+    n.ctx().extra_hash_input += full.filename().string() + '\0' + sha256_hex(bytes) + '\0';
+    m.lookup = one_of<MeasuredLookup>(n["lookup"], {{"nearest", MeasuredLookup::kNearest},
+                                                    {"trilinear", MeasuredLookup::kTrilinear}});
+    m.weight = n["weight"].rgb();
+    return m;
+}
+
 Material parse_material(const std::string& name, const Node& n) {
     n.object({"ambient", "diffuse", "highlight", "glossy", "mirror", "transmission",
-              "fresnel_mirror", "emission"});
+              "fresnel_mirror", "emission", "measured"});
     Material m;
     m.name = name;
     if (auto a = n.optional("ambient")) m.ambient = a->reflectance();
@@ -276,11 +322,12 @@ Material parse_material(const std::string& name, const Node& n) {
         require_version(*e, 3);
         m.emission = e->rgb();
     }
+    if (auto me = n.optional("measured")) m.measured = parse_measured(*me);
     if (!m.ambient && !m.diffuse && !m.highlight && !m.glossy && !m.mirror && !m.transmission &&
-        !m.fresnel_mirror && !m.emission) {
+        !m.fresnel_mirror && !m.emission && !m.measured) {
         n.fail_here(
             "a material must use at least one of: ambient, diffuse, highlight, glossy, mirror, "
-            "transmission, fresnel_mirror, emission");
+            "transmission, fresnel_mirror, emission, measured");
     }
     return m;
 }
@@ -629,15 +676,9 @@ Environment parse_environment(const Node& n) {
             "whose integral over a texel is exact)");
     }
     e.visible_to_camera = n["visible_to_camera"].boolean();
-    const Node sampling = n["sampling"];
-    const std::string how = sampling.string();
-    if (how == "importance") {
-        e.sampling = EnvironmentSampling::kImportance;
-    } else if (how == "bsdf") {
-        e.sampling = EnvironmentSampling::kBsdf;
-    } else {
-        sampling.fail("\"importance\" or \"bsdf\"");
-    }
+    e.sampling = one_of<EnvironmentSampling>(
+        n["sampling"],
+        {{"importance", EnvironmentSampling::kImportance}, {"bsdf", EnvironmentSampling::kBsdf}});
     e.samples = n["samples"].integer(1, 65536);
     e.seed = static_cast<std::uint64_t>(n["seed"].integer(0, 2147483647));
     return e;
@@ -653,7 +694,8 @@ GlobalIllumination parse_global_illumination(const Node& n) {
     return g;
 }
 
-// Path tracing needs every material to be a BRDF: Lambert and the glossy lobes, and emission.
+// Path tracing needs every material to be a BRDF: Lambert, the glossy and measured lobes, and
+// emission.
 // The local model's stand-ins (ambient for indirect light, the Phong and Blinn–Phong highlights)
 // are not, and mirrors and transmission are not modelled in paths. Emission lights the scene
 // only through paths.
@@ -678,7 +720,7 @@ void require_global_illumination_compatible(const Node& root, const Scene& scene
             throw SceneError(root.ctx().file, at + "/" + term,
                              std::string("a term that is not a BRDF in a scene with "
                                          "global_illumination (path tracing takes diffuse, "
-                                         "glossy and emission)"));
+                                         "glossy, measured and emission)"));
         }
     }
     if (scene.global_illumination && scene.ambient_light) {
@@ -732,7 +774,7 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     const Node version = root["crosscheck_scene"];
     if (!version.raw().is_number_integer() || version.raw().get<long long>() < 1 ||
         version.raw().get<long long>() > kSceneFormatVersion) {
-        version.fail("scene format version 1, 2 or " + std::to_string(kSceneFormatVersion));
+        version.fail("scene format version 1, 2, 3 or " + std::to_string(kSceneFormatVersion));
     }
     ctx.version = static_cast<int>(version.raw().get<long long>());
     if (auto s = root.optional("$schema")) s->string();

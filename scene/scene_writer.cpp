@@ -182,7 +182,14 @@ const char* glossy_model_name(GlossyModel model) {
     return "";
 }
 
-json material_json(const Material& m) {
+// A file the scene names, by its absolute path (a written scene lives in another folder).
+std::string absolute_input(const Scene& scene, const std::filesystem::path& file) {
+    const std::filesystem::path dir =
+        scene.source.has_parent_path() ? scene.source.parent_path() : ".";
+    return std::filesystem::weakly_canonical(std::filesystem::absolute(dir / file)).string();
+}
+
+json material_json(const Scene& scene, const Material& m) {
     json j = json::object();
     if (m.ambient) j["ambient"] = vec(*m.ambient);
     if (m.diffuse) j["diffuse"] = vec(*m.diffuse);
@@ -214,6 +221,12 @@ json material_json(const Material& m) {
         j["fresnel_mirror"] = {{"min", vec(f->min)}, {"max", vec(f->max)}};
     }
     if (m.emission) j["emission"] = vec(*m.emission);
+    if (const auto& me = m.measured) {
+        j["measured"] = {
+            {"file", absolute_input(scene, me->file)},
+            {"lookup", me->lookup == MeasuredLookup::kNearest ? "nearest" : "trilinear"},
+            {"weight", vec(me->weight)}};
+    }
     return j;
 }
 
@@ -277,10 +290,8 @@ json scene_json(const Scene& scene) {
     if (scene.ambient_light) j["ambient_light"] = vec(*scene.ambient_light);
     if (scene.background) j["background"] = vec(*scene.background);
     if (const auto& e = scene.environment) {
-        const std::filesystem::path dir =
-            scene.source.has_parent_path() ? scene.source.parent_path() : ".";
         j["environment"] = {
-            {"file", std::filesystem::weakly_canonical(std::filesystem::absolute(dir / e->file))},
+            {"file", absolute_input(scene, e->file)},
             {"strength", e->strength},
             {"rotation_degrees", e->rotation_degrees},
             {"interpolation", "closest"},
@@ -294,7 +305,7 @@ json scene_json(const Scene& scene) {
             {"bounces", g->bounces}, {"samples", g->samples}, {"seed", g->seed}};
     }
     for (const Light& l : scene.lights) j["lights"].push_back(light_json(l));
-    for (const Material& m : scene.materials) j["materials"][m.name] = material_json(m);
+    for (const Material& m : scene.materials) j["materials"][m.name] = material_json(scene, m);
     for (const Object& o : scene.objects) {
         json obj = shape_json(o);
         obj["name"] = o.name;

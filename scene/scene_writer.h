@@ -1,8 +1,8 @@
 // Writes the scene model back as a scene file (docs/scene-format.md): the inverse of
 // scene_loader.h. Loading what it writes gives the same model: every field is written, numbers
 // in their shortest exact form, world-space geometry with no transforms, meshes inline, an
-// environment's map by its absolute path (a written scene lives in another folder: load it with
-// LoadOptions::allow_paths_outside_scene_dir).
+// environment's map and a measured table by their absolute paths (a written scene lives in another
+// folder: load it with LoadOptions::allow_paths_outside_scene_dir).
 #pragma once
 
 #include <filesystem>

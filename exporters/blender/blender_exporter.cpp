@@ -166,6 +166,11 @@ class Writer {
                                      ": a Fresnel mirror (POV-Ray's reflection { min, max "
                                      "fresnel on }; Cycles' Fresnel lobes are sampled)");
         }
+        if (m.measured) {
+            throw UnsupportedFeature(who +
+                                     ": a measured BRDF (Cycles 3.4 has no tabulated BSDF, and "
+                                     "the fixed render script reads no table)");
+        }
         nlohmann::json out = {{"name", m.name}};
         if (m.mirror) {
             if (m.diffuse || m.glossy) {

@@ -264,6 +264,11 @@ class Writer {
                                      ": a glossy micro-facet or Ward lobe (POV-Ray has only "
                                      "phong and specular highlights)");
         }
+        if (m.measured) {
+            throw UnsupportedFeature(who +
+                                     ": a measured BRDF (POV-Ray 3.7 has no tabulated "
+                                     "reflectance)");
+        }
         std::ostringstream f;
         f << "  pigment { " << pigment_colour(m, pigment) << " }\n  finish {\n    ambient "
           << rgb(ambient) << "\n    emission 0\n    diffuse " << num(diffuse)

@@ -43,6 +43,7 @@ Scene only_ambient(const Scene& s, bool keep_mirror) {
         m.diffuse.reset();
         m.highlight.reset();
         m.glossy.reset();
+        m.measured.reset();
         if (!keep_mirror) m.mirror.reset();
     }
     return v;
@@ -71,6 +72,7 @@ Scene only_term(const Scene& s, unsigned term) {
         if (!(term & kTermHighlight)) {
             m.highlight.reset();
             m.glossy.reset();
+            m.measured.reset();
         }
     }
     if (!(term & kTermAmbient)) v.ambient_light.reset();
@@ -120,7 +122,8 @@ Variants variants_of(const Scene& scene) {
     if (any(scene, &Material::diffuse)) {
         parts.push_back({false, "diffuse", only_term(scene, kTermDiffuse)});
     }
-    if (any(scene, &Material::highlight) || any(scene, &Material::glossy)) {
+    if (any(scene, &Material::highlight) || any(scene, &Material::glossy) ||
+        any(scene, &Material::measured)) {
         parts.push_back({false, "highlight", only_term(scene, kTermHighlight)});
     }
     if (any(scene, &Material::mirror)) v.flat = without_mirrors(scene);

@@ -55,7 +55,7 @@ std::filesystem::path write_bench_scene_file(const Scene& scene, const std::file
         }
     }
     for (const Material& m : scene.materials) {
-        if (m.mirror || m.glossy) refuse("mirror or glossy material");
+        if (m.mirror || m.glossy || m.measured) refuse("mirror, glossy or measured material");
     }
     // The scene file as scene_writer.h writes it, each mesh an OBJ file beside it instead of
     // inline (its data left out of the document before it is built).

@@ -102,7 +102,7 @@ std::vector<Image> render_scenes_with_command(const CommandRenderer& renderer,
         // A variant's material may keep no term; the format wants one, and a black diffuse
         // adds nothing.
         for (Material& m : s.materials) {
-            if (!m.ambient && !m.diffuse && !m.highlight && !m.glossy && !m.mirror) {
+            if (!m.ambient && !m.diffuse && !m.highlight && !m.glossy && !m.mirror && !m.measured) {
                 m.diffuse = Rgb{0, 0, 0};
             }
         }

@@ -51,6 +51,24 @@ oiiotool --pattern constant:color=0.5,0.5,0.5 8x8 3 -d float -o square.exr
 envscene envmissing.json missing.exr
 envscene envnegative.json negative.exr
 envscene envsquare.json square.exr
+merlscene() {  # merlscene OUT TABLE VERSION: lambert-point's material a measured table instead
+  python3 -c "import json; j=json.load(open('$S/lambert-point.json')); j['crosscheck_scene']=$3; j['meta'].pop('tolerance'); j['meta'].pop('references'); j['materials']['white']={'measured':{'file':'$2','lookup':'trilinear','weight':[1,1,1]}}; json.dump(j,open('$1','w'))"
+}
+"$B" tabulate ggx --roughness 0.5 -o good.binary > /dev/null
+python3 -c "
+import struct
+b=open('good.binary','rb').read()
+open('short.binary','wb').write(b[:-8])
+open('dims.binary','wb').write(struct.pack('<3i',90,90,181)+b[12:])
+n=90*90*180; i=12+(n+7)*8
+open('nan.binary','wb').write(b[:i]+struct.pack('<d',float('nan'))+b[i+8:])"
+merlscene merlshort.json short.binary 4
+merlscene merldims.json dims.binary 4
+merlscene merlnan.json nan.binary 4
+merlscene merlv3.json good.binary 3
+merlscene merlescape.json ../good.binary 4
+merlscene merlpovray.json good.binary 4
+python3 -c "import json; j=json.load(open('merlpovray.json')); j['meta']['tolerance']={'fail_steps':2,'fail_percent':0.1,'hard_fail':0.001,'reason':'r'}; j['meta']['references']=['povray']; json.dump(j,open('merlpovray.json','w')); j['meta']['references']=['blender']; json.dump(j,open('merlblender.json','w'))"
 sed 's/"radius": 1/"radius": NaN/' "$S/lambert-point.json" > nan.json
 sed 's/"radius": 1/"radius": 1e999/' "$S/lambert-point.json" > inf.json
 : > empty.json
@@ -84,6 +102,13 @@ expect "mesh path escapes" 2 'expected a path inside the scene' -- "$B" render e
 expect "environment map missing" 2 '/environment/file: got "missing.exr", expected a readable float EXR file' -- "$B" render envmissing.json -o x.exr
 expect "environment map negative" 2 'expected a map of finite radiances >= 0 \(.*negative.exr has -0.010000 at texel \(0, 0\) channel 1\)' -- "$B" render envnegative.json -o x.exr
 expect "environment map not 2:1" 2 'expected an equirectangular map, width = 2 x height \(.*square.exr is 8x8\)' -- "$B" render envsquare.json -o x.exr
+expect "measured table too short" 2 'merlshort.json: /materials/white/measured/file: got "short.binary", expected a MERL table \(.*short.binary: a MERL table has 34992012 bytes .*this file has 34992004\)' -- "$B" render merlshort.json -o x.exr
+expect "measured table dimensions" 2 '/materials/white/measured/file: .*dimensions 90 90 181, expected 90 90 180' -- "$B" render merldims.json -o x.exr
+expect "measured table NaN" 2 '/materials/white/measured/file: .*entry 1458007 \(channel G, theta_half 0, theta_diff 0, phi_diff 7\) is nan, expected a finite number' -- "$B" render merlnan.json -o x.exr
+expect "version 4 key in a version 3 scene" 2 'merlv3.json: /materials/white/measured: a key of scene format version 4' -- "$B" render merlv3.json -o x.exr
+expect "measured table path escapes" 2 '/materials/white/measured/file: got "../good.binary", expected a path inside the scene' -- "$B" render merlescape.json -o x.exr
+expect "POV-Ray refuses a measured BRDF" 2 'merlpovray.json: /meta/references/0: "povray" cannot reproduce this scene exactly: material .white.: a measured BRDF' -- "$B" refs --references refs merlpovray.json
+expect "Blender refuses a measured BRDF" 2 'merlblender.json: /meta/references/0: "blender" cannot reproduce this scene exactly: material .white.: a measured BRDF' -- "$B" refs --references refs merlblender.json
 expect "version 2 key in a version 1 scene" 2 'v1transmission.json: /materials/glass/transmission: a key of scene format version 2' -- "$B" render v1transmission.json -o x.exr
 expect "filter out of range" 2 '/materials/glass/transmission/filter: got 1.2, expected a number in \[0, 1\]' -- "$B" render filter.json -o x.exr
 expect "transmission without interior" 2 '/objects/5/interior: missing required key "interior"' -- "$B" render nointerior.json -o x.exr

@@ -369,10 +369,10 @@ TEST(SceneLoaderTest, NormalsCountMismatch) {
 
 TEST(SceneLoaderTest, WrongFormatVersion) {
     json j = base_scene();
-    j["crosscheck_scene"] = 4;
-    expect_rejected(j, "/crosscheck_scene", "scene format version 1, 2 or 3");
+    j["crosscheck_scene"] = 5;
+    expect_rejected(j, "/crosscheck_scene", "scene format version 1, 2, 3 or 4");
     j["crosscheck_scene"] = 0;
-    expect_rejected(j, "/crosscheck_scene", "scene format version 1, 2 or 3");
+    expect_rejected(j, "/crosscheck_scene", "scene format version 1, 2, 3 or 4");
 }
 
 TEST(SceneLoaderTest, MaterialWithoutTerms) {
@@ -771,6 +771,70 @@ TEST(SceneLoaderTest, EmissionNeedsGlobalIllumination) {
     j.erase("global_illumination");
     expect_rejected(j, "/materials/red/emission",
                     "emission in a scene without global_illumination");
+}
+
+}  // namespace
+}  // namespace cc
+
+namespace cc {
+namespace {
+
+// Measured materials (version 4): a scene in <tmp>/scenes with its table in tables/.
+class MeasuredLoading : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        fs::create_directories(tmp_.scene_dir() / "tables");
+        MerlTable t;
+        t.stored[3 * merl_cell(1, 2, 3) + 2] = 0.5;
+        t.stored[7] = -1;  // unmeasured: kept
+        write_merl_table(t, tmp_.scene_dir() / "tables" / "t.binary");
+    }
+    json scene(const std::string& file = "tables/t.binary") const {
+        json j = base_scene();
+        j["crosscheck_scene"] = 4;
+        j["materials"]["red"]["measured"] = {
+            {"file", file}, {"lookup", "nearest"}, {"weight", {0.5, 1, 2}}};
+        return j;
+    }
+    fs::path file() const { return tmp_.scene_dir() / "scene.json"; }
+    TempDir tmp_;
+};
+
+TEST_F(MeasuredLoading, LoadsTheTableItsLookupAndWeight) {
+    const Scene s = parse_scene(scene().dump(), file());
+    const Material& red = s.materials[0].name == "red" ? s.materials[0] : s.materials[1];
+    ASSERT_TRUE(red.measured);
+    EXPECT_EQ(red.measured->file, "tables/t.binary");
+    EXPECT_EQ(red.measured->lookup, MeasuredLookup::kNearest);
+    EXPECT_EQ(red.measured->weight, (Rgb{0.5, 1, 2}));
+    EXPECT_EQ(red.measured->table->value(merl_cell(1, 2, 3), 2), 0.5);
+    EXPECT_EQ(count_unmeasured(*red.measured->table), 1u);
+    // The table's bytes are an input: another table, another hash.
+    MerlTable other;
+    write_merl_table(other, tmp_.scene_dir() / "tables" / "t.binary");
+    EXPECT_NE(parse_scene(scene().dump(), file()).source_sha256, s.source_sha256);
+}
+
+TEST_F(MeasuredLoading, EveryKeyIsStatedAndChecked) {
+    json j = scene();
+    j["crosscheck_scene"] = 3;
+    expect_rejected(j, "/materials/red/measured", "a key of scene format version 4", file());
+    j = scene();
+    j["materials"]["red"]["measured"]["lookup"] = "cubic";
+    expect_rejected(j, "/materials/red/measured/lookup", "\"nearest\" or \"trilinear\"", file());
+    j = scene();
+    j["materials"]["red"]["measured"].erase("weight");
+    expect_rejected(j, "/materials/red/measured/weight", "missing required key", file());
+    j = scene();
+    j["materials"]["red"]["measured"]["scale"] = 1;
+    expect_rejected(j, "/materials/red/measured/scale", "unknown key", file());
+    expect_rejected(scene("../outside.binary"), "/materials/red/measured/file",
+                    "a path inside the scene's folder", file());
+    expect_rejected(scene("tables/none.binary"), "/materials/red/measured/file",
+                    "a readable MERL table", file());
+    TempDir::write(tmp_.scene_dir() / "tables" / "short.binary", std::string(100, '\0'));
+    expect_rejected(scene("tables/short.binary"), "/materials/red/measured/file",
+                    "this file has 100", file());
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "engine/microfacet.h"
 #include "engine/shading.h"
 #include "scene/scene_loader.h"
+#include "temp_dir.h"
 
 namespace cc {
 namespace {
@@ -312,6 +313,24 @@ TEST(BlenderExport, GlobalIlluminationWritesItsBounceCountOrRefuses) {
         {"model", "ggx"}, {"weight", {0.5, 0.5, 0.5}}, {"roughness", 0.3}};
     expect_refused(glossy, "a glossy lobe with global illumination");
     EXPECT_FALSE(export_blender(scene_from(base())).contains("bounces"));
+}
+
+// A measured BRDF (version 4): Cycles has no tabulated BSDF.
+TEST(BlenderExporterTest, RefusesAMeasuredBrdf) {
+    const testing::TempDir dir;
+    write_merl_table(MerlTable{}, dir.path() / "zero.binary");
+    json j = base();
+    j["crosscheck_scene"] = 4;
+    j["materials"]["white"] = {
+        {"measured", {{"file", "zero.binary"}, {"lookup", "nearest"}, {"weight", {1, 1, 1}}}}};
+    try {
+        export_blender(parse_scene(j.dump(), dir.path() / "scene.json"));
+        FAIL() << "exported a measured BRDF";
+    } catch (const UnsupportedFeature& e) {
+        EXPECT_NE(std::string(e.what()).find("material 'white': a measured BRDF"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 }  // namespace

@@ -715,5 +715,22 @@ TEST(PovrayExporterTest, RefusesAnEnvironmentLight) {
     }
 }
 
+// A measured BRDF (version 4): POV-Ray has no tabulated reflectance.
+TEST(PovrayExporterTest, RefusesAMeasuredBrdf) {
+    const testing::TempDir dir;
+    write_merl_table(MerlTable{}, dir.path() / "zero.binary");
+    json j = base_scene();
+    j["crosscheck_scene"] = 4;
+    j["materials"]["matte"] = {
+        {"measured", {{"file", "zero.binary"}, {"lookup", "trilinear"}, {"weight", {1, 1, 1}}}}};
+    const Scene scene = parse_scene(j.dump(), dir.path() / "scene.json");
+    try {
+        export_povray(scene);
+        ADD_FAILURE() << "the export was not refused";
+    } catch (const UnsupportedFeature& e) {
+        EXPECT_TRUE(contains(e.what(), "material 'matte': a measured BRDF")) << e.what();
+    }
+}
+
 }  // namespace
 }  // namespace cc

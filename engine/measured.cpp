@@ -1,0 +1,95 @@
+#include "engine/measured.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace cc {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// An entry's f_r: stored·scale_c, or 0 where it was not measured.
+double entry(const MerlTable& table, int i, int j, int k, int channel) {
+    const double v = table.value(merl_cell(i, j, k), channel);
+    return v >= 0 ? v * kMerlScale[channel] : 0;
+}
+
+}  // namespace
+
+MerlCoordinates merl_coordinates(const Vec3& N, const Vec3& V, const Vec3& L) {
+    const Vec3 H = normalize(V + L);
+    MerlCoordinates c;
+    c.theta_half = std::acos(std::clamp(dot(N, H), -1.0, 1.0));
+    c.theta_diff = std::acos(std::clamp(dot(L, H), -1.0, 1.0));
+    Vec3 t2 = cross(N, H), t1;
+    const double s = length(t2);
+    if (s > 0) {
+        t2 = t2 / s;
+        t1 = cross(t2, H);
+    } else {
+        const TangentFrame f = isotropic_frame(N);
+        t1 = f.X;
+        t2 = f.Y;
+    }
+    double phi = std::atan2(dot(L, t2), dot(L, t1));
+    if (phi < 0) phi += kPi;
+    if (phi >= kPi) phi -= kPi;
+    c.phi_diff = phi;
+    return c;
+}
+
+MerlDirections merl_directions(const MerlCoordinates& c) {
+    const double sh = std::sin(c.theta_half), ch = std::cos(c.theta_half);
+    const double sd = std::sin(c.theta_diff), cd = std::cos(c.theta_diff);
+    const Vec3 H{sh, 0, ch}, t1{ch, 0, -sh}, t2{0, 1, 0};
+    const Vec3 L = t1 * (sd * std::cos(c.phi_diff)) + t2 * (sd * std::sin(c.phi_diff)) + H * cd;
+    return {H * (2 * dot(L, H)) - L, L};
+}
+
+MerlIndex merl_index(const MerlCoordinates& c) {
+    return {kMerlThetaHalf * std::sqrt(c.theta_half / (kPi / 2)),
+            kMerlThetaDiff * c.theta_diff / (kPi / 2), kMerlPhiDiff * c.phi_diff / kPi};
+}
+
+MerlCoordinates merl_angles(const MerlIndex& x) {
+    const double h = x.u / kMerlThetaHalf;
+    return {h * h * (kPi / 2), x.v / kMerlThetaDiff * (kPi / 2), x.w / kMerlPhiDiff * kPi};
+}
+
+Rgb merl_cell_value(const MerlTable& table, MeasuredLookup lookup, int i, int j, int k, double tu,
+                    double tv, double tw) {
+    if (lookup == MeasuredLookup::kNearest) {
+        return {entry(table, i, j, k, 0), entry(table, i, j, k, 1), entry(table, i, j, k, 2)};
+    }
+    const int i1 = std::min(i + 1, kMerlThetaHalf - 1), j1 = std::min(j + 1, kMerlThetaDiff - 1);
+    const int k1 = (k + 1) % kMerlPhiDiff;
+    double f[3] = {0, 0, 0};
+    for (int a = 0; a < 2; ++a) {
+        for (int b = 0; b < 2; ++b) {
+            for (int c = 0; c < 2; ++c) {
+                const double w = (a ? tu : 1 - tu) * (b ? tv : 1 - tv) * (c ? tw : 1 - tw);
+                for (int ch = 0; ch < 3; ++ch) {
+                    f[ch] += w * entry(table, a ? i1 : i, b ? j1 : j, c ? k1 : k, ch);
+                }
+            }
+        }
+    }
+    return {f[0], f[1], f[2]};
+}
+
+Rgb merl_lookup(const MerlTable& table, MeasuredLookup lookup, const MerlIndex& x) {
+    const int i = std::min(static_cast<int>(x.u), kMerlThetaHalf - 1);
+    const int j = std::min(static_cast<int>(x.v), kMerlThetaDiff - 1);
+    const int k = std::min(static_cast<int>(x.w), kMerlPhiDiff - 1);
+    return merl_cell_value(table, lookup, i, j, k, std::min(x.u - i, 1.0), std::min(x.v - j, 1.0),
+                           std::min(x.w - k, 1.0));
+}
+
+Rgb measured_eval(const Measured& m, const Vec3& N, const Vec3& V, const Vec3& L) {
+    const double cos_i = dot(N, L), cos_o = dot(N, V);
+    if (!(cos_i > 0 && cos_o > 0)) return {};
+    return merl_lookup(*m.table, m.lookup, merl_index(merl_coordinates(N, V, L))) * cos_i;
+}
+
+}  // namespace cc
