@@ -57,11 +57,19 @@ target_link_libraries(statistical_tests PRIVATE crosscheck_references GTest::gte
 target_compile_definitions(statistical_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(statistical_tests PROPERTIES LABELS blender)
 
-# Measured materials against the analytic lobes they tabulate (label unit).
+# Measured materials against the analytic lobes they tabulate (label unit) and, transitively,
+# against the committed Cycles references of those lobes (label blender: needs the references,
+# not Blender).
 add_executable(measured_tests ${CMAKE_CURRENT_SOURCE_DIR}/measured/measured_twin_test.cpp)
 target_link_libraries(measured_tests PRIVATE crosscheck_engine GTest::gtest_main)
 target_compile_definitions(measured_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(measured_tests PROPERTIES LABELS unit)
+add_executable(measured_reference_tests
+               ${CMAKE_CURRENT_SOURCE_DIR}/measured/measured_reference_test.cpp)
+target_link_libraries(measured_reference_tests PRIVATE crosscheck_references GTest::gtest_main)
+target_compile_definitions(measured_reference_tests
+                           PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(measured_reference_tests PROPERTIES LABELS blender)
 
 # Reference regeneration as a user runs it (labels povray-drift and blender-drift: runs both
 # renderers): batched renders reproduce single renders bit for bit, and `crosscheck refs` on a

@@ -153,5 +153,49 @@ TEST(MeasuredTwin, WardTrilinearIsWithinTheBound) {
     EXPECT_LT(c.max_bound, 0.05 * c.max_value);
 }
 
+// Grazing directions, at the table's θ edges: a GGX floor seen from 0.05 above it out to 40 units
+// (view angles to 89.9°), under a light 0.1 above it on the camera's side (θ_h to the last cell)
+// and one 0.2 above it beyond the floor's far edge (V and L grazing from opposite sides: θ_d to
+// the last cell). Finite everywhere, and within the bound.
+TEST(MeasuredTwin, GrazingFloorIsFiniteAndWithinTheBound) {
+    testing::TempDir dir;
+    const nlohmann::json analytic = nlohmann::json::parse(R"({
+      "crosscheck_scene": 1,
+      "image": {"width": 64, "height": 32},
+      "camera": {"type": "perspective", "position": [0, 0.05, 0], "look_at": [0, 0.04, -10],
+                 "up": [0, 1, 0], "fov_degrees": 60},
+      "lights": [{"name": "low", "type": "point", "position": [3, 0.1, -20],
+                  "intensity": [50, 50, 50], "falloff": {"type": "none"}, "shadows": true},
+                 {"name": "ahead", "type": "point", "position": [0, 0.2, -80],
+                  "intensity": [50, 50, 50], "falloff": {"type": "none"}, "shadows": true}],
+      "materials": {"floor": {"glossy": {"model": "ggx", "weight": [1, 1, 1], "roughness": 0.5}}},
+      "objects": [{"name": "floor", "type": "mesh",
+                   "positions": [[-40, 0, 1], [40, 0, 1], [40, 0, -40], [-40, 0, -40]],
+                   "triangles": [[0, 1, 2], [0, 2, 3]], "material": "floor"}]
+    })");
+    const auto file = dir.path() / "grazing-floor.json";
+    write_text_file(file, analytic.dump());
+    const auto twin = make_measured_twin(file, measured_twin_json(file, "trilinear"));
+    const Image image = render(twin->measured);
+    double u_max = 0, v_max = 0;
+    for (const float v : image.pixels) ASSERT_TRUE(std::isfinite(v));
+    // The largest index coordinates the floor's queries reach, from the camera's corner rays.
+    for (const Vec3& light : {Vec3{3, 0.1, -20}, Vec3{0, 0.2, -80}}) {
+        for (const double x : {-1.0, 0.0, 1.0}) {
+            const Vec3 p{x * 40 * 0.577, 0, -40};
+            const Vec3 V = normalize(Vec3{0, 0.05, 0} - p), L = normalize(light - p);
+            const MerlIndex q = merl_index(merl_coordinates({0, 1, 0}, V, L));
+            u_max = std::max(u_max, q.u);
+            v_max = std::max(v_max, q.v);
+        }
+    }
+    std::printf("grazing floor: index coordinates up to u %.2f, v %.2f\n", u_max, v_max);
+    EXPECT_GT(u_max, 89);  // the last θ_h cell
+    EXPECT_GT(v_max, 89);  // the last θ_d cell
+    const BoundCheck c = check_twin(*twin, twin->measured, "grazing floor trilinear");
+    EXPECT_EQ(c.over, 0);
+    EXPECT_GT(c.max_value, 0);
+}
+
 }  // namespace
 }  // namespace cc
