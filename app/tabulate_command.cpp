@@ -67,8 +67,8 @@ void add_tabulate_command(CLI::App& app) {
     cmd->add_option("--alpha", args->alpha, "The lobe's alpha")->check(CLI::Range(1e-4, 1.0));
     cmd->add_option("-o,--output", args->output, "The table (MERL binary)")->required();
     cmd->add_option("--bound", args->bound,
-                    "Also write, per cell, the largest |f_r - lookup| on the cell's sub-grid, as a "
-                    "MERL table: read with the nearest lookup, it renders the per-pixel bound");
+                    "Also write the tabulation bound per cell (engine/merl_tabulation.h) as a MERL "
+                    "table: read with the nearest lookup, it renders the per-pixel bound");
     cmd->add_option("--lookup", args->lookup, "The lookup the bound is for")
         ->check(CLI::IsMember({"nearest", "trilinear"}));
     cmd->add_option("--subdivisions", args->subdivisions,
