@@ -80,7 +80,7 @@ constexpr int kSupersampling[] = {1, 2, 4, 8};
 constexpr bool kRobust[] = {true, false};
 // Path-traced scenes: their paths per camera ray are the knob, beside the rays per pixel (the
 // converged reference averages each pixel's footprint, so one ray per pixel never reaches it).
-constexpr int kPathCounts[] = {1, 4, 16, 64};
+constexpr int kPathCounts[] = {1, 4, 16, 24, 32, 64};
 
 // Scenes whose Monte Carlo estimate is the engine's cost (an environment, paths): swept with
 // robust on only, the flag's effect being on ray casting alone.

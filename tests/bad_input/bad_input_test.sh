@@ -58,6 +58,24 @@ lightfield lfnegative.json "t['radiance'][4][2]=-0.25"
 lightfield lfsize.json "t['radiance'].pop()"
 lightfield lfversion.json "j['crosscheck_scene']=3"
 lightfield lfdirection.json "t['theta_cells']=2; t['radiance']=[e for e in t['radiance'] for k in (0, 1)]; t['radiance'][1]=[0, 0, 0]"
+merlscene() {  # merlscene OUT TABLE VERSION: lambert-point's material a measured table instead
+  python3 -c "import json; j=json.load(open('$S/lambert-point.json')); j['crosscheck_scene']=$3; j['meta'].pop('tolerance'); j['meta'].pop('references'); j['materials']['white']={'measured':{'file':'$2','lookup':'trilinear','weight':[1,1,1]}}; json.dump(j,open('$1','w'))"
+}
+"$B" tabulate ggx --roughness 0.5 -o good.binary > /dev/null
+python3 -c "
+import struct
+b=open('good.binary','rb').read()
+open('short.binary','wb').write(b[:-8])
+open('dims.binary','wb').write(struct.pack('<3i',90,90,181)+b[12:])
+n=90*90*180; i=12+(n+7)*8
+open('nan.binary','wb').write(b[:i]+struct.pack('<d',float('nan'))+b[i+8:])"
+merlscene merlshort.json short.binary 4
+merlscene merldims.json dims.binary 4
+merlscene merlnan.json nan.binary 4
+merlscene merlv3.json good.binary 3
+merlscene merlescape.json ../good.binary 4
+merlscene merlpovray.json good.binary 4
+python3 -c "import json; j=json.load(open('merlpovray.json')); j['meta']['tolerance']={'fail_steps':2,'fail_percent':0.1,'hard_fail':0.001,'reason':'r'}; j['meta']['references']=['povray']; json.dump(j,open('merlpovray.json','w')); j['meta']['references']=['blender']; json.dump(j,open('merlblender.json','w'))"
 sed 's/"radius": 1/"radius": NaN/' "$S/lambert-point.json" > nan.json
 sed 's/"radius": 1/"radius": 1e999/' "$S/lambert-point.json" > inf.json
 : > empty.json
@@ -95,6 +113,13 @@ expect "light field table negative" 2 'lfnegative.json: /lights/0/table/radiance
 expect "light field table size" 2 '/lights/0/table/radiance: got .*, expected an array of 6 \[r, g, b\] entries' -- "$B" render lfsize.json -o x.exr
 expect "light field in a version 3 scene" 2 'lfversion.json: /lights/0/type: "light_field" is a light type of scene format version 4' -- "$B" render lfversion.json -o x.exr
 expect "Blender refuses a direction-dependent light field" 2 'lfdirection.json: /meta/references/0: "blender" cannot reproduce this scene exactly: .*a light field whose radiance varies with direction' -- "$B" refs --references refs lfdirection.json
+expect "measured table too short" 2 'merlshort.json: /materials/white/measured/file: got "short.binary", expected a MERL table \(.*short.binary: a MERL table has 34992012 bytes .*this file has 34992004\)' -- "$B" render merlshort.json -o x.exr
+expect "measured table dimensions" 2 '/materials/white/measured/file: .*dimensions 90 90 181, expected 90 90 180' -- "$B" render merldims.json -o x.exr
+expect "measured table NaN" 2 '/materials/white/measured/file: .*entry 1458007 \(channel G, theta_half 0, theta_diff 0, phi_diff 7\) is nan, expected a finite number' -- "$B" render merlnan.json -o x.exr
+expect "version 4 key in a version 3 scene" 2 'merlv3.json: /materials/white/measured: a key of scene format version 4' -- "$B" render merlv3.json -o x.exr
+expect "measured table path escapes" 2 '/materials/white/measured/file: got "../good.binary", expected a path inside the scene' -- "$B" render merlescape.json -o x.exr
+expect "POV-Ray refuses a measured BRDF" 2 'merlpovray.json: /meta/references/0: "povray" cannot reproduce this scene exactly: material .white.: a measured BRDF' -- "$B" refs --references refs merlpovray.json
+expect "Blender refuses a measured BRDF" 2 'merlblender.json: /meta/references/0: "blender" cannot reproduce this scene exactly: material .white.: a measured BRDF' -- "$B" refs --references refs merlblender.json
 expect "version 2 key in a version 1 scene" 2 'v1transmission.json: /materials/glass/transmission: a key of scene format version 2' -- "$B" render v1transmission.json -o x.exr
 expect "filter out of range" 2 '/materials/glass/transmission/filter: got 1.2, expected a number in \[0, 1\]' -- "$B" render filter.json -o x.exr
 expect "transmission without interior" 2 '/objects/5/interior: missing required key "interior"' -- "$B" render nointerior.json -o x.exr
