@@ -71,10 +71,7 @@ Rgb EnvironmentLight::radiance(const Vec3& d) const {
 }
 
 double EnvironmentLight::pdf(const Vec3& d) const {
-    if (!(total_ > 0)) return 0;
-    const Texel t = texel_of(d);
-    if (!(t.sin_theta > 0)) return 0;
-    return density(t.column, t.row, t.sin_theta);
+    return lookup(d).pdf;
 }
 
 EnvironmentLight::Lookup EnvironmentLight::lookup(const Vec3& d) const {

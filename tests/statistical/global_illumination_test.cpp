@@ -1,7 +1,8 @@
 // The statistical comparison (harness/compare/statistical.h) of the path-traced Cornell box
 // cornell-box-1 (one bounce) against its committed Cycles reference: the true scene passes for 20
-// disjoint sets of 8 engine seeds (path and panel-light seed 1 + 8k, k = 0..19), and one bounce more or less, or
-// the white walls' albedo 1 % off, fails. Needs the committed reference only (label blender).
+// disjoint sets of 8 engine seeds (path and panel-light seed 1 + 8k, k = 0..19), and one bounce
+// more or less, or the white walls' albedo 1 % off, fails. Needs the committed reference only
+// (label blender).
 #include <gtest/gtest.h>
 
 #include <filesystem>
