@@ -45,8 +45,11 @@ bool unchanged(const nlohmann::json& old, const nlohmann::json& fresh_key) {
 struct RendererPass {
     const ReferenceRendererKind* kind = nullptr;
     std::unique_ptr<ReferenceRenderer> renderer;
-    std::vector<const Scene*> todo;                   // to render
-    std::vector<std::optional<Reference>> committed;  // --check: the reference each is held to
+    std::vector<const Scene*> todo;  // to render
+    // --check: the image each re-render is held to (a statistical reference's first run), and
+    // its reference
+    std::vector<Image> committed_image;
+    std::vector<Reference> committed;
     Tally tally;
 };
 
@@ -82,8 +85,18 @@ void plan(RendererPass& pass, const std::vector<const Scene*>& scenes, const Ref
                                pass.tally);
                 continue;
             }
+            Image image = committed->image;
+            if (committed->provenance.value("statistical", false)) {
+                try {
+                    image = read_first_run(paths, committed->provenance);
+                } catch (const std::exception& e) {
+                    report_failure(scene_name(scene.source), name, e.what(), pass.tally);
+                    continue;
+                }
+            }
             pass.todo.push_back(&scene);
-            pass.committed.push_back(std::move(committed));
+            pass.committed_image.push_back(std::move(image));
+            pass.committed.push_back(std::move(*committed));
             continue;
         }
         if (repair_sidecar(paths)) {
@@ -103,10 +116,9 @@ void plan(RendererPass& pass, const std::vector<const Scene*>& scenes, const Ref
 }
 
 // Drift: any difference beyond the renderer's bound, or a changed size.
-void check_one(const std::string& scene, const std::string& renderer, const Reference& fresh,
-               const Reference& committed, double bound, Tally& tally) {
-    const bool same_size =
-        fresh.image.width == committed.image.width && fresh.image.height == committed.image.height;
+void check_one(const std::string& scene, const std::string& renderer, const Image& fresh,
+               const Image& committed, double bound, Tally& tally) {
+    const bool same_size = fresh.width == committed.width && fresh.height == committed.height;
     if (!same_size) {
         std::printf("%s (%s): DRIFT: image size changed\n", scene.c_str(), renderer.c_str());
         ++tally.drifted;
@@ -115,7 +127,7 @@ void check_one(const std::string& scene, const std::string& renderer, const Refe
     CompareThresholds t;
     t.fail = bound;
     t.warn = bound;
-    const CompareResult r = compare_images(fresh.image, committed.image, t);
+    const CompareResult r = compare_images(fresh, committed, t);
     if (r.n_fail > 0) {
         std::printf("%s (%s): DRIFT: max difference %.3g at (%d, %d), %lld pixels over %.3g\n",
                     scene.c_str(), renderer.c_str(), r.max_error, r.max_x, r.max_y, r.n_fail,
@@ -142,8 +154,16 @@ void run_pass(RendererPass& pass, const RefsArgs& args, Progress& progress) {
             continue;
         }
         if (args.check) {
-            check_one(scene, name, o.reference->reference, *pass.committed[i],
-                      pass.renderer->drift_bound(*pass.committed[i]), pass.tally);
+            // A statistical reference is checked on its first run, which is all drift_check
+            // asks the renderer for.
+            const bool statistical = pass.committed[i].provenance.value("statistical", false);
+            if (statistical && !o.reference->first_run) {
+                report_failure(scene, name, "the renderer gave no first-run image", pass.tally);
+                continue;
+            }
+            check_one(
+                scene, name, statistical ? *o.reference->first_run : o.reference->reference.image,
+                pass.committed_image[i], pass.renderer->drift_bound(pass.committed[i]), pass.tally);
             continue;
         }
         write_rendered_reference(reference_paths(args.references, name, scene), *o.reference);
@@ -167,6 +187,7 @@ void run_refs(const RefsArgs& args) {
     settings.blender = args.blender;
     settings.timeout = std::chrono::seconds(args.timeout);
     settings.jobs = args.jobs;
+    settings.drift_check = args.check;
     std::vector<RendererPass> passes;
     for (const auto& kind : reference_renderer_kinds()) {
         const std::string name(kind.name);
@@ -243,8 +264,10 @@ void add_refs_command(CLI::App& app) {
     cmd->add_option("--jobs", args->jobs,
                     "POV-Ray processes at once (default: one per core, each with the cores left)")
         ->check(CLI::PositiveNumber);
-    cmd->add_flag("--check", args->check,
-                  "Re-render into a temporary folder and compare with the committed references");
+    cmd->add_flag(
+        "--check", args->check,
+        "Re-render into a temporary folder and compare with the committed references (of a "
+        "statistical reference, its first seeded run)");
     cmd->add_flag("--force", args->force, "Regenerate even when the inputs are unchanged");
     cmd->callback([args] { run_refs(*args); });
 }

@@ -12,6 +12,7 @@ class BlenderReferenceRenderer final : public ReferenceRenderer {
     explicit BlenderReferenceRenderer(const ReferenceRendererSettings& s) {
         options_.executable = s.blender;
         options_.timeout = s.timeout;
+        options_.first_run_only = s.drift_check;
     }
 
     nlohmann::json inputs() override {

@@ -215,10 +215,11 @@ namespace {
 // A reference from its jobs' images (lights outer, seeds inner, as the jobs were listed): the
 // mean over the seeds of each light, added over the lights in double precision; for sampled
 // scenes also the variance of that mean.
-RenderedReference assemble_reference(const Scene& scene, const std::vector<Image>& images, int runs,
-                                     int spp, const nlohmann::json& provenance_base) {
+RenderedReference assemble_reference(const Scene& scene, const std::vector<Image>& images,
+                                     bool sampled, int runs, int spp,
+                                     const nlohmann::json& provenance_base) {
     const std::size_t n = static_cast<std::size_t>(scene.image.width) * scene.image.height * 3;
-    std::vector<double> mean(n, 0.0), variance(n, 0.0);
+    std::vector<double> mean(n, 0.0), variance(n, 0.0), first_run(n, 0.0);
     std::size_t job = 0;
     for (std::size_t light = 0; light < light_jobs(scene); ++light) {
         std::vector<double> sum(n, 0.0), sum2(n, 0.0);
@@ -230,6 +231,9 @@ RenderedReference assemble_reference(const Scene& scene, const std::vector<Image
             for (std::size_t i = 0; i < n; ++i) {
                 sum[i] += image.pixels[i];
                 sum2[i] += static_cast<double>(image.pixels[i]) * image.pixels[i];
+            }
+            if (run == 0) {
+                for (std::size_t i = 0; i < n; ++i) first_run[i] += image.pixels[i];
             }
         }
         for (std::size_t i = 0; i < n; ++i) {
@@ -246,7 +250,10 @@ RenderedReference assemble_reference(const Scene& scene, const std::vector<Image
         if (image.width != scene.image.width || image.height != scene.image.height) {
             throw RendererFailure("blender wrote an image of the wrong size");
         }
-        for (std::size_t i = 0; i < n; ++i) mean[i] += image.pixels[i];
+        for (std::size_t i = 0; i < n; ++i) {
+            mean[i] += image.pixels[i];
+            first_run[i] += image.pixels[i];
+        }
     }
     RenderedReference out;
     Image& image = out.reference.image;
@@ -265,6 +272,14 @@ RenderedReference assemble_reference(const Scene& scene, const std::vector<Image
     }
     provenance["samples_per_pixel"] = spp;
     provenance["runs"] = runs;
+    if (sampled) {
+        Image first(scene.image.width, scene.image.height);
+        for (std::size_t i = 0; i < n; ++i) first.pixels[i] = static_cast<float>(first_run[i]);
+        // The image of seed 1 alone, lights and environment added as for the mean: what a
+        // drift check re-renders.
+        provenance["first_run_image"] = true;
+        out.first_run = std::move(first);
+    }
     if (runs > 1) {
         Image var(scene.image.width, scene.image.height);
         double max_sd = 0;
@@ -293,14 +308,17 @@ struct Sampling {
 Sampling sampling(const Scene& scene, const BlenderOptions& options) {
     const bool sampled = has_sampled_lights(scene);
     const int spp = scene.environment ? options.environment_spp : options.sampled_spp;
-    return {sampled, sampled ? options.sampled_runs : 1, sampled ? spp : 1};
+    const int runs = options.first_run_only ? 1 : options.sampled_runs;
+    return {sampled, sampled ? runs : 1, sampled ? spp : 1};
 }
 
 }  // namespace
 
 nlohmann::json blender_sampling_inputs(const Scene& scene, const BlenderOptions& options) {
     const Sampling s = sampling(scene, options);
-    return {{"samples_per_pixel", s.spp}, {"runs", s.runs}};
+    nlohmann::json inputs = {{"samples_per_pixel", s.spp}, {"runs", s.runs}};
+    if (s.sampled) inputs["first_run_image"] = true;
+    return inputs;
 }
 
 int blender_reference_jobs(const Scene& scene, const BlenderOptions& options) {
@@ -388,7 +406,7 @@ std::vector<ReferenceOutcome> render_blender_references(
             if (how.sampled) provenance["blender_frame_seconds"] = seconds;
             try {
                 outcomes[s].reference =
-                    assemble_reference(scene, images, how.runs, how.spp, provenance);
+                    assemble_reference(scene, images, how.sampled, how.runs, how.spp, provenance);
             } catch (const RendererFailure& e) {
                 outcomes[s].failure = e.what();
             }

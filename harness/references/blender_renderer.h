@@ -50,6 +50,9 @@ struct BlenderOptions {
     // 20 engine seed sets (tests/statistical/environment_test.cpp, docs/blender-mapping.md §5).
     int environment_spp = 4096;
     int sampled_runs = 8;
+    // For a drift check: a statistical reference renders its first seeded run only (Cycles is
+    // deterministic per seed, so it must reproduce the committed first-run image).
+    bool first_run_only = false;
 };
 
 // "3.4.1" from `blender --version`; throws RendererFailure when Blender cannot be run.
@@ -68,7 +71,8 @@ std::vector<ReferenceOutcome> render_blender_references(
     const std::function<void(const std::string&)>& on_job = {});
 
 // The sample count per pixel and the number of seeded runs of the scene's reference, as its
-// provenance records them ("samples_per_pixel", "runs").
+// provenance records them ("samples_per_pixel", "runs"), and for a statistical reference that
+// it keeps its first run's image ("first_run_image").
 nlohmann::json blender_sampling_inputs(const Scene& scene, const BlenderOptions& options);
 
 // The number of Blender jobs (lights × seeds) the reference of `scene` takes.

@@ -40,7 +40,7 @@ class PovrayReferenceRenderer final : public ReferenceRenderer {
                 if (step) step(scenes[i]->source.stem().string() + ": povray");
                 try {
                     outcomes[i].reference = RenderedReference{
-                        render_povray_reference(*scenes[i], options), std::nullopt};
+                        render_povray_reference(*scenes[i], options), std::nullopt, std::nullopt};
                 } catch (const UnsupportedFeature& e) {
                     outcomes[i].failure =
                         std::string("cannot export to POV-Ray exactly: ") + e.what();

@@ -20,6 +20,9 @@ struct ReferenceRendererSettings {
     std::string blender = "blender";
     std::chrono::seconds timeout{300};  // per scene
     int jobs = 0;  // renderer processes at once where a renderer runs several; 0: one per core
+    // For a drift check: a statistical reference need be rendered only as far as its first
+    // seeded run (RenderedReference::first_run), which is what the check compares.
+    bool drift_check = false;
 };
 
 class ReferenceRenderer {

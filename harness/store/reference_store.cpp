@@ -60,38 +60,71 @@ bool repair_sidecar(const ReferencePaths& paths) {
     return true;
 }
 
-std::filesystem::path variance_path(const ReferencePaths& paths) {
+namespace {
+
+// A statistical reference's companion images: references/<renderer>/<scene>.<kind>.exr, their
+// hash in the provenance as "<kind>_sha256", and what they hold (for the error messages).
+struct Companion {
+    const char* kind;
+    const char* what;
+};
+constexpr Companion kVariance{"variance", "variance image"};
+constexpr Companion kFirstRun{"run1", "first-run image"};
+
+std::filesystem::path companion_path(const ReferencePaths& paths, const Companion& c) {
     auto p = paths.image;
-    p.replace_extension(".variance.exr");
+    p.replace_extension(std::string(".") + c.kind + ".exr");
     return p;
 }
 
-void write_rendered_reference(const ReferencePaths& paths, const RenderedReference& ref) {
-    RenderedReference copy = ref;
-    if (ref.variance) {
-        std::filesystem::create_directories(paths.image.parent_path());
-        const auto vp = variance_path(paths);
-        write_image(*ref.variance, vp);
-        copy.reference.provenance["variance_sha256"] = sha256_hex(read_file_bytes(vp));
+void write_companion(const ReferencePaths& paths, const Companion& c, const Image& image,
+                     nlohmann::json& provenance) {
+    std::filesystem::create_directories(paths.image.parent_path());
+    const auto path = companion_path(paths, c);
+    write_image(image, path);
+    provenance[std::string(c.kind) + "_sha256"] = sha256_hex(read_file_bytes(path));
+}
+
+Image read_companion(const ReferencePaths& paths, const Companion& c,
+                     const nlohmann::json& provenance) {
+    const auto path = companion_path(paths, c);
+    std::string bytes;
+    try {
+        bytes = read_file_bytes(path);
+    } catch (const std::exception&) {
+        throw std::runtime_error(path.string() + ": the statistical reference's " + c.what +
+                                 " is missing; regenerate with crosscheck refs");
     }
-    write_reference(paths, copy.reference);
+    if (sha256_hex(bytes) != provenance.value(std::string(c.kind) + "_sha256", "")) {
+        throw std::runtime_error(path.string() + ": " + c.what +
+                                 " does not match its reference; regenerate");
+    }
+    return read_image(path);
+}
+
+}  // namespace
+
+std::filesystem::path variance_path(const ReferencePaths& paths) {
+    return companion_path(paths, kVariance);
+}
+
+std::filesystem::path first_run_path(const ReferencePaths& paths) {
+    return companion_path(paths, kFirstRun);
+}
+
+void write_rendered_reference(const ReferencePaths& paths, const RenderedReference& ref) {
+    Reference copy = ref.reference;
+    if (ref.variance) write_companion(paths, kVariance, *ref.variance, copy.provenance);
+    if (ref.first_run) write_companion(paths, kFirstRun, *ref.first_run, copy.provenance);
+    write_reference(paths, copy);
 }
 
 Image read_variance(const ReferencePaths& paths, const nlohmann::json& provenance) {
-    const auto vp = variance_path(paths);
-    std::string bytes;
-    try {
-        bytes = read_file_bytes(vp);
-    } catch (const std::exception&) {
-        throw std::runtime_error(vp.string() +
-                                 ": the statistical reference's variance image is "
-                                 "missing");
-    }
-    if (sha256_hex(bytes) != provenance.value("variance_sha256", "")) {
-        throw std::runtime_error(vp.string() +
-                                 ": variance image does not match its reference; regenerate");
-    }
-    return read_image(vp);
+    return read_companion(paths, kVariance, provenance);
+}
+
+Image read_first_run(const ReferencePaths& paths, const nlohmann::json& provenance) {
+    return read_companion(paths, kFirstRun, provenance);
 }
 
 }  // namespace cc

@@ -36,10 +36,13 @@ std::optional<nlohmann::json> read_provenance(const ReferencePaths& paths);
 void write_reference(const ReferencePaths& paths, const Reference& reference);
 
 // A reference as a renderer delivers it: the image with its provenance and, for a statistical
-// reference (sampled lights), the per-pixel variance of its mean.
+// reference (sampled lights), the per-pixel variance of its mean and the image of its first
+// seeded run alone. A renderer that is deterministic per seed reproduces that run exactly, so a
+// drift check re-renders only it (a fraction of the reference's cost).
 struct RenderedReference {
     Reference reference;
     std::optional<Image> variance;
+    std::optional<Image> first_run;
 };
 
 // A reference, or why a renderer could not make it.
@@ -48,16 +51,19 @@ struct ReferenceOutcome {
     std::string failure;  // when there is no reference
 };
 
-// references/<renderer>/<scene>.variance.exr beside the reference image.
+// references/<renderer>/<scene>.variance.exr and <scene>.run1.exr beside the reference image.
 std::filesystem::path variance_path(const ReferencePaths& paths);
+std::filesystem::path first_run_path(const ReferencePaths& paths);
 
-// Writes the variance image (if any) and then the reference (atomically each; the reference's
-// provenance names the variance image's hash, so a stale pair is detected on reading).
+// Writes the variance and first-run images (if any) and then the reference (atomically each;
+// the reference's provenance names each companion image's hash, so a stale set is detected on
+// reading).
 void write_rendered_reference(const ReferencePaths& paths, const RenderedReference& ref);
 
-// The variance image of a statistical reference; throws if it is missing or does not match the
-// hash recorded in the provenance.
+// The variance image and the first-run image of a statistical reference; each throws if the
+// image is missing or does not match the hash recorded in the provenance.
 Image read_variance(const ReferencePaths& paths, const nlohmann::json& provenance);
+Image read_first_run(const ReferencePaths& paths, const nlohmann::json& provenance);
 
 // Rewrites the sidecar from the embedded provenance if the two differ (after a kill between
 // the two renames of write_reference). Returns true if it rewrote it.
