@@ -93,9 +93,9 @@ bool check_renderer(const CheckArgs& args, const Scene& scene, const UnderTest& 
                 under_test.name.c_str(), scene.meta.tolerance->reason.c_str());
     if (c.explained.pixels > 0) {
         std::printf(
-            "  %lld pixels over fail explained by the shadow-cache bound (largest error "
-            "%g), left out of the figures below\n",
-            c.explained.pixels, c.explained.max_error);
+            "  %lld pixels over fail explained by %s (largest error %g), left out of the "
+            "figures below\n",
+            c.explained.pixels, c.explained.by.c_str(), c.explained.max_error);
     }
     print_compare(c.result, c.thresholds, engine, reference->image);
     if (!args.diff.empty()) {

@@ -197,6 +197,11 @@ enum class MeasuredLookup {
     kTrilinear,  // trilinear in the cell's index coordinates, between its 8 corner entries
 };
 
+// As the scene format spells it.
+inline const char* measured_lookup_name(MeasuredLookup lookup) {
+    return lookup == MeasuredLookup::kNearest ? "nearest" : "trilinear";
+}
+
 // Version 4. A measured isotropic BRDF tabulated in MERL's layout (scene/merl_table.h). The term
 // a light adds is weight ⊙ π·f_r(V, L)·⟨N·L⟩·I, f_r per channel from the table, as the glossy
 // lobes; an unmeasured (negative) entry reads as f_r = 0.
@@ -298,6 +303,10 @@ struct SceneMeta {
     // The renderers whose references the engine is compared with (meta.references): each must
     // reproduce the scene exactly, and no other is asked. Required with a tolerance.
     std::vector<std::string> references;
+    // Version 4. The scene's measured twin is compared with these references too, transitively
+    // (harness/compare/measured_twin.h): each glossy lobe read from a MERL table the engine
+    // tabulates from it, with this lookup, the tabulation bound explaining what it can.
+    std::optional<MeasuredLookup> measured_twin;
 };
 
 // How an environment's direct light is estimated at a surface point, per sample: the map's

@@ -780,6 +780,33 @@ void require_global_illumination_compatible(const Node& root, const Scene& scene
     }
 }
 
+// A scene with meta.measured_twin: its twin replaces every glossy lobe with the MERL table of it,
+// so there must be one, and each must be isotropic (MERL's coordinates hold isotropic BRDFs).
+void require_measured_twin_compatible(const Node& root, const Scene& scene) {
+    if (!scene.meta.measured_twin) return;
+    const std::string pointer = "/meta/measured_twin";
+    bool any = false;
+    for (const Material& m : scene.materials) {
+        const std::string where = "/materials/" + escape_pointer_token(m.name);
+        if (m.measured) {
+            throw SceneError(root.ctx().file, where + "/measured",
+                             "no measured lobe in a scene with meta.measured_twin (its twin "
+                             "measures the glossy lobes)");
+        }
+        if (!m.glossy) continue;
+        any = true;
+        if (m.glossy->alpha_x != m.glossy->alpha_y) {
+            throw SceneError(root.ctx().file, where + "/glossy",
+                             "an isotropic lobe (alpha_x = alpha_y) in a scene with "
+                             "meta.measured_twin (its twin reads a MERL table of it)");
+        }
+    }
+    if (!any) {
+        throw SceneError(root.ctx().file, pointer,
+                         "a glossy lobe in the scene for meta.measured_twin to tabulate");
+    }
+}
+
 // What an environment scene cannot have yet: the engine's environment light is estimated at
 // opaque surfaces only, and seen by camera rays only.
 void require_environment_compatible(const Node& root, const Scene& scene) {
@@ -832,13 +859,23 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     Scene scene;
     scene.source = file;
     if (auto meta = root.optional("meta")) {
-        meta->object({"description", "tolerance", "references"});
+        meta->object({"description", "tolerance", "references", "measured_twin"});
         scene.meta.description = (*meta)["description"].string();
         if (auto t = meta->optional("tolerance")) {
             scene.meta.tolerance = parse_tolerance(*t);
             scene.meta.references = parse_references((*meta)["references"]);
         } else if (auto r = meta->optional("references")) {
             (*meta)["tolerance"];  // throws: a compared scene states its tolerance
+        }
+        if (auto twin = meta->optional("measured_twin")) {
+            require_version(*twin, 4);
+            twin->object({"lookup"});
+            scene.meta.measured_twin = one_of<MeasuredLookup>(
+                (*twin)["lookup"],
+                {{"nearest", MeasuredLookup::kNearest}, {"trilinear", MeasuredLookup::kTrilinear}});
+            if (!scene.meta.tolerance) {
+                (*meta)["tolerance"];  // throws: the twin is compared under the tolerance
+            }
         }
     }
     scene.image = parse_image(root["image"]);
@@ -880,6 +917,7 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
         root["max_trace_level"];  // throws: a mirror or transmission needs a stated trace depth
     }
     require_interiors(objects, scene);
+    require_measured_twin_compatible(root, scene);
     require_environment_compatible(root, scene);
     require_global_illumination_compatible(root, scene);
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {

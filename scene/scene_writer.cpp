@@ -237,10 +237,9 @@ json material_json(const Scene& scene, const Material& m) {
     }
     if (m.emission) j["emission"] = vec(*m.emission);
     if (const auto& me = m.measured) {
-        j["measured"] = {
-            {"file", absolute_input(scene, me->file)},
-            {"lookup", me->lookup == MeasuredLookup::kNearest ? "nearest" : "trilinear"},
-            {"weight", vec(me->weight)}};
+        j["measured"] = {{"file", absolute_input(scene, me->file)},
+                         {"lookup", measured_lookup_name(me->lookup)},
+                         {"weight", vec(me->weight)}};
     }
     return j;
 }
@@ -284,6 +283,9 @@ json meta_json(const SceneMeta& meta) {
                           {"hard_fail", t->hard_fail},
                           {"reason", t->reason}};
         j["references"] = meta.references;
+    }
+    if (meta.measured_twin) {
+        j["measured_twin"] = {{"lookup", measured_lookup_name(*meta.measured_twin)}};
     }
     return j;
 }

@@ -60,14 +60,14 @@ gtest_discover_tests(statistical_tests PROPERTIES LABELS blender)
 
 # Measured materials against the analytic lobes they tabulate (label unit) and, transitively,
 # against the committed Cycles references of those lobes (label blender: needs the references,
-# not Blender).
+# not Blender), and the report's row of that check.
 add_executable(measured_tests ${CMAKE_CURRENT_SOURCE_DIR}/measured/measured_twin_test.cpp)
-target_link_libraries(measured_tests PRIVATE crosscheck_engine GTest::gtest_main)
+target_link_libraries(measured_tests PRIVATE crosscheck_compare GTest::gtest_main)
 target_compile_definitions(measured_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(measured_tests PROPERTIES LABELS unit)
 add_executable(measured_reference_tests
                ${CMAKE_CURRENT_SOURCE_DIR}/measured/measured_reference_test.cpp)
-target_link_libraries(measured_reference_tests PRIVATE crosscheck_references GTest::gtest_main)
+target_link_libraries(measured_reference_tests PRIVATE crosscheck_report GTest::gtest_main)
 target_compile_definitions(measured_reference_tests
                            PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(measured_reference_tests PROPERTIES LABELS blender)

@@ -21,7 +21,9 @@ CompareThresholds thresholds_for(const Tolerance& tolerance, const Reference& re
 DifferenceBound known_bound(const Scene& scene, const std::string& renderer,
                             const RenderOptions& engine) {
     if (renderer != "povray") return {};
-    return [&scene, engine] { return shadow_cache_bound(scene, engine); };
+    return [&scene, engine] {
+        return ComputedBound{shadow_cache_bound(scene, engine), false, "the shadow-cache bound"};
+    };
 }
 
 SceneCheck check_against(const Scene& scene, const Image& engine, const Reference& reference,

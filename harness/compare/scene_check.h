@@ -28,9 +28,9 @@ struct SceneCheck {
 // Throws std::runtime_error if the scene states no tolerance or the reference has no step.
 CompareThresholds thresholds_for(const Tolerance& tolerance, const Reference& reference);
 
-// The bound of what the reference may differ by for a computed reason (for the engine's model:
-// shadow_cache_bound); asked for only when some pixel fails the threshold.
-using DifferenceBound = std::function<Image()>;
+// The bound of what the reference may differ by for a computed reason (explained.h); asked for
+// only when some pixel fails the threshold.
+using DifferenceBound = std::function<ComputedBound()>;
 
 // The bound a renderer's references carry for the engine's model: for POV-Ray, what its
 // last-occluder shadow cache may take away (shadow_cache_bound); none for the others.

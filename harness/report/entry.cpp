@@ -37,7 +37,10 @@ nlohmann::json to_json(const ReportEntry& e) {
           {"n_fail", m.n_fail},
           {"n_warn", m.n_warn},
           {"n_pixels", m.n_pixels}}},
-        {"explained", {{"pixels", e.explained_pixels}, {"max_error", e.explained_max_error}}},
+        {"explained",
+         {{"pixels", e.explained_pixels},
+          {"max_error", e.explained_max_error},
+          {"by", e.explained_by}}},
         {"thresholds",
          {{"fail", t.fail},
           {"fail_percent", t.fail_percent},
@@ -86,6 +89,7 @@ ReportEntry entry_from_json(const nlohmann::json& j) {
     if (j.contains("explained")) {
         e.explained_pixels = j["explained"].at("pixels");
         e.explained_max_error = j["explained"].at("max_error");
+        e.explained_by = j["explained"].value("by", "");
     }
     const auto& t = j.at("thresholds");
     e.thresholds.fail = t.at("fail");

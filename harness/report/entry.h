@@ -24,6 +24,7 @@ struct ReportEntry {
     // and the largest difference among them.
     long long explained_pixels = 0;
     double explained_max_error = 0;
+    std::string explained_by;  // the bound's name: "the shadow-cache bound"
     CompareThresholds thresholds;
     std::string tolerance_reason;
     double reference_max = 0;

@@ -10,9 +10,11 @@
 #include "harness/attribution/attribution.h"
 #include "harness/common/progress.h"
 #include "harness/compare/edges.h"
+#include "harness/compare/measured_twin.h"
 #include "harness/compare/scene_check.h"
 #include "harness/compare/statistical.h"
 #include "harness/process/subprocess.h"
+#include "harness/process/work_dir.h"
 #include "harness/references/blender_renderer.h"
 #include "harness/references/povray_renderer.h"  // RendererFailure
 #include "harness/references/reference_renderer.h"
@@ -109,6 +111,33 @@ void statistical_entry(ReportEntry& e, const Scene& scene, const Reference& ref,
     e.images.reference = png_data_uri(ref.image);
 }
 
+// A row judged under the scene's tolerance, a computed bound explaining what it can: metrics,
+// thresholds, verdict and images.
+void tolerance_entry(ReportEntry& e, const Scene& scene, const Image& engine, const Reference& ref,
+                     const DifferenceBound& bound) {
+    const SceneCheck c = check_against(scene, engine, ref, bound);
+    e.metrics = c.result;
+    e.explained_pixels = c.explained.pixels;
+    e.explained_max_error = c.explained.max_error;
+    e.explained_by = c.explained.by;
+    e.thresholds = c.thresholds;
+    e.tolerance_reason = scene.meta.tolerance->reason;
+    e.reference_max = c.reference_max;
+    e.encoding_step = c.encoding_step;
+    e.status = verdict_name(c.result.verdict);
+    e.images.reference = png_data_uri(ref.image);
+    // Full scale of the heat map: the row's largest difference, so a failing map shows its
+    // magnitude; never below the fail threshold, so differences under it stay dark.
+    e.diff_full_scale = std::isfinite(c.result.max_error)
+                            ? std::max({c.result.max_error, c.thresholds.fail, 1e-12})
+                            : std::max(c.thresholds.fail, 1e-12);
+    e.images.diff = display_png_data_uri(difference_map(engine, ref.image, e.diff_full_scale));
+    const EdgeSplit split = split_edges(engine, ref.image, c.thresholds.fail);
+    e.edge_pixels = split.edge_pixels;
+    e.shading_pixels = split.shading_pixels;
+    e.images.edges = display_png_data_uri(split.mask);
+}
+
 // A row's scene, renderer and what is under test: the part every row has.
 ReportEntry row(const Scene& scene, const std::string& renderer, const ReportOptions& o) {
     ReportEntry e;
@@ -148,30 +177,59 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
             statistical_entry(e, scene, *ref, o);
             return e;
         }
-        const SceneCheck c =
-            check_against(scene, engine, *ref, known_bound(scene, renderer, o.engine));
-        e.metrics = c.result;
-        e.explained_pixels = c.explained.pixels;
-        e.explained_max_error = c.explained.max_error;
-        e.thresholds = c.thresholds;
-        e.tolerance_reason = scene.meta.tolerance->reason;
-        e.reference_max = c.reference_max;
-        e.encoding_step = c.encoding_step;
-        e.status = verdict_name(c.result.verdict);
-        e.images.reference = png_data_uri(ref->image);
-        // Full scale of the heat map: the row's largest difference, so a failing map shows its
-        // magnitude; never below the fail threshold, so differences under it stay dark.
-        e.diff_full_scale = std::isfinite(c.result.max_error)
-                                ? std::max({c.result.max_error, c.thresholds.fail, 1e-12})
-                                : std::max(c.thresholds.fail, 1e-12);
-        e.images.diff = display_png_data_uri(difference_map(engine, ref->image, e.diff_full_scale));
-        const EdgeSplit split = split_edges(engine, ref->image, c.thresholds.fail);
-        e.edge_pixels = split.edge_pixels;
-        e.shading_pixels = split.shading_pixels;
-        e.images.edges = display_png_data_uri(split.mask);
-        if (o.attribution && c.result.verdict != Verdict::kPass) {
-            attribute_entry(e, scene, o, c.thresholds.warn, tested);
+        tolerance_entry(e, scene, engine, *ref, known_bound(scene, renderer, o.engine));
+        if (o.attribution && e.status != "pass") {
+            attribute_entry(e, scene, o, e.thresholds.warn, tested);
         }
+    } catch (const std::exception& ex) {
+        e.status = "error";
+        e.message = ex.what();
+    }
+    return e;
+}
+
+// The measured twin's row for one of the scene's references (meta.measured_twin): the engine's
+// image of the twin against the analytic scene's reference, transitively
+// (harness/compare/measured_twin.h). The tables are made anew in a scratch folder (35 MB each:
+// not committed), the bound with them.
+ReportEntry measured_twin_entry(const Scene& scene, const std::string& renderer,
+                                const ReportOptions& o) {
+    ReportEntry e = row(scene, renderer, o);
+    const std::string name = scene_name(scene.source);
+    const std::string lookup = measured_lookup_name(*scene.meta.measured_twin);
+    e.scene = name + " measured twin";
+    e.description = "the measured twin of " + name +
+                    ": each glossy lobe read from a MERL table the engine tabulates from it (" +
+                    lookup + " lookup), against " + name +
+                    "'s reference: a transitive check, the tabulation bound explaining what it "
+                    "can (|twin - reference| <= bound + tolerance)";
+    try {
+        const auto ref = read_reference(reference_paths(o.references, renderer, name));
+        if (!ref) {
+            e.status = "missing";
+            e.message = "no " + renderer + " reference of " + name +
+                        "; run: crosscheck refs --renderer " + renderer + " " + e.scene_file;
+            return e;
+        }
+        e.renderer_version = ref->provenance.value("renderer_version", "");
+        if (ref->provenance.value("statistical", false)) {
+            e.status = "error";
+            e.message =
+                "the reference is statistical; a measured twin is compared with "
+                "deterministic references only";
+            return e;
+        }
+        const WorkDir dir("measured-twin");
+        MeasuredTwin twin =
+            make_measured_twin(scene.source, measured_twin_json(scene.source, lookup), dir.path());
+        const auto t0 = std::chrono::steady_clock::now();
+        const Image engine = render(twin.measured, o.engine);
+        e.engine_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        e.image_width = engine.width;
+        e.images.engine = png_data_uri(engine);
+        tolerance_entry(e, scene, engine, *ref, measured_twin_bound(twin, o.engine));
+        e.tolerance_reason += "; the tabulation bound explains the twin's difference from " + name;
     } catch (const std::exception& ex) {
         e.status = "error";
         e.message = ex.what();
@@ -222,6 +280,11 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
             e.message =
                 failure.empty() ? "not supported by the renderer under test: " + declined : failure;
             entries.push_back(e);
+        }
+        if (scene.meta.measured_twin && !o.under_test) {
+            for (const auto& r : compared_renderers(scene, o)) {
+                entries.push_back(measured_twin_entry(scene, r, o));
+            }
         }
     }
     return entries;

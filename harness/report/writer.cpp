@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -52,7 +53,7 @@ std::string row_cause(const ReportEntry& e) {
     const auto& m = e.metrics;
     std::string explained;
     if (e.explained_pixels > 0) {
-        explained = "explained by the shadow-cache bound: " + std::to_string(e.explained_pixels) +
+        explained = "explained by " + e.explained_by + ": " + std::to_string(e.explained_pixels) +
                     (e.explained_pixels == 1 ? " pixel" : " pixels") + " over the fail threshold " +
                     "(largest difference " + fmt("%.3g", e.explained_max_error) + ")";
     }
@@ -115,8 +116,9 @@ void info_cell(std::ostringstream& h, const ReportEntry& e) {
           << fmt("%.3g", 100 * m.fail_fraction()) << " %</span><span>"
           << fmt("%.3g", t.fail_percent) << " % allowed</span>";
         if (e.explained_pixels > 0) {
-            h << "<span>explained</span><span>" << e.explained_pixels << " px</span><span>by the "
-              << "shadow-cache bound, up to " << fmt("%.3g", e.explained_max_error) << "</span>";
+            h << "<span>explained</span><span>" << e.explained_pixels << " px</span><span>by "
+              << html_escape(e.explained_by) << ", up to " << fmt("%.3g", e.explained_max_error)
+              << "</span>";
         }
         h << "</div>\n";
     }
@@ -304,14 +306,17 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
       << " pass</span><span class=\"s-unsupported\" id=\"n-not-supported\">" << s.not_supported
       << " not supported</span>";
     long long explained = 0, explained_rows = 0;
+    std::set<std::string> bounds;
     for (const auto& e : entries) {
         explained += e.explained_pixels;
         explained_rows += e.explained_pixels > 0;
+        if (e.explained_pixels > 0) bounds.insert(e.explained_by);
     }
     if (explained > 0) {
         h << " <span class=\"s-explained\" id=\"n-explained\">" << explained
-          << " pixels explained by the shadow-cache bound, in " << explained_rows
-          << (explained_rows == 1 ? " comparison" : " comparisons") << "</span>";
+          << " pixels explained by "
+          << html_escape(bounds.size() == 1 ? *bounds.begin() : "computed bounds") << ", in "
+          << explained_rows << (explained_rows == 1 ? " comparison" : " comparisons") << "</span>";
     }
     h << "</div>\n";
 

@@ -13,6 +13,7 @@
 
 #include "image/image_io.h"
 #include "scene/scene_loader.h"
+#include "scene/scene_writer.h"
 
 namespace cc {
 namespace {
@@ -814,6 +815,44 @@ TEST_F(MeasuredLoading, LoadsTheTableItsLookupAndWeight) {
     MerlTable other;
     write_merl_table(other, tmp_.scene_dir() / "tables" / "t.binary");
     EXPECT_NE(parse_scene(scene().dump(), file()).source_sha256, s.source_sha256);
+}
+
+// meta.measured_twin (version 4): a compared scene whose glossy lobes, all isotropic, its twin
+// measures.
+TEST(MeasuredTwinMeta, NeedsVersion4ATolerancedSceneAndIsotropicGlossyLobes) {
+    json j = base_scene();
+    j["crosscheck_scene"] = 4;
+    j["meta"]["tolerance"] = {
+        {"fail_steps", 2}, {"fail_percent", 0.1}, {"hard_fail", 0.001}, {"reason", "test"}};
+    j["meta"]["references"] = {"blender"};
+    j["meta"]["measured_twin"] = {{"lookup", "trilinear"}};
+    j["materials"]["red"]["glossy"] = {{"model", "ggx"}, {"weight", {1, 1, 1}}, {"roughness", 0.3}};
+    const Scene s = parse_scene(j.dump(), kFile);
+    ASSERT_TRUE(s.meta.measured_twin);
+    EXPECT_EQ(*s.meta.measured_twin, MeasuredLookup::kTrilinear);
+    // Written back as read.
+    EXPECT_EQ(scene_json(s)["meta"]["measured_twin"], j["meta"]["measured_twin"]);
+
+    json k = j;
+    k["crosscheck_scene"] = 3;
+    expect_rejected(k, "/meta/measured_twin", "a key of scene format version 4");
+    k = j;
+    k["meta"]["measured_twin"]["lookup"] = "cubic";
+    expect_rejected(k, "/meta/measured_twin/lookup", "\"nearest\" or \"trilinear\"");
+    k = j;
+    k["meta"].erase("tolerance");
+    k["meta"].erase("references");
+    expect_rejected(k, "/meta/tolerance", "missing required key");
+    k = j;
+    k["materials"]["red"].erase("glossy");
+    expect_rejected(k, "/meta/measured_twin", "a glossy lobe in the scene");
+    k = j;
+    k["materials"]["red"]["glossy"] = {{"model", "ggx"},
+                                       {"weight", {1, 1, 1}},
+                                       {"alpha_x", 0.1},
+                                       {"alpha_y", 0.2},
+                                       {"tangent", {1, 0, 0}}};
+    expect_rejected(k, "/materials/red/glossy", "an isotropic lobe (alpha_x = alpha_y)");
 }
 
 TEST_F(MeasuredLoading, EveryKeyIsStatedAndChecked) {

@@ -58,6 +58,7 @@ TEST(ReportCause, PixelsExplainedByTheShadowCacheBoundAreNamedFirst) {
     ReportEntry e = compared("pass", 0, 0, 0);
     e.explained_pixels = 7;
     e.explained_max_error = 0.0074;
+    e.explained_by = "the shadow-cache bound";
     EXPECT_EQ(row_cause(e),
               "explained by the shadow-cache bound: 7 pixels over the fail threshold (largest "
               "difference 0.0074)");
@@ -77,6 +78,7 @@ TEST(ReportHtml, TheSummaryCountsThePixelsTheBoundExplains) {
     ReportEntry e = compared("pass", 0, 0, 0);
     e.explained_pixels = 7;
     e.explained_max_error = 0.0074;
+    e.explained_by = "the shadow-cache bound";
     const testing::TempDir dir;
     write_html({e, compared("pass", 0, 0, 0)}, dir.path() / "index.html");
     std::ifstream in(dir.path() / "index.html");

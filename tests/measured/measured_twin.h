@@ -1,7 +1,5 @@
-// The measured twin of a canonical scene with isotropic glossy lobes: each lobe replaced by a
-// measured lobe that reads a MERL table the engine tabulates from it (engine/merl_tabulation.h),
-// the tables written beside the twin's scene file in a fresh folder; and the twin's tabulation
-// bound, rendered by the engine through the same rays, lights and shadows.
+// The measured twins of the tests (harness/compare/measured_twin.h), each in a fresh folder, and
+// the figures of a twin against its analytic scene and bound.
 #pragma once
 
 #include <algorithm>
@@ -18,6 +16,7 @@
 #include "core/sha256.h"
 #include "engine/integrator.h"
 #include "engine/merl_tabulation.h"
+#include "harness/compare/measured_twin.h"
 #include "scene/scene_loader.h"
 #include "tests/harness/temp_dir.h"
 
@@ -27,76 +26,19 @@ inline std::filesystem::path canonical_scene(const std::string& name) {
     return std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" / (name + ".json");
 }
 
-// The twin's scene file: the analytic scene at format 4, each glossy lobe of material M replaced
-// by {"measured": {"file": "tables/M.binary", "lookup": lookup, "weight": the lobe's weight}};
-// its meta keeps the description alone (no renderer references a measured material: the
-// comparisons with Cycles are the tests' own, under the analytic scene's tolerance).
-inline nlohmann::json measured_twin_json(const std::filesystem::path& analytic_file,
-                                         const std::string& lookup) {
-    nlohmann::json j = nlohmann::json::parse(read_file_bytes(analytic_file));
-    j["crosscheck_scene"] = 4;
-    j["meta"] = {{"description", "the measured twin of " + analytic_file.stem().string() +
-                                     ": each glossy lobe read from a MERL table of itself (" +
-                                     lookup + " lookup)"}};
-    for (auto& [name, m] : j["materials"].items()) {
-        if (!m.contains("glossy")) continue;
-        m["measured"] = {{"file", "tables/" + name + ".binary"},
-                         {"lookup", lookup},
-                         {"weight", m["glossy"]["weight"]}};
-        m.erase("glossy");
-    }
-    return j;
-}
-
-struct MeasuredTwin {
+// A twin in a fresh folder of its own, removed with it.
+struct TestTwin : MeasuredTwin {
     testing::TempDir dir;
-    Scene analytic;  // the canonical scene
-    Scene measured;  // its twin, loaded from dir
-    int subdivisions = 2;
-
-    // The per-pixel bound B of |measured − analytic|, rendered on first use: the twin with each
-    // measured lobe reading its bound table with the nearest lookup, the highlight term alone.
-    const Image& bound() {
-        if (!bound_) {
-            Scene s = measured;
-            for (std::size_t i = 0; i < s.materials.size(); ++i) {
-                auto& me = s.materials[i].measured;
-                if (!me) continue;
-                const Glossy& g = *analytic.materials[i].glossy;
-                me->table = std::make_shared<const MerlTable>(
-                    tabulation_bound(g, tabulate(g), me->lookup, subdivisions));
-                me->lookup = MeasuredLookup::kNearest;
-            }
-            RenderOptions o;
-            o.terms = kTermHighlight;
-            bound_ = render(s, o);
-        }
-        return *bound_;
-    }
-
-  private:
-    std::optional<Image> bound_;
 };
 
-// `table_of` makes a lobe's table (tabulate, or a perturbed one for the discrimination checks);
-// the bound is always the bound of the exact tabulation, for the lookup the twin names.
-inline std::unique_ptr<MeasuredTwin> make_measured_twin(
+inline std::unique_ptr<TestTwin> make_test_twin(
     const std::filesystem::path& analytic_file, const nlohmann::json& twin_json,
     const std::function<MerlTable(const Glossy&)>& table_of = [](const Glossy& g) {
         return tabulate(g);
     }) {
-    auto twin = std::make_unique<MeasuredTwin>();
-    twin->analytic = load_scene(analytic_file);
-    std::filesystem::create_directories(twin->dir.path() / "tables");
-    const std::filesystem::path file = twin->dir.path() / analytic_file.filename();
-    for (const Material& m : twin->analytic.materials) {
-        if (m.glossy) {
-            write_merl_table(table_of(*m.glossy),
-                             twin->dir.path() / "tables" / (m.name + ".binary"));
-        }
-    }
-    write_text_file(file, twin_json.dump(2));
-    twin->measured = load_scene(file);
+    auto twin = std::make_unique<TestTwin>();
+    static_cast<MeasuredTwin&>(*twin) =
+        make_measured_twin(analytic_file, twin_json, twin->dir.path(), table_of);
     return twin;
 }
 

@@ -43,15 +43,15 @@ class GgxTwin : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
         const auto file = canonical_scene("blender-ggx-ramp");
-        twin_ = make_measured_twin(file, measured_twin_json(file, "trilinear")).release();
+        twin_ = make_test_twin(file, measured_twin_json(file, "trilinear")).release();
     }
     static void TearDownTestSuite() {
         delete twin_;
         twin_ = nullptr;
     }
-    static MeasuredTwin* twin_;
+    static TestTwin* twin_;
 };
-MeasuredTwin* GgxTwin::twin_ = nullptr;
+TestTwin* GgxTwin::twin_ = nullptr;
 
 TEST_F(GgxTwin, TrilinearIsWithinTheBoundEverywhere) {
     const BoundCheck c = check_twin(*twin_, twin_->measured, "ggx-ramp trilinear");
@@ -118,7 +118,7 @@ TEST_F(GgxTwin, WriterRoundTripsTheMeasuredScene) {
 
 TEST(MeasuredTwin, NearestLookupIsWithinItsBound) {
     const auto file = canonical_scene("blender-ggx-ramp");
-    const auto twin = make_measured_twin(file, measured_twin_json(file, "nearest"));
+    const auto twin = make_test_twin(file, measured_twin_json(file, "nearest"));
     const BoundCheck c = check_twin(*twin, twin->measured, "ggx-ramp nearest (MERL's lookup)");
     EXPECT_EQ(c.over, 0);
     EXPECT_GT(c.max_difference, 0);
@@ -126,7 +126,7 @@ TEST(MeasuredTwin, NearestLookupIsWithinItsBound) {
 
 TEST(MeasuredTwin, BeckmannTrilinearIsWithinTheBound) {
     const auto file = canonical_scene("blender-beckmann");
-    const auto twin = make_measured_twin(file, measured_twin_json(file, "trilinear"));
+    const auto twin = make_test_twin(file, measured_twin_json(file, "trilinear"));
     const BoundCheck c = check_twin(*twin, twin->measured, "beckmann trilinear");
     EXPECT_EQ(c.over, 0);
     EXPECT_LT(c.max_bound, 0.05 * c.max_value);
@@ -147,7 +147,7 @@ TEST(MeasuredTwin, WardTrilinearIsWithinTheBound) {
     }
     const auto file = dir.path() / "ward-ramp.json";
     write_text_file(file, j.dump());
-    const auto twin = make_measured_twin(file, measured_twin_json(file, "trilinear"));
+    const auto twin = make_test_twin(file, measured_twin_json(file, "trilinear"));
     const BoundCheck c = check_twin(*twin, twin->measured, "ward-ramp trilinear");
     EXPECT_EQ(c.over, 0);
     EXPECT_LT(c.max_bound, 0.05 * c.max_value);
@@ -175,7 +175,7 @@ TEST(MeasuredTwin, GrazingFloorIsFiniteAndWithinTheBound) {
     })");
     const auto file = dir.path() / "grazing-floor.json";
     write_text_file(file, analytic.dump());
-    const auto twin = make_measured_twin(file, measured_twin_json(file, "trilinear"));
+    const auto twin = make_test_twin(file, measured_twin_json(file, "trilinear"));
     const Image image = render(twin->measured);
     double u_max = 0, v_max = 0;
     for (const float v : image.pixels) ASSERT_TRUE(std::isfinite(v));

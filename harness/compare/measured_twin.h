@@ -1,0 +1,62 @@
+// The measured twin of a scene with isotropic glossy lobes: each lobe replaced by a measured lobe
+// reading a MERL table the engine tabulates from it (engine/merl_tabulation.h), the tables
+// written beside the twin's scene file. The twin is cross-validated transitively against the
+// analytic scene's references, under its tolerance, with the tabulation bound B as a two-sided
+// computed bound (explained.h):
+//   |E_twin − R| ≤ |E_twin − E_analytic| + |E_analytic − R| ≤ B + the tolerance,
+// the first from the bound, the second the analytic scene's own check.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "engine/integrator.h"
+#include "engine/merl_tabulation.h"
+#include "harness/compare/scene_check.h"
+
+namespace cc {
+
+// The twin's scene JSON: the analytic scene at format 4, each glossy lobe of material M replaced
+// by {"measured": {"file": "tables/M.binary", "lookup": lookup, "weight": the lobe's weight}}; its
+// meta keeps the description alone (the twin is compared through the analytic scene's meta).
+nlohmann::json measured_twin_json(const std::filesystem::path& analytic_file,
+                                  const std::string& lookup);
+
+struct MeasuredTwin {
+    Scene analytic;  // the scene the twin tabulates
+    Scene measured;  // the twin, loaded from its folder
+    int subdivisions = 2;
+
+    // The per-pixel bound B of |measured − analytic|, rendered on first use: the twin with each
+    // measured lobe reading the bound table of its lobe's exact tabulation (tabulation_bound)
+    // with the nearest lookup, the highlight term alone, through the same rays, lights and
+    // shadows.
+    const Image& bound(const RenderOptions& engine = {});
+
+  private:
+    std::optional<Image> bound_;
+};
+
+// Makes the twin in `dir` (which must exist): its scene file and tables/<material>.binary for
+// each glossy lobe. `table_of` makes a lobe's table (tabulate, or a perturbed one for
+// discrimination tests); the bound is always that of the exact tabulation, for the lookup the
+// twin names, so a perturbed table shows as differences beyond it.
+MeasuredTwin make_measured_twin(
+    const std::filesystem::path& analytic_file, const nlohmann::json& twin_json,
+    const std::filesystem::path& dir,
+    const std::function<MerlTable(const Glossy&)>& table_of = [](const Glossy& g) {
+        return tabulate(g);
+    });
+
+// The twin's bound, two-sided (explained.h): what check_measured_twin explains with.
+DifferenceBound measured_twin_bound(MeasuredTwin& twin, const RenderOptions& options = {});
+
+// The twin's image `engine` against the analytic scene's reference, under the analytic scene's
+// tolerance, the tabulation bound explaining what it can (two-sided).
+SceneCheck check_measured_twin(MeasuredTwin& twin, const Image& engine, const Reference& reference,
+                               const RenderOptions& options = {});
+
+}  // namespace cc
