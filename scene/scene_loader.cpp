@@ -14,6 +14,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "core/mapped_file.h"
 #include "core/sha256.h"
 #include "image/image_io.h"
 #include "scene/json_node.h"
@@ -30,7 +31,9 @@ struct Context {
     std::string file;
     std::filesystem::path dir;
     LoadOptions options;
-    std::string extra_hash_input;       // bytes of referenced mesh files, for the inputs hash
+    // What referenced files add to the inputs hash: the name and SHA-256 of each mesh and table
+    // file, the texels of each environment map.
+    std::string extra_hash_input;
     int version = kSceneFormatVersion;  // the scene's crosscheck_scene
 };
 
@@ -428,46 +431,60 @@ std::filesystem::path resolve_input_path(const Node& n) {
     return full;
 }
 
+// A read-only stream buffer over bytes already in memory: tinyobjloader reads the mapped file
+// where it is (a std::stringbuf would copy it first). The stream only reads: the get area is
+// never written through.
+class BytesBuffer : public std::streambuf {
+  public:
+    explicit BytesBuffer(std::string_view bytes) {
+        char* begin = const_cast<char*>(bytes.data());
+        setg(begin, begin, begin + bytes.size());
+    }
+};
+
 // Reads an OBJ file with tinyobjloader; faces are triangulated by the library.
 TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
-    std::string bytes;
+    std::optional<MappedFile> mapped;
     try {
-        bytes = read_file_bytes(file);
+        mapped.emplace(file);
     } catch (const std::exception&) {
         n.fail("a readable OBJ file (cannot read " + file.string() + ")");
     }
-    n.ctx().extra_hash_input += file.filename().string() + '\0' + bytes + '\0';
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    config.mtl_search_path = "";
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromString(bytes, "", config)) {
-        n.fail("a valid OBJ file (" + file.string() + ": " + reader.Error() + ")");
+    const std::string_view bytes = mapped->bytes();
+    n.ctx().extra_hash_input += file.filename().string() + '\0' + sha256_hex(bytes) + '\0';
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warning, error;
+    BytesBuffer buffer(bytes);
+    std::istream in(&buffer);
+    // No material reader: mtllib lines are skipped, materials come from the scene.
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &in, nullptr,
+                          /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
+        n.fail("a valid OBJ file (" + file.string() + ": " + error + ")");
     }
     // tinyobjloader skips faces it cannot read (bad indices, fewer than 3 vertices) with a
     // warning: a mesh must be read whole or not at all. Missing materials do not matter here.
-    std::istringstream warnings(reader.Warning());
+    std::istringstream warnings(warning);
     for (std::string line; std::getline(warnings, line);) {
         if (!line.empty() && line.find("aterial") == std::string::npos) {
             n.fail("an OBJ file tinyobjloader reads without warnings (" + file.string() + ": " +
                    line + ")");
         }
     }
-    const auto& attrib = reader.GetAttrib();
     TriangleMesh mesh;
     // Each distinct (vertex, normal) pair of the file becomes one vertex, numbered in the order
     // the faces first use it. Keyed as one 64-bit integer in a hash map sized for the corners.
     std::size_t corners = 0;
-    for (const auto& shape : reader.GetShapes()) corners += shape.mesh.indices.size();
+    for (const auto& shape : shapes) corners += shape.mesh.indices.size();
     std::unordered_map<std::uint64_t, std::uint32_t> corner_index;
     corner_index.reserve(corners);
     mesh.triangles.reserve(corners / 3);
     bool any_normals = false;
-    for (const auto& shape : reader.GetShapes()) {
+    for (const auto& shape : shapes) {
         for (const auto& idx : shape.mesh.indices) any_normals |= idx.normal_index >= 0;
     }
-    for (const auto& shape : reader.GetShapes()) {
+    for (const auto& shape : shapes) {
         const auto& ix = shape.mesh.indices;
         for (std::size_t f = 0; f + 2 < ix.size(); f += 3) {
             std::array<std::uint32_t, 3> tri{};

@@ -26,7 +26,8 @@ std::string obj_text(const TriangleMesh& mesh) {
         text += line;
     }
     for (const Vec3& n : mesh.normals) {
-        std::snprintf(line, sizeof line, "vn %.17g %.17g %.17g\n", n.x, n.y, n.z);
+        std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n", double(float(n.x)),
+                      double(float(n.y)), double(float(n.z)));
         text += line;
     }
     const bool smooth = !mesh.normals.empty();

@@ -12,9 +12,10 @@
 namespace cc {
 
 // Writes `<dir>/<stem>.json` (and `<dir>/<stem>-<object>.obj` per mesh) and returns the JSON's
-// path. Positions are written as the float32 values the engine and POV-Ray use, normals to 17
-// significant digits; tinyobjloader reads the normals back as float, so the scene loaded back
-// renders `scene`'s image to within float rounding of its normals.
+// path. Positions and normals are written as float32 values, 9 significant digits each (enough
+// to read the same float back): the engine and POV-Ray use float positions, and tinyobjloader
+// reads normals as float, so the scene loaded back renders `scene`'s image to within float
+// rounding of its normals.
 std::filesystem::path write_bench_scene_file(const Scene& scene, const std::filesystem::path& dir,
                                              const std::string& stem);
 
