@@ -39,12 +39,14 @@ MerlCoordinates merl_coordinates(const Vec3& N, const Vec3& V, const Vec3& L) {
     return c;
 }
 
-MerlDirections merl_directions(const MerlCoordinates& c) {
-    const double sh = std::sin(c.theta_half), ch = std::cos(c.theta_half);
-    const double sd = std::sin(c.theta_diff), cd = std::cos(c.theta_diff);
-    const Vec3 H{sh, 0, ch}, t1{ch, 0, -sh}, t2{0, 1, 0};
-    const Vec3 L = t1 * (sd * std::cos(c.phi_diff)) + t2 * (sd * std::sin(c.phi_diff)) + H * cd;
+MerlDirections merl_directions(SinCos h, SinCos d, SinCos p) {
+    const Vec3 H{h.s, 0, h.c}, t1{h.c, 0, -h.s}, t2{0, 1, 0};
+    const Vec3 L = t1 * (d.s * p.c) + t2 * (d.s * p.s) + H * d.c;
     return {H * (2 * dot(L, H)) - L, L};
+}
+
+MerlDirections merl_directions(const MerlCoordinates& c) {
+    return merl_directions(sin_cos(c.theta_half), sin_cos(c.theta_diff), sin_cos(c.phi_diff));
 }
 
 MerlIndex merl_index(const MerlCoordinates& c) {

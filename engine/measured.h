@@ -19,6 +19,8 @@
 //              beyond the θ edges), k+1 wraps to 0 (φ_d = π is φ_d = 0 by the symmetry above).
 #pragma once
 
+#include <cmath>
+
 #include "engine/microfacet.h"
 #include "scene/scene.h"
 
@@ -41,6 +43,16 @@ struct MerlDirections {
     Vec3 V, L;
 };
 MerlDirections merl_directions(const MerlCoordinates& c);
+
+// The same from the angles' sines and cosines, for lattices of coordinates, whose trigonometry
+// is separable by axis (engine/merl_tabulation.cpp).
+struct SinCos {
+    double s = 0, c = 1;
+};
+MerlDirections merl_directions(SinCos theta_half, SinCos theta_diff, SinCos phi_diff);
+inline SinCos sin_cos(double angle) {
+    return {std::sin(angle), std::cos(angle)};
+}
 
 MerlIndex merl_index(const MerlCoordinates& c);
 MerlCoordinates merl_angles(const MerlIndex& x);  // the inverse of merl_index

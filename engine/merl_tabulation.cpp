@@ -41,15 +41,36 @@ namespace {
 // kHorizonSubdivisions³ intervals (|f_r − lookup| ≤ |f_r| + |lookup|).
 constexpr int kHorizonSubdivisions = 4;
 
+// The sines and cosines of θ_h, θ_d and φ_d at index coordinates i + a/S, j + b/S, k + c/S for
+// a, b, c = 0…n: a lattice's trigonometry, separable by axis.
+struct LatticeTrig {
+    std::vector<SinCos> h, d, p;
+    LatticeTrig(int i, int j, int k, int S, int nh, int nd, int np) {
+        for (int a = 0; a < nh; ++a) {
+            h.push_back(sin_cos(merl_angles({i + double(a) / S, 0, 0}).theta_half));
+        }
+        for (int b = 0; b < nd; ++b) {
+            d.push_back(sin_cos(merl_angles({0, j + double(b) / S, 0}).theta_diff));
+        }
+        for (int c = 0; c < np; ++c) {
+            p.push_back(sin_cos(merl_angles({0, 0, k + double(c) / S}).phi_diff));
+        }
+    }
+    MerlDirections directions(int a, int b, int c) const {
+        return merl_directions(h[a], d[b], p[c]);
+    }
+};
+
 void horizon_cell_bound(const Glossy& g, const MerlTable& table, MeasuredLookup lookup, int i,
                         int j, int k, double worst[3]) {
     const int D = kHorizonSubdivisions;
+    const LatticeTrig trig(i, j, k, D, D + 1, D + 1, D + 1);
     double lobe = 0, read[3] = {0, 0, 0};
     for (int a = 0; a <= D; ++a) {
         for (int b = 0; b <= D; ++b) {
             for (int c = 0; c <= D; ++c) {
                 const double tu = double(a) / D, tv = double(b) / D, tw = double(c) / D;
-                const MerlDirections d = merl_directions(merl_angles({i + tu, j + tv, k + tw}));
+                const MerlDirections d = trig.directions(a, b, c);
                 if (!(d.V.z > 0 && d.L.z > 0)) continue;
                 lobe = std::max(lobe, std::abs(isotropic_brdf(g, d.V, d.L)));
                 const Rgb t = merl_cell_value(table, lookup, i, j, k, tu, tv, tw);
@@ -105,11 +126,11 @@ MerlTable tabulation_bound(const Glossy& g, const MerlTable& table, MeasuredLook
         const auto at = [&](int a, int b, int c) -> double& {
             return f[(std::size_t(a) * nv + b) * nw + c];
         };
+        const LatticeTrig trig(i, 0, 0, S, S + 1, nv, nw);
         for (int a = 0; a <= S; ++a) {
             for (int b = 0; b < nv; ++b) {
                 for (int c = 0; c < nw; ++c) {
-                    const MerlDirections d = merl_directions(
-                        merl_angles({i + double(a) / S, double(b) / S, double(c) / S}));
+                    const MerlDirections d = trig.directions(a, b, c);
                     at(a, b, c) = d.V.z > 0 && d.L.z > 0 ? isotropic_brdf(g, d.V, d.L) : NAN;
                 }
             }
