@@ -53,8 +53,7 @@ set_tests_properties(bad_input.command_line PROPERTIES LABELS unit)
 add_executable(statistical_tests ${CMAKE_CURRENT_SOURCE_DIR}/statistical/area_light_test.cpp
                                  ${CMAKE_CURRENT_SOURCE_DIR}/statistical/environment_test.cpp
                                  ${CMAKE_CURRENT_SOURCE_DIR}/statistical/global_illumination_test.cpp
-                                 ${CMAKE_CURRENT_SOURCE_DIR}/statistical/light_field_test.cpp
-                                 ${CMAKE_CURRENT_SOURCE_DIR}/statistical/light_field_directional_test.cpp)
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/statistical/light_field_test.cpp)
 target_link_libraries(statistical_tests PRIVATE crosscheck_references GTest::gtest_main)
 target_compile_definitions(statistical_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(statistical_tests PROPERTIES LABELS blender)

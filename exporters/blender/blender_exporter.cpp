@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 namespace cc {
@@ -70,11 +69,7 @@ class Writer {
         nlohmann::json lights = nlohmann::json::array();
         for (const Light& l : scene_.lights) {
             if (const auto* f = std::get_if<LightFieldLight>(&l.kind)) {
-                if (varies_with_direction(f->table)) {
-                    lights.push_back(light_field_mesh(l, *f));
-                } else {
-                    for (nlohmann::json& lamp : light_field_lamps(l, *f)) lights.push_back(lamp);
-                }
+                for (nlohmann::json& lamp : light_field_lamps(l, *f)) lights.push_back(lamp);
             } else {
                 lights.push_back(light(l));
             }
@@ -323,8 +318,18 @@ class Writer {
     // A light field whose table is constant over direction in each position cell is the sum of
     // its cells' rect_area lights (scene.h light_field_cell, intensity I_c ⊙ T_c: the engine's
     // arrivals are theirs to the bit, tests/engine/light_field_test.cpp): one AREA lamp per cell
-    // that emits, in cell order.
+    // that emits, in cell order. A table that varies with direction is refused (no exact Cycles
+    // mapping: docs/blender-mapping.md §3, "A light field that varies with direction").
     std::vector<nlohmann::json> light_field_lamps(const Light& l, const LightFieldLight& f) const {
+        const std::string who = "light " + quoted(l.name);
+        if (varies_with_direction(f.table)) {
+            throw UnsupportedFeature(
+                who +
+                ": a light field whose radiance varies with direction (light_field: Cycles' "
+                "lamps emit the same radiance in every direction, and an emitting mesh whose "
+                "nodes look the table up changes with its triangulation by up to 7e-4 of the "
+                "image sum, docs/blender-mapping.md §3)");
+        }
         std::vector<nlohmann::json> lamps;
         const LightFieldTable& t = f.table;
         for (int c = 0; c < t.u_cells * t.v_cells; ++c) {
@@ -340,51 +345,6 @@ class Writer {
             lamps.push_back(out);
         }
         return lamps;
-    }
-
-    // A light field whose table varies with direction: an emitting mesh (render_scene.py
-    // light_field_mesh). Its object frame is the rectangle's: origin the corner C − A1/2 − A2/2,
-    // X = Â1, Y = Â2, Z = n_l, unit scale, so that the object coordinates of a point are
-    // (u·|A1|, v·|A2|, 0) and Geometry › Incoming transformed World → Object is the emitted
-    // direction ω in the light's frame (ω·Â1, ω·Â2, ω·n_l). Its nodes compute the cell indices
-    // as engine/lights.h light_field_radiance does and read the entry from an image of the table
-    // (Closest); the emission is that entry, radiance (π·I/A) ⊙ T, where ω·n_l > 0 and 0
-    // elsewhere (one-sided). The rectangle is a grid of light_field_grid quads, two triangles
-    // each.
-    nlohmann::json light_field_mesh(const Light& l, const LightFieldLight& f) const {
-        const std::string who = "light " + quoted(l.name);
-        if (!l.shadows) {
-            throw UnsupportedFeature(who +
-                                     ": a shadowless light field whose radiance varies with "
-                                     "direction (its Cycles emitter is a mesh: every object "
-                                     "casts shadows from it)");
-        }
-        if (scene_.global_illumination) {
-            throw UnsupportedFeature(who +
-                                     ": a light field whose radiance varies with direction, with "
-                                     "global illumination (its Cycles emitter is a mesh that "
-                                     "indirect paths would hit; the engine's light is no surface)");
-        }
-        const LightFieldTable& t = f.table;
-        const double a1 = length(f.axis1), a2 = length(f.axis2);
-        const Rgb L = l.intensity * (kPi / (a1 * a2));  // π·I/A
-        nlohmann::json radiance = nlohmann::json::array();
-        for (const Rgb& T : t.radiance) {
-            const Rgb e = L * T;
-            radiance.push_back(arr({e.r, e.g, e.b}));
-        }
-        const auto [gu, gv] = light_field_grid(scene_, l, f);
-        const Vec3 corner = f.center - f.axis1 * 0.5 - f.axis2 * 0.5;
-        return {{"name", l.name},
-                {"type", "LIGHT_FIELD_MESH"},
-                {"origin", bl(corner)},
-                {"x_axis", bl(normalize(f.axis1))},
-                {"y_axis", bl(normalize(f.axis2))},
-                {"size_x", a1},
-                {"size_y", a2},
-                {"grid", {gu, gv}},
-                {"cells", {t.u_cells, t.v_cells, t.theta_cells, t.phi_cells}},
-                {"radiance", radiance}};
     }
 
     const Scene& scene_;
@@ -411,72 +371,6 @@ double blender_area_power(double intensity) {
     return 4 * kPi * intensity;
 }
 
-// The emitting rectangle as gu × gv quads of sides a = |A1|/gu, b = |A2|/gv, two triangles each
-// (longest edge the diagonal e = √(a² + b²), e0 × e1 of length a·b). Cycles 3.4 samples a triangle
-// light by area where e² ≤ (h/|e0 × e1|)², h the shading point's distance to the triangle's plane
-// (triangle_light_sample: its "distance_to_plane" is h/|N| for the unnormalised N = e0 × e1), and
-// by solid angle elsewhere; the solid-angle sampling is biased (docs/blender-mapping.md). With
-// h_min the smallest height above the light's plane of any lit object's bounding box,
-//   gu = ⌊√2·|A1|/h_min⌋ + 1,  gv = ⌊√2·|A2|/h_min⌋ + 1,
-// doubled while e·a·b ≥ h_min, gives e² < h_min²/2 + h_min²/2 = h_min² and e·a·b < h_min: every
-// lit point is sampled by area. Objects wholly behind the plane are unlit and left out; an
-// object across it is refused (its points near the plane would be sampled by solid angle).
-std::pair<int, int> light_field_grid(const Scene& scene, const Light& light,
-                                     const LightFieldLight& f) {
-    const std::string who = "light " + quoted(light.name);
-    const Vec3 n = normalize(cross(f.axis1, f.axis2));
-    double h_min = std::numeric_limits<double>::infinity();
-    for (const Object& o : scene.objects) {
-        Vec3 lo, hi;
-        if (const auto* s = std::get_if<Sphere>(&o.shape)) {
-            const Vec3 r{s->radius, s->radius, s->radius};
-            lo = s->center - r;
-            hi = s->center + r;
-        } else if (const auto* m = std::get_if<TriangleMesh>(&o.shape)) {
-            if (m->positions.empty()) continue;
-            lo = hi = m->positions[0];
-            for (const Vec3& p : m->positions) {
-                lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-                hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-            }
-        } else {
-            continue;  // an infinite plane: refused by Writer::object
-        }
-        double low = std::numeric_limits<double>::infinity(), top = -low;
-        for (int i = 0; i < 8; ++i) {
-            const Vec3 p{(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z};
-            const double h = dot(p - f.center, n);
-            low = std::min(low, h);
-            top = std::max(top, h);
-        }
-        if (top <= 0) continue;  // wholly behind the one-sided light
-        if (low <= 0) {
-            throw UnsupportedFeature(who + ": object " + quoted(o.name) +
-                                     " reaches across the light field's plane (Cycles would "
-                                     "sample its emitter mesh by solid angle near the plane, "
-                                     "which is biased)");
-        }
-        h_min = std::min(h_min, low);
-    }
-    if (!std::isfinite(h_min)) return {1, 1};
-    double gu = std::floor(std::sqrt(2.0) * length(f.axis1) / h_min) + 1;
-    double gv = std::floor(std::sqrt(2.0) * length(f.axis2) / h_min) + 1;
-    auto regime = [&] {
-        const double a = length(f.axis1) / gu, b = length(f.axis2) / gv;
-        return std::sqrt(a * a + b * b) * a * b < h_min;
-    };
-    while (!regime() && gu * gv <= kMaxLightFieldQuads) {
-        gu *= 2;
-        gv *= 2;
-    }
-    if (gu * gv > kMaxLightFieldQuads) {
-        throw UnsupportedFeature(who + ": an object so close to the light field that its " +
-                                 "Cycles emitter mesh would need more than " +
-                                 std::to_string(kMaxLightFieldQuads) + " quads");
-    }
-    return {static_cast<int>(gu), static_cast<int>(gv)};
-}
-
 bool varies_with_direction(const LightFieldTable& t) {
     for (int iv = 0; iv < t.v_cells; ++iv) {
         for (int iu = 0; iu < t.u_cells; ++iu) {
@@ -492,7 +386,7 @@ bool varies_with_direction(const LightFieldTable& t) {
 
 std::size_t blender_lamps(const Light& light) {
     const auto* f = std::get_if<LightFieldLight>(&light.kind);
-    if (!f || varies_with_direction(f->table)) return 1;
+    if (!f) return 1;
     std::size_t n = 0;
     for (int c = 0; c < f->table.u_cells * f->table.v_cells; ++c) {
         n += max_channel(f->table.at(c % f->table.u_cells, c / f->table.u_cells, 0, 0)) > 0;

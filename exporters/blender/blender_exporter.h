@@ -4,9 +4,7 @@
 // (docs/blender-mapping.md):
 //   point and spot power P = 4π²·I, sun strength π·E, rectangle power 4π·I (radiance π·I/A);
 //   a light field constant over direction in each position cell → one rectangle per cell
-//   (scene.h light_field_cell) of intensity I_c ⊙ T_c; one that varies with direction → an
-//   emitting mesh of light_field_grid quads whose nodes look the radiance (π·I/A) ⊙ T up in an
-//   image of the table by the position and the emitted direction (Closest);
+//   (scene.h light_field_cell) of intensity I_c ⊙ T_c;
 //   Lambert ρd → Diffuse BSDF ρd; glossy lobe weight w → Glossy / Anisotropic BSDF colour w
 //   (the engine's π·f_r·cos θi·I/d² is then Cycles' pixel exactly); mirror ρm → Sharp glossy;
 //   the environment → the world: Texture Coordinate (Generated) → Mapping (POINT, rotation z =
@@ -19,7 +17,6 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-#include <utility>
 
 #include "exporters/povray/povray_exporter.h"  // UnsupportedFeature
 #include "scene/scene.h"
@@ -40,17 +37,8 @@ double blender_area_power(double intensity);
 // True when a light field's radiance table differs between two directions of one position cell.
 bool varies_with_direction(const LightFieldTable& table);
 
-// The quads (gu along A1, gv along A2) of the Cycles emitter mesh of a light field whose table
-// varies with direction, fine enough that Cycles 3.4 samples every triangle by area from every
-// lit point (the rule is at the definition); more than kMaxLightFieldQuads is refused, as is an
-// object reaching across the light's plane.
-inline constexpr int kMaxLightFieldQuads = 65536;
-std::pair<int, int> light_field_grid(const Scene& scene, const Light& light,
-                                     const LightFieldLight& field);
-
-// The Cycles lamps a light is exported as: one (a light field that varies with direction is one
-// emitter mesh), or for a light field constant over direction in each position cell one AREA
-// lamp per position cell whose radiance is not black, in cell order.
+// The Cycles lamps a light is exported as: one, or for a light field (constant over direction in
+// each position cell) one AREA lamp per position cell whose radiance is not black, in cell order.
 std::size_t blender_lamps(const Light& light);
 
 // True when the scene has a sampled light (rect_area, light_field, or an environment): its

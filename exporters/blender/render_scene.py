@@ -354,131 +354,6 @@ def light(scene, data):
     scene.collection.objects.link(ob)
 
 
-def light_field_mesh(scene, data):
-    """A light field whose radiance varies with direction, as an emitting mesh (the exporter's
-    light_field_mesh). The object's frame is the rectangle's: origin its corner, X = A1/|A1|,
-    Y = A2/|A2|, Z = n_l, unit scale; the mesh is its grid of gu x gv quads. The material:
-      position   Texture Coordinate > Object = (u*|A1|, v*|A2|, 0);
-      direction  Geometry > Incoming (from the surface towards the lit point: the emitted
-                 direction w) -> Vector Transform (VECTOR, World -> Object) -> (wx, wy, wz);
-      cells      iu = clamp(floor(x*nu/|A1|), 0, nu-1), iv likewise,
-                 it = clamp(floor(acos(wz)*nt/(pi/2)), 0, nt-1),
-                 ip = mod(floor(fract(atan2(wy, wx)/(2*pi))*np), np)  (engine/lights.h);
-      texel      column iu*np + ip, row iv*nt + it of a W = nu*np by H = nv*nt float image
-                 (Non-Color, Closest, Extend), read at the texel's centre ((c + 1/2)/W,
-                 (r + 1/2)/H); its pixel is the table's entry ((iv*nu + iu)*nt + it)*np + ip,
-                 the radiance (pi*I/A)*T;
-      emission   Emission colour = the texel, strength = (wz > 0): one-sided.
-    Cycles' emission radiance is colour*strength (conventions, Emission shader); the mesh is
-    sampled as a light (Multiple Importance) and hidden from the camera, as the engine never
-    shows the emitter itself."""
-    gu, gv = (int(g) for g in data["grid"])
-    nu, nv, ntheta, nphi = (int(c) for c in data["cells"])
-    if min(gu, gv, nu, nv, ntheta, nphi) < 1:
-        fail("bad light field grid or cells")
-    sx, sy = number(data["size_x"]), number(data["size_y"])
-    radiance = data["radiance"]
-    if not isinstance(radiance, list) or len(radiance) != nu * nv * ntheta * nphi:
-        fail("one radiance entry per light field cell")
-    width, height = nu * nphi, nv * ntheta
-    pixels = [0.0] * (width * height * 4)
-    for iv in range(nv):
-        for iu in range(nu):
-            for it in range(ntheta):
-                for ip in range(nphi):
-                    e = vec(radiance[((iv * nu + iu) * ntheta + it) * nphi + ip])
-                    k = ((iv * ntheta + it) * width + iu * nphi + ip) * 4
-                    pixels[k:k + 4] = [e.x, e.y, e.z, 1.0]
-    img = bpy.data.images.new("light field", width, height, alpha=True, float_buffer=True)
-    img.colorspace_settings.name = "Non-Color"
-    img.pixels.foreach_set(pixels)
-    img.update()
-
-    mat = bpy.data.materials.new("light field")
-    mat.use_nodes = True
-    mat.cycles.sample_as_light = True
-    tree = mat.node_tree
-    tree.nodes.clear()
-
-    def op(name, a, b=None):
-        node = tree.nodes.new("ShaderNodeMath")
-        node.operation = name
-        node.use_clamp = False
-        for i, x in enumerate((a, b)):
-            if x is None:
-                continue
-            if isinstance(x, float):
-                node.inputs[i].default_value = x
-            else:
-                tree.links.new(x, node.inputs[i])
-        return node.outputs[0]
-
-    def cell(x, scale, n):
-        """clamp(floor(x*scale), 0, n-1)"""
-        return op("MINIMUM", op("MAXIMUM", op("FLOOR", op("MULTIPLY", x, scale)), 0.0),
-                    float(n - 1))
-
-    out = tree.nodes.new("ShaderNodeOutputMaterial")
-    tc = tree.nodes.new("ShaderNodeTexCoord")
-    pos = tree.nodes.new("ShaderNodeSeparateXYZ")
-    tree.links.new(tc.outputs["Object"], pos.inputs[0])
-    geo = tree.nodes.new("ShaderNodeNewGeometry")
-    vt = tree.nodes.new("ShaderNodeVectorTransform")
-    vt.vector_type = "VECTOR"
-    vt.convert_from = "WORLD"
-    vt.convert_to = "OBJECT"
-    tree.links.new(geo.outputs["Incoming"], vt.inputs[0])
-    norm = tree.nodes.new("ShaderNodeVectorMath")
-    norm.operation = "NORMALIZE"
-    tree.links.new(vt.outputs[0], norm.inputs[0])
-    w = tree.nodes.new("ShaderNodeSeparateXYZ")
-    tree.links.new(norm.outputs["Vector"], w.inputs[0])
-    wx, wy, wz = w.outputs["X"], w.outputs["Y"], w.outputs["Z"]
-    iu = cell(pos.outputs["X"], nu / sx, nu)
-    iv = cell(pos.outputs["Y"], nv / sy, nv)
-    it = cell(op("ARCCOSINE", wz), ntheta / (math.pi / 2), ntheta)
-    phi = op("FRACT", op("MULTIPLY", op("ARCTAN2", wy, wx), 1.0 / (2 * math.pi)))
-    ip = op("MODULO", op("FLOOR", op("MULTIPLY", phi, float(nphi))), float(nphi))
-    col = op("ADD", op("MULTIPLY", iu, float(nphi)), ip)
-    row = op("ADD", op("MULTIPLY", iv, float(ntheta)), it)
-    uv = tree.nodes.new("ShaderNodeCombineXYZ")
-    tree.links.new(op("DIVIDE", op("ADD", col, 0.5), float(width)), uv.inputs["X"])
-    tree.links.new(op("DIVIDE", op("ADD", row, 0.5), float(height)), uv.inputs["Y"])
-    tex = tree.nodes.new("ShaderNodeTexImage")
-    tex.image = img
-    tex.interpolation = "Closest"
-    tex.extension = "EXTEND"
-    tex.projection = "FLAT"
-    tree.links.new(uv.outputs[0], tex.inputs["Vector"])
-    em = tree.nodes.new("ShaderNodeEmission")
-    tree.links.new(tex.outputs["Color"], em.inputs["Color"])
-    tree.links.new(op("GREATER_THAN", wz, 0.0), em.inputs["Strength"])
-    tree.links.new(em.outputs["Emission"], out.inputs["Surface"])
-
-    me = bpy.data.meshes.new("light field")
-    verts = [(i * sx / gu, j * sy / gv, 0.0) for j in range(gv + 1) for i in range(gu + 1)]
-    faces = []
-    for j in range(gv):
-        for i in range(gu):
-            a, b = j * (gu + 1) + i, j * (gu + 1) + i + 1
-            c, d = b + gu + 1, a + gu + 1
-            faces += [(a, b, c), (a, c, d)]  # counter-clockwise seen from +Z
-    me.from_pydata(verts, [], faces)
-    me.materials.append(mat)
-    me.validate(clean_customdata=False)
-    ob = bpy.data.objects.new("light field", me)
-    x, y = vec(data["x_axis"]).normalized(), vec(data["y_axis"]).normalized()
-    z = x.cross(y)
-    m = Matrix.Identity(4)
-    p = vec(data["origin"])
-    for i in range(3):
-        m[i][0], m[i][1], m[i][2], m[i][3] = x[i], y[i], z[i], p[i]
-    ob.matrix_world = m
-    ob.visible_camera = False  # the engine never shows the emitter itself
-    no_terminator_offsets(ob)
-    scene.collection.objects.link(ob)
-
-
 def read_json(path):
     with open(path, "r", encoding="utf-8") as f:
         return json.load(f)
@@ -524,10 +399,7 @@ def render(data, light_index, out):
         else:
             fail("unknown object type")
     for l in lights:
-        if l["type"] == "LIGHT_FIELD_MESH":
-            light_field_mesh(scene, l)
-        else:
-            light(scene, l)
+        light(scene, l)
     scene.render.filepath = out
     scene.render.use_file_extension = False
     bpy.ops.render.render(write_still=True)

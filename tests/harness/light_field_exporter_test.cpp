@@ -1,8 +1,7 @@
 // The exporters and the light field (docs/povray-mapping.md, docs/blender-mapping.md): POV-Ray
 // refuses it; Blender writes a table that is constant over direction in each position cell as
-// one AREA lamp per emitting cell, of the cell's radiance, and a table that varies with direction
-// as one emitting mesh (LIGHT_FIELD_MESH) carrying the radiance (π·I/A) ⊙ T of every entry, on a
-// grid fine enough for Cycles' area sampling of its triangles (light_field_grid).
+// one AREA lamp per emitting cell, of the cell's radiance, and refuses a table that varies with
+// direction.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,89 +54,30 @@ TEST(LightFieldExport, PovrayRefuses) {
     EXPECT_NE(why.find("light 'panel': a light field"), std::string::npos) << why;
 }
 
-TEST(LightFieldExport, VariesWithDirection) {
+TEST(LightFieldExport, BlenderRefusesRadianceVaryingWithDirection) {
+    const std::string why = refusal(scene(3, 0.01), [](const Scene& s) { export_blender(s); });
+    EXPECT_NE(why.find("light 'panel': a light field whose radiance varies with direction"),
+              std::string::npos)
+        << why;
     EXPECT_TRUE(varies_with_direction(
         std::get<LightFieldLight>(load(scene(3, 0.01)).lights[0].kind).table));
     EXPECT_FALSE(
         varies_with_direction(std::get<LightFieldLight>(load(scene(3, 0)).lights[0].kind).table));
 }
 
-// The rectangle's frame in Blender's: origin the corner C − A1/2 − A2/2, X = Â1, Y = Â2; the
-// entries in table order, each (π·I/A) ⊙ T. The sphere's top is h = 3 − 2 = 1 below the light:
-// gu = ⌊√2·2/1⌋ + 1 = 3, gv = ⌊√2·1.5/1⌋ + 1 = 3 (diagonal² 0.694 < 1, diagonal·a·b 0.278 < 1).
-TEST(LightFieldExport, BlenderWritesAnEmitterMeshForRadianceVaryingWithDirection) {
-    const Scene s = load(scene(3, 0.01));
-    EXPECT_EQ(blender_lamps(s.lights[0]), 1u);
-    const json lamps = export_blender(s)["lights"];
-    ASSERT_EQ(lamps.size(), 1u);
-    const json& m = lamps[0];
-    EXPECT_EQ(m["type"], "LIGHT_FIELD_MESH");
-    EXPECT_EQ(m["name"], "panel");
-    const Vec3 origin = to_blender(Vec3{0.5, 3, 1} - Vec3{1, 0, 0} - Vec3{0, 0, 0.75});
-    const Vec3 x = to_blender({1, 0, 0}), y = to_blender({0, 0, 1});
-    for (int i = 0; i < 3; ++i) {
-        EXPECT_NEAR(m["origin"][i].get<double>(), origin[i], 1e-15);
-        EXPECT_EQ(m["x_axis"][i].get<double>(), x[i]);
-        EXPECT_EQ(m["y_axis"][i].get<double>(), y[i]);
-    }
-    EXPECT_EQ(m["size_x"].get<double>(), 2.0);
-    EXPECT_EQ(m["size_y"].get<double>(), 1.5);
-    EXPECT_EQ(m["grid"], json({3, 3}));
-    EXPECT_EQ(m["cells"], json({2, 2, 3, 1}));
-    const double T[4][3] = {{1, 0.5, 0.25}, {2, 2, 2}, {0, 0, 0}, {0.1, 0.2, 0.3}};
-    const double I[3] = {4, 2, 1}, A = 2 * 1.5;
-    ASSERT_EQ(m["radiance"].size(), 12u);
-    for (int c = 0; c < 4; ++c) {
-        for (int k = 0; k < 3; ++k) {
-            for (int i = 0; i < 3; ++i) {
-                EXPECT_NEAR(m["radiance"][c * 3 + k][i].get<double>(),
-                            kPi * I[i] / A * T[c][i] * (1 + k * 0.01), 1e-13)
-                    << "cell " << c << " theta " << k << " channel " << i;
-            }
-        }
-    }
-}
-
-// The grid follows the nearest lit object's height h below the light: h = 0.25 (a sphere of
-// radius 1 at y = 1.75) gives ⌊√2·2/0.25⌋ + 1 = 12 by ⌊√2·1.5/0.25⌋ + 1 = 9; an object wholly
-// behind the light is left out (1 × 1 without a lit object); one across its plane is refused.
-TEST(LightFieldExport, BlenderEmitterGridFollowsTheNearestLitObject) {
-    json j = scene(3, 0.01);
-    j["objects"][0]["center"] = {0, 1.75, 0};
-    const Scene near = load(j);
-    const auto& f = std::get<LightFieldLight>(near.lights[0].kind);
-    EXPECT_EQ(light_field_grid(near, near.lights[0], f), std::make_pair(12, 9));
-    j["objects"][0]["center"] = {0, 5, 0};
-    const Scene behind = load(j);
-    EXPECT_EQ(light_field_grid(behind, behind.lights[0], f), std::make_pair(1, 1));
-    j["objects"][0]["center"] = {4, 3, 0};
-    const std::string why = refusal(j, [](const Scene& s) { export_blender(s); });
-    EXPECT_NE(why.find("object 'ball' reaches across the light field's plane"), std::string::npos)
-        << why;
-}
-
-TEST(LightFieldExport, BlenderRefusesADirectionalLightFieldWithoutShadows) {
-    json j = scene(3, 0.01);
-    j["lights"][0]["shadows"] = false;
-    const std::string why = refusal(j, [](const Scene& s) { export_blender(s); });
-    EXPECT_NE(why.find("light 'panel': a shadowless light field"), std::string::npos) << why;
-}
-
 TEST(LightFieldExport, BlenderRefusesItWithMirrors) {
-    for (const int ntheta : {1, 3}) {
-        json j = scene(ntheta, 0.01);
-        j["max_trace_level"] = 2;
-        j["materials"]["chrome"] = {{"mirror", {0.9, 0.9, 0.9}}};
-        j["objects"].push_back({{"name", "mirror"},
-                                {"type", "sphere"},
-                                {"center", {2, 1, 0}},
-                                {"radius", 0.5},
-                                {"material", "chrome"}});
-        const std::string why = refusal(j, [](const Scene& s) { export_blender(s); });
-        EXPECT_NE(why.find("a rect_area or light_field light in a scene with mirrors"),
-                  std::string::npos)
-            << why;
-    }
+    json j = scene(1, 0);
+    j["max_trace_level"] = 2;
+    j["materials"]["chrome"] = {{"mirror", {0.9, 0.9, 0.9}}};
+    j["objects"].push_back({{"name", "mirror"},
+                            {"type", "sphere"},
+                            {"center", {2, 1, 0}},
+                            {"radius", 0.5},
+                            {"material", "chrome"}});
+    const std::string why = refusal(j, [](const Scene& s) { export_blender(s); });
+    EXPECT_NE(why.find("a rect_area or light_field light in a scene with mirrors"),
+              std::string::npos)
+        << why;
 }
 
 // Cell c = b·nu + a is the rectangle of centre C + ((a + ½)/2 − ½)·A1 + ((b + ½)/2 − ½)·A2 and
