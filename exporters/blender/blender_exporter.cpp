@@ -318,15 +318,17 @@ class Writer {
     // A light field whose table is constant over direction in each position cell is the sum of
     // its cells' rect_area lights (scene.h light_field_cell, intensity I_c ⊙ T_c: the engine's
     // arrivals are theirs to the bit, tests/engine/light_field_test.cpp): one AREA lamp per cell
-    // that emits, in cell order. A table that varies with direction is refused.
+    // that emits, in cell order. A table that varies with direction is refused (no exact Cycles
+    // mapping: docs/blender-mapping.md §3, "A light field that varies with direction").
     std::vector<nlohmann::json> light_field_lamps(const Light& l, const LightFieldLight& f) const {
         const std::string who = "light " + quoted(l.name);
         if (varies_with_direction(f.table)) {
             throw UnsupportedFeature(
                 who +
                 ": a light field whose radiance varies with direction (light_field: Cycles' "
-                "lamps emit the same radiance in every direction, and the fixed script "
-                "render_scene.py builds no emitting mesh whose strength a radiance table drives)");
+                "lamps emit the same radiance in every direction, and an emitting mesh whose "
+                "nodes look the table up changes with its triangulation by up to 7e-4 of the "
+                "image sum, docs/blender-mapping.md §3)");
         }
         std::vector<nlohmann::json> lamps;
         const LightFieldTable& t = f.table;
