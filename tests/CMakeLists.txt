@@ -6,6 +6,9 @@ add_executable(engine_tests ${ENGINE_TEST_SOURCES})
 target_link_libraries(engine_tests
     PRIVATE crosscheck_engine GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(engine_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# GoogleTest's and nlohmann/json's headers, compiled once per test executable of many files
+# rather than once per file.
+target_precompile_headers(engine_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
 gtest_discover_tests(engine_tests PROPERTIES LABELS unit)
 
 # Further test executables (e.g. the harness tests) go below, each with its own
@@ -23,6 +26,7 @@ target_link_libraries(harness_tests
 target_compile_definitions(harness_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  CROSSCHECK_BINARY="$<TARGET_FILE:crosscheck>")
 add_dependencies(harness_tests crosscheck)
+target_precompile_headers(harness_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
 gtest_discover_tests(harness_tests PROPERTIES LABELS unit)
 include(${CMAKE_CURRENT_SOURCE_DIR}/browser.cmake)
 
