@@ -33,6 +33,8 @@ edit wrongtype.json "j['image']['width']='wide'"
 edit unknown.json "j['lights'][0]['colour']=[1,1,1]"
 edit missing.json "del j['camera']['up']"
 edit negradius.json "j['objects'][0]['radius']=-1"
+python3 -c "import json; j=json.load(open('$S/blender-ggx-ramp.json')); j['crosscheck_scene']=3; json.dump(j,open('twinv3.json','w'))"
+python3 -c "import json; j=json.load(open('$S/blender-ggx-ramp.json')); [m.update({'diffuse': [0.5, 0.5, 0.5]}) or m.pop('glossy', None) for m in j['materials'].values()]; json.dump(j,open('twinnoglossy.json','w'))"
 edit fov.json "j['camera']['fov_degrees']=180"
 edit zeroup.json "j['camera']['up']=[0,0,0]"
 edit exponent.json "j['materials']['white']['highlight']={'model':'phong','weight':[1,1,1],'exponent':-1,'times_n_dot_l':False}"
@@ -117,6 +119,8 @@ expect "measured table too short" 2 'merlshort.json: /materials/white/measured/f
 expect "measured table dimensions" 2 '/materials/white/measured/file: .*dimensions 90 90 181, expected 90 90 180' -- "$B" render merldims.json -o x.exr
 expect "measured table NaN" 2 '/materials/white/measured/file: .*entry 1458007 \(channel G, theta_half 0, theta_diff 0, phi_diff 7\) is nan, expected a finite number' -- "$B" render merlnan.json -o x.exr
 expect "version 4 key in a version 3 scene" 2 'merlv3.json: /materials/white/measured: a key of scene format version 4' -- "$B" render merlv3.json -o x.exr
+expect "measured twin in a version 3 scene" 2 'twinv3.json: /meta/measured_twin: a key of scene format version 4' -- "$B" render twinv3.json -o x.exr
+expect "measured twin without a glossy lobe" 2 'twinnoglossy.json: /meta/measured_twin: .*a glossy lobe in the scene for meta.measured_twin to tabulate' -- "$B" render twinnoglossy.json -o x.exr
 expect "measured table path escapes" 2 '/materials/white/measured/file: got "../good.binary", expected a path inside the scene' -- "$B" render merlescape.json -o x.exr
 expect "POV-Ray refuses a measured BRDF" 2 'merlpovray.json: /meta/references/0: "povray" cannot reproduce this scene exactly: material .white.: a measured BRDF' -- "$B" refs --references refs merlpovray.json
 expect "Blender refuses a measured BRDF" 2 'merlblender.json: /meta/references/0: "blender" cannot reproduce this scene exactly: material .white.: a measured BRDF' -- "$B" refs --references refs merlblender.json
