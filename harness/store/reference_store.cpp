@@ -93,11 +93,12 @@ Image read_companion(const ReferencePaths& paths, const Companion& c,
         bytes = read_file_bytes(path);
     } catch (const std::exception&) {
         throw std::runtime_error(path.string() + ": the statistical reference's " + c.what +
-                                 " is missing; regenerate with crosscheck refs");
+                                 " is missing; regenerate with crosscheck refs --force");
     }
     if (sha256_hex(bytes) != provenance.value(std::string(c.kind) + "_sha256", "")) {
-        throw std::runtime_error(path.string() + ": " + c.what +
-                                 " does not match its reference; regenerate");
+        throw std::runtime_error(
+            path.string() + ": " + c.what +
+            " does not match its reference; regenerate with crosscheck refs --force");
     }
     return read_image(path);
 }
