@@ -474,16 +474,23 @@ TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
     }
     TriangleMesh mesh;
     // Each distinct (vertex, normal) pair of the file becomes one vertex, numbered in the order
-    // the faces first use it. Keyed as one 64-bit integer in a hash map sized for the corners.
+    // the faces first use it. Keyed as one 64-bit integer in a hash map sized for the corners;
+    // where every corner's normal is absent or has its vertex's index (the usual layout of OBJ
+    // writers), the pair is its vertex, and a table indexed by the vertex replaces the map.
     std::size_t corners = 0;
     for (const auto& shape : shapes) corners += shape.mesh.indices.size();
-    std::unordered_map<std::uint64_t, std::uint32_t> corner_index;
-    corner_index.reserve(corners);
     mesh.triangles.reserve(corners / 3);
-    bool any_normals = false;
+    bool any_normals = false, paired = true;
     for (const auto& shape : shapes) {
-        for (const auto& idx : shape.mesh.indices) any_normals |= idx.normal_index >= 0;
+        for (const auto& idx : shape.mesh.indices) {
+            any_normals |= idx.normal_index >= 0;
+            paired &= idx.normal_index < 0 || idx.normal_index == idx.vertex_index;
+        }
     }
+    constexpr std::uint32_t kUnused = 0xffffffffu;
+    std::vector<std::uint32_t> vertex_index(paired ? attrib.vertices.size() / 3 : 0, kUnused);
+    std::unordered_map<std::uint64_t, std::uint32_t> corner_index;
+    if (!paired) corner_index.reserve(corners);
     for (const auto& shape : shapes) {
         const auto& ix = shape.mesh.indices;
         for (std::size_t f = 0; f + 2 < ix.size(); f += 3) {
@@ -500,10 +507,20 @@ TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
                     n.fail("an OBJ file with a normal on every vertex or on none (" +
                            file.string() + ")");
                 }
-                const std::uint64_t key = static_cast<std::uint64_t>(c.vertex_index) << 32 |
-                                          static_cast<std::uint32_t>(normal);
-                auto [it, inserted] = corner_index.try_emplace(
-                    key, static_cast<std::uint32_t>(mesh.positions.size()));
+                const auto next = static_cast<std::uint32_t>(mesh.positions.size());
+                std::uint32_t* id = nullptr;
+                bool inserted = false;
+                if (paired) {
+                    id = &vertex_index[static_cast<std::size_t>(c.vertex_index)];
+                    inserted = *id == kUnused;
+                    if (inserted) *id = next;
+                } else {
+                    const std::uint64_t key = static_cast<std::uint64_t>(c.vertex_index) << 32 |
+                                              static_cast<std::uint32_t>(normal);
+                    auto [it, fresh] = corner_index.try_emplace(key, next);
+                    id = &it->second;
+                    inserted = fresh;
+                }
                 if (inserted) {
                     const auto v = static_cast<std::size_t>(c.vertex_index) * 3;
                     mesh.positions.push_back(
@@ -514,7 +531,7 @@ TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
                             {attrib.normals[q], attrib.normals[q + 1], attrib.normals[q + 2]});
                     }
                 }
-                tri[k] = it->second;
+                tri[k] = *id;
             }
             mesh.triangles.push_back(tri);
             if (mesh.triangles.size() > n.ctx().options.max_triangles) {

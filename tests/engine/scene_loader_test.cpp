@@ -508,6 +508,35 @@ void expect_vec_near(const Vec3& got, const Vec3& want, double eps = 1e-12) {
     EXPECT_NEAR(got.z, want.z, eps);
 }
 
+// Each distinct (vertex, normal) pair becomes one vertex, numbered in the order the faces first
+// use it: whether every normal has its vertex's index (a table by vertex) or not (a hash map).
+TEST(SceneLoaderTest, ObjCornersAreNumberedInFirstUse) {
+    TempDir tmp;
+    const std::string vertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";
+    TempDir::write(tmp.scene_dir() / "paired.obj", vertices +
+                                                       "vn 0 0 1\nvn 0 0 2\nvn 0 0 3\nvn 0 0 4\n" +
+                                                       "f 3//3 1//1 2//2\nf 1//1 3//3 4//4\n");
+    TempDir::write(tmp.scene_dir() / "unpaired.obj",
+                   vertices + "vn 0 0 1\nvn 0 1 0\nf 3//1 1//1 2//1\nf 1//2 3//1 4//1\n");
+    const auto mesh_of = [&](const std::string& file) {
+        const Scene s = parse_scene(with_obj_mesh(file).dump(), tmp.scene_dir() / "scene.json");
+        return std::get<TriangleMesh>(s.objects[2].shape);
+    };
+    const TriangleMesh paired = mesh_of("paired.obj");
+    ASSERT_EQ(paired.positions.size(), 4u);
+    EXPECT_EQ(paired.triangles[0], (std::array<std::uint32_t, 3>{0, 1, 2}));
+    EXPECT_EQ(paired.triangles[1], (std::array<std::uint32_t, 3>{1, 0, 3}));
+    expect_vec_near(paired.positions[0], {0, 1, 0});
+    expect_vec_near(paired.positions[3], {1, 1, 0});
+    expect_vec_near(paired.normals[0], {0, 0, 1});  // normalised: vn 0 0 3
+    const TriangleMesh unpaired = mesh_of("unpaired.obj");
+    ASSERT_EQ(unpaired.positions.size(), 5u);  // vertex 1 with two normals is two vertices
+    EXPECT_EQ(unpaired.triangles[0], (std::array<std::uint32_t, 3>{0, 1, 2}));
+    EXPECT_EQ(unpaired.triangles[1], (std::array<std::uint32_t, 3>{3, 0, 4}));
+    expect_vec_near(unpaired.positions[3], {0, 0, 0});
+    expect_vec_near(unpaired.normals[3], {0, 1, 0});
+}
+
 TEST(SceneLoaderTest, ValidSceneWithTransformsAndObjFileLoads) {
     TempDir tmp;
     TempDir::write(tmp.scene_dir() / "meshes_tri.obj", kTriangleObj);
