@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "app/exit_codes.h"
 #include "harness/common/progress.h"
@@ -46,10 +47,10 @@ struct RendererPass {
     const ReferenceRendererKind* kind = nullptr;
     std::unique_ptr<ReferenceRenderer> renderer;
     std::vector<const Scene*> todo;  // to render
-    // --check: the image each re-render is held to (a statistical reference's first run), and
-    // its reference
-    std::vector<Image> committed_image;
+    // --check: the reference each re-render is held to and, for a statistical one, its first
+    // run's image, which is what the re-render is compared with
     std::vector<Reference> committed;
+    std::vector<std::optional<Image>> committed_first_run;
     Tally tally;
 };
 
@@ -85,18 +86,18 @@ void plan(RendererPass& pass, const std::vector<const Scene*>& scenes, const Ref
                                pass.tally);
                 continue;
             }
-            Image image = committed->image;
+            std::optional<Image> first_run;
             if (committed->provenance.value("statistical", false)) {
                 try {
-                    image = read_first_run(paths, committed->provenance);
+                    first_run = read_first_run(paths, committed->provenance);
                 } catch (const std::exception& e) {
                     report_failure(scene_name(scene.source), name, e.what(), pass.tally);
                     continue;
                 }
             }
             pass.todo.push_back(&scene);
-            pass.committed_image.push_back(std::move(image));
             pass.committed.push_back(std::move(*committed));
+            pass.committed_first_run.push_back(std::move(first_run));
             continue;
         }
         if (repair_sidecar(paths)) {
@@ -156,14 +157,15 @@ void run_pass(RendererPass& pass, const RefsArgs& args, Progress& progress) {
         if (args.check) {
             // A statistical reference is checked on its first run, which is all drift_check
             // asks the renderer for.
-            const bool statistical = pass.committed[i].provenance.value("statistical", false);
-            if (statistical && !o.reference->first_run) {
+            const std::optional<Image>& first_run = pass.committed_first_run[i];
+            if (first_run && !o.reference->first_run) {
                 report_failure(scene, name, "the renderer gave no first-run image", pass.tally);
                 continue;
             }
-            check_one(
-                scene, name, statistical ? *o.reference->first_run : o.reference->reference.image,
-                pass.committed_image[i], pass.renderer->drift_bound(pass.committed[i]), pass.tally);
+            check_one(scene, name,
+                      first_run ? *o.reference->first_run : o.reference->reference.image,
+                      first_run ? *first_run : pass.committed[i].image,
+                      pass.renderer->drift_bound(pass.committed[i]), pass.tally);
             continue;
         }
         write_rendered_reference(reference_paths(args.references, name, scene), *o.reference);

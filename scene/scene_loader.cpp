@@ -312,6 +312,12 @@ Transmission parse_transmission(const Node& n) {
 
 std::filesystem::path resolve_input_path(const Node& n);
 
+// "nearest" or "trilinear": how a measured table is read (a measured lobe's, a measured twin's).
+MeasuredLookup parse_measured_lookup(const Node& n) {
+    return one_of<MeasuredLookup>(
+        n, {{"nearest", MeasuredLookup::kNearest}, {"trilinear", MeasuredLookup::kTrilinear}});
+}
+
 // "measured": {"file", "lookup", "weight"} (version 4): a MERL table inside the scene's folder,
 // every check of scene/merl_table.h; the hash of its bytes joins the scene's inputs hash.
 Measured parse_measured(const Node& n) {
@@ -333,8 +339,7 @@ Measured parse_measured(const Node& n) {
         file.fail("a MERL table (" + full.string() + ": " + e.what() + ")");
     }
     n.ctx().extra_hash_input += full.filename().string() + '\0' + sha256_hex(bytes) + '\0';
-    m.lookup = one_of<MeasuredLookup>(n["lookup"], {{"nearest", MeasuredLookup::kNearest},
-                                                    {"trilinear", MeasuredLookup::kTrilinear}});
+    m.lookup = parse_measured_lookup(n["lookup"]);
     m.weight = n["weight"].rgb();
     return m;
 }
@@ -904,9 +909,7 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
         if (auto twin = meta->optional("measured_twin")) {
             require_version(*twin, 4);
             twin->object({"lookup"});
-            scene.meta.measured_twin = one_of<MeasuredLookup>(
-                (*twin)["lookup"],
-                {{"nearest", MeasuredLookup::kNearest}, {"trilinear", MeasuredLookup::kTrilinear}});
+            scene.meta.measured_twin = parse_measured_lookup((*twin)["lookup"]);
             if (!scene.meta.tolerance) {
                 (*meta)["tolerance"];  // throws: the twin is compared under the tolerance
             }

@@ -149,6 +149,20 @@ ReportEntry row(const Scene& scene, const std::string& renderer, const ReportOpt
     return e;
 }
 
+// The scene's committed reference of the row's renderer, its version noted in the row; nullopt
+// with the row marked missing, and the command that makes it, when there is none.
+std::optional<Reference> row_reference(ReportEntry& e, const Scene& scene, const ReportOptions& o) {
+    auto ref = read_reference(reference_paths(o.references, e.renderer, scene_name(scene.source)));
+    if (!ref) {
+        e.status = "missing";
+        e.message = "no " + e.renderer + " reference; run: crosscheck refs --renderer " +
+                    e.renderer + " " + e.scene_file;
+        return std::nullopt;
+    }
+    e.renderer_version = ref->provenance.value("renderer_version", "");
+    return ref;
+}
+
 ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine_seconds,
                           const std::string& renderer, const ReportOptions& o,
                           TestedVariants& tested) {
@@ -157,14 +171,8 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
     e.image_width = engine.width;
     e.images.engine = png_data_uri(engine);
     try {
-        const auto ref = read_reference(reference_paths(o.references, renderer, e.scene));
-        if (!ref) {
-            e.status = "missing";
-            e.message = "no " + renderer + " reference; run: crosscheck refs --renderer " +
-                        renderer + " " + e.scene_file;
-            return e;
-        }
-        e.renderer_version = ref->provenance.value("renderer_version", "");
+        const auto ref = row_reference(e, scene, o);
+        if (!ref) return e;
         if (ref->provenance.value("statistical", false)) {
             if (o.under_test) {
                 // The z-test needs the renderer's own variance (seeded runs): never a pass.
@@ -204,14 +212,8 @@ ReportEntry measured_twin_entry(const Scene& scene, const std::string& renderer,
                     "'s reference: a transitive check, the tabulation bound explaining what it "
                     "can (|twin - reference| <= bound + tolerance)";
     try {
-        const auto ref = read_reference(reference_paths(o.references, renderer, name));
-        if (!ref) {
-            e.status = "missing";
-            e.message = "no " + renderer + " reference of " + name +
-                        "; run: crosscheck refs --renderer " + renderer + " " + e.scene_file;
-            return e;
-        }
-        e.renderer_version = ref->provenance.value("renderer_version", "");
+        const auto ref = row_reference(e, scene, o);
+        if (!ref) return e;
         if (ref->provenance.value("statistical", false)) {
             e.status = "error";
             e.message =

@@ -109,10 +109,6 @@ std::filesystem::path variance_path(const ReferencePaths& paths) {
     return companion_path(paths, kVariance);
 }
 
-std::filesystem::path first_run_path(const ReferencePaths& paths) {
-    return companion_path(paths, kFirstRun);
-}
-
 void write_rendered_reference(const ReferencePaths& paths, const RenderedReference& ref) {
     Reference copy = ref.reference;
     if (ref.variance) write_companion(paths, kVariance, *ref.variance, copy.provenance);

@@ -51,9 +51,9 @@ struct ReferenceOutcome {
     std::string failure;  // when there is no reference
 };
 
-// references/<renderer>/<scene>.variance.exr and <scene>.run1.exr beside the reference image.
+// references/<renderer>/<scene>.variance.exr beside the reference image (and <scene>.run1.exr,
+// the first-run image).
 std::filesystem::path variance_path(const ReferencePaths& paths);
-std::filesystem::path first_run_path(const ReferencePaths& paths);
 
 // Writes the variance and first-run images (if any) and then the reference (atomically each;
 // the reference's provenance names each companion image's hash, so a stale set is detected on
