@@ -17,6 +17,7 @@
 #include "core/mapped_file.h"
 #include "core/sha256.h"
 #include "image/image_io.h"
+#include "scene/glb_mesh.h"
 #include "scene/json_node.h"
 #include "scene/merl_table.h"
 #include "scene/transform.h"
@@ -447,16 +448,23 @@ class BytesBuffer : public std::streambuf {
     }
 };
 
-// Reads an OBJ file with tinyobjloader; faces are triangulated by the library.
-TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
-    std::optional<MappedFile> mapped;
+// Maps a mesh file into `mapped` and adds its name and SHA-256 to the inputs hash.
+std::string_view map_mesh_file(const Node& n, const std::filesystem::path& file,
+                               const std::string& kind, std::optional<MappedFile>& mapped) {
     try {
         mapped.emplace(file);
     } catch (const std::exception&) {
-        n.fail("a readable OBJ file (cannot read " + file.string() + ")");
+        n.fail("a readable " + kind + " file (cannot read " + file.string() + ")");
     }
     const std::string_view bytes = mapped->bytes();
     n.ctx().extra_hash_input += file.filename().string() + '\0' + sha256_hex(bytes) + '\0';
+    return bytes;
+}
+
+// Reads an OBJ file with tinyobjloader; faces are triangulated by the library.
+TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
+    std::optional<MappedFile> mapped;
+    const std::string_view bytes = map_mesh_file(n, file, "OBJ", mapped);
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
@@ -550,6 +558,22 @@ TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
     return mesh;
 }
 
+// Reads a binary glTF file (scene/glb_mesh.h).
+TriangleMesh read_glb(const Node& n, const std::filesystem::path& file) {
+    std::optional<MappedFile> mapped;
+    const std::string_view bytes = map_mesh_file(n, file, ".glb", mapped);
+    try {
+        return parse_glb_mesh(bytes, n.ctx().options.max_triangles);
+    } catch (const GlbMeshError& e) {
+        n.fail("a .glb file crosscheck reads (" + file.string() + ": " + e.what() + ")");
+    }
+}
+
+// A file named *.glb is binary glTF, any other OBJ.
+TriangleMesh read_mesh_file(const Node& n, const std::filesystem::path& file) {
+    return file.extension() == ".glb" ? read_glb(n, file) : read_obj(n, file);
+}
+
 TriangleMesh parse_inline_mesh(const Node& n) {
     TriangleMesh mesh;
     const auto positions = n["positions"].array(3);
@@ -636,7 +660,7 @@ Object parse_object(const Node& n, const std::map<std::string, int>& materials) 
             for (const char* k : {"positions", "triangles", "normals"}) {
                 if (n.has(k)) n[k].fail_here("\"file\" and inline arrays are exclusive");
             }
-            mesh = read_obj(n["file"], resolve_input_path(n["file"]));
+            mesh = read_mesh_file(n["file"], resolve_input_path(n["file"]));
         } else {
             mesh = parse_inline_mesh(n);
         }

@@ -4,7 +4,9 @@ include(GoogleTest)
 file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp)
 add_executable(engine_tests ${ENGINE_TEST_SOURCES})
 target_link_libraries(engine_tests
-    PRIVATE crosscheck_engine GTest::gtest_main nlohmann_json::nlohmann_json)
+    PRIVATE crosscheck_engine GTest::gtest_main nlohmann_json::nlohmann_json
+            # glb_mesh_test edits .glb files as tinygltf models.
+            TinyGLTF::TinyGLTF)
 target_compile_definitions(engine_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # GoogleTest's and nlohmann/json's headers, compiled once per test executable of many files
 # rather than once per file.

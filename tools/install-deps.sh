@@ -10,7 +10,7 @@ packages=(
   clang libclang-rt-14-dev
   # engine and harness libraries
   libembree-dev libtbb-dev libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev
-  nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libssl-dev
+  nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libtinygltf-dev libssl-dev
   # tests and benchmarks (gnuplot draws the bench's charts as SVG)
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
   # reference renderers

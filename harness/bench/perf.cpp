@@ -88,7 +88,7 @@ PerfFigure process_figure(const BenchOptions& o, const PovrayOptions& po, const 
 constexpr const char* kPerfCanonicalScenes[] = {"complete-colored", "glass-sphere"};
 
 // The --perf scenes as files: the canonical ones as committed with their image at 1024x1024,
-// and the generated 10^6-triangle, 16-light scene (its mesh as OBJ).
+// and the generated 10^6-triangle, 16-light scene (its mesh as binary glTF).
 void process_figures(const BenchOptions& o, const PovrayOptions& po, BenchResult& result,
                      Progress& p) {
     const WorkDir dir("bench-scenes");

@@ -40,6 +40,7 @@ edit zeroup.json "j['camera']['up']=[0,0,0]"
 edit exponent.json "j['materials']['white']['highlight']={'model':'phong','weight':[1,1,1],'exponent':-1,'times_n_dot_l':False}"
 edit missingmesh.json "j['objects']=[{'name':'m','type':'mesh','material':'white','file':'missing.obj'}]"
 edit brokenmesh.json "j['objects']=[{'name':'m','type':'mesh','material':'white','file':'broken.obj'}]"
+edit brokenglb.json "j['objects']=[{'name':'m','type':'mesh','material':'white','file':'broken.glb'}]"
 edit escape.json "j['objects']=[{'name':'m','type':'mesh','material':'white','file':'../../etc/passwd'}]"
 python3 -c "import json; j=json.load(open('$S/glass-sphere.json')); j['crosscheck_scene']=1; json.dump(j,open('v1transmission.json','w'))"
 python3 -c "import json; j=json.load(open('$S/glass-sphere.json')); j['materials']['glass']['transmission']['filter']=1.2; json.dump(j,open('filter.json','w'))"
@@ -82,6 +83,7 @@ sed 's/"radius": 1/"radius": NaN/' "$S/lambert-point.json" > nan.json
 sed 's/"radius": 1/"radius": 1e999/' "$S/lambert-point.json" > inf.json
 : > empty.json
 printf 'v 0 0 0\nv 1 0 0\nf 1 2 9\n' > broken.obj
+printf 'glTF but truncated' > broken.glb
 : > empty.exr
 head -c 300 "$R/povray/lambert-point.exr" > truncated.exr
 cp "$R/povray/lambert-point.exr" corrupt.exr
@@ -107,6 +109,7 @@ expect "zero-length up" 2 '/camera/up: got \[0, 0, 0\], expected a non-zero dire
 expect "negative exponent" 2 '/highlight/exponent: got -1, expected a number >= 0' -- "$B" render exponent.json -o x.exr
 expect "missing mesh file" 2 '/objects/0/file: .*cannot read' -- "$B" render missingmesh.json -o x.exr
 expect "malformed mesh file" 2 'Vertex indices out of bounds' -- "$B" render brokenmesh.json -o x.exr
+expect "malformed .glb mesh file" 2 '/objects/0/file: got "broken.glb", expected a .glb file crosscheck reads \(.*broken.glb: tinygltf cannot read it' -- "$B" render brokenglb.json -o x.exr
 expect "mesh path escapes" 2 'expected a path inside the scene' -- "$B" render escape.json -o x.exr
 expect "environment map missing" 2 '/environment/file: got "missing.exr", expected a readable float EXR file' -- "$B" render envmissing.json -o x.exr
 expect "environment map negative" 2 'expected a map of finite radiances >= 0 \(.*negative.exr has -0.010000 at texel \(0, 0\) channel 1\)' -- "$B" render envnegative.json -o x.exr

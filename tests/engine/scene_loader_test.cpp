@@ -12,6 +12,7 @@
 #include <string>
 
 #include "image/image_io.h"
+#include "scene/glb_mesh.h"
 #include "scene/scene_loader.h"
 #include "scene/scene_writer.h"
 
@@ -620,6 +621,41 @@ TEST(SceneLoaderTest, ValidSceneWithTransformsAndObjFileLoads) {
     TempDir::write(tmp.scene_dir() / "meshes" / "tri.obj",
                    std::string(kTriangleObj) + "# edited\n");
     EXPECT_NE(load_scene(file).source_sha256, s.source_sha256);
+}
+
+// A .glb file gives the mesh an OBJ of the same triangle gives, transformed the same way; its
+// bytes join the inputs hash; what the glTF reader refuses is reported at the file's pointer.
+TEST(SceneLoaderTest, GlbFileLoadsLikeTheSameObj) {
+    TempDir tmp;
+    TriangleMesh tri;
+    tri.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    tri.triangles = {{0, 1, 2}};
+    tri.normals = {{1, 0, 0}, {1, 0, 0}, {1, 0, 0}};
+    TempDir::write(tmp.scene_dir() / "tri.glb", glb_mesh_bytes(tri));
+    TempDir::write(tmp.scene_dir() / "tri.obj", kTriangleObj);
+    const json transform = {{{"scale", 2}}, {{"translate", {1, 2, 3}}}};
+    const auto mesh_of = [&](const std::string& file) {
+        json j = with_obj_mesh(file);
+        j["objects"][2]["transform"] = transform;
+        const Scene s = parse_scene(j.dump(), tmp.scene_dir() / "scene.json");
+        return std::make_pair(std::get<TriangleMesh>(s.objects[2].shape), s.source_sha256);
+    };
+    const auto [glb, glb_hash] = mesh_of("tri.glb");
+    const auto [obj, obj_hash] = mesh_of("tri.obj");
+    EXPECT_EQ(glb.positions, obj.positions);
+    EXPECT_EQ(glb.triangles, obj.triangles);
+    EXPECT_EQ(glb.normals, obj.normals);
+    EXPECT_NE(glb_hash, obj_hash);
+
+    tri.positions[2].y = 2;
+    TempDir::write(tmp.scene_dir() / "tri.glb", glb_mesh_bytes(tri));
+    EXPECT_NE(mesh_of("tri.glb").second, glb_hash);
+
+    TempDir::write(tmp.scene_dir() / "bad.glb", "glTF, but not binary glTF");
+    expect_rejected(with_obj_mesh("bad.glb"), "/objects/2/file",
+                    "expected a .glb file crosscheck reads", tmp.scene_dir() / "scene.json");
+    expect_rejected(with_obj_mesh("missing.glb"), "/objects/2/file",
+                    "expected a readable .glb file (cannot read", tmp.scene_dir() / "scene.json");
 }
 
 TEST(SceneLoaderTest, MissingSceneFile) {

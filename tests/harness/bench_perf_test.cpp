@@ -36,7 +36,7 @@ TEST(BenchPerf, PovrayTimesAreReadFromItsStatistics) {
     EXPECT_EQ(none.parse, -1);
 }
 
-// The same scene up to its normals, which tinyobjloader reads as float: the image to within a
+// The same scene up to its normals, which the file holds as float: the image to within a
 // few float ulps (the process pair compares each side with POV-Ray on the loaded scene).
 TEST(BenchPerf, GeneratedSceneFileRendersTheSameImageUpToFloatNormals) {
     const testing::TempDir dir;

@@ -1,0 +1,306 @@
+#include "scene/glb_mesh.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+namespace cc {
+namespace {
+
+[[noreturn]] void refuse(const std::string& what) {
+    throw GlbMeshError(what);
+}
+
+// tinygltf reads a buffer's URI through these callbacks: the read refuses (with the reason; the
+// existence test says yes so that tinygltf asks for the read), so that a .glb cannot make the
+// loader read a file outside the scene's folder.
+bool file_exists(const std::string&, void*) {
+    return true;
+}
+std::string no_expansion(const std::string& path, void*) {
+    return path;
+}
+bool no_file_read(std::vector<unsigned char>*, std::string* err, const std::string& path, void*) {
+    if (err) *err += "a buffer refers to " + path + "; only the file's own binary chunk is read\n";
+    return false;
+}
+bool no_file_write(std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
+    return false;
+}
+// Images are not decoded: the scene gives the material.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                const unsigned char*, int, void*) {
+    return true;
+}
+
+bool is_identity(const tinygltf::Node& node) {
+    auto all = [](const std::vector<double>& v, std::vector<double> want) {
+        return v.empty() || v == want;
+    };
+    return all(node.translation, {0, 0, 0}) && all(node.rotation, {0, 0, 0, 1}) &&
+           all(node.scale, {1, 1, 1}) &&
+           all(node.matrix, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
+}
+
+// The accessor's element `i` starts at `base + i * stride`, inside the buffer: checked once.
+struct View {
+    const unsigned char* base = nullptr;
+    std::size_t stride = 0;
+    std::size_t count = 0;
+};
+
+View accessor_view(const tinygltf::Model& model, int index, const std::string& what) {
+    if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
+        refuse(what + " names accessor " + std::to_string(index) + ", which does not exist");
+    }
+    const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(index)];
+    if (a.sparse.isSparse) refuse(what + " is a sparse accessor");
+    if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= model.bufferViews.size()) {
+        refuse(what + " has no buffer view");
+    }
+    const tinygltf::BufferView& v = model.bufferViews[static_cast<std::size_t>(a.bufferView)];
+    if (v.buffer < 0 || static_cast<std::size_t>(v.buffer) >= model.buffers.size()) {
+        refuse(what + "'s buffer view has no buffer");
+    }
+    const auto& data = model.buffers[static_cast<std::size_t>(v.buffer)].data;
+    const int element =
+        tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType)) *
+        tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
+    const int stride = a.ByteStride(v);
+    if (element <= 0 || stride < element) refuse(what + " has an invalid byte stride");
+    const std::size_t span =
+        a.count == 0 ? 0 : (a.count - 1) * std::size_t(stride) + std::size_t(element);
+    if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset ||
+        a.byteOffset > v.byteLength || span > v.byteLength - a.byteOffset) {
+        refuse(what + " does not lie inside its buffer");
+    }
+    return {data.data() + v.byteOffset + a.byteOffset, std::size_t(stride), a.count};
+}
+
+const tinygltf::Accessor& accessor(const tinygltf::Model& model, int index) {
+    return model.accessors[static_cast<std::size_t>(index)];
+}
+
+// Appends the float VEC3 elements of accessor `index` to `out`.
+void append_vec3(const tinygltf::Model& model, int index, const std::string& what,
+                 std::vector<Vec3>& out) {
+    const View view = accessor_view(model, index, what);
+    const tinygltf::Accessor& a = accessor(model, index);
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != TINYGLTF_TYPE_VEC3 ||
+        a.normalized) {
+        refuse(what + " is not a float VEC3 accessor");
+    }
+    out.reserve(out.size() + view.count);
+    for (std::size_t i = 0; i < view.count; ++i) {
+        float xyz[3];
+        std::memcpy(xyz, view.base + i * view.stride, sizeof xyz);
+        out.push_back({xyz[0], xyz[1], xyz[2]});
+    }
+}
+
+// Index `i` of an unsigned scalar accessor.
+std::uint32_t index_at(const View& view, int component, std::size_t i) {
+    const unsigned char* p = view.base + i * view.stride;
+    switch (component) {
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return *p;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            std::uint16_t v;
+            std::memcpy(&v, p, sizeof v);
+            return v;
+        }
+        default: {
+            std::uint32_t v;
+            std::memcpy(&v, p, sizeof v);
+            return v;
+        }
+    }
+}
+
+}  // namespace
+
+TriangleMesh parse_glb_mesh(std::string_view bytes, std::size_t max_triangles) {
+    if (bytes.size() > std::numeric_limits<unsigned int>::max()) refuse("it is over 4 GiB");
+    tinygltf::TinyGLTF reader;
+    reader.SetFsCallbacks({file_exists, no_expansion, no_file_read, no_file_write, nullptr});
+    reader.SetImageLoader(skip_image, nullptr);
+    tinygltf::Model model;
+    std::string error, warning;
+    if (!reader.LoadBinaryFromMemory(&model, &error, &warning,
+                                     reinterpret_cast<const unsigned char*>(bytes.data()),
+                                     static_cast<unsigned int>(bytes.size()))) {
+        while (!error.empty() && error.back() == '\n') error.pop_back();
+        refuse("tinygltf cannot read it: " + error);
+    }
+    if (!model.extensionsRequired.empty()) {
+        refuse("it requires extension " + model.extensionsRequired.front());
+    }
+    for (std::size_t b = 0; b < model.buffers.size(); ++b) {
+        if (!model.buffers[b].uri.empty()) {
+            refuse("buffer " + std::to_string(b) +
+                   " refers to a URI; only the file's own "
+                   "binary chunk is read");
+        }
+    }
+    std::vector<int> users(model.meshes.size(), 0);
+    for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+        const tinygltf::Node& node = model.nodes[i];
+        const std::string who = "node " + std::to_string(i);
+        if (!is_identity(node)) refuse(who + " carries a transform");
+        if (node.skin >= 0) refuse(who + " is skinned");
+        if (node.mesh >= 0 && static_cast<std::size_t>(node.mesh) < users.size() &&
+            ++users[static_cast<std::size_t>(node.mesh)] > 1) {
+            refuse("mesh " + std::to_string(node.mesh) + " is used by more than one node");
+        }
+    }
+    TriangleMesh mesh;
+    bool any_primitive = false, smooth = false;
+    for (std::size_t m = 0; m < model.meshes.size(); ++m) {
+        const auto& primitives = model.meshes[m].primitives;
+        for (std::size_t p = 0; p < primitives.size(); ++p) {
+            const tinygltf::Primitive& prim = primitives[p];
+            const std::string who = "mesh " + std::to_string(m) + " primitive " + std::to_string(p);
+            if (prim.mode != TINYGLTF_MODE_TRIANGLES) refuse(who + " does not draw triangles");
+            if (!prim.targets.empty()) refuse(who + " has morph targets");
+            const auto position = prim.attributes.find("POSITION");
+            if (position == prim.attributes.end()) refuse(who + " has no POSITION");
+            const auto normal = prim.attributes.find("NORMAL");
+            const bool has_normals = normal != prim.attributes.end();
+            if (any_primitive && has_normals != smooth) {
+                refuse(who + (has_normals ? " has" : " has no") +
+                       " NORMAL, unlike the primitives before it (a normal on every vertex or "
+                       "on none)");
+            }
+            any_primitive = true;
+            smooth = has_normals;
+            const std::size_t first = mesh.positions.size();
+            append_vec3(model, position->second, who + "'s POSITION", mesh.positions);
+            const std::size_t vertices = mesh.positions.size() - first;
+            if (has_normals) {
+                append_vec3(model, normal->second, who + "'s NORMAL", mesh.normals);
+                if (mesh.normals.size() != mesh.positions.size()) {
+                    refuse(who + " has a NORMAL count unlike its POSITION count");
+                }
+            }
+            std::size_t corners = vertices;
+            View indices;
+            int component = 0;
+            if (prim.indices >= 0) {
+                indices = accessor_view(model, prim.indices, who + "'s indices");
+                const tinygltf::Accessor& a = accessor(model, prim.indices);
+                component = a.componentType;
+                if (a.type != TINYGLTF_TYPE_SCALAR ||
+                    (component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                     component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                     component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
+                    refuse(who + "'s indices are not unsigned byte, short or int scalars");
+                }
+                corners = indices.count;
+            }
+            if (corners % 3 != 0) refuse(who + " has a corner count that is not a multiple of 3");
+            if (mesh.triangles.size() + corners / 3 > max_triangles) {
+                refuse("it has more than " + std::to_string(max_triangles) + " triangles");
+            }
+            mesh.triangles.reserve(mesh.triangles.size() + corners / 3);
+            for (std::size_t c = 0; c < corners; c += 3) {
+                std::array<std::uint32_t, 3> tri{};
+                for (std::size_t k = 0; k < 3; ++k) {
+                    const std::uint32_t i = indices.base ? index_at(indices, component, c + k)
+                                                         : static_cast<std::uint32_t>(c + k);
+                    if (i >= vertices) {
+                        refuse(who + "'s index " + std::to_string(i) + " is not below its " +
+                               std::to_string(vertices) + " vertices");
+                    }
+                    tri[k] = static_cast<std::uint32_t>(first + i);
+                }
+                mesh.triangles.push_back(tri);
+            }
+        }
+    }
+    if (mesh.triangles.empty()) refuse("it has no triangle");
+    return mesh;
+}
+
+std::string glb_mesh_bytes(const TriangleMesh& mesh) {
+    tinygltf::Model model;
+    model.asset.version = "2.0";
+    model.asset.generator = "crosscheck";
+    tinygltf::Buffer buffer;
+    auto& data = buffer.data;
+    auto add_view = [&](const void* src, std::size_t size, int target) {
+        tinygltf::BufferView v;
+        v.buffer = 0;
+        v.byteOffset = data.size();
+        v.byteLength = size;
+        v.target = target;
+        const auto* b = static_cast<const unsigned char*>(src);
+        data.insert(data.end(), b, b + size);
+        data.resize((data.size() + 3) / 4 * 4, 0);  // 4-byte alignment of the next view
+        model.bufferViews.push_back(v);
+        return static_cast<int>(model.bufferViews.size() - 1);
+    };
+    auto add_accessor = [&](int view, int component, int type, std::size_t count) {
+        tinygltf::Accessor a;
+        a.bufferView = view;
+        a.componentType = component;
+        a.type = type;
+        a.count = count;
+        model.accessors.push_back(a);
+        return static_cast<int>(model.accessors.size() - 1);
+    };
+    auto add_vec3 = [&](const std::vector<Vec3>& values) {
+        std::vector<float> f;
+        f.reserve(values.size() * 3);
+        for (const Vec3& v : values) {
+            f.insert(f.end(), {float(v.x), float(v.y), float(v.z)});
+        }
+        const int view = add_view(f.data(), f.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
+        return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, values.size());
+    };
+    tinygltf::Primitive prim;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    prim.attributes["POSITION"] = add_vec3(mesh.positions);
+    // glTF requires the POSITION accessor's bounds.
+    tinygltf::Accessor& pos = model.accessors.back();
+    pos.minValues = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+                     std::numeric_limits<double>::max()};
+    pos.maxValues = {std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest(),
+                     std::numeric_limits<double>::lowest()};
+    for (const Vec3& v : mesh.positions) {
+        const double xyz[3] = {float(v.x), float(v.y), float(v.z)};
+        for (int k = 0; k < 3; ++k) {
+            pos.minValues[k] = std::min(pos.minValues[k], xyz[k]);
+            pos.maxValues[k] = std::max(pos.maxValues[k], xyz[k]);
+        }
+    }
+    if (!mesh.normals.empty()) prim.attributes["NORMAL"] = add_vec3(mesh.normals);
+    const int index_view = add_view(mesh.triangles.data(), mesh.triangles.size() * 12,
+                                    TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    prim.indices = add_accessor(index_view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                                TINYGLTF_TYPE_SCALAR, mesh.triangles.size() * 3);
+    model.buffers.push_back(std::move(buffer));
+    tinygltf::Mesh m;
+    m.primitives.push_back(prim);
+    model.meshes.push_back(m);
+    tinygltf::Node node;
+    node.mesh = 0;
+    model.nodes.push_back(node);
+    tinygltf::Scene scene;
+    scene.nodes.push_back(0);
+    model.scenes.push_back(scene);
+    model.defaultScene = 0;
+    std::ostringstream out;
+    tinygltf::TinyGLTF writer;
+    if (!writer.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/false, /*writeBinary=*/true)) {
+        throw std::runtime_error("glb_mesh_bytes: tinygltf could not write the mesh");
+    }
+    return std::move(out).str();
+}
+
+}  // namespace cc
