@@ -35,14 +35,11 @@ if(CROSSCHECK_SANITIZE)
     add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 
-# Link-time optimisation in optimised builds: the integrator, the light and shape solvers and
-# Embree's callbacks live in separate files, and inlining across them takes a quarter off a
-# 1024^2 frame (crosscheck bench --perf).
-include(CheckIPOSupported)
-check_ipo_supported(RESULT CROSSCHECK_IPO OUTPUT _ipo_error LANGUAGES CXX)
-if(CROSSCHECK_IPO AND NOT CROSSCHECK_SANITIZE AND NOT CROSSCHECK_FUZZ)
-    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
-    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELWITHDEBINFO ON)
+# Optimisation levels: the engine, where a frame's time goes, at -O3 and as one translation
+# unit (engine/CMakeLists.txt); the rest of the program at -O2, and the tests' own code at -O1
+# (tests/CMakeLists.txt): most of a build is GCC's optimisation of code that runs once.
+if(NOT CMAKE_CONFIGURATION_TYPES AND CMAKE_BUILD_TYPE STREQUAL "Release")
+    set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 endif()
 
 find_package(embree 3 REQUIRED)

@@ -25,11 +25,9 @@ format:
 clean:
 	rm -rf $(BUILD) out
 
-# Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, and a short fuzz of the loader.
+# Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, and a short fuzz of the loader,
+# from one clang build.
 test-sanitizers: deps
 	@cmake --preset asan >/dev/null
-	@cmake --build --preset asan -j $(JOBS) --target crosscheck engine_tests harness_tests image_io_tests stability_tests
+	@cmake --build --preset asan -j $(JOBS) --target crosscheck engine_tests harness_tests image_io_tests stability_tests scene_loader_fuzzer
 	ctest --preset asan -j $(JOBS)
-	@cmake --preset fuzz >/dev/null
-	@cmake --build --preset fuzz -j $(JOBS)
-	ctest --preset fuzz

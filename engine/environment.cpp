@@ -10,8 +10,6 @@
 namespace cc {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // The index i with cdf[i] ≤ x < cdf[i + 1] among entries of non-zero width, and where x lies
 // within it, in [0, 1).
 std::pair<int, double> invert(const double* cdf, int n, double x) {
@@ -29,8 +27,8 @@ EnvironmentLight::EnvironmentLight(const Environment& environment)
     : env_(environment),
       width_(environment.map.width),
       height_(environment.map.height),
-      cos_g_(std::cos(environment.rotation_degrees * kPi / 180)),
-      sin_g_(std::sin(environment.rotation_degrees * kPi / 180)) {
+      cos_g_(std::cos(environment.rotation_degrees * std::numbers::pi / 180)),
+      sin_g_(std::sin(environment.rotation_degrees * std::numbers::pi / 180)) {
     row_cdf_.assign(static_cast<std::size_t>(height_) + 1, 0.0);
     column_cdf_.assign(static_cast<std::size_t>(height_) * (width_ + 1), 0.0);
     for (int r = 0; r < height_; ++r) {
@@ -43,20 +41,21 @@ EnvironmentLight::EnvironmentLight(const Environment& environment)
 
 double EnvironmentLight::weight(int column, int row) const {
     const Rgb t = env_.map.at(column, row);
-    return (t.r + t.g + t.b) / 3 * std::sin(kPi * (row + 0.5) / height_);
+    return (t.r + t.g + t.b) / 3 * std::sin(std::numbers::pi * (row + 0.5) / height_);
 }
 
 double EnvironmentLight::density(int column, int row, double sin_theta) const {
-    return weight(column, row) * width_ * height_ / (total_ * 2 * kPi * kPi * sin_theta);
+    return weight(column, row) * width_ * height_ /
+           (total_ * 2 * std::numbers::pi * std::numbers::pi * sin_theta);
 }
 
 EnvironmentLight::Texel EnvironmentLight::texel_of(const Vec3& d) const {
     // d_r = R_y(−γ)·d, then Blender's frame b = (x, −z, y).
     const Vec3 r{d.x * cos_g_ - d.z * sin_g_, d.y, d.x * sin_g_ + d.z * cos_g_};
     const double bx = r.x, by = -r.z, bz = r.y;
-    const double u = 0.5 - std::atan2(by, bx) / (2 * kPi);
+    const double u = 0.5 - std::atan2(by, bx) / (2 * std::numbers::pi);
     const double theta = std::acos(std::clamp(bz, -1.0, 1.0));
-    const double v = 1 - theta / kPi;
+    const double v = 1 - theta / std::numbers::pi;
     const auto wrap = [](long long i, int n) { return static_cast<int>(((i % n) + n) % n); };
     Texel t;
     t.column = wrap(static_cast<long long>(std::floor(u * width_)), width_);
@@ -86,8 +85,8 @@ std::optional<EnvironmentLight::Sample> EnvironmentLight::sample(double xi1, dou
     const double* cdf = column_cdf_.data() + static_cast<std::size_t>(row) * (width_ + 1);
     const auto [column, zeta] = invert(cdf, width_, xi2 * cdf[width_]);
     // File row r spans θ ∈ [rπ/H, (r+1)π/H]; column c spans u ∈ [c/W, (c+1)/W), φ = π − 2πu.
-    const double theta = kPi * (row + eta) / height_;
-    const double phi = kPi - 2 * kPi * (column + zeta) / width_;
+    const double theta = std::numbers::pi * (row + eta) / height_;
+    const double phi = std::numbers::pi - 2 * std::numbers::pi * (column + zeta) / width_;
     const double st = std::sin(theta);
     const Vec3 b{st * std::cos(phi), st * std::sin(phi), std::cos(theta)};
     const Vec3 r{b.x, b.z, -b.y};  // back from Blender's frame
@@ -110,7 +109,7 @@ Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometr
         if (!(dot(N, w) >= kFrontSideThreshold)) return {};
         ++counts.shadow;
         if (geometry.occluded({p, w}, epsilon, INFINITY, hit.object)) return {};
-        return direct_light(material, N, D, w, L * (1 / kPi), terms) * weight_over_pdf;
+        return direct_light(material, N, D, w, L * (1 / std::numbers::pi), terms) * weight_over_pdf;
     };
     // The samples of each strategy are one rotated Hammersley set, its shift drawn per point.
     const Uniform2 bsdf_shift{hash_uniform(4 * key), hash_uniform(4 * key + 1)};
@@ -120,7 +119,7 @@ Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometr
     for (std::uint32_t i = 0; i < n; ++i) {
         const Uniform2 xb = rotated_hammersley(i, n, bsdf_shift);
         const Vec3 wb = cosine_direction(N, xb.x1, xb.x2);
-        const double pb = std::max(0.0, dot(N, wb)) / kPi;
+        const double pb = std::max(0.0, dot(N, wb)) / std::numbers::pi;
         if (!importance) {
             if (pb > 0) sum += term(wb, light.radiance(wb), 1 / pb);
             continue;
@@ -132,7 +131,7 @@ Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometr
         const Uniform2 xl = rotated_hammersley(i, n, light_shift);
         if (const auto s = light.sample(xl.x1, xl.x2)) {
             const double pl = s->pdf;
-            const double pbl = std::max(0.0, dot(N, s->direction)) / kPi;
+            const double pbl = std::max(0.0, dot(N, s->direction)) / std::numbers::pi;
             sum += term(s->direction, s->radiance, power_weight_over_pdf(pl, pbl));
         }
     }

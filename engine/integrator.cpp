@@ -155,14 +155,15 @@ class Tracer {
                                                   : background_;
                 continue;
             }
-            // data() + offset: with no lights the vectors are empty and [0] would bind a null
-            // reference.
+            // data(), offset only inside the calls: with no lights the vectors are empty, their
+            // data() may be null, and neither [0] nor null + k is defined (the calls are then
+            // never made).
             const ArrivalLanes* arrival = scratch.arrival.data();
-            const double* vis = scratch.visibility.data() + k;
+            const double* vis = scratch.visibility.data();
             shade_any(
                 *hits[k], normals[k], rays[k].direction, 1, counts,
                 [=](std::size_t i) { return arrival[i].at(k); },
-                [vis](std::size_t i, const LightArrival&) { return vis[16 * i]; }, out[k]);
+                [vis, k](std::size_t i, const LightArrival&) { return vis[16 * i + k]; }, out[k]);
         }
     }
 

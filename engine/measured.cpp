@@ -7,8 +7,6 @@
 namespace cc {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // An entry's f_r: stored·scale_c, or 0 where it was not measured.
 double entry(const MerlTable& table, int i, int j, int k, int channel) {
     const double v = table.value(merl_cell(i, j, k), channel);
@@ -33,8 +31,8 @@ MerlCoordinates merl_coordinates(const Vec3& N, const Vec3& V, const Vec3& L) {
         t2 = f.Y;
     }
     double phi = std::atan2(dot(L, t2), dot(L, t1));
-    if (phi < 0) phi += kPi;
-    if (phi >= kPi) phi -= kPi;
+    if (phi < 0) phi += std::numbers::pi;
+    if (phi >= std::numbers::pi) phi -= std::numbers::pi;
     c.phi_diff = phi;
     return c;
 }
@@ -50,13 +48,15 @@ MerlDirections merl_directions(const MerlCoordinates& c) {
 }
 
 MerlIndex merl_index(const MerlCoordinates& c) {
-    return {kMerlThetaHalf * std::sqrt(c.theta_half / (kPi / 2)),
-            kMerlThetaDiff * c.theta_diff / (kPi / 2), kMerlPhiDiff * c.phi_diff / kPi};
+    return {kMerlThetaHalf * std::sqrt(c.theta_half / (std::numbers::pi / 2)),
+            kMerlThetaDiff * c.theta_diff / (std::numbers::pi / 2),
+            kMerlPhiDiff * c.phi_diff / std::numbers::pi};
 }
 
 MerlCoordinates merl_angles(const MerlIndex& x) {
     const double h = x.u / kMerlThetaHalf;
-    return {h * h * (kPi / 2), x.v / kMerlThetaDiff * (kPi / 2), x.w / kMerlPhiDiff * kPi};
+    return {h * h * (std::numbers::pi / 2), x.v / kMerlThetaDiff * (std::numbers::pi / 2),
+            x.w / kMerlPhiDiff * std::numbers::pi};
 }
 
 Rgb merl_cell_value(const MerlTable& table, MeasuredLookup lookup, int i, int j, int k, double tu,

@@ -9,8 +9,6 @@
 namespace cc {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 struct Local {
     double x, y, z;
 };
@@ -62,11 +60,11 @@ double ggx_eval(double alpha_x, double alpha_y, const TangentFrame& f, const Vec
     if (alpha_x == alpha_y) {
         const double a2 = alpha_x * alpha_y;
         const double tan2 = (1 - cos2) / cos2;
-        D = a2 / (kPi * cos4 * (a2 + tan2) * (a2 + tan2));
+        D = a2 / (std::numbers::pi * cos4 * (a2 + tan2) * (a2 + tan2));
     } else {
         const double sx = m.x / (m.z * alpha_x), sy = m.y / (m.z * alpha_y);
         const double s = 1 + sx * sx + sy * sy;
-        D = 1 / (kPi * alpha_x * alpha_y * cos4 * s * s);
+        D = 1 / (std::numbers::pi * alpha_x * alpha_y * cos4 * s * s);
     }
     const double G = ggx_g1(alpha_x, alpha_y, o) * ggx_g1(alpha_x, alpha_y, i);
     return D * G / (4 * o.z);
@@ -80,7 +78,7 @@ double beckmann_eval(double alpha_x, double alpha_y, const TangentFrame& f, cons
     const Local m = to_local(f, normalize(V + L));
     const double cos2 = m.z * m.z, cos4 = cos2 * cos2;
     const double sx = m.x / (m.z * alpha_x), sy = m.y / (m.z * alpha_y);
-    const double D = std::exp(-(sx * sx + sy * sy)) / (kPi * alpha_x * alpha_y * cos4);
+    const double D = std::exp(-(sx * sx + sy * sy)) / (std::numbers::pi * alpha_x * alpha_y * cos4);
     const double G = beckmann_g1(alpha_x, alpha_y, o) * beckmann_g1(alpha_x, alpha_y, i);
     return D * G / (4 * o.z);
 }
@@ -99,14 +97,14 @@ double ashikhmin_shirley_eval(double alpha_x, double alpha_y, const TangentFrame
     const double pump = 1 / std::max(1e-6, h_dot_v * std::max(cos_o, cos_i));
     const double nx = 2 / (ax * ax) - 2, ny = 2 / (ay * ay) - 2;
     if (nx == ny) {
-        return cos_i * (nx + 1) / (8 * kPi) * std::pow(h_dot_n, nx) * pump;
+        return cos_i * (nx + 1) / (8 * std::numbers::pi) * std::pow(h_dot_n, nx) * pump;
     }
     double lobe = 1;
     if (h_dot_n < 1) {
         const double hx = dot(H, f.X), hy = dot(H, f.Y);
         lobe = std::pow(h_dot_n, (nx * hx * hx + ny * hy * hy) / (1 - h_dot_n * h_dot_n));
     }
-    return cos_i * std::sqrt((nx + 1) * (ny + 1)) / (8 * kPi) * lobe * pump;
+    return cos_i * std::sqrt((nx + 1) * (ny + 1)) / (8 * std::numbers::pi) * lobe * pump;
 }
 
 double glossy_eval(const Glossy& g, const Vec3& N, const Vec3& V, const Vec3& L) {

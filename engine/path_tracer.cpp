@@ -7,11 +7,6 @@
 #include "engine/shading.h"
 
 namespace cc {
-namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-}  // namespace
 
 PathTracer::PathTracer(const Scene& scene, const EmbreeScene& geometry,
                        const RenderOptions& options)
@@ -107,8 +102,8 @@ Rgb PathTracer::environment_sample(const Material& m, const SurfaceHit& hit, con
     if (!s) return {};
     const double cos = dot(N, s->direction);
     if (!(cos >= kFrontSideThreshold) || blocked(hit, s->direction, INFINITY, counts)) return {};
-    return direct_light(m, N, D, s->direction, s->radiance * (1 / kPi), terms_) *
-           power_weight_over_pdf(s->pdf, cos / kPi);
+    return direct_light(m, N, D, s->direction, s->radiance * (1 / std::numbers::pi), terms_) *
+           power_weight_over_pdf(s->pdf, cos / std::numbers::pi);
 }
 
 Rgb PathTracer::missed(const Vec3& direction, double bsdf_pdf) const {
@@ -127,7 +122,7 @@ std::optional<PathTracer::Continuation> PathTracer::scatter(const Material& m, c
     if (!(cos >= kFrontSideThreshold)) return std::nullopt;
     const Rgb weight = direct_light(m, N, D, w, {1, 1, 1}, terms_) * (1 / cos);
     if (!(weight.r > 0 || weight.g > 0 || weight.b > 0)) return std::nullopt;
-    return Continuation{w, weight, cos / kPi};
+    return Continuation{w, weight, cos / std::numbers::pi};
 }
 
 Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t path,

@@ -1,5 +1,12 @@
 include(GoogleTest)
 
+# GCC 12 at -O3 reports false -Wstringop-overflow and -Warray-bounds positives inside
+# std::string's operator+ as the tests use it ("n" + std::to_string(i); GCC bugs 105651, 106199).
+add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overflow>
+                    $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
+# The tests' own code only sets up and asserts: -O1 (the code under test keeps its level).
+add_compile_options($<$<CONFIG:Release>:-O1>)
+
 # Engine unit tests: one executable built from every tests/engine/*_test.cpp.
 file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp)
 add_executable(engine_tests ${ENGINE_TEST_SOURCES})

@@ -1,7 +1,7 @@
 # libFuzzer target for the scene loader (clang only). ctest runs a short smoke run over the
 # corpus in tests/fuzz/corpus (label fuzz); a long run is
-#   build-fuzz/bin/scene_loader_fuzzer -max_total_time=600 tests/fuzz/corpus
-# with the fuzz preset (cmake --preset fuzz && cmake --build --preset fuzz).
+#   build-asan/bin/scene_loader_fuzzer -max_total_time=600 tests/fuzz/corpus
+# with the asan preset (cmake --preset asan && cmake --build --preset asan).
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CROSSCHECK_FUZZ)
     add_executable(scene_loader_fuzzer ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scene_loader_fuzzer.cpp)
     target_compile_options(scene_loader_fuzzer PRIVATE -fsanitize=fuzzer)

@@ -85,7 +85,8 @@ TEST(Stability, GrazingLightOnAPlaneIsContinuousThroughZero) {
                          {"normal", {0, 0, 1}},
                          {"offset", 0},
                          {"material", "m"}}};
-        j["lights"] = {sun(theta)};
+        // json::array: under clang a braced list of one json is that json itself (CWG 2137).
+        j["lights"] = json::array({sun(theta)});
         return double(render(scene_from(j)).pixels[0]);
     };
     double previous = value(89.0);
