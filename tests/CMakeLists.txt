@@ -1,9 +1,5 @@
 include(GoogleTest)
 
-# GCC 12 at -O3 reports false -Wstringop-overflow and -Warray-bounds positives inside
-# std::string's operator+ as the tests use it ("n" + std::to_string(i); GCC bugs 105651, 106199).
-add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overflow>
-                    $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
 # The tests' own code only sets up and asserts: -O1 (the code under test keeps its level).
 add_compile_options($<$<CONFIG:Release>:-O1>)
 
