@@ -48,8 +48,10 @@ bool is_identity(const tinygltf::Node& node) {
            all(node.matrix, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
 }
 
-// The accessor's element `i` starts at `base + i * stride`, inside the buffer: checked once.
+// An accessor's elements: element `i` starts at `base + i * stride`, inside the buffer (checked
+// once, by accessor_view).
 struct View {
+    const tinygltf::Accessor* accessor = nullptr;
     const unsigned char* base = nullptr;
     std::size_t stride = 0;
     std::size_t count = 0;
@@ -80,23 +82,18 @@ View accessor_view(const tinygltf::Model& model, int index, const std::string& w
         a.byteOffset > v.byteLength || span > v.byteLength - a.byteOffset) {
         refuse(what + " does not lie inside its buffer");
     }
-    return {data.data() + v.byteOffset + a.byteOffset, std::size_t(stride), a.count};
-}
-
-const tinygltf::Accessor& accessor(const tinygltf::Model& model, int index) {
-    return model.accessors[static_cast<std::size_t>(index)];
+    return {&a, data.data() + v.byteOffset + a.byteOffset, std::size_t(stride), a.count};
 }
 
 // Appends the float VEC3 elements of accessor `index` to `out`.
 void append_vec3(const tinygltf::Model& model, int index, const std::string& what,
                  std::vector<Vec3>& out) {
     const View view = accessor_view(model, index, what);
-    const tinygltf::Accessor& a = accessor(model, index);
+    const tinygltf::Accessor& a = *view.accessor;
     if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != TINYGLTF_TYPE_VEC3 ||
         a.normalized) {
         refuse(what + " is not a float VEC3 accessor");
     }
-    out.reserve(out.size() + view.count);
     for (std::size_t i = 0; i < view.count; ++i) {
         float xyz[3];
         std::memcpy(xyz, view.base + i * view.stride, sizeof xyz);
@@ -105,9 +102,9 @@ void append_vec3(const tinygltf::Model& model, int index, const std::string& wha
 }
 
 // Index `i` of an unsigned scalar accessor.
-std::uint32_t index_at(const View& view, int component, std::size_t i) {
+std::uint32_t index_at(const View& view, std::size_t i) {
     const unsigned char* p = view.base + i * view.stride;
-    switch (component) {
+    switch (view.accessor->componentType) {
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
             return *p;
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
@@ -160,6 +157,24 @@ TriangleMesh parse_glb_mesh(std::string_view bytes, std::size_t max_triangles) {
         }
     }
     TriangleMesh mesh;
+    // Reserved once for all primitives (growth by push_back costs a tenth of a second on 10⁶
+    // triangles; a reserve per primitive would reallocate at each one). The counts are not
+    // checked yet: each is capped by what the file can hold (a float VEC3 takes 12 bytes).
+    const auto count = [&](int index) -> std::size_t {
+        if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) return 0;
+        return std::min(model.accessors[static_cast<std::size_t>(index)].count, bytes.size());
+    };
+    std::size_t all_vertices = 0, all_corners = 0;
+    for (const tinygltf::Mesh& m : model.meshes) {
+        for (const tinygltf::Primitive& prim : m.primitives) {
+            const auto position = prim.attributes.find("POSITION");
+            const std::size_t v = position == prim.attributes.end() ? 0 : count(position->second);
+            all_vertices += v;
+            all_corners += prim.indices >= 0 ? count(prim.indices) : v;
+        }
+    }
+    mesh.positions.reserve(std::min(all_vertices, bytes.size() / 12));
+    mesh.triangles.reserve(std::min(all_corners / 3, max_triangles));
     bool any_primitive = false, smooth = false;
     for (std::size_t m = 0; m < model.meshes.size(); ++m) {
         const auto& primitives = model.meshes[m].primitives;
@@ -183,6 +198,7 @@ TriangleMesh parse_glb_mesh(std::string_view bytes, std::size_t max_triangles) {
             append_vec3(model, position->second, who + "'s POSITION", mesh.positions);
             const std::size_t vertices = mesh.positions.size() - first;
             if (has_normals) {
+                mesh.normals.reserve(mesh.positions.capacity());
                 append_vec3(model, normal->second, who + "'s NORMAL", mesh.normals);
                 if (mesh.normals.size() != mesh.positions.size()) {
                     refuse(who + " has a NORMAL count unlike its POSITION count");
@@ -190,12 +206,10 @@ TriangleMesh parse_glb_mesh(std::string_view bytes, std::size_t max_triangles) {
             }
             std::size_t corners = vertices;
             View indices;
-            int component = 0;
             if (prim.indices >= 0) {
                 indices = accessor_view(model, prim.indices, who + "'s indices");
-                const tinygltf::Accessor& a = accessor(model, prim.indices);
-                component = a.componentType;
-                if (a.type != TINYGLTF_TYPE_SCALAR ||
+                const int component = indices.accessor->componentType;
+                if (indices.accessor->type != TINYGLTF_TYPE_SCALAR ||
                     (component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
                      component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
                      component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
@@ -207,12 +221,11 @@ TriangleMesh parse_glb_mesh(std::string_view bytes, std::size_t max_triangles) {
             if (mesh.triangles.size() + corners / 3 > max_triangles) {
                 refuse("it has more than " + std::to_string(max_triangles) + " triangles");
             }
-            mesh.triangles.reserve(mesh.triangles.size() + corners / 3);
             for (std::size_t c = 0; c < corners; c += 3) {
                 std::array<std::uint32_t, 3> tri{};
                 for (std::size_t k = 0; k < 3; ++k) {
-                    const std::uint32_t i = indices.base ? index_at(indices, component, c + k)
-                                                         : static_cast<std::uint32_t>(c + k);
+                    const std::uint32_t i = indices.accessor ? index_at(indices, c + k)
+                                                             : static_cast<std::uint32_t>(c + k);
                     if (i >= vertices) {
                         refuse(who + "'s index " + std::to_string(i) + " is not below its " +
                                std::to_string(vertices) + " vertices");
@@ -254,34 +267,33 @@ std::string glb_mesh_bytes(const TriangleMesh& mesh) {
         model.accessors.push_back(a);
         return static_cast<int>(model.accessors.size() - 1);
     };
+    // The values as float, with their bounds (glTF requires them on POSITION; allowed on any).
     auto add_vec3 = [&](const std::vector<Vec3>& values) {
         std::vector<float> f;
         f.reserve(values.size() * 3);
+        std::vector<double> lo(3, std::numeric_limits<double>::max()),
+            hi(3, std::numeric_limits<double>::lowest());
         for (const Vec3& v : values) {
             f.insert(f.end(), {float(v.x), float(v.y), float(v.z)});
+            for (std::size_t k = 0; k < 3; ++k) {
+                lo[k] = std::min(lo[k], double(f[f.size() - 3 + k]));
+                hi[k] = std::max(hi[k], double(f[f.size() - 3 + k]));
+            }
         }
         const int view = add_view(f.data(), f.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
-        return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, values.size());
+        const int a =
+            add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, values.size());
+        model.accessors.back().minValues = lo;
+        model.accessors.back().maxValues = hi;
+        return a;
     };
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
     prim.attributes["POSITION"] = add_vec3(mesh.positions);
-    // glTF requires the POSITION accessor's bounds.
-    tinygltf::Accessor& pos = model.accessors.back();
-    pos.minValues = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-                     std::numeric_limits<double>::max()};
-    pos.maxValues = {std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest(),
-                     std::numeric_limits<double>::lowest()};
-    for (const Vec3& v : mesh.positions) {
-        const double xyz[3] = {float(v.x), float(v.y), float(v.z)};
-        for (int k = 0; k < 3; ++k) {
-            pos.minValues[k] = std::min(pos.minValues[k], xyz[k]);
-            pos.maxValues[k] = std::max(pos.maxValues[k], xyz[k]);
-        }
-    }
     if (!mesh.normals.empty()) prim.attributes["NORMAL"] = add_vec3(mesh.normals);
-    const int index_view = add_view(mesh.triangles.data(), mesh.triangles.size() * 12,
-                                    TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    const int index_view =
+        add_view(mesh.triangles.data(), mesh.triangles.size() * sizeof(mesh.triangles[0]),
+                 TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
     prim.indices = add_accessor(index_view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
                                 TINYGLTF_TYPE_SCALAR, mesh.triangles.size() * 3);
     model.buffers.push_back(std::move(buffer));

@@ -319,6 +319,20 @@ MeasuredLookup parse_measured_lookup(const Node& n) {
         n, {{"nearest", MeasuredLookup::kNearest}, {"trilinear", MeasuredLookup::kTrilinear}});
 }
 
+// Maps a referenced file (a mesh, a MERL table) into `mapped` and adds its name and SHA-256 to
+// the inputs hash; `kind` names it in the message when it cannot be read.
+std::string_view map_input_file(const Node& n, const std::filesystem::path& file,
+                                const std::string& kind, std::optional<MappedFile>& mapped) {
+    try {
+        mapped.emplace(file);
+    } catch (const std::exception&) {
+        n.fail("a readable " + kind + " (cannot read " + file.string() + ")");
+    }
+    const std::string_view bytes = mapped->bytes();
+    n.ctx().extra_hash_input += file.filename().string() + '\0' + sha256_hex(bytes) + '\0';
+    return bytes;
+}
+
 // "measured": {"file", "lookup", "weight"} (version 4): a MERL table inside the scene's folder,
 // every check of scene/merl_table.h; the hash of its bytes joins the scene's inputs hash.
 Measured parse_measured(const Node& n) {
@@ -328,18 +342,13 @@ Measured parse_measured(const Node& n) {
     const Node file = n["file"];
     m.file = file.non_empty_string();
     const std::filesystem::path full = resolve_input_path(file);
-    std::string bytes;
-    try {
-        bytes = read_file_bytes(full);
-    } catch (const std::exception&) {
-        file.fail("a readable MERL table (cannot read " + full.string() + ")");
-    }
+    std::optional<MappedFile> mapped;
+    const std::string_view bytes = map_input_file(file, full, "MERL table", mapped);
     try {
         m.table = std::make_shared<const MerlTable>(parse_merl_table(bytes));
     } catch (const MerlTableError& e) {
         file.fail("a MERL table (" + full.string() + ": " + e.what() + ")");
     }
-    n.ctx().extra_hash_input += full.filename().string() + '\0' + sha256_hex(bytes) + '\0';
     m.lookup = parse_measured_lookup(n["lookup"]);
     m.weight = n["weight"].rgb();
     return m;
@@ -448,23 +457,10 @@ class BytesBuffer : public std::streambuf {
     }
 };
 
-// Maps a mesh file into `mapped` and adds its name and SHA-256 to the inputs hash.
-std::string_view map_mesh_file(const Node& n, const std::filesystem::path& file,
-                               const std::string& kind, std::optional<MappedFile>& mapped) {
-    try {
-        mapped.emplace(file);
-    } catch (const std::exception&) {
-        n.fail("a readable " + kind + " file (cannot read " + file.string() + ")");
-    }
-    const std::string_view bytes = mapped->bytes();
-    n.ctx().extra_hash_input += file.filename().string() + '\0' + sha256_hex(bytes) + '\0';
-    return bytes;
-}
-
 // Reads an OBJ file with tinyobjloader; faces are triangulated by the library.
 TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
     std::optional<MappedFile> mapped;
-    const std::string_view bytes = map_mesh_file(n, file, "OBJ", mapped);
+    const std::string_view bytes = map_input_file(n, file, "OBJ file", mapped);
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
@@ -561,7 +557,7 @@ TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
 // Reads a binary glTF file (scene/glb_mesh.h).
 TriangleMesh read_glb(const Node& n, const std::filesystem::path& file) {
     std::optional<MappedFile> mapped;
-    const std::string_view bytes = map_mesh_file(n, file, ".glb", mapped);
+    const std::string_view bytes = map_input_file(n, file, ".glb file", mapped);
     try {
         return parse_glb_mesh(bytes, n.ctx().options.max_triangles);
     } catch (const GlbMeshError& e) {
