@@ -37,12 +37,6 @@ MerlCoordinates merl_coordinates(const Vec3& N, const Vec3& V, const Vec3& L) {
     return c;
 }
 
-MerlDirections merl_directions(SinCos h, SinCos d, SinCos p) {
-    const Vec3 H{h.s, 0, h.c}, t1{h.c, 0, -h.s}, t2{0, 1, 0};
-    const Vec3 L = t1 * (d.s * p.c) + t2 * (d.s * p.s) + H * d.c;
-    return {H * (2 * dot(L, H)) - L, L};
-}
-
 MerlDirections merl_directions(const MerlCoordinates& c) {
     return merl_directions(sin_cos(c.theta_half), sin_cos(c.theta_diff), sin_cos(c.phi_diff));
 }
@@ -59,21 +53,40 @@ MerlCoordinates merl_angles(const MerlIndex& x) {
             x.w / kMerlPhiDiff * std::numbers::pi};
 }
 
-Rgb merl_cell_value(const MerlTable& table, MeasuredLookup lookup, int i, int j, int k, double tu,
-                    double tv, double tw) {
+MerlCellEntries merl_cell_entries(const MerlTable& table, MeasuredLookup lookup, int i, int j,
+                                  int k) {
+    MerlCellEntries cell;
+    cell.lookup = lookup;
+    const auto read = [&](int ci, int cj, int ck) -> Rgb {
+        return {entry(table, ci, cj, ck, 0), entry(table, ci, cj, ck, 1),
+                entry(table, ci, cj, ck, 2)};
+    };
     if (lookup == MeasuredLookup::kNearest) {
-        return {entry(table, i, j, k, 0), entry(table, i, j, k, 1), entry(table, i, j, k, 2)};
+        cell.corner[0] = read(i, j, k);
+        return cell;
     }
     const int i1 = std::min(i + 1, kMerlThetaHalf - 1), j1 = std::min(j + 1, kMerlThetaDiff - 1);
     const int k1 = (k + 1) % kMerlPhiDiff;
+    for (int a = 0; a < 2; ++a) {
+        for (int b = 0; b < 2; ++b) {
+            for (int c = 0; c < 2; ++c)
+                cell.corner[4 * a + 2 * b + c] = read(a ? i1 : i, b ? j1 : j, c ? k1 : k);
+        }
+    }
+    return cell;
+}
+
+Rgb merl_cell_value(const MerlCellEntries& cell, double tu, double tv, double tw) {
+    if (cell.lookup == MeasuredLookup::kNearest) return cell.corner[0];
     double f[3] = {0, 0, 0};
     for (int a = 0; a < 2; ++a) {
         for (int b = 0; b < 2; ++b) {
             for (int c = 0; c < 2; ++c) {
                 const double w = (a ? tu : 1 - tu) * (b ? tv : 1 - tv) * (c ? tw : 1 - tw);
-                for (int ch = 0; ch < 3; ++ch) {
-                    f[ch] += w * entry(table, a ? i1 : i, b ? j1 : j, c ? k1 : k, ch);
-                }
+                const Rgb& e = cell.corner[4 * a + 2 * b + c];
+                f[0] += w * e.r;
+                f[1] += w * e.g;
+                f[2] += w * e.b;
             }
         }
     }
@@ -84,8 +97,8 @@ Rgb merl_lookup(const MerlTable& table, MeasuredLookup lookup, const MerlIndex& 
     const int i = std::min(static_cast<int>(x.u), kMerlThetaHalf - 1);
     const int j = std::min(static_cast<int>(x.v), kMerlThetaDiff - 1);
     const int k = std::min(static_cast<int>(x.w), kMerlPhiDiff - 1);
-    return merl_cell_value(table, lookup, i, j, k, std::min(x.u - i, 1.0), std::min(x.v - j, 1.0),
-                           std::min(x.w - k, 1.0));
+    return merl_cell_value(merl_cell_entries(table, lookup, i, j, k), std::min(x.u - i, 1.0),
+                           std::min(x.v - j, 1.0), std::min(x.w - k, 1.0));
 }
 
 Rgb measured_eval(const Measured& m, const Vec3& N, const Vec3& V, const Vec3& L) {

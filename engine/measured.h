@@ -49,7 +49,11 @@ MerlDirections merl_directions(const MerlCoordinates& c);
 struct SinCos {
     double s = 0, c = 1;
 };
-MerlDirections merl_directions(SinCos theta_half, SinCos theta_diff, SinCos phi_diff);
+inline MerlDirections merl_directions(SinCos h, SinCos d, SinCos p) {
+    const Vec3 H{h.s, 0, h.c}, t1{h.c, 0, -h.s}, t2{0, 1, 0};
+    const Vec3 L = t1 * (d.s * p.c) + t2 * (d.s * p.s) + H * d.c;
+    return {H * (2 * dot(L, H)) - L, L};
+}
 inline SinCos sin_cos(double angle) {
     return {std::sin(angle), std::cos(angle)};
 }
@@ -57,10 +61,19 @@ inline SinCos sin_cos(double angle) {
 MerlIndex merl_index(const MerlCoordinates& c);
 MerlCoordinates merl_angles(const MerlIndex& x);  // the inverse of merl_index
 
-// f_r per channel inside cell (i, j, k) at fractions t ∈ [0, 1]³ (the closure of the cell: the
+// The entries a lookup reads in cell (i, j, k), f_r per channel: the cell's own for the nearest
+// lookup; for trilinear its 8 corners, corner[4a + 2b + c] at (i + a, j + b, k + c), θ clamped at
+// the table's last entry and φ_d wrapping.
+struct MerlCellEntries {
+    MeasuredLookup lookup = MeasuredLookup::kNearest;
+    Rgb corner[8];
+};
+MerlCellEntries merl_cell_entries(const MerlTable& table, MeasuredLookup lookup, int i, int j,
+                                  int k);
+
+// f_r per channel inside a cell at fractions t ∈ [0, 1]³ (the closure of the cell: the
 // tabulation bound reads each cell up to its far faces).
-Rgb merl_cell_value(const MerlTable& table, MeasuredLookup lookup, int i, int j, int k, double tu,
-                    double tv, double tw);
+Rgb merl_cell_value(const MerlCellEntries& cell, double tu, double tv, double tw);
 
 // f_r per channel at a query's index coordinates.
 Rgb merl_lookup(const MerlTable& table, MeasuredLookup lookup, const MerlIndex& x);

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 namespace cc {
@@ -41,39 +43,51 @@ namespace {
 // kHorizonSubdivisions³ intervals (|f_r − lookup| ≤ |f_r| + |lookup|).
 constexpr int kHorizonSubdivisions = 4;
 
-// The sines and cosines of θ_h, θ_d and φ_d at index coordinates i + a/S, j + b/S, k + c/S for
-// a, b, c = 0…n: a lattice's trigonometry, separable by axis.
-struct LatticeTrig {
-    std::vector<SinCos> h, d, p;
-    LatticeTrig(int i, int j, int k, int S, int nh, int nd, int np) {
-        for (int a = 0; a < nh; ++a) {
-            h.push_back(sin_cos(merl_angles({i + double(a) / S, 0, 0}).theta_half));
-        }
-        for (int b = 0; b < nd; ++b) {
-            d.push_back(sin_cos(merl_angles({0, j + double(b) / S, 0}).theta_diff));
-        }
-        for (int c = 0; c < np; ++c) {
-            p.push_back(sin_cos(merl_angles({0, 0, k + double(c) / S}).phi_diff));
-        }
+// The sines and cosines of one angle at index coordinates i + a/n, a = 0…n, for each cell i of
+// an axis (n + 1 per cell): a lattice's trigonometry is separable by axis.
+template <typename Angle>
+std::vector<SinCos> cell_lattice(int cells, int n, const Angle& angle) {
+    std::vector<SinCos> t;
+    t.reserve(std::size_t(cells) * (n + 1));
+    for (int i = 0; i < cells; ++i) {
+        for (int a = 0; a <= n; ++a) t.push_back(sin_cos(angle(i + double(a) / n)));
     }
-    MerlDirections directions(int a, int b, int c) const {
-        return merl_directions(h[a], d[b], p[c]);
-    }
+    return t;
+}
+
+double theta_half_at(double u) {
+    return merl_angles({u, 0, 0}).theta_half;
+}
+double theta_diff_at(double v) {
+    return merl_angles({0, v, 0}).theta_diff;
+}
+double phi_diff_at(double w) {
+    return merl_angles({0, 0, w}).phi_diff;
+}
+
+// The horizon sub-grid of every cell, by axis.
+struct HorizonLattice {
+    static constexpr int n = kHorizonSubdivisions;
+    std::vector<SinCos> h = cell_lattice(kMerlThetaHalf, n, theta_half_at);
+    std::vector<SinCos> d = cell_lattice(kMerlThetaDiff, n, theta_diff_at);
+    std::vector<SinCos> p = cell_lattice(kMerlPhiDiff, n, phi_diff_at);
 };
 
-void horizon_cell_bound(const Glossy& g, const MerlTable& table, MeasuredLookup lookup, int i,
-                        int j, int k, double worst[3]) {
-    const int D = kHorizonSubdivisions;
-    const LatticeTrig trig(i, j, k, D, D + 1, D + 1, D + 1);
+void horizon_cell_bound(const Glossy& g, const MerlTable& table, MeasuredLookup lookup,
+                        const HorizonLattice& lattice, int i, int j, int k, double worst[3]) {
+    const int D = HorizonLattice::n;
+    const SinCos* h = &lattice.h[std::size_t(i) * (D + 1)];
+    const SinCos* d = &lattice.d[std::size_t(j) * (D + 1)];
+    const SinCos* p = &lattice.p[std::size_t(k) * (D + 1)];
+    const MerlCellEntries cell = merl_cell_entries(table, lookup, i, j, k);
     double lobe = 0, read[3] = {0, 0, 0};
     for (int a = 0; a <= D; ++a) {
         for (int b = 0; b <= D; ++b) {
             for (int c = 0; c <= D; ++c) {
-                const double tu = double(a) / D, tv = double(b) / D, tw = double(c) / D;
-                const MerlDirections d = trig.directions(a, b, c);
-                if (!(d.V.z > 0 && d.L.z > 0)) continue;
-                lobe = std::max(lobe, std::abs(isotropic_brdf(g, d.V, d.L)));
-                const Rgb t = merl_cell_value(table, lookup, i, j, k, tu, tv, tw);
+                const MerlDirections dir = merl_directions(h[a], d[b], p[c]);
+                if (!(dir.V.z > 0 && dir.L.z > 0)) continue;
+                lobe = std::max(lobe, std::abs(isotropic_brdf(g, dir.V, dir.L)));
+                const Rgb t = merl_cell_value(cell, double(a) / D, double(b) / D, double(c) / D);
                 for (int ch = 0; ch < 3; ++ch) read[ch] = std::max(read[ch], std::abs(t[ch]));
             }
         }
@@ -118,56 +132,77 @@ MerlTable tabulation_bound(const Glossy& g, const MerlTable& table, MeasuredLook
     if (subdivisions < 1) throw std::invalid_argument("subdivisions must be at least 1");
     const int S = subdivisions;
     const int nv = kMerlThetaDiff * S + 1, nw = kMerlPhiDiff * S;  // w wraps: nw·(1/S) = 180 ≡ 0
+    // The sub-grid's rows along v and w: v = b/S, w = c/S.
+    std::vector<SinCos> dv(nv), pw(nw);
+    for (int b = 0; b < nv; ++b) dv[b] = sin_cos(theta_diff_at(double(b) / S));
+    for (int c = 0; c < nw; ++c) pw[c] = sin_cos(phi_diff_at(double(c) / S));
+    const HorizonLattice horizon;
     MerlTable bound;
-    // One slab of cells (fixed i) per task: the lobe at its (S + 1) sub-grid rows of u, NaN below
-    // the horizon; slabs write disjoint cells.
-    tbb::parallel_for(0, kMerlThetaHalf, [&](int i) {
-        std::vector<double> f(std::size_t(S + 1) * nv * nw);
-        const auto at = [&](int a, int b, int c) -> double& {
-            return f[(std::size_t(a) * nv + b) * nw + c];
-        };
-        const LatticeTrig trig(i, 0, 0, S, S + 1, nv, nw);
-        for (int a = 0; a <= S; ++a) {
-            for (int b = 0; b < nv; ++b) {
-                for (int c = 0; c < nw; ++c) {
-                    const MerlDirections d = trig.directions(a, b, c);
-                    at(a, b, c) = d.V.z > 0 && d.L.z > 0 ? isotropic_brdf(g, d.V, d.L) : NAN;
+    // A few slabs of cells (fixed i) per task: the lobe at their sub-grid rows u = i + a/S (the
+    // row between two slabs computed once), NaN below the horizon; tasks write disjoint cells.
+    constexpr int kSlabsPerTask = 5;
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, kMerlThetaHalf, kSlabsPerTask),
+        [&](const tbb::blocked_range<int>& slabs) {
+            const int first = slabs.begin(), rows = (slabs.end() - first) * S + 1;
+            // Every entry is written before it is read: not cleared.
+            const auto f = std::make_unique_for_overwrite<double[]>(std::size_t(rows) * nv * nw);
+            for (int r = 0; r < rows; ++r) {
+                const int i = first + r / S, a = r % S;
+                const SinCos h = sin_cos(theta_half_at(i + double(a) / S));
+                for (int b = 0; b < nv; ++b) {
+                    for (int c = 0; c < nw; ++c) {
+                        const MerlDirections d = merl_directions(h, dv[b], pw[c]);
+                        f[(std::size_t(r) * nv + b) * nw + c] =
+                            d.V.z > 0 && d.L.z > 0 ? isotropic_brdf(g, d.V, d.L) : NAN;
+                    }
                 }
             }
-        }
-        for (int j = 0; j < kMerlThetaDiff; ++j) {
-            for (int k = 0; k < kMerlPhiDiff; ++k) {
-                double worst[3] = {0, 0, 0};
-                bool straddles = false;
-                for (int a = 0; a <= S && !straddles; ++a) {
-                    for (int b = 0; b <= S; ++b) {
-                        for (int c = 0; c <= S; ++c) {
-                            const double exact = at(a, j * S + b, (k * S + c) % nw);
-                            if (std::isnan(exact)) {
-                                straddles = true;
-                                continue;
+            for (int i = slabs.begin(); i < slabs.end(); ++i) {
+                const auto at = [&](int a, int b, int c) {
+                    return f[(std::size_t((i - first) * S + a) * nv + b) * nw + c];
+                };
+                for (int j = 0; j < kMerlThetaDiff; ++j) {
+                    for (int k = 0; k < kMerlPhiDiff; ++k) {
+                        const auto lobe = [&](int a, int b, int c) {
+                            return at(a, j * S + b, (k * S + c) % nw);
+                        };
+                        bool straddles = false;
+                        for (int a = 0; a <= S && !straddles; ++a) {
+                            for (int b = 0; b <= S && !straddles; ++b) {
+                                for (int c = 0; c <= S; ++c) {
+                                    if (std::isnan(lobe(a, b, c))) straddles = true;
+                                }
                             }
-                            const Rgb t = merl_cell_value(table, lookup, i, j, k, double(a) / S,
-                                                          double(b) / S, double(c) / S);
-                            for (int ch = 0; ch < 3; ++ch) {
-                                worst[ch] = std::max(worst[ch], std::abs(exact - t[ch]));
+                        }
+                        double worst[3] = {0, 0, 0};
+                        if (straddles) {
+                            horizon_cell_bound(g, table, lookup, horizon, i, j, k, worst);
+                        } else {
+                            const MerlCellEntries cell = merl_cell_entries(table, lookup, i, j, k);
+                            for (int a = 0; a <= S; ++a) {
+                                for (int b = 0; b <= S; ++b) {
+                                    for (int c = 0; c <= S; ++c) {
+                                        const Rgb t = merl_cell_value(cell, double(a) / S,
+                                                                      double(b) / S, double(c) / S);
+                                        for (int ch = 0; ch < 3; ++ch) {
+                                            worst[ch] = std::max(worst[ch],
+                                                                 std::abs(lobe(a, b, c) - t[ch]));
+                                        }
+                                    }
+                                }
                             }
+                            const double r = between_samples(S, lobe);
+                            for (double& w : worst) w += r;
+                        }
+                        for (int ch = 0; ch < 3; ++ch) {
+                            bound.stored[3 * merl_cell(i, j, k) + ch] = worst[ch] / kMerlScale[ch];
                         }
                     }
                 }
-                if (straddles) {
-                    horizon_cell_bound(g, table, lookup, i, j, k, worst);
-                } else {
-                    const double r = between_samples(
-                        S, [&](int a, int b, int c) { return at(a, j * S + b, (k * S + c) % nw); });
-                    for (double& w : worst) w += r;
-                }
-                for (int ch = 0; ch < 3; ++ch) {
-                    bound.stored[3 * merl_cell(i, j, k) + ch] = worst[ch] / kMerlScale[ch];
-                }
             }
-        }
-    });
+        },
+        tbb::simple_partitioner());
     return bound;
 }
 
