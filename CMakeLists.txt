@@ -42,6 +42,14 @@ if(NOT CMAKE_CONFIGURATION_TYPES AND CMAKE_BUILD_TYPE STREQUAL "Release")
     set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 endif()
 
+# Each library and the command-line program compile as unity batches of up to 8 files (CMake's
+# unity build): their files share CLI11's, nlohmann/json's and the standard library's headers,
+# whose parsing and instantiation are much of a file's compile time (docs/performance.md §7).
+# -DCMAKE_UNITY_BUILD=OFF compiles file by file.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+    set(CMAKE_UNITY_BUILD ON)
+endif()
+
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenImageIO REQUIRED)

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   # build
-  cmake g++ make pkg-config clang-format
+  cmake ninja-build g++ make pkg-config clang-format
   # the scene loader's libFuzzer target and the sanitizer presets
   clang libclang-rt-14-dev
   # engine and harness libraries
@@ -13,6 +13,8 @@ packages=(
   nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libtinygltf-dev libssl-dev
   # tests and benchmarks (gnuplot draws the bench's charts as SVG)
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
+  # the bad-input test's scene edits (Debian's /usr/bin/python3)
+  python3
   # reference renderers
   povray blender
   # the report's browser test (Node.js and npm below, only if the machine has none)

@@ -9,10 +9,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-std::string quoted(const std::string& name) {
-    return "'" + name + "'";
-}
-
 nlohmann::json arr(const Vec3& v) {
     return {v.x, v.y, v.z};
 }
@@ -39,9 +35,9 @@ std::pair<double, double> roughness_anisotropy(const Glossy& g, const std::strin
     return {std::sqrt(r2), a};
 }
 
-class Writer {
+class BlenderWriter {
   public:
-    Writer(const Scene& scene, const BlenderExportOptions& options)
+    BlenderWriter(const Scene& scene, const BlenderExportOptions& options)
         : scene_(scene), options_(options) {}
 
     nlohmann::json run() {
@@ -425,7 +421,7 @@ void refuse_global_illumination_features(const Scene& scene) {
 
 nlohmann::json export_blender(const Scene& scene, const BlenderExportOptions& options) {
     refuse_global_illumination_features(scene);
-    nlohmann::json out = Writer(scene, options).run();
+    nlohmann::json out = BlenderWriter(scene, options).run();
     // Cycles' max_bounces = the scene's bounces, with every type limit and min_light_bounces the
     // same: no Russian roulette (environment-gi §4, "Exact settings for N indirect bounces").
     if (scene.global_illumination) out["bounces"] = scene.global_illumination->bounces;

@@ -18,7 +18,7 @@
 #include <optional>
 #include <string>
 
-#include "exporters/povray/povray_exporter.h"  // UnsupportedFeature
+#include "exporters/unsupported_feature.h"
 #include "scene/scene.h"
 
 namespace cc {

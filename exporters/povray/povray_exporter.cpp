@@ -47,10 +47,6 @@ std::string comment_safe(const std::string& name) {
     return out;
 }
 
-std::string quoted(const std::string& name) {
-    return "'" + name + "'";
-}
-
 // Lower bound of the distance from `p` to any point of the object.
 double distance_to(const Object& obj, const Vec3& p) {
     if (const auto* s = std::get_if<Sphere>(&obj.shape)) {
@@ -70,9 +66,9 @@ double distance_to(const Object& obj, const Vec3& p) {
     return length(d);
 }
 
-class Writer {
+class PovrayWriter {
   public:
-    Writer(const Scene& scene, const PovrayExportOptions& options)
+    PovrayWriter(const Scene& scene, const PovrayExportOptions& options)
         : scene_(scene), scale_(options.light_scale) {}
 
     PovrayExport run() {
@@ -423,7 +419,7 @@ class Writer {
 }  // namespace
 
 PovrayExport export_povray(const Scene& scene, const PovrayExportOptions& options) {
-    return Writer(scene, options).run();
+    return PovrayWriter(scene, options).run();
 }
 
 }  // namespace cc

@@ -16,16 +16,12 @@
 #include <string>
 #include <vector>
 
+#include "exporters/unsupported_feature.h"
 #include "scene/scene.h"
 
 namespace cc {
 
 inline constexpr const char* kPovrayExporterVersion = "1";
-
-class UnsupportedFeature : public std::runtime_error {
-  public:
-    using std::runtime_error::runtime_error;
-};
 
 struct PovrayExportOptions {
     // Every light intensity, the ambient light and the background are multiplied by this. The

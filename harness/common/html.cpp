@@ -1,5 +1,7 @@
 #include "harness/common/html.h"
 
+#include <cstdio>
+
 namespace cc {
 
 std::string html_escape(const std::string& text) {
@@ -26,6 +28,12 @@ std::string html_escape(const std::string& text) {
         }
     }
     return out;
+}
+
+std::string format_number(const char* format, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, v);
+    return buf;
 }
 
 }  // namespace cc

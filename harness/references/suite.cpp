@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "exporters/povray/povray_exporter.h"  // UnsupportedFeature
+#include "exporters/unsupported_feature.h"
 #include "harness/references/reference_renderer.h"
 #include "scene/scene_loader.h"
 

@@ -10,12 +10,6 @@
 namespace cc {
 namespace {
 
-std::string fmt(const char* f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
-
 bool starts_with(const std::string& s, const char* prefix) {
     return s.rfind(prefix, 0) == 0;
 }
@@ -23,12 +17,12 @@ bool starts_with(const std::string& s, const char* prefix) {
 // The ratio column says what the ratio is in each group (harness/bench/bench.cpp, perf_figures).
 std::string ratio_text(const PerfFigure& f) {
     if (starts_with(f.group, "engine vs POV-Ray")) {
-        return f.ratio > 0 ? fmt("%.3g", f.ratio) + "&times; faster" : "-";
+        return f.ratio > 0 ? format_number("%.3g", f.ratio) + "&times; faster" : "-";
     }
     if (starts_with(f.group, "engine vs bare Embree")) {
-        return fmt("%.0f", 100 * f.ratio) + " % of bare Embree's rays/s";
+        return format_number("%.0f", 100 * f.ratio) + " % of bare Embree's rays/s";
     }
-    return f.ratio != 0 ? fmt("%.3g", f.ratio) : "-";
+    return f.ratio != 0 ? format_number("%.3g", f.ratio) : "-";
 }
 
 void provenance(std::ostringstream& h, const BenchRecord& r, const std::filesystem::path& dir) {
@@ -60,8 +54,8 @@ void perf_table(std::ostringstream& h, const std::vector<PerfFigure>& perf) {
          "<th>note</th></tr></thead>\n<tbody>\n";
     for (const auto& f : perf) {
         h << "<tr><td>" << html_escape(f.group) << "</td><td>" << html_escape(f.what) << "</td><td>"
-          << fmt("%.4f", f.engine_seconds) << "</td><td>"
-          << (f.other_seconds > 0 ? fmt("%.4f", f.other_seconds) : "-") << "</td><td>"
+          << format_number("%.4f", f.engine_seconds) << "</td><td>"
+          << (f.other_seconds > 0 ? format_number("%.4f", f.other_seconds) : "-") << "</td><td>"
           << ratio_text(f) << "</td><td>" << html_escape(f.note) << "</td></tr>\n";
     }
     h << "</tbody></table>\n";

@@ -22,21 +22,16 @@ int rank(const ReportEntry& e) {
     return e.status == "warn" ? 1 : (e.status == "not-supported" ? 2 : 3);
 }
 
-std::string fmt(const char* f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
-
 std::string failure_text(const ReportEntry& e) {
     if (!e.message.empty()) return e.message;
     const auto& m = e.metrics;
-    std::string s = "max error " + fmt("%.4g", m.max_error) + " at (" + std::to_string(m.max_x) +
-                    ", " + std::to_string(m.max_y) + "); " + std::to_string(m.n_fail) +
-                    " pixels (" + fmt("%.3g", 100 * m.fail_fraction()) + "%) over " +
-                    fmt("%.4g", e.thresholds.fail) + "; mean " + fmt("%.3g", m.mean_error) +
-                    ", RMS " + fmt("%.3g", m.rms_error) + "; " + std::to_string(e.edge_pixels) +
-                    " edge and " + std::to_string(e.shading_pixels) + " shading pixels";
+    std::string s =
+        "max error " + format_number("%.4g", m.max_error) + " at (" + std::to_string(m.max_x) +
+        ", " + std::to_string(m.max_y) + "); " + std::to_string(m.n_fail) + " pixels (" +
+        format_number("%.3g", 100 * m.fail_fraction()) + "%) over " +
+        format_number("%.4g", e.thresholds.fail) + "; mean " + format_number("%.3g", m.mean_error) +
+        ", RMS " + format_number("%.3g", m.rms_error) + "; " + std::to_string(e.edge_pixels) +
+        " edge and " + std::to_string(e.shading_pixels) + " shading pixels";
     if (!e.attribution.empty()) s += "; " + e.attribution;
     return s;
 }
@@ -55,14 +50,16 @@ std::string row_cause(const ReportEntry& e) {
     if (e.explained_pixels > 0) {
         explained = "explained by " + e.explained_by + ": " + std::to_string(e.explained_pixels) +
                     (e.explained_pixels == 1 ? " pixel" : " pixels") + " over the fail threshold " +
-                    "(largest difference " + fmt("%.3g", e.explained_max_error) + ")";
+                    "(largest difference " + format_number("%.3g", e.explained_max_error) + ")";
     }
     if (!e.failed() && m.n_fail > 0) {
         return (explained.empty() ? "" : explained + "; ") +
                "within the allowance: " + std::to_string(m.n_fail) +
-               (m.n_fail == 1 ? " pixel (" : " pixels (") + fmt("%.3g", 100 * m.fail_fraction()) +
-               " %) over the fail threshold, within the " + fmt("%.3g", e.thresholds.fail_percent) +
-               " % and hard bound " + fmt("%.3g", e.thresholds.hard_fail) + " the scene states";
+               (m.n_fail == 1 ? " pixel (" : " pixels (") +
+               format_number("%.3g", 100 * m.fail_fraction()) +
+               " %) over the fail threshold, within the " +
+               format_number("%.3g", e.thresholds.fail_percent) + " % and hard bound " +
+               format_number("%.3g", e.thresholds.hard_fail) + " the scene states";
     }
     if (e.status == "pass" && !explained.empty()) return explained;
     if (e.status == "pass") return "within tolerance";
@@ -109,31 +106,32 @@ void info_cell(std::ostringstream& h, const ReportEntry& e) {
     if (e.message.empty()) {
         // A grid of divs, not a table: the page's script and tests take #results' rows as
         // every tr under it.
-        h << "<div class=\"metrics\"><span>max</span><span>" << fmt("%.3g", m.max_error)
-          << "</span><span>fail " << fmt("%.3g", t.fail) << " ("
-          << fmt("%.3g", e.encoding_step > 0 ? t.fail / e.encoding_step : 0) << " steps) · hard "
-          << fmt("%.3g", t.hard_fail) << "</span><span>over fail</span><span>"
-          << fmt("%.3g", 100 * m.fail_fraction()) << " %</span><span>"
-          << fmt("%.3g", t.fail_percent) << " % allowed</span>";
+        h << "<div class=\"metrics\"><span>max</span><span>" << format_number("%.3g", m.max_error)
+          << "</span><span>fail " << format_number("%.3g", t.fail) << " ("
+          << format_number("%.3g", e.encoding_step > 0 ? t.fail / e.encoding_step : 0)
+          << " steps) · hard " << format_number("%.3g", t.hard_fail)
+          << "</span><span>over fail</span><span>" << format_number("%.3g", 100 * m.fail_fraction())
+          << " %</span><span>" << format_number("%.3g", t.fail_percent) << " % allowed</span>";
         if (e.explained_pixels > 0) {
             h << "<span>explained</span><span>" << e.explained_pixels << " px</span><span>by "
-              << html_escape(e.explained_by) << ", up to " << fmt("%.3g", e.explained_max_error)
-              << "</span>";
+              << html_escape(e.explained_by) << ", up to "
+              << format_number("%.3g", e.explained_max_error) << "</span>";
         }
         h << "</div>\n";
     }
     h << "<details" << (e.status == "pass" ? "" : " open") << "><summary>details</summary>";
     if (e.message.empty()) {
-        h << "max at (" << m.max_x << ", " << m.max_y << "); mean " << fmt("%.3g", m.mean_error)
-          << ", RMS " << fmt("%.3g", m.rms_error) << ", PSNR " << fmt("%.1f", m.psnr) << " dB; "
-          << fmt("%.3g", 100 * m.warn_fraction()) << " % over warn; " << e.edge_pixels << " edge, "
-          << e.shading_pixels << " shading pixels";
+        h << "max at (" << m.max_x << ", " << m.max_y << "); mean "
+          << format_number("%.3g", m.mean_error) << ", RMS " << format_number("%.3g", m.rms_error)
+          << ", PSNR " << format_number("%.1f", m.psnr) << " dB; "
+          << format_number("%.3g", 100 * m.warn_fraction()) << " % over warn; " << e.edge_pixels
+          << " edge, " << e.shading_pixels << " shading pixels";
         if (e.attribution_detail.contains("by_term")) {
             h << "<ul class=\"attr\">";
             for (const char* kind : {"by_term", "by_light"}) {
                 for (const auto& sh : e.attribution_detail[kind]) {
                     h << "<li>" << html_escape(sh["part"].get<std::string>()) << ": "
-                      << fmt("%.0f", 100 * sh["share"].get<double>()) << "%</li>";
+                      << format_number("%.0f", 100 * sh["share"].get<double>()) << "%</li>";
                 }
             }
             h << "</ul>";
@@ -141,7 +139,7 @@ void info_cell(std::ostringstream& h, const ReportEntry& e) {
     }
     h << "<div class=\"small\">" << html_escape(e.tolerance_reason) << "</div><div "
       << "class=\"desc\">" << html_escape(e.description) << "</div><div class=\"small\">engine "
-      << fmt("%.1f", 1000 * e.engine_seconds) << " ms</div></details></td>\n";
+      << format_number("%.1f", 1000 * e.engine_seconds) << " ms</div></details></td>\n";
 }
 
 // The images, scaled to share the row's width (zoom: 4x, wrapping).
@@ -162,7 +160,7 @@ void images_cell(std::ostringstream& h, const ReportEntry& e, const std::string&
         e.images.diff, "", "difference",
         "|engine - reference|, mean over channels; linear from 0 to " + html_escape(top_sentence),
         "<div class=\"scale\"><span>0</span><img alt=\"colour scale\" src=\"" + scale +
-            "\"><span class=\"scale-max\">" + fmt("%.3g", e.diff_full_scale) + "</span>" +
+            "\"><span class=\"scale-max\">" + format_number("%.3g", e.diff_full_scale) + "</span>" +
             (top.empty() ? "" : "<span>= " + top + "</span>") + "</div>");
     figure(e.images.edges, "", "edges", "edges (yellow) / shading (red)", "");
     h << "</div></td>\n";
@@ -273,7 +271,8 @@ void write_junit(const std::vector<ReportEntry>& entries, const std::filesystem:
       << "tests=\"" << entries.size() << "\" failures=\"" << s.fail << "\">\n";
     for (const auto& e : entries) {
         x << "    <testcase classname=\"crosscheck." << html_escape(e.renderer) << "\" name=\""
-          << html_escape(e.scene) << "\" time=\"" << fmt("%.4f", e.engine_seconds) << "\"";
+          << html_escape(e.scene) << "\" time=\"" << format_number("%.4f", e.engine_seconds)
+          << "\"";
         if (e.failed()) {
             x << ">\n      <failure type=\"" << html_escape(e.status) << "\" message=\""
               << html_escape(failure_text(e)) << "\">" << html_escape(e.tolerance_reason)
@@ -351,7 +350,7 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
         const std::string group = e.failed() ? "fail" : e.status;
         h << "<tr class=\"" << html_escape(e.status) << "\" data-name=\"" << html_escape(e.scene)
           << "\" data-group=\"" << group << "\" data-renderer=\"" << html_escape(e.renderer)
-          << "\" data-max-error=\"" << fmt("%.17g", e.metrics.max_error) << "\">\n";
+          << "\" data-max-error=\"" << format_number("%.17g", e.metrics.max_error) << "\">\n";
         info_cell(h, e);
         images_cell(h, e, scale);
         h << "</tr>\n";

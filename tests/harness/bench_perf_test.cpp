@@ -39,7 +39,7 @@ TEST(BenchPerf, PovrayTimesAreReadFromItsStatistics) {
 // The same scene up to its normals, which the file holds as float: the image to within a
 // few float ulps (the process pair compares each side with POV-Ray on the loaded scene).
 TEST(BenchPerf, GeneratedSceneFileRendersTheSameImageUpToFloatNormals) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const Scene scene = make_bench_scene(2000, 3, 48, 36);
     const auto file = write_bench_scene_file(scene, dir.path(), "bench");
     const Scene loaded = load_scene(file);
@@ -73,7 +73,7 @@ TEST(BenchPerf, GeneratedSceneFileRendersTheSameImageUpToFloatNormals) {
 }
 
 TEST(BenchPerf, SceneFileRefusesWhatGeneratedScenesDoNotHold) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     Scene scene = make_bench_scene(200, 1, 8, 8);
     scene.image.supersampling = 2;
     EXPECT_THROW(write_bench_scene_file(scene, dir.path(), "x"), std::logic_error);

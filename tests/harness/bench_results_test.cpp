@@ -38,7 +38,7 @@ void write(const std::filesystem::path& file, const std::string& text) {
 
 // The SceneError of reading `text` as DIR/bench.json.
 SceneError read_error(const std::string& text) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     write(dir.path() / "bench.json", text);
     try {
         (void)read_bench_results(dir.path());
@@ -50,7 +50,7 @@ SceneError read_error(const std::string& text) {
 }
 
 TEST(BenchResults, WhatWriteBenchWritesReadsBack) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const BenchResult written = sample_result();
     write_bench(written, dir.path());
     const auto read = read_bench_results(dir.path());
@@ -84,7 +84,7 @@ TEST(BenchResults, WhatWriteBenchWritesReadsBack) {
 }
 
 TEST(BenchResults, NoBenchJsonIsOneLineSayingHowToMakeIt) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const auto read = read_bench_results(dir.path());
     EXPECT_FALSE(read.has_value());
     const std::string html = bench_section_html(read, dir.path());
@@ -135,7 +135,7 @@ TEST(BenchResults, MalformedBenchJsonNamesTheFileAndTheJsonPointer) {
 }
 
 TEST(BenchResults, AnOlderBenchJsonWithoutProvenanceOrSkipsIsRead) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     write(dir.path() / "bench.json",
           R"({"perf": [], "points": [{"scene": "s", "method": "engine", "config": "spp 1x1", )"
           R"("median_s": 0.1, "min_s": 0.1, "max_s": 0.1, "rms_error": 0.01, "max_error": 0.1, )"
@@ -153,7 +153,7 @@ TEST(BenchResults, AnOlderBenchJsonWithoutProvenanceOrSkipsIsRead) {
 
 TEST(BenchResults, SectionHasProvenancePerfSkipsAndOneInlinedChartPerScene) {
     if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not on PATH";
-    const testing::TempDir dir;
+    const test::TempDir dir;
     write_bench(sample_result(), dir.path());
     const std::string html = bench_section_html(read_bench_results(dir.path()), dir.path());
     EXPECT_NE(html.find("crosscheck bench --threads 2 --perf"), std::string::npos);

@@ -3,6 +3,7 @@
 // blender-3.4-cycles-conventions.md §1 and §4), the frame change, and one refusal per feature
 // Cycles cannot reproduce exactly; the POV-Ray exporter's refusals of the Blender-only features.
 #include "exporters/blender/blender_exporter.h"
+#include "exporters/povray/povray_exporter.h"
 
 #include <gtest/gtest.h>
 
@@ -317,7 +318,7 @@ TEST(BlenderExport, GlobalIlluminationWritesItsBounceCountOrRefuses) {
 
 // A measured BRDF (version 4): Cycles has no tabulated BSDF.
 TEST(BlenderExporterTest, RefusesAMeasuredBrdf) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     write_merl_table(MerlTable{}, dir.path() / "zero.binary");
     json j = base();
     j["crosscheck_scene"] = 4;

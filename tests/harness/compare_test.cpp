@@ -260,7 +260,7 @@ TEST(CompareTest, MaxValueIsTheLargestChannelValue) {
 }
 
 TEST(CompareTest, DifferenceMapIsAReadablePngOfTheImageSizeAndLeavesNoTemporaryFile) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const int W = 7, H = 5;
     const Image a = filled(W, H, 0.5f);
     Image b = a;
@@ -268,7 +268,7 @@ TEST(CompareTest, DifferenceMapIsAReadablePngOfTheImageSizeAndLeavesNoTemporaryF
     const auto file = dir.path() / "diff.png";
     write_difference_map(a, b, 0.1, file);
     ASSERT_TRUE(std::filesystem::exists(file));
-    EXPECT_EQ(testing::list_tree(dir.path()), std::vector<std::string>{"diff.png"});
+    EXPECT_EQ(test::list_tree(dir.path()), std::vector<std::string>{"diff.png"});
 
     const Image map = read_image(file);
     EXPECT_EQ(map.width, W);
@@ -281,13 +281,13 @@ TEST(CompareTest, DifferenceMapIsAReadablePngOfTheImageSizeAndLeavesNoTemporaryF
 
     // Overwriting an existing map also leaves only the map.
     write_difference_map(a, a, 0.1, file);
-    EXPECT_EQ(testing::list_tree(dir.path()), std::vector<std::string>{"diff.png"});
+    EXPECT_EQ(test::list_tree(dir.path()), std::vector<std::string>{"diff.png"});
 }
 
 TEST(CompareTest, DifferenceMapWeighsEveryChannelEqually) {
     // The map shows Σ_channels |A − B|: the same difference in R, G or B, or spread over the
     // three, gives the same colour; half the sum gives a darker one.
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const Image a = filled(5, 1, 0.5f);
     Image b = a;
     value(b, 0, 0, 0) = 0.65f;                              // Σ = 0.15 in R
@@ -337,14 +337,14 @@ TEST(CompareTest, InMemoryDifferenceMapIsTheMeanOverChannels) {
 }
 
 TEST(CompareTest, DifferenceMapCanBeWrittenAsExr) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const Image a = filled(3, 2, 0.5f);
     const auto file = dir.path() / "diff.exr";
     write_difference_map(a, a, 1.0, file);
     const Image map = read_image(file);
     EXPECT_EQ(map.width, 3);
     EXPECT_EQ(map.height, 2);
-    EXPECT_EQ(testing::list_tree(dir.path()), std::vector<std::string>{"diff.exr"});
+    EXPECT_EQ(test::list_tree(dir.path()), std::vector<std::string>{"diff.exr"});
 }
 
 }  // namespace

@@ -694,7 +694,7 @@ namespace cc {
 namespace {
 
 TEST(PovrayExporterTest, RefusesAnEnvironmentLight) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     write_image(Image(4, 2), dir.path() / "sky.exr");
     json j = base_scene();
     j["crosscheck_scene"] = 3;
@@ -717,7 +717,7 @@ TEST(PovrayExporterTest, RefusesAnEnvironmentLight) {
 
 // A measured BRDF (version 4): POV-Ray has no tabulated reflectance.
 TEST(PovrayExporterTest, RefusesAMeasuredBrdf) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     write_merl_table(MerlTable{}, dir.path() / "zero.binary");
     json j = base_scene();
     j["crosscheck_scene"] = 4;

@@ -107,7 +107,7 @@ TEST(PovrayRendererTest, MissingExecutableIsARendererFailureSayingNotFound) {
 }
 
 // An executable shell script in `dir` with the given body.
-std::filesystem::path script(const testing::TempDir& dir, const std::string& name,
+std::filesystem::path script(const test::TempDir& dir, const std::string& name,
                              const std::string& body) {
     const auto path = dir.path() / name;
     write_text_file(path, "#!/bin/sh\n" + body);
@@ -116,7 +116,7 @@ std::filesystem::path script(const testing::TempDir& dir, const std::string& nam
 }
 
 TEST(PovrayRendererTest, FailingExecutableIsARendererFailureWithItsStderr) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     PovrayOptions o = options();
     o.executable = script(dir, "fake-povray", "echo boom >&2\nexit 1\n").string();
     try {
@@ -129,7 +129,7 @@ TEST(PovrayRendererTest, FailingExecutableIsARendererFailureWithItsStderr) {
 
 TEST(PovrayRendererTest, RenderFailureAfterTheVersionCheckCarriesStderrAndStatus) {
     // Answers --version like POV-Ray, then fails the render itself.
-    const testing::TempDir dir;
+    const test::TempDir dir;
     PovrayOptions o = options();
     o.executable = script(dir, "fake-povray",
                           "if [ \"$1\" = --version ]; then echo 'POV-Ray 3.7.0.10'; exit 0; fi\n"
@@ -147,7 +147,7 @@ TEST(PovrayRendererTest, RenderFailureAfterTheVersionCheckCarriesStderrAndStatus
 }
 
 TEST(PovrayRendererTest, SuccessWithoutAnImageIsARendererFailure) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     PovrayOptions o = options();
     o.executable = script(dir, "fake-povray",
                           "if [ \"$1\" = --version ]; then echo 'POV-Ray 3.7.0.10'; fi\n"

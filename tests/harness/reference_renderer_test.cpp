@@ -38,7 +38,7 @@ TEST(SuiteScene, EveryCanonicalSceneDeclaresRenderersThatReproduceIt) {
 // A declared renderer that cannot reproduce the scene is a load error at its pointer, naming the
 // feature; the same scene without that renderer loads.
 TEST(SuiteScene, ADeclaredRendererThatRefusesIsALoadError) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     nlohmann::json j = nlohmann::json::parse(read_file_bytes(kScenes / "blender-plastic.json"));
     j["meta"]["references"] = {"blender", "povray"};
     const auto file = dir.path() / "glossy.json";

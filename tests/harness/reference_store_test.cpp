@@ -60,7 +60,7 @@ TEST(ReferenceStoreTest, PathsFollowTheLayout) {
 }
 
 TEST(ReferenceStoreTest, WriteThenReadRoundTripsBitExactly) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const ReferencePaths paths = reference_paths(dir.path() / "references", "povray", "tiny");
     const Reference written{test_image(), test_provenance()};
     write_reference(paths, written);  // creates references/povray/
@@ -82,11 +82,11 @@ TEST(ReferenceStoreTest, WriteThenReadRoundTripsBitExactly) {
 }
 
 TEST(ReferenceStoreTest, WriteLeavesOnlyTheImageAndTheSidecar) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const ReferencePaths paths = reference_paths(dir.path(), "povray", "tiny");
     write_reference(paths, {test_image(), test_provenance()});
     const std::vector<std::string> want = {"povray", "povray/tiny.exr", "povray/tiny.json"};
-    EXPECT_EQ(testing::list_tree(dir.path()), want);
+    EXPECT_EQ(test::list_tree(dir.path()), want);
 
     // Overwriting replaces both, still without leftovers.
     json changed = test_provenance();
@@ -94,7 +94,7 @@ TEST(ReferenceStoreTest, WriteLeavesOnlyTheImageAndTheSidecar) {
     Image other(2, 2);
     other.pixels.assign(other.pixels.size(), 0.5f);
     write_reference(paths, {other, changed});
-    EXPECT_EQ(testing::list_tree(dir.path()), want);
+    EXPECT_EQ(test::list_tree(dir.path()), want);
     const auto read = read_reference(paths);
     ASSERT_TRUE(read.has_value());
     EXPECT_EQ(read->image.width, 2);
@@ -102,11 +102,11 @@ TEST(ReferenceStoreTest, WriteLeavesOnlyTheImageAndTheSidecar) {
 }
 
 TEST(ReferenceStoreTest, MissingReferenceIsNullopt) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const ReferencePaths paths = reference_paths(dir.path(), "povray", "absent");
     EXPECT_FALSE(read_provenance(paths).has_value());
     EXPECT_FALSE(read_reference(paths).has_value());
-    EXPECT_TRUE(testing::list_tree(dir.path()).empty());
+    EXPECT_TRUE(test::list_tree(dir.path()).empty());
 }
 
 // The message of the std::runtime_error `f` throws ("" and a test failure if none).
@@ -122,7 +122,7 @@ std::string runtime_error_of(F f) {
 }
 
 TEST(ReferenceStoreTest, GarbageExrThrowsNamingTheFile) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const ReferencePaths paths = reference_paths(dir.path(), "povray", "garbage");
     fs::create_directories(paths.image.parent_path());
     {
@@ -136,7 +136,7 @@ TEST(ReferenceStoreTest, GarbageExrThrowsNamingTheFile) {
 }
 
 TEST(ReferenceStoreTest, TruncatedExrThrowsNamingTheFile) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const ReferencePaths paths = reference_paths(dir.path(), "povray", "truncated");
     // Large enough that the pixel data spans several chunks past the header.
     Image image(64, 64);
@@ -155,7 +155,7 @@ TEST(ReferenceStoreTest, TruncatedExrThrowsNamingTheFile) {
 
 TEST(ReferenceStoreTest, ImageWithoutProvenanceThrowsNamingTheFile) {
     // A valid EXR that is not a reference: no crosscheck:provenance attribute.
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const ReferencePaths paths = reference_paths(dir.path(), "povray", "bare");
     fs::create_directories(paths.image.parent_path());
     write_image(test_image(), paths.image);

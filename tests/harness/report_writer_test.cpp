@@ -79,7 +79,7 @@ TEST(ReportHtml, TheSummaryCountsThePixelsTheBoundExplains) {
     e.explained_pixels = 7;
     e.explained_max_error = 0.0074;
     e.explained_by = "the shadow-cache bound";
-    const testing::TempDir dir;
+    const test::TempDir dir;
     write_html({e, compared("pass", 0, 0, 0)}, dir.path() / "index.html");
     std::ifstream in(dir.path() / "index.html");
     std::stringstream ss;
@@ -99,7 +99,7 @@ TEST(ReportHtml, TheRowOpensWithItsCauseAndItsScaleReadsTheLargestDifference) {
     e.image_width = 2;
     e.diff_full_scale = e.metrics.max_error;
     e.images.engine = e.images.reference = e.images.diff = e.images.edges = "data:image/png;x";
-    const testing::TempDir dir;
+    const test::TempDir dir;
     write_html({e}, dir.path() / "index.html");
     std::ifstream in(dir.path() / "index.html");
     std::stringstream ss;
@@ -137,7 +137,7 @@ TEST(ReportSummary, NotSupportedIsCountedApart) {
     sort_for_report(entries);
     EXPECT_EQ(entries[2].status, "not-supported");
     EXPECT_EQ(row_cause(declined), declined.message);
-    const testing::TempDir dir;
+    const test::TempDir dir;
     write_junit(entries, dir.path() / "junit.xml");
     std::ifstream in(dir.path() / "junit.xml");
     std::stringstream ss;

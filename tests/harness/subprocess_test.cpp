@@ -96,7 +96,7 @@ TEST(SubprocessTest, KilledBySignalIsReportedWithTheSignalName) {
 }
 
 TEST(SubprocessTest, TimeoutKillsTheChildAndItsChildren) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const auto pid_file = dir.path() / "grandchild.pid";
     // The shell starts a grandchild, records its pid, then hangs as well.
     ProcessSpec spec = sh("sleep 30 & echo $! > '" + pid_file.string() + "'; sleep 30; wait");
@@ -153,7 +153,7 @@ TEST(SubprocessTest, EnvironmentOverrideIsVisibleToTheChild) {
 }
 
 TEST(SubprocessTest, WorkingDirectoryIsHonoured) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     ProcessSpec spec = sh("pwd -P; echo x > made-here.txt");
     spec.working_directory = dir.path();
     const ProcessResult r = run_process(spec);
@@ -163,7 +163,7 @@ TEST(SubprocessTest, WorkingDirectoryIsHonoured) {
 }
 
 TEST(SubprocessTest, ConfinedChildWritesOnlyInsideItsFolder) {
-    const testing::TempDir allowed, other;
+    const test::TempDir allowed, other;
     ProcessSpec spec =
         sh("echo in > in.txt && echo out > '" + (other.path() / "out.txt").string() + "'");
     spec.working_directory = allowed.path();
@@ -179,7 +179,7 @@ TEST(SubprocessTest, ConfinedChildWritesOnlyInsideItsFolder) {
 }
 
 TEST(SubprocessTest, ConfinedChildCanStillReadAndUseDevNull) {
-    const testing::TempDir allowed;
+    const test::TempDir allowed;
     ProcessSpec spec = sh("head -c 4 /etc/hostname > /dev/null && echo ok");
     spec.writable_only_under = allowed.path();
     const ProcessResult r = run_process(spec);

@@ -12,7 +12,7 @@
 #include <system_error>
 #include <vector>
 
-namespace cc::testing {
+namespace cc::test {
 
 class TempDir {
   public:
@@ -45,4 +45,4 @@ inline std::vector<std::string> list_tree(const std::filesystem::path& dir) {
     return names;
 }
 
-}  // namespace cc::testing
+}  // namespace cc::test

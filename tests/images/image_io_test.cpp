@@ -60,7 +60,7 @@ bool same_bits(const float* a, const float* b, std::size_t n) {
 }
 
 TEST(ImageIoTest, SrgbPngHasOpenImageIOsBytesForEveryValue) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const Image image = image_of(encoding_sweep());
     write_image(image, dir.path() / "ours.png");
     // What image_io wrote through OpenImageIO: colorconvert to sRGB, written as UINT8.
@@ -70,7 +70,7 @@ TEST(ImageIoTest, SrgbPngHasOpenImageIOsBytesForEveryValue) {
 }
 
 TEST(ImageIoTest, AsStoredPngHasOpenImageIOsBytesForEveryValue) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const Image image = image_of(encoding_sweep());
     write_image(image, dir.path() / "ours.png", {}, {.png = PngValues::kAsStored});
     ASSERT_TRUE(wrap(image).write((dir.path() / "oiio.png").string(), OIIO::TypeDesc::UINT8));
@@ -78,7 +78,7 @@ TEST(ImageIoTest, AsStoredPngHasOpenImageIOsBytesForEveryValue) {
 }
 
 TEST(ImageIoTest, PngsReadAsOpenImageIOReadsThemAtEveryValue) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     for (const auto type : {OIIO::TypeDesc::UINT16, OIIO::TypeDesc::UINT8}) {
         const int levels = type == OIIO::TypeDesc::UINT16 ? 65536 : 256;
         std::vector<float> values;
@@ -100,7 +100,7 @@ TEST(ImageIoTest, PngsReadAsOpenImageIOReadsThemAtEveryValue) {
 }
 
 TEST(ImageIoTest, ExrKeepsEveryBitChannelsCompressionAndAttributes) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     std::vector<float> values = encoding_sweep();
     for (std::uint32_t bits = 1; bits < 4096; ++bits) values.push_back(std::bit_cast<float>(bits));
     const Image image = image_of(values);
@@ -134,7 +134,7 @@ TEST(ImageIoTest, ExrKeepsEveryBitChannelsCompressionAndAttributes) {
 }
 
 TEST(ImageIoTest, ReadsExrsOpenImageIOWroteInFloatAndHalf) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const Image image = image_of(encoding_sweep());
     for (const auto type : {OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::HALF}) {
         OIIO::ImageBuf buf = wrap(image);
@@ -152,7 +152,7 @@ TEST(ImageIoTest, ReadsExrsOpenImageIOWroteInFloatAndHalf) {
 }
 
 TEST(ImageIoTest, RefusesWhatItCannotWriteOrReadExactly) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const Image image(4, 4);
     EXPECT_THROW(write_image(image, dir.path() / "x.tif"), std::invalid_argument);
     EXPECT_FALSE(fs::exists(dir.path() / "x.tif"));

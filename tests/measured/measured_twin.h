@@ -28,7 +28,7 @@ inline std::filesystem::path canonical_scene(const std::string& name) {
 
 // A twin in a fresh folder of its own, removed with it.
 struct TestTwin : MeasuredTwin {
-    testing::TempDir dir;
+    test::TempDir dir;
 };
 
 inline std::unique_ptr<TestTwin> make_test_twin(

@@ -134,7 +134,7 @@ TEST(MeasuredTwin, BeckmannTrilinearIsWithinTheBound) {
 
 // Ward (no Cycles lobe): the GGX ramp's spheres with isotropic Ward lobes, α = roughness².
 TEST(MeasuredTwin, WardTrilinearIsWithinTheBound) {
-    testing::TempDir dir;
+    test::TempDir dir;
     nlohmann::json j = nlohmann::json::parse(read_file_bytes(canonical_scene("blender-ggx-ramp")));
     for (auto& [name, m] : j["materials"].items()) {
         if (!m.contains("glossy")) continue;
@@ -158,7 +158,7 @@ TEST(MeasuredTwin, WardTrilinearIsWithinTheBound) {
 // and one 0.2 above it beyond the floor's far edge (V and L grazing from opposite sides: θ_d to
 // the last cell). Finite everywhere, and within the bound.
 TEST(MeasuredTwin, GrazingFloorIsFiniteAndWithinTheBound) {
-    testing::TempDir dir;
+    test::TempDir dir;
     const nlohmann::json analytic = nlohmann::json::parse(R"({
       "crosscheck_scene": 1,
       "image": {"width": 64, "height": 32},

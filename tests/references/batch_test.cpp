@@ -52,7 +52,7 @@ TEST(BlenderBatch, AFailingBatchFailsEveryItsSceneWithBlendersMessage) {
 
 // A batch that fails names the job it was running, with the renderer's stderr.
 TEST(BlenderBatch, AFailureNamesTheJobItHappenedIn) {
-    const testing::TempDir dir;
+    const test::TempDir dir;
     const auto fake = dir.path() / "failing-blender";
     std::ofstream(fake) << "#!/bin/sh\n"
                            "[ \"$2\" = --version ] && { echo 'Blender 3.4.1'; exit 0; }\n"
