@@ -8,6 +8,9 @@ dir=$(mktemp -d /tmp/crosscheck-bad-XXXXXX)
 trap 'rm -rf "$dir"' EXIT
 cd "$dir"
 passed=0 failed=0
+# Debian's python3 (tools/install-deps.sh) edits the scenes: a version manager's shim found first on
+# PATH can take half a second a call.
+python3() { /usr/bin/python3 "$@"; }
 
 expect() {  # expect NAME CODE PATTERN -- command...
   local name=$1 code=$2 pattern=$3; shift 4
