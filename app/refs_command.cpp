@@ -144,8 +144,12 @@ void check_one(const std::string& scene, const std::string& renderer, const Imag
 void run_pass(RendererPass& pass, const RefsArgs& args, Progress& progress) {
     if (pass.todo.empty()) return;
     const std::string name(pass.kind->name);
-    const auto outcomes =
-        pass.renderer->render(pass.todo, [&](const std::string& what) { progress.step(what); });
+    std::vector<const Reference*> held_to;
+    if (args.check) {
+        for (const Reference& r : pass.committed) held_to.push_back(&r);
+    }
+    const auto outcomes = pass.renderer->render(
+        pass.todo, [&](const std::string& what) { progress.step(what); }, held_to);
     progress.done();
     for (std::size_t i = 0; i < pass.todo.size(); ++i) {
         const std::string scene = scene_name(pass.todo[i]->source);

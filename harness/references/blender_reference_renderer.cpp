@@ -27,7 +27,9 @@ class BlenderReferenceRenderer final : public ReferenceRenderer {
 
     std::vector<ReferenceOutcome> render(
         const std::vector<const Scene*>& scenes,
-        const std::function<void(const std::string&)>& step) override {
+        const std::function<void(const std::string&)>& step,
+        const std::vector<const Reference*>& /*held_to*/) override {
+        // A drift check asks for the first seeded run only (first_run_only), as it was made.
         return render_blender_references(scenes, options_, step);
     }
 

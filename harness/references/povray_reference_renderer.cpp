@@ -25,9 +25,9 @@ class PovrayReferenceRenderer final : public ReferenceRenderer {
                 {"exporter_version", kPovrayExporterVersion}};
     }
 
-    std::vector<ReferenceOutcome> render(
-        const std::vector<const Scene*>& scenes,
-        const std::function<void(const std::string&)>& step) override {
+    std::vector<ReferenceOutcome> render(const std::vector<const Scene*>& scenes,
+                                         const std::function<void(const std::string&)>& step,
+                                         const std::vector<const Reference*>& held_to) override {
         const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         const int jobs = settings_.jobs > 0 ? settings_.jobs : cores;
         const int workers = std::clamp(static_cast<int>(scenes.size()), 1, jobs);
@@ -38,9 +38,14 @@ class PovrayReferenceRenderer final : public ReferenceRenderer {
         const auto work = [&] {
             for (std::size_t i = next++; i < scenes.size(); i = next++) {
                 if (step) step(scenes[i]->source.stem().string() + ": povray");
+                // A drift check renders at the committed reference's k: the image it must
+                // reproduce was made at that k.
+                const double k =
+                    held_to.empty() ? 0 : held_to[i]->provenance.value("light_scale_k", 0.0);
                 try {
-                    outcomes[i].reference = RenderedReference{
-                        render_povray_reference(*scenes[i], options), std::nullopt, std::nullopt};
+                    outcomes[i].reference =
+                        RenderedReference{render_povray_reference(*scenes[i], options, k),
+                                          std::nullopt, std::nullopt};
                 } catch (const UnsupportedFeature& e) {
                     outcomes[i].failure =
                         std::string("cannot export to POV-Ray exactly: ") + e.what();

@@ -149,20 +149,24 @@ PovrayImage render_povray_image(const Scene& scene, int width, int height,
     return {std::move(run.image), run.seconds, run.command, k, run.times};
 }
 
-Reference render_povray_reference(const Scene& scene, const PovrayOptions& options) {
+Reference render_povray_reference(const Scene& scene, const PovrayOptions& options, double k) {
     const std::string version = povray_version(options);
     const int n = scene.image.supersampling;
     const int W = scene.image.width * n, H = scene.image.height * n;
     const WorkDir dir("povray");
 
-    // Pre-pass in half-float EXR (unclamped) to find the image's maximum, then k.
-    const PovrayExport probe = export_povray(scene);
-    const PovrayRun pre = run_povray(probe.text, W, H, true, options, dir);
-    const double k = next_power_of_two_at_least(max_value(pre.image) * 1.01);
+    nlohmann::json commands = nlohmann::json::array();
+    if (!(k > 0)) {
+        // Pre-pass in half-float EXR (unclamped) to find the image's maximum, then k.
+        const PovrayRun pre = run_povray(export_povray(scene).text, W, H, true, options, dir);
+        k = next_power_of_two_at_least(max_value(pre.image) * 1.01);
+        commands.push_back(pre.command);
+    }
 
     const PovrayExport scaled = export_povray(scene, {1.0 / k});
     PovrayRun run = run_povray(scaled.text, W, H, false, options, dir);
     for (float& v : run.image.pixels) v = static_cast<float>(v * k);
+    commands.push_back(run.command);
 
     nlohmann::json approximations = nlohmann::json::array();
     for (const auto& a : scaled.approximations) {
@@ -175,7 +179,7 @@ Reference render_povray_reference(const Scene& scene, const PovrayOptions& optio
         {"scene_sha256", scene.source_sha256},
         {"exporter_version", kPovrayExporterVersion},
         {"crosscheck_version", CROSSCHECK_VERSION},
-        {"commands", {pre.command, run.command}},
+        {"commands", commands},
         {"light_scale_k", k},
         {"encoding", "16-bit linear PNG x k" +
                          (n > 1 ? ", box-filtered " + std::to_string(n) + "x" + std::to_string(n)

@@ -49,9 +49,10 @@ std::string povray_version(const PovrayOptions& options);
 
 // Renders `scene` with POV-Ray. The provenance records the renderer version, the exact command
 // lines, the scene's inputs hash, the exporter version, the scale k, the encoding step (k/65535)
-// and every approximation bound. Throws UnsupportedFeature (from the exporter) or
-// RendererFailure.
-Reference render_povray_reference(const Scene& scene, const PovrayOptions& options);
+// and every approximation bound. With k > 0 (a drift check's: the committed reference's), the
+// render is at that scale and the pre-pass that finds k is not run. Throws UnsupportedFeature
+// (from the exporter) or RendererFailure.
+Reference render_povray_reference(const Scene& scene, const PovrayOptions& options, double k = 0);
 
 struct PovrayImage {
     Image image;

@@ -42,10 +42,14 @@ class ReferenceRenderer {
     }
 
     // The references of `scenes`, in order: each, or why it could not be made. `step` is called
-    // with a label as each unit of work starts (progress), possibly from several threads.
+    // with a label as each unit of work starts (progress), possibly from several threads. For a
+    // drift check, `held_to` has the committed reference each re-render is compared with (empty
+    // otherwise): a renderer may render as that one was made (POV-Ray at its light scale k,
+    // without the pre-pass that found k).
     virtual std::vector<ReferenceOutcome> render(
         const std::vector<const Scene*>& scenes,
-        const std::function<void(const std::string&)>& step) = 0;
+        const std::function<void(const std::string&)>& step,
+        const std::vector<const Reference*>& held_to) = 0;
 
     // How many times render() calls `step` for `scene` (the progress count).
     virtual int steps(const Scene& scene) const = 0;

@@ -54,7 +54,7 @@ void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o,
     const auto renderer = reference_renderer_kind(e.renderer).make(settings);
     const auto render_all = [&](const std::vector<const Scene*>& variants) {
         std::vector<Image> images;
-        for (auto& outcome : renderer->render(variants, {})) {
+        for (auto& outcome : renderer->render(variants, {}, {})) {
             if (!outcome.reference) throw std::runtime_error(outcome.failure);
             images.push_back(std::move(outcome.reference->reference.image));
         }
