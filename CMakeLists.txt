@@ -42,9 +42,10 @@ if(NOT CMAKE_CONFIGURATION_TYPES AND CMAKE_BUILD_TYPE STREQUAL "Release")
     set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 endif()
 
-# Each library and the command-line program compile as unity batches of up to 8 files (CMake's
-# unity build): their files share CLI11's, nlohmann/json's and the standard library's headers,
-# whose parsing and instantiation are much of a file's compile time (docs/performance.md §7).
+# Every target compiles as unity batches of up to 8 files (CMake's unity build): the files of a
+# batch share CLI11's, nlohmann/json's, GoogleTest's and the standard library's headers, whose
+# parsing and instantiation are much of a file's compile time (docs/performance.md §7). Names a
+# file keeps to itself must therefore differ between the files of a target.
 # -DCMAKE_UNITY_BUILD=OFF compiles file by file.
 if(NOT DEFINED CMAKE_UNITY_BUILD)
     set(CMAKE_UNITY_BUILD ON)

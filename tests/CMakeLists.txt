@@ -1,8 +1,5 @@
 include(GoogleTest)
 
-# Test files compile one by one: each defines its own helpers and constants in an anonymous
-# namespace, and the larger executables share a precompiled GoogleTest and nlohmann/json.
-set(CMAKE_UNITY_BUILD OFF)
 
 # The tests' own code only sets up and asserts: -O1 (the code under test keeps its level).
 add_compile_options($<$<CONFIG:Release>:-O1>)

@@ -19,8 +19,6 @@
 namespace cc {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 Environment environment_of(Image map, double rotation = 0,
                            EnvironmentSampling sampling = EnvironmentSampling::kImportance,
                            int samples = 1) {
@@ -91,12 +89,13 @@ TEST(EnvironmentLight, DensityIntegratesToOne) {
     const int n_theta = 1024, n_phi = 2048;
     double sum = 0;
     for (int i = 0; i < n_theta; ++i) {
-        const double theta = kPi * (i + 0.5) / n_theta;
+        const double theta = std::numbers::pi * (i + 0.5) / n_theta;
         for (int j = 0; j < n_phi; ++j) {
-            const double phi = 2 * kPi * (j + 0.5) / n_phi;
+            const double phi = 2 * std::numbers::pi * (j + 0.5) / n_phi;
             const Vec3 d{std::sin(theta) * std::cos(phi), std::cos(theta),
                          std::sin(theta) * std::sin(phi)};
-            sum += light.pdf(d) * std::sin(theta) * (kPi / n_theta) * (2 * kPi / n_phi);
+            sum += light.pdf(d) * std::sin(theta) * (std::numbers::pi / n_theta) *
+                   (2 * std::numbers::pi / n_phi);
         }
     }
     EXPECT_NEAR(sum, 1, 2e-3);
@@ -123,7 +122,7 @@ TEST(EnvironmentLight, SamplesHaveTheDensityTheyReportAndAvoidBlackTexels) {
     for (int r = 0; r < 8; ++r) {
         for (int c = 0; c < 16; ++c) {
             const Rgb t = m.at(c, r);
-            const double w = (t.r + t.g + t.b) / 3 * std::sin(kPi * (r + 0.5) / 8);
+            const double w = (t.r + t.g + t.b) / 3 * std::sin(std::numbers::pi * (r + 0.5) / 8);
             total += w;
             if (t.r > 1) patch += w;
         }
@@ -180,30 +179,31 @@ TEST(EnvironmentDirect, ConstantMapWithBsdfSamplingIsRhoTimesLExactly) {
 // ρ/π·Σ_texels L_t·∫_texel max(0, n·ω) dω, each texel cut into q×q cells.
 Rgb quadrature(const Image& map, double rotation, const Rgb& rho, const Vec3& n, int q) {
     const int W = map.width, H = map.height;
-    const double g = rotation * kPi / 180;
+    const double g = rotation * std::numbers::pi / 180;
     Rgb sum;
     for (int r = 0; r < H; ++r) {
         for (int c = 0; c < W; ++c) {
             const Rgb t = map.at(c, r);
             double e = 0;
             for (int i = 0; i < q; ++i) {
-                const double theta = kPi * (r + (i + 0.5) / q) / H;
+                const double theta = std::numbers::pi * (r + (i + 0.5) / q) / H;
                 for (int j = 0; j < q; ++j) {
-                    const double phi = kPi - 2 * kPi * (c + (j + 0.5) / q) / W;
+                    const double phi =
+                        std::numbers::pi - 2 * std::numbers::pi * (c + (j + 0.5) / q) / W;
                     // Blender's frame back to the scene's, then turned by γ.
                     const Vec3 b{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
                                  std::cos(theta)};
                     const Vec3 d0{b.x, b.z, -b.y};
                     const Vec3 d{d0.x * std::cos(g) + d0.z * std::sin(g), d0.y,
                                  -d0.x * std::sin(g) + d0.z * std::cos(g)};
-                    e += std::max(0.0, dot(n, d)) * std::sin(theta) * (kPi / H / q) *
-                         (2 * kPi / W / q);
+                    e += std::max(0.0, dot(n, d)) * std::sin(theta) * (std::numbers::pi / H / q) *
+                         (2 * std::numbers::pi / W / q);
                 }
             }
             sum += t * e;
         }
     }
-    return rho * sum * (1 / kPi);
+    return rho * sum * (1 / std::numbers::pi);
 }
 
 // The importance-sampled estimate over 8 seeds against the quadrature: within 5 standard errors

@@ -20,8 +20,6 @@ namespace {
 
 using json = nlohmann::json;
 
-constexpr double kPi = std::numbers::pi;
-
 // A light field over the rectangle center ± A1/2 ± A2/2 emitting down (A1 × A2 = −y), of
 // intensity I, with table entries from f(iu, iv, iθ, iφ).
 template <typename F>
@@ -154,7 +152,8 @@ TEST(LightField, PositionTableIsTheSumOfItsCellsRectAreaLights) {
 //   the axis) and 0 for φ ∈ [π, 2π): half of E/π, the boundary between strata for even n.
 TEST(LightField, AgainstTheSquareFormFactor) {
     const double s = 0.5, h = 0.8, X = s / h, q = X / std::sqrt(1 + X * X);
-    const double A = 4 * s * s, E = 4 * (kPi / A) * q * std::atan(q);  // per unit intensity
+    const double A = 4 * s * s,
+                 E = 4 * (std::numbers::pi / A) * q * std::atan(q);  // per unit intensity
     auto irradiance = [&](const Light& l, const Vec3& p) {
         const LightFieldLight& f = field_of(l);
         double sum = 0;
@@ -178,11 +177,12 @@ TEST(LightField, AgainstTheSquareFormFactor) {
         const double v = t[iv * 2 + iu];
         return Rgb{v, v, v};
     });
-    EXPECT_NEAR(irradiance(position, {0, 0, 0}) / (E / kPi * (0.25 + 1 + 3 + 0) / 4), 1.0, 1e-4);
+    EXPECT_NEAR(irradiance(position, {0, 0, 0}) / (E / std::numbers::pi * (0.25 + 1 + 3 + 0) / 4),
+                1.0, 1e-4);
     const Light half = make(1, 1, 2, 64, [](int, int, int, int ip) {
         return ip == 0 ? Rgb{1, 1, 1} : Rgb{0, 0, 0};
     });
-    EXPECT_NEAR(irradiance(half, {0, 0, 0}) / (E / kPi / 2), 1.0, 1e-4);
+    EXPECT_NEAR(irradiance(half, {0, 0, 0}) / (E / std::numbers::pi / 2), 1.0, 1e-4);
     // ω·Â2 ≥ 0 at the strata on −A2 only: the half of the square at z < 0 when seen from p.
     for (const auto& a : light_field_arrivals(half, field_of(half), 0, {0, 0, 0})) {
         EXPECT_LT(a.to_light.z, 0);
@@ -226,7 +226,7 @@ TEST(LightField, CellOfADirection) {
     const LightFieldLight& f = field_of(l);
     const Vec3 n{0, -1, 0}, e1{1, 0, 0}, e2{0, 0, 1};
     auto dir = [&](double theta_deg, double phi_deg) {
-        const double t = theta_deg * kPi / 180, p = phi_deg * kPi / 180;
+        const double t = theta_deg * std::numbers::pi / 180, p = phi_deg * std::numbers::pi / 180;
         return n * std::cos(t) + (e1 * std::cos(p) + e2 * std::sin(p)) * std::sin(t);
     };
     EXPECT_EQ(light_field_radiance(f, 0, n), (Rgb{0, 0, 0}));
@@ -281,7 +281,7 @@ TEST(LightField, ZeroRadianceInSomeDirectionsGivesExactZeros) {
     Scene s = scene_with({l});
     s.camera = PerspectiveCamera{{0, 6, 8}, {0, 0, 0}, {0, 1, 0}, 80};
     const Image image = render_scene(s);
-    const double tan40 = std::tan(40 * kPi / 180);
+    const double tan40 = std::tan(40 * std::numbers::pi / 180);
     int zeros = 0, lit = 0;
     for (int y = 0; y < image.height; ++y) {
         for (int x = 0; x < image.width; ++x) {

@@ -13,7 +13,7 @@
 namespace cc {
 namespace {
 
-constexpr double kEps = 1e-12;
+constexpr double kLightEps = 1e-12;
 
 double radians(double degrees) {
     return degrees * std::numbers::pi / 180.0;
@@ -73,9 +73,9 @@ const Vec3 kAxis = normalize(Vec3{0.3, -1, 0.2});
 
 TEST(SpotTest, OnAxisAndInsideRadiusIsOne) {
     const PovraySpotProfile p{10, 25, 0};
-    EXPECT_NEAR(spot_factor(p, kAxis, -kAxis), 1.0, kEps);
-    EXPECT_NEAR(spot_factor(p, kAxis, to_light_at(kAxis, 5)), 1.0, kEps);
-    EXPECT_NEAR(spot_factor(p, kAxis, to_light_at(kAxis, 9.9)), 1.0, kEps);
+    EXPECT_NEAR(spot_factor(p, kAxis, -kAxis), 1.0, kLightEps);
+    EXPECT_NEAR(spot_factor(p, kAxis, to_light_at(kAxis, 5)), 1.0, kLightEps);
+    EXPECT_NEAR(spot_factor(p, kAxis, to_light_at(kAxis, 9.9)), 1.0, kLightEps);
 }
 
 TEST(SpotTest, SmoothstepBandInCosineSpace) {
@@ -111,7 +111,7 @@ TEST(SpotTest, BehindTheLightIsZero) {
 
 TEST(SpotTest, RadiusEqualToFalloffIsAStep) {
     const PovraySpotProfile p{20, 20, 0};
-    EXPECT_NEAR(spot_factor(p, kAxis, to_light_at(kAxis, 19.9)), 1.0, kEps);
+    EXPECT_NEAR(spot_factor(p, kAxis, to_light_at(kAxis, 19.9)), 1.0, kLightEps);
     EXPECT_EQ(spot_factor(p, kAxis, to_light_at(kAxis, 20.1)), 0.0);
     const double f = spot_factor(p, kAxis, to_light_at(kAxis, 20));
     EXPECT_TRUE(f == 0.0 || f == 1.0) << f;
@@ -126,7 +126,7 @@ TEST(SpotTest, TightnessIsAPowerOfTheCosine) {
     EXPECT_NEAR(spot_factor(PovraySpotProfile{10, 25, 20}, kAxis, to_light_at(kAxis, 15)),
                 0.4270385873746502, 1e-12);
     // Tightness 0 leaves the on-axis value at 1.
-    EXPECT_NEAR(spot_factor(PovraySpotProfile{10, 25, 0}, kAxis, -kAxis), 1.0, kEps);
+    EXPECT_NEAR(spot_factor(PovraySpotProfile{10, 25, 0}, kAxis, -kAxis), 1.0, kLightEps);
 }
 
 TEST(SpotTest, RadiusBeyondNinetyDegreesSkipsTheSpline) {
@@ -134,7 +134,7 @@ TEST(SpotTest, RadiusBeyondNinetyDegreesSkipsTheSpline) {
     EXPECT_NEAR(spot_factor(PovraySpotProfile{100, 120, 2}, kAxis, to_light_at(kAxis, 60)), 0.25,
                 1e-12);
     EXPECT_NEAR(spot_factor(PovraySpotProfile{100, 120, 0}, kAxis, to_light_at(kAxis, 85)), 1.0,
-                kEps);
+                kLightEps);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -179,12 +179,14 @@ void expect_1d_weights(int n, const std::vector<double>& want) {
     const auto along1 = weight_grid(n, 1);
     ASSERT_EQ(along1.size(), 1u);
     for (int u = 0; u < n; ++u) {
-        EXPECT_NEAR(along1[0][static_cast<std::size_t>(u)], want[static_cast<std::size_t>(u)], kEps)
+        EXPECT_NEAR(along1[0][static_cast<std::size_t>(u)], want[static_cast<std::size_t>(u)],
+                    kLightEps)
             << "axis1 u=" << u;
     }
     const auto along2 = weight_grid(1, n);
     for (int v = 0; v < n; ++v) {
-        EXPECT_NEAR(along2[static_cast<std::size_t>(v)][0], want[static_cast<std::size_t>(v)], kEps)
+        EXPECT_NEAR(along2[static_cast<std::size_t>(v)][0], want[static_cast<std::size_t>(v)],
+                    kLightEps)
             << "axis2 v=" << v;
     }
 }
@@ -209,7 +211,7 @@ TEST(GridAreaTest, SixSamplesAreTwoHalvesOfOneTwoOne) {
 TEST(GridAreaTest, TwoSamplesAndOneSample) {
     expect_1d_weights(2, {0.5, 0.5});
     const auto single = weight_grid(1, 1);
-    EXPECT_NEAR(single[0][0], 1.0, kEps);
+    EXPECT_NEAR(single[0][0], 1.0, kLightEps);
     const auto samples = grid_area_samples({kCenter, kAxis1, kAxis2, 1, 1, NoFalloff{}});
     ASSERT_EQ(samples.size(), 1u);
     EXPECT_EQ(samples[0].position, kCenter);
@@ -221,13 +223,13 @@ TEST(GridAreaTest, FiveByThreeIsTheTensorProduct) {
     const auto w = weight_grid(5, 3);
     for (std::size_t v = 0; v < 3; ++v) {
         for (std::size_t u = 0; u < 5; ++u) {
-            EXPECT_NEAR(w[v][u], w5[u] * w3[v], kEps) << "u=" << u << " v=" << v;
+            EXPECT_NEAR(w[v][u], w5[u] * w3[v], kLightEps) << "u=" << u << " v=" << v;
         }
     }
     const auto t = weight_grid(3, 5);  // and transposed
     for (std::size_t v = 0; v < 5; ++v) {
         for (std::size_t u = 0; u < 3; ++u) {
-            EXPECT_NEAR(t[v][u], w3[u] * w5[v], kEps) << "u=" << u << " v=" << v;
+            EXPECT_NEAR(t[v][u], w3[u] * w5[v], kLightEps) << "u=" << u << " v=" << v;
         }
     }
 }
@@ -303,12 +305,12 @@ TEST(LightArrivalTest, PointLightWithInverseSquare) {
     const Light light{"p", {2, 4, 8}, false, PointLight{{0, 3, 4}, InverseSquareFalloff{}}};
     const auto a = light_arrival(light, {0, 0, 0});
     ASSERT_TRUE(a);
-    EXPECT_NEAR(a->distance, 5.0, kEps);
-    EXPECT_NEAR(a->to_light.y, 0.6, kEps);
-    EXPECT_NEAR(a->to_light.z, 0.8, kEps);
-    EXPECT_NEAR(a->intensity.r, 2.0 / 25, kEps);
-    EXPECT_NEAR(a->intensity.g, 4.0 / 25, kEps);
-    EXPECT_NEAR(a->intensity.b, 8.0 / 25, kEps);
+    EXPECT_NEAR(a->distance, 5.0, kLightEps);
+    EXPECT_NEAR(a->to_light.y, 0.6, kLightEps);
+    EXPECT_NEAR(a->to_light.z, 0.8, kLightEps);
+    EXPECT_NEAR(a->intensity.r, 2.0 / 25, kLightEps);
+    EXPECT_NEAR(a->intensity.g, 4.0 / 25, kLightEps);
+    EXPECT_NEAR(a->intensity.b, 8.0 / 25, kLightEps);
 }
 
 TEST(LightArrivalTest, DirectionalLight) {
@@ -316,8 +318,8 @@ TEST(LightArrivalTest, DirectionalLight) {
     const auto a = light_arrival(light, {5, 6, 7});
     ASSERT_TRUE(a);
     EXPECT_EQ(a->distance, std::numeric_limits<double>::infinity());
-    EXPECT_NEAR(a->to_light.y, std::sqrt(0.5), kEps);
-    EXPECT_NEAR(a->to_light.z, std::sqrt(0.5), kEps);
+    EXPECT_NEAR(a->to_light.y, std::sqrt(0.5), kLightEps);
+    EXPECT_NEAR(a->to_light.z, std::sqrt(0.5), kLightEps);
     EXPECT_EQ(a->intensity, (Rgb{1, 1, 1}));
 }
 
@@ -329,8 +331,8 @@ TEST(LightArrivalTest, SpotLightOutsideConeSendsNothing) {
         SpotLight{{0, 10, 0}, {0, 0, 0}, PovrayFade{10, 2}, PovraySpotProfile{10, 20, 0}}};
     const auto on_axis = light_arrival(light, {0, 0, 0});
     ASSERT_TRUE(on_axis);
-    EXPECT_NEAR(on_axis->intensity.r, 1.0, kEps);    // fade 1 at d = fade_distance
-    EXPECT_FALSE(light_arrival(light, {10, 0, 0}));  // 45° off axis
+    EXPECT_NEAR(on_axis->intensity.r, 1.0, kLightEps);  // fade 1 at d = fade_distance
+    EXPECT_FALSE(light_arrival(light, {10, 0, 0}));     // 45° off axis
 }
 
 TEST(LightArrivalTest, AreaLightShadesFromItsCentre) {
@@ -340,8 +342,8 @@ TEST(LightArrivalTest, AreaLightShadesFromItsCentre) {
                       GridAreaLight{{0, 4, 0}, {2, 0, 0}, {0, 0, 2}, 3, 3, PovrayFade{2, 1}}};
     const auto a = light_arrival(light, {0, 0, 0});
     ASSERT_TRUE(a);
-    EXPECT_NEAR(a->distance, 4.0, kEps);
-    EXPECT_NEAR(a->intensity.g, 2.0 / 3.0, kEps);  // 2 / (1 + 4/2)
+    EXPECT_NEAR(a->distance, 4.0, kLightEps);
+    EXPECT_NEAR(a->intensity.g, 2.0 / 3.0, kLightEps);  // 2 / (1 + 4/2)
 }
 
 // The packet path's lanes give, bit for bit, the single-point arrival at every lane's point,
@@ -404,7 +406,7 @@ TEST(BlenderSpot, CosineTimesSmoothstepInsideTheCone) {
     const Vec3 axis{0, -1, 0};
     const BlenderSpotProfile p{60, 0.5};  // c0 = cos 30°
     const double c0 = std::cos(radians(30));
-    EXPECT_NEAR(spot_factor(p, axis, to_light_at(axis, 0)), 1.0, kEps);
+    EXPECT_NEAR(spot_factor(p, axis, to_light_at(axis, 0)), 1.0, kLightEps);
     EXPECT_EQ(spot_factor(p, axis, to_light_at(axis, 31)), 0.0);
     const double c = std::cos(radians(25));
     const double x = (c - c0) / ((1 - c0) * 0.5);

@@ -22,8 +22,6 @@
 namespace cc {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // Entry (i, j, k) of channel c holds a value that names it.
 MerlTable index_table() {
     MerlTable t;
@@ -92,7 +90,8 @@ TEST(MerlCoordinates, InvertTheirDirectionsInAnyFrame) {
     const Vec3 N = normalize(Vec3{0.3, -0.5, 0.8});
     const TangentFrame f = isotropic_frame(N);
     for (int n = 0; n < 2000; ++n) {
-        const MerlCoordinates c{u(rng) * kPi / 2, u(rng) * kPi / 2, u(rng) * kPi};
+        const MerlCoordinates c{u(rng) * std::numbers::pi / 2, u(rng) * std::numbers::pi / 2,
+                                u(rng) * std::numbers::pi};
         const MerlDirections d = merl_directions(c);
         if (!(d.V.z > 0 && d.L.z > 0)) continue;
         const auto world = [&](const Vec3& v) { return f.X * v.x + f.Y * v.y + N * v.z; };
@@ -110,14 +109,15 @@ TEST(MerlCoordinates, InvertTheirDirectionsInAnyFrame) {
 }
 
 TEST(MerlIndex, IsMerlsIndexFormulaBeforeTruncation) {
-    const MerlIndex x = merl_index({kPi / 8, kPi / 4, kPi / 2});
+    const MerlIndex x =
+        merl_index({std::numbers::pi / 8, std::numbers::pi / 4, std::numbers::pi / 2});
     EXPECT_DOUBLE_EQ(x.u, 45);  // 90·√(1/4)
     EXPECT_DOUBLE_EQ(x.v, 45);
     EXPECT_DOUBLE_EQ(x.w, 90);
     const MerlCoordinates c = merl_angles({30, 60, 120});
-    EXPECT_DOUBLE_EQ(c.theta_half, kPi / 2 / 9);
-    EXPECT_DOUBLE_EQ(c.theta_diff, kPi / 3);
-    EXPECT_DOUBLE_EQ(c.phi_diff, 2 * kPi / 3);
+    EXPECT_DOUBLE_EQ(c.theta_half, std::numbers::pi / 2 / 9);
+    EXPECT_DOUBLE_EQ(c.theta_diff, std::numbers::pi / 3);
+    EXPECT_DOUBLE_EQ(c.phi_diff, 2 * std::numbers::pi / 3);
 }
 
 double entry(const MerlTable& t, int i, int j, int k, int c) {
@@ -151,7 +151,7 @@ TEST(MerlLookup, TableEdgesClampInThetaAndWrapInPhi) {
     EXPECT_EQ(merl_lookup(t, MeasuredLookup::kTrilinear, {0, 0, 180}).r, entry(t, 0, 0, 0, 0));
     // Directions: light and view at 89.99° from the normal on either side (θ_h → 0, θ_d → π/2)
     // and both at 89.99° on one side (θ_h → π/2): finite, from the last cells.
-    const double e = 1e-4 * kPi / 180;
+    const double e = 1e-4 * std::numbers::pi / 180;
     const Vec3 N{0, 0, 1};
     const Vec3 a{std::cos(e), 0, std::sin(e)}, b{-std::cos(e), 0, std::sin(e)},
         c{std::cos(e), 0.01, std::sin(e)};

@@ -13,7 +13,6 @@
 namespace cc {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 const TangentFrame kFrame = tangent_frame({0, 0, 1}, {1, 0, 0});
 
 Vec3 dir(double theta, double phi) {
@@ -28,11 +27,11 @@ double albedo(const Eval& eval, const Vec3& V, int n = 400) {
     for (int i = 0; i < n; ++i) {
         const double mu = (i + 0.5) / n;
         for (int j = 0; j < 2 * n; ++j) {
-            const double phi = (j + 0.5) / (2 * n) * 2 * kPi;
+            const double phi = (j + 0.5) / (2 * n) * 2 * std::numbers::pi;
             sum += eval(V, dir(std::acos(mu), phi));
         }
     }
-    return sum * (1.0 / n) * (2 * kPi / (2 * n));
+    return sum * (1.0 / n) * (2 * std::numbers::pi / (2 * n));
 }
 
 TEST(Microfacet, TangentFrameIsCyclesMakeOrthonormalsTangent) {
@@ -48,21 +47,24 @@ TEST(Microfacet, NormalIncidenceClosedForms) {
     const Vec3 N{0, 0, 1};
     for (double a : {0.04, 0.25, 0.7}) {
         // m = N: D = 1/(π α²) for GGX and Beckmann, G = 1, eval = D/4.
-        EXPECT_NEAR(ggx_eval(a, a, kFrame, N, N), 1 / (4 * kPi * a * a), 1e-9 / (a * a));
-        EXPECT_NEAR(beckmann_eval(a, a, kFrame, N, N), 1 / (4 * kPi * a * a), 1e-9 / (a * a));
-        // Ashikhmin–Shirley: (n+1)/(8π) with n = 2/α² − 2.
-        EXPECT_NEAR(ashikhmin_shirley_eval(a, a, kFrame, N, N), (2 / (a * a) - 1) / (8 * kPi),
+        EXPECT_NEAR(ggx_eval(a, a, kFrame, N, N), 1 / (4 * std::numbers::pi * a * a),
                     1e-9 / (a * a));
+        EXPECT_NEAR(beckmann_eval(a, a, kFrame, N, N), 1 / (4 * std::numbers::pi * a * a),
+                    1e-9 / (a * a));
+        // Ashikhmin–Shirley: (n+1)/(8π) with n = 2/α² − 2.
+        EXPECT_NEAR(ashikhmin_shirley_eval(a, a, kFrame, N, N),
+                    (2 / (a * a) - 1) / (8 * std::numbers::pi), 1e-9 / (a * a));
     }
 }
 
 TEST(Microfacet, GgxOffSpecularHandValue) {
     // α = 0.25 (roughness 0.5), V at 30°, L at 50° in the same plane, opposite sides.
     const double a = 0.25;
-    const Vec3 V = dir(kPi / 6, 0), L = dir(5 * kPi / 18, kPi);
+    const Vec3 V = dir(std::numbers::pi / 6, 0),
+               L = dir(5 * std::numbers::pi / 18, std::numbers::pi);
     const Vec3 m = normalize(V + L);
     const double c = m.z, t2 = (1 - c * c) / (c * c);
-    const double D = a * a / (kPi * c * c * c * c * (a * a + t2) * (a * a + t2));
+    const double D = a * a / (std::numbers::pi * c * c * c * c * (a * a + t2) * (a * a + t2));
     auto g1 = [&](const Vec3& v) {
         return 2 / (1 + std::sqrt(1 + a * a * (1 - v.z * v.z) / (v.z * v.z)));
     };
@@ -130,17 +132,17 @@ TEST(Microfacet, EnergyBound) {
 
 TEST(Ward, ClosedFormAtNormalIncidenceAndOffSpecular) {
     const Vec3 N{0, 0, 1};
-    EXPECT_NEAR(ward_brdf(0.2, 0.3, kFrame, N, N), 1 / (4 * kPi * 0.2 * 0.3), 1e-12);
+    EXPECT_NEAR(ward_brdf(0.2, 0.3, kFrame, N, N), 1 / (4 * std::numbers::pi * 0.2 * 0.3), 1e-12);
     // V and L in the XZ plane at ±θ: H tilted by θh towards X... here symmetric: H = N.
-    const Vec3 V = dir(0.5, 0), L = dir(0.5, kPi);
-    EXPECT_NEAR(ward_brdf(0.2, 0.3, kFrame, V, L), 1 / (4 * kPi * 0.2 * 0.3 * std::cos(0.5)),
-                1e-12);
+    const Vec3 V = dir(0.5, 0), L = dir(0.5, std::numbers::pi);
+    EXPECT_NEAR(ward_brdf(0.2, 0.3, kFrame, V, L),
+                1 / (4 * std::numbers::pi * 0.2 * 0.3 * std::cos(0.5)), 1e-12);
     // H = dir(θh, 0): exponent −tan²θh/αx².
-    const Vec3 V2 = dir(0.2, kPi), L2 = dir(0.6, 0);  // H in the XZ plane at θh = 0.2
+    const Vec3 V2 = dir(0.2, std::numbers::pi), L2 = dir(0.6, 0);  // H in the XZ plane at θh = 0.2
     const double th = 0.2;
     EXPECT_NEAR(ward_brdf(0.2, 0.3, kFrame, V2, L2),
                 std::exp(-std::tan(th) * std::tan(th) / 0.04) /
-                    (4 * kPi * 0.06 * std::sqrt(std::cos(0.2) * std::cos(0.6))),
+                    (4 * std::numbers::pi * 0.06 * std::sqrt(std::cos(0.2) * std::cos(0.6))),
                 1e-12);
 }
 

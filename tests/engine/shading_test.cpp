@@ -13,7 +13,7 @@
 namespace cc {
 namespace {
 
-constexpr double kEps = 1e-12;
+constexpr double kShadingEps = 1e-12;
 
 double radians(double degrees) {
     return degrees * std::numbers::pi / 180.0;
@@ -33,7 +33,7 @@ constexpr double kNdotL = 0.7071067811865476;    // cos 45°
 constexpr double kPhong10 = 0.7070299011541948;  // cos(15°)^10
 constexpr double kBlinn10 = 0.917668156588543;   // cos(7.5°)^10
 
-void expect_rgb_near(const Rgb& got, const Rgb& want, double eps = kEps) {
+void expect_rgb_near(const Rgb& got, const Rgb& want, double eps = kShadingEps) {
     EXPECT_NEAR(got.r, want.r, eps);
     EXPECT_NEAR(got.g, want.g, eps);
     EXPECT_NEAR(got.b, want.b, eps);
@@ -67,17 +67,17 @@ TEST(ShadingTest, LambertIsRhoDTimesNDotLTimesI) {
 
 TEST(ShadingTest, PhongIsRDotVToTheN) {
     const Highlight h{HighlightModel::kPhong, {1, 1, 1}, 10, false};
-    EXPECT_NEAR(highlight_factor(h, kN, kD, kL), kPhong10, kEps);
+    EXPECT_NEAR(highlight_factor(h, kN, kD, kL), kPhong10, kShadingEps);
     const Material m = glossy(HighlightModel::kPhong, 10, false);
     const Rgb I{1, 2, 3};
     // ρs·(R·V)ⁿ·I, not multiplied by ρd or N·L.
     expect_rgb_near(direct_light(m, kN, kD, kL, I),
                     {0.4 * kPhong10, 0.5 * kPhong10 * 2, 0.6 * kPhong10 * 3});
     // Viewer exactly along R: factor 1.
-    EXPECT_NEAR(highlight_factor(h, kN, -at(-45), kL), 1.0, kEps);
+    EXPECT_NEAR(highlight_factor(h, kN, -at(-45), kL), 1.0, kShadingEps);
     // Exponent 1: the plain cosine, cos 15°.
     const Highlight h1{HighlightModel::kPhong, {1, 1, 1}, 1, false};
-    EXPECT_NEAR(highlight_factor(h1, kN, kD, kL), std::cos(radians(15)), kEps);
+    EXPECT_NEAR(highlight_factor(h1, kN, kD, kL), std::cos(radians(15)), kShadingEps);
 }
 
 TEST(ShadingTest, WholeExponentsAreWithinNUlpsOfPow) {
@@ -143,15 +143,15 @@ TEST(ShadingTest, PhongIsZeroWhenRPointsAwayFromTheViewer) {
 
 TEST(ShadingTest, BlinnPhongIsNDotHToTheN) {
     const Highlight h{HighlightModel::kBlinnPhong, {1, 1, 1}, 10, false};
-    EXPECT_NEAR(highlight_factor(h, kN, kD, kL), kBlinn10, kEps);
+    EXPECT_NEAR(highlight_factor(h, kN, kD, kL), kBlinn10, kShadingEps);
     const Material m = glossy(HighlightModel::kBlinnPhong, 10, false);
     expect_rgb_near(direct_light(m, kN, kD, kL, {2, 2, 2}),
                     {0.4 * kBlinn10 * 2, 0.5 * kBlinn10 * 2, 0.6 * kBlinn10 * 2});
     // H = N when V is the mirror of L: factor 1.
-    EXPECT_NEAR(highlight_factor(h, kN, -at(-45), kL), 1.0, kEps);
+    EXPECT_NEAR(highlight_factor(h, kN, -at(-45), kL), 1.0, kShadingEps);
     // POV-Ray's `specular`, exponent 1/roughness = 20: cos(7.5°)^20.
     const Highlight h20{HighlightModel::kBlinnPhong, {1, 1, 1}, 20, false};
-    EXPECT_NEAR(highlight_factor(h20, kN, kD, kL), kBlinn10 * kBlinn10, kEps);
+    EXPECT_NEAR(highlight_factor(h20, kN, kD, kL), kBlinn10 * kBlinn10, kShadingEps);
 }
 
 TEST(ShadingTest, TimesNDotLTrueMultipliesTheHighlight) {
@@ -159,8 +159,8 @@ TEST(ShadingTest, TimesNDotLTrueMultipliesTheHighlight) {
         const double plain = model == HighlightModel::kPhong ? kPhong10 : kBlinn10;
         const Highlight off{model, {1, 1, 1}, 10, false};
         const Highlight on{model, {1, 1, 1}, 10, true};
-        EXPECT_NEAR(highlight_factor(off, kN, kD, kL), plain, kEps);
-        EXPECT_NEAR(highlight_factor(on, kN, kD, kL), plain * kNdotL, kEps);
+        EXPECT_NEAR(highlight_factor(off, kN, kD, kL), plain, kShadingEps);
+        EXPECT_NEAR(highlight_factor(on, kN, kD, kL), plain * kNdotL, kShadingEps);
         const Material m = glossy(model, 10, true, {1, 1, 1});
         expect_rgb_near(direct_light(m, kN, kD, kL, {1, 1, 1}),
                         {plain * kNdotL, plain * kNdotL, plain * kNdotL});

@@ -23,7 +23,6 @@ namespace cc {
 namespace {
 
 using json = nlohmann::json;
-constexpr double kPi = std::numbers::pi;
 
 json base() {
     return json::parse(R"({
@@ -55,16 +54,17 @@ void expect_refused(const json& j, const std::string& feature) {
 TEST(BlenderMapping, PointLightPixelEqualsTheEngines) {
     // Cycles: pixel = ρ/π · P/(4π) · cos/d² (conventions §1). Engine: ρ·I·cos/d².
     const double I = 3.5, rho = 0.8, d = 2.5, cosine = 0.6;
-    const double cycles = rho / kPi * blender_point_power(I) / (4 * kPi) * cosine / (d * d);
+    const double cycles =
+        rho / std::numbers::pi * blender_point_power(I) / (4 * std::numbers::pi) * cosine / (d * d);
     EXPECT_NEAR(cycles, rho * I * cosine / (d * d), 1e-12);
 }
 
 TEST(BlenderMapping, SunAndAreaLight) {
     const double E = 0.7, rho = 0.5, cosine = 0.3;
-    EXPECT_NEAR(rho / kPi * blender_sun_strength(E) * cosine, rho * E * cosine, 1e-12);
+    EXPECT_NEAR(rho / std::numbers::pi * blender_sun_strength(E) * cosine, rho * E * cosine, 1e-12);
     // Cycles' rectangle radiance P/(4A) equals the engine's π·I/A.
     const double I = 8, A = 3;
-    EXPECT_NEAR(blender_area_power(I) / (4 * A), kPi * I / A, 1e-12);
+    EXPECT_NEAR(blender_area_power(I) / (4 * A), std::numbers::pi * I / A, 1e-12);
 }
 
 TEST(BlenderMapping, GlossyLobeUnderAPointLightEqualsTheEngines) {
@@ -79,14 +79,14 @@ TEST(BlenderMapping, GlossyLobeUnderAPointLightEqualsTheEngines) {
     const double I = 5, d = 2;
     const Rgb engine = direct_light(m, N, D, L, Rgb{I, I, I} * (1 / (d * d)));
     const double cycles =
-        0.7 * glossy_eval(g, N, -D, L) * blender_point_power(I) / (4 * kPi) / (d * d);
+        0.7 * glossy_eval(g, N, -D, L) * blender_point_power(I) / (4 * std::numbers::pi) / (d * d);
     EXPECT_NEAR(engine.r, cycles, 1e-12 * cycles);
 }
 
 TEST(BlenderMapping, SpotProfileIsCyclesSpotAttenuationTimesCos) {
     // Cycles: I(α) = P/(4π)·cos α·smoothstep; the engine's profile carries the same factor.
     const Vec3 axis{0, -1, 0};
-    const double c = std::cos(0.2), c0 = std::cos(25 * kPi / 180);
+    const double c = std::cos(0.2), c0 = std::cos(25 * std::numbers::pi / 180);
     const double x = std::min(1.0, (c - c0) / ((1 - c0) * 0.3));
     const Vec3 to_light = normalize(Vec3{std::sin(0.2), std::cos(0.2), 0});
     EXPECT_NEAR(spot_factor(BlenderSpotProfile{50, 0.3}, axis, to_light),
@@ -97,7 +97,8 @@ TEST(BlenderExport, FrameEnergiesAndPointCloudSpheres) {
     const json data = export_blender(scene_from(base()));
     EXPECT_EQ(data["camera"]["position"], json({0.0, -6.0, 2.0}));  // (x, −z, y)
     EXPECT_EQ(data["lights"][0]["type"], "POINT");
-    EXPECT_NEAR(data["lights"][0]["energy"].get<double>(), 4 * kPi * kPi * 2, 1e-9);
+    EXPECT_NEAR(data["lights"][0]["energy"].get<double>(),
+                4 * std::numbers::pi * std::numbers::pi * 2, 1e-9);
     EXPECT_EQ(data["lights"][0]["color"], json({1.0, 0.5, 0.5}));
     EXPECT_EQ(data["objects"][0]["type"], "sphere");
     EXPECT_EQ(data["glossy_bounces"], 0);
@@ -228,7 +229,7 @@ TEST(BlenderExport, EnvironmentIsTheWorld) {
     const json e = export_blender(scene, o)["environment"];
     EXPECT_EQ(e["file"], "environment3.exr");
     EXPECT_EQ(e["strength"], 1.0);
-    EXPECT_NEAR(e["rotation_z_radians"].get<double>(), -kPi / 2, 1e-15);
+    EXPECT_NEAR(e["rotation_z_radians"].get<double>(), -std::numbers::pi / 2, 1e-15);
     EXPECT_EQ(e["visible_to_camera"], false);
     EXPECT_EQ(e["background"], json({0.0, 0.0, 0.0}));
     EXPECT_EQ(e["sampling"], "MANUAL");

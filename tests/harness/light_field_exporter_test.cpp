@@ -18,7 +18,6 @@ namespace cc {
 namespace {
 
 using json = nlohmann::json;
-constexpr double kPi = std::numbers::pi;
 
 // A 2 × 2 light field above a sphere; `ntheta` direction cells, entry k of each position cell
 // scaled by 1 + k·step (step 0: constant over direction). Cell 2 is black.
@@ -106,7 +105,7 @@ TEST(LightFieldExport, BlenderWritesOneAreaLampPerEmittingCell) {
         for (int i = 0; i < 3; ++i) {
             const double cycles =
                 lamp["energy"].get<double>() * lamp["color"][i].get<double>() / (4 * A_c);
-            EXPECT_NEAR(cycles, kPi * I[i] * T[c][i] / A, 1e-12)
+            EXPECT_NEAR(cycles, std::numbers::pi * I[i] * T[c][i] / A, 1e-12)
                 << "cell " << c << " channel " << i;
         }
     }

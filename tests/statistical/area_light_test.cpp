@@ -13,7 +13,7 @@
 #include "scene/scene_loader.h"
 #include "tests/statistical/committed_reference.h"
 
-namespace cc {
+namespace cc::area_light_statistics {
 namespace {
 
 const std::filesystem::path kSource = CROSSCHECK_SOURCE_DIR;
@@ -90,4 +90,4 @@ TEST(ZTest, IdenticalImagesPassAndAShiftedPixelFails) {
 }
 
 }  // namespace
-}  // namespace cc
+}  // namespace cc::area_light_statistics

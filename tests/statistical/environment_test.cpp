@@ -11,7 +11,7 @@
 
 #include "tests/statistical/committed_reference.h"
 
-namespace cc {
+namespace cc::environment_statistics {
 namespace {
 
 using json = nlohmann::json;
@@ -65,4 +65,4 @@ TEST(EnvironmentStatistics, AlbedoOnePercentOffFails) {
 }
 
 }  // namespace
-}  // namespace cc
+}  // namespace cc::environment_statistics

@@ -11,7 +11,7 @@
 
 #include "tests/statistical/committed_reference.h"
 
-namespace cc {
+namespace cc::global_illumination_statistics {
 namespace {
 
 using json = nlohmann::json;
@@ -64,4 +64,4 @@ TEST(GlobalIlluminationStatistics, AlbedoOnePercentOffFails) {
 }
 
 }  // namespace
-}  // namespace cc
+}  // namespace cc::global_illumination_statistics

@@ -12,7 +12,7 @@
 
 #include "tests/statistical/committed_reference.h"
 
-namespace cc {
+namespace cc::light_field_statistics {
 namespace {
 
 using json = nlohmann::json;
@@ -72,4 +72,4 @@ TEST(LightFieldStatistics, OneCellFivePercentOffFails) {
 }
 
 }  // namespace
-}  // namespace cc
+}  // namespace cc::light_field_statistics
