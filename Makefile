@@ -9,7 +9,15 @@ BUILD := build
 deps:
 	@bash tools/install-deps.sh
 
+# A build folder that another CMake generator configured is configured anew (the presets use
+# Ninja): CMake refuses to switch generators in place.
+define fresh_if_other_generator
+	@if [ -f $(1)/CMakeCache.txt ] && ! grep -qx 'CMAKE_GENERATOR:INTERNAL=Ninja' $(1)/CMakeCache.txt; then \
+		rm -rf $(1)/CMakeCache.txt $(1)/CMakeFiles; fi
+endef
+
 build: deps
+	$(call fresh_if_other_generator,$(BUILD))
 	@cmake --preset default >/dev/null
 	@cmake --build --preset default -j $(JOBS)
 
@@ -28,6 +36,7 @@ clean:
 # Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, and a short fuzz of the loader,
 # from one clang build.
 test-sanitizers: deps
+	$(call fresh_if_other_generator,build-asan)
 	@cmake --preset asan >/dev/null
 	@cmake --build --preset asan -j $(JOBS) --target crosscheck engine_tests harness_tests image_io_tests stability_tests scene_loader_fuzzer
 	ctest --preset asan -j $(JOBS)
