@@ -95,6 +95,19 @@ TEST(PovrayRendererTest, BrightSceneIsScaledByAPowerOfTwo) {
     expect_everywhere_near(ref.image, 2.8, k / 65535);
 }
 
+// A drift check's render at the committed k is one POV-Ray run, and the same image bit for bit.
+TEST(PovrayRendererTest, RenderAtAGivenScaleSkipsThePrePass) {
+    if (!have_povray()) GTEST_SKIP() << "POV-Ray (povray) is not installed on PATH";
+    const Scene scene = ambient_scene(3.5, 0.8);
+    const Reference found = render_povray_reference(scene, options());
+    ASSERT_EQ(found.provenance["commands"].size(), 2u);  // the pre-pass, then the render
+    const double k = found.provenance["light_scale_k"].get<double>();
+    const Reference given = render_povray_reference(scene, options(), k);
+    EXPECT_EQ(given.provenance["commands"].size(), 1u);
+    EXPECT_EQ(given.provenance["light_scale_k"].get<double>(), k);
+    EXPECT_EQ(given.image.pixels, found.image.pixels);
+}
+
 TEST(PovrayRendererTest, MissingExecutableIsARendererFailureSayingNotFound) {
     PovrayOptions o = options();
     o.executable = "/nonexistent/povray";
