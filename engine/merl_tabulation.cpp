@@ -138,8 +138,9 @@ MerlTable tabulation_bound(const Glossy& g, const MerlTable& table, MeasuredLook
     for (int c = 0; c < nw; ++c) pw[c] = sin_cos(phi_diff_at(double(c) / S));
     const HorizonLattice horizon;
     MerlTable bound;
-    // A few slabs of cells (fixed i) per task: the lobe at their sub-grid rows u = i + a/S (the
-    // row between two slabs computed once), NaN below the horizon; tasks write disjoint cells.
+    // A few slabs of cells (fixed i) per task: the lobe at their sub-grid rows u = i + a/S, NaN
+    // below the horizon. The row between two slabs is computed once (i + S/S and (i + 1) + 0/S
+    // are the same number); tasks write disjoint cells.
     constexpr int kSlabsPerTask = 5;
     tbb::parallel_for(
         tbb::blocked_range<int>(0, kMerlThetaHalf, kSlabsPerTask),
