@@ -125,6 +125,38 @@ double between_samples(int S, const F& f) {
     return (m[0] + m[1] + m[2]) / 8;
 }
 
+// Whether a point of the cell's sub-grid (lobe(a, b, c), a, b, c ∈ {0..S}) is below the horizon
+// (NaN).
+template <typename F>
+bool any_below_horizon(int S, const F& lobe) {
+    for (int a = 0; a <= S; ++a) {
+        for (int b = 0; b <= S; ++b) {
+            for (int c = 0; c <= S; ++c) {
+                if (std::isnan(lobe(a, b, c))) return true;
+            }
+        }
+    }
+    return false;
+}
+
+// A cell above the horizon at every sub-grid point: the largest |f_r − lookup| there, plus what
+// the error may add between them (between_samples).
+template <typename F>
+void inside_cell_bound(const MerlCellEntries& cell, int S, const F& lobe, double worst[3]) {
+    for (int a = 0; a <= S; ++a) {
+        for (int b = 0; b <= S; ++b) {
+            for (int c = 0; c <= S; ++c) {
+                const Rgb t = merl_cell_value(cell, double(a) / S, double(b) / S, double(c) / S);
+                for (int ch = 0; ch < 3; ++ch) {
+                    worst[ch] = std::max(worst[ch], std::abs(lobe(a, b, c) - t[ch]));
+                }
+            }
+        }
+    }
+    const double r = between_samples(S, lobe);
+    for (int ch = 0; ch < 3; ++ch) worst[ch] += r;
+}
+
 }  // namespace
 
 MerlTable tabulation_bound(const Glossy& g, const MerlTable& table, MeasuredLookup lookup,
@@ -168,33 +200,12 @@ MerlTable tabulation_bound(const Glossy& g, const MerlTable& table, MeasuredLook
                         const auto lobe = [&](int a, int b, int c) {
                             return at(a, j * S + b, (k * S + c) % nw);
                         };
-                        bool straddles = false;
-                        for (int a = 0; a <= S && !straddles; ++a) {
-                            for (int b = 0; b <= S && !straddles; ++b) {
-                                for (int c = 0; c <= S; ++c) {
-                                    if (std::isnan(lobe(a, b, c))) straddles = true;
-                                }
-                            }
-                        }
                         double worst[3] = {0, 0, 0};
-                        if (straddles) {
+                        if (any_below_horizon(S, lobe)) {
                             horizon_cell_bound(g, table, lookup, horizon, i, j, k, worst);
                         } else {
-                            const MerlCellEntries cell = merl_cell_entries(table, lookup, i, j, k);
-                            for (int a = 0; a <= S; ++a) {
-                                for (int b = 0; b <= S; ++b) {
-                                    for (int c = 0; c <= S; ++c) {
-                                        const Rgb t = merl_cell_value(cell, double(a) / S,
-                                                                      double(b) / S, double(c) / S);
-                                        for (int ch = 0; ch < 3; ++ch) {
-                                            worst[ch] = std::max(worst[ch],
-                                                                 std::abs(lobe(a, b, c) - t[ch]));
-                                        }
-                                    }
-                                }
-                            }
-                            const double r = between_samples(S, lobe);
-                            for (double& w : worst) w += r;
+                            inside_cell_bound(merl_cell_entries(table, lookup, i, j, k), S, lobe,
+                                              worst);
                         }
                         for (int ch = 0; ch < 3; ++ch) {
                             bound.stored[3 * merl_cell(i, j, k) + ch] = worst[ch] / kMerlScale[ch];

@@ -7,8 +7,6 @@
 namespace cc {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 nlohmann::json arr(const Vec3& v) {
     return {v.x, v.y, v.z};
 }
@@ -122,7 +120,7 @@ class BlenderWriter {
         const Rgb background = scene_.background.value_or(Rgb{});
         return {{"file", options_.environment_file},
                 {"strength", e.strength},
-                {"rotation_z_radians", -e.rotation_degrees * kPi / 180},
+                {"rotation_z_radians", -e.rotation_degrees * std::numbers::pi / 180},
                 {"visible_to_camera", e.visible_to_camera},
                 {"background", arr({background.r, background.g, background.b})},
                 {"sampling", e.sampling == EnvironmentSampling::kImportance ? "MANUAL" : "NONE"},
@@ -356,15 +354,15 @@ Vec3 to_blender(const Vec3& v) {
 // Cycles point light: I_cycles = P/(4π) W/sr per unit colour, and the Diffuse BSDF is ρ/π, so
 // the pixel is ρ/π·P/(4π)·cos/d²; the engine's ρ·I·cos/d² needs P = 4π²·I (conventions §1).
 double blender_point_power(double intensity) {
-    return 4 * kPi * kPi * intensity;
+    return 4 * std::numbers::pi * std::numbers::pi * intensity;
 }
 // Cycles sun: strength S is the irradiance, pixel ρ/π·S·cos; the engine's ρ·E·cos needs S = πE.
 double blender_sun_strength(double irradiance) {
-    return kPi * irradiance;
+    return std::numbers::pi * irradiance;
 }
 // Cycles area light: radiance P/(4A); the engine's rectangle has radiance π·I/A, so P = 4π·I.
 double blender_area_power(double intensity) {
-    return 4 * kPi * intensity;
+    return 4 * std::numbers::pi * intensity;
 }
 
 bool varies_with_direction(const LightFieldTable& t) {

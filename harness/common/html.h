@@ -1,5 +1,5 @@
-// Text made safe inside HTML elements and attribute values (the report, the bench page, a
-// chart that failed to draw).
+// Text for the HTML pages (the report, the bench page, a chart that failed to draw): made safe
+// inside elements and attribute values, and numbers as a printf format writes them.
 #pragma once
 
 #include <string>
