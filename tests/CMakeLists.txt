@@ -1,6 +1,5 @@
 include(GoogleTest)
 
-
 # The tests' own code only sets up and asserts: -O1 (the code under test keeps its level).
 add_compile_options($<$<CONFIG:Release>:-O1>)
 
