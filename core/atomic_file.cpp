@@ -21,8 +21,9 @@ void commit_file(const std::filesystem::path& tmp, const std::filesystem::path& 
     std::error_code ec;
     std::filesystem::rename(tmp, target, ec);
     if (ec) {
+        const std::string reason = ec.message();  // before remove() reuses ec
         std::filesystem::remove(tmp, ec);
-        throw std::runtime_error(target.string() + ": cannot replace the file: " + ec.message());
+        throw std::runtime_error(target.string() + ": cannot replace the file: " + reason);
     }
 }
 

@@ -7,9 +7,12 @@
 
 #include <stdexcept>
 
+#include "core/regular_file.h"
+
 namespace cc {
 
 MappedFile::MappedFile(const std::filesystem::path& file) {
+    require_regular_file(file);
     const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw std::runtime_error("cannot open " + file.string());
     struct stat st {};

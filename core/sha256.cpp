@@ -8,6 +8,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/regular_file.h"
+
 namespace cc {
 
 std::string sha256_hex(std::string_view bytes) {
@@ -29,6 +31,7 @@ std::string sha256_hex(std::string_view bytes) {
 std::string read_file_bytes(const std::filesystem::path& file) {
     // One allocation of the file's size and one read: a stream buffer copied through an
     // ostringstream takes about 25 times longer on a 100 MB mesh.
+    require_regular_file(file);
     std::ifstream in(file, std::ios::binary | std::ios::ate);
     if (!in) throw std::runtime_error(file.string() + ": cannot open for reading");
     const std::streamoff size = in.tellg();

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/regular_file.h"
 #include "core/sha256.h"
 
 namespace cc {
@@ -282,6 +283,7 @@ void write_image(const Image& image, const std::filesystem::path& file,
 
 Image read_image(const std::filesystem::path& file) {
     try {
+        require_regular_file(file);
         if (is_png(file)) return read_png(file);
         return read_exr(file);
     } catch (const std::exception& e) {
@@ -294,6 +296,7 @@ Image read_image(const std::filesystem::path& file) {
 ImageMetadata read_exr_metadata(const std::filesystem::path& file) {
     ImageMetadata metadata;
     try {
+        require_regular_file(file);
         const Imf::InputFile in(file.c_str(), 1);
         for (auto it = in.header().begin(); it != in.header().end(); ++it) {
             if (const auto* text = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) {
