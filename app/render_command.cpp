@@ -6,8 +6,10 @@
 
 #include "app/exit_codes.h"
 #include "app/image_option.h"
+#include "app/watchdog.h"
 #include "engine/integrator.h"
 #include "image/image_io.h"
+#include "scene/ray_budget.h"
 #include "scene/scene_loader.h"
 
 namespace cc::app {
@@ -22,6 +24,7 @@ struct RenderArgs {
     bool allow_outside = false;
     std::string without_term;
     std::string cache_bound;  // --shadow-cache-bound: where to write shadow_cache_bound's image
+    double timeout = 0;       // seconds; 0: none
 };
 
 // --without-term TERM[:LIGHT]: the engine with a term (diffuse or highlight) left out for one
@@ -43,9 +46,12 @@ FaultInjection without_term(const std::string& spec) {
 }
 
 void run_render(const RenderArgs& args) {
+    Watchdog watchdog(args.timeout, "render " + args.scene);
     LoadOptions load;
     load.allow_paths_outside_scene_dir = args.allow_outside;
     const Scene scene = load_scene(args.scene, load);
+    // The loader held the scene's own supersampling to the cost bound; --spp replaces it.
+    if (args.spp > 0) require_within_ray_budget(scene, args.spp);
     RenderOptions options;
     options.supersampling = args.spp;
     options.threads = args.threads;
@@ -53,6 +59,9 @@ void run_render(const RenderArgs& args) {
     options.fault = without_term(args.without_term);
     RenderStats stats;
     const Image image = render(scene, options, &stats);
+    Image cache_bound;
+    if (!args.cache_bound.empty()) cache_bound = shadow_cache_bound(scene, options);
+    watchdog.disarm();
     const int n = args.spp > 0 ? args.spp : scene.image.supersampling;
     write_image(image, args.output,
                 {{"crosscheck:version", CROSSCHECK_VERSION},
@@ -63,7 +72,7 @@ void run_render(const RenderArgs& args) {
                 // Uncompressed: ZIP would take longer than the render (image_io.h).
                 {.exr = ExrCompression::kNone});
     if (!args.cache_bound.empty()) {
-        write_image(shadow_cache_bound(scene, options), args.cache_bound,
+        write_image(cache_bound, args.cache_bound,
                     {{"crosscheck:version", CROSSCHECK_VERSION},
                      {"crosscheck:scene", scene.source.filename().string()},
                      {"crosscheck:content", "shadow_cache_bound (engine/integrator.h)"}},
@@ -106,6 +115,9 @@ void add_render_command(CLI::App& app) {
                     "Also write, per pixel, how much darker POV-Ray's image may be where its "
                     "last-occluder shadow cache can block a shadow ray (linear EXR)")
         ->check(writable_image());
+    cmd->add_option("--timeout", args->timeout,
+                    "Give up after S seconds (exit 1, nothing written); default: no limit")
+        ->check(timeout_seconds());
     cmd->callback([args] { run_render(*args); });
 }
 

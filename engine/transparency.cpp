@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/shading.h"
+#include "scene/scene_error.h"
 
 namespace cc {
 
@@ -49,15 +50,45 @@ Rgb TransparencyTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
     for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
         if (inside_object(scene_.objects[i], ray.origin)) inside.push_back(static_cast<int>(i));
     }
-    return trace(ray, 0, false, inside, counts);
+    // This sample's rays on their own, held to the budget as they are traced.
+    RayCounts sample;
+    const Rgb c = trace(ray, 0, false, inside, sample, 0);
+    counts.primary += sample.primary;
+    counts.shadow += sample.shadow;
+    counts.reflection += sample.reflection;
+    counts.transmitted += sample.transmitted;
+    return c;
+}
+
+void TransparencyTracer::require_within_budget(const RayCounts& sample) const {
+    if (sample.shadow + sample.reflection + sample.transmitted <= kMaxRaysPerCameraSample) return;
+    throw SceneError(scene_.source.string(), "/max_trace_level",
+                     "one camera sample traced more than " +
+                         std::to_string(kMaxRaysPerCameraSample) + " rays (max_trace_level " +
+                         std::to_string(scene_.max_trace_level) +
+                         "; a surface that reflects and transmits doubles the rays at every "
+                         "level, and a shadow ray restarts at every transparent surface it "
+                         "crosses), expected at most that (docs/scene-format.md, \"Cost "
+                         "bound\")");
 }
 
 Rgb TransparencyTracer::trace(const Ray& ray, int level, bool continued, const InteriorList& inside,
-                              RayCounts& counts) const {
+                              RayCounts& counts, int depth) const {
     if (level >= scene_.max_trace_level) return {};
+    require_within_budget(counts);
+    if (depth > kMaxRayDepth) {
+        // A continued ray (between surfaces of equal index) keeps its level: the nesting of
+        // rays, and the stack it takes, is bounded here rather than by max_trace_level.
+        throw SceneError(scene_.source.string(), "/max_trace_level",
+                         "one camera sample's rays nested more than " +
+                             std::to_string(kMaxRayDepth) +
+                             " deep (a ray between surfaces of equal index of refraction "
+                             "continues at its trace level), expected at most that "
+                             "(docs/scene-format.md, \"Cost bound\")");
+    }
     const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
     if (!hit) return background_;
-    return shade(*hit, ray.direction, continued ? level : level + 1, inside, counts);
+    return shade(*hit, ray.direction, continued ? level : level + 1, inside, counts, depth);
 }
 
 Rgb TransparencyTracer::filtered_light(Rgb light, const Vec3& p, const Vec3& L, double distance,
@@ -75,6 +106,7 @@ Rgb TransparencyTracer::filtered_light(Rgb light, const Vec3& p, const Vec3& L, 
     double remaining = distance;
     while (true) {
         ++counts.shadow;
+        require_within_budget(counts);
         const RayInterval range = shadow_interval(o, remaining);
         if (!(range.t_min < range.t_max)) return light;
         const auto hit = geometry_.intersect({o, L}, range.t_min, range.t_max);
@@ -125,7 +157,7 @@ Rgb TransparencyTracer::behind_fault(const Material& m, const Vec3& N,
 }
 
 Rgb TransparencyTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
-                              const InteriorList& inside, RayCounts& counts) const {
+                              const InteriorList& inside, RayCounts& counts, int depth) const {
     const int object = hit.object;
     const Material& m = scene_.materials[scene_.objects[object].material];
     const Material& lit = lit_[scene_.objects[object].material];
@@ -173,14 +205,14 @@ Rgb TransparencyTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
             Rgb seen;
             ++counts.transmitted;
             if (is_continuation(pass.eta)) {
-                seen = trace({p, D}, level, true, pass.after, counts);
+                seen = trace({p, D}, level, true, pass.after, counts, depth + 1);
             } else if (const auto T = refract(D, N, pass.eta)) {
-                seen = trace({p, *T}, level, false, pass.after, counts);
+                seen = trace({p, *T}, level, false, pass.after, counts, depth + 1);
             } else {
                 // Total internal reflection: the mirror ray with the incoming ray's interiors,
                 // added without filCol; the surface's reflection is then skipped (sheet §2).
                 total_internal_reflection = true;
-                seen = trace({p, mirrored}, level, false, inside, counts);
+                seen = trace({p, mirrored}, level, false, inside, counts, depth + 1);
             }
             // Fade only where the ray leaves the object's own interior, over this segment
             // (sheet §5).
@@ -192,7 +224,7 @@ Rgb TransparencyTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
     if (!total_internal_reflection && refl && !refl->is_black() && (terms_ & kTermMirror)) {
         // ρm·I(R), R = D − 2(D·N)N from the hit point (conventions §2, ComputeReflection).
         ++counts.reflection;
-        color += *refl * trace({p, mirrored}, level, false, inside, counts);
+        color += *refl * trace({p, mirrored}, level, false, inside, counts, depth + 1);
     }
     return color;
 }

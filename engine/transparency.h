@@ -12,6 +12,7 @@
 // adc_bailout is 0 (the exporter writes it): no ray is cut by its weight.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -24,6 +25,15 @@
 
 namespace cc {
 
+// The most secondary and shadow rays one camera sample may trace: 2^20. Past it the render stops
+// with a SceneError naming max_trace_level (docs/scene-format.md, "Cost bound"): a tree of
+// reflected and transmitted rays doubles at every level, and the load-time estimate
+// (scene/ray_budget.h) counts one secondary ray per level.
+inline constexpr std::uint64_t kMaxRaysPerCameraSample = std::uint64_t{1} << 20;
+// The deepest nesting of one camera sample's rays: 1000 (about 1 MB of stack; a render thread has
+// 4 MB or more).
+inline constexpr int kMaxRayDepth = 1000;
+
 class TransparencyTracer {
   public:
     // Throws std::invalid_argument for area lights, which it does not model.
@@ -35,11 +45,12 @@ class TransparencyTracer {
 
   private:
     // POV-Ray's TraceRay (sheet §6): black once `level` reaches max_trace_level; a hit is
-    // shaded at level + 1, or at `level` for a continued (eta = 1) ray.
+    // shaded at level + 1, or at `level` for a continued (eta = 1) ray. `depth` counts the
+    // nested rays of the camera sample whatever their level; `counts` are the sample's own.
     Rgb trace(const Ray& ray, int level, bool continued, const InteriorList& inside,
-              RayCounts& counts) const;
+              RayCounts& counts, int depth) const;
     Rgb shade(const SurfaceHit& hit, const Vec3& D, int level, const InteriorList& inside,
-              RayCounts& counts) const;
+              RayCounts& counts, int depth) const;
     // Light `intensity` after the shadow ray from p towards the light (sheet §4).
     Rgb filtered_light(Rgb intensity, const Vec3& p, const Vec3& L, double distance,
                        const InteriorList& inside, RayCounts& counts) const;
@@ -47,6 +58,8 @@ class TransparencyTracer {
     Rgb direct(const Material& m, const Light& light, const Vec3& N, const Vec3& D, const Vec3& L,
                const Rgb& S) const;
     Rgb behind_fault(const Material& m, const Vec3& N, const LightArrival& a) const;
+    // Throws SceneError once `sample` is over kMaxRaysPerCameraSample.
+    void require_within_budget(const RayCounts& sample) const;
     double ior(int object) const;
     const std::optional<InteriorFade>& fade(int object) const;
 

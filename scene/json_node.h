@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/vec3.h"
+#include "scene/limits.h"
 #include "scene/scene_error.h"
 
 namespace cc {
@@ -169,18 +170,47 @@ class JsonNode {
         return {a[0], a[1], a[2]};
     }
 
+    // A position in scene units, each coordinate within the engine's range (scene/limits.h).
+    Vec3 point() const {
+        const Vec3 p = vec3();
+        const double c[3] = {p.x, p.y, p.z};
+        for (std::size_t i = 0; i < 3; ++i) {
+            if (!(std::abs(c[i]) <= kMaxAbsCoordinate)) {
+                JsonNode(value_[i], path_ + "/" + std::to_string(i), ctx_)
+                    .fail("a coordinate in [-1e6, 1e6] (the engine's range)");
+            }
+        }
+        return p;
+    }
+
+    // A length in scene units: > 0 and within the engine's range (scene/limits.h).
+    double length_value() const {
+        const double v = number();
+        if (!(v > 0 && v <= kMaxAbsCoordinate)) fail("a length in (0, 1e6]");
+        return v;
+    }
+
+    // A coordinate in scene units: |value| within the engine's range (scene/limits.h).
+    double coordinate() const {
+        const double v = number();
+        if (!(std::abs(v) <= kMaxAbsCoordinate)) fail("a coordinate in [-1e6, 1e6]");
+        return v;
+    }
+
     Vec3 direction() const {
         const Vec3 v = vec3();
         if (!(length(v) > 0) || !std::isfinite(length(v))) fail("a non-zero direction vector");
         return v;
     }
 
-    Rgb rgb(double hi = std::numeric_limits<double>::max()) const {
+    // A colour, intensity or weight: each channel >= 0 and at most `hi`, by default the
+    // radiometric limit (scene/limits.h).
+    Rgb rgb(double hi = kMaxAbsRadiometric) const {
         const auto a = numbers<3>("an array of 3 finite numbers [r, g, b]");
         for (std::size_t i = 0; i < 3; ++i) {
             if (!(a[i] >= 0 && a[i] <= hi)) {
                 JsonNode(value_[i], path_ + "/" + std::to_string(i), ctx_)
-                    .fail(hi <= 1 ? "a number in [0, 1]" : "a number >= 0");
+                    .fail(hi <= 1 ? "a number in [0, 1]" : "a number in [0, 1e6]");
             }
         }
         return {a[0], a[1], a[2]};

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "core/atomic_file.h"
+#include "scene/limits.h"
 
 namespace cc {
 
@@ -46,14 +47,16 @@ MerlTable parse_merl_table(std::string_view bytes) {
         for (std::size_t cell = 0; cell < kMerlCells; ++cell) {
             double v = 0;
             std::memcpy(&v, data + (c * kMerlCells + cell) * sizeof(double), sizeof v);
-            if (!std::isfinite(v)) {
+            // Negative entries are unmeasured and read as 0; a large one would overflow the
+            // pixels it lights (scene/limits.h).
+            if (!std::isfinite(v) || v > kMaxTabulated) {
                 const std::size_t k = cell % kMerlPhiDiff, j = cell / kMerlPhiDiff % kMerlThetaDiff,
                                   i = cell / (kMerlPhiDiff * kMerlThetaDiff);
                 throw MerlTableError(std::string("entry ") + std::to_string(c * kMerlCells + cell) +
                                      " (channel " + kChannelNames[c] + ", theta_half " +
                                      std::to_string(i) + ", theta_diff " + std::to_string(j) +
                                      ", phi_diff " + std::to_string(k) + ") is " +
-                                     format_double(v) + ", expected a finite number");
+                                     format_double(v) + ", expected a finite number <= 1e15");
             }
             table.stored[3 * cell + c] = v;
         }

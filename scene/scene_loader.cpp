@@ -15,11 +15,14 @@
 #include <unordered_map>
 
 #include "core/mapped_file.h"
+#include "core/regular_file.h"
 #include "core/sha256.h"
 #include "image/image_io.h"
 #include "scene/glb_mesh.h"
 #include "scene/json_node.h"
+#include "scene/limits.h"
 #include "scene/merl_table.h"
+#include "scene/ray_budget.h"
 #include "scene/transform.h"
 
 namespace cc {
@@ -80,8 +83,8 @@ Camera parse_camera(const Node& n) {
     n.require_object();
     const std::string type = n["type"].string();
     auto frame = [&](Vec3& position, Vec3& look_at, Vec3& up) {
-        position = n["position"].vec3();
-        look_at = n["look_at"].vec3();
+        position = n["position"].point();
+        look_at = n["look_at"].point();
         up = n["up"].direction();
         const Vec3 forward = look_at - position;
         if (!(length(forward) > 0)) n["look_at"].fail("a point different from the position");
@@ -102,7 +105,7 @@ Camera parse_camera(const Node& n) {
         n.object({"type", "position", "look_at", "up", "view_width"});
         OrthographicCamera c;
         frame(c.position, c.look_at, c.up);
-        c.view_width = n["view_width"].positive();
+        c.view_width = n["view_width"].length_value();
         return c;
     }
     n["type"].fail("\"perspective\" or \"orthographic\"");
@@ -121,7 +124,7 @@ Falloff parse_falloff(const Node& n) {
     }
     if (type == "povray_fade") {
         n.object({"type", "distance", "power"});
-        return PovrayFade{n["distance"].positive(), n["power"].positive()};
+        return PovrayFade{n["distance"].length_value(), n["power"].positive()};
     }
     n["type"].fail("\"none\", \"inverse_square\" or \"povray_fade\"");
 }
@@ -157,9 +160,11 @@ SpotProfile parse_spot_profile(const Node& n) {
 // The rectangle, samples and seed of a rect_area or light_field light.
 RectAreaLight parse_rectangle(const Node& n) {
     RectAreaLight a;
-    a.center = n["center"].vec3();
-    a.axis1 = n["axis1"].direction();
-    a.axis2 = n["axis2"].direction();
+    a.center = n["center"].point();
+    a.axis1 = n["axis1"].point();
+    a.axis2 = n["axis2"].point();
+    if (!(length(a.axis1) > 0)) n["axis1"].fail("a non-zero direction vector");
+    if (!(length(a.axis2) > 0)) n["axis2"].fail("a non-zero direction vector");
     if (std::abs(dot(a.axis1, a.axis2)) > 1e-9 * length(a.axis1) * length(a.axis2)) {
         n["axis2"].fail("a vector perpendicular to axis1 (the light is a rectangle)");
     }
@@ -216,13 +221,13 @@ Light parse_light(const Node& n) {
     const std::string type = n["type"].string();
     if (type == "point") {
         n.object({"name", "type", "intensity", "shadows", "position", "falloff"});
-        light.kind = PointLight{n["position"].vec3(), parse_falloff(n["falloff"])};
+        light.kind = PointLight{n["position"].point(), parse_falloff(n["falloff"])};
     } else if (type == "spot") {
         n.object(
             {"name", "type", "intensity", "shadows", "position", "point_at", "falloff", "profile"});
         SpotLight s;
-        s.position = n["position"].vec3();
-        s.point_at = n["point_at"].vec3();
+        s.position = n["position"].point();
+        s.point_at = n["point_at"].point();
         if (!(length(s.point_at - s.position) > 0)) {
             n["point_at"].fail("a point different from the position");
         }
@@ -236,9 +241,9 @@ Light parse_light(const Node& n) {
         n.object({"name", "type", "intensity", "shadows", "center", "axis1", "axis2", "samples1",
                   "samples2", "falloff"});
         GridAreaLight a;
-        a.center = n["center"].vec3();
-        a.axis1 = n["axis1"].vec3();
-        a.axis2 = n["axis2"].vec3();
+        a.center = n["center"].point();
+        a.axis1 = n["axis1"].point();
+        a.axis2 = n["axis2"].point();
         a.n1 = n["samples1"].integer(1, 64);
         a.n2 = n["samples2"].integer(1, 64);
         a.falloff = parse_falloff(n["falloff"]);
@@ -325,6 +330,8 @@ std::string_view map_input_file(const Node& n, const std::filesystem::path& file
                                 const std::string& kind, std::optional<MappedFile>& mapped) {
     try {
         mapped.emplace(file);
+    } catch (const NotRegularFile& e) {
+        n.fail("a readable " + kind + " (" + e.what() + ")");
     } catch (const std::exception&) {
         n.fail("a readable " + kind + " (cannot read " + file.string() + ")");
     }
@@ -410,7 +417,7 @@ Affine parse_transform(const Node& n) {
         }
         Affine a;
         if (auto t = step.optional("translate")) {
-            a = Affine::translate(t->vec3());
+            a = Affine::translate(t->point());
         } else if (auto s = step.optional("scale")) {
             Vec3 f;
             if (s->raw().is_number()) {
@@ -579,7 +586,7 @@ TriangleMesh parse_inline_mesh(const Node& n) {
                             " triangles");
     }
     mesh.positions.reserve(positions.size());
-    for (const Node& p : positions) mesh.positions.push_back(p.vec3());
+    for (const Node& p : positions) mesh.positions.push_back(p.point());
     for (const Node& t : triangles) {
         const char* expected = "3 vertex indices [i, j, k] into positions";
         if (!t.raw().is_array() || t.raw().size() != 3) t.fail(expected);
@@ -607,13 +614,24 @@ Interior parse_interior(const Node& n) {
     require_version_2(n);
     n.object({"ior", "fade"});
     Interior interior;
-    interior.ior = n["ior"].positive();
+    interior.ior = n["ior"].number_in(kMinIor, kMaxIor, "a number in [1e-3, 1e3]");
     if (auto f = n.optional("fade")) {
         f->object({"distance", "power", "color"});
-        interior.fade = InteriorFade{(*f)["distance"].positive(), (*f)["power"].positive(),
+        interior.fade = InteriorFade{(*f)["distance"].length_value(), (*f)["power"].positive(),
                                      (*f)["color"].rgb()};
     }
     return interior;
+}
+
+// A shape's value after its transform, held to the engine's coordinate range (scene/limits.h) as
+// the untransformed values are when they are read.
+void require_in_range(const Node& transform, const char* what, const Vec3& p) {
+    for (const double c : {p.x, p.y, p.z}) {
+        if (!(std::abs(c) <= kMaxAbsCoordinate)) {
+            transform.fail_here("a transform that keeps every coordinate within [-1e6, 1e6] (" +
+                                std::string(what) + " reaches " + describe_json(c) + ")");
+        }
+    }
 }
 
 Object parse_object(const Node& n, const std::map<std::string, int>& materials) {
@@ -627,7 +645,7 @@ Object parse_object(const Node& n, const std::map<std::string, int>& materials) 
     }
     if (type == "sphere") {
         n.object({"name", "type", "material", "transform", "center", "radius", "interior"});
-        Sphere s{n["center"].vec3(), n["radius"].positive()};
+        Sphere s{n["center"].point(), n["radius"].length_value()};
         if (n.has("transform")) {
             const double k = xf.similarity_scale();
             if (k == 0) {
@@ -637,15 +655,18 @@ Object parse_object(const Node& n, const std::map<std::string, int>& materials) 
             }
             s.center = xf.point(s.center);
             s.radius *= k;
+            require_in_range(n["transform"], "the sphere's centre", s.center);
+            require_in_range(n["transform"], "the sphere's radius", {s.radius, 0, 0});
         }
         obj.shape = s;
     } else if (type == "plane") {
         n.object({"name", "type", "material", "transform", "normal", "offset", "interior"});
-        Plane p{normalize(n["normal"].direction()), n["offset"].number()};
+        Plane p{normalize(n["normal"].direction()), n["offset"].coordinate()};
         if (n.has("transform")) {
             const Vec3 on_plane = xf.point(p.normal * p.offset);
             p.normal = normalize(xf.normal(p.normal));
             p.offset = dot(p.normal, on_plane);
+            require_in_range(n["transform"], "the plane's offset", {p.offset, 0, 0});
         }
         obj.shape = p;
     } else if (type == "mesh") {
@@ -667,6 +688,11 @@ Object parse_object(const Node& n, const std::map<std::string, int>& materials) 
             }
         }
         for (auto& p : mesh.positions) p = xf.point(p);
+        if (n.has("transform")) {
+            for (const auto& p : mesh.positions) {
+                require_in_range(n["transform"], "a vertex of the mesh", p);
+            }
+        }
         for (auto& v : mesh.normals) v = normalize(xf.normal(v));
         obj.shape = std::move(mesh);
     } else {
@@ -752,9 +778,9 @@ Image read_environment_map(const Node& n, const std::filesystem::path& file) {
     }
     for (std::size_t i = 0; i < map.pixels.size(); ++i) {
         const float v = map.pixels[i];
-        if (!(std::isfinite(v) && v >= 0)) {
+        if (!(std::isfinite(v) && v >= 0 && v <= kMaxTabulated)) {
             const std::size_t texel = i / 3;
-            n.fail("a map of finite radiances >= 0 (" + file.string() + " has " +
+            n.fail("a map of finite radiances in [0, 1e15] (" + file.string() + " has " +
                    std::to_string(v) + " at texel (" + std::to_string(texel % map.width) + ", " +
                    std::to_string(texel / map.width) + ") channel " + std::to_string(i % 3) + ")");
         }
@@ -776,7 +802,7 @@ Environment parse_environment(const Node& n) {
     const Node file = n["file"];
     e.file = file.non_empty_string();
     e.map = read_environment_map(file, resolve_input_path(file));
-    e.strength = n["strength"].non_negative();
+    e.strength = n["strength"].number_in(0, kMaxAbsRadiometric, "a number in [0, 1e6]");
     e.rotation_degrees = n["rotation_degrees"].number_in(-360, 360, "a number in [-360, 360]");
     const Node interpolation = n["interpolation"];
     if (interpolation.string() != "closest") {
@@ -985,6 +1011,7 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
                 "the material uses ambient but the scene has no \"ambient_light\"");
         }
     }
+    require_within_ray_budget(scene, scene.image.supersampling);
     scene.source_sha256 = sha256_hex(std::string(text) + '\0' + ctx.extra_hash_input);
     return scene;
 }
@@ -993,6 +1020,8 @@ Scene load_scene(const std::filesystem::path& file, const LoadOptions& options) 
     std::string text;
     try {
         text = read_file_bytes(file);
+    } catch (const NotRegularFile& e) {
+        throw SceneError(file.string(), "", "cannot read the scene file: " + std::string(e.what()));
     } catch (const std::exception& e) {
         throw SceneError(file.string(), "", "cannot read the scene file");
     }

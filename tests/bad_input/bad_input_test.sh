@@ -106,7 +106,7 @@ expect "unknown key" 2 '/lights/0/colour: unknown key "colour"' -- "$B" render u
 expect "missing key" 2 '/camera/up: missing required key "up"' -- "$B" render missing.json -o x.exr
 expect "NaN" 2 'malformed JSON at line [0-9]+, column [0-9]+' -- "$B" render nan.json -o x.exr
 expect "number overflow" 2 "number overflow parsing '1e999'" -- "$B" render inf.json -o x.exr
-expect "negative radius" 2 '/objects/0/radius: got -1, expected a number > 0' -- "$B" render negradius.json -o x.exr
+expect "negative radius" 2 '/objects/0/radius: got -1, expected a length in \(0, 1e6\]' -- "$B" render negradius.json -o x.exr
 expect "field of view" 2 '/camera/fov_degrees: got 180, expected a number in \(0, 180\)' -- "$B" render fov.json -o x.exr
 expect "zero-length up" 2 '/camera/up: got \[0, 0, 0\], expected a non-zero direction' -- "$B" render zeroup.json -o x.exr
 expect "negative exponent" 2 '/highlight/exponent: got -1, expected a number >= 0' -- "$B" render exponent.json -o x.exr
@@ -115,9 +115,9 @@ expect "malformed mesh file" 2 'Vertex indices out of bounds' -- "$B" render bro
 expect "malformed .glb mesh file" 2 '/objects/0/file: got "broken.glb", expected a .glb file crosscheck reads \(.*broken.glb: tinygltf cannot read it' -- "$B" render brokenglb.json -o x.exr
 expect "mesh path escapes" 2 'expected a path inside the scene' -- "$B" render escape.json -o x.exr
 expect "environment map missing" 2 '/environment/file: got "missing.exr", expected a readable float EXR file' -- "$B" render envmissing.json -o x.exr
-expect "environment map negative" 2 'expected a map of finite radiances >= 0 \(.*negative.exr has -0.010000 at texel \(0, 0\) channel 1\)' -- "$B" render envnegative.json -o x.exr
+expect "environment map negative" 2 'expected a map of finite radiances in \[0, 1e15\] \(.*negative.exr has -0.010000 at texel \(0, 0\) channel 1\)' -- "$B" render envnegative.json -o x.exr
 expect "environment map not 2:1" 2 'expected an equirectangular map, width = 2 x height \(.*square.exr is 8x8\)' -- "$B" render envsquare.json -o x.exr
-expect "light field table negative" 2 'lfnegative.json: /lights/0/table/radiance/4/2: got -0.25, expected a number >= 0' -- "$B" render lfnegative.json -o x.exr
+expect "light field table negative" 2 'lfnegative.json: /lights/0/table/radiance/4/2: got -0.25, expected a number in \[0, 1e6\]' -- "$B" render lfnegative.json -o x.exr
 expect "light field table size" 2 '/lights/0/table/radiance: got .*, expected an array of 6 \[r, g, b\] entries' -- "$B" render lfsize.json -o x.exr
 expect "light field in a version 3 scene" 2 'lfversion.json: /lights/0/type: "light_field" is a light type of scene format version 4' -- "$B" render lfversion.json -o x.exr
 expect "Blender refuses a direction-dependent light field" 2 'lfdirection.json: /meta/references/0: "blender" cannot reproduce this scene exactly: .*a light field whose radiance varies with direction' -- "$B" refs --references refs lfdirection.json
@@ -152,6 +152,55 @@ expect "unsupported output format" 2 'expected a file name ending in .exr or .pn
 expect "malformed bench.json" 2 'badbench/bench.json: /points/0/median_s: got "fast", expected a number' -- "$B" report --bench badbench --out x.exr --scenes lambert-point --scenes-dir "$S" --references "$R" --no-attribution --no-stability
 expect "unknown term to leave out" 2 'without-term bogus: expected diffuse\|highlight\[:LIGHT\]' -- "$B" render "$S/lambert-point.json" -o x.exr --without-term bogus
 expect "bad option" 2 'spp' -- "$B" render "$S/lambert-point.json" -o x.exr --spp 0
+# Files that are not regular files: each ends at once (never a hang) with exit 2 naming it. The
+# `timeout 5` only turns a hang into a failure of this test.
+mkfifo fifo.json fifo.exr fifo.obj fifo.glb fifo.binary
+mkdir dir.json
+envscene envfifo.json fifo.exr
+edit objfifo.json "j['objects']=[{'name':'m','type':'mesh','material':'white','file':'fifo.obj'}]"
+edit glbfifo.json "j['objects']=[{'name':'m','type':'mesh','material':'white','file':'fifo.glb'}]"
+merlscene merlfifo.json fifo.binary 4
+expect "scene file is a FIFO" 2 'fifo.json: \(document root\): cannot read the scene file: fifo.json: is a FIFO, expected a regular file' -- timeout 5 "$B" render fifo.json -o x.exr
+expect "scene file is a directory" 2 'dir.json: is a directory, expected a regular file' -- timeout 5 "$B" render dir.json -o x.exr
+expect "scene file is a device" 2 '/dev/zero: is a character device, expected a regular file' -- timeout 5 "$B" render /dev/zero -o x.exr
+expect "environment map is a FIFO" 2 '/environment/file: .*fifo.exr: is a FIFO, expected a regular file' -- timeout 5 "$B" render envfifo.json -o x.exr
+expect "OBJ mesh is a FIFO" 2 '/objects/0/file: .*fifo.obj: is a FIFO, expected a regular file' -- timeout 5 "$B" render objfifo.json -o x.exr
+expect ".glb mesh is a FIFO" 2 '/objects/0/file: .*fifo.glb: is a FIFO, expected a regular file' -- timeout 5 "$B" render glbfifo.json -o x.exr
+expect "measured table is a FIFO" 2 '/materials/white/measured/file: .*fifo.binary: is a FIFO, expected a regular file' -- timeout 5 "$B" render merlfifo.json -o x.exr
+
+# Values that would take rays outside Embree's range or pixels past float (scene/limits.h).
+edit farcamera.json "j['camera']['position'][2]=1.9e18"
+edit widecamera.json "j['crosscheck_scene']=2; j['camera']={'type':'orthographic','position':[0,2,6],'look_at':[0,0.8,0],'up':[0,1,0],'view_width':1e300}"
+python3 -c "import json; j=json.load(open('$S/glass-sphere.json')); [o['interior'].update(ior=1e160) for o in j['objects'] if 'interior' in o]; json.dump(j,open('hugeior.json','w'))"
+edit hugeintensity.json "j['lights'][0]['intensity']=[1e308,1,1]"
+python3 -c "
+import struct
+b=open('good.binary','rb').read()
+open('huge.binary','wb').write(b[:12]+struct.pack('<d',1e308)+b[20:])"
+merlscene merlhuge.json huge.binary 4
+expect "camera beyond the engine's range" 2 'farcamera.json: /camera/position/2: got 1.9e\+18, expected a coordinate in \[-1e6, 1e6\]' -- "$B" render farcamera.json -o x.exr
+expect "orthographic width beyond the range" 2 '/camera/view_width: got 1e\+300, expected a length in \(0, 1e6\]' -- "$B" render widecamera.json -o x.exr
+expect "index of refraction beyond the range" 2 '/interior/ior: got 1e\+160, expected a number in \[1e-3, 1e3\]' -- "$B" render hugeior.json -o x.exr
+expect "intensity beyond the range" 2 '/lights/0/intensity/0: got 1e\+308, expected a number in \[0, 1e6\]' -- "$B" render hugeintensity.json -o x.exr
+expect "measured table entry beyond the range" 2 '/materials/white/measured/file: .*entry 0 \(channel R, theta_half 0, theta_diff 0, phi_diff 0\) is 1e\+308, expected a finite number <= 1e15' -- "$B" render merlhuge.json -o x.exr
+
+# The cost bound: refused at load, or stopped while tracing, with its pointer; and render --timeout.
+lightfield lfcost.json "t.update(u_cells=64, v_cells=64, theta_cells=1, phi_cells=1, radiance=[[1,1,1]]*4096); j['lights'][0]['samples']=256"
+python3 -c "
+import json; j=json.load(open('$S/glass-sphere.json'))
+glass={'transmission':{'color':[1,1,1],'filter':0,'transmit':1,'conserve_energy':False},'mirror':[0.5,0.5,0.5]}
+j['materials']={'glass':glass}; j['meta'].pop('tolerance'); j['meta'].pop('references'); j.pop('ambient_light', None)
+j['objects']=[{'name':'s%d'%i,'type':'sphere','center':[0,1,0],'radius':1+0.01*i,'material':'glass','interior':{'ior':1.5 if i%2 else 1.4}} for i in range(200)]
+j['max_trace_level']=256; json.dump(j,open('nestedglass.json','w'))
+j['image']={'width':1024,'height':768}; j['max_trace_level']=12; json.dump(j,open('slowglass.json','w'))
+j['max_trace_level']=64; json.dump(j,open('costlyglass.json','w'))"
+expect "light field over the cost bound" 2 'lfcost.json: /image: a render of about .* rays .*expected at most 1e\+10' -- "$B" render lfcost.json -o x.exr
+expect "supersampling override over the cost bound" 2 '/image: a render of about .* rays \(.* x 256 samples' -- timeout 10 "$B" render costlyglass.json -o x.exr --spp 16
+expect "recursion over the per-sample bound" 2 'nestedglass.json: /max_trace_level: one camera sample traced more than 1048576 rays' -- timeout 60 "$B" render nestedglass.json -o x.exr
+expect "render timeout" 1 'render slowglass.json timed out after 1 s \(--timeout\); nothing was written' -- timeout 10 "$B" render slowglass.json -o x.exr --timeout 1
+expect "render timeout not a number" 2 '--timeout: got nan, expected a finite number of seconds > 0' -- "$B" render slowglass.json -o x.exr --timeout nan
+mkdir dir.exr
+expect "output is a directory" 1 'dir.exr: cannot replace the file: Is a directory' -- "$B" render "$S/lambert-point.json" -o dir.exr
 [ -z "$(ls refs/povray 2>/dev/null)" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL a failed refs run wrote files"; }
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

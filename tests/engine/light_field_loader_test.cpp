@@ -75,7 +75,7 @@ TEST(LightFieldLoader, RejectsBadTables) {
                     "x phi_cells)");
     j = field_scene();
     j["lights"][0]["table"]["radiance"][4][1] = -0.5;
-    expect_rejected(j, "/lights/0/table/radiance/4/1", "got -0.5, expected a number >= 0");
+    expect_rejected(j, "/lights/0/table/radiance/4/1", "got -0.5, expected a number in [0, 1e6]");
     j = field_scene();
     j["lights"][0]["table"]["radiance"][7] = {1, 2};
     expect_rejected(j, "/lights/0/table/radiance/7", "an array of 3 finite numbers");

@@ -203,9 +203,44 @@ TEST(SceneLoaderTest, HugeNumberIsRejected) {
 TEST(SceneLoaderTest, NegativeRadius) {
     json j = base_scene();
     j["objects"][0]["radius"] = -1;
-    expect_rejected(j, "/objects/0/radius", "got -1, expected a number > 0");
+    expect_rejected(j, "/objects/0/radius", "got -1, expected a length in (0, 1e6]");
     j["objects"][0]["radius"] = 0;
-    expect_rejected(j, "/objects/0/radius", "expected a number > 0");
+    expect_rejected(j, "/objects/0/radius", "expected a length in (0, 1e6]");
+}
+
+// Values the engine would turn into rays outside Embree's range (scene/limits.h): refused with
+// their pointer, never an abort inside Embree.
+TEST(SceneLoaderTest, CoordinatesAndLengthsStayInTheEnginesRange) {
+    json j = base_scene();
+    j["camera"]["position"][2] = 1.9e18;
+    expect_rejected(j, "/camera/position/2", "got 1.9e+18, expected a coordinate in [-1e6, 1e6]");
+    j = base_scene();
+    j["objects"][0]["radius"] = 2e6;
+    expect_rejected(j, "/objects/0/radius", "expected a length in (0, 1e6]");
+    j = base_scene();
+    j["lights"][0]["position"][0] = -1e7;
+    expect_rejected(j, "/lights/0/position/0", "expected a coordinate in [-1e6, 1e6]");
+    j = base_scene();
+    j["camera"] = {{"type", "orthographic"},
+                   {"position", {0, 0, 5}},
+                   {"look_at", {0, 0, 0}},
+                   {"up", {0, 1, 0}},
+                   {"view_width", 1e300}};
+    expect_rejected(j, "/camera/view_width", "got 1e+300, expected a length in (0, 1e6]");
+    j = base_scene();
+    j["objects"][0]["transform"] = json::array({{{"scale", 1e7}}});
+    expect_rejected(j, "/objects/0/transform", "the sphere's centre reaches");
+    // At the limit itself the scene loads.
+    j = base_scene();
+    j["lights"][0]["position"][0] = 1e6;
+    EXPECT_NO_THROW(scene_from(j));
+}
+
+// Colours, intensities and weights are at most 1e6, so that pixels stay finite floats.
+TEST(SceneLoaderTest, RadiometricValuesAreBounded) {
+    json j = base_scene();
+    j["lights"][1]["intensity"][0] = 1e308;
+    expect_rejected(j, "/lights/1/intensity/0", "got 1e+308, expected a number in [0, 1e6]");
 }
 
 TEST(SceneLoaderTest, FovZeroAndOneHundredEighty) {
@@ -258,7 +293,7 @@ TEST(SceneLoaderTest, ReflectanceAboveOne) {
 TEST(SceneLoaderTest, NegativeLightIntensity) {
     json j = base_scene();
     j["lights"][1]["intensity"][2] = -1;
-    expect_rejected(j, "/lights/1/intensity/2", "expected a number >= 0");
+    expect_rejected(j, "/lights/1/intensity/2", "expected a number in [0, 1e6]");
 }
 
 TEST(SceneLoaderTest, UnknownMaterialName) {
@@ -411,7 +446,7 @@ TEST(SceneLoaderTest, UnknownEnumValues) {
 TEST(SceneLoaderTest, FadeDistanceMustBePositive) {
     json j = base_scene();
     j["lights"][0]["falloff"] = {{"type", "povray_fade"}, {"distance", 0}, {"power", 2}};
-    expect_rejected(j, "/lights/0/falloff/distance", "expected a number > 0");
+    expect_rejected(j, "/lights/0/falloff/distance", "expected a length in (0, 1e6]");
 }
 
 TEST(SceneLoaderTest, NoObjects) {
@@ -763,7 +798,7 @@ TEST_F(EnvironmentLoading, BadMapsAreRejectedNamingTheFile) {
     expect_map_rejected(negative, "negative.exr", "-0.250000 at texel (5, 2) channel 1");
     Image nan(8, 4);
     nan.pixels[0] = std::numeric_limits<float>::quiet_NaN();
-    expect_map_rejected(nan, "nan.exr", "a map of finite radiances >= 0");
+    expect_map_rejected(nan, "nan.exr", "a map of finite radiances in [0, 1e15]");
     write_image(Image(8, 4), dir_ / "sky.png");
     expect_rejected(scene(environment("sky.png")), "/environment/file", "a float EXR file",
                     dir_ / "scene.json");

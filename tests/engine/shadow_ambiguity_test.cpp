@@ -14,7 +14,8 @@
 namespace cc {
 namespace {
 
-const std::filesystem::path kScenes = std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes";
+const std::filesystem::path kAmbiguityScenes =
+    std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes";
 
 // A floor (object 0) and a ball of radius 0.1 whose lowest point is `gap` above the origin: a ray
 // rising from the origin crosses the ball over 0.2 from t = gap.
@@ -61,7 +62,7 @@ TEST(CacheMayBlock, ABlockerJustShortOfThePointLightIsAmbiguous) {
 }
 
 Scene canonical(const char* name, void (*edit)(nlohmann::json&) = nullptr) {
-    const auto file = kScenes / (std::string(name) + ".json");
+    const auto file = kAmbiguityScenes / (std::string(name) + ".json");
     nlohmann::json j = nlohmann::json::parse(read_file_bytes(file));
     if (edit) edit(j);
     return parse_scene(j.dump(), file);

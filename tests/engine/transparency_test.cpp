@@ -357,7 +357,10 @@ TEST(TransparencyFormat, EveryTransmissionKeyIsRequired) {
     expect_rejected(j, "/materials/glass/transmission/filter", "a number in [0, 1]");
     j = v2_scene();
     j["objects"][0]["interior"]["ior"] = 0;
-    expect_rejected(j, "/objects/0/interior/ior", "a number > 0");
+    expect_rejected(j, "/objects/0/interior/ior", "got 0, expected a number in [1e-3, 1e3]");
+    // 1e160 would square to infinity in the refracted direction (scene/limits.h).
+    j["objects"][0]["interior"]["ior"] = 1e160;
+    expect_rejected(j, "/objects/0/interior/ior", "expected a number in [1e-3, 1e3]");
 }
 
 TEST(TransparencyFormat, MirrorAndFresnelMirrorAreExclusive) {
