@@ -9,6 +9,7 @@
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenImageIO/color.h>
 #include <OpenImageIO/fmath.h>
+#include <openexr.h>
 #include <png.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <ctime>
+#include <functional>
 #include <stdexcept>
 #include <system_error>
 #include <vector>
@@ -76,15 +78,50 @@ void write_exr(const Image& image, const std::filesystem::path& tmp, const Image
     out.writePixels(image.height);
 }
 
-Image read_exr(const std::filesystem::path& file) {
-    Imf::InputFile in(file.c_str(), 0);
-    const Imf::ChannelList& channels = in.header().channels();
-    for (const char* name : {"R", "G", "B"}) {
-        if (!channels.findChannel(name)) {
-            throw std::runtime_error(file.string() + ": expected channels R, G, B; there is no " +
-                                     name);
+// The header through OpenEXR's core library, which reads the header alone (the C++ InputFile also
+// reads the chunk offset table, one entry per block of rows, whatever the header claims).
+ImageHeader read_exr_header(const std::filesystem::path& file) {
+    std::string error;
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.user_data = &error;
+    init.error_handler_fn = [](exr_const_context_t ctxt, exr_result_t, const char* message) {
+        void* user = nullptr;
+        if (exr_get_user_data(ctxt, &user) == EXR_ERR_SUCCESS && user) {
+            static_cast<std::string*>(user)->assign(message);
         }
+    };
+    exr_context_t ctxt = nullptr;
+    const exr_result_t started = exr_start_read(&ctxt, file.c_str(), &init);
+    struct Finish {
+        exr_context_t* c;
+        ~Finish() { exr_finish(c); }
+    } finish{&ctxt};
+    if (started != EXR_ERR_SUCCESS) {
+        throw std::runtime_error(error.empty() ? exr_get_default_error_message(started) : error);
     }
+    exr_attr_box2i_t data{}, display{};
+    const exr_attr_chlist_t* channels = nullptr;
+    if (exr_get_data_window(ctxt, 0, &data) != EXR_ERR_SUCCESS ||
+        exr_get_display_window(ctxt, 0, &display) != EXR_ERR_SUCCESS ||
+        exr_get_channels(ctxt, 0, &channels) != EXR_ERR_SUCCESS || !channels) {
+        throw std::runtime_error(error.empty() ? "no data window, display window or channels"
+                                               : error);
+    }
+    const auto window = [](const exr_attr_box2i_t& b) {
+        return ImageWindow{b.min.x, b.min.y, std::int64_t{b.max.x} - b.min.x + 1,
+                           std::int64_t{b.max.y} - b.min.y + 1};
+    };
+    ImageHeader header{window(data), window(display), {}};
+    for (int c = 0; c < channels->num_channels; ++c) {
+        header.channels.emplace_back(channels->entries[c].name.str,
+                                     static_cast<std::size_t>(channels->entries[c].name.length));
+    }
+    return header;
+}
+
+Image read_exr(const std::filesystem::path& file, const ImageLimits& limits) {
+    check_image_header(file, read_exr_header(file), limits);
+    Imf::InputFile in(file.c_str(), 0);
     const Imath::Box2i window = in.header().dataWindow();
     Image image =
         Image::uninitialized(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
@@ -139,9 +176,11 @@ bool encode_png(PngWrite& w, int width, int height, const std::vector<png_bytep>
     return true;
 }
 
-// Decodes into `samples` (8- or 16-bit RGB, native byte order); false on a libpng error.
+// Decodes into `samples` (8- or 16-bit RGB, native byte order) once `accept` has seen the IHDR's
+// size; false on a libpng error.
 bool decode_png(PngRead& r, std::vector<unsigned char>& samples, std::vector<png_bytep>& rows,
-                png_uint_32& width, png_uint_32& height, int& depth, int& color_type) {
+                png_uint_32& width, png_uint_32& height, int& depth, int& color_type,
+                const std::function<void(png_uint_32, png_uint_32)>& accept) {
     if (setjmp(png_jmpbuf(r.png))) return false;
     png_set_read_fn(r.png, &r, [](png_structp png, png_bytep data, png_size_t n) {
         auto* self = static_cast<PngRead*>(png_get_io_ptr(png));
@@ -155,6 +194,7 @@ bool decode_png(PngRead& r, std::vector<unsigned char>& samples, std::vector<png
     depth = png_get_bit_depth(r.png, r.info);
     color_type = png_get_color_type(r.png, r.info);
     if (color_type != PNG_COLOR_TYPE_RGB || (depth != 8 && depth != 16)) return true;
+    accept(width, height);  // may throw: every object here unwinds normally
     if (depth == 16) png_set_swap(r.png);
     png_read_update_info(r.png, r.info);
     const std::size_t row_bytes = png_get_rowbytes(r.png, r.info);
@@ -166,7 +206,7 @@ bool decode_png(PngRead& r, std::vector<unsigned char>& samples, std::vector<png
     return true;
 }
 
-Image read_png(const std::filesystem::path& file) {
+Image read_png(const std::filesystem::path& file, const ImageLimits& limits) {
     const std::string bytes = read_file_bytes(file);
     PngRead r;
     r.bytes = bytes;
@@ -178,7 +218,11 @@ Image read_png(const std::filesystem::path& file) {
     std::vector<png_bytep> rows;
     png_uint_32 width = 0, height = 0;
     int depth = 0, color_type = 0;
-    if (!decode_png(r, samples, rows, width, height, depth, color_type)) {
+    const auto accept = [&](png_uint_32 w, png_uint_32 h) {
+        const ImageWindow window{0, 0, w, h};
+        check_image_header(file, {window, window, {"R", "G", "B"}}, limits);
+    };
+    if (!decode_png(r, samples, rows, width, height, depth, color_type, accept)) {
         throw std::runtime_error(file.string() + ": cannot read image: " + r.error);
     }
     if (color_type != PNG_COLOR_TYPE_RGB || (depth != 8 && depth != 16)) {
@@ -281,16 +325,18 @@ void write_image(const Image& image, const std::filesystem::path& file,
     commit_file(tmp, file);
 }
 
-Image read_image(const std::filesystem::path& file) {
+Image read_image(const std::filesystem::path& file, const ImageLimits& limits) {
+    Image image;
     try {
         require_regular_file(file);
-        if (is_png(file)) return read_png(file);
-        return read_exr(file);
+        image = is_png(file) ? read_png(file, limits) : read_exr(file, limits);
     } catch (const std::exception& e) {
         const std::string what = e.what();
         if (what.rfind(file.string(), 0) == 0) throw;
         throw std::runtime_error(file.string() + ": cannot read image: " + what);
     }
+    if (limits.finite) require_finite_pixels(file, image);
+    return image;
 }
 
 ImageMetadata read_exr_metadata(const std::filesystem::path& file) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "image/image.h"
+#include "image/image_limits.h"
 
 namespace cc {
 
@@ -41,9 +42,13 @@ void write_image(const Image& image, const std::filesystem::path& file,
 std::string png_bytes(const Image& image, PngValues values, const ImageMetadata& metadata = {});
 
 // Reads an EXR's R, G, B channels as float (half and float as stored), or an 8- or 16-bit RGB
-// PNG normalised to [0, 1] (no transfer function is undone). Throws std::runtime_error naming
-// the file on failure, or when the file has no R, G, B (other formats: harness/image_algorithms).
-Image read_image(const std::filesystem::path& file);
+// PNG normalised to [0, 1] (no transfer function is undone). The header (OpenEXR's, the PNG's
+// IHDR) is checked against `limits` (image/image_limits.h) before any pixel is allocated: a
+// data window that is not the display window from (0, 0), channels other than R, G, B (and A),
+// a size over the limits. Throws std::runtime_error naming the file on failure,
+// ImageSizeMismatch for another size than `limits` asks for, NonFinitePixel when `limits` asks
+// for finite values (other formats: harness/image_algorithms).
+Image read_image(const std::filesystem::path& file, const ImageLimits& limits = {});
 
 // An EXR header's string attributes (the metadata write_image stored). Throws
 // std::runtime_error naming the file when it is not a readable EXR.

@@ -742,7 +742,7 @@ Image read_environment_map(const Node& n, const std::filesystem::path& file) {
     if (ext != ".exr") n.fail("a float EXR file (linear radiance)");
     Image map;
     try {
-        map = read_image(file);
+        map = read_image(file, {.max_side = 8192, .max_pixels = 8192 * 4096});
     } catch (const std::exception& e) {
         n.fail(std::string("a readable float EXR file (") + e.what() + ")");
     }

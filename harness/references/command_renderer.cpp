@@ -79,7 +79,7 @@ Image render_with_command(const CommandRenderer& renderer, const std::filesystem
     }
     Image image;
     try {
-        image = read_image(out);
+        image = read_image(out, ImageLimits::at_most_pixels_of(width, height));
     } catch (const std::exception& e) {
         throw RendererFailure(std::string("the renderer under test wrote an unreadable image: ") +
                               e.what() + stderr_part(r));

@@ -6,7 +6,10 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 
 #include <bit>
 #include <cmath>
@@ -15,6 +18,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/regular_file.h"
 #include "tests/harness/temp_dir.h"
 
 namespace cc {
@@ -170,6 +174,167 @@ TEST(ImageIoTest, RefusesWhatItCannotWriteOrReadExactly) {
             EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
         }
     }
+}
+
+// A 12000x6000 black half EXR, ZIP-compressed, written one scanline at a time: under 1 MB on
+// disk, 864 MB as float RGB.
+fs::path exr_bomb(const fs::path& dir) {
+    const fs::path file = dir / "bomb.exr";
+    OIIO::ImageSpec spec(12000, 6000, 3, OIIO::TypeDesc::HALF);
+    spec.attribute("compression", "zip");
+    auto out = OIIO::ImageOutput::create(file.string());
+    EXPECT_TRUE(out && out->open(file.string(), spec));
+    const std::vector<float> row(12000 * 3, 0.f);
+    for (int y = 0; y < 6000; ++y) out->write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data());
+    EXPECT_TRUE(out->close());
+    return file;
+}
+
+long peak_rss_kb() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss;
+}
+
+std::string error_of(const fs::path& file, const ImageLimits& limits = {}) {
+    try {
+        read_image(file, limits);
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST(ImageIoTest, AnExrOverTheLimitIsRefusedFromItsHeaderBeforeAnyPixelIsAllocated) {
+    const test::TempDir dir;
+    const fs::path bomb = exr_bomb(dir.path());
+    EXPECT_LT(fs::file_size(bomb), 2'000'000u);
+    const long before = peak_rss_kb();
+    EXPECT_EQ(error_of(bomb), bomb.string() +
+                                  ": the image is 12000x6000, over the limit of 16384 per side "
+                                  "and 33554432 pixels (not decoded)");
+    // Decoding it would take 864 MB; the refusal reads a header.
+    EXPECT_LT(peak_rss_kb() - before, 20'000);
+    // A size asked for is checked first, and told apart.
+    try {
+        read_image(bomb, ImageLimits::exactly(160, 120));
+        ADD_FAILURE() << "read";
+    } catch (const ImageSizeMismatch& e) {
+        EXPECT_EQ(e.width, 12000);
+        EXPECT_EQ(e.height, 6000);
+        EXPECT_EQ(std::string(e.what()),
+                  bomb.string() + ": the image is 12000x6000, expected 160x120 (not decoded)");
+    }
+    EXPECT_NE(error_of(bomb, ImageLimits::at_most_pixels_of(160, 120)).find("19200 pixels"),
+              std::string::npos);
+    EXPECT_LT(peak_rss_kb() - before, 20'000);
+}
+
+TEST(ImageIoTest, SizesWithinTheLimitsAreReadAndOthersRefused) {
+    const test::TempDir dir;
+    const Image image(8, 4);
+    for (const char* name : {"small.exr", "small.png"}) {
+        const fs::path file = dir.path() / name;
+        write_image(image, file);
+        EXPECT_EQ(read_image(file).width, 8);
+        EXPECT_EQ(read_image(file, ImageLimits::exactly(8, 4)).height, 4);
+        EXPECT_EQ(read_image(file, ImageLimits::at_most_pixels_of(4, 8)).width, 8);
+        EXPECT_THROW(read_image(file, ImageLimits::exactly(4, 8)), ImageSizeMismatch);
+        EXPECT_NE(error_of(file, {.max_side = 7}).find("8x4, over the limit of 7 per side"),
+                  std::string::npos)
+            << name;
+        EXPECT_NE(error_of(file, {.max_pixels = 31}).find("and 31 pixels"), std::string::npos);
+        EXPECT_NE(error_of(file, ImageLimits::at_most_pixels_of(4, 4)).find("16 pixels"),
+                  std::string::npos);
+    }
+    // A PNG wider than 16384 is refused from its IHDR.
+    const fs::path wide = dir.path() / "wide.png";
+    ASSERT_TRUE(
+        OIIO::ImageBuf(OIIO::ImageSpec(16385, 1, 3, OIIO::TypeDesc::UINT8)).write(wide.string()));
+    EXPECT_EQ(error_of(wide), wide.string() +
+                                  ": the image is 16385x1, over the limit of 16384 per side and "
+                                  "33554432 pixels (not decoded)");
+}
+
+TEST(ImageIoTest, ADataWindowOtherThanTheDisplayWindowFromTheOriginIsRefused) {
+    const test::TempDir dir;
+    const fs::path file = dir.path() / "window.exr";
+    OIIO::ImageSpec spec(16, 8, 3, OIIO::TypeDesc::FLOAT);
+    spec.x = spec.y = 100;
+    spec.full_x = spec.full_y = 0;
+    spec.full_width = spec.full_height = 200;
+    ASSERT_TRUE(OIIO::ImageBuf(spec).write(file.string()));
+    EXPECT_EQ(error_of(file), file.string() +
+                                  ": the data window is 16x8 from (100, 100), the display window "
+                                  "200x200 from (0, 0); expected both the same, from (0, 0)");
+    // The same frames, both away from the origin.
+    spec.full_x = spec.full_y = 100;
+    spec.full_width = 16;
+    spec.full_height = 8;
+    ASSERT_TRUE(OIIO::ImageBuf(spec).write(file.string()));
+    EXPECT_NE(error_of(file).find("the data window is 16x8 from (100, 100), the display window "
+                                  "16x8 from (100, 100)"),
+              std::string::npos);
+}
+
+TEST(ImageIoTest, OnlyRgbAndAlphaChannelsAreRead) {
+    const test::TempDir dir;
+    const fs::path file = dir.path() / "channels.exr";
+    const auto write = [&](std::vector<std::string> names) {
+        OIIO::ImageSpec spec(4, 4, static_cast<int>(names.size()), OIIO::TypeDesc::FLOAT);
+        spec.channelnames = std::move(names);
+        spec.alpha_channel = -1;
+        OIIO::ImageBuf buf(spec);
+        const float grey[4] = {0.25f, 0.25f, 0.25f, 1.f};
+        OIIO::ImageBufAlgo::fill(buf, grey);
+        EXPECT_TRUE(buf.write(file.string()));
+    };
+    write({"X", "Y", "Z"});
+    EXPECT_EQ(error_of(file),
+              file.string() + ": channels X, Y, Z; expected R, G, B and optionally A");
+    write({"R", "G", "B", "Z"});
+    EXPECT_NE(error_of(file).find("channels B, G, R, Z;"), std::string::npos) << error_of(file);
+    write({"R", "G"});
+    EXPECT_NE(error_of(file).find("channels G, R;"), std::string::npos);
+    write({"R", "G", "B", "A"});
+    const Image rgba = read_image(file);
+    ASSERT_EQ(rgba.pixels.size(), 48u);
+    for (const float v : rgba.pixels) EXPECT_EQ(v, 0.25f);
+}
+
+TEST(ImageIoTest, NonFiniteValuesAreReadAsStoredOrRefusedWhenAskedWithTheirPixel) {
+    const test::TempDir dir;
+    Image image(5, 3);
+    image.pixels[image.index(2, 1) + 2] = std::numeric_limits<float>::quiet_NaN();
+    image.pixels[image.index(4, 2) + 0] = std::numeric_limits<float>::infinity();
+    const fs::path file = dir.path() / "nan.exr";
+    write_image(image, file);
+    EXPECT_TRUE(std::isnan(read_image(file).pixels[image.index(2, 1) + 2]));
+    try {
+        read_image(file, {.finite = true});
+        ADD_FAILURE() << "read";
+    } catch (const NonFinitePixel& e) {
+        EXPECT_EQ(e.x, 2);
+        EXPECT_EQ(e.y, 1);
+        EXPECT_EQ(e.channel, 2);
+        EXPECT_EQ(std::string(e.what()),
+                  file.string() + ": pixel (2, 1) channel B is nan, expected a finite value");
+    }
+    image.pixels[image.index(2, 1) + 2] = 0;
+    write_image(image, file);
+    EXPECT_EQ(error_of(file, ImageLimits::exactly(5, 3)),
+              file.string() + ": pixel (4, 2) channel R is inf, expected a finite value");
+}
+
+TEST(ImageIoTest, FilesThatAreNotRegularAreRefusedWithoutOpeningThem) {
+    const test::TempDir dir;
+    const fs::path fifo = dir.path() / "fifo.exr";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_THROW(read_image(fifo), NotRegularFile);  // opening it would wait for a writer
+    EXPECT_EQ(error_of(fifo), fifo.string() + ": is a FIFO, expected a regular file");
+    EXPECT_EQ(error_of("/dev/zero"), "/dev/zero: is a character device, expected a regular file");
+    EXPECT_EQ(error_of(dir.path()),
+              dir.path().string() + ": is a directory, expected a regular file");
 }
 
 }  // namespace
