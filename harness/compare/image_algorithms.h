@@ -22,8 +22,9 @@ struct ImageAlgorithms {
     OiioCompareStats (*compare)(const Image& a, const Image& b, float fail, float warn);
     // Per-pixel mean over channels of |A − B| / full_scale through color_map("inferno").
     Image (*difference_map)(const Image& a, const Image& b, double full_scale);
-    // The first three channels of any image OpenImageIO reads, as float; throws
-    // std::runtime_error naming the file.
+    // R, G, B of any image OpenImageIO reads, as float, its header checked first against
+    // image/image_limits.h's default limits (the size, the windows, the channels); throws
+    // std::runtime_error naming the file, NotRegularFile for a FIFO, a device, a directory.
     Image (*read_any_image)(const std::filesystem::path& file);
 };
 

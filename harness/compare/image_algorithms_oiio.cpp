@@ -2,11 +2,14 @@
 // asks of OpenImageIO's library. Built with hidden visibility, so its calls bind inside it.
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
 
 #include <stdexcept>
 #include <string>
 
+#include "core/regular_file.h"
 #include "harness/compare/image_algorithms.h"
+#include "image/image_limits.h"
 
 namespace cc {
 namespace {
@@ -40,20 +43,28 @@ Image difference_map(const Image& a, const Image& b, double full_scale) {
     return out;
 }
 
+// The header (ImageInput's spec) is checked before any pixel is allocated, against the limits
+// of image/image_limits.h, as cc::read_image checks its own.
 Image read_any_image(const std::filesystem::path& file) {
-    OIIO::ImageBuf buf(file.string());
-    if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-        throw std::runtime_error(file.string() + ": cannot read image: " + buf.geterror());
+    require_regular_file(file);  // opening a FIFO would wait for a writer
+    const auto in = OIIO::ImageInput::open(file.string());
+    if (!in) throw std::runtime_error(file.string() + ": cannot read image: " + OIIO::geterror());
+    const OIIO::ImageSpec spec = in->spec();
+    check_image_header(file,
+                       {{spec.x, spec.y, spec.width, spec.height},
+                        {spec.full_x, spec.full_y, spec.full_width, spec.full_height},
+                        spec.channelnames},
+                       ImageLimits{});
+    // OpenImageIO orders R, G, B (then A) first; the first three are read.
+    if (spec.channelnames[0] != "R" || spec.channelnames[1] != "G" || spec.channelnames[2] != "B" ||
+        spec.depth != 1) {
+        throw std::runtime_error(file.string() + ": channels " + channel_list(spec.channelnames) +
+                                 " (depth " + std::to_string(spec.depth) +
+                                 "); expected R, G, B first, in one plane");
     }
-    const OIIO::ImageSpec& spec = buf.spec();
-    if (spec.nchannels < 3) {
-        throw std::runtime_error(file.string() + ": expected an RGB image, got " +
-                                 std::to_string(spec.nchannels) + " channel(s)");
-    }
-    Image image(spec.width, spec.height);
-    OIIO::ROI roi(0, spec.width, 0, spec.height, 0, 1, 0, 3);
-    if (!buf.get_pixels(roi, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
-        throw std::runtime_error(file.string() + ": cannot decode pixels: " + buf.geterror());
+    Image image = Image::uninitialized(spec.width, spec.height);
+    if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
+        throw std::runtime_error(file.string() + ": cannot read image: " + in->geterror());
     }
     return image;
 }
