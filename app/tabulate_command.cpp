@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "app/exit_codes.h"
+#include "app/number_option.h"
 #include "engine/merl_tabulation.h"
 
 namespace cc::app {
@@ -63,8 +64,8 @@ void add_tabulate_command(CLI::App& app) {
         ->check(CLI::IsMember({"ggx", "beckmann", "ward"}));
     cmd->add_option("--roughness", args->roughness,
                     "Blender's roughness r, alpha = r^2 (GGX and Beckmann)")
-        ->check(CLI::Range(0.0, 1.0));
-    cmd->add_option("--alpha", args->alpha, "The lobe's alpha")->check(CLI::Range(1e-4, 1.0));
+        ->check(finite_number(0, 1));
+    cmd->add_option("--alpha", args->alpha, "The lobe's alpha")->check(finite_number(1e-4, 1));
     cmd->add_option("-o,--output", args->output, "The table (MERL binary)")->required();
     cmd->add_option("--bound", args->bound,
                     "Also write the tabulation bound per cell (engine/merl_tabulation.h) as a MERL "
