@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "app/exit_codes.h"
 #include "app/image_option.h"
@@ -118,8 +119,19 @@ void run_check(const CheckArgs& args) {
     }
     UnderTest under_test;
     if (!args.image.empty()) {
+        // The header is checked against the scene's size before any pixel is decoded.
+        const int width = scene.image.width, height = scene.image.height;
         try {
-            under_test.image = read_image(args.image);
+            under_test.image = read_image(args.image, ImageLimits::exactly(width, height));
+        } catch (const ImageSizeMismatch& e) {
+            throw BadInput(args.image + ": the image under test is " + std::to_string(e.width) +
+                           "x" + std::to_string(e.height) + ", the scene's image (" + args.scene +
+                           " /image) is " + std::to_string(width) + "x" + std::to_string(height) +
+                           "; check an image rendered at the scene's size");
+        } catch (const NonFinitePixel& e) {
+            // Not bad input: the renderer under test made a value no reference can match.
+            std::printf("%s: the image under test fails: %s\n", args.scene.c_str(), e.what());
+            throw ExitWith{kExitFailure};
         } catch (const std::exception& e) {
             throw BadInput(e.what());
         }
