@@ -12,12 +12,14 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "harness/compare/image_algorithms.h"
 #include "image/image_io.h"
 #include "temp_dir.h"
 
@@ -93,6 +95,41 @@ void write_plain(const fs::path& file, int width = 160, int height = 120) {
     Image image(width, height);
     for (float& v : image.pixels) v = 0.25f;
     write_image(image, file);
+}
+
+bool same_bits(const Image& a, const Image& b) {
+    return a.width == b.width && a.height == b.height &&
+           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)) == 0;
+}
+
+// compare's reader (OpenImageIO's ImageInput) and image_io's (OpenEXR, libpng) give the same
+// bits for every committed reference and for a PNG and a half EXR: the header checks change no
+// valid image.
+TEST(ImageInput, BothReadersGiveTheSameBitsForValidImages) {
+    int references = 0;
+    for (const auto& renderer : fs::directory_iterator(kReferences)) {
+        if (!renderer.is_directory()) continue;
+        for (const auto& file : fs::directory_iterator(renderer.path())) {
+            if (file.path().extension() != ".exr") continue;
+            EXPECT_TRUE(
+                same_bits(image_algorithms().read_any_image(file.path()), read_image(file.path())))
+                << file.path();
+            ++references;
+        }
+    }
+    EXPECT_GT(references, 50);
+    const test::TempDir dir;
+    Image image(33, 7);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        image.pixels[i] = static_cast<float>(i % 301) / 300.f;
+    }
+    write_image(image, dir.path() / "a.png");
+    EXPECT_TRUE(same_bits(image_algorithms().read_any_image(dir.path() / "a.png"),
+                          read_image(dir.path() / "a.png")));
+    write_image(image, dir.path() / "a.exr");
+    oiiotool(dir.path(), "a.exr -d half -o half.exr");
+    EXPECT_TRUE(same_bits(image_algorithms().read_any_image(dir.path() / "half.exr"),
+                          read_image(dir.path() / "half.exr")));
 }
 
 TEST(ImageInput, FilesThatAreNotRegularEndCompareAndCheckAtOnce) {
