@@ -6,6 +6,7 @@
 
 #include "app/exit_codes.h"
 #include "app/image_option.h"
+#include "app/number_option.h"
 #include "app/watchdog.h"
 #include "engine/integrator.h"
 #include "image/image_io.h"
@@ -117,7 +118,7 @@ void add_render_command(CLI::App& app) {
         ->check(writable_image());
     cmd->add_option("--timeout", args->timeout,
                     "Give up after S seconds (exit 1, nothing written); default: no limit")
-        ->check(timeout_seconds());
+        ->check(finite_number(1e-3));
     cmd->callback([args] { run_render(*args); });
 }
 

@@ -3,9 +3,7 @@
 // leaves nothing behind (docs/bad-input.md, "Cost bound and timeout").
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <chrono>
-#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
@@ -56,24 +54,5 @@ class Watchdog {
     bool done_ = false;
     std::thread thread_;
 };
-
-// The check of a --timeout value: a finite number of seconds > 0.
-inline CLI::Validator timeout_seconds() {
-    return CLI::Validator(
-        [](const std::string& text) {
-            double v = 0;
-            try {
-                std::size_t used = 0;
-                v = std::stod(text, &used);
-                if (used != text.size()) v = 0;
-            } catch (const std::exception&) {
-                v = 0;
-            }
-            return std::isfinite(v) && v > 0
-                       ? std::string()
-                       : "got " + text + ", expected a finite number of seconds > 0";
-        },
-        "SECONDS");
-}
 
 }  // namespace cc::app

@@ -198,7 +198,7 @@ expect "light field over the cost bound" 2 'lfcost.json: /image: a render of abo
 expect "supersampling override over the cost bound" 2 '/image: a render of about .* rays \(.* x 256 samples' -- timeout 10 "$B" render costlyglass.json -o x.exr --spp 16
 expect "recursion over the per-sample bound" 2 'nestedglass.json: /max_trace_level: one camera sample traced more than 1048576 rays' -- timeout 60 "$B" render nestedglass.json -o x.exr
 expect "render timeout" 1 'render slowglass.json timed out after 1 s \(--timeout\); nothing was written' -- timeout 10 "$B" render slowglass.json -o x.exr --timeout 1
-expect "render timeout not a number" 2 '--timeout: got nan, expected a finite number of seconds > 0' -- "$B" render slowglass.json -o x.exr --timeout nan
+expect "render timeout not a number" 2 '--timeout: got nan, expected a finite number >= 0.001' -- "$B" render slowglass.json -o x.exr --timeout nan
 mkdir dir.exr
 expect "output is a directory" 1 'dir.exr: cannot replace the file: Is a directory' -- "$B" render "$S/lambert-point.json" -o dir.exr
 [ -z "$(ls refs/povray 2>/dev/null)" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL a failed refs run wrote files"; }
