@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "process_watch.h"
 #include "temp_dir.h"
 
 namespace cc {
@@ -32,16 +33,7 @@ bool contains(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
 }
 
-// A process is gone once kill(pid, 0) fails with ESRCH, or it is a zombie waiting to be reaped
-// by whoever inherited it.
-bool process_gone(pid_t pid) {
-    if (::kill(pid, 0) != 0 && errno == ESRCH) return true;
-    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-    std::string line;
-    if (!std::getline(stat, line)) return true;
-    const auto close = line.rfind(')');
-    return close != std::string::npos && close + 2 < line.size() && line[close + 2] == 'Z';
-}
+using test::process_gone;
 
 TEST(SubprocessTest, ExitZeroCapturesStdout) {
     const ProcessResult r = run_process(sh("printf 'hello\\nworld\\n'"));
@@ -185,6 +177,117 @@ TEST(SubprocessTest, ConfinedChildCanStillReadAndUseDevNull) {
     const ProcessResult r = run_process(spec);
     ASSERT_TRUE(r.ok()) << r.describe();
     EXPECT_EQ(r.stdout_text, "ok\n");
+}
+
+TEST(SubprocessTest, OutputTailIsBoundedAndEveryLineIsSeen) {
+    // 5000 short lines on each stream, then a line of 3000 characters on stdout.
+    ProcessSpec spec =
+        sh("i=0; while [ $i -lt 5000 ]; do echo line$i; echo err$i >&2; i=$((i+1)); done; "
+           "head -c 3000 /dev/zero | tr '\\0' x; echo");
+    spec.output_tail_bytes = 1000;
+    std::vector<std::string> lines;
+    spec.on_stdout_line = [&](const std::string& line) { lines.push_back(line); };
+    const ProcessResult r = run_process(spec);
+    ASSERT_TRUE(r.ok()) << r.describe();
+    std::size_t out_bytes = 3001, err_bytes = 0;
+    for (int i = 0; i < 5000; ++i) {
+        out_bytes += std::to_string(i).size() + 5;  // "lineN\n"
+        err_bytes += std::to_string(i).size() + 4;  // "errN\n"
+    }
+    EXPECT_EQ(r.stdout_text.size(), 1000u);
+    EXPECT_EQ(r.stderr_text.size(), 1000u);
+    EXPECT_EQ(r.stdout_dropped + 1000, out_bytes);
+    EXPECT_EQ(r.stderr_dropped + 1000, err_bytes);
+    EXPECT_EQ(r.stdout_text, std::string(999, 'x') + "\n");
+    EXPECT_EQ(r.stderr_text.substr(r.stderr_text.size() - 8), "err4999\n");
+    // Every line reaches the callback, the long one cut at the tail's length.
+    ASSERT_EQ(lines.size(), 5001u);
+    EXPECT_EQ(lines[0], "line0");
+    EXPECT_EQ(lines[4999], "line4999");
+    EXPECT_EQ(lines[5000], std::string(1000, 'x'));
+    EXPECT_TRUE(contains(r.describe(), "; stderr:\n...")) << r.describe();
+}
+
+TEST(SubprocessTest, AFloodOfOutputIsBoundedAndTheTimeoutHolds) {
+    const test::TempDir allowed;
+    ProcessSpec spec = sh("yes xxxxxxxxxxxxxxxx >&2");
+    spec.writable_only_under = allowed.path();
+    spec.output_tail_bytes = 64 * 1024;
+    spec.timeout = std::chrono::seconds(1);
+    const ProcessResult r = run_process(spec);
+    EXPECT_EQ(r.outcome, Outcome::kTimedOut) << r.describe();
+    EXPECT_LT(r.seconds, 8);
+    EXPECT_EQ(r.stderr_text.size(), 64u * 1024);
+    // What was read and let go: far more than was kept.
+    EXPECT_GT(r.stderr_dropped, std::size_t{16} << 20);
+    EXPECT_TRUE(contains(r.stderr_text, "xxxxxxxxxxxxxxxx\nxxxxxxxxxxxxxxxx\n"));
+}
+
+// A confined command that starts a process in a session of its own (setsid), marked so that
+// the test finds it from outside, waits until it has been seen, then ends as `then` says.
+std::string orphan_script(const std::string& marker, const std::filesystem::path& seen,
+                          const std::string& then) {
+    return "setsid sh -c \"sleep 60; : \"" + test::split_shell_word(marker) + " & while [ ! -e '" +
+           seen.string() + "' ]; do sleep 0.02; done; " + then;
+}
+
+TEST(SubprocessTest, EveryProcessOfAConfinedCommandEndsWithIt) {
+    struct Case {
+        std::string then;
+        Outcome outcome;
+        std::chrono::milliseconds timeout;
+    };
+    for (const Case& c : {Case{"exit 0", Outcome::kExited, std::chrono::seconds(30)},
+                          Case{"kill -SEGV $$", Outcome::kSignalled, std::chrono::seconds(30)},
+                          Case{"sleep 60", Outcome::kTimedOut, std::chrono::seconds(2)}}) {
+        const test::TempDir allowed, scratch;
+        const std::string marker = test::unique_marker("orphan");
+        test::MarkedProcessWatch watch(marker, scratch.path() / "seen");
+        ProcessSpec spec = sh(orphan_script(marker, scratch.path() / "seen", c.then));
+        spec.writable_only_under = allowed.path();
+        spec.timeout = c.timeout;
+        const ProcessResult r = run_process(spec);
+        const bool gone_at_return = watch.pid() > 0 && process_gone(watch.pid());
+        watch.stop();
+        EXPECT_EQ(r.outcome, c.outcome) << c.then << ": " << r.describe();
+        if (c.outcome == Outcome::kSignalled) {
+            EXPECT_EQ(r.signal, SIGSEGV);
+        }
+        ASSERT_GT(watch.pid(), 0) << c.then << ": the setsid process was never seen";
+        EXPECT_TRUE(gone_at_return) << c.then << ": " << watch.pid() << " outlived the command";
+    }
+}
+
+TEST(SubprocessTest, HiddenFoldersAreEmptyButForWhatIsVisible) {
+    const test::TempDir base;
+    const auto project = base.path() / "project";
+    std::filesystem::create_directories(project / "bin");
+    std::filesystem::create_directories(project / "work");
+    std::ofstream(project / "reference.txt") << "secret";
+    const auto tool = project / "bin" / "tool";
+    std::ofstream(tool) << "#!/bin/sh\necho tool ran\n";
+    std::filesystem::permissions(tool, std::filesystem::perms::owner_all);
+    // Reads, the visible program, a write in the work folder (inside the hidden one), an attempt
+    // to uncover the folder again, and the capabilities left.
+    ProcessSpec spec =
+        sh("cat project/reference.txt; ls -A project project/bin; project/bin/tool; "
+           "echo written > project/work/out.txt && cat project/work/out.txt; "
+           "umount project; cat project/reference.txt; grep CapEff /proc/self/status");
+    spec.working_directory = base.path();
+    spec.writable_only_under = project / "work";
+    spec.hidden = {project};
+    spec.visible = {tool};
+    const ProcessResult r = run_process(spec);
+    EXPECT_FALSE(contains(r.stdout_text, "secret")) << r.stdout_text;
+    EXPECT_TRUE(contains(r.stdout_text, "project:\nbin\nwork\n\nproject/bin:\ntool\n"))
+        << r.stdout_text;
+    EXPECT_TRUE(contains(r.stdout_text, "tool ran\n")) << r.describe();
+    EXPECT_TRUE(contains(r.stdout_text, "written\n")) << r.describe();
+    EXPECT_TRUE(contains(r.stdout_text, "CapEff:\t0000000000000000")) << r.stdout_text;
+    EXPECT_TRUE(std::filesystem::exists(project / "work" / "out.txt"));
+    std::ifstream in(project / "reference.txt");
+    std::string text;
+    EXPECT_TRUE(std::getline(in, text) && text == "secret");
 }
 
 TEST(SubprocessTest, StdinIsEmpty) {
