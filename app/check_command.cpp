@@ -128,9 +128,9 @@ void run_check(const CheckArgs& args) {
         // A renderer under test that fails is the check's failure (exit 1), with its stderr.
         // One that declines the scene is neither: exit 3, as it did, with its reason.
         try {
-            under_test.image =
-                render_with_command({args.renderer_command, std::chrono::seconds(args.timeout)},
-                                    args.scene, scene.image.width, scene.image.height);
+            under_test.image = render_with_command(
+                {args.renderer_command, std::chrono::seconds(args.timeout), {args.references}},
+                args.scene, scene.image.width, scene.image.height);
         } catch (const RendererFailure& e) {
             std::fprintf(stderr, "%s: %s\n", args.scene.c_str(), e.what());
             throw ExitWith{kExitFailure};

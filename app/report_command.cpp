@@ -74,8 +74,9 @@ void run_report_command(const ReportArgs& args) {
         o.attribution = !args.no_attribution;
         o.engine.fault = parse_fault(args.fault);
         if (!args.renderer_command.empty()) {
-            o.under_test =
-                CommandRenderer{args.renderer_command, std::chrono::seconds(args.timeout)};
+            o.under_test = CommandRenderer{args.renderer_command,
+                                           std::chrono::seconds(args.timeout),
+                                           {args.references, args.scenes_dir}};
         }
         if (!args.renderers.empty()) {
             std::stringstream list(args.renderers);

@@ -119,15 +119,21 @@ add_test(NAME report.renderer-command-crash
 set_tests_properties(report.renderer-command-crash PROPERTIES LABELS povray
     PASS_REGULAR_EXPRESSION "FAIL lambert-point vs povray: the renderer under test killed by signal 11")
 # Each other way a renderer under test goes wrong fails its scene's row with its cause: missing,
-# hanging, writing nothing, garbage, an image of another size, a write outside its folder.
-set(_copy "cp ${PROJECT_SOURCE_DIR}/references/povray/phong-ramp.exr {out} # {scene}")
+# hanging, writing nothing, garbage, an image of another size (the engine on its copy of the
+# scene, made wider), a write outside its folder, a committed reference copied (the repository
+# is hidden from it), {out} left a FIFO or a link to the reference.
+set(_wider "sed 's/\"width\": 160/\"width\": 200/' {scene} > wide.json && $<TARGET_FILE:crosscheck> render wide.json -o {out}")
+set(_reference "${PROJECT_SOURCE_DIR}/references/povray/lambert-point.exr")
 foreach(_case
         "missing@no-such-renderer {scene} {out}@not found"
         "hang@sleep 60 # {scene} {out}@timed out after 1 s"
         "nothing@true {scene} {out}@wrote no image at"
         "garbage@echo garbage > {out} # {scene}@wrote an unreadable image"
-        "wrong-size@${_copy}@wrote a 200x80 image. the scene's image is 160x120"
-        "outside@touch /tmp/crosscheck-outside-probe || true && ${_copy}@tried to write outside its work folder")
+        "wrong-size@${_wider}@wrote a 200x120 image. the scene's image is 160x120"
+        "outside@touch /tmp/crosscheck-outside-probe # {scene} {out}@exited with status 1 .it may write only in its work folder"
+        "reference@cp ${_reference} {out} || true # {scene}@wrote no image at"
+        "fifo@mkfifo {out} # {scene}@wrote a FIFO at {out}"
+        "link@ln -s ${_reference} {out} # {scene}@wrote a symbolic link at {out}")
     string(REPLACE "@" ";" _case "${_case}")
     list(GET _case 0 _name)
     list(GET _case 1 _command)

@@ -1,8 +1,18 @@
 #include "harness/references/command_renderer.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <optional>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/regular_file.h"
+#include "core/sha256.h"  // read_file_bytes
 
 #include "harness/process/subprocess.h"
 #include "harness/process/work_dir.h"
@@ -13,19 +23,16 @@
 namespace cc {
 namespace {
 
+namespace fs = std::filesystem;
+
 constexpr std::string_view kScene = "{scene}";
 constexpr std::string_view kOut = "{out}";
-
-void replace_all(std::string& text, std::string_view what, const std::string& with) {
-    for (auto at = text.find(what); at != std::string::npos;
-         at = text.find(what, at + with.size())) {
-        text.replace(at, what.size(), with);
-    }
-}
+// Of each output stream, what is kept: more than any message quotes (2000 characters).
+constexpr std::size_t kOutputTail = 64 * 1024;
 
 // A failure's stderr, for a program that exited successfully.
 std::string stderr_part(const ProcessResult& r) {
-    return r.stderr_text.empty() ? "" : "; stderr:\n" + r.stderr_text;
+    return r.stderr_tail();
 }
 
 // The reason a renderer gives for declining a scene: its stderr's first non-empty line.
@@ -34,6 +41,166 @@ std::string first_line(const std::string& text) {
     if (start == std::string::npos) return "the renderer under test gave no reason";
     const std::size_t end = text.find_first_of("\r\n", start);
     return text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
+// Every string member named "file" in the scene (mesh files, the environment map, MERL tables:
+// scene/scene.h's paths), so that a path a later format adds is copied too.
+void collect_files(nlohmann::json& j, std::vector<nlohmann::json*>& files) {
+    if (j.is_object()) {
+        for (auto it = j.begin(); it != j.end(); ++it) {
+            if (it.key() == "file" && it->is_string()) {
+                files.push_back(&*it);
+            } else {
+                collect_files(*it, files);
+            }
+        }
+    } else if (j.is_array()) {
+        for (auto& e : j) collect_files(e, files);
+    }
+}
+
+// A copy of the scene file and of every file it names in `dir`, where the program can read it
+// with the rest hidden. A path inside the scene's folder keeps its place relative to the scene;
+// another (absolute, as in a written variant, or leaving the folder) is copied to inputs/N/ and
+// the copy's scene names it there.
+struct SceneCopy {
+    fs::path file;                 // the copied scene
+    std::vector<fs::path> inputs;  // the files it names, where they were copied from
+};
+
+SceneCopy copy_scene(const fs::path& scene_file, const fs::path& dir) {
+    SceneCopy result;
+    const fs::path source = fs::absolute(scene_file);
+    const fs::path scene_dir = source.parent_path();
+    nlohmann::json scene;
+    try {
+        scene = nlohmann::json::parse(read_file_bytes(source));
+    } catch (const std::exception& e) {
+        throw RendererFailure("cannot copy the scene " + source.string() +
+                              " for the renderer under test: " + e.what());
+    }
+    std::vector<nlohmann::json*> files;
+    collect_files(scene, files);
+    bool renamed = false;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        const fs::path given = files[i]->get<std::string>();
+        const fs::path normal = given.lexically_normal();
+        fs::path to;
+        if (!given.is_absolute() && !normal.empty() && *normal.begin() != "..") {
+            to = dir / normal;
+        } else {
+            const fs::path rel = fs::path("inputs") / std::to_string(i) / given.filename();
+            *files[i] = rel.generic_string();
+            renamed = true;
+            to = dir / rel;
+        }
+        const fs::path from = given.is_absolute() ? given : scene_dir / given;
+        result.inputs.push_back(fs::absolute(from));
+        std::error_code ec;
+        fs::create_directories(to.parent_path(), ec);
+        if (!ec) fs::copy_file(from, to, fs::copy_options::skip_existing, ec);
+        if (ec) {
+            throw RendererFailure("cannot copy " + from.string() + ", which the scene names, for " +
+                                  "the renderer under test: " + ec.message());
+        }
+    }
+    result.file = dir / source.filename();
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (renamed) {
+        write_text_file(result.file, scene.dump(2) + "\n");
+    } else if (!ec) {
+        fs::copy_file(source, result.file, ec);  // the bytes as they are
+    }
+    if (ec) {
+        throw RendererFailure("cannot copy the scene " + source.string() +
+                              " for the renderer under test: " + ec.message());
+    }
+    return result;
+}
+
+std::string read_first_line(const fs::path& file) {
+    std::ifstream in(file);
+    std::string line;
+    std::getline(in, line);
+    return line;
+}
+
+// The nearest folder from `start` up that holds a project: a .git entry, or both scenes/ and
+// references/ (a copy of the project without git).
+std::optional<fs::path> project_root(const fs::path& start) {
+    std::error_code ec;
+    for (fs::path p = fs::weakly_canonical(start, ec); !ec; p = p.parent_path()) {
+        if (fs::exists(p / ".git", ec) ||
+            (fs::is_directory(p / "scenes", ec) && fs::is_directory(p / "references", ec))) {
+            return p;
+        }
+        if (p == p.root_path()) break;
+    }
+    return std::nullopt;
+}
+
+// A git checkout's repository (its common .git folder) and every checkout of it: another
+// worktree holds the same references, and the repository their history.
+void add_git_checkouts(const fs::path& root, std::vector<fs::path>& out) {
+    std::error_code ec;
+    fs::path git = root / ".git";
+    if (fs::is_regular_file(git, ec)) {  // a worktree: "gitdir: <its folder in the repository>"
+        const std::string line = read_first_line(git);
+        if (line.rfind("gitdir: ", 0) != 0) return;
+        git = fs::path(line.substr(8));
+        if (git.is_relative()) git = root / git;
+        const std::string common = read_first_line(git / "commondir");
+        if (!common.empty()) git = fs::path(common).is_relative() ? git / common : fs::path(common);
+    }
+    git = fs::weakly_canonical(git, ec);
+    if (ec || !fs::is_directory(git, ec)) return;
+    out.push_back(git);
+    if (git.filename() == ".git") out.push_back(git.parent_path());  // the main checkout
+    for (const auto& w : fs::directory_iterator(git / "worktrees", ec)) {
+        const fs::path dot_git = read_first_line(w.path() / "gitdir");  // <worktree>/.git
+        if (!dot_git.empty()) out.push_back(dot_git.parent_path());
+    }
+}
+
+// The executables the command names (an absolute path, or a word found on PATH), visible even
+// inside a hidden folder: the program under test, and a program a wrapper script is given. The
+// words are split as the shell would split plain words and simple quotes.
+std::vector<fs::path> named_executables(const std::string& command) {
+    std::vector<fs::path> out;
+    std::string word;
+    char quote = 0;
+    const auto flush = [&] {
+        if (!word.empty() && word.find('{') == std::string::npos) {
+            const bool path_like = word.find('/') != std::string::npos;
+            if (!path_like || fs::path(word).is_absolute()) {
+                if (const auto exe = find_executable(word)) {
+                    std::error_code ec;
+                    const fs::path real = fs::canonical(*exe, ec);
+                    if (!ec) out.push_back(real);
+                }
+            }
+        }
+        word.clear();
+    };
+    for (const char c : command) {
+        if (quote != 0) {
+            if (c == quote) {
+                quote = 0;
+            } else {
+                word += c;
+            }
+        } else if (c == '\'' || c == '"') {
+            quote = c;
+        } else if (std::isspace(static_cast<unsigned char>(c)) || c == ';' || c == '&' ||
+                   c == '|' || c == '(' || c == ')') {
+            flush();
+        } else {
+            word += c;
+        }
+    }
+    flush();
+    return out;
 }
 
 }  // namespace
@@ -45,37 +212,95 @@ void validate_command_template(const std::string& command) {
     }
 }
 
+std::string substitute_command(const std::string& command, const std::string& scene,
+                               const std::string& out) {
+    std::string text;
+    for (std::size_t at = 0; at < command.size();) {
+        if (command.compare(at, kScene.size(), kScene) == 0) {
+            text += scene;
+            at += kScene.size();
+        } else if (command.compare(at, kOut.size(), kOut) == 0) {
+            text += out;
+            at += kOut.size();
+        } else {
+            text += command[at++];
+        }
+    }
+    return text;
+}
+
+std::vector<fs::path> folders_to_hide(const fs::path& scene_file,
+                                      const std::vector<fs::path>& also) {
+    std::error_code ec;
+    std::vector<fs::path> starts{fs::weakly_canonical(fs::absolute(scene_file)).parent_path()};
+    starts.insert(starts.end(), also.begin(), also.end());
+    starts.push_back(fs::current_path(ec));
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) starts.push_back(self.parent_path());
+    std::vector<fs::path> hidden;
+    for (const auto& s : starts) {
+        if (s.empty()) continue;
+        if (&s == &starts.front() || std::find(also.begin(), also.end(), s) != also.end()) {
+            hidden.push_back(s);  // the scene's folder and the named ones, project or not
+        }
+        if (const auto root = project_root(s)) {
+            hidden.push_back(*root);
+            add_git_checkouts(*root, hidden);
+        }
+    }
+    std::sort(hidden.begin(), hidden.end());
+    hidden.erase(std::unique(hidden.begin(), hidden.end()), hidden.end());
+    return hidden;
+}
+
 Image render_with_command(const CommandRenderer& renderer, const std::filesystem::path& scene_file,
                           int width, int height) {
     validate_command_template(renderer.command);
     const WorkDir dir("renderer-under-test");
     const auto out = dir.path() / "out.exr";
-    std::string command = renderer.command;
+    const SceneCopy scene = copy_scene(scene_file, dir.path() / "scene");
     // Quoted for the shell: a path is one word whatever it holds.
-    replace_all(command, kScene, shell_quote({std::filesystem::absolute(scene_file).string()}));
-    replace_all(command, kOut, shell_quote({out.string()}));
+    const std::string command = substitute_command(
+        renderer.command, shell_quote({scene.file.string()}), shell_quote({out.string()}));
     ProcessSpec spec;
     spec.argv = {"/bin/sh", "-c", command};
     spec.working_directory = dir.path();
     spec.env = {{"HOME", dir.path().string()}, {"TMPDIR", dir.path().string()}};
     spec.writable_only_under = dir.path();
+    std::vector<fs::path> also = renderer.hidden;
+    // A written variant names its inputs in the project by absolute paths: their folders, and
+    // the project around them, are hidden too.
+    for (const auto& input : scene.inputs) also.push_back(input.parent_path());
+    spec.hidden = folders_to_hide(scene_file, also);
+    spec.visible = named_executables(renderer.command);
     spec.timeout = renderer.timeout;
+    spec.output_tail_bytes = kOutputTail;
     const ProcessResult r = run_process(spec);
-    // Outside its folder every file system is mounted read-only for it: a write there fails with
-    // EROFS, which a program that goes on regardless still names on stderr.
-    if (r.stderr_text.find(std::strerror(EROFS)) != std::string::npos) {
-        throw RendererFailure(
-            "the renderer under test tried to write outside its work folder (refused); it " +
-            r.describe());
-    }
     if (r.outcome == ProcessResult::Outcome::kExited && r.exit_code == kExitNotSupported) {
         throw RendererNotSupported(first_line(r.stderr_text));
     }
-    if (!r.ok()) throw RendererFailure("the renderer under test " + r.describe());
-    if (!std::filesystem::exists(out)) {
+    if (!r.ok()) {
+        std::string why = "the renderer under test " + r.outcome_text();
+        // Evidence of a refused write, from a program that failed: where it may write.
+        if (r.stderr_text.find(std::strerror(EROFS)) != std::string::npos) {
+            why +=
+                " (it may write only in its work folder, where {out} is: every other file "
+                "system is read-only for it)";
+        }
+        throw RendererFailure(why + r.stderr_tail());
+    }
+    std::error_code ec;
+    const auto type = fs::symlink_status(out, ec).type();
+    if (type == fs::file_type::not_found || type == fs::file_type::none) {
         throw RendererFailure(
             "the renderer under test exited successfully but wrote no image at {out}" +
             stderr_part(r));
+    }
+    // Not followed: a link could name a file the program cannot read itself (a reference).
+    if (type != fs::file_type::regular) {
+        throw RendererFailure("the renderer under test wrote " + file_kind_name(type) +
+                              " at {out} (" + out.string() + "), expected a regular file" +
+                              stderr_part(r));
     }
     Image image;
     try {

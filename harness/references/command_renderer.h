@@ -4,10 +4,12 @@
 // The command is a template with two placeholders, {scene} (the scene file's path) and {out}
 // (where it must write a linear float image, EXR), run through /bin/sh in a fresh work folder,
 // confined as the reference renderers are (it can write only in that folder; HOME and TMPDIR
-// point there), and killed after the timeout. A program that is missing, crashes, hangs, writes
-// no readable image of the scene's size, or tries to write outside its folder (its stderr
-// naming the refusal, "Read-only file system") fails with its stderr: never a pass. A program
-// that exits with status 3 declares it cannot render the scene (a feature it does not have), the
+// point there; every process it starts ends with it), and killed after the timeout. {scene} is a
+// copy, in the work folder, of the scene and of every file it names; the scene's folder, the
+// references and the project are hidden from it (docs/testing-your-renderer.md, "What the
+// renderer sees"). A program that is missing, crashes, hangs, or writes no readable image of the
+// scene's size (a regular file at {out}) fails with its stderr: never a pass. A program that
+// exits with status 3 declares it cannot render the scene (a feature it does not have), the
 // first line of its stderr saying why: not supported, which is not a failure.
 #pragma once
 
@@ -26,6 +28,10 @@ namespace cc {
 struct CommandRenderer {
     std::string command;  // e.g. "./myrenderer {scene} -o {out}"
     std::chrono::seconds timeout{300};
+    // Folders the program must not see besides those render_with_command finds itself (the
+    // scene's folder, the project around it): `check` and `report` name their references
+    // folder here, and report its scenes folder.
+    std::vector<std::filesystem::path> hidden = {};
 };
 
 // The exit status by which a renderer under test declines a scene it cannot render.
@@ -38,6 +44,18 @@ struct RendererNotSupported : std::runtime_error {
 
 // Throws std::invalid_argument unless the template has both placeholders.
 void validate_command_template(const std::string& command);
+
+// `command` with each {scene} and {out} replaced in one pass: a replacement is never scanned
+// again, so a path holding "{out}" stays as it is.
+std::string substitute_command(const std::string& command, const std::string& scene,
+                               const std::string& out);
+
+// The folders a renderer under test must not see for `scene_file`: its folder, `also`, and the
+// project around each of them, around crosscheck's current folder and around its executable (the
+// nearest folder up with a .git entry, or with both scenes/ and references/; for a git checkout,
+// every checkout of its repository and the repository itself).
+std::vector<std::filesystem::path> folders_to_hide(const std::filesystem::path& scene_file,
+                                                   const std::vector<std::filesystem::path>& also);
 
 // The image `renderer` makes of the scene in `scene_file`, which must be width × height (the
 // scene's image size). Throws RendererFailure, or RendererNotSupported.
