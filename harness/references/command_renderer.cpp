@@ -130,22 +130,25 @@ std::string read_first_line(const fs::path& file) {
 // references/ (a copy of the project without git).
 std::optional<fs::path> project_root(const fs::path& start) {
     std::error_code ec;
-    for (fs::path p = fs::weakly_canonical(start, ec); !ec; p = p.parent_path()) {
-        if (fs::exists(p / ".git", ec) ||
-            (fs::is_directory(p / "scenes", ec) && fs::is_directory(p / "references", ec))) {
+    fs::path p = fs::weakly_canonical(fs::absolute(start, ec), ec);
+    if (ec) return std::nullopt;
+    for (;; p = p.parent_path()) {
+        // Each test with its own error code: is_directory sets it for a missing path.
+        std::error_code a, b, c;
+        if (fs::exists(p / ".git", a) ||
+            (fs::is_directory(p / "scenes", b) && fs::is_directory(p / "references", c))) {
             return p;
         }
-        if (p == p.root_path()) break;
+        if (p == p.root_path()) return std::nullopt;
     }
-    return std::nullopt;
 }
 
 // A git checkout's repository (its common .git folder) and every checkout of it: another
 // worktree holds the same references, and the repository their history.
 void add_git_checkouts(const fs::path& root, std::vector<fs::path>& out) {
-    std::error_code ec;
     fs::path git = root / ".git";
-    if (fs::is_regular_file(git, ec)) {  // a worktree: "gitdir: <its folder in the repository>"
+    // A worktree's .git is a file: "gitdir: <its folder in the repository>".
+    if (std::error_code ec; fs::is_regular_file(git, ec)) {
         const std::string line = read_first_line(git);
         if (line.rfind("gitdir: ", 0) != 0) return;
         git = fs::path(line.substr(8));
@@ -153,6 +156,7 @@ void add_git_checkouts(const fs::path& root, std::vector<fs::path>& out) {
         const std::string common = read_first_line(git / "commondir");
         if (!common.empty()) git = fs::path(common).is_relative() ? git / common : fs::path(common);
     }
+    std::error_code ec;
     git = fs::weakly_canonical(git, ec);
     if (ec || !fs::is_directory(git, ec)) return;
     out.push_back(git);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -159,6 +160,25 @@ TEST(CommandRenderer, TheCommittedReferencesCannotBeRead) {
                    "' >&2; exit 4 # {scene} {out}");
     EXPECT_EQ(listing.find("lambert-point.json"), std::string::npos) << listing;
     EXPECT_EQ(listing.find("CMakeLists.txt"), std::string::npos) << listing;
+}
+
+// The project is found from the scene: a git worktree's folder, its repository and the
+// repository's main checkout (which hold the same references).
+TEST(CommandRenderer, TheProjectAroundTheSceneIsHiddenWithEveryCheckout) {
+    const test::TempDir dir;
+    const auto main = std::filesystem::canonical(dir.path()) / "main";
+    const auto wt = std::filesystem::canonical(dir.path()) / "wt";
+    std::filesystem::create_directories(main / ".git" / "worktrees" / "wt");
+    std::filesystem::create_directories(wt / "scenes" / "sub");
+    std::ofstream(wt / ".git") << "gitdir: " << (main / ".git" / "worktrees" / "wt").string()
+                               << "\n";
+    std::ofstream(main / ".git" / "worktrees" / "wt" / "commondir") << "../..\n";
+    std::ofstream(main / ".git" / "worktrees" / "wt" / "gitdir") << (wt / ".git").string() << "\n";
+    std::ofstream(wt / "scenes" / "sub" / "s.json") << "{}";
+    const auto hidden = folders_to_hide(wt / "scenes" / "sub" / "s.json", {});
+    for (const auto& want : {wt / "scenes" / "sub", wt, main, main / ".git"}) {
+        EXPECT_NE(std::find(hidden.begin(), hidden.end(), want), hidden.end()) << want;
+    }
 }
 
 // The engine as the command renders a scene with a mesh file (copied beside the scene's copy)
