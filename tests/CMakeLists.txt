@@ -56,6 +56,20 @@ add_test(NAME bad_input.command_line
             ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/references)
 set_tests_properties(bad_input.command_line PROPERTIES LABELS unit)
 
+# The JSON Schema agrees with the loader (label unit): every scene of the repository is valid
+# under schema/scene.schema.json, and each schema class of bad input is refused by both the
+# loader and Ajv at the same pointer (tests/schema/schema_test.mjs; Ajv is installed in
+# tests/schema by tools/install-deps.sh).
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+    add_test(NAME schema.agrees-with-loader
+        COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/schema/schema_test.mjs
+                $<TARGET_FILE:crosscheck> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(schema.agrees-with-loader PROPERTIES LABELS unit)
+else()
+    message(WARNING "node not found: the schema test is not registered (tools/install-deps.sh installs it)")
+endif()
+
 # The statistical comparison of sampled (area-light, environment, global-illumination) scenes against committed Cycles
 # references neither flakes nor hides a 1 % bias (label blender: needs the references, not
 # Blender).

@@ -65,3 +65,9 @@ if [ ! -d "$root/tests/browser/node_modules/playwright-core" ]; then
   echo "install-deps: npm ci in tests/browser" >&2
   (cd "$root/tests/browser" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 fi
+
+# The schema test validates scenes with Ajv, pinned by tests/schema/package-lock.json.
+if [ ! -d "$root/tests/schema/node_modules/ajv" ]; then
+  echo "install-deps: npm ci in tests/schema" >&2
+  (cd "$root/tests/schema" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+fi
