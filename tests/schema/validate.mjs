@@ -17,8 +17,9 @@ export const defaultSchema = resolve(dirname(fileURLToPath(import.meta.url)),
                                      "../../schema/scene.schema.json");
 
 // A validate(document) function for the schema at `path`. Strict: a keyword Ajv does not know
-// is an error in the schema, not silently ignored; a key required in an if (a condition, not a
-// declaration) need not be declared beside it.
+// is an error in the schema, not silently ignored. But a key required in an if need not be
+// declared beside it, and an if/then branch need not restate the type its key's own schema
+// states (strictRequired, strictTypes off).
 export function compile(path = defaultSchema) {
     const ajv = new Ajv2020({ allErrors: true, verbose: true, strict: true, strictRequired: false,
                               strictTypes: false });
