@@ -28,14 +28,6 @@ ImageLimits ImageLimits::exactly(int width, int height) {
     return limits;
 }
 
-ImageLimits ImageLimits::at_most_pixels_of(int width, int height) {
-    ImageLimits limits;
-    limits.max_side = std::max({limits.max_side, width, height});
-    limits.max_pixels = std::int64_t{width} * height;
-    limits.finite = true;
-    return limits;
-}
-
 std::string channel_list(const std::vector<std::string>& channels) {
     std::string text;
     for (const auto& c : channels) text += (text.empty() ? "" : ", ") + c;

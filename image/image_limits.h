@@ -27,9 +27,6 @@ struct ImageLimits {
 
     // Exactly width x height, every value finite: an image under test of a scene.
     static ImageLimits exactly(int width, int height);
-    // No more pixels than width x height, every value finite: a renderer's output, decoded only
-    // when it costs no more than the scene's own image.
-    static ImageLimits at_most_pixels_of(int width, int height);
 };
 
 // A rectangle of pixels as a header states it: origin and size (64-bit, as a header may

@@ -306,20 +306,18 @@ Image render_with_command(const CommandRenderer& renderer, const std::filesystem
                               " at {out} (" + out.string() + "), expected a regular file" +
                               stderr_part(r));
     }
-    Image image;
+    // Its size is checked on the header, before any pixel is decoded (image/image_limits.h).
     try {
-        image = read_image(out, ImageLimits::at_most_pixels_of(width, height));
+        return read_image(out, ImageLimits::exactly(width, height));
+    } catch (const ImageSizeMismatch& e) {
+        throw RendererFailure("the renderer under test wrote a " + std::to_string(e.width) + "x" +
+                              std::to_string(e.height) + " image; the scene's image is " +
+                              std::to_string(width) + "x" + std::to_string(height) +
+                              stderr_part(r));
     } catch (const std::exception& e) {
         throw RendererFailure(std::string("the renderer under test wrote an unreadable image: ") +
                               e.what() + stderr_part(r));
     }
-    if (image.width != width || image.height != height) {
-        throw RendererFailure("the renderer under test wrote a " + std::to_string(image.width) +
-                              "x" + std::to_string(image.height) + " image; the scene's image is " +
-                              std::to_string(width) + "x" + std::to_string(height) +
-                              stderr_part(r));
-    }
-    return image;
 }
 
 std::vector<Image> render_scenes_with_command(const CommandRenderer& renderer,

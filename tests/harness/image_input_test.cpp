@@ -194,9 +194,10 @@ TEST(ImageInput, AnExrBombIsRefusedFromItsHeaderWithLittleMemory) {
         crosscheck(dir.path(), {"check", kScene, "--references", kReferences, "--renderer-command",
                                 "cp '" + (dir.path() / "bomb.exr").string() + "' {out} # {scene}"});
     EXPECT_EQ(renderer.status, 1) << renderer.err;
+    // Told from the header: its size is not the scene's.
     EXPECT_TRUE(has(renderer.err,
-                    "the image is 12000x6000, over the limit of 16384 per side and "
-                    "19200 pixels (not decoded)"))
+                    "the renderer under test wrote a 12000x6000 image; the scene's image is "
+                    "160x120"))
         << renderer.err;
     EXPECT_LT(renderer.max_rss_kb, 64'000);
 }

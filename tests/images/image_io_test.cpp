@@ -225,8 +225,6 @@ TEST(ImageIoTest, AnExrOverTheLimitIsRefusedFromItsHeaderBeforeAnyPixelIsAllocat
         EXPECT_EQ(std::string(e.what()),
                   bomb.string() + ": the image is 12000x6000, expected 160x120 (not decoded)");
     }
-    EXPECT_NE(error_of(bomb, ImageLimits::at_most_pixels_of(160, 120)).find("19200 pixels"),
-              std::string::npos);
     EXPECT_LT(peak_rss_kb() - before, 20'000);
 }
 
@@ -238,14 +236,11 @@ TEST(ImageIoTest, SizesWithinTheLimitsAreReadAndOthersRefused) {
         write_image(image, file);
         EXPECT_EQ(read_image(file).width, 8);
         EXPECT_EQ(read_image(file, ImageLimits::exactly(8, 4)).height, 4);
-        EXPECT_EQ(read_image(file, ImageLimits::at_most_pixels_of(4, 8)).width, 8);
         EXPECT_THROW(read_image(file, ImageLimits::exactly(4, 8)), ImageSizeMismatch);
         EXPECT_NE(error_of(file, {.max_side = 7}).find("8x4, over the limit of 7 per side"),
                   std::string::npos)
             << name;
         EXPECT_NE(error_of(file, {.max_pixels = 31}).find("and 31 pixels"), std::string::npos);
-        EXPECT_NE(error_of(file, ImageLimits::at_most_pixels_of(4, 4)).find("16 pixels"),
-                  std::string::npos);
     }
     // A PNG wider than 16384 is refused from its IHDR.
     const fs::path wide = dir.path() / "wide.png";
