@@ -10,6 +10,7 @@
 #include "scene/ray_budget.h"
 #include "scene/scene_error.h"
 #include "scene/scene_loader.h"
+#include "tests/engine/light_field_scene.h"
 
 namespace cc {
 namespace ray_budget_test {
@@ -18,62 +19,33 @@ using json = nlohmann::json;
 
 const char* const kFile = "/nonexistent/ray-budget.json";
 
+// light_field_scene.h's camera, sphere and material, lit by one point light.
 json small_scene(int version) {
-    return {{"crosscheck_scene", version},
-            {"image", {{"width", 16}, {"height", 12}}},
-            {"camera",
-             {{"type", "perspective"},
-              {"position", {0, 1, 6}},
-              {"look_at", {0, 1, 0}},
-              {"up", {0, 1, 0}},
-              {"fov_degrees", 45}}},
-            {"lights",
-             {{{"name", "key"},
-               {"type", "point"},
-               {"position", {3, 4, 4}},
-               {"intensity", {1, 1, 1}},
-               {"falloff", {{"type", "none"}}},
-               {"shadows", true}}}},
-            {"materials", {{"white", {{"diffuse", {0.8, 0.8, 0.8}}}}}},
-            {"objects",
-             {{{"name", "ball"},
-               {"type", "sphere"},
-               {"center", {0, 1, 0}},
-               {"radius", 1},
-               {"material", "white"}}}}};
+    json j = light_field_scene({1, 1, 1}, 1, 1, 1, 1, {{1, 1, 1}});
+    j["crosscheck_scene"] = version;
+    j["lights"] = {{{"name", "key"},
+                    {"type", "point"},
+                    {"position", {3, 4, 4}},
+                    {"intensity", {1, 1, 1}},
+                    {"falloff", {{"type", "none"}}},
+                    {"shadows", true}}};
+    return j;
 }
 
-// A light field of u x v cells at samples² strata each, the rest of small_scene.
-json light_field_scene(int cells, int samples) {
-    json j = small_scene(4);
-    j["lights"] = {{{"name", "panel"},
-                    {"type", "light_field"},
-                    {"intensity", {1, 1, 1}},
-                    {"shadows", true},
-                    {"center", {0, 4, 0}},
-                    {"axis1", {1, 0, 0}},
-                    {"axis2", {0, 0, 1}},
-                    {"samples", samples},
-                    {"seed", 1},
-                    {"interpolation", "closest"},
-                    {"table",
-                     {{"u_cells", cells},
-                      {"v_cells", cells},
-                      {"theta_cells", 1},
-                      {"phi_cells", 1},
-                      {"radiance", json::array()}}}}};
-    for (int i = 0; i < cells * cells; ++i) {
-        j["lights"][0]["table"]["radiance"].push_back({1, 1, 1});
-    }
+// A light field of cells x cells at samples² strata each (light_field_scene.h: 8 x 6 pixels).
+json light_field(int cells, int samples) {
+    json j = light_field_scene({1, 1, 1}, cells, cells, 1, 1,
+                               json::array_t(static_cast<std::size_t>(cells * cells), {1, 1, 1}));
+    j["lights"][0]["samples"] = samples;
     return j;
 }
 
 TEST(RayBudget, TheEstimateCountsEveryLightSample) {
-    const Scene s = parse_scene(light_field_scene(4, 3).dump(), kFile);
+    const Scene s = parse_scene(light_field(4, 3).dump(), kFile);
     const RayEstimate e = estimate_rays(s, 2);
     EXPECT_EQ(e.per_shading_point, 4.0 * 4 * 3 * 3);
     EXPECT_EQ(e.per_camera_sample, 1 + e.per_shading_point);
-    EXPECT_EQ(e.total, 16.0 * 12 * 2 * 2 * e.per_camera_sample);
+    EXPECT_EQ(e.total, 8.0 * 6 * 2 * 2 * e.per_camera_sample);
 }
 
 TEST(RayBudget, AMirrorMultipliesByTheTraceLevel) {
@@ -87,18 +59,18 @@ TEST(RayBudget, AMirrorMultipliesByTheTraceLevel) {
 TEST(RayBudget, ALightFieldOverTheBoundIsRefusedAtLoad) {
     // 64 x 64 cells at 256² strata: 2.7e8 shadow rays per shading point.
     try {
-        parse_scene(light_field_scene(64, 256).dump(), kFile);
+        parse_scene(light_field(64, 256).dump(), kFile);
         ADD_FAILURE() << "accepted";
     } catch (const SceneError& e) {
         EXPECT_EQ(e.json_path(), "/image");
         EXPECT_NE(std::string(e.what()).find("expected at most 1e+10"), std::string::npos)
             << e.what();
     }
-    EXPECT_NO_THROW(parse_scene(light_field_scene(4, 4).dump(), kFile));
+    EXPECT_NO_THROW(parse_scene(light_field(4, 4).dump(), kFile));
 }
 
 TEST(RayBudget, ASuperSamplingOverrideIsHeldToTheBound) {
-    const Scene s = parse_scene(light_field_scene(64, 16).dump(), kFile);
+    const Scene s = parse_scene(light_field(64, 16).dump(), kFile);
     EXPECT_NO_THROW(require_within_ray_budget(s, 1));
     EXPECT_THROW(require_within_ray_budget(s, 16), SceneError);
 }
