@@ -132,6 +132,10 @@ Variants variants_of(const Scene& scene) {
 
 }  // namespace
 
+bool belongs_to_no_light(const std::string& term) {
+    return term == "mirror";
+}
+
 std::size_t attribution_runs(const Scene& scene) {
     const Variants v = variants_of(scene);
     return v.parts.size() + (v.flat ? 2 : 0);
@@ -184,6 +188,11 @@ std::string Attribution::summary() const {
     char buf[256];
     const Share& t = by_term.empty() ? Share{"?", 0, 0} : by_term.front();
     const Share& l = by_light.empty() ? Share{"?", 0, 0} : by_light.front();
+    if (belongs_to_no_light(t.part)) {
+        std::snprintf(buf, sizeof buf, "%s (%.0f%% of the difference by term)", t.part.c_str(),
+                      100 * t.share);
+        return buf;
+    }
     std::snprintf(buf, sizeof buf, "%s of %s (%.0f%% of the difference by term, %.0f%% by light)",
                   t.part.c_str(), l.part.c_str(), 100 * t.share, 100 * l.share);
     return buf;

@@ -27,9 +27,13 @@ struct Share {
 struct Attribution {
     std::vector<Share> by_light;  // each light, plus "ambient" and "background" where used
     std::vector<Share> by_term;   // ambient, diffuse, highlight, mirror, background where used
-    // "highlight of light 'blue' (93% of the difference by term, 97% by light)"
+    // "highlight of light 'blue' (93% of the difference by term, 97% by light)"; a term that
+    // belongs to no light is named alone: "mirror (80% of the difference by term)".
     std::string summary() const;
 };
+
+// "mirror": what the mirrors add, whichever light's (or the ambient's) light they reflect.
+bool belongs_to_no_light(const std::string& term);
 
 // Renders the variant scenes, in order, in one call: with the reference renderer (one Blender
 // process for all; POV-Ray processes in parallel), or with the renderer under test.
