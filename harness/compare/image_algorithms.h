@@ -26,6 +26,9 @@ struct ImageAlgorithms {
     // image/image_limits.h's default limits (the size, the windows, the channels); throws
     // std::runtime_error naming the file, NotRegularFile for a FIFO, a device, a directory.
     Image (*read_any_image)(const std::filesystem::path& file);
+    // Per channel, the sum of each pixel's 3×3 neighbourhood, the pixel included, pixels outside
+    // the image counting 0 (ImageBufAlgo::convolve with a 3×3 box of ones).
+    Image (*neighbourhood_sum)(const Image& image);
 };
 
 // The library's functions, loaded on first use from lib/ beside the executable's bin/. Throws

@@ -69,7 +69,28 @@ Image read_any_image(const std::filesystem::path& file) {
     return image;
 }
 
-constexpr ImageAlgorithms kAlgorithms{compare, difference_map, read_any_image};
+Image neighbourhood_sum(const Image& image) {
+    // A one-pixel black border around the image, so that every neighbour convolve reads lies in
+    // the data window and none is made up by its wrap mode.
+    OIIO::ImageBuf padded(
+        OIIO::ImageSpec(image.width + 2, image.height + 2, 3, OIIO::TypeDesc::FLOAT));
+    OIIO::ImageBufAlgo::zero(padded);
+    const OIIO::ImageBuf src = wrap(image);
+    OIIO::ImageBufAlgo::paste(padded, 1, 1, 0, 0, src);
+    OIIO::ImageSpec kernel_spec(3, 3, 1, OIIO::TypeDesc::FLOAT);
+    kernel_spec.x = kernel_spec.y = -1;  // centred on the pixel
+    OIIO::ImageBuf kernel(kernel_spec);
+    const float one = 1.f;
+    OIIO::ImageBufAlgo::fill(kernel, {&one, 1});
+    const OIIO::ROI inside(1, image.width + 1, 1, image.height + 1, 0, 1, 0, 3);
+    OIIO::ImageBuf sum = OIIO::ImageBufAlgo::convolve(padded, kernel, false, inside);
+    if (sum.has_error()) throw std::runtime_error("neighbourhood sum: " + sum.geterror());
+    Image out(image.width, image.height);
+    sum.get_pixels(inside, OIIO::TypeDesc::FLOAT, out.pixels.data());
+    return out;
+}
+
+constexpr ImageAlgorithms kAlgorithms{compare, difference_map, read_any_image, neighbourhood_sum};
 
 }  // namespace
 }  // namespace cc
