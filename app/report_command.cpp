@@ -123,8 +123,13 @@ void run_report_command(const ReportArgs& args) {
                         e.message.c_str());
         }
         if (!e.failed()) continue;
-        std::printf("  FAIL %s vs %s: %s\n", e.scene.c_str(), e.renderer.c_str(),
-                    e.message.empty() ? e.attribution.c_str() : e.message.c_str());
+        // Isolated pixels apart from the rest (docs/report.md): alone, no term carries them.
+        std::string cause = e.message.empty() ? e.attribution : e.message;
+        if (e.message.empty() && e.outliers.isolated > 0) {
+            cause = outliers_text(e) +
+                    (e.outliers.systematic > 0 && !cause.empty() ? "; " + cause : "");
+        }
+        std::printf("  FAIL %s vs %s: %s\n", e.scene.c_str(), e.renderer.c_str(), cause.c_str());
     }
     if (under_test_runs > 0) {
         std::printf(

@@ -146,6 +146,20 @@ foreach(_case
         PASS_REGULAR_EXPRESSION "FAIL lambert-point vs povray: the renderer under test .*${_cause}")
 endforeach()
 
+# One pixel of the engine's image made white (oiiotool, installed with OpenImageIO): the row's
+# cause is that isolated pixel, the rest of the image within the threshold, no edge shift and no
+# term (label povray: needs the references, not POV-Ray; docs/report.md, "Isolated pixels").
+find_program(OIIOTOOL_EXECUTABLE oiiotool)
+if(OIIOTOOL_EXECUTABLE)
+    add_test(NAME report.renderer-command-isolated-pixel
+        COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/report-renderer-command-isolated-pixel
+                --no-stability --no-attribution --scenes lambert-point
+                --renderer-command "$<TARGET_FILE:crosscheck> render {scene} -o e.exr && ${OIIOTOOL_EXECUTABLE} e.exr --fill:color=1,1,1 1x1+30+35 -o {out}"
+                --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+    set_tests_properties(report.renderer-command-isolated-pixel PROPERTIES LABELS povray
+        PASS_REGULAR_EXPRESSION "FAIL lambert-point vs povray: 1 isolated pixel at \\(30, 35\\), off by 1 \\(65535 steps\\), over the hard bound [0-9.e-]+; elsewhere no pixel over 2 steps, max [0-9.e-]+ \\(0\\.[0-9]+ steps\\)\n")
+endif()
+
 # The worked example of docs/testing-your-renderer.md, examples/renderer-under-test.sh: the engine
 # without the highlight of light 'green', declining grid area lights (exit status 3). It passes
 # phong-ramp (no light 'green'; label povray: needs the references, not POV-Ray), is "not

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "harness/compare/compare.h"
+#include "harness/report/outliers.h"
 
 namespace cc {
 
@@ -18,8 +19,12 @@ struct ReportEntry {
     // "pass", "warn", "fail"; "missing" (no reference) and "error" (could not compare) count as
     // failures; "not-supported" (the renderer under test declined the scene) is neither.
     std::string status;
-    std::string message;    // for missing/error
+    std::string message;  // for missing/error
+    // Whether the images were compared under the tolerance: a row that was not (not supported,
+    // missing, error, statistical) has every figure below null in results.json, "—" in the page.
+    bool measured = false;
     CompareResult metrics;  // of the pixels a computed bound does not explain
+    Outliers outliers;      // of the same pixels, when some are over the fail threshold
     // Pixels over the fail threshold explained by a computed bound (harness/compare/explained.h),
     // and the largest difference among them.
     long long explained_pixels = 0;
@@ -31,6 +36,7 @@ struct ReportEntry {
     double encoding_step = 0;
     double engine_seconds = 0;
     std::string under_test = "engine";  // or "renderer under test" (report --renderer-command)
+    std::string under_test_command;     // its --renderer-command, to re-run one scene with check
     int image_width = 0;
     long long edge_pixels = 0;
     long long shading_pixels = 0;

@@ -20,6 +20,7 @@
 #include "harness/references/reference_renderer.h"
 #include "harness/references/suite.h"
 #include "harness/report/data_uri.h"
+#include "harness/report/outliers.h"
 #include "harness/store/reference_store.h"
 #include "scene/scene_loader.h"
 
@@ -116,7 +117,17 @@ void statistical_entry(ReportEntry& e, const Scene& scene, const Reference& ref,
 void tolerance_entry(ReportEntry& e, const Scene& scene, const Image& engine, const Reference& ref,
                      const DifferenceBound& bound) {
     const SceneCheck c = check_against(scene, engine, ref, bound);
+    e.measured = true;
     e.metrics = c.result;
+    // Of the pixels the metrics judge: those a bound explains are left out here too.
+    if (c.explained.pixels > 0) {
+        Explained again;
+        e.outliers = find_outliers(
+            engine, excuse_explained(engine, ref.image, bound(), c.thresholds.fail, again),
+            c.thresholds.fail);
+    } else {
+        e.outliers = find_outliers(engine, ref.image, c.thresholds.fail);
+    }
     e.explained_pixels = c.explained.pixels;
     e.explained_max_error = c.explained.max_error;
     e.explained_by = c.explained.by;
@@ -145,7 +156,10 @@ ReportEntry row(const Scene& scene, const std::string& renderer, const ReportOpt
     e.scene_file = scene.source.string();
     e.description = scene.meta.description;
     e.renderer = renderer;
-    if (o.under_test) e.under_test = "renderer under test";
+    if (o.under_test) {
+        e.under_test = "renderer under test";
+        e.under_test_command = o.under_test->command;
+    }
     return e;
 }
 
@@ -278,6 +292,7 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
                 continue;
             }
             ReportEntry e = row(scene, r, o);
+            e.engine_seconds = seconds;
             e.status = failure.empty() ? "not-supported" : "error";
             e.message =
                 failure.empty() ? "not supported by the renderer under test: " + declined : failure;

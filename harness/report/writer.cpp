@@ -1,6 +1,7 @@
 #include "harness/report/writer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -33,6 +34,7 @@ std::string failure_text(const ReportEntry& e) {
         ", RMS " + format_number("%.3g", m.rms_error) + "; " + std::to_string(e.edge_pixels) +
         " edge and " + std::to_string(e.shading_pixels) + " shading pixels";
     if (!e.attribution.empty()) s += "; " + e.attribution;
+    if (e.outliers.isolated > 0) s += "; " + outliers_text(e);
     return s;
 }
 
@@ -42,6 +44,61 @@ std::string pixels_text(const ReportEntry& e) {
 }
 
 }  // namespace
+
+namespace {
+
+// "over 2 steps" of the reference's encoding, or over the threshold where it has no step.
+std::string over_fail_text(const ReportEntry& e) {
+    if (e.encoding_step > 0) {
+        return "over " + format_number("%.3g", e.thresholds.fail / e.encoding_step) + " steps";
+    }
+    return "over " + format_number("%.3g", e.thresholds.fail);
+}
+
+// A difference, and in steps of the encoding where it has one: how near the threshold it is.
+std::string difference_text(const ReportEntry& e, double d) {
+    std::string s = format_number("%.3g", d);
+    if (e.encoding_step > 0 && std::isfinite(d)) {
+        const double steps = d / e.encoding_step;
+        s += " (" + format_number(steps < 1000 ? "%.3g" : "%.0f", steps) + " steps)";
+    }
+    if (d > e.thresholds.hard_fail) {
+        s += ", over the hard bound " + format_number("%.3g", e.thresholds.hard_fail);
+    }
+    return s;
+}
+
+// `over` pixels over the fail threshold, the largest difference among the pixels meant; with
+// `allowed`, the share the scene allows beside it.
+std::string spread_text(const ReportEntry& e, long long over, double largest, bool allowed) {
+    const auto& m = e.metrics;
+    const std::string share =
+        over == 0
+            ? "no pixel"
+            : format_number("%.3g", m.n_pixels ? 100.0 * double(over) / double(m.n_pixels) : 0) +
+                  " % of pixels";
+    return share + " " + over_fail_text(e) +
+           (allowed ? " (" + format_number("%.3g", e.thresholds.fail_percent) + " % allowed)"
+                    : "") +
+           ", max " + difference_text(e, largest);
+}
+
+}  // namespace
+
+std::string outliers_text(const ReportEntry& e) {
+    const Outliers& o = e.outliers;
+    if (o.isolated == 0) return "";
+    std::string s = std::to_string(o.isolated) +
+                    (o.isolated == 1 ? " isolated pixel at " : " isolated pixels at ");
+    for (std::size_t i = 0; i < o.at.size(); ++i) {
+        s += (i ? ", (" : "(") + std::to_string(o.at[i].first) + ", " +
+             std::to_string(o.at[i].second) + ")";
+    }
+    if (o.isolated > static_cast<long long>(o.at.size())) s += ", …";
+    s += (o.isolated == 1 ? ", off by " : ", off by up to ") +
+         difference_text(e, o.isolated_max_error);
+    return s + "; elsewhere " + spread_text(e, o.systematic, o.elsewhere_max_error, false);
+}
 
 std::string row_cause(const ReportEntry& e) {
     if (!e.message.empty()) return e.message;
@@ -63,14 +120,24 @@ std::string row_cause(const ReportEntry& e) {
     }
     if (e.status == "pass" && !explained.empty()) return explained;
     if (e.status == "pass") return "within tolerance";
+    // Isolated pixels first, apart: alone, they are the whole cause, and neither an edge shift
+    // nor a term of the model (attribution sums the whole image's difference).
+    const std::string isolated = outliers_text(e);
+    if (!isolated.empty() && e.outliers.systematic == 0) return isolated;
+    std::string cause;
     // A sub-pixel shift is attributed to whichever terms the shifted pixels carry: the edge
     // split names it first when most differing pixels are edges.
     if (e.edge_pixels > e.shading_pixels) {
-        return "edge shift (" + pixels_text(e) + ")" +
-               (e.attribution.empty() ? "" : "; " + e.attribution);
+        cause = "edge shift (" + pixels_text(e) + ")" +
+                (e.attribution.empty() ? "" : "; " + e.attribution);
+    } else if (!e.attribution.empty()) {
+        cause = e.attribution;
+    } else {
+        cause = "shading (" + pixels_text(e) + "); term and light not attributed";
     }
-    if (!e.attribution.empty()) return e.attribution;
-    return "shading (" + pixels_text(e) + "); term and light not attributed";
+    if (!isolated.empty()) return isolated + "; " + cause;
+    // How far from passing: the share over the threshold beside the share allowed.
+    return cause + "; " + spread_text(e, m.n_fail, m.max_error, true);
 }
 
 namespace {
@@ -103,7 +170,11 @@ void info_cell(std::ostringstream& h, const ReportEntry& e) {
       << "</span></div>\n<div class=\"cause\">" << html_escape(row_cause(e)) << "</div>\n";
     const auto& m = e.metrics;
     const auto& t = e.thresholds;
-    if (e.message.empty()) {
+    if (e.status == "not-supported") {
+        // Declined: no figure to show, and none made up.
+        h << "<div class=\"metrics\"><span>max</span><span>—</span><span></span><span>over "
+             "fail</span><span>—</span><span></span></div>\n";
+    } else if (e.message.empty()) {
         // A grid of divs, not a table: the page's script and tests take #results' rows as
         // every tr under it.
         h << "<div class=\"metrics\"><span>max</span><span>" << format_number("%.3g", m.max_error)
@@ -138,8 +209,9 @@ void info_cell(std::ostringstream& h, const ReportEntry& e) {
         }
     }
     h << "<div class=\"small\">" << html_escape(e.tolerance_reason) << "</div><div "
-      << "class=\"desc\">" << html_escape(e.description) << "</div><div class=\"small\">engine "
-      << format_number("%.1f", 1000 * e.engine_seconds) << " ms</div></details></td>\n";
+      << "class=\"desc\">" << html_escape(e.description) << "</div><div class=\"small\">"
+      << html_escape(e.under_test) << " " << format_number("%.1f", 1000 * e.engine_seconds)
+      << " ms</div></details></td>\n";
 }
 
 // The images, scaled to share the row's width (zoom: 4x, wrapping).
@@ -156,12 +228,12 @@ void images_cell(std::ostringstream& h, const ReportEntry& e, const std::string&
     figure(e.images.engine, e.images.reference, e.under_test, e.under_test, "");
     figure(e.images.reference, e.images.engine, "reference", "reference", "");
     const auto [top, top_sentence] = scale_top(e);
-    figure(
-        e.images.diff, "", "difference",
-        "|engine - reference|, mean over channels; linear from 0 to " + html_escape(top_sentence),
-        "<div class=\"scale\"><span>0</span><img alt=\"colour scale\" src=\"" + scale +
-            "\"><span class=\"scale-max\">" + format_number("%.3g", e.diff_full_scale) + "</span>" +
-            (top.empty() ? "" : "<span>= " + top + "</span>") + "</div>");
+    figure(e.images.diff, "", "difference",
+           "|" + html_escape(e.under_test) +
+               " - reference|, mean over channels; linear from 0 to " + html_escape(top_sentence),
+           "<div class=\"scale\"><span>0</span><img alt=\"colour scale\" src=\"" + scale +
+               "\"><span class=\"scale-max\">" + format_number("%.3g", e.diff_full_scale) +
+               "</span>" + (top.empty() ? "" : "<span>= " + top + "</span>") + "</div>");
     figure(e.images.edges, "", "edges", "edges (yellow) / shading (red)", "");
     h << "</div></td>\n";
 }
@@ -217,6 +289,41 @@ document.getElementById('status').addEventListener('change',applyFilter);
 document.getElementById('zoom').addEventListener('change',e=>document.body.classList.toggle('zoom',e.target.checked));
 applyFilter();
 )";
+
+// What the page's images are of: "engine", "renderer under test", or both in a merged report.
+std::string under_test_label(const std::vector<ReportEntry>& entries) {
+    std::set<std::string> names;
+    for (const auto& e : entries) names.insert(e.under_test);
+    if (names.size() == 1) return html_escape(*names.begin());
+    return names.empty() ? "engine" : "engine or renderer under test";
+}
+
+// A word for /bin/sh: single-quoted, each ' closed, escaped and reopened.
+std::string shell_quote(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+// The renderer under test's failures are its differences from the references, not stale
+// references (docs/report.md): each with its cause and the command that re-runs it alone.
+void under_test_banner(std::ostringstream& h, const std::vector<const ReportEntry*>& failing) {
+    h << "<div class=\"banner\" id=\"banner-under-test\"><b>Failing comparisons of the renderer "
+         "under test.</b> Each is a difference between its image and a committed reference, "
+         "whose cause the row names (the term and the light, from its runs of the variant "
+         "scenes, or its isolated pixels). Fix the renderer there, then re-run the scene alone:";
+    for (const ReportEntry* e : failing) {
+        h << "<div class=\"fix\" style=\"margin-top:.4em\"><b>" << html_escape(e->scene)
+          << "</b> vs " << html_escape(e->renderer) << ": " << html_escape(row_cause(*e));
+        if (!e->under_test_command.empty()) {
+            h << "<code>build/bin/crosscheck check " << html_escape(e->scene_file) << " --renderer "
+              << html_escape(e->renderer) << " --renderer-command "
+              << html_escape(shell_quote(e->under_test_command)) << "</code>";
+        }
+        h << "</div>";
+    }
+    h << "</div>\n";
+}
 
 }  // namespace
 
@@ -319,10 +426,16 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
     }
     h << "</div>\n";
 
-    // The update command names only the failing scenes, per renderer.
+    // The engine's failures: the update command names only the failing scenes, per renderer.
     std::map<std::string, std::vector<std::string>> failing;
+    std::vector<const ReportEntry*> failing_under_test;
     for (const auto& e : entries) {
-        if (e.failed()) failing[e.renderer].push_back(e.scene_file);
+        if (!e.failed()) continue;
+        if (e.under_test == "engine") {
+            failing[e.renderer].push_back(e.scene_file);
+        } else {
+            failing_under_test.push_back(&e);
+        }
     }
     if (!failing.empty()) {
         h << "<div class=\"banner\" id=\"banner\"><b>Failing comparisons.</b> If the engine is "
@@ -335,22 +448,26 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
         }
         h << "</div>\n";
     }
+    if (!failing_under_test.empty()) under_test_banner(h, failing_under_test);
+    const std::string who = under_test_label(entries);
     h << "<div class=\"controls\"><input id=\"filter\" placeholder=\"filter by scene name\">"
          "<select id=\"status\"><option value=\"all\">all</option><option value=\"fail\">"
          "failures</option><option value=\"warn\">warnings</option><option value=\"pass\">"
          "passes</option><option value=\"not-supported\">not "
          "supported</option></select><label><input type=\"checkbox\" id=\"zoom\"> zoom 4x</label>"
          "<span id=\"shown\"></span><span class=\"small\">Hover an image, or hold S, to swap "
-         "engine and reference.</span></div>\n"
+      << who << " and reference.</span></div>\n"
       << "<table id=\"results\"><colgroup><col class=\"info\"><col></colgroup><thead><tr><th>"
-         "scene, verdict, cause, metrics against the tolerance</th><th>engine, reference, "
-         "|engine - reference|, edges (yellow) / shading (red)</th></tr></thead>\n<tbody>\n";
+         "scene, verdict, cause, metrics against the tolerance</th><th>"
+      << who << ", reference, |" << who
+      << " - reference|, edges (yellow) / shading (red)</th></tr></thead>\n<tbody>\n";
     const std::string scale = colour_scale_uri();
     for (const auto& e : entries) {
         const std::string group = e.failed() ? "fail" : e.status;
         h << "<tr class=\"" << html_escape(e.status) << "\" data-name=\"" << html_escape(e.scene)
           << "\" data-group=\"" << group << "\" data-renderer=\"" << html_escape(e.renderer)
-          << "\" data-max-error=\"" << format_number("%.17g", e.metrics.max_error) << "\">\n";
+          << "\" data-max-error=\""
+          << (e.measured ? format_number("%.17g", e.metrics.max_error) : "—") << "\">\n";
         info_cell(h, e);
         images_cell(h, e, scale);
         h << "</tr>\n";

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -20,12 +22,16 @@ ReportEntry compared(const std::string& status, long long n_fail, long long edge
     e.scene = "lambert-spot";
     e.renderer = "povray";
     e.status = status;
+    e.measured = true;
     e.metrics.n_pixels = 1000;
     e.metrics.n_fail = n_fail;
     e.metrics.max_error = 0.484;
     e.thresholds.fail = 6.1e-5;
     e.thresholds.fail_percent = 0.1;
     e.thresholds.hard_fail = 1e-3;
+    e.encoding_step = 3.05e-5;
+    e.outliers.systematic = n_fail;
+    e.outliers.elsewhere_max_error = e.metrics.max_error;
     e.edge_pixels = edge;
     e.shading_pixels = shading;
     e.attribution = attribution;
@@ -34,8 +40,45 @@ ReportEntry compared(const std::string& status, long long n_fail, long long edge
 
 const std::string kSpot = "diffuse of light 'spot' (100% of the difference by term, 100% by light)";
 
-TEST(ReportCause, AFailingRowNamesTheTermAndLight) {
-    EXPECT_EQ(row_cause(compared("fail", 500, 100, 400, kSpot)), kSpot);
+std::string read(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+std::string html_of(const std::vector<ReportEntry>& entries) {
+    const test::TempDir dir;
+    write_html(entries, dir.path() / "index.html");
+    return read(dir.path() / "index.html");
+}
+
+// The systematic difference, and how far from passing it is: the share over the threshold beside
+// the share allowed, the largest difference in steps and against the hard bound.
+TEST(ReportCause, AFailingRowNamesTheTermAndLightThenHowFarFromPassing) {
+    EXPECT_EQ(row_cause(compared("fail", 500, 100, 400, kSpot)),
+              kSpot +
+                  "; 50 % of pixels over 2 steps (0.1 % allowed), max 0.484 (15869 steps), over "
+                  "the hard bound 0.001");
+}
+
+// One bad pixel: no edge shift, no term, and the rest of the image as near as it is.
+TEST(ReportCause, AnIsolatedPixelAloneIsTheWholeCause) {
+    ReportEntry e = compared("fail", 1, 1, 0, kSpot);
+    e.outliers = {1, {{30, 35}}, 0.484, 0, 1.2e-5};
+    EXPECT_EQ(row_cause(e),
+              "1 isolated pixel at (30, 35), off by 0.484 (15869 steps), over the hard bound "
+              "0.001; elsewhere no pixel over 2 steps, max 1.2e-05 (0.393 steps)");
+}
+
+TEST(ReportCause, IsolatedPixelsComeBeforeTheSystematicDifference) {
+    ReportEntry e = compared("fail", 175, 10, 165, kSpot);
+    e.outliers = {5, {{1, 2}, {3, 4}, {5, 6}}, 0.484, 170, 1.8e-4};
+    EXPECT_EQ(row_cause(e),
+              "5 isolated pixels at (1, 2), (3, 4), (5, 6), …, off by up to 0.484 (15869 steps), "
+              "over the hard bound 0.001; elsewhere 17 % of pixels over 2 steps, max 0.00018 "
+              "(5.9 steps); " +
+                  kSpot);
 }
 
 TEST(ReportCause, MostlyEdgePixelsIsAnEdgeShiftBeforeTheAttribution) {
@@ -46,7 +89,9 @@ TEST(ReportCause, MostlyEdgePixelsIsAnEdgeShiftBeforeTheAttribution) {
 
 TEST(ReportCause, WithoutAttributionTheSplitIsTheCause) {
     EXPECT_EQ(row_cause(compared("fail", 500, 100, 400)),
-              "shading (100 edge, 400 shading pixels); term and light not attributed");
+              "shading (100 edge, 400 shading pixels); term and light not attributed; 50 % of "
+              "pixels over 2 steps (0.1 % allowed), max 0.484 (15869 steps), over the hard "
+              "bound 0.001");
 }
 
 TEST(ReportCause, PixelsOverFailInAPassingRowAreWithinTheAllowance) {
@@ -146,6 +191,95 @@ TEST(ReportSummary, NotSupportedIsCountedApart) {
     EXPECT_NE(ss.str().find("<skipped message=\"not supported by the renderer under test: no grid "
                             "area lights\"/>"),
               std::string::npos);
+}
+
+// In under-test mode every label names the renderer under test; the engine's keep their words.
+TEST(ReportHtml, LabelsNameWhatIsUnderTest) {
+    ReportEntry e = compared("fail", 500, 100, 400, kSpot);
+    e.image_width = 2;
+    e.engine_seconds = 0.0125;
+    e.images.engine = e.images.reference = e.images.diff = e.images.edges = "data:image/png;x";
+    const std::string engine = html_of({e});
+    EXPECT_NE(engine.find("<th>engine, reference, |engine - reference|, edges"), std::string::npos);
+    EXPECT_NE(engine.find("to swap engine and reference."), std::string::npos);
+    EXPECT_NE(engine.find("<div class=\"small\">engine 12.5 ms</div>"), std::string::npos);
+    EXPECT_NE(engine.find("<figcaption>|engine - reference|, mean"), std::string::npos);
+    e.under_test = "renderer under test";
+    const std::string tested = html_of({e});
+    EXPECT_NE(tested.find("<th>renderer under test, reference, |renderer under test - "
+                          "reference|, edges"),
+              std::string::npos);
+    EXPECT_NE(tested.find("to swap renderer under test and reference."), std::string::npos);
+    EXPECT_NE(tested.find("<div class=\"small\">renderer under test 12.5 ms</div>"),
+              std::string::npos);
+    EXPECT_NE(tested.find("<figcaption>|renderer under test - reference|, mean"),
+              std::string::npos);
+    const auto table = tested.find("<table id=\"results\">");
+    ASSERT_NE(table, std::string::npos);
+    EXPECT_EQ(tested.find("engine", table), std::string::npos);
+}
+
+// The renderer under test's failures are its own differences: no regenerate-references advice,
+// but its cause and the command that re-runs the scene alone.
+TEST(ReportHtml, TheUnderTestBannerSaysWhatTheAuthorCanDo) {
+    ReportEntry e = compared("fail", 500, 100, 400, kSpot);
+    e.scene_file = "scenes/lambert-spot.json";
+    e.under_test = "renderer under test";
+    e.under_test_command = "/opt/r {scene} -o {out} --name 'x'";
+    const std::string tested = html_of({e});
+    EXPECT_EQ(tested.find("refs --renderer"), std::string::npos);
+    EXPECT_EQ(tested.find("id=\"banner\""), std::string::npos);
+    EXPECT_NE(tested.find("id=\"banner-under-test\""), std::string::npos);
+    EXPECT_NE(tested.find("<b>lambert-spot</b> vs povray: diffuse of light &#39;spot&#39;"),
+              std::string::npos);
+    EXPECT_NE(tested.find("<code>build/bin/crosscheck check scenes/lambert-spot.json --renderer "
+                          "povray --renderer-command &#39;/opt/r {scene} -o {out} --name "
+                          "&#39;\\&#39;&#39;x&#39;\\&#39;&#39;&#39;</code>"),
+              std::string::npos);
+    e.under_test = "engine";
+    e.under_test_command.clear();
+    const std::string engine = html_of({e});
+    EXPECT_NE(engine.find("If the engine is right and the references are stale, regenerate only "
+                          "the failing ones:<code>build/bin/crosscheck refs --renderer povray "
+                          "--force scenes/lambert-spot.json</code>"),
+              std::string::npos);
+    EXPECT_EQ(engine.find("banner-under-test"), std::string::npos);
+}
+
+// A row whose images were not compared has no figures: null in results.json, "—" in the page.
+TEST(ReportJson, ARowNotComparedHasNullMetrics) {
+    ReportEntry declined;
+    declined.scene = "area-light-soft-shadows";
+    declined.renderer = "povray";
+    declined.status = "not-supported";
+    declined.message = "not supported by the renderer under test: no grid area lights";
+    declined.under_test = "renderer under test";
+    const nlohmann::json j = to_json(declined);
+    for (const auto& [name, value] : j.at("metrics").items()) {
+        EXPECT_TRUE(value.is_null()) << name;
+    }
+    for (const char* name : {"fail", "fail_percent", "hard_fail", "warn", "warn_percent"}) {
+        EXPECT_TRUE(j.at("thresholds").at(name).is_null()) << name;
+    }
+    for (const char* name : {"reference_max", "encoding_step", "edge_pixels", "shading_pixels",
+                             "diff_full_scale", "outliers"}) {
+        EXPECT_TRUE(j.at(name).is_null()) << name;
+    }
+    EXPECT_TRUE(j.at("explained").at("pixels").is_null());
+    const ReportEntry back = entry_from_json(j);
+    EXPECT_FALSE(back.measured);
+    EXPECT_EQ(back.message, declined.message);
+    const std::string html = html_of({back});
+    EXPECT_NE(html.find("data-max-error=\"—\""), std::string::npos);
+    EXPECT_NE(html.find("<span>max</span><span>—</span>"), std::string::npos);
+    // A compared row keeps its figures, an infinite difference (a NaN pixel) included.
+    ReportEntry nan = compared("fail", 1, 0, 1);
+    nan.metrics.max_error = INFINITY;
+    const ReportEntry nan_back = entry_from_json(to_json(nan));
+    EXPECT_TRUE(nan_back.measured);
+    EXPECT_TRUE(std::isinf(nan_back.metrics.max_error));
+    EXPECT_EQ(nan_back.metrics.n_fail, 1);
+    EXPECT_EQ(nan_back.outliers.systematic, 1);
 }
 
 }  // namespace
