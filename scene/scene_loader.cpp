@@ -1,7 +1,5 @@
 #include "scene/scene_loader.h"
 
-#include <tiny_obj_loader.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -20,6 +18,7 @@
 #include "scene/glb_mesh.h"
 #include "scene/json_node.h"
 #include "scene/merl_table.h"
+#include "scene/obj_mesh.h"
 #include "scene/transform.h"
 
 namespace cc {
@@ -446,112 +445,16 @@ std::filesystem::path resolve_input_path(const Node& n) {
     return full;
 }
 
-// A read-only stream buffer over bytes already in memory: tinyobjloader reads the mapped file
-// where it is (a std::stringbuf would copy it first). The stream only reads: the get area is
-// never written through.
-class BytesBuffer : public std::streambuf {
-  public:
-    explicit BytesBuffer(std::string_view bytes) {
-        char* begin = const_cast<char*>(bytes.data());
-        setg(begin, begin, begin + bytes.size());
-    }
-};
-
-// Reads an OBJ file with tinyobjloader; faces are triangulated by the library.
+// Reads an OBJ file (scene/obj_mesh.h).
 TriangleMesh read_obj(const Node& n, const std::filesystem::path& file) {
     std::optional<MappedFile> mapped;
     const std::string_view bytes = map_input_file(n, file, "OBJ file", mapped);
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
-    std::vector<tinyobj::material_t> materials;
-    std::string warning, error;
-    BytesBuffer buffer(bytes);
-    std::istream in(&buffer);
-    // No material reader: mtllib lines are skipped, materials come from the scene.
-    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &in, nullptr,
-                          /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
-        n.fail("a valid OBJ file (" + file.string() + ": " + error + ")");
+    try {
+        return parse_obj_mesh(bytes, n.ctx().options.max_triangles);
+    } catch (const ObjMeshError& e) {
+        n.fail(e.expected() + " (" + file.string() + (e.detail().empty() ? "" : ": " + e.detail()) +
+               ")");
     }
-    // tinyobjloader skips faces it cannot read (bad indices, fewer than 3 vertices) with a
-    // warning: a mesh must be read whole or not at all. Missing materials do not matter here.
-    std::istringstream warnings(warning);
-    for (std::string line; std::getline(warnings, line);) {
-        if (!line.empty() && line.find("aterial") == std::string::npos) {
-            n.fail("an OBJ file tinyobjloader reads without warnings (" + file.string() + ": " +
-                   line + ")");
-        }
-    }
-    TriangleMesh mesh;
-    // Each distinct (vertex, normal) pair of the file becomes one vertex, numbered in the order
-    // the faces first use it. Keyed as one 64-bit integer in a hash map sized for the corners;
-    // where every corner's normal is absent or has its vertex's index (the usual layout of OBJ
-    // writers), the pair is its vertex, and a table indexed by the vertex replaces the map.
-    std::size_t corners = 0;
-    for (const auto& shape : shapes) corners += shape.mesh.indices.size();
-    mesh.triangles.reserve(corners / 3);
-    bool any_normals = false, paired = true;
-    for (const auto& shape : shapes) {
-        for (const auto& idx : shape.mesh.indices) {
-            any_normals |= idx.normal_index >= 0;
-            paired &= idx.normal_index < 0 || idx.normal_index == idx.vertex_index;
-        }
-    }
-    constexpr std::uint32_t kUnused = 0xffffffffu;
-    std::vector<std::uint32_t> vertex_index(paired ? attrib.vertices.size() / 3 : 0, kUnused);
-    std::unordered_map<std::uint64_t, std::uint32_t> corner_index;
-    if (!paired) corner_index.reserve(corners);
-    for (const auto& shape : shapes) {
-        const auto& ix = shape.mesh.indices;
-        for (std::size_t f = 0; f + 2 < ix.size(); f += 3) {
-            std::array<std::uint32_t, 3> tri{};
-            for (std::size_t k = 0; k < 3; ++k) {
-                const auto& c = ix[f + k];
-                if (c.vertex_index < 0 ||
-                    static_cast<std::size_t>(c.vertex_index) * 3 + 2 >= attrib.vertices.size()) {
-                    n.fail("an OBJ file with valid vertex indices (" + file.string() + ")");
-                }
-                const int normal = any_normals ? c.normal_index : -1;
-                if (any_normals && (normal < 0 || static_cast<std::size_t>(normal) * 3 + 2 >=
-                                                      attrib.normals.size())) {
-                    n.fail("an OBJ file with a normal on every vertex or on none (" +
-                           file.string() + ")");
-                }
-                const auto next = static_cast<std::uint32_t>(mesh.positions.size());
-                std::uint32_t* id = nullptr;
-                bool inserted = false;
-                if (paired) {
-                    id = &vertex_index[static_cast<std::size_t>(c.vertex_index)];
-                    inserted = *id == kUnused;
-                    if (inserted) *id = next;
-                } else {
-                    const std::uint64_t key = static_cast<std::uint64_t>(c.vertex_index) << 32 |
-                                              static_cast<std::uint32_t>(normal);
-                    auto [it, fresh] = corner_index.try_emplace(key, next);
-                    id = &it->second;
-                    inserted = fresh;
-                }
-                if (inserted) {
-                    const auto v = static_cast<std::size_t>(c.vertex_index) * 3;
-                    mesh.positions.push_back(
-                        {attrib.vertices[v], attrib.vertices[v + 1], attrib.vertices[v + 2]});
-                    if (any_normals) {
-                        const auto q = static_cast<std::size_t>(normal) * 3;
-                        mesh.normals.push_back(
-                            {attrib.normals[q], attrib.normals[q + 1], attrib.normals[q + 2]});
-                    }
-                }
-                tri[k] = *id;
-            }
-            mesh.triangles.push_back(tri);
-            if (mesh.triangles.size() > n.ctx().options.max_triangles) {
-                n.fail("a mesh of at most " + std::to_string(n.ctx().options.max_triangles) +
-                       " triangles");
-            }
-        }
-    }
-    if (mesh.triangles.empty())
-        n.fail("an OBJ file with at least one face (" + file.string() + ")");
-    return mesh;
 }
 
 // Reads a binary glTF file (scene/glb_mesh.h).
