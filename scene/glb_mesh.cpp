@@ -4,11 +4,17 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <sstream>
+#include <utility>
 #include <vector>
+
+#include "scene/limits.h"
 
 namespace cc {
 namespace {
@@ -76,28 +82,90 @@ View accessor_view(const tinygltf::Model& model, int index, const std::string& w
         tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
     const int stride = a.ByteStride(v);
     if (element <= 0 || stride < element) refuse(what + " has an invalid byte stride");
-    const std::size_t span =
-        a.count == 0 ? 0 : (a.count - 1) * std::size_t(stride) + std::size_t(element);
+    // The count is bounded before the span is computed: a count near 2^64 would wrap it.
     if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset ||
-        a.byteOffset > v.byteLength || span > v.byteLength - a.byteOffset) {
+        a.byteOffset > v.byteLength ||
+        (a.count > 0 && a.count - 1 > (v.byteLength - a.byteOffset) / std::size_t(stride)) ||
+        (a.count > 0 && (a.count - 1) * std::size_t(stride) + std::size_t(element) >
+                            v.byteLength - a.byteOffset)) {
         refuse(what + " does not lie inside its buffer");
     }
     return {&a, data.data() + v.byteOffset + a.byteOffset, std::size_t(stride), a.count};
 }
 
-// Appends the float VEC3 elements of accessor `index` to `out`.
-void append_vec3(const tinygltf::Model& model, int index, const std::string& what,
-                 std::vector<Vec3>& out) {
+// A float VEC3 accessor's view.
+View vec3_view(const tinygltf::Model& model, int index, const std::string& what) {
     const View view = accessor_view(model, index, what);
     const tinygltf::Accessor& a = *view.accessor;
     if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != TINYGLTF_TYPE_VEC3 ||
         a.normalized) {
         refuse(what + " is not a float VEC3 accessor");
     }
+    return view;
+}
+
+std::string format_vec3(const float (&xyz)[3]) {
+    char text[96];
+    std::snprintf(text, sizeof text, "(%g, %g, %g)", double(xyz[0]), double(xyz[1]),
+                  double(xyz[2]));
+    return text;
+}
+
+// Appends the elements of a float VEC3 view to `out`: positions finite and within
+// kMaxAbsCoordinate, normals finite and not zero (docs/scene-format.md §12.4).
+void append_vec3(const View& view, bool normals, const std::string& what, std::vector<Vec3>& out) {
     for (std::size_t i = 0; i < view.count; ++i) {
         float xyz[3];
         std::memcpy(xyz, view.base + i * view.stride, sizeof xyz);
+        const bool ok = normals ? std::isfinite(xyz[0]) && std::isfinite(xyz[1]) &&
+                                      std::isfinite(xyz[2]) &&
+                                      !(xyz[0] == 0 && xyz[1] == 0 && xyz[2] == 0)
+                                : std::abs(xyz[0]) <= kMaxAbsCoordinate &&
+                                      std::abs(xyz[1]) <= kMaxAbsCoordinate &&
+                                      std::abs(xyz[2]) <= kMaxAbsCoordinate;
+        if (!ok) {
+            refuse(what + " element " + std::to_string(i) + " is " + format_vec3(xyz) +
+                   (normals ? ", expected a finite, non-zero normal"
+                            : ", expected finite coordinates with |x| <= 1e6"));
+        }
         out.push_back({xyz[0], xyz[1], xyz[2]});
+    }
+}
+
+// A GLB's JSON chunk nested deeper than kMaxGlbJsonDepth is refused before tinygltf parses it:
+// tinygltf reads JSON values recursively (a 30 KB chunk nested 15 000 deep overflows the stack).
+// The scan is a loop over the chunk's bytes, brackets inside strings not counted. The chunk is
+// where tinygltf finds it (GLB header: magic, version, length; then the chunk's length, type);
+// a file without it is left to tinygltf to refuse.
+void check_json_depth(std::string_view bytes) {
+    constexpr std::size_t kHeader = 20;
+    if (bytes.size() < kHeader || bytes.substr(0, 4) != "glTF") return;
+    std::uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + 12, sizeof length);
+    const std::size_t end = kHeader + std::min<std::size_t>(length, bytes.size() - kHeader);
+    std::size_t depth = 0;
+    bool in_string = false, escaped = false;
+    for (std::size_t i = kHeader; i < end; ++i) {
+        const char c = bytes[i];
+        if (in_string) {
+            if (escaped) {
+                escaped = false;
+            } else if (c == '\\') {
+                escaped = true;
+            } else if (c == '"') {
+                in_string = false;
+            }
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxGlbJsonDepth) {
+                refuse("its JSON chunk nests deeper than " + std::to_string(kMaxGlbJsonDepth) +
+                       " levels (byte offset " + std::to_string(i) + " of the file opens level " +
+                       std::to_string(depth) + ")");
+            }
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
     }
 }
 
@@ -124,6 +192,7 @@ std::uint32_t index_at(const View& view, std::size_t i) {
 
 TriangleMesh parse_glb_mesh(std::string_view bytes, std::size_t max_triangles) {
     if (bytes.size() > std::numeric_limits<unsigned int>::max()) refuse("it is over 4 GiB");
+    check_json_depth(bytes);
     tinygltf::TinyGLTF reader;
     reader.SetFsCallbacks({file_exists, no_expansion, no_file_read, no_file_write, nullptr});
     reader.SetImageLoader(skip_image, nullptr);
@@ -156,84 +225,118 @@ TriangleMesh parse_glb_mesh(std::string_view bytes, std::size_t max_triangles) {
             refuse("mesh " + std::to_string(node.mesh) + " is used by more than one node");
         }
     }
-    TriangleMesh mesh;
-    // Reserved once for all primitives (growth by push_back costs a tenth of a second on 10⁶
-    // triangles; a reserve per primitive would reallocate at each one). The counts are not
-    // checked yet: each is capped by what the file can hold (a float VEC3 takes 12 bytes).
-    const auto count = [&](int index) -> std::size_t {
-        if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) return 0;
-        return std::min(model.accessors[static_cast<std::size_t>(index)].count, bytes.size());
+    // Every primitive checked, and the mesh's size known, before anything is allocated.
+    struct Primitive {
+        std::string who;
+        std::pair<int, int> key;  // POSITION and NORMAL (-1: none) accessors: shared vertices
+        View positions, normals, indices;
+        std::size_t corners = 0;
     };
-    std::size_t all_vertices = 0, all_corners = 0;
-    for (const tinygltf::Mesh& m : model.meshes) {
-        for (const tinygltf::Primitive& prim : m.primitives) {
-            const auto position = prim.attributes.find("POSITION");
-            const std::size_t v = position == prim.attributes.end() ? 0 : count(position->second);
-            all_vertices += v;
-            all_corners += prim.indices >= 0 ? count(prim.indices) : v;
-        }
-    }
-    mesh.positions.reserve(std::min(all_vertices, bytes.size() / 12));
-    mesh.triangles.reserve(std::min(all_corners / 3, max_triangles));
-    bool any_primitive = false, smooth = false;
+    std::vector<Primitive> plan;
+    bool smooth = false;
+    std::size_t triangles = 0;
     for (std::size_t m = 0; m < model.meshes.size(); ++m) {
         const auto& primitives = model.meshes[m].primitives;
         for (std::size_t p = 0; p < primitives.size(); ++p) {
             const tinygltf::Primitive& prim = primitives[p];
-            const std::string who = "mesh " + std::to_string(m) + " primitive " + std::to_string(p);
+            Primitive q;
+            q.who = "mesh " + std::to_string(m) + " primitive " + std::to_string(p);
+            const std::string& who = q.who;
             if (prim.mode != TINYGLTF_MODE_TRIANGLES) refuse(who + " does not draw triangles");
             if (!prim.targets.empty()) refuse(who + " has morph targets");
             const auto position = prim.attributes.find("POSITION");
             if (position == prim.attributes.end()) refuse(who + " has no POSITION");
             const auto normal = prim.attributes.find("NORMAL");
             const bool has_normals = normal != prim.attributes.end();
-            if (any_primitive && has_normals != smooth) {
+            if (!plan.empty() && has_normals != smooth) {
                 refuse(who + (has_normals ? " has" : " has no") +
                        " NORMAL, unlike the primitives before it (a normal on every vertex or "
                        "on none)");
             }
-            any_primitive = true;
             smooth = has_normals;
-            const std::size_t first = mesh.positions.size();
-            append_vec3(model, position->second, who + "'s POSITION", mesh.positions);
-            const std::size_t vertices = mesh.positions.size() - first;
+            q.key = {position->second, has_normals ? normal->second : -1};
+            q.positions = vec3_view(model, position->second, who + "'s POSITION");
             if (has_normals) {
-                mesh.normals.reserve(mesh.positions.capacity());
-                append_vec3(model, normal->second, who + "'s NORMAL", mesh.normals);
-                if (mesh.normals.size() != mesh.positions.size()) {
+                q.normals = vec3_view(model, normal->second, who + "'s NORMAL");
+                if (q.normals.count != q.positions.count) {
                     refuse(who + " has a NORMAL count unlike its POSITION count");
                 }
             }
-            std::size_t corners = vertices;
-            View indices;
+            q.corners = q.positions.count;
             if (prim.indices >= 0) {
-                indices = accessor_view(model, prim.indices, who + "'s indices");
-                const int component = indices.accessor->componentType;
-                if (indices.accessor->type != TINYGLTF_TYPE_SCALAR ||
+                q.indices = accessor_view(model, prim.indices, who + "'s indices");
+                const int component = q.indices.accessor->componentType;
+                if (q.indices.accessor->type != TINYGLTF_TYPE_SCALAR ||
                     (component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
                      component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
                      component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
                     refuse(who + "'s indices are not unsigned byte, short or int scalars");
                 }
-                corners = indices.count;
+                q.corners = q.indices.count;
             }
-            if (corners % 3 != 0) refuse(who + " has a corner count that is not a multiple of 3");
-            if (mesh.triangles.size() + corners / 3 > max_triangles) {
+            if (q.corners % 3 != 0) refuse(who + " has a corner count that is not a multiple of 3");
+            triangles += q.corners / 3;
+            if (triangles > max_triangles) {
                 refuse("it has more than " + std::to_string(max_triangles) + " triangles");
             }
-            for (std::size_t c = 0; c < corners; c += 3) {
-                std::array<std::uint32_t, 3> tri{};
-                for (std::size_t k = 0; k < 3; ++k) {
-                    const std::uint32_t i = indices.accessor ? index_at(indices, c + k)
-                                                             : static_cast<std::uint32_t>(c + k);
-                    if (i >= vertices) {
-                        refuse(who + "'s index " + std::to_string(i) + " is not below its " +
-                               std::to_string(vertices) + " vertices");
-                    }
-                    tri[k] = static_cast<std::uint32_t>(first + i);
-                }
-                mesh.triangles.push_back(tri);
+            plan.push_back(std::move(q));
+        }
+    }
+    // Primitives that name the same POSITION and NORMAL accessors share their vertices: a file
+    // of 400 primitives over one 10^5-vertex accessor would otherwise hold 400 copies of it. The
+    // work is bounded too: the elements read (each primitive's corners, each distinct accessor's
+    // vertices once) at most one per byte of the file, which a file whose primitives read
+    // their own data always meets (an element takes at least one byte).
+    std::map<std::pair<int, int>, std::size_t> first_vertex;
+    std::size_t vertices = 0, elements = 0;
+    for (const Primitive& q : plan) {
+        elements += q.corners;
+        if (first_vertex.emplace(q.key, vertices).second) {
+            vertices += q.positions.count;
+            elements += q.positions.count * (smooth ? 2 : 1);
+        }
+    }
+    const std::size_t max_vertices = kMaxGlbVerticesPerTriangle * max_triangles;
+    if (vertices > max_vertices) {
+        refuse("it has " + std::to_string(vertices) + " vertices, more than " +
+               std::to_string(max_vertices) + " (3 per triangle of the limit)");
+    }
+    if (elements > bytes.size()) {
+        refuse("it reads " + std::to_string(elements) +
+               " accessor elements (each primitive's indices, or its vertices without them, and "
+               "each POSITION and NORMAL accessor once), more than its " +
+               std::to_string(bytes.size()) + " bytes: at most one element per byte");
+    }
+    TriangleMesh mesh;
+    mesh.positions.reserve(vertices);
+    if (smooth) mesh.normals.reserve(vertices);
+    mesh.triangles.reserve(triangles);
+    std::map<std::pair<int, int>, std::size_t> read;
+    for (const Primitive& q : plan) {
+        auto [at, fresh] = read.emplace(q.key, mesh.positions.size());
+        if (fresh) {
+            append_vec3(q.positions, false,
+                        q.who + "'s POSITION (accessor " + std::to_string(q.key.first) + ")",
+                        mesh.positions);
+            if (smooth) {
+                append_vec3(q.normals, true,
+                            q.who + "'s NORMAL (accessor " + std::to_string(q.key.second) + ")",
+                            mesh.normals);
             }
+        }
+        const std::size_t first = at->second, count = q.positions.count;
+        for (std::size_t c = 0; c < q.corners; c += 3) {
+            std::array<std::uint32_t, 3> tri{};
+            for (std::size_t k = 0; k < 3; ++k) {
+                const std::uint32_t i = q.indices.accessor ? index_at(q.indices, c + k)
+                                                           : static_cast<std::uint32_t>(c + k);
+                if (i >= count) {
+                    refuse(q.who + "'s index " + std::to_string(i) + " is not below its " +
+                           std::to_string(count) + " vertices");
+                }
+                tri[k] = static_cast<std::uint32_t>(first + i);
+            }
+            mesh.triangles.push_back(tri);
         }
     }
     if (mesh.triangles.empty()) refuse("it has no triangle");

@@ -15,7 +15,13 @@
 //     count; without them the vertices are taken three by three; no accessor is sparse, every
 //     accessor lies inside its buffer view and every view inside the buffer;
 //   - materials, texture coordinates, colours, images and the rest are ignored: the scene gives
-//     the material.
+//     the material;
+//   - every POSITION value finite with |x| <= kMaxAbsCoordinate (scene/limits.h), every NORMAL
+//     finite and not zero (the accessor and element named);
+//   - bounded before anything is allocated: the JSON chunk nested at most kMaxGlbJsonDepth deep,
+//     at most max_triangles triangles and 3 vertices per triangle of that limit, and at most one
+//     accessor element read per byte of the file (primitives naming the same POSITION and
+//     NORMAL accessors share their vertices, read once).
 #pragma once
 
 #include <cstddef>
@@ -27,13 +33,20 @@
 
 namespace cc {
 
+// The deepest nesting of arrays and objects in a .glb's JSON chunk. glTF's own structure is 4
+// deep (root, "accessors", an accessor, "min"); the rest is room for "extras" and extensions.
+inline constexpr std::size_t kMaxGlbJsonDepth = 64;
+
+// Vertices per triangle of the triangle limit: an unindexed mesh takes three per triangle.
+inline constexpr std::size_t kMaxGlbVerticesPerTriangle = 3;
+
 class GlbMeshError : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
 };
 
 // The mesh of a .glb file's bytes; positions and normals widened from float exactly.
-// Throws GlbMeshError naming what is not read (see above) or a mesh over `max_triangles`.
+// Throws GlbMeshError naming what is not read (see above) or a mesh over the bounds.
 TriangleMesh parse_glb_mesh(std::string_view bytes, std::size_t max_triangles);
 
 // A .glb file of one mesh with one indexed primitive: positions (and normals, when the mesh has

@@ -42,13 +42,18 @@ std::string edited(bool smooth, const std::function<void(tinygltf::Model&)>& edi
     return std::move(out).str();
 }
 
-void expect_refused(const std::string& bytes, const std::string& reason) {
+void expect_refused_with(const std::string& bytes, std::size_t max_triangles,
+                         const std::string& reason) {
     try {
-        parse_glb_mesh(bytes, kMany);
+        parse_glb_mesh(bytes, max_triangles);
         ADD_FAILURE() << "accepted; expected a refusal with: " << reason;
     } catch (const GlbMeshError& e) {
         EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
     }
+}
+
+void expect_refused(const std::string& bytes, const std::string& reason) {
+    expect_refused_with(bytes, kMany, reason);
 }
 
 TEST(GlbMesh, WrittenMeshReadsBackExactly) {
@@ -180,6 +185,49 @@ TEST(GlbMesh, RefusesABufferOutsideTheFile) {
                 {{"uri", "data:application/octet-stream;base64,AAAAAA=="}, {"byteLength", 4}});
         }),
         "buffer 1 refers to a URI");
+}
+
+// The bounds checked before anything is allocated: 3 vertices per triangle of the limit, and
+// one accessor element read per byte of the file (primitives that repeat one another's data
+// are the only way past it), and an accessor count that would wrap the span computed from it.
+TEST(GlbMesh, VerticesAndElementsReadAreBounded) {
+    const std::string one_triangle = edited(false, [](auto& m) { m.accessors.back().count = 3; });
+    EXPECT_EQ(parse_glb_mesh(one_triangle, 2).triangles.size(), 1u);
+    expect_refused_with(one_triangle, 1, "it has 4 vertices, more than 3 (3 per triangle");
+
+    TriangleMesh strip;
+    for (int i = 0; i < 999; ++i) strip.positions.push_back({double(i), double(i % 2), 0});
+    for (std::uint32_t i = 0; i + 2 < 999; i += 3) strip.triangles.push_back({i, i + 1, i + 2});
+    tinygltf::Model model;
+    const std::string bytes = glb_mesh_bytes(strip);
+    tinygltf::TinyGLTF gltf;
+    std::string err, warn;
+    ASSERT_TRUE(gltf.LoadBinaryFromMemory(&model, &err, &warn,
+                                          reinterpret_cast<const unsigned char*>(bytes.data()),
+                                          static_cast<unsigned int>(bytes.size())));
+    tinygltf::Primitive unindexed;
+    unindexed.mode = TINYGLTF_MODE_TRIANGLES;
+    unindexed.attributes["POSITION"] = 0;
+    model.meshes[0].primitives.assign(100, unindexed);
+    std::ostringstream out;
+    ASSERT_TRUE(gltf.WriteGltfSceneToStream(&model, out, false, true));
+    const std::string repeated = std::move(out).str();
+    expect_refused_with(repeated, 1 << 20,
+                        "it reads 100899 accessor elements (each primitive's indices, or its "
+                        "vertices without them, and each POSITION and NORMAL accessor once), more "
+                        "than its ");
+    model.meshes[0].primitives.resize(2);
+    std::ostringstream two;
+    ASSERT_TRUE(gltf.WriteGltfSceneToStream(&model, two, false, true));
+    const TriangleMesh shared = parse_glb_mesh(std::move(two).str(), 1 << 20);
+    EXPECT_EQ(shared.positions.size(), 999u);
+    EXPECT_EQ(shared.triangles.size(), 666u);
+
+    // (2^62 + 1 - 1) * 12 wraps to 0 in 64 bits.
+    expect_refused(with_json([](nlohmann::json& doc) {
+                       doc["accessors"][0]["count"] = (std::uint64_t{1} << 62) + 1;
+                   }),
+                   "mesh 0 primitive 0's POSITION does not lie inside its buffer");
 }
 
 }  // namespace

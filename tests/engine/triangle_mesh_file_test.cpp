@@ -1,6 +1,7 @@
-// Mesh files through the scene loader (scene/obj_mesh.h): values that are not finite or beyond
-// kMaxAbsCoordinate, indices that do not fit or name nothing, polygons over the corner limit.
-// Each refusal is a SceneError at the file's pointer naming the file and the line.
+// Mesh files through the scene loader (scene/obj_mesh.h, scene/glb_mesh.h): values that are not
+// finite or beyond kMaxAbsCoordinate, indices that do not fit or name nothing, polygons over the
+// corner limit, JSON chunks nested too deep, shared accessors. Each refusal is a SceneError at
+// the file's pointer naming the file and the line (OBJ) or the accessor and element (.glb).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "scene/glb_mesh.h"
 #include "scene/obj_mesh.h"
 #include "scene/scene_loader.h"
 
@@ -210,6 +212,112 @@ TEST(ObjMeshFile, QuadsTriangulateAsTinyobjloaderDoes) {
 TEST(ObjMeshFile, NulBytesAreRefused) {
     MeshDir dir;
     dir.expect_refused("nul.obj", kTriangle + std::string("f 1 2 3\0 9\n", 11), "line 4 \"f 1 2 3");
+}
+
+// ---------------------------------------------------------------------------------------------
+// .glb files
+
+TriangleMesh square(bool smooth) {
+    TriangleMesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    if (smooth) m.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    return m;
+}
+
+// glb_mesh_bytes writes positions first, then normals, in its one buffer after the JSON chunk:
+// value `component` of element `element` of the accessor at `view` (0 positions, 1 normals).
+std::string with_float(std::string bytes, int view, std::size_t element, std::size_t component,
+                       float value) {
+    std::uint32_t json_length = 0;
+    std::memcpy(&json_length, bytes.data() + 12, 4);
+    const std::size_t bin = 20 + json_length + 8;
+    const std::size_t offset = bin + std::size_t(view) * 4 * 12 + (element * 3 + component) * 4;
+    std::memcpy(bytes.data() + offset, &value, sizeof value);
+    return bytes;
+}
+
+TEST(GlbMeshFile, NonFinitePositionsAndBadNormalsAreRefusedWithTheirElement) {
+    MeshDir dir;
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    dir.expect_refused("nan.glb", with_float(glb_mesh_bytes(square(false)), 0, 1, 0, nan),
+                       "mesh 0 primitive 0's POSITION (accessor 0) element 1 is (nan, 0, 0), "
+                       "expected finite coordinates with |x| <= 1e6");
+    dir.expect_refused("far.glb", with_float(glb_mesh_bytes(square(false)), 0, 2, 2, -2e6f),
+                       "POSITION (accessor 0) element 2 is (1, 1, -2e+06)");
+    dir.expect_refused(
+        "inf.glb",
+        with_float(glb_mesh_bytes(square(true)), 1, 3, 1, std::numeric_limits<float>::infinity()),
+        "mesh 0 primitive 0's NORMAL (accessor 1) element 3 is (0, inf, 1), "
+        "expected a finite, non-zero normal");
+    dir.expect_refused("zero.glb", with_float(glb_mesh_bytes(square(true)), 1, 0, 2, 0.f),
+                       "NORMAL (accessor 1) element 0 is (0, 0, 0)");
+    EXPECT_EQ(dir.load("edge.glb", with_float(glb_mesh_bytes(square(false)), 0, 1, 0, 1e6f))
+                  .positions[1]
+                  .x,
+              1e6);
+}
+
+// The reproducer's shape: a 30 KB JSON chunk nesting "extras" 15 000 deep overflowed the stack
+// in tinygltf's parse. Refused before tinygltf reads it, at the byte that opens level 65.
+TEST(GlbMeshFile, DeeplyNestedJsonIsRefusedBeforeParsing) {
+    const auto nested = [](std::size_t depth, const std::string& inside) {
+        std::string bytes = glb_mesh_bytes(square(false));
+        std::uint32_t json_length = 0;
+        std::memcpy(&json_length, bytes.data() + 12, 4);
+        std::string text = bytes.substr(20, json_length);
+        while (!text.empty() && text.back() == ' ') text.pop_back();
+        text.pop_back();  // the root's '}'
+        text += ",\"extras\":" + std::string(depth, '[') + inside + std::string(depth, ']') + "}";
+        text.resize((text.size() + 3) / 4 * 4, ' ');
+        const std::string bin = bytes.substr(20 + json_length);
+        const auto u32 = [](std::size_t v) {
+            const auto w = static_cast<std::uint32_t>(v);
+            return std::string(reinterpret_cast<const char*>(&w), 4);
+        };
+        return bytes.substr(0, 8) + u32(20 + text.size() + bin.size()) + u32(text.size()) +
+               bytes.substr(16, 4) + text + bin;
+    };
+    MeshDir dir;
+    dir.expect_refused("deep.glb", nested(15000, ""),
+                       "its JSON chunk nests deeper than 64 levels (byte offset ");
+    // The root object is level 1: 63 arrays inside it are at the limit. Brackets inside strings
+    // (escaped quotes included) are not counted.
+    EXPECT_EQ(dir.load("limit.glb", nested(63, "\"[[\\\"[{\"")).triangles.size(), 2u);
+    dir.expect_refused("over.glb", nested(64, ""), "opens level 65");
+}
+
+// 400 primitives over one POSITION accessor: the vertices are read once, and each triangle has
+// the positions it had when every primitive copied them.
+TEST(GlbMeshFile, PrimitivesSharingAnAccessorShareItsVertices) {
+    MeshDir dir;
+    const std::string bytes = [] {
+        std::string b = glb_mesh_bytes(square(false));
+        std::uint32_t json_length = 0;
+        std::memcpy(&json_length, b.data() + 12, 4);
+        json doc = json::parse(b.substr(20, json_length));
+        const json prim = doc["meshes"][0]["primitives"][0];
+        for (int i = 1; i < 400; ++i) doc["meshes"][0]["primitives"].push_back(prim);
+        std::string text = doc.dump();
+        text.resize((text.size() + 3) / 4 * 4, ' ');
+        const std::string bin = b.substr(20 + json_length);
+        const auto u32 = [](std::size_t v) {
+            const auto w = static_cast<std::uint32_t>(v);
+            return std::string(reinterpret_cast<const char*>(&w), 4);
+        };
+        // 400 primitives' JSON is far more bytes than the 2404 elements they read.
+        return b.substr(0, 8) + u32(20 + text.size() + bin.size()) + u32(text.size()) +
+               b.substr(16, 4) + text + bin;
+    }();
+    const TriangleMesh m = dir.load("shared.glb", bytes);
+    ASSERT_EQ(m.positions.size(), 4u);
+    ASSERT_EQ(m.triangles.size(), 800u);
+    const TriangleMesh one = square(false);
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        for (std::size_t k = 0; k < 3; ++k) {
+            EXPECT_EQ(m.positions[m.triangles[t][k]], one.positions[one.triangles[t % 2][k]]);
+        }
+    }
 }
 
 }  // namespace
