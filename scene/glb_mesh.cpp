@@ -198,9 +198,18 @@ TriangleMesh parse_glb_mesh(std::string_view bytes, std::size_t max_triangles) {
     reader.SetImageLoader(skip_image, nullptr);
     tinygltf::Model model;
     std::string error, warning;
-    if (!reader.LoadBinaryFromMemory(&model, &error, &warning,
-                                     reinterpret_cast<const unsigned char*>(bytes.data()),
-                                     static_cast<unsigned int>(bytes.size()))) {
+    bool loaded = false;
+    // tinygltf 2.7 can throw on a malformed file, not only return false: std::out_of_range
+    // from a vector's at() (found by tests/fuzz/glb_mesh_fuzzer.cpp; the input is
+    // tests/fuzz/glb_corpus/regression-tinygltf-out-of-range.glb).
+    try {
+        loaded = reader.LoadBinaryFromMemory(&model, &error, &warning,
+                                             reinterpret_cast<const unsigned char*>(bytes.data()),
+                                             static_cast<unsigned int>(bytes.size()));
+    } catch (const std::exception& e) {
+        error = std::string("it threw ") + e.what();
+    }
+    if (!loaded) {
         while (!error.empty() && error.back() == '\n') error.pop_back();
         refuse("tinygltf cannot read it: " + error);
     }

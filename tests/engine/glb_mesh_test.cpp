@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -228,6 +230,22 @@ TEST(GlbMesh, VerticesAndElementsReadAreBounded) {
                        doc["accessors"][0]["count"] = (std::uint64_t{1} << 62) + 1;
                    }),
                    "mesh 0 primitive 0's POSITION does not lie inside its buffer");
+}
+
+// Inputs the fuzzer found (tests/fuzz/glb_corpus/regression-*): each is read or refused with a
+// GlbMeshError, never another exception.
+TEST(GlbMesh, FuzzerRegressionsAreRefused) {
+    const std::filesystem::path dir =
+        std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "tests" / "fuzz" / "glb_corpus";
+    int seen = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.path().filename().string().rfind("regression-", 0) != 0) continue;
+        std::ifstream in(entry.path(), std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        EXPECT_THROW(parse_glb_mesh(bytes, kMany), GlbMeshError) << entry.path();
+        ++seen;
+    }
+    EXPECT_GE(seen, 1);
 }
 
 }  // namespace
