@@ -33,10 +33,11 @@ format:
 clean:
 	rm -rf $(BUILD) out
 
-# Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, and a short fuzz of the loader,
+# Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, and short fuzz runs (the loader,
+# OBJ and .glb meshes, environment maps, MERL tables; tests/fuzz.cmake),
 # from one clang build.
 test-sanitizers: deps
 	$(call fresh_if_other_generator,build-asan)
 	@cmake --preset asan >/dev/null
-	@cmake --build --preset asan -j $(JOBS) --target crosscheck engine_tests harness_tests image_io_tests stability_tests scene_loader_fuzzer
+	@cmake --build --preset asan -j $(JOBS) --target crosscheck engine_tests harness_tests image_io_tests stability_tests scene_loader_fuzzer obj_mesh_fuzzer glb_mesh_fuzzer environment_map_fuzzer merl_table_fuzzer
 	ctest --preset asan -j $(JOBS)
