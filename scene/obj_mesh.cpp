@@ -32,24 +32,29 @@ bool is_space(char c) {
 }
 
 // Calls f(number, text) for each line as tinyobjloader's safeGetline splits them: at "\n", "\r"
-// or "\r\n", the last one without an ending too; numbered from 1.
+// or "\r\n", the last one without an ending too; numbered from 1. (Loops by hand: the scan
+// is a pass over every byte of files of tens of MB, and string_view::find_first_of tests each
+// byte against its set through char_traits.)
 template <typename F>
 void for_each_line(std::string_view bytes, F&& f) {
+    const char* p = bytes.data();
+    const std::size_t n = bytes.size();
     std::size_t number = 0, i = 0;
-    while (i < bytes.size()) {
-        const std::size_t end = std::min(bytes.find_first_of("\r\n", i), bytes.size());
+    while (i < n) {
+        std::size_t end = i;
+        while (end < n && p[end] != '\n' && p[end] != '\r') ++end;
         if (!f(++number, bytes.substr(i, end - i))) return;
         i = end;
-        if (i < bytes.size())
-            i += bytes[i] == '\r' && i + 1 < bytes.size() && bytes[i + 1] == '\n' ? 2 : 1;
+        if (i < n) i += p[i] == '\r' && i + 1 < n && p[i + 1] == '\n' ? 2 : 1;
     }
 }
 
 // The line's kind, and `rest` set to what follows its keyword.
 Kind kind_of(std::string_view line, std::string_view& rest) {
-    const std::size_t start = line.find_first_not_of(" \t");
-    if (start == std::string_view::npos) return Kind::kOther;
+    std::size_t start = 0;
+    while (start < line.size() && is_space(line[start])) ++start;
     const std::string_view t = line.substr(start);
+    if (t.size() < 2 || (t[0] != 'v' && t[0] != 'f')) return Kind::kOther;
     const auto keyword = [&](std::string_view k) {
         return t.size() > k.size() && t.substr(0, k.size()) == k && is_space(t[k.size()]);
     };
@@ -66,11 +71,14 @@ Kind kind_of(std::string_view line, std::string_view& rest) {
 // The whitespace-separated tokens of `rest`, up to a token that starts a comment ('#').
 template <typename F>
 void for_each_token(std::string_view rest, F&& f) {
+    const char* p = rest.data();
+    const std::size_t n = rest.size();
     std::size_t i = 0;
     while (true) {
-        i = rest.find_first_not_of(" \t", i);
-        if (i == std::string_view::npos || rest[i] == '#') return;
-        const std::size_t end = std::min(rest.find_first_of(" \t", i), rest.size());
+        while (i < n && is_space(p[i])) ++i;
+        if (i == n || p[i] == '#') return;
+        std::size_t end = i;
+        while (end < n && !is_space(p[end])) ++end;
         f(rest.substr(i, end - i));
         i = end;
     }
@@ -147,12 +155,12 @@ void face_index(std::string_view part, Kind k, Scan& scan, std::size_t number,
                     "\"" + shown(part) + "\" is not an index (an integer that fits in 32 bits)");
     }
     const std::int64_t before = scan.count[static_cast<std::size_t>(k)];
-    const std::string kind = kKindNames[static_cast<std::size_t>(k)];
     if (i == 0) refuse_line(number, line, "index 0 (OBJ indices start at 1)");
     if (i < 0 && before + i < 0) {
         refuse_line(number, line,
                     std::string(out_of_bounds(k)) + " (" + std::to_string(i) + ", with " +
-                        std::to_string(before) + " " + kind + " lines before it)");
+                        std::to_string(before) + " " + kKindNames[static_cast<std::size_t>(k)] +
+                        " lines before it)");
     }
     auto& far = scan.farthest[static_cast<std::size_t>(k)];
     if (i > far.index) far = {i, number, line};
