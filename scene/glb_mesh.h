@@ -33,8 +33,8 @@
 
 namespace cc {
 
-// The deepest nesting of arrays and objects in a .glb's JSON chunk. glTF's own structure is 4
-// deep (root, "accessors", an accessor, "min"); the rest is room for "extras" and extensions.
+// The deepest nesting of arrays and objects in a .glb's JSON chunk (the root object is level 1).
+// glTF's own objects nest less than 10 deep; the rest is room for "extras" and extensions.
 inline constexpr std::size_t kMaxGlbJsonDepth = 64;
 
 // Vertices per triangle of the triangle limit: an unindexed mesh takes three per triangle.
