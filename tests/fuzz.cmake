@@ -8,6 +8,10 @@
 # The seeds are made by tests/fuzz/make_seeds.sh. A long run, with the asan preset
 # (cmake --preset asan && cmake --build --preset asan --target NAME):
 #   build-asan/bin/NAME -max_total_time=600 -rss_limit_mb=2048 -timeout=10 DIR tests/fuzz/SEEDS
+# environment_map_fuzzer also wants -malloc_limit_mb=4096 (OpenEXR 3.1 allocates an unknown
+# header attribute's declared size, up to 2 GiB, before it finds the file too short: address
+# space, never touched, that the default limit reports), and -fork=1 -ignore_ooms=1 to go on
+# past the EXR headers that do ask for that much memory.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CROSSCHECK_FUZZ)
     # The code under test carries libFuzzer's coverage counters too, not only the fuzzers' own
     # files: without them a fuzzer sees a few dozen edges and mutates blind. Other executables
@@ -49,11 +53,15 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CROSSCHECK_FUZZ)
     # Each run reads a 35 MB table.
     crosscheck_fuzzer(merl_table_fuzzer merl_corpus 100 -seed=1 -max_len=1024)
 
-    # Inputs a long run found, each run once: a 610-byte EXR whose header declares 257 x
-    # 1188823041 pixels makes the loader allocate 1.9 GB. It passes once read_image checks a
-    # header's size before it decodes (image/image_io.cpp).
+    # Inputs long runs found, each run once. Both make OpenEXR 3.1's C++ reader (Imf::InputFile,
+    # from read_image) zero-fill a string attribute of the size its header declares before it
+    # finds the file short: a 610-byte file, 1919877249 bytes, and a 751-byte one, 1801676177
+    # bytes (each: exit 2 after about 1.8 GB and 6 to 8 s). They pass once image/image_io.cpp
+    # refuses such a header before Imf::InputFile reads it (OpenEXRCore's exr_start_read refuses
+    # both with EXR_CONTEXT_FLAG_STRICT_HEADER; without the flag it refuses only the first).
     add_test(NAME fuzz.environment_map.regressions
         COMMAND environment_map_fuzzer -rss_limit_mb=1024
-                ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/exr_regressions/oom-data-window-257x1188823041.exr)
+                ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/exr_regressions/string-attribute-of-1919877249-bytes.exr
+                ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/exr_regressions/string-attribute-of-1801676177-bytes.exr)
     set_tests_properties(fuzz.environment_map.regressions PROPERTIES LABELS fuzz)
 endif()
