@@ -83,6 +83,10 @@ void write_exr(const Image& image, const std::filesystem::path& tmp, const Image
 ImageHeader read_exr_header(const std::filesystem::path& file) {
     std::string error;
     exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    // Strict: an attribute whose declared size the file cannot hold is an error, not skipped.
+    // Skipped, the C++ InputFile that decodes afterwards zero-fills a string attribute to its
+    // declared size (1.8 GB for a 751-byte file: tests/fuzz/exr_regressions).
+    init.flags |= EXR_CONTEXT_FLAG_STRICT_HEADER;
     init.user_data = &error;
     init.error_handler_fn = [](exr_const_context_t ctxt, exr_result_t, const char* message) {
         void* user = nullptr;
