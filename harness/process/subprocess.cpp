@@ -466,8 +466,10 @@ ProcessResult run_process(const ProcessSpec& spec) {
         }
         std::sort(shown.begin(), shown.end());  // outer paths first
         for (const auto& [path, writable_too] : shown) {
-            const auto h = std::find_if(confinement.hidden.begin(), confinement.hidden.end(),
-                                        [&](const std::string& d) { return inside(path, d); });
+            const fs::path& shown_path = path;  // clang 14 captures no structured binding
+            const auto h =
+                std::find_if(confinement.hidden.begin(), confinement.hidden.end(),
+                             [&](const std::string& d) { return inside(shown_path, d); });
             if (h == confinement.hidden.end()) continue;  // visible as it is
             Reveal r;
             r.path = path.string();
