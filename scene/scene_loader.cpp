@@ -14,9 +14,9 @@
 
 #include "core/mapped_file.h"
 #include "core/regular_file.h"
-#include "image/image_limits.h"
 #include "core/sha256.h"
 #include "image/image_io.h"
+#include "image/image_limits.h"
 #include "scene/glb_mesh.h"
 #include "scene/json_node.h"
 #include "scene/limits.h"
@@ -78,8 +78,7 @@ ImageSettings parse_image(const Node& n) {
     // The image every reader reads (image/image_limits.h): a render must be readable as a
     // reference and by compare.
     if (static_cast<std::int64_t>(image.width) * image.height > kMaxImagePixels) {
-        n.fail_here("at most " + std::to_string(kMaxImagePixels) +
-                    " pixels (width x height = " +
+        n.fail_here("at most " + std::to_string(kMaxImagePixels) + " pixels (width x height = " +
                     std::to_string(static_cast<std::int64_t>(image.width) * image.height) + ")");
     }
     if (auto ss = n.optional("supersampling")) image.supersampling = ss->integer(1, 16);
