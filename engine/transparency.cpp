@@ -53,10 +53,7 @@ Rgb TransparencyTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
     // This sample's rays on their own, held to the budget as they are traced.
     RayCounts sample;
     const Rgb c = trace(ray, 0, false, inside, sample, 0);
-    counts.primary += sample.primary;
-    counts.shadow += sample.shadow;
-    counts.reflection += sample.reflection;
-    counts.transmitted += sample.transmitted;
+    counts += sample;
     return c;
 }
 

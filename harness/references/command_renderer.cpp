@@ -30,11 +30,6 @@ constexpr std::string_view kOut = "{out}";
 // Of each output stream, what is kept: more than any message quotes (2000 characters).
 constexpr std::size_t kOutputTail = 64 * 1024;
 
-// A failure's stderr, for a program that exited successfully.
-std::string stderr_part(const ProcessResult& r) {
-    return r.stderr_tail();
-}
-
 // The reason a renderer gives for declining a scene: its stderr's first non-empty line.
 std::string first_line(const std::string& text) {
     std::size_t start = text.find_first_not_of(" \t\r\n");
@@ -298,13 +293,13 @@ Image render_with_command(const CommandRenderer& renderer, const std::filesystem
     if (type == fs::file_type::not_found || type == fs::file_type::none) {
         throw RendererFailure(
             "the renderer under test exited successfully but wrote no image at {out}" +
-            stderr_part(r));
+            r.stderr_tail());
     }
     // Not followed: a link could name a file the program cannot read itself (a reference).
     if (type != fs::file_type::regular) {
         throw RendererFailure("the renderer under test wrote " + file_kind_name(type) +
                               " at {out} (" + out.string() + "), expected a regular file" +
-                              stderr_part(r));
+                              r.stderr_tail());
     }
     // Its size is checked on the header, before any pixel is decoded (image/image_limits.h).
     try {
@@ -313,10 +308,10 @@ Image render_with_command(const CommandRenderer& renderer, const std::filesystem
         throw RendererFailure("the renderer under test wrote a " + std::to_string(e.width) + "x" +
                               std::to_string(e.height) + " image; the scene's image is " +
                               std::to_string(width) + "x" + std::to_string(height) +
-                              stderr_part(r));
+                              r.stderr_tail());
     } catch (const std::exception& e) {
         throw RendererFailure(std::string("the renderer under test wrote an unreadable image: ") +
-                              e.what() + stderr_part(r));
+                              e.what() + r.stderr_tail());
     }
 }
 

@@ -4,7 +4,6 @@
 // the file's pointer naming the file and the line (OBJ) or the accessor and element (.glb).
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -18,6 +17,7 @@
 #include "scene/glb_mesh.h"
 #include "scene/obj_mesh.h"
 #include "scene/scene_loader.h"
+#include "tests/harness/temp_dir.h"
 
 namespace cc {
 namespace {
@@ -25,23 +25,9 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-// A folder of its own per test, removed afterwards.
+// A folder of its own per test (test::TempDir), removed afterwards.
 class MeshDir {
   public:
-    MeshDir() {
-        path_ =
-            fs::temp_directory_path() / ("crosscheck_mesh_file_test_" + std::to_string(::getpid()) +
-                                         "_" + std::to_string(counter_++));
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~MeshDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    MeshDir(const MeshDir&) = delete;
-    MeshDir& operator=(const MeshDir&) = delete;
-
     fs::path scene() const { return path_ / "scene.json"; }
 
     // Writes `bytes` as `name` and returns a scene whose one object is that mesh file.
@@ -87,8 +73,8 @@ class MeshDir {
     }
 
   private:
-    fs::path path_;
-    static inline int counter_ = 0;
+    test::TempDir dir_;
+    fs::path path_ = dir_.path();
 };
 
 const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";

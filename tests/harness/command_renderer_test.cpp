@@ -193,7 +193,7 @@ TEST(CommandRenderer, TheEngineRendersASceneWithAMeshFile) {
     EXPECT_TRUE(same_pixels(image, cc::render(scene)));
 }
 
-// Every process the command starts ends with it, one in a session of its own included: when it
+// Every process the command starts ends with it, one detached with setsid included: when it
 // exits, crashes or times out. The test finds the process by a marker in its command line.
 TEST(CommandRenderer, EveryProcessItStartsEndsWithIt) {
     const ReferenceCopy known;

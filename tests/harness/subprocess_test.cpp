@@ -223,7 +223,7 @@ TEST(SubprocessTest, AFloodOfOutputIsBoundedAndTheTimeoutHolds) {
     EXPECT_TRUE(contains(r.stderr_text, "xxxxxxxxxxxxxxxx\nxxxxxxxxxxxxxxxx\n"));
 }
 
-// A confined command that starts a process in a session of its own (setsid), marked so that
+// A confined command that starts a process detached with setsid, marked so that
 // the test finds it from outside, waits until it has been seen, then ends as `then` says.
 std::string orphan_script(const std::string& marker, const std::filesystem::path& seen,
                           const std::string& then) {
