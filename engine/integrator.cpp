@@ -85,6 +85,7 @@ class Tracer {
             environment_.emplace(*scene.environment);
             camera_sees_environment_ =
                 scene.environment->visible_to_camera && (terms_ & kTermBackground);
+            reflections_see_environment_ = (terms_ & kTermBackground) != 0;
         }
         // MaterialSet::kPlain (shading.h) where nothing but a plain material's terms can be met:
         // no fault to inject, no sampled light, no mirror (its reflected ray is a call).
@@ -99,10 +100,15 @@ class Tracer {
 
     std::size_t light_count() const { return lights_.size(); }
 
-    // One ray, traced alone (mirror recursion; single shadow rays).
+    // One ray, traced alone (mirror recursion; single shadow rays). A reflected ray that misses
+    // sees the environment whether or not the camera does, as Cycles' reflected rays see its
+    // world (docs/blender-mapping.md §1, the world's Mix by Is Camera Ray).
     Rgb trace(const Ray& ray, int level, RayCounts& counts) const {
         const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
-        if (!hit) return background_;
+        if (!hit) {
+            return reflections_see_environment_ ? environment_->radiance(ray.direction)
+                                                : background_;
+        }
         const Vec3 N = facing(*hit, ray.direction);
         Rgb c;
         shade_any(
@@ -418,7 +424,8 @@ class Tracer {
     std::vector<char> plain_;  // per material: shaded as MaterialSet::kPlain
     bool cache_bound_;
     std::optional<EnvironmentLight> environment_;
-    bool camera_sees_environment_ = false;  // camera rays that miss see the environment
+    bool camera_sees_environment_ = false;      // camera rays that miss see the environment
+    bool reflections_see_environment_ = false;  // and mirror rays that miss
 };
 
 // shadow_cache_bound's tracer: every primary ray traced alone through Tracer::trace.
