@@ -366,12 +366,6 @@ class PovrayWriter {
         int containing = 0;
         for (const Object& o : scene_.objects) {
             containing += inside_object(o, camera->position) ? 1 : 0;
-            if (std::holds_alternative<TriangleMesh>(o.shape) &&
-                scene_.materials[o.material].transmission) {
-                throw UnsupportedFeature("object " + quoted(o.name) +
-                                         ": a transmitting mesh (POV-Ray's mesh interiors are "
-                                         "not verified)");
-            }
         }
         if (containing > 1) {
             throw UnsupportedFeature(

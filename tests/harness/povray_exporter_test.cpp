@@ -512,7 +512,10 @@ TEST(PovrayExporterTest, RefusesWhatItsTransparencyCannotReproduce) {
                             {"triangles", {{0, 1, 2}}},
                             {"material", "matte"},
                             {"interior", {{"ior", 1}}}});
-    EXPECT_TRUE(contains(refusal(j), "a transmitting mesh"));
+    // A transmitting mesh is its mesh2 with its interior (docs/povray-mapping.md).
+    const std::string pov = export_povray(scene_from(j)).text;
+    EXPECT_TRUE(contains(pov, "mesh2")) << pov;
+    EXPECT_TRUE(contains(pov.substr(pov.find("mesh2")), "interior")) << pov;
     j = glass_scene();
     for (double r : {6.0, 7.0}) {
         j["objects"].push_back({{"name", "shell" + std::to_string(static_cast<int>(r))},
