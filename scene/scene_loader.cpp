@@ -802,16 +802,23 @@ void require_measured_twin_compatible(const Node& root, const Scene& scene) {
     }
 }
 
-// What an environment scene cannot have yet: the engine's environment light is estimated at
-// opaque surfaces only, and seen by camera rays only.
+// What an environment scene cannot have: transmission and Fresnel mirrors follow POV-Ray's
+// recursive model (engine/transparency.h), and no reference renderer makes them under an
+// environment: POV-Ray has no environment light, and Cycles' Glass, Refraction and Fresnel
+// closures are sampled, not that model (docs/blender-mapping.md §3). Perfect mirrors are
+// modelled: their reflected rays see the map.
 void require_environment_compatible(const Node& root, const Scene& scene) {
     if (!scene.environment) return;
     for (const Material& m : scene.materials) {
-        if (m.mirror || m.transmission || m.fresnel_mirror) {
-            throw SceneError(root.ctx().file, "/materials/" + escape_pointer_token(m.name),
-                             "a mirror or a transmitting material in a scene with an "
-                             "environment (reflected and transmitted rays do not see it: not "
-                             "modelled)");
+        const char* term = m.transmission     ? "transmission"
+                           : m.fresnel_mirror ? "fresnel_mirror"
+                                              : nullptr;
+        if (term) {
+            throw SceneError(root.ctx().file,
+                             "/materials/" + escape_pointer_token(m.name) + "/" + term,
+                             "no transmission or Fresnel mirror in a scene with an environment "
+                             "(no reference renderer makes the pair: POV-Ray has no environment "
+                             "light, Cycles' glass closures are not POV-Ray's transparency model)");
         }
     }
     if (scene.environment->visible_to_camera && scene.background) {

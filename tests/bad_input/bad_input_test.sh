@@ -57,6 +57,9 @@ oiiotool --pattern constant:color=0.5,0.5,0.5 8x8 3 -d float -o square.exr
 envscene envmissing.json missing.exr
 envscene envnegative.json negative.exr
 envscene envsquare.json square.exr
+oiiotool --pattern constant:color=0.5,0.5,0.5 8x4 3 -d float -o grey.exr
+envscene envglass.json grey.exr
+python3 -c "import json; j=json.load(open('envglass.json')); j['materials']['white']['transmission']={'color':[1,1,1],'filter':0,'transmit':0.5,'conserve_energy':False}; j['max_trace_level']=2; j['objects'][0]['interior']={'ior':1.5}; json.dump(j,open('envglass.json','w'))"
 lightfield() {  # lightfield OUT PYTHON-STATEMENT: lightfield-panel with one change
   python3 -c "import json; j=json.load(open('$S/lightfield-panel.json')); t=j['lights'][0]['table']; $2; json.dump(j,open('$1','w'))"
 }
@@ -117,6 +120,7 @@ expect "mesh path escapes" 2 'expected a path inside the scene' -- "$B" render e
 expect "environment map missing" 2 '/environment/file: got "missing.exr", expected a readable float EXR file' -- "$B" render envmissing.json -o x.exr
 expect "environment map negative" 2 'expected a map of finite radiances in \[0, 1e15\] \(.*negative.exr has -0.010000 at texel \(0, 0\) channel 1\)' -- "$B" render envnegative.json -o x.exr
 expect "environment map not 2:1" 2 'expected an equirectangular map, width = 2 x height \(.*square.exr is 8x8\)' -- "$B" render envsquare.json -o x.exr
+expect "transmission under an environment" 2 'envglass.json: /materials/white/transmission: .*no reference renderer makes the pair' -- "$B" render envglass.json -o x.exr
 expect "light field table negative" 2 'lfnegative.json: /lights/0/table/radiance/4/2: got -0.25, expected a number in \[0, 1e6\]' -- "$B" render lfnegative.json -o x.exr
 expect "light field table size" 2 '/lights/0/table/radiance: got .*, expected an array of 6 \[r, g, b\] entries' -- "$B" render lfsize.json -o x.exr
 expect "light field in a version 3 scene" 2 'lfversion.json: /lights/0/type: "light_field" is a light type of scene format version 4' -- "$B" render lfversion.json -o x.exr

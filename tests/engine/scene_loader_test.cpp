@@ -821,10 +821,16 @@ TEST_F(EnvironmentLoading, EveryKeyIsStatedAndChecked) {
     expect_rejected(j, "/background", "no background where the environment is visible",
                     dir_ / "scene.json");
     j = scene(environment());
+    j["materials"]["red"]["transmission"] = {
+        {"color", {1, 1, 1}}, {"filter", 0}, {"transmit", 0.5}, {"conserve_energy", false}};
+    j["max_trace_level"] = 2;
+    for (json& o : j["objects"]) o["interior"] = {{"ior", 1.5}};
+    expect_rejected(j, "/materials/red/transmission", "no reference renderer makes the pair",
+                    dir_ / "scene.json");
+    j = scene(environment());
     j["materials"]["red"]["mirror"] = {0.5, 0.5, 0.5};
     j["max_trace_level"] = 2;
-    expect_rejected(j, "/materials/red", "a mirror or a transmitting material",
-                    dir_ / "scene.json");
+    EXPECT_NO_THROW(parse_scene(j.dump(), dir_ / "scene.json"));
 }
 
 }  // namespace
