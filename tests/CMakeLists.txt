@@ -74,6 +74,7 @@ endif()
 # references neither flakes nor hides a 1 % bias (label blender: needs the references, not
 # Blender).
 add_executable(statistical_tests ${CMAKE_CURRENT_SOURCE_DIR}/statistical/area_light_test.cpp
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/statistical/combinations_test.cpp
                                  ${CMAKE_CURRENT_SOURCE_DIR}/statistical/environment_test.cpp
                                  ${CMAKE_CURRENT_SOURCE_DIR}/statistical/global_illumination_test.cpp
                                  ${CMAKE_CURRENT_SOURCE_DIR}/statistical/light_field_test.cpp)

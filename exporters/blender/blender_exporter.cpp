@@ -116,15 +116,20 @@ class BlenderWriter {
     // looks up tex(R_z(α)·d_b) (environment-gi §1); the engine looks up R_y(−γ)·d, which is
     // R_z(−γ)·d_b in Blender's frame: α = −γ. MANUAL sampling at resolution W builds a W × W/2
     // importance map, one cell per texel of the 2:1 map (§2); NONE leaves the world to BSDF rays.
+    // With mirrors, the rays they reflect (Is Singular Ray) see the map in the camera's job at
+    // 1 spp, deterministic like the camera's own view of it, and black in the world's job.
     nlohmann::json environment(const Environment& e) const {
         const Rgb background = scene_.background.value_or(Rgb{});
-        return {{"file", options_.environment_file},
-                {"strength", e.strength},
-                {"rotation_z_radians", -e.rotation_degrees * std::numbers::pi / 180},
-                {"visible_to_camera", e.visible_to_camera},
-                {"background", arr({background.r, background.g, background.b})},
-                {"sampling", e.sampling == EnvironmentSampling::kImportance ? "MANUAL" : "NONE"},
-                {"map_resolution", e.map.width}};
+        nlohmann::json out = {
+            {"file", options_.environment_file},
+            {"strength", e.strength},
+            {"rotation_z_radians", -e.rotation_degrees * std::numbers::pi / 180},
+            {"visible_to_camera", e.visible_to_camera},
+            {"background", arr({background.r, background.g, background.b})},
+            {"sampling", e.sampling == EnvironmentSampling::kImportance ? "MANUAL" : "NONE"},
+            {"map_resolution", e.map.width}};
+        if (any([](const Material& m) { return m.mirror.has_value(); })) out["mirrors"] = true;
+        return out;
     }
 
     nlohmann::json camera() const {
@@ -395,9 +400,8 @@ bool has_sampled_lights(const Scene& scene) {
 }
 
 // What global illumination may have for Cycles. Every light is rendered alone and the images are
-// added, so emission and a world colour, which every job would render, are refused; Cycles'
-// caustics filter drops glossy closures after a diffuse bounce, so glossy lobes are refused; an
-// environment with paths is not verified.
+// added, so emission, which every job would render, is refused (a world colour is refused for
+// every scene, refuse_scene_features). The environment is one more job like a lamp (§2).
 void refuse_global_illumination_features(const Scene& scene) {
     if (!scene.global_illumination) return;
     for (const Material& m : scene.materials) {
@@ -406,14 +410,6 @@ void refuse_global_illumination_features(const Scene& scene) {
                                      "': emission with global illumination (each light is "
                                      "rendered alone; emission would be counted in every job)");
         }
-        if (m.glossy) {
-            throw UnsupportedFeature("material '" + m.name +
-                                     "': a glossy lobe with global illumination (Cycles' caustics "
-                                     "filter drops glossy closures after a diffuse bounce)");
-        }
-    }
-    if (scene.environment) {
-        throw UnsupportedFeature("an environment with global illumination (not verified)");
     }
 }
 
@@ -422,7 +418,15 @@ nlohmann::json export_blender(const Scene& scene, const BlenderExportOptions& op
     nlohmann::json out = BlenderWriter(scene, options).run();
     // Cycles' max_bounces = the scene's bounces, with every type limit and min_light_bounces the
     // same: no Russian roulette (environment-gi §4, "Exact settings for N indirect bounces").
-    if (scene.global_illumination) out["bounces"] = scene.global_illumination->bounces;
+    if (scene.global_illumination) {
+        out["bounces"] = scene.global_illumination->bounces;
+        // Cycles creates a glossy closure after a diffuse bounce only with caustics_reflective
+        // (docs/blender-mapping.md §2); with blur_glossy 0 it is the lobe itself.
+        if (std::any_of(scene.materials.begin(), scene.materials.end(),
+                        [](const Material& m) { return m.glossy.has_value(); })) {
+            out["caustics_reflective"] = true;
+        }
+    }
     return out;
 }
 

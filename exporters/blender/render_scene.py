@@ -76,7 +76,10 @@ def settings(scene, data):
     c.sample_clamp_direct = 0.0
     c.sample_clamp_indirect = 0.0
     c.blur_glossy = 0.0
-    c.caustics_reflective = False
+    # A glossy closure after a diffuse bounce is created only with caustics_reflective
+    # (svm_closure.h's __CAUSTICS_TRICKS__ test; docs/blender-mapping.md §2): global
+    # illumination with glossy lobes needs it, direct light alone is the same either way.
+    c.caustics_reflective = bool(data.get("caustics_reflective", False))
     c.caustics_refractive = False
     c.use_guiding = False
     c.use_fast_gi = False
@@ -128,7 +131,10 @@ def environment_world(env, job):
     The map: Texture Coordinate (Generated, the ray direction for the world) -> Mapping (POINT,
     rotation z; looks up tex(R_z(rz)·d)) -> Environment Texture (equirectangular, Closest:
     piecewise constant per texel) -> Background (strength). The split is a Mix Shader by Light
-    Path > Is Camera Ray (factor 1 for camera rays: input 2)."""
+    Path > Is Camera Ray (factor 1 for camera rays: input 2). With "mirrors" in the environment
+    data, rays leaving a sharp mirror (Is Singular Ray) go with the camera rays: in "background"
+    they see the map (always the map, even where the camera sees the background colour), in
+    "world" black; the world's light reaches surfaces seen in a mirror through the other rays."""
     w = bpy.data.worlds.new("environment")
     w.use_nodes = True
     nt = w.node_tree
@@ -162,8 +168,21 @@ def environment_world(env, job):
     lp = nt.nodes.new("ShaderNodeLightPath")
     mix = nt.nodes.new("ShaderNodeMixShader")
     nt.links.new(lp.outputs["Is Camera Ray"], mix.inputs["Fac"])
+    lit = bg.outputs["Background"]  # what rays other than camera rays see in "world"
+    mirrored = black  # what they see in "background"
+    if bool(env.get("mirrors", False)):
+        singular = nt.nodes.new("ShaderNodeMixShader")
+        nt.links.new(lp.outputs["Is Singular Ray"], singular.inputs["Fac"])
+        if job == "world":
+            nt.links.new(bg.outputs["Background"], singular.inputs[1])
+            nt.links.new(black, singular.inputs[2])
+            lit = singular.outputs["Shader"]
+        else:
+            nt.links.new(black, singular.inputs[1])
+            nt.links.new(bg.outputs["Background"], singular.inputs[2])
+            mirrored = singular.outputs["Shader"]
     if job == "world":
-        nt.links.new(bg.outputs["Background"], mix.inputs[1])
+        nt.links.new(lit, mix.inputs[1])
         nt.links.new(black, mix.inputs[2])
         sampling = env["sampling"]
         if sampling not in ("MANUAL", "NONE"):
@@ -171,9 +190,9 @@ def environment_world(env, job):
     else:
         seen = bg.outputs["Background"] if bool(env["visible_to_camera"]) else background(
             vec(env["background"]))
-        nt.links.new(black, mix.inputs[1])
+        nt.links.new(mirrored, mix.inputs[1])
         nt.links.new(seen, mix.inputs[2])
-        sampling = "NONE"  # nothing but camera rays sees it
+        sampling = "NONE"  # nothing but camera (and mirrored) rays sees it
     nt.links.new(mix.outputs["Shader"], out.inputs["Surface"])
     w.cycles.sampling_method = sampling
     w.cycles.sample_map_resolution = int(env["map_resolution"])

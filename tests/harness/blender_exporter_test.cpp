@@ -237,6 +237,18 @@ TEST(BlenderExport, EnvironmentIsTheWorld) {
     EXPECT_TRUE(has_sampled_lights(scene));
     // The data names no file but the plain one the job folder holds.
     EXPECT_EQ(export_blender(scene, o).dump().find("maps/"), std::string::npos);
+    EXPECT_FALSE(e.contains("mirrors"));
+    // With a mirror, its reflected rays see the map in the camera's job (render_scene.py).
+    json mirrored = j;
+    mirrored["materials"]["glossy"] = {{"mirror", {0.8, 0.8, 0.8}}};
+    mirrored["max_trace_level"] = 2;
+    const json m = export_blender(environment_scene_from(mirrored));
+    EXPECT_EQ(m["environment"]["mirrors"], true);
+    EXPECT_EQ(m["glossy_bounces"], 1);
+    // With paths, the environment is one more job, as without them.
+    json paths = j;
+    paths["global_illumination"] = {{"bounces", 1}, {"samples", 4}, {"seed", 1}};
+    EXPECT_EQ(export_blender(environment_scene_from(paths))["bounces"], 1);
 
     j["environment"]["sampling"] = "bsdf";
     j["environment"]["visible_to_camera"] = true;
@@ -313,7 +325,9 @@ TEST(BlenderExport, GlobalIlluminationWritesItsBounceCountOrRefuses) {
     json glossy = j;
     glossy["materials"]["white"]["glossy"] = {
         {"model", "ggx"}, {"weight", {0.5, 0.5, 0.5}}, {"roughness", 0.3}};
-    expect_refused(glossy, "a glossy lobe with global illumination");
+    // Glossy lobes after a diffuse bounce exist in Cycles only with caustics_reflective.
+    EXPECT_EQ(export_blender(scene_from(glossy))["caustics_reflective"], true);
+    EXPECT_FALSE(export_blender(scene_from(j)).contains("caustics_reflective"));
     EXPECT_FALSE(export_blender(scene_from(base())).contains("bounces"));
 }
 
