@@ -258,10 +258,14 @@ struct Plane {
     double offset = 0;
 };
 
+// Where a mesh's triangles were read from (docs/scene-format.md §12.4).
+enum class MeshSource { kInline, kObj, kGlb };
+
 struct TriangleMesh {
     std::vector<Vec3> positions;
     std::vector<std::array<std::uint32_t, 3>> triangles;
     std::vector<Vec3> normals;  // per vertex, unit length; empty for flat shading
+    MeshSource source = MeshSource::kInline;
 };
 
 // POV-Ray's fade inside an interior (transparency sheet §5), for a path of length d inside it:

@@ -484,7 +484,9 @@ TriangleMesh read_glb(const Node& n, const std::filesystem::path& file) {
 
 // A file named *.glb is binary glTF, any other OBJ.
 TriangleMesh read_mesh_file(const Node& n, const std::filesystem::path& file) {
-    return file.extension() == ".glb" ? read_glb(n, file) : read_obj(n, file);
+    TriangleMesh mesh = file.extension() == ".glb" ? read_glb(n, file) : read_obj(n, file);
+    mesh.source = file.extension() == ".glb" ? MeshSource::kGlb : MeshSource::kObj;
+    return mesh;
 }
 
 TriangleMesh parse_inline_mesh(const Node& n) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "core/visit.h"
 #include "scene/transform.h"
 
 namespace cc {
@@ -71,15 +72,6 @@ json mesh_normal(const Vec3& u) {
     static const Affine identity = Affine::identity();
     return vec(unit_preimage(u, [](const Vec3& w) { return normalize(identity.normal(w)); }));
 }
-
-// Overloaded visitor for the model's variants.
-template <class... F>
-struct Visit : F... {
-    using F::operator()...;
-};
-// Clang 14 (the fuzz preset) does not deduce an aggregate's template arguments by itself.
-template <class... F>
-Visit(F...) -> Visit<F...>;
 
 json camera_json(const Camera& camera) {
     const auto frame = [](const auto& c) {
