@@ -10,6 +10,7 @@
 #   stability/   the regimes where methods fail, and their series
 #   bench/       speed against accuracy
 #   report/      the HTML page, JUnit, results.json
+#   coverage/    the coverage matrix: probe scenes, the test registry, docs/coverage.md
 add_subdirectory(process)
 add_subdirectory(store)
 add_subdirectory(common)
@@ -19,7 +20,8 @@ add_subdirectory(attribution)
 add_subdirectory(stability)
 add_subdirectory(bench)
 add_subdirectory(report)
+add_subdirectory(coverage)
 
 # Everything above, for the command line and the tests.
 add_library(crosscheck_harness INTERFACE)
-target_link_libraries(crosscheck_harness INTERFACE crosscheck_report)
+target_link_libraries(crosscheck_harness INTERFACE crosscheck_report crosscheck_coverage)

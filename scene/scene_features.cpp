@@ -147,20 +147,17 @@ constexpr FeaturePair kPairs[] = {
     {F::kEnvironment, F::kMeasured, S::kScene, kEnvShade},
     {F::kEnvironment, F::kMirror, S::kScene, "a reflected ray that misses sees the map"},
     {F::kEnvironment, F::kTransparency, S::kScene, "a transmitted ray that misses sees the map"},
-    {F::kEnvironment, F::kLightPoint, S::kScene, "the map and the lights add at each hit"},
     {F::kMirror, F::kLightGridArea, S::kScene, "reflected rays are shaded by the area light"},
     {F::kMirror, F::kLightRectArea, S::kScene,
      "reflected rays are shaded by the area light (the emitter itself is not seen)"},
     {F::kMirror, F::kLightField, S::kScene,
      "reflected rays are shaded by the light field (the emitter itself is not seen)"},
-    {F::kMirror, F::kGgx, S::kScene, "reflected rays shade glossy lobes"},
     {F::kMirror, F::kPhong, S::kScene, "reflected rays shade highlights"},
     {F::kMirror, F::kTransparency, S::kScene, "reflected and transmitted rays share the depth"},
     {F::kFresnelMirror, F::kRefraction, S::kObject,
      "the Fresnel factor takes the interior's index"},
     {F::kShadowsOn, F::kLightGridArea, S::kScene,
      "a grid's shadow rays are averaged with POV-Ray's weights"},
-    {F::kMeasured, F::kLightField, S::kScene, "the table is read along each cell's direction"},
 };
 
 bool varies_over_direction(const LightFieldTable& t) {

@@ -30,6 +30,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)
 # (the POV-Ray end-to-end cases skip themselves when povray is not on PATH).
 file(GLOB HARNESS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/*_test.cpp)
 add_executable(harness_tests ${HARNESS_TEST_SOURCES})
+# Compiled alone: in a unity batch it would shift the other files' batches.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/harness/coverage_test.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(harness_tests
     PRIVATE crosscheck_harness GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(harness_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -222,6 +225,17 @@ gtest_discover_tests(image_io_tests PROPERTIES LABELS unit)
 add_test(NAME architecture.layers
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layers_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.layers PROPERTIES LABELS unit)
+
+# The coverage matrix from the suite (label unit; docs/coverage.md): the committed page and the
+# generated lines of docs/scene-format.md are what `crosscheck coverage --write` writes, and
+# everything the loader accepts is validated by something, the test registry's names
+# (tests/coverage/registry.json) held to this build's `ctest -N`.
+add_test(NAME coverage.matches-docs
+    COMMAND $<TARGET_FILE:crosscheck> coverage --source ${PROJECT_SOURCE_DIR} --check)
+add_test(NAME coverage.nothing-unvalidated
+    COMMAND $<TARGET_FILE:crosscheck> coverage --source ${PROJECT_SOURCE_DIR}
+            --ctest-dir ${PROJECT_BINARY_DIR} --require-validated)
+set_tests_properties(coverage.matches-docs coverage.nothing-unvalidated PROPERTIES LABELS unit)
 
 # Scenes written from the documentation alone, against POV-Ray equivalents written by hand
 # (tests/docs_alone/run.sh): one test per scene, label povray-drift (runs POV-Ray).

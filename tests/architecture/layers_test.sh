@@ -23,6 +23,7 @@ declare -A allowed=(
     [harness/stability]="$base harness/process harness/common harness/compare"
     [harness/bench]="$base exporters harness/process harness/store harness/common harness/compare harness/references"
     [harness/report]="$base exporters harness/process harness/store harness/common harness/compare harness/references harness/attribution harness/stability harness/bench"
+    [harness/coverage]="$base exporters harness/process harness/store harness/references"
 )
 
 status=0

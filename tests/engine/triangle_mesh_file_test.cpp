@@ -306,5 +306,52 @@ TEST(GlbMeshFile, PrimitivesSharingAnAccessorShareItsVertices) {
     }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Every kind of mesh is one model
+
+// An OBJ file and a .glb file of a mesh load into the triangles of the same mesh given inline,
+// flat and smooth: the engine and the exporters, which read only the model, cannot tell the
+// three apart (docs/coverage.md counts what holds for an inline mesh for the files too).
+TEST(MeshKinds, ObjAndGlbFilesLoadTheTrianglesOfTheInlineMesh) {
+    MeshDir dir;
+    for (const bool smooth : {false, true}) {
+        TriangleMesh inline_mesh;
+        inline_mesh.positions = {
+            {0, 0.5, 0}, {-0.5, -0.25, 0.25}, {0.5, -0.25, 0.25}, {0, -0.25, -0.5}};
+        inline_mesh.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
+        std::string obj = "v 0 0.5 0\nv -0.5 -0.25 0.25\nv 0.5 -0.25 0.25\nv 0 -0.25 -0.5\n";
+        if (smooth) {
+            inline_mesh.normals = {{0, 1, 0}, {-1, 0, 0}, {1, 0, 0}, {0, 0, -1}};
+            obj +=
+                "vn 0 1 0\nvn -1 0 0\nvn 1 0 0\nvn 0 0 -1\n"
+                "f 1//1 2//2 3//3\nf 1//1 3//3 4//4\nf 1//1 4//4 2//2\nf 2//2 4//4 3//3\n";
+        } else {
+            obj += "f 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n";
+        }
+        json j = json::parse(dir.with_mesh("tetra.obj", obj));
+        json& o = j["objects"][0];
+        o.erase("file");
+        o["positions"] = json::array();
+        for (const Vec3& p : inline_mesh.positions) o["positions"].push_back({p.x, p.y, p.z});
+        o["triangles"] = inline_mesh.triangles;
+        if (smooth) {
+            o["normals"] = json::array();
+            for (const Vec3& n : inline_mesh.normals) o["normals"].push_back({n.x, n.y, n.z});
+        }
+        const Scene s = parse_scene(j.dump(), dir.scene());
+        const TriangleMesh& given = std::get<TriangleMesh>(s.objects[0].shape);
+        EXPECT_EQ(given.source, MeshSource::kInline);
+        for (const auto& [name, bytes, source] :
+             {std::tuple{"tetra.obj", obj, MeshSource::kObj},
+              std::tuple{"tetra.glb", glb_mesh_bytes(inline_mesh), MeshSource::kGlb}}) {
+            const TriangleMesh m = dir.load(name, bytes);
+            EXPECT_EQ(m.positions, given.positions) << name;
+            EXPECT_EQ(m.triangles, given.triangles) << name;
+            EXPECT_EQ(m.normals, given.normals) << name;
+            EXPECT_EQ(m.source, source) << name;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace cc
