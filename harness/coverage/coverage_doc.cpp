@@ -66,6 +66,7 @@ std::string scenes_cell(const std::vector<ReferenceScene>& scenes) {
     for (std::size_t i = 0; i < scenes.size() && i < kScenesShown; ++i) {
         if (i) out += ", ";
         out += "`" + scenes[i].scene + "`";
+        if (!scenes[i].mark.empty()) out += " (" + scenes[i].mark + ")";
         if (scenes[i].statistical) out += " (z)";
     }
     if (scenes.size() > kScenesShown) {
@@ -179,11 +180,14 @@ std::string coverage_markdown(const CoverageMatrix& m, std::string_view scene_fo
            "refusal of the probe. The relations column names the tests the registry's claims "
            "list: an exact relation (two computations equal to the bit, or within a computed "
            "bound) or a closed form (an image equal to a formula).\n\n";
-    out << "| scene folder | tests | reference |\n|---|---|---|\n";
+    out << "| scene folder | tests | reference | marked |\n|---|---|---|---|\n";
     for (const SceneSuite& s : m.registry.suites) {
         out << "| `" << s.folder.string() << "/` | `" << s.test << "` | " << cell_text(s.how)
-            << " |\n";
+            << " | " << (s.mark.empty() ? "" : "(" + s.mark + ")") << " |\n";
     }
+    out << "| a scene's `meta.measured_twin` | `tests/coverage/registry.json`'s "
+           "`measured_twin_tests` | the twin, through its analytic scene's reference and the "
+           "tabulation bound | (measured twin) |\n";
     out << "\n| | features | interacting pairs |\n|---|---|---|\n";
     for (const char* v :
          {"reference", "exact relation", "closed form", "nothing", "refused by the loader"}) {

@@ -153,7 +153,7 @@ CoverageMatrix build_coverage_matrix(const CoverageInputs& inputs) {
                 const std::string test =
                     replace_all(replace_all(suite.test, "{renderer}", renderer), "{scene}", stem);
                 if (!registered(test, stem)) continue;
-                ReferenceScene r{stem, test, false, suite.how};
+                ReferenceScene r{stem, test, false, suite.mark};
                 if (suite.renderer.empty()) {
                     // Compared with the committed reference, whose provenance says how.
                     const std::optional<bool> statistical =
@@ -173,8 +173,7 @@ CoverageMatrix build_coverage_matrix(const CoverageInputs& inputs) {
                 }
                 if (!registered(twin_test->second, stem + "'s measured twin")) continue;
                 rows.add_reference(measured_twin_model(scene), renderer,
-                                   {stem + " (measured twin)", twin_test->second, r.statistical,
-                                    "the measured twin, through its analytic scene's reference"});
+                                   {stem, twin_test->second, r.statistical, "measured twin"});
             }
         }
     }

@@ -21,7 +21,7 @@ struct ReferenceScene {
     std::string scene;         // the file stem
     std::string test;          // the CTest name that compares it
     bool statistical = false;  // a z-test against a sampled reference, else per pixel
-    std::string how;           // the suite's "how", or "measured twin of <scene>"
+    std::string mark;          // the suite's mark, shown after the scene's name
 };
 
 struct CoverageRow {

@@ -18,7 +18,7 @@ struct RegistryFile {
 using Field = JsonNode<RegistryFile>;
 
 SceneSuite read_suite(const Field& f) {
-    f.object({"folder", "renderer", "test", "how"});
+    f.object({"folder", "renderer", "test", "how", "mark"});
     SceneSuite s;
     s.folder = f["folder"].non_empty_string();
     if (auto r = f.optional("renderer")) s.renderer = r->non_empty_string();
@@ -27,6 +27,7 @@ SceneSuite read_suite(const Field& f) {
         f["test"].fail("a test name pattern with \"{scene}\"");
     }
     s.how = f["how"].non_empty_string();
+    if (auto mark = f.optional("mark")) s.mark = mark->non_empty_string();
     return s;
 }
 

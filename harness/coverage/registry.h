@@ -22,6 +22,7 @@ struct SceneSuite {
     std::string renderer;
     std::string test;  // e.g. "{renderer}.{scene}"
     std::string how;   // how the reference is made, for the matrix
+    std::string mark;  // after each of its scenes in the matrix, e.g. "by hand"; may be empty
 };
 
 struct Claim {

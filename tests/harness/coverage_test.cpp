@@ -89,7 +89,7 @@ TEST(CoverageDoc, AnnotatingTwiceIsAnnotatingOnce) {
     camera.id = "camera.perspective";
     camera.title = "perspective camera";
     camera.section = "6-camera";
-    camera.references["povray"].push_back({"a", "povray.a", false, "exported"});
+    camera.references["povray"].push_back({"a", "povray.a", false, ""});
     m.features.push_back(camera);
     const std::string page = "# T\n\n## 6. camera\n\nText.\n\n## 7. other\n\nMore.\n";
     const std::string once = annotate_scene_format(page, m);
