@@ -105,7 +105,7 @@ CoverageMatrix build_coverage_matrix(const CoverageInputs& inputs) {
     // The probes: the loader's and the exporters' word on each feature and pair.
     const ProbeFolder folder;
     const auto probe = [&](CoverageRow& row, std::vector<Feature> features) {
-        const ProbeOutcome o = run_probe(probe_scene(features), folder);
+        const ProbeOutcome o = probe_features(features, folder);
         row.loader_refusal = o.loader_refusal;
         row.exporter_refusals = o.exporter_refusals;
         for (Feature f : features) {

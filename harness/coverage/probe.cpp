@@ -1,5 +1,9 @@
 #include "harness/coverage/probe.h"
 
+#include <map>
+#include <optional>
+#include <vector>
+
 #include "core/atomic_file.h"
 #include "exporters/unsupported_feature.h"
 #include "harness/references/reference_renderer.h"
@@ -390,6 +394,42 @@ ProbeOutcome run_probe(const json& scene, const ProbeFolder& folder) {
         }
     }
     return out;
+}
+
+ProbeOutcome probe_features(std::span<const Feature> features, const ProbeFolder& folder) {
+    // A spot light's profile belongs to one renderer: try both.
+    std::vector<std::vector<Feature>> forms{{}};
+    for (Feature f : features) {
+        const std::vector<Feature> alternatives =
+            f == Feature::kLightSpot
+                ? std::vector<Feature>{Feature::kSpotPovray, Feature::kSpotBlender}
+                : std::vector<Feature>{f};
+        std::vector<std::vector<Feature>> next;
+        for (const auto& form : forms) {
+            for (Feature a : alternatives) {
+                next.push_back(form);
+                next.back().push_back(a);
+            }
+        }
+        forms = std::move(next);
+    }
+    std::optional<ProbeOutcome> combined;
+    ProbeOutcome refused;
+    for (const auto& form : forms) {
+        ProbeOutcome o = run_probe(probe_scene(form), folder);
+        if (!o.accepted()) {
+            if (refused.accepted()) refused = o;
+            continue;
+        }
+        if (!combined) {
+            combined = std::move(o);
+            continue;
+        }
+        std::erase_if(combined->exporter_refusals, [&](const auto& refusal) {
+            return !o.exporter_refusals.count(refusal.first);
+        });
+    }
+    return combined ? *combined : refused;
 }
 
 }  // namespace cc

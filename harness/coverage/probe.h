@@ -45,4 +45,10 @@ struct ProbeOutcome {
 
 ProbeOutcome run_probe(const nlohmann::json& scene, const ProbeFolder& folder);
 
+// The features' probes in each of their renderer-specific forms (a spot light with POV-Ray's and
+// with Blender's profile), combined: accepted when a form is, a renderer's refusal only when it
+// refuses every accepted form (the first form's message), the features those of the first
+// accepted form.
+ProbeOutcome probe_features(std::span<const Feature> features, const ProbeFolder& folder);
+
 }  // namespace cc

@@ -46,6 +46,17 @@ TEST(CoverageProbe, AnObjectScopedPairLandsOnOneObject) {
         << o.exporter_refusals.at("povray");
 }
 
+// A spot light is tried with each renderer's profile: each exporter takes one of them.
+TEST(CoverageProbe, ASpotLightIsTriedWithEachRenderersProfile) {
+    const ProbeFolder folder;
+    const Feature spot[] = {Feature::kLightSpot};
+    const ProbeOutcome o = probe_features(spot, folder);
+    ASSERT_TRUE(o.accepted()) << o.loader_refusal;
+    EXPECT_TRUE(o.exporter_refusals.empty()) << o.exporter_refusals.begin()->second;
+    const Feature povray_only[] = {Feature::kSpotPovray};
+    EXPECT_EQ(probe_features(povray_only, folder).exporter_refusals.count("blender"), 1u);
+}
+
 std::string registry_error(const std::string& text) {
     test::TempDir dir;
     const std::filesystem::path file = dir.path() / "registry.json";
