@@ -9,5 +9,6 @@ add_executable(crosscheck
     report_command.cpp
     render_command.cpp
     tabulate_command.cpp
+    twin_bounds_command.cpp
 )
 target_link_libraries(crosscheck PRIVATE crosscheck_harness CLI11::CLI11)

@@ -14,6 +14,7 @@
 #include "app/render_command.h"
 #include "app/report_command.h"
 #include "app/tabulate_command.h"
+#include "app/twin_bounds_command.h"
 #include "scene/scene_loader.h"
 
 int main(int argc, char** argv) {
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
     cc::app::add_report_command(app);
     cc::app::add_bench_command(app);
     cc::app::add_tabulate_command(app);
+    cc::app::add_twin_bounds_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

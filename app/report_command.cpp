@@ -1,6 +1,7 @@
 #include "app/report_command.h"
 
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <optional>
 #include <regex>
@@ -60,6 +61,7 @@ void run_report_command(const ReportArgs& args) {
     // Read before rendering anything: a malformed bench.json fails the report at once (exit 2).
     const std::optional<BenchRecord> bench_record = read_bench_results(args.bench);
     std::vector<ReportEntry> entries;
+    std::map<std::string, Image> global_renders;  // the rows' renders, for local and global
     if (!args.merge.empty()) {
         for (const auto& dir : args.merge) {
             auto part = read_results_json(std::filesystem::path(dir) / "results.json");
@@ -94,6 +96,7 @@ void run_report_command(const ReportArgs& args) {
             o.shard_index = std::stoi(m[1]);
             o.shard_count = std::stoi(m[2]);
         }
+        o.global_renders = &global_renders;
         entries = run_report(o);
     }
     sort_for_report(entries);
@@ -101,8 +104,8 @@ void run_report_command(const ReportArgs& args) {
     const std::filesystem::path out = args.out;
     std::filesystem::create_directories(out);
     write_results_json(entries, out / "results.json");
-    const std::string local_global =
-        local_global_section_html(render_local_global(args.scenes_dir, args.references));
+    const std::string local_global = local_global_section_html(
+        render_local_global(args.scenes_dir, args.references, global_renders));
     write_html(entries, out / "index.html",
                args.no_stability ? std::vector<StabilitySeries>{} : run_stability_series(), bench,
                local_global);

@@ -21,7 +21,9 @@ double isotropic_brdf(const Glossy& g, const Vec3& V, const Vec3& L) {
 
 MerlTable tabulate(const Glossy& g) {
     MerlTable table;
-    for (int i = 0; i < kMerlThetaHalf; ++i) {
+    // Slabs of fixed i in parallel: each entry is computed alone, so the table is the same
+    // whatever the threads.
+    tbb::parallel_for(0, kMerlThetaHalf, [&](int i) {
         for (int j = 0; j < kMerlThetaDiff; ++j) {
             for (int k = 0; k < kMerlPhiDiff; ++k) {
                 const MerlDirections d =
@@ -31,7 +33,7 @@ MerlTable tabulate(const Glossy& g) {
                     table.stored[3 * merl_cell(i, j, k) + c] = f / kMerlScale[c];
             }
         }
-    }
+    });
     return table;
 }
 

@@ -94,6 +94,12 @@ target_link_libraries(measured_reference_tests PRIVATE crosscheck_report GTest::
 target_compile_definitions(measured_reference_tests
                            PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(measured_reference_tests PROPERTIES LABELS blender)
+# The twins' tabulation bounds recorded with the references are the ones the engine computes
+# (bit for bit), so the report may read them (label blender: beside the Cycles references).
+add_test(NAME measured.twin-bounds-current
+         COMMAND crosscheck twin-bounds --check --scenes-dir ${PROJECT_SOURCE_DIR}/scenes
+                 --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(measured.twin-bounds-current PROPERTIES LABELS blender)
 
 # Reference regeneration as a user runs it (labels povray-drift and blender-drift: runs both
 # renderers): batched renders reproduce single renders bit for bit, and `crosscheck refs` on a

@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/sha256.h"
+#include "harness/store/reference_store.h"
 #include "scene/scene_loader.h"
 
 namespace cc {
@@ -54,6 +55,51 @@ MeasuredTwin make_measured_twin(const std::filesystem::path& analytic_file,
     write_text_file(file, twin_json.dump(2));
     twin.measured = load_scene(file);
     return twin;
+}
+
+std::string twin_bound_inputs_sha256(const std::filesystem::path& analytic_file,
+                                     MeasuredLookup lookup, int subdivisions) {
+    return sha256_hex(read_file_bytes(analytic_file) + "\nlookup " + measured_lookup_name(lookup) +
+                      "\nsubdivisions " + std::to_string(subdivisions));
+}
+
+namespace {
+constexpr const char* kTwinBounds = "measured-twins";
+}
+
+std::filesystem::path twin_bound_path(const std::filesystem::path& references,
+                                      const std::string& scene_name) {
+    return reference_paths(references, kTwinBounds, scene_name).image;
+}
+
+std::optional<Image> read_twin_bound(const std::filesystem::path& references,
+                                     const std::filesystem::path& analytic_file,
+                                     MeasuredLookup lookup, int subdivisions) {
+    auto recorded =
+        read_reference(reference_paths(references, kTwinBounds, analytic_file.stem().string()));
+    if (!recorded || recorded->provenance.value("inputs_sha256", "") !=
+                         twin_bound_inputs_sha256(analytic_file, lookup, subdivisions)) {
+        return std::nullopt;
+    }
+    return std::move(recorded->image);
+}
+
+void write_twin_bound(const std::filesystem::path& references,
+                      const std::filesystem::path& analytic_file, MeasuredLookup lookup,
+                      int subdivisions, const Image& bound) {
+    const ReferencePaths paths =
+        reference_paths(references, kTwinBounds, analytic_file.stem().string());
+    std::filesystem::create_directories(paths.image.parent_path());
+    write_reference(
+        paths, {bound,
+                {{"what",
+                  "the tabulation bound of the scene's measured twin, the "
+                  "engine's default options (harness/compare/measured_twin.h)"},
+                 {"scene", analytic_file.stem().string()},
+                 {"lookup", measured_lookup_name(lookup)},
+                 {"subdivisions", subdivisions},
+                 {"inputs_sha256", twin_bound_inputs_sha256(analytic_file, lookup, subdivisions)},
+                 {"crosscheck_version", CROSSCHECK_VERSION}}});
 }
 
 DifferenceBound measured_twin_bound(MeasuredTwin& twin, const RenderOptions& options) {

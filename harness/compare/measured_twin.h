@@ -35,6 +35,8 @@ struct MeasuredTwin {
     // with the nearest lookup, the highlight term alone, through the same rays, lights and
     // shadows.
     const Image& bound(const RenderOptions& engine = {});
+    // Takes a bound computed before for the same inputs (read_twin_bound) in its place.
+    void set_bound(Image b) { bound_ = std::move(b); }
 
   private:
     std::optional<Image> bound_;
@@ -50,6 +52,24 @@ MeasuredTwin make_measured_twin(
     const std::function<MerlTable(const Glossy&)>& table_of = [](const Glossy& g) {
         return tabulate(g);
     });
+
+// The bound is recorded with the references, as a computed bound is: references/measured-twins/
+// <scene>.exr, the bound image of the engine's default options, its provenance naming the hash
+// of what it is computed from (the analytic scene file's bytes, the lookup, the subdivisions).
+// `crosscheck twin-bounds` writes them and, with --check, recomputes and compares them bit for
+// bit (CTest measured.twin-bounds-current), so a bound that the engine would now compute
+// otherwise fails there.
+std::string twin_bound_inputs_sha256(const std::filesystem::path& analytic_file,
+                                     MeasuredLookup lookup, int subdivisions);
+std::filesystem::path twin_bound_path(const std::filesystem::path& references,
+                                      const std::string& scene_name);
+// The recorded bound, or nullopt when there is none or it was computed from other inputs.
+std::optional<Image> read_twin_bound(const std::filesystem::path& references,
+                                     const std::filesystem::path& analytic_file,
+                                     MeasuredLookup lookup, int subdivisions);
+void write_twin_bound(const std::filesystem::path& references,
+                      const std::filesystem::path& analytic_file, MeasuredLookup lookup,
+                      int subdivisions, const Image& bound);
 
 // The twin's bound, two-sided (explained.h): what check_measured_twin explains with.
 DifferenceBound measured_twin_bound(MeasuredTwin& twin, const RenderOptions& options = {});

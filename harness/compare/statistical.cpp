@@ -113,9 +113,14 @@ MeanVariance mean_and_variance(const std::vector<Image>& renders) {
     return out;
 }
 
-MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& options) {
+MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& options,
+                                    const Image* first_run) {
     std::vector<Image> renders;
     for (unsigned run = 0; run < kEngineSeeds; ++run) {
+        if (run == 0 && first_run) {
+            renders.push_back(*first_run);
+            continue;
+        }
         Scene s = scene;
         for (Light& l : s.lights) {
             if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->seed += run;

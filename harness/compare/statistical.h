@@ -59,8 +59,11 @@ MeanVariance mean_and_variance(const std::vector<Image>& renders);
 
 // The engine's side of a comparison with a sampled reference: the scene rendered kEngineSeeds
 // times, the seeds of each rect_area and light_field light, the environment and the paths + 0, 1,
-// …, kEngineSeeds − 1, and the mean and variance of the mean of those renders.
+// …, kEngineSeeds − 1, and the mean and variance of the mean of those renders. `first_run`, when
+// given, is the render of offset 0 (the scene's own seeds, with `options`), made by the caller:
+// it is used in place of rendering it again.
 inline constexpr int kEngineSeeds = 8;
-MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& options = {});
+MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& options = {},
+                                    const Image* first_run = nullptr);
 
 }  // namespace cc

@@ -16,7 +16,8 @@
 namespace cc {
 
 std::vector<LocalGlobal> render_local_global(const std::filesystem::path& dir,
-                                             const std::filesystem::path& references) {
+                                             const std::filesystem::path& references,
+                                             const std::map<std::string, Image>& rendered) {
     std::vector<Scene> scenes;
     if (std::filesystem::is_directory(dir)) {
         for (const auto& file : list_scenes(dir)) {
@@ -32,7 +33,8 @@ std::vector<LocalGlobal> render_local_global(const std::filesystem::path& dir,
         r.scene = scene_name(scene.source);
         r.description = scene.meta.description;
         r.bounces = scene.global_illumination->bounces;
-        r.global = render(scene);
+        const auto kept = rendered.find(r.scene);
+        r.global = kept != rendered.end() ? kept->second : render(scene);
         Scene local = scene;
         local.global_illumination.reset();
         r.local = render(local);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,9 +28,12 @@ struct LocalGlobal {
 };
 
 // Renders both images of every scene with global_illumination in `dir` (none: empty), showing
-// progress on a terminal, and reads their Blender references from `references`.
+// progress on a terminal, and reads their Blender references from `references`. A global image
+// in `rendered` (by scene name: the engine's render with its default options, as the report's
+// rows make it) is taken as it is.
 std::vector<LocalGlobal> render_local_global(const std::filesystem::path& dir,
-                                             const std::filesystem::path& references = {});
+                                             const std::filesystem::path& references = {},
+                                             const std::map<std::string, Image>& rendered = {});
 
 // The section's HTML (empty for no scenes).
 std::string local_global_section_html(const std::vector<LocalGlobal>& rows);

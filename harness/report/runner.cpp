@@ -100,11 +100,12 @@ void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o,
 
 // A sampled reference is judged by the statistical test (harness/compare/statistical.h), as
 // `crosscheck check` does: the engine's seeded estimate against the reference and its variance.
-void statistical_entry(ReportEntry& e, const Scene& scene, const Reference& ref,
-                       const ReportOptions& o) {
+void statistical_entry(ReportEntry& e, const Scene& scene, const Image& engine,
+                       const Reference& ref, const ReportOptions& o) {
     const Image variance =
         read_variance(reference_paths(o.references, e.renderer, e.scene), ref.provenance);
-    const MeanVariance m = seeded_engine_estimate(scene, o.engine);
+    // The row's render is the first seeded run: the scene's own seeds, the same options.
+    const MeanVariance m = seeded_engine_estimate(scene, o.engine, &engine);
     const ZTestResult z = z_test(m.mean, m.variance, ref.image, variance);
     e.status = z.pass() ? "pass" : "fail";
     e.message = z.summary();
@@ -147,6 +148,13 @@ void tolerance_entry(ReportEntry& e, const Scene& scene, const Image& engine, co
     e.edge_pixels = split.edge_pixels;
     e.shading_pixels = split.shading_pixels;
     e.images.edges = display_png_data_uri(split.mask);
+}
+
+// Whether the engine renders as it does by default (threads aside: they do not change the image):
+// no fault, every term and light, the scene's own supersampling.
+bool default_options(const RenderOptions& o) {
+    return o.fault.kind == FaultInjection::Kind::kNone && o.terms == kAllTerms &&
+           o.lights.empty() && o.supersampling == 0 && !o.rows;
 }
 
 // A row's scene, renderer and what is under test: the part every row has.
@@ -196,7 +204,7 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
                     "with its seeded runs, is checked against it";
                 return e;
             }
-            statistical_entry(e, scene, *ref, o);
+            statistical_entry(e, scene, engine, *ref, o);
             return e;
         }
         tolerance_entry(e, scene, engine, *ref, known_bound(scene, renderer, o.engine));
@@ -213,7 +221,8 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
 // The measured twin's row for one of the scene's references (meta.measured_twin): the engine's
 // image of the twin against the analytic scene's reference, transitively
 // (harness/compare/measured_twin.h). The tables are made anew in a scratch folder (35 MB each:
-// not committed), the bound with them.
+// not committed); the bound is the one recorded with the references when its inputs are the
+// scene's, else computed.
 ReportEntry measured_twin_entry(const Scene& scene, const std::string& renderer,
                                 const ReportOptions& o) {
     ReportEntry e = row(scene, renderer, o);
@@ -238,6 +247,13 @@ ReportEntry measured_twin_entry(const Scene& scene, const std::string& renderer,
         const WorkDir dir("measured-twin");
         MeasuredTwin twin =
             make_measured_twin(scene.source, measured_twin_json(scene.source, lookup), dir.path());
+        // The bound recorded with the references is the one of the engine's default options.
+        std::optional<Image> recorded;
+        if (default_options(o.engine)) {
+            recorded = read_twin_bound(o.references, scene.source, *scene.meta.measured_twin,
+                                       twin.subdivisions);
+        }
+        if (recorded) twin.set_bound(std::move(*recorded));
         const auto t0 = std::chrono::steady_clock::now();
         const Image engine = render(twin.measured, o.engine);
         e.engine_seconds =
@@ -245,7 +261,10 @@ ReportEntry measured_twin_entry(const Scene& scene, const std::string& renderer,
         e.image_width = engine.width;
         e.images.engine = png_data_uri(engine);
         tolerance_entry(e, scene, engine, *ref, measured_twin_bound(twin, o.engine));
-        e.tolerance_reason += "; the tabulation bound explains the twin's difference from " + name;
+        e.tolerance_reason += "; the tabulation bound explains the twin's difference from " + name +
+                              (recorded ? " (the bound recorded in " +
+                                              twin_bound_path(o.references, name).string() + ")"
+                                        : " (computed in this run)");
     } catch (const std::exception& ex) {
         e.status = "error";
         e.message = ex.what();
@@ -283,6 +302,9 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
             }
         } else {
             image = render(scene, o.engine);
+            if (o.global_renders && scene.global_illumination && default_options(o.engine)) {
+                (*o.global_renders)[scene_name(scene.source)] = image;
+            }
         }
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,10 @@ struct ReportOptions {
     RenderOptions engine;  // a deliberate fault here shows what the report attributes
     // Another renderer in the engine's place (report --renderer-command), run on each scene file.
     std::optional<CommandRenderer> under_test;
+    // When set, the engine's render of each scene with global_illumination is kept here by scene
+    // name (the engine's own options only: no fault, every term and light), for the report's
+    // local-and-global section, which then does not render it again.
+    std::map<std::string, Image>* global_renders = nullptr;
 };
 
 // Throws SceneError for a malformed scene (before rendering anything).

@@ -61,7 +61,8 @@ TEST(MeasuredAgainstCycles, BeckmannThroughItsAnalyticReference) {
 }
 
 // The report states the check: blender-ggx-ramp's meta.measured_twin gives it a row of its own
-// against the Cycles reference, passing with the pixels the tabulation bound explains.
+// against the Cycles reference, passing with the pixels the tabulation bound explains, the bound
+// read from the references.
 TEST(MeasuredAgainstCycles, TheReportHasTheTransitiveRow) {
     ReportOptions o;
     o.scenes_dir = std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes";
@@ -75,6 +76,9 @@ TEST(MeasuredAgainstCycles, TheReportHasTheTransitiveRow) {
     EXPECT_EQ(twin.renderer, "blender");
     EXPECT_EQ(twin.status, "pass") << twin.message;
     EXPECT_EQ(twin.explained_by, "the tabulation bound");
+    // The bound recorded with the references (crosscheck twin-bounds), not computed again.
+    EXPECT_NE(twin.tolerance_reason.find("the bound recorded in"), std::string::npos)
+        << twin.tolerance_reason;
     EXPECT_GT(twin.explained_pixels, 0);
     EXPECT_NE(twin.description.find("transitive"), std::string::npos) << twin.description;
 }
