@@ -141,7 +141,7 @@ const refused = [
     ["highlight with global_illumination", "/materials/white/highlight", () => { const j = plain("cornell-box-1"); j.materials.white.highlight = { ...highlight, exponent: 10 }; return j; }],
     ["ambient_light with global_illumination", "/ambient_light", () => { const j = plain("cornell-box-1"); j.ambient_light = [0.1, 0.1, 0.1]; return j; }],
     ["background where the environment is seen", "/background", () => { const j = withEnvironment(plain("lambert-point"), true); j.background = [0, 0, 0]; return j; }],
-    ["mirror with an environment", "/materials/white", () => { const j = withEnvironment(plain("lambert-point"), false); j.max_trace_level = 2; j.materials.white.mirror = [0.5, 0.5, 0.5]; return j; }, "/materials/white/mirror"],
+    ["transmission with an environment", "/materials/white/transmission", () => { const j = withEnvironment(plain("lambert-point"), false); j.max_trace_level = 2; j.objects[0].interior = { ior: 1.5 }; j.materials.white.transmission = { color: [1, 1, 1], filter: 0, transmit: 0.5, conserve_energy: false }; return j; }],
     ["measured twin without a glossy lobe", "/meta/measured_twin", () => { const j = scene("blender-ggx-ramp"); for (const m of Object.values(j.materials)) { delete m.glossy; m.diffuse = [0.5, 0.5, 0.5]; } return j; }],
 ];
 // [what, the scene]: values at the edge of a range, accepted by both.
@@ -152,6 +152,7 @@ const accepted = [
     ["spot falloff just below 180", () => { const j = plain("lambert-spot"); j.lights[0].profile.falloff_degrees = 179.9995; return j; }],
     ["glossy with alphas at 1e-4", () => { const j = plain("lambert-point"); j.materials.white.glossy = { model: "ward", weight: [1e6, 1, 1], alpha_x: 1e-4, alpha_y: 1, tangent: [1, 0, 0] }; return j; }],
     ["emission with global_illumination", () => { const j = plain("cornell-box-1"); j.materials.white.emission = [1e6, 0, 0]; return j; }],
+    ["mirror with an environment", () => { const j = withEnvironment(plain("lambert-point"), false); j.max_trace_level = 2; j.materials.white.mirror = [0.5, 0.5, 0.5]; return j; }],
     ["environment not seen, with a background", () => { const j = withEnvironment(plain("lambert-point"), false); j.background = [1e6, 0, 0]; return j; }],
     ["a version 1 scene with every version 1 key", () => { const j = plain("complete-colored"); return j; }],
 ];
