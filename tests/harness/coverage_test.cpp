@@ -42,8 +42,12 @@ TEST(CoverageProbe, AnObjectScopedPairLandsOnOneObject) {
     const Feature pair[] = {Feature::kMeshObj, Feature::kTransparency};
     const ProbeOutcome o = run_probe(probe_scene(pair), folder);
     ASSERT_TRUE(o.accepted()) << o.loader_refusal;
-    EXPECT_NE(o.exporter_refusals.at("povray").find("a transmitting mesh"), std::string::npos)
-        << o.exporter_refusals.at("povray");
+    // POV-Ray takes the transmitting mesh (docs/povray-mapping.md); Cycles refuses the
+    // transmission of that one object's material.
+    EXPECT_EQ(o.exporter_refusals.count("povray"), 0u) << o.exporter_refusals.begin()->second;
+    EXPECT_NE(o.exporter_refusals.at("blender").find("material 'subject': transmission"),
+              std::string::npos)
+        << o.exporter_refusals.at("blender");
 }
 
 // A spot light is tried with each renderer's profile: each exporter takes one of them.
