@@ -11,12 +11,18 @@ namespace {
 TEST(LocalGlobal, LocalLeavesOutMoreWithEveryBounce) {
     const std::filesystem::path source = CROSSCHECK_SOURCE_DIR;
     const auto rows = render_local_global(source / "scenes", source / "references");
-    ASSERT_EQ(rows.size(), 3u);  // cornell-box-1, -2, -8, in name order
+    // cornell-box-1, -2, -8, env-gi, gi-glossy, in name order
+    ASSERT_EQ(rows.size(), 5u);
     double previous = 0;
     for (const LocalGlobal& r : rows) {
-        EXPECT_GT(r.missing_share, previous) << r.scene;
+        // The Cornell boxes differ only in their bounce count.
+        const bool box = r.scene.rfind("cornell-box-", 0) == 0;
+        if (box) {
+            EXPECT_GT(r.missing_share, previous) << r.scene;
+        }
+        EXPECT_GT(r.missing_share, 0) << r.scene;
         EXPECT_LT(r.missing_share, 1) << r.scene;
-        previous = r.missing_share;
+        if (box) previous = r.missing_share;
         EXPECT_TRUE(r.cycles) << r.scene << ": its Cycles reference is shown beside it";
     }
     const std::string html = local_global_section_html(rows);
