@@ -13,6 +13,7 @@
 #include "harness/compare/scene_check.h"
 #include "harness/compare/statistical.h"
 #include "harness/references/blender_renderer.h"
+#include "harness/references/command_estimate.h"
 #include "harness/references/command_renderer.h"
 #include "harness/references/povray_renderer.h"  // RendererFailure
 #include "harness/references/suite.h"
@@ -30,33 +31,58 @@ struct CheckArgs {
     std::string image;             // --image: an existing image under test instead of the engine
     std::string renderer_command;  // --renderer-command: another program under test
     int timeout = 300;             // seconds, for --renderer-command
+    int runs = 0;                  // --runs, for --renderer-command with {seed}; 0: 8
 };
 
-// What is under test: the engine (empty), or an image from elsewhere, named for messages.
+// What is under test: the engine (empty), or an image from elsewhere, named for messages, and
+// the command that made it (with its seeded runs, for a statistical reference).
 struct UnderTest {
     std::optional<Image> image;
     std::string name = "engine";
+    std::optional<CommandRenderer> command;
 };
 
-// A sampled reference: the engine's seeded estimate z-tested against the reference with both
-// means' variances (harness/compare/statistical.h). Returns false when the comparison fails.
-bool run_statistical_check(const CheckArgs& args, const Scene& scene, const Reference& reference) {
-    Image variance;
+// A sampled reference: the engine's seeded estimate, the renderer under test's seeded runs or
+// one image under test (harness/references/command_estimate.h), z-tested against the reference
+// with both means' variances (harness/compare/statistical.h). Returns false when it fails.
+bool run_statistical_check(const CheckArgs& args, const Scene& scene, const Reference& reference,
+                           const UnderTest& under_test) {
+    SampledReference sampled;
     try {
-        variance =
+        sampled.variance =
             read_variance(reference_paths(args.references, args.renderer, scene_name(scene.source)),
                           reference.provenance);
+        sampled.runs = reference.provenance.value("runs", 1);
     } catch (const std::exception& e) {
         throw BadInput(e.what());
     }
-    const MeanVariance engine = seeded_engine_estimate(scene);
-    if (engine.mean.width != reference.image.width ||
-        engine.mean.height != reference.image.height) {
+    MeanVariance estimate;
+    std::string test = "statistical, " + std::to_string(kEngineSeeds) + " engine seeds";
+    if (under_test.command) {
+        try {
+            const CommandEstimate m =
+                estimate_with_command(*under_test.command, scene.source, scene.image.width,
+                                      scene.image.height, sampled, under_test.image);
+            estimate = m.estimate;
+            test = m.test;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "%s: %s\n", args.scene.c_str(), e.what());
+            throw ExitWith{kExitFailure};
+        }
+    } else if (under_test.image) {
+        estimate = one_draw_estimate(*under_test.image, sampled.variance, sampled.runs);
+        test = command_estimate_test(false, 1, sampled.runs);
+    } else {
+        estimate = seeded_engine_estimate(scene);
+    }
+    if (estimate.mean.width != reference.image.width ||
+        estimate.mean.height != reference.image.height) {
         throw BadInput(scene.source.string() + ": the reference's size differs; regenerate it");
     }
-    const ZTestResult r = z_test(engine.mean, engine.variance, reference.image, variance);
-    std::printf("%s vs %s (statistical, %d engine seeds): %s\n", scene_name(scene.source).c_str(),
-                args.renderer.c_str(), kEngineSeeds, r.summary().c_str());
+    const ZTestResult r =
+        z_test(estimate.mean, estimate.variance, reference.image, sampled.variance);
+    std::printf("%s vs %s (%s): %s\n", scene_name(scene.source).c_str(), args.renderer.c_str(),
+                test.c_str(), r.summary().c_str());
     return r.pass();
 }
 
@@ -75,13 +101,7 @@ bool check_renderer(const CheckArgs& args, const Scene& scene, const UnderTest& 
                        "; run: crosscheck refs --renderer " + args.renderer + " " + args.scene);
     }
     if (reference->provenance.value("statistical", false)) {
-        if (under_test.image) {
-            // The z-test needs the renderer's own variance: several seeded runs, not one image.
-            throw BadInput(name + ": the " + args.renderer +
-                           " reference is statistical (sampled lights); only the engine, with "
-                           "its seeded runs, can be checked against it");
-        }
-        return run_statistical_check(args, scene, *reference);
+        return run_statistical_check(args, scene, *reference, under_test);
     }
     const Image engine = under_test.image ? *under_test.image : render(scene);
     SceneCheck c;
@@ -117,6 +137,9 @@ void run_check(const CheckArgs& args) {
         throw BadInput(args.scene +
                        ": /meta: no tolerance and references; nothing to check against");
     }
+    if (args.runs != 0 && args.renderer_command.empty()) {
+        throw BadInput("--runs " + std::to_string(args.runs) + ": only with --renderer-command");
+    }
     UnderTest under_test;
     if (!args.image.empty()) {
         // The header is checked against the scene's size before any pixel is decoded.
@@ -139,10 +162,13 @@ void run_check(const CheckArgs& args) {
     } else if (!args.renderer_command.empty()) {
         // A renderer under test that fails is the check's failure (exit 1), with its stderr.
         // One that declines the scene is neither: exit 3, as it did, with its reason.
+        under_test.command = CommandRenderer{args.renderer_command,
+                                             std::chrono::seconds(args.timeout),
+                                             {args.references},
+                                             seeded_runs(args.renderer_command, args.runs)};
         try {
-            under_test.image = render_with_command(
-                {args.renderer_command, std::chrono::seconds(args.timeout), {args.references}},
-                args.scene, scene.image.width, scene.image.height);
+            under_test.image = render_with_command(*under_test.command, args.scene,
+                                                   scene.image.width, scene.image.height);
         } catch (const RendererFailure& e) {
             std::fprintf(stderr, "%s: %s\n", args.scene.c_str(), e.what());
             throw ExitWith{kExitFailure};
@@ -196,6 +222,7 @@ void add_check_command(CLI::App& app) {
         ->check(renderer_command_template());
     cmd->add_option("--timeout", args->timeout, "Seconds before --renderer-command is killed")
         ->check(CLI::PositiveNumber);
+    add_runs_option(*cmd, args->runs);
     cmd->callback([args] { run_check(*args); });
 }
 

@@ -5,10 +5,12 @@
 #include <regex>
 
 #include "app/exit_codes.h"
+#include "app/fault_option.h"
 #include "app/image_option.h"
 #include "app/number_option.h"
 #include "app/watchdog.h"
 #include "engine/integrator.h"
+#include "harness/compare/statistical.h"  // with_seed_offset
 #include "image/image_io.h"
 #include "scene/ray_budget.h"
 #include "scene/scene_loader.h"
@@ -24,6 +26,8 @@ struct RenderArgs {
     bool no_robust = false;
     bool allow_outside = false;
     std::string without_term;
+    std::string fault;        // --inject-fault
+    unsigned seed = 1;        // --seed: 1 renders the scene's seeds as written
     std::string cache_bound;  // --shadow-cache-bound: where to write shadow_cache_bound's image
     double timeout = 0;       // seconds; 0: none
 };
@@ -50,14 +54,19 @@ void run_render(const RenderArgs& args) {
     Watchdog watchdog(args.timeout, "render " + args.scene);
     LoadOptions load;
     load.allow_paths_outside_scene_dir = args.allow_outside;
-    const Scene scene = load_scene(args.scene, load);
+    if (!args.without_term.empty() && !args.fault.empty()) {
+        throw BadInput("--without-term and --inject-fault: give one fault at a time");
+    }
+    // Run `seed` of a seeded estimate: every sampled seed + seed − 1, so that seeds 1..8 are the
+    // engine's own seeded runs (harness/compare/statistical.h).
+    const Scene scene = with_seed_offset(load_scene(args.scene, load), args.seed - 1);
     // The loader held the scene's own supersampling to the cost bound; --spp replaces it.
     if (args.spp > 0) require_within_ray_budget(scene, args.spp);
     RenderOptions options;
     options.supersampling = args.spp;
     options.threads = args.threads;
     options.embree.robust = !args.no_robust;
-    options.fault = without_term(args.without_term);
+    options.fault = args.fault.empty() ? without_term(args.without_term) : parse_fault(args.fault);
     RenderStats stats;
     const Image image = render(scene, options, &stats);
     Image cache_bound;
@@ -112,6 +121,14 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--without-term", args->without_term,
                     "Testing aid: leave out a term (diffuse|highlight[:LIGHT], every light "
                     "without LIGHT), a renderer with a known fault");
+    cmd->add_option("--inject-fault", args->fault,
+                    "Testing aid: break the engine on purpose (unclamped-n-dot-l, or "
+                    "scale:diffuse|highlight:LIGHT:FACTOR), as report --inject-fault does");
+    cmd->add_option("--seed", args->seed,
+                    "Run S of a seeded estimate: every sampled light's, the environment's and the "
+                    "paths' seed + S - 1 (default 1: the scene's seeds); distinct seeds give "
+                    "independent images, for check/report --renderer-command '... --seed {seed}'")
+        ->check(CLI::Range(1u, 1u << 30));
     cmd->add_option("--shadow-cache-bound", args->cache_bound,
                     "Also write, per pixel, how much darker POV-Ray's image may be where its "
                     "last-occluder shadow cache can block a shadow ray (linear EXR)")

@@ -6,8 +6,10 @@
 #include <regex>
 
 #include "app/exit_codes.h"
+#include "app/fault_option.h"
 #include "app/renderer_command_option.h"
 #include "harness/bench/results.h"
+#include "harness/compare/statistical.h"
 #include "harness/report/bench_section.h"
 #include "harness/report/local_global.h"
 #include "harness/report/runner.h"
@@ -29,32 +31,11 @@ struct ReportArgs {
     std::string fault;
     std::string renderer_command;     // another renderer under test, in the engine's place
     int timeout = 300;                // seconds per scene, for renderer_command
+    int runs = 0;                     // seeded runs against a statistical reference; 0: 8
     std::string bench = "out/bench";  // bench's own default --out, relative to the same folder
     bool no_attribution = false;
     bool no_stability = false;
 };
-
-// "unclamped-n-dot-l" or "scale:TERM:LIGHT:FACTOR" with TERM diffuse|highlight, LIGHT a light's
-// name or * for every light.
-FaultInjection parse_fault(const std::string& spec) {
-    FaultInjection f;
-    if (spec.empty()) return f;
-    if (spec == "unclamped-n-dot-l") {
-        f.kind = FaultInjection::Kind::kUnclampedNdotL;
-        return f;
-    }
-    static const std::regex scale(R"(scale:(diffuse|highlight):([^:]+):([0-9.eE+-]+))");
-    std::smatch m;
-    if (!std::regex_match(spec, m, scale)) {
-        throw BadInput("--inject-fault " + spec +
-                       ": expected unclamped-n-dot-l or scale:TERM:LIGHT:FACTOR");
-    }
-    f.kind = FaultInjection::Kind::kScaleTerm;
-    f.term = m[1] == "diffuse" ? kTermDiffuse : kTermHighlight;
-    f.light = m[2] == "*" ? "" : std::string(m[2]);
-    f.factor = std::stod(m[3]);
-    return f;
-}
 
 void run_report_command(const ReportArgs& args) {
     // Read before rendering anything: a malformed bench.json fails the report at once (exit 2).
@@ -77,6 +58,11 @@ void run_report_command(const ReportArgs& args) {
             o.under_test = CommandRenderer{args.renderer_command,
                                            std::chrono::seconds(args.timeout),
                                            {args.references, args.scenes_dir}};
+            o.under_test->runs = seeded_runs(args.renderer_command, args.runs);
+        } else if (args.runs != 0) {
+            throw BadInput("--runs " + std::to_string(args.runs) +
+                           ": only with --renderer-command (the engine makes its own " +
+                           std::to_string(kEngineSeeds) + " seeded runs)");
         }
         if (!args.renderers.empty()) {
             std::stringstream list(args.renderers);
@@ -173,6 +159,7 @@ void add_report_command(CLI::App& app) {
     cmd->add_option("--timeout", args->timeout,
                     "Seconds before --renderer-command is killed, per scene")
         ->check(CLI::PositiveNumber);
+    add_runs_option(*cmd, args->runs);
     cmd->add_option("--inject-fault", args->fault,
                     "Testing aid: break the engine on purpose (unclamped-n-dot-l, or "
                     "scale:diffuse|highlight:LIGHT:FACTOR) to see the report catch it");

@@ -160,6 +160,33 @@ foreach(_case
         PASS_REGULAR_EXPRESSION "FAIL lambert-point vs povray: the renderer under test .*${_cause}")
 endforeach()
 
+# A statistical reference against a renderer under test (label blender: needs the references,
+# not Blender): the engine's seeded runs through {seed} pass (blender-under-test.<scene>,
+# tests/scene_tests.cmake.in); with one light's intensity 2 % higher in its copy of the scene
+# (python3 edits it) they fail the z-test; without {seed}, the one image is judged under the
+# stated assumption and the check says so.
+set(_scale_panel "/usr/bin/python3 -c \"import json,sys; f=sys.argv[1]; s=json.load(open(f)); [l.update(intensity=[1.02*c for c in l['intensity']]) for l in s['lights'] if l['name']=='panel']; json.dump(s,open(f,'w'))\" {scene}")
+foreach(_scene blender-area-light cornell-box-1)
+    add_test(NAME statistical-under-test.light-2-percent.${_scene}
+        COMMAND crosscheck check ${PROJECT_SOURCE_DIR}/scenes/${_scene}.json --renderer blender
+                --references ${PROJECT_SOURCE_DIR}/references
+                --renderer-command "${_scale_panel} && $<TARGET_FILE:crosscheck> render {scene} -o {out} --seed {seed}")
+    set_tests_properties(statistical-under-test.light-2-percent.${_scene} PROPERTIES LABELS blender
+        PASS_REGULAR_EXPRESSION "8 runs of the renderer under test .* z-test: .*: FAIL")
+endforeach()
+add_test(NAME statistical-under-test.one-image
+    COMMAND crosscheck check ${PROJECT_SOURCE_DIR}/scenes/blender-area-light.json --renderer blender
+            --references ${PROJECT_SOURCE_DIR}/references
+            --renderer-command "$<TARGET_FILE:crosscheck> render {scene} -o {out}")
+set_tests_properties(statistical-under-test.one-image PROPERTIES LABELS blender
+    PASS_REGULAR_EXPRESSION "of one image \\(the command has no \\{seed\\}\\), assuming it is one draw with the per-pixel variance of one of the reference's 8 runs")
+add_test(NAME statistical-under-test.report
+    COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/statistical-under-test-report --no-stability
+            --scenes blender-area-light --renderer-command "$<TARGET_FILE:crosscheck> render {scene} -o {out} --seed {seed}"
+            --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(statistical-under-test.report PROPERTIES LABELS blender
+    PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 1 pass")
+
 # One pixel of the engine's image made white (oiiotool, installed with OpenImageIO): the row's
 # cause is that isolated pixel, the rest of the image within the threshold, no edge shift and no
 # term (label povray: needs the references, not POV-Ray; docs/report.md, "Isolated pixels").

@@ -6,6 +6,9 @@
 #                             references (label <renderer>; needs no renderer)
 #   <renderer>-drift.<scene>  the renderer re-renders the exported scene; it must reproduce the
 #                             committed reference (label <renderer>-drift)
+#   <renderer>-under-test.<scene>  for a statistical reference: the engine run as a renderer
+#                             under test, `render --seed {seed}` 8 times, passes the z-test
+#                             (label <renderer>)
 # Labels: povray, povray-drift, blender, blender-drift.
 set(CROSSCHECK_BIN ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/crosscheck)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/scene_tests.cmake.in

@@ -113,17 +113,31 @@ MeanVariance mean_and_variance(const std::vector<Image>& renders) {
     return out;
 }
 
+MeanVariance one_draw_estimate(const Image& image, const Image& reference_variance,
+                               int reference_runs) {
+    if (reference_variance.width != image.width || reference_variance.height != image.height) {
+        throw std::runtime_error("one_draw_estimate: images of different sizes");
+    }
+    MeanVariance out{image, reference_variance};
+    for (float& v : out.variance.pixels) v *= static_cast<float>(reference_runs);
+    return out;
+}
+
+Scene with_seed_offset(const Scene& scene, unsigned offset) {
+    Scene s = scene;
+    for (Light& l : s.lights) {
+        if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->seed += offset;
+        if (auto* f = std::get_if<LightFieldLight>(&l.kind)) f->seed += offset;
+    }
+    if (s.environment) s.environment->seed += offset;
+    if (s.global_illumination) s.global_illumination->seed += offset;
+    return s;
+}
+
 MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& options) {
     std::vector<Image> renders;
     for (unsigned run = 0; run < kEngineSeeds; ++run) {
-        Scene s = scene;
-        for (Light& l : s.lights) {
-            if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->seed += run;
-            if (auto* f = std::get_if<LightFieldLight>(&l.kind)) f->seed += run;
-        }
-        if (s.environment) s.environment->seed += run;
-        if (s.global_illumination) s.global_illumination->seed += run;
-        renders.push_back(render(s, options));
+        renders.push_back(render(with_seed_offset(scene, run), options));
     }
     return mean_and_variance(renders);
 }

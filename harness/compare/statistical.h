@@ -57,9 +57,20 @@ struct MeanVariance {
 };
 MeanVariance mean_and_variance(const std::vector<Image>& renders);
 
+// One image of a renderer that takes no seed, as one draw whose per-pixel variance is that of
+// one of the reference's runs: the variance of the reference's mean × its number of runs. An
+// assumption, stated with the verdict: a renderer noisier than one reference run fails it more
+// often than α, a deterministic one less often.
+MeanVariance one_draw_estimate(const Image& image, const Image& reference_variance,
+                               int reference_runs);
+
+// The scene with the seeds of each rect_area and light_field light, the environment and the
+// paths + `offset`: run `offset` of a seeded estimate.
+Scene with_seed_offset(const Scene& scene, unsigned offset);
+
 // The engine's side of a comparison with a sampled reference: the scene rendered kEngineSeeds
-// times, the seeds of each rect_area and light_field light, the environment and the paths + 0, 1,
-// …, kEngineSeeds − 1, and the mean and variance of the mean of those renders.
+// times, with_seed_offset 0, 1, …, kEngineSeeds − 1, and the mean and variance of the mean of
+// those renders.
 inline constexpr int kEngineSeeds = 8;
 MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& options = {});
 

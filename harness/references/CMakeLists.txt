@@ -1,6 +1,7 @@
 add_library(crosscheck_references
     blender_reference_renderer.cpp
     blender_renderer.cpp
+    command_estimate.cpp
     command_renderer.cpp
     povray_reference_renderer.cpp
     povray_renderer.cpp

@@ -27,6 +27,7 @@ namespace fs = std::filesystem;
 
 constexpr std::string_view kScene = "{scene}";
 constexpr std::string_view kOut = "{out}";
+constexpr std::string_view kSeed = "{seed}";
 // Of each output stream, what is kept: more than any message quotes (2000 characters).
 constexpr std::size_t kOutputTail = 64 * 1024;
 
@@ -211,8 +212,12 @@ void validate_command_template(const std::string& command) {
     }
 }
 
+bool CommandRenderer::seeded() const {
+    return command.find(kSeed) != std::string::npos;
+}
+
 std::string substitute_command(const std::string& command, const std::string& scene,
-                               const std::string& out) {
+                               const std::string& out, const std::string& seed) {
     std::string text;
     for (std::size_t at = 0; at < command.size();) {
         if (command.compare(at, kScene.size(), kScene) == 0) {
@@ -221,6 +226,9 @@ std::string substitute_command(const std::string& command, const std::string& sc
         } else if (command.compare(at, kOut.size(), kOut) == 0) {
             text += out;
             at += kOut.size();
+        } else if (command.compare(at, kSeed.size(), kSeed) == 0) {
+            text += seed;
+            at += kSeed.size();
         } else {
             text += command[at++];
         }
@@ -253,14 +261,15 @@ std::vector<fs::path> folders_to_hide(const fs::path& scene_file,
 }
 
 Image render_with_command(const CommandRenderer& renderer, const std::filesystem::path& scene_file,
-                          int width, int height) {
+                          int width, int height, int seed) {
     validate_command_template(renderer.command);
     const WorkDir dir("renderer-under-test");
     const auto out = dir.path() / "out.exr";
     const SceneCopy scene = copy_scene(scene_file, dir.path() / "scene");
     // Quoted for the shell: a path is one word whatever it holds.
-    const std::string command = substitute_command(
-        renderer.command, shell_quote({scene.file.string()}), shell_quote({out.string()}));
+    const std::string command =
+        substitute_command(renderer.command, shell_quote({scene.file.string()}),
+                           shell_quote({out.string()}), std::to_string(seed));
     ProcessSpec spec;
     spec.argv = {"/bin/sh", "-c", command};
     spec.working_directory = dir.path();
@@ -315,23 +324,30 @@ Image render_with_command(const CommandRenderer& renderer, const std::filesystem
     }
 }
 
+std::filesystem::path write_variant_scene(const Scene& scene, const std::filesystem::path& dir,
+                                          std::size_t index) {
+    Scene s = scene;
+    // A variant's material may keep no term; the format wants one, and a black diffuse adds
+    // nothing.
+    for (Material& m : s.materials) {
+        if (!m.ambient && !m.diffuse && !m.highlight && !m.glossy && !m.mirror && !m.measured) {
+            m.diffuse = Rgb{0, 0, 0};
+        }
+    }
+    const auto file =
+        dir / (s.source.stem().string() + ".variant-" + std::to_string(index + 1) + ".json");
+    write_scene(s, file);
+    return file;
+}
+
 std::vector<Image> render_scenes_with_command(const CommandRenderer& renderer,
                                               const std::vector<const Scene*>& scenes) {
     const WorkDir dir("renderer-under-test-scenes");
     std::vector<Image> images;
     for (std::size_t i = 0; i < scenes.size(); ++i) {
-        Scene s = *scenes[i];
-        // A variant's material may keep no term; the format wants one, and a black diffuse
-        // adds nothing.
-        for (Material& m : s.materials) {
-            if (!m.ambient && !m.diffuse && !m.highlight && !m.glossy && !m.mirror && !m.measured) {
-                m.diffuse = Rgb{0, 0, 0};
-            }
-        }
-        const auto file =
-            dir.path() / (s.source.stem().string() + ".variant-" + std::to_string(i + 1) + ".json");
-        write_scene(s, file);
-        images.push_back(render_with_command(renderer, file, s.image.width, s.image.height));
+        const auto file = write_variant_scene(*scenes[i], dir.path(), i);
+        images.push_back(
+            render_with_command(renderer, file, scenes[i]->image.width, scenes[i]->image.height));
     }
     return images;
 }

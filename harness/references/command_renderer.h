@@ -2,7 +2,9 @@
 // output image taking the engine's place in a comparison.
 //
 // The command is a template with two placeholders, {scene} (the scene file's path) and {out}
-// (where it must write a linear float image, EXR), run through /bin/sh in a fresh work folder,
+// (where it must write a linear float image, EXR), and an optional third, {seed} (a positive
+// integer: runs with distinct seeds are independent draws, for the statistical test of sampled
+// references, harness/references/command_estimate.h), run through /bin/sh in a fresh work folder,
 // confined as the reference renderers are (it can write only in that folder; HOME and TMPDIR
 // point there; every process it starts ends with it), and killed after the timeout. {scene} is a
 // copy, in the work folder, of the scene and of every file it names; the scene's folder, the
@@ -32,6 +34,10 @@ struct CommandRenderer {
     // scene's folder, the project around it): `check` and `report` name their references
     // folder here, and report its scenes folder.
     std::vector<std::filesystem::path> hidden = {};
+    // Against a statistical reference, the runs with seeds 1..runs when the command has {seed}
+    // (report and check --runs); one image otherwise.
+    int runs = 8;
+    bool seeded() const;
 };
 
 // The exit status by which a renderer under test declines a scene it cannot render.
@@ -42,13 +48,13 @@ struct RendererNotSupported : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// Throws std::invalid_argument unless the template has both placeholders.
+// Throws std::invalid_argument unless the template has both {scene} and {out}.
 void validate_command_template(const std::string& command);
 
-// `command` with each {scene} and {out} replaced in one pass: a replacement is never scanned
-// again, so a path holding "{out}" stays as it is.
+// `command` with each {scene}, {out} and {seed} replaced in one pass: a replacement is never
+// scanned again, so a path holding "{out}" stays as it is.
 std::string substitute_command(const std::string& command, const std::string& scene,
-                               const std::string& out);
+                               const std::string& out, const std::string& seed = "1");
 
 // The folders a renderer under test must not see for `scene_file`: its folder, `also`, and the
 // project around each of them, around crosscheck's current folder and around its executable (the
@@ -58,9 +64,14 @@ std::vector<std::filesystem::path> folders_to_hide(const std::filesystem::path& 
                                                    const std::vector<std::filesystem::path>& also);
 
 // The image `renderer` makes of the scene in `scene_file`, which must be width × height (the
-// scene's image size). Throws RendererFailure, or RendererNotSupported.
+// scene's image size), {seed} being `seed`. Throws RendererFailure, or RendererNotSupported.
 Image render_with_command(const CommandRenderer& renderer, const std::filesystem::path& scene_file,
-                          int width, int height);
+                          int width, int height, int seed = 1);
+
+// Writes a scene model (an attribution variant) as the scene file DIR/NAME.variant-(index+1).json
+// for a renderer under test, a material left with no term given a black diffuse.
+std::filesystem::path write_variant_scene(const Scene& scene, const std::filesystem::path& dir,
+                                          std::size_t index);
 
 // The images `renderer` makes of scene models (error attribution's variants): each is written as
 // a scene file (scene/scene_writer.h) and rendered in turn. Throws as render_with_command does.

@@ -40,7 +40,7 @@ nlohmann::json outliers_json(const ReportEntry& e) {
 nlohmann::json to_json(const ReportEntry& e) {
     const auto& m = e.metrics;
     const auto& t = e.thresholds;
-    return {
+    nlohmann::json j = {
         {"scene", e.scene},
         {"scene_file", e.scene_file},
         {"description", e.description},
@@ -88,6 +88,10 @@ nlohmann::json to_json(const ReportEntry& e) {
           {"diff", e.images.diff},
           {"edges", e.images.edges}}},
     };
+    // Only where they apply: the engine's rows keep the fields they have.
+    if (!e.statistical.is_null()) j["statistical"] = e.statistical;
+    if (!e.tolerance_held.is_null()) j["tolerance_held"] = e.tolerance_held;
+    return j;
 }
 
 ReportEntry entry_from_json(const nlohmann::json& j) {
@@ -141,6 +145,8 @@ ReportEntry entry_from_json(const nlohmann::json& j) {
     e.image_width = j.at("image_width");
     e.edge_pixels = value_or_zero<long long>(j.at("edge_pixels"));
     e.shading_pixels = value_or_zero<long long>(j.at("shading_pixels"));
+    e.statistical = j.value("statistical", nlohmann::json());
+    e.tolerance_held = j.value("tolerance_held", nlohmann::json());
     e.attribution = j.at("attribution");
     e.attribution_detail = j.at("attribution_detail");
     e.diff_full_scale = value_or_zero<double>(j.at("diff_full_scale"));

@@ -40,6 +40,13 @@ struct ReportEntry {
     int image_width = 0;
     long long edge_pixels = 0;
     long long shading_pixels = 0;
+    // For a row judged by the statistical z-test against a renderer under test: {"runs",
+    // "seeded", "test"} (harness/references/command_estimate.h); null otherwise, and then left
+    // out of results.json.
+    nlohmann::json statistical = nullptr;
+    // The tolerance a renderer under test is held to when it is not the scene's own
+    // (report --tolerance-scale): {"scale", "reason"}; null otherwise, and then left out.
+    nlohmann::json tolerance_held = nullptr;
     std::string attribution;  // one line: the term and the light carrying the difference
     nlohmann::json attribution_detail = nlohmann::json::object();
     double diff_full_scale = 0;

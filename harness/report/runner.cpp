@@ -16,6 +16,7 @@
 #include "harness/process/subprocess.h"
 #include "harness/process/work_dir.h"
 #include "harness/references/blender_renderer.h"
+#include "harness/references/command_estimate.h"
 #include "harness/references/povray_renderer.h"  // RendererFailure
 #include "harness/references/reference_renderer.h"
 #include "harness/references/suite.h"
@@ -112,6 +113,23 @@ void statistical_entry(ReportEntry& e, const Scene& scene, const Reference& ref,
     e.images.reference = png_data_uri(ref.image);
 }
 
+// The same test for a renderer under test: its seeded runs, or its one image under the stated
+// assumption (harness/references/command_estimate.h); `first` is its image with seed 1.
+void statistical_under_test_entry(ReportEntry& e, const Scene& scene, const Reference& ref,
+                                  const ReportOptions& o, const Image& first) {
+    const SampledReference sampled{
+        read_variance(reference_paths(o.references, e.renderer, e.scene), ref.provenance),
+        ref.provenance.value("runs", 1)};
+    const CommandEstimate m = estimate_with_command(*o.under_test, scene.source, scene.image.width,
+                                                    scene.image.height, sampled, first);
+    const ZTestResult z = z_test(m.estimate.mean, m.estimate.variance, ref.image, sampled.variance);
+    e.status = z.pass() ? "pass" : "fail";
+    e.message = z.summary();
+    e.tolerance_reason = m.test;
+    e.statistical = {{"runs", m.runs}, {"seeded", m.seeded}, {"test", m.test}};
+    e.images.reference = png_data_uri(ref.image);
+}
+
 // A row judged under the scene's tolerance, a computed bound explaining what it can: metrics,
 // thresholds, verdict and images.
 void tolerance_entry(ReportEntry& e, const Scene& scene, const Image& engine, const Reference& ref,
@@ -189,14 +207,10 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
         if (!ref) return e;
         if (ref->provenance.value("statistical", false)) {
             if (o.under_test) {
-                // The z-test needs the renderer's own variance (seeded runs): never a pass.
-                e.status = "error";
-                e.message =
-                    "the reference is statistical (sampled lights); only the engine, "
-                    "with its seeded runs, is checked against it";
-                return e;
+                statistical_under_test_entry(e, scene, *ref, o, engine);
+            } else {
+                statistical_entry(e, scene, *ref, o);
             }
-            statistical_entry(e, scene, *ref, o);
             return e;
         }
         tolerance_entry(e, scene, engine, *ref, known_bound(scene, renderer, o.engine));
