@@ -1,5 +1,6 @@
 add_library(crosscheck_engine
     camera.cpp
+    direct_lighting.cpp
     embree_scene.cpp
     integrator.cpp
     shadow_ambiguity.cpp

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "engine/camera.h"
+#include "engine/direct_lighting.h"
 #include "engine/environment.h"
 #include "engine/lights.h"
 #include "engine/path_tracer.h"
@@ -60,7 +61,8 @@ class Tracer {
         : scene_(scene),
           geometry_(geometry),
           terms_(options.terms),
-          fault_(options.fault),
+          fault_(mode == Mode::kCacheBound ? FaultInjection{} : options.fault),
+          lighting_(options.terms, fault_),
           observer_(options.observer),
           cache_bound_(mode == Mode::kCacheBound) {
         for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -74,7 +76,6 @@ class Tracer {
             }
             lights_.push_back(std::move(p));
         }
-        if (cache_bound_) fault_ = {};
         if (scene.ambient_light && (terms_ & kTermAmbient) && !cache_bound_) {
             ambient_light_ = *scene.ambient_light;
         }
@@ -248,22 +249,7 @@ class Tracer {
         }
         const std::optional<LightArrival> arrival = arrival_of();
         if (!arrival) return {};
-        const bool faults = kSet == MaterialSet::kAny && fault_.kind != FaultInjection::Kind::kNone;
-        if (dot(N, arrival->to_light) < kFrontSideThreshold) {
-            if (faults && fault_.kind == FaultInjection::Kind::kUnclampedNdotL && m.diffuse &&
-                (terms_ & kTermDiffuse)) {
-                return *m.diffuse * arrival->intensity * dot(N, arrival->to_light);
-            }
-            return {};
-        }
-        const double visibility = light.shadows ? visibility_of(*arrival) : 1.0;
-        if (visibility == 0) return {};
-        if (faults && fault_.kind == FaultInjection::Kind::kScaleTerm &&
-            (fault_.light.empty() || fault_.light == light.name)) {
-            return faulty_direct(m, N, D, *arrival) * visibility;
-        }
-        return direct_light<kSet>(m, N, D, arrival->to_light, arrival->intensity, terms_) *
-               visibility;
+        return lighting_.arrival_light<kSet>(m, light, N, D, *arrival, visibility_of);
     }
 
     // A sampled light's strata: each is a point light (lights.h rect_area_arrivals), with its own
@@ -273,27 +259,15 @@ class Tracer {
         const Vec3& p = hit.point;
         Rgb sum;
         for (const LightArrival& a : arrivals) {
-            if (dot(N, a.to_light) < kFrontSideThreshold) continue;
-            if (light.shadows) {
-                const RayInterval range = shadow_interval(p, a.distance);
-                if (geometry_.occluded({p, a.to_light}, range.t_min, range.t_max, hit.object)) {
-                    continue;
-                }
-            }
-            sum += direct_light(m, N, D, a.to_light, a.intensity, terms_);
+            sum += lighting_.arrival_light(m, light, N, D, a, [&](const LightArrival& stratum) {
+                const RayInterval range = shadow_interval(p, stratum.distance);
+                return geometry_.occluded({p, stratum.to_light}, range.t_min, range.t_max,
+                                          hit.object)
+                           ? 0.0
+                           : 1.0;
+            });
         }
         return sum;
-    }
-
-    Rgb faulty_direct(const Material& m, const Vec3& N, const Vec3& D,
-                      const LightArrival& a) const {
-        Rgb c;
-        for (unsigned term : {unsigned{kTermDiffuse}, unsigned{kTermHighlight}}) {
-            if (!(terms_ & term)) continue;
-            const double f = (fault_.term & term) ? fault_.factor : 1.0;
-            c += direct_light(m, N, D, a.to_light, a.intensity, term) * f;
-        }
-        return c;
     }
 
     bool blocked(const SurfaceHit& from, const Vec3& dir, double distance,
@@ -411,6 +385,7 @@ class Tracer {
     const EmbreeScene& geometry_;
     unsigned terms_;
     FaultInjection fault_;
+    DirectLighting lighting_;
     PacketObserver* observer_;
     std::vector<PreparedLight> lights_;
     std::optional<Rgb> ambient_light_;

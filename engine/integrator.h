@@ -9,26 +9,13 @@
 #include <vector>
 
 #include "engine/embree_scene.h"
+#include "engine/fault_injection.h"
 #include "engine/packet_observer.h"
 #include "engine/shading.h"
 #include "image/image.h"
 #include "scene/scene.h"
 
 namespace cc {
-
-// A deliberate engine bug, for tests and the report's self-check only: proves that comparisons
-// and error attribution catch real faults. Never set in normal use.
-struct FaultInjection {
-    enum class Kind {
-        kNone,
-        kUnclampedNdotL,  // lights behind the surface subtract ρd·|N·L| (a dropped ⟨N·L⟩ clamp)
-        kScaleTerm,       // multiply `term` of the light named `light` (empty: every light)
-    };
-    Kind kind = Kind::kNone;
-    unsigned term = 0;
-    std::string light;  // by name, so the fault follows the light into scene variants
-    double factor = 1;
-};
 
 // render() works in tiles of kRenderTile × kRenderTile pixels on a fixed grid from the top-left
 // corner; a band of rows (RenderOptions::rows) is whole rows of tiles.

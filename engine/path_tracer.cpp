@@ -10,7 +10,11 @@ namespace cc {
 
 PathTracer::PathTracer(const Scene& scene, const EmbreeScene& geometry,
                        const RenderOptions& options)
-    : scene_(scene), geometry_(geometry), terms_(options.terms), gi_(*scene.global_illumination) {
+    : scene_(scene),
+      geometry_(geometry),
+      terms_(options.terms),
+      lighting_(options.terms, options.fault),
+      gi_(*scene.global_illumination) {
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         if (!options.lights.empty() && !(i < options.lights.size() && options.lights[i])) {
             continue;
@@ -46,20 +50,20 @@ Rgb PathTracer::fixed_lights(const Material& m, const SurfaceHit& hit, const Vec
             std::holds_alternative<LightFieldLight>(light.kind))
             continue;
         const std::optional<LightArrival> a = light_arrival(light, p);
-        if (!a || dot(N, a->to_light) < kFrontSideThreshold) continue;
-        double visibility = 1;
-        if (light.shadows && pl.area_samples.empty()) {
-            visibility = blocked(hit, a->to_light, a->distance, counts) ? 0 : 1;
-        } else if (light.shadows) {
-            visibility = 0;  // grid area: the hierarchical weights of the unblocked sub-lights
+        if (!a) continue;
+        sum += lighting_.arrival_light(m, light, N, D, *a, [&](const LightArrival& arrival) {
+            if (pl.area_samples.empty()) {
+                return blocked(hit, arrival.to_light, arrival.distance, counts) ? 0.0 : 1.0;
+            }
+            double visibility =
+                0;  // grid area: the hierarchical weights of the unblocked sub-lights
             for (const ShadowSample& s : pl.area_samples) {
                 const Vec3 to = s.position - p;
                 const double d = length(to);
                 if (d > 0 && !blocked(hit, to / d, d, counts)) visibility += s.weight;
             }
-        }
-        if (visibility > 0)
-            sum += direct_light(m, N, D, a->to_light, a->intensity, terms_) * visibility;
+            return visibility;
+        });
     }
     return sum;
 }
@@ -71,9 +75,9 @@ Rgb PathTracer::rect_lights(const Material& m, const SurfaceHit& hit, const Vec3
         const Light& light = *pl.light;
         // Each stratum is a point light with its own shadow ray, added to sum.
         const auto add = [&](const LightArrival& a) {
-            if (dot(N, a.to_light) < kFrontSideThreshold) return;
-            if (light.shadows && blocked(hit, a.to_light, a.distance, counts)) return;
-            sum += direct_light(m, N, D, a.to_light, a.intensity, terms_);
+            sum += lighting_.arrival_light(m, light, N, D, a, [&](const LightArrival& stratum) {
+                return blocked(hit, stratum.to_light, stratum.distance, counts) ? 0.0 : 1.0;
+            });
         };
         const auto key = [&](const RectAreaLight& r) {
             return mix_key(point_key(r.seed, hit.point), path);

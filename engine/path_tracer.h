@@ -22,6 +22,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/direct_lighting.h"
 #include "engine/embree_scene.h"
 #include "engine/environment.h"
 #include "engine/integrator.h"
@@ -75,6 +76,7 @@ class PathTracer {
     const Scene& scene_;
     const EmbreeScene& geometry_;
     unsigned terms_;
+    DirectLighting lighting_;
     GlobalIllumination gi_;
     std::vector<PreparedLight> lights_;
     std::optional<EnvironmentLight> environment_;

@@ -11,7 +11,10 @@ namespace cc {
 
 TransparencyTracer::TransparencyTracer(const Scene& scene, const EmbreeScene& geometry,
                                        const RenderOptions& options)
-    : scene_(scene), geometry_(geometry), terms_(options.terms), fault_(options.fault) {
+    : scene_(scene),
+      geometry_(geometry),
+      terms_(options.terms),
+      lighting_(options.terms, options.fault) {
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         if (!options.lights.empty() && !(i < options.lights.size() && options.lights[i])) continue;
         const Light& l = scene.lights[i];
@@ -128,31 +131,6 @@ Rgb TransparencyTracer::filtered_light(Rgb light, const Vec3& p, const Vec3& L, 
     }
 }
 
-Rgb TransparencyTracer::direct(const Material& m, const Light& light, const Vec3& N, const Vec3& D,
-                               const Vec3& L, const Rgb& S) const {
-    if (fault_.kind != FaultInjection::Kind::kScaleTerm ||
-        !(fault_.light.empty() || fault_.light == light.name)) {
-        return direct_light(m, N, D, L, S, terms_);
-    }
-    // The injected fault (integrator.h): `term` of this light times `factor`.
-    Rgb c;
-    for (unsigned term : {unsigned{kTermDiffuse}, unsigned{kTermHighlight}}) {
-        if (!(terms_ & term)) continue;
-        c += direct_light(m, N, D, L, S, term) * ((fault_.term & term) ? fault_.factor : 1.0);
-    }
-    return c;
-}
-
-Rgb TransparencyTracer::behind_fault(const Material& m, const Vec3& N,
-                                     const LightArrival& a) const {
-    // The injected fault kUnclampedNdotL (integrator.h): ρd·(N·L)·I from a light behind.
-    if (fault_.kind != FaultInjection::Kind::kUnclampedNdotL || !m.diffuse ||
-        !(terms_ & kTermDiffuse)) {
-        return {};
-    }
-    return *m.diffuse * a.intensity * dot(N, a.to_light);
-}
-
 Rgb TransparencyTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
                               const InteriorList& inside, RayCounts& counts, int depth) const {
     const int object = hit.object;
@@ -168,17 +146,9 @@ Rgb TransparencyTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
         for (const Light* light : lights_) {
             const auto a = light_arrival(*light, p);
             if (!a) continue;
-            if (!(dot(N, a->to_light) >= kFrontSideThreshold)) {
-                color += behind_fault(lit, N, *a);
-                continue;
-            }
-            Rgb S = a->intensity;
-            if (light->shadows) S = filtered_light(S, p, a->to_light, a->distance, inside, counts);
-            // A light whose colour is below 1e-10 in every channel adds nothing (trace.cpp).
-            if (!(std::abs(S.r) > 1e-10 || std::abs(S.g) > 1e-10 || std::abs(S.b) > 1e-10)) {
-                continue;
-            }
-            color += direct(lit, *light, N, D, a->to_light, S);
+            color += lighting_.arrival_light(lit, *light, N, D, *a, [&](const LightArrival& s) {
+                return filtered_light(s.intensity, p, s.to_light, s.distance, inside, counts);
+            });
         }
     }
     // The reflectance: constant, or Fresnel of the relative index (sheet §3).

@@ -16,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/direct_lighting.h"
 #include "engine/embree_scene.h"
 #include "engine/integrator.h"
 #include "engine/lights.h"
@@ -54,10 +55,6 @@ class TransparencyTracer {
     // Light `intensity` after the shadow ray from p towards the light (sheet §4).
     Rgb filtered_light(Rgb intensity, const Vec3& p, const Vec3& L, double distance,
                        const InteriorList& inside, RayCounts& counts) const;
-    // The lit terms of one light (direct_light), with an injected fault where one applies.
-    Rgb direct(const Material& m, const Light& light, const Vec3& N, const Vec3& D, const Vec3& L,
-               const Rgb& S) const;
-    Rgb behind_fault(const Material& m, const Vec3& N, const LightArrival& a) const;
     // Throws SceneError once `sample` is over kMaxRaysPerCameraSample.
     void require_within_budget(const RayCounts& sample) const;
     double ior(int object) const;
@@ -66,7 +63,7 @@ class TransparencyTracer {
     const Scene& scene_;
     const EmbreeScene& geometry_;
     unsigned terms_;
-    FaultInjection fault_;
+    DirectLighting lighting_;
     std::vector<const Light*> lights_;
     std::optional<Rgb> ambient_light_;
     Rgb background_;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -102,6 +103,34 @@ TEST(PathTracer, IsTheSameImageOnOneThreadAsOnAll) {
         sum += v;
     }
     EXPECT_GT(sum, 0);
+}
+
+// The injected fault (engine/fault_injection.h) reaches the path tracer's lights: with no bounce
+// and nothing for a path to find, a pixel is the next-event estimate at its first hit, so doubling
+// the diffuse term of the one light doubles the pixel exactly, and a fault on another light's
+// name leaves the image as it is.
+TEST(PathTracer, HonoursTheInjectedFault) {
+    json j = gi_scene(0, {{"diffuse", {0.5, 0.5, 0.5}}}, {0, 0, 6});
+    j["lights"] = {{{"name", "key"},
+                    {"type", "point"},
+                    {"position", {2, 4, 5}},
+                    {"intensity", {1, 1, 1}},
+                    {"falloff", {{"type", "none"}}},
+                    {"shadows", true}}};
+    const Scene s = load(j);
+    const Image plain = render(s);
+    RenderOptions doubled;
+    doubled.fault = {FaultInjection::Kind::kScaleTerm, kTermDiffuse, "key", 2};
+    RenderOptions other = doubled;
+    other.fault.light = "fill";
+    const Image twice = render(s, doubled), same = render(s, other);
+    double lit = 0;
+    for (std::size_t i = 0; i < plain.pixels.size(); ++i) {
+        EXPECT_EQ(twice.pixels[i], 2 * plain.pixels[i]);
+        EXPECT_EQ(same.pixels[i], plain.pixels[i]);
+        lit = std::max(lit, double(plain.pixels[i]));
+    }
+    EXPECT_GT(lit, 0);
 }
 
 }  // namespace
