@@ -110,7 +110,9 @@ void run_report_command(const ReportArgs& args) {
         }
         if (!e.failed()) continue;
         // Isolated pixels apart from the rest (docs/report.md): alone, no term carries them.
-        std::string cause = e.message.empty() ? e.attribution : e.message;
+        std::string cause = e.message.empty() || e.attribution.empty()
+                                ? (e.message.empty() ? e.attribution : e.message)
+                                : e.attribution + "; " + e.message;
         if (e.message.empty() && e.outliers.isolated > 0) {
             cause = outliers_text(e) +
                     (e.outliers.systematic > 0 && !cause.empty() ? "; " + cause : "");

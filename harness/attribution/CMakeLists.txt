@@ -1,2 +1,2 @@
-add_library(crosscheck_attribution attribution.cpp)
-target_link_libraries(crosscheck_attribution PUBLIC crosscheck_engine)
+add_library(crosscheck_attribution attribution.cpp statistical_attribution.cpp variants.cpp)
+target_link_libraries(crosscheck_attribution PUBLIC crosscheck_compare crosscheck_engine)

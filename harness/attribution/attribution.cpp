@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <optional>
 
 namespace cc {
 namespace {
@@ -25,66 +24,18 @@ Image subtract(const Image& a, const Image& b) {
     return out;
 }
 
-// Scene variants that keep one part of the image. Each is a valid scene of the same model.
-Scene only_light(const Scene& s, std::size_t light) {
-    Scene v = s;
-    v.lights = {s.lights[light]};
-    v.ambient_light.reset();
-    v.background.reset();
-    for (auto& m : v.materials) m.ambient.reset();
-    return v;
+// What a difference of two variants adds, tested minus reference: (ta − tb) against (ra − rb),
+// each a difference of two images, so twice the noise.
+Share added_by(const std::string& part, const Image& ta, const Image& tb, const Image& ra,
+               const Image& rb, double noise) {
+    Share s{part, 0, 0};
+    s.share = excess_diff(subtract(ta, tb), subtract(ra, rb), 2 * noise, &s.max_error);
+    return s;
 }
 
-Scene only_ambient(const Scene& s, bool keep_mirror) {
-    Scene v = s;
-    v.lights.clear();
-    v.background.reset();
-    for (auto& m : v.materials) {
-        m.diffuse.reset();
-        m.highlight.reset();
-        m.glossy.reset();
-        m.measured.reset();
-        if (!keep_mirror) m.mirror.reset();
-    }
-    return v;
-}
+}  // namespace
 
-Scene only_background(const Scene& s, bool keep_mirror) {
-    Scene v = only_ambient(s, keep_mirror);
-    v.ambient_light.reset();
-    for (auto& m : v.materials) m.ambient.reset();
-    v.background = s.background;
-    return v;
-}
-
-Scene without_mirrors(const Scene& s) {
-    Scene v = s;
-    for (auto& m : v.materials) m.mirror.reset();
-    return v;
-}
-
-Scene only_term(const Scene& s, unsigned term) {
-    Scene v = without_mirrors(s);
-    v.background.reset();
-    for (auto& m : v.materials) {
-        if (!(term & kTermAmbient)) m.ambient.reset();
-        if (!(term & kTermDiffuse)) m.diffuse.reset();
-        if (!(term & kTermHighlight)) {
-            m.highlight.reset();
-            m.glossy.reset();
-            m.measured.reset();
-        }
-    }
-    if (!(term & kTermAmbient)) v.ambient_light.reset();
-    return v;
-}
-
-bool any(const Scene& s, auto member) {
-    return std::any_of(s.materials.begin(), s.materials.end(),
-                       [&](const Material& m) { return (m.*member).has_value(); });
-}
-
-void normalise(std::vector<Share>& shares) {
+void normalise_shares(std::vector<Share>& shares) {
     double total = 0;
     for (const auto& s : shares) total += s.share;
     for (auto& s : shares) s.share = total > 0 ? s.share / total : 0;
@@ -92,65 +43,20 @@ void normalise(std::vector<Share>& shares) {
               [](const Share& a, const Share& b) { return a.share > b.share; });
 }
 
-// The variant scenes of attribution, in the order they are rendered: the parts, then (with
-// mirrors) the scene and the scene without its mirrors.
-struct Part {
-    bool by_light;
-    std::string name;
-    Scene variant;
-};
-
-struct Variants {
-    std::vector<Part> parts;
-    std::optional<Scene> flat;  // the scene without mirrors, when it has any
-};
-
-Variants variants_of(const Scene& scene) {
-    Variants v;
-    auto& parts = v.parts;
-    for (std::size_t l = 0; l < scene.lights.size(); ++l) {
-        parts.push_back({true, "light '" + scene.lights[l].name + "'", only_light(scene, l)});
-    }
-    if (scene.ambient_light && any(scene, &Material::ambient)) {
-        parts.push_back({true, "ambient", only_ambient(scene, true)});
-        parts.push_back({false, "ambient", only_term(scene, kTermAmbient)});
-    }
-    if (scene.background) {
-        parts.push_back({true, "background", only_background(scene, true)});
-        parts.push_back({false, "background", only_background(scene, false)});
-    }
-    if (any(scene, &Material::diffuse)) {
-        parts.push_back({false, "diffuse", only_term(scene, kTermDiffuse)});
-    }
-    if (any(scene, &Material::highlight) || any(scene, &Material::glossy) ||
-        any(scene, &Material::measured)) {
-        parts.push_back({false, "highlight", only_term(scene, kTermHighlight)});
-    }
-    if (any(scene, &Material::mirror)) v.flat = without_mirrors(scene);
-    return v;
-}
-
-}  // namespace
-
 bool belongs_to_no_light(const std::string& term) {
-    return term == "mirror";
+    return term == "mirror" || term == "transmission";
 }
 
-std::size_t attribution_runs(const Scene& scene) {
-    const Variants v = variants_of(scene);
-    return v.parts.size() + (v.flat ? 2 : 0);
+std::size_t attribution_runs(const Scene& scene, const Reproducible& reproducible) {
+    return variant_scenes(attribution_variants(scene, reproducible)).size();
 }
 
 Attribution attribute(const Scene& scene, const VariantRender& under_test,
-                      const ReferenceRender& reference, double noise) {
+                      const ReferenceRender& reference, double noise,
+                      const Reproducible& reproducible) {
     // Every variant first, so each renderer gets them in one call.
-    const Variants v = variants_of(scene);
-    std::vector<const Scene*> variants;
-    for (const Part& p : v.parts) variants.push_back(&p.variant);
-    if (v.flat) {
-        variants.push_back(&scene);
-        variants.push_back(&*v.flat);
-    }
+    const AttributionVariants v = attribution_variants(scene, reproducible);
+    const std::vector<const Scene*> variants = variant_scenes(v);
     const std::vector<Image> refs = reference(variants);
     const std::vector<Image> tested = under_test(variants);
     Attribution a;
@@ -159,38 +65,65 @@ Attribution attribute(const Scene& scene, const VariantRender& under_test,
         s.share = excess_diff(tested[i], refs[i], noise, &s.max_error);
         (v.parts[i].by_light ? a.by_light : a.by_term).push_back(s);
     }
-    if (v.flat) {
-        // The mirror term is what the mirrors add: (full − no mirrors), tested minus reference.
-        const std::size_t n = v.parts.size();
-        const Image e = subtract(tested[n], tested[n + 1]);
-        const Image r = subtract(refs[n], refs[n + 1]);
-        Share s{"mirror", 0, 0};
-        s.share = excess_diff(e, r, 2 * noise, &s.max_error);
-        a.by_term.push_back(s);
+    std::size_t at = v.parts.size();
+    for (const ShadowToggle& t : v.shadows) {
+        // The light's difference = its shadows' + its difference with the shadows flipped.
+        const std::size_t l = t.part;
+        Share s = added_by(v.parts[l].name, tested[l], tested[at], refs[l], refs[at], noise);
+        const double flipped = excess_diff(tested[at], refs[at], noise, nullptr);
+        s.share = s.share + flipped > 0 ? s.share / (s.share + flipped) : 0;
+        a.shadows.push_back(s);
+        ++at;
     }
-    normalise(a.by_light);
-    normalise(a.by_term);
+    const std::size_t full = at, opaque = v.transmission ? full + 1 : full;
+    if (v.mirrors) {
+        const std::size_t flat = opaque + 1;
+        a.by_term.push_back(
+            added_by("mirror", tested[opaque], tested[flat], refs[opaque], refs[flat], noise));
+    }
+    if (v.transmission) {
+        a.by_term.push_back(added_by("transmission", tested[full], tested[opaque], refs[full],
+                                     refs[opaque], noise));
+    }
+    normalise_shares(a.by_light);
+    normalise_shares(a.by_term);
     return a;
 }
 
 Attribution attribute(const Scene& scene, const RenderOptions& engine,
-                      const ReferenceRender& reference, double noise) {
+                      const ReferenceRender& reference, double noise,
+                      const Reproducible& reproducible) {
     const auto render_all = [&](const std::vector<const Scene*>& variants) {
         std::vector<Image> images;
         for (const Scene* s : variants) images.push_back(render(*s, engine));
         return images;
     };
-    return attribute(scene, render_all, reference, noise);
+    return attribute(scene, render_all, reference, noise, reproducible);
 }
 
 std::string Attribution::summary() const {
     if (by_term.empty() && by_light.empty()) return "no part of the model carries the difference";
-    char buf[256];
+    char buf[320];
     const Share& t = by_term.empty() ? Share{"?", 0, 0} : by_term.front();
     const Share& l = by_light.empty() ? Share{"?", 0, 0} : by_light.front();
+    if (statistical) {
+        std::snprintf(buf, sizeof buf,
+                      "%s of %s (z = %.3g by term, %.3g by light: the variants' z-tests)",
+                      t.part.c_str(), l.part.c_str(), t.z, l.z);
+        return buf;
+    }
     if (belongs_to_no_light(t.part)) {
         std::snprintf(buf, sizeof buf, "%s (%.0f%% of the difference by term)", t.part.c_str(),
                       100 * t.share);
+        return buf;
+    }
+    const auto of_light = std::find_if(shadows.begin(), shadows.end(),
+                                       [&](const Share& s) { return s.part == l.part; });
+    if (of_light != shadows.end() && of_light->share > kShadowsCarry) {
+        std::snprintf(buf, sizeof buf,
+                      "shadows of %s (%.0f%% of the light's difference, %.0f%% of the difference "
+                      "by light)",
+                      l.part.c_str(), 100 * of_light->share, 100 * l.share);
         return buf;
     }
     std::snprintf(buf, sizeof buf, "%s of %s (%.0f%% of the difference by term, %.0f%% by light)",

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "harness/attribution/attribution.h"
+#include "harness/attribution/statistical_attribution.h"
 #include "harness/common/progress.h"
 #include "harness/compare/edges.h"
 #include "harness/compare/measured_twin.h"
@@ -47,13 +48,55 @@ struct TestedVariants {
     std::optional<std::string> failure;
 };
 
-// Attribution with the row's own reference renderer: every variant scene in one call.
-void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o, double noise,
-                     TestedVariants& tested) {
+// The attribution's shares as results.json keeps them (attribution_detail).
+nlohmann::json shares_json(const std::vector<Share>& v, bool statistical) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& s : v) {
+        nlohmann::json j = {{"part", s.part}, {"share", s.share}, {"max_error", s.max_error}};
+        if (statistical) {
+            j["z"] = s.z;
+            j["failing_pixels"] = s.failing_pixels;
+        }
+        out.push_back(j);
+    }
+    return out;
+}
+
+nlohmann::json attribution_json(const Attribution& a) {
+    nlohmann::json j = {{"by_term", shares_json(a.by_term, a.statistical)},
+                        {"by_light", shares_json(a.by_light, a.statistical)}};
+    if (!a.shadows.empty()) j["shadows"] = shares_json(a.shadows, false);
+    if (a.statistical) j["statistical"] = true;
+    return j;
+}
+
+// A shadow toggle is rendered when every renderer the scene is compared with reproduces it
+// exactly, so that one set of the renderer under test's variant images serves all its rows.
+Reproducible reproducible_by(const Scene& scene, const ReportOptions& o) {
+    const std::vector<std::string> renderers = compared_renderers(scene, o);
+    return [renderers](const Scene& variant) {
+        for (const auto& r : renderers) {
+            try {
+                reference_renderer_kind(r).require_exact(variant);
+            } catch (const std::exception&) {
+                return false;
+            }
+        }
+        return true;
+    };
+}
+
+std::unique_ptr<ReferenceRenderer> row_renderer(const ReportEntry& e, const ReportOptions& o) {
     ReferenceRendererSettings settings;
     settings.povray = o.povray.executable;
     settings.timeout = o.povray.timeout;
-    const auto renderer = reference_renderer_kind(e.renderer).make(settings);
+    return reference_renderer_kind(e.renderer).make(settings);
+}
+
+// Attribution with the row's own reference renderer: every variant scene in one call.
+void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o, double noise,
+                     TestedVariants& tested) {
+    const auto renderer = row_renderer(e, o);
     const auto render_all = [&](const std::vector<const Scene*>& variants) {
         std::vector<Image> images;
         for (auto& outcome : renderer->render(variants, {}, {})) {
@@ -75,25 +118,94 @@ void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o,
         }
         return *tested.images;
     };
+    const Reproducible reproducible = reproducible_by(scene, o);
     try {
-        const Attribution a = o.under_test ? attribute(scene, render_tested, render_all, noise)
-                                           : attribute(scene, o.engine, render_all, noise);
+        const Attribution a = o.under_test
+                                  ? attribute(scene, render_tested, render_all, noise, reproducible)
+                                  : attribute(scene, o.engine, render_all, noise, reproducible);
         e.attribution = a.summary();
-        auto shares = [](const std::vector<Share>& v) {
-            nlohmann::json out = nlohmann::json::array();
-            for (const auto& s : v) {
-                out.push_back({{"part", s.part}, {"share", s.share}, {"max_error", s.max_error}});
-            }
-            return out;
-        };
-        e.attribution_detail = {{"by_term", shares(a.by_term)}, {"by_light", shares(a.by_light)}};
+        e.attribution_detail = attribution_json(a);
         if (o.under_test) {
-            const std::size_t runs = attribution_runs(scene);
+            const std::size_t runs = attribution_runs(scene, reproducible);
             e.attribution += "; from " + std::to_string(runs) +
                              " extra runs of the renderer under test (variant scenes)";
             e.attribution_detail["under_test_runs"] = runs;
             e.attribution_detail["under_test_runs_reused"] = reused;
         }
+    } catch (const std::exception& ex) {
+        e.attribution = std::string("attribution failed: ") + ex.what();
+    }
+}
+
+// Attribution of a failing statistical row (harness/attribution/statistical_attribution.h): each
+// distinct single-light and single-term variant z-tested, the renderer's estimate against the
+// reference renderer's. A variant that is the scene itself takes the committed reference and its
+// variance (and the row's own estimate); the others are rendered by the row's renderer in one
+// call, with its seeded runs.
+void attribute_statistical_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o,
+                                 const MeanVariance& row_reference,
+                                 const MeanVariance& row_estimate, int reference_runs) {
+    const auto renderer = row_renderer(e, o);
+    int rendered = 0;
+    std::vector<MeanVariance> references;  // the reference's, of the same list, asked for first
+    const auto reference = [&](const std::vector<const Scene*>& variants) {
+        std::vector<MeanVariance> out(variants.size());
+        std::vector<const Scene*> others;
+        for (std::size_t i = 0; i < variants.size(); ++i) {
+            if (same_scene(*variants[i], scene)) {
+                out[i] = row_reference;
+            } else {
+                others.push_back(variants[i]);
+            }
+        }
+        if (others.empty()) return out;
+        auto outcomes = renderer->render(others, {}, {});
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < variants.size(); ++i) {
+            if (same_scene(*variants[i], scene)) continue;
+            auto& outcome = outcomes[k++];
+            if (!outcome.reference) throw std::runtime_error(outcome.failure);
+            Image& mean = outcome.reference->reference.image;
+            Image variance = outcome.reference->variance
+                                 ? *outcome.reference->variance
+                                 : Image(mean.width, mean.height);  // deterministic: none
+            out[i] = {std::move(mean), std::move(variance)};
+            ++rendered;
+        }
+        references = out;
+        return out;
+    };
+    const auto under_test = [&](const std::vector<const Scene*>& variants) {
+        std::vector<MeanVariance> out(variants.size());
+        std::vector<const Scene*> others;
+        std::vector<SampledReference> others_refs;
+        for (std::size_t i = 0; i < variants.size(); ++i) {
+            if (same_scene(*variants[i], scene)) {
+                out[i] = row_estimate;
+            } else if (!o.under_test) {
+                out[i] = seeded_engine_estimate(*variants[i], o.engine);
+            } else {
+                others.push_back(variants[i]);
+                others_refs.push_back({references.at(i).variance, reference_runs});
+            }
+        }
+        if (others.empty()) return out;
+        const auto estimates = estimate_scenes_with_command(*o.under_test, others, others_refs);
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < variants.size(); ++i) {
+            if (!same_scene(*variants[i], scene)) out[i] = estimates[k++].estimate;
+        }
+        return out;
+    };
+    try {
+        const Attribution a = attribute_statistically(scene, under_test, reference);
+        const std::size_t variants = sampled_variants(attribution_variants(scene)).size();
+        e.attribution = a.summary() + "; from " + std::to_string(variants) +
+                        (variants == 1 ? " variant scene" : " variant scenes") + " (" +
+                        std::to_string(rendered) + " rendered by " + e.renderer +
+                        ", the others the scene itself)";
+        e.attribution_detail = attribution_json(a);
+        e.attribution_detail["statistical_variants"] = variants;
     } catch (const std::exception& ex) {
         e.attribution = std::string("attribution failed: ") + ex.what();
     }
@@ -111,6 +223,10 @@ void statistical_entry(ReportEntry& e, const Scene& scene, const Reference& ref,
     e.message = z.summary();
     e.tolerance_reason = "statistical z-test with Sidak correction (harness/compare/statistical.h)";
     e.images.reference = png_data_uri(ref.image);
+    if (o.attribution && !z.pass()) {
+        attribute_statistical_entry(e, scene, o, {ref.image, variance}, m,
+                                    ref.provenance.value("runs", 1));
+    }
 }
 
 // The same test for a renderer under test: its seeded runs, or its one image under the stated
@@ -128,6 +244,10 @@ void statistical_under_test_entry(ReportEntry& e, const Scene& scene, const Refe
     e.tolerance_reason = m.test;
     e.statistical = {{"runs", m.runs}, {"seeded", m.seeded}, {"test", m.test}};
     e.images.reference = png_data_uri(ref.image);
+    if (o.attribution && !z.pass()) {
+        attribute_statistical_entry(e, scene, o, {ref.image, sampled.variance}, m.estimate,
+                                    sampled.runs);
+    }
 }
 
 // A row judged under the scene's tolerance, a computed bound explaining what it can: metrics,

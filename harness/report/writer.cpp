@@ -23,8 +23,14 @@ int rank(const ReportEntry& e) {
     return e.status == "warn" ? 1 : (e.status == "not-supported" ? 2 : 3);
 }
 
+std::string message_cause(const ReportEntry& e) {
+    // A statistical row's attribution (the term and light whose variant carries the z-test's
+    // failure) comes before the z-test itself.
+    return e.attribution.empty() ? e.message : e.attribution + "; " + e.message;
+}
+
 std::string failure_text(const ReportEntry& e) {
-    if (!e.message.empty()) return e.message;
+    if (!e.message.empty()) return message_cause(e);
     const auto& m = e.metrics;
     std::string s =
         "max error " + format_number("%.4g", m.max_error) + " at (" + std::to_string(m.max_x) +
@@ -101,7 +107,7 @@ std::string outliers_text(const ReportEntry& e) {
 }
 
 std::string row_cause(const ReportEntry& e) {
-    if (!e.message.empty()) return e.message;
+    if (!e.message.empty()) return message_cause(e);
     const auto& m = e.metrics;
     std::string explained;
     if (e.explained_pixels > 0) {

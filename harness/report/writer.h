@@ -34,8 +34,9 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
 
 // The row's one-line cause, shown first: the term and light carrying the difference, "edge
 // shift" when most differing pixels are edges, "explained by bound" when pixels over the fail
-// threshold stay within the scene's stated allowance, or the message of a row without metrics.
-// Isolated pixels come first, apart from the rest (harness/report/outliers.h).
+// threshold stay within the scene's stated allowance, or the message of a row without metrics
+// (after its attribution, for a statistical row). Isolated pixels come first, apart from the rest
+// (harness/report/outliers.h).
 std::string row_cause(const ReportEntry& e);
 
 // "1 isolated pixel at (30, 35), off by up to …; elsewhere …", or "" for none.

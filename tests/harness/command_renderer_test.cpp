@@ -3,6 +3,7 @@
 // with its stderr; exit status 3 declines the scene (not supported); it can write only inside its
 // own work folder.
 #include "harness/references/command_renderer.h"
+#include "harness/references/reference_renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -287,22 +288,33 @@ TEST(CommandRenderer, WrittenVariantScenesRenderAsTheirModels) {
         const Attribution a = attribute(scene, tested, in_process, 0);
         EXPECT_EQ(runs, attribution_runs(scene)) << name;
         EXPECT_FALSE(a.by_term.empty()) << name;
-        for (const auto* shares : {&a.by_term, &a.by_light}) {
+        for (const auto* shares : {&a.by_term, &a.by_light, &a.shadows}) {
             for (const Share& s : *shares) EXPECT_EQ(s.max_error, 0) << name << ": " << s.part;
         }
     }
 }
 
-// The runs attribution asks of a renderer under test are bounded by the scene: at most its lights
-// + 8, for every canonical scene.
-TEST(CommandRenderer, AttributionRunsAreAtMostTheLightsPlusEight) {
+// The runs attribution asks of a renderer under test are bounded by the scene: at most twice its
+// lights + 10, for every canonical scene. complete-colored's shadow toggles are lights without
+// shadows in a scene with highlights, which POV-Ray cannot reproduce: left out, 7 runs.
+TEST(CommandRenderer, AttributionRunsAreAtMostTwiceTheLightsPlusTen) {
     for (const auto& entry : std::filesystem::directory_iterator(kSource / "scenes")) {
         if (entry.path().extension() != ".json") continue;
         const Scene scene = load_scene(entry.path());
         EXPECT_GE(attribution_runs(scene), scene.lights.size()) << entry.path();
-        EXPECT_LE(attribution_runs(scene), scene.lights.size() + 8) << entry.path();
+        EXPECT_LE(attribution_runs(scene), 2 * scene.lights.size() + 10) << entry.path();
     }
-    EXPECT_EQ(attribution_runs(load_scene(kSource / "scenes" / "complete-colored.json")), 7u);
+    const Scene colored = load_scene(kSource / "scenes" / "complete-colored.json");
+    EXPECT_EQ(attribution_runs(colored), 10u);
+    const auto povray = [](const Scene& s) {
+        try {
+            reference_renderer_kind("povray").require_exact(s);
+            return true;
+        } catch (const std::exception&) {
+            return false;
+        }
+    };
+    EXPECT_EQ(attribution_runs(colored, povray), 7u);
 }
 
 TEST(CommandRenderer, TheTemplateNeedsBothPlaceholders) {
