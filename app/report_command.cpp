@@ -121,8 +121,8 @@ void run_report_command(const ReportArgs& args) {
     }
     if (under_test_runs > 0) {
         std::printf(
-            "attribution: %zu extra runs of the renderer under test (at most a failing scene's "
-            "lights + 8 each)\n",
+            "attribution: %zu extra runs of the renderer under test (at most twice a failing "
+            "scene's lights + 10 each)\n",
             under_test_runs);
     }
     if (s.fail > 0) throw ExitWith{kExitFailure};

@@ -118,6 +118,34 @@ add_test(NAME attribution.blender
 set_tests_properties(attribution.blender PROPERTIES LABELS blender-drift RESOURCE_LOCK blender
     PASS_REGULAR_EXPRESSION "FAIL blender-plastic vs blender: highlight of light 'key' \\(100%")
 
+# Attribution's visibility term (label povray-drift: POV-Ray renders the variants): a renderer
+# that shadows every light, its copy of the scene edited so, is named by the shadows of the light
+# stated without shadows.
+add_test(NAME attribution.shadows-of-a-light-without-shadows
+    COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/attribution-shadows --no-stability
+            --scenes lambert-directional
+            --renderer-command "sed -i -E 's/\"shadows\": *false/\"shadows\": true/g' {scene} && $<TARGET_FILE:crosscheck> render {scene} -o {out}"
+            --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(attribution.shadows-of-a-light-without-shadows PROPERTIES
+    LABELS povray-drift RESOURCE_LOCK povray
+    PASS_REGULAR_EXPRESSION "FAIL lambert-directional vs povray: shadows of light 'sun' \\(100% of the light's difference")
+
+# A failing statistical row is attributed by the z-tests of its variants (label blender: each
+# variant of these scenes is the scene itself, so the committed reference serves and Blender is
+# not run): a 5 % diffuse fault of the light, or of the environment, is named.
+foreach(_case "cornell-box-1@panel@light 'panel'" "env-lambert-forest@environment@the environment")
+    string(REPLACE "@" ";" _case "${_case}")
+    list(GET _case 0 _scene)
+    list(GET _case 1 _light)
+    list(GET _case 2 _named)
+    add_test(NAME attribution.statistical.${_scene}
+        COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/attribution-statistical-${_scene}
+                --no-stability --scenes ${_scene} --inject-fault scale:diffuse:${_light}:1.05
+                --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+    set_tests_properties(attribution.statistical.${_scene} PROPERTIES LABELS blender
+        PASS_REGULAR_EXPRESSION "FAIL ${_scene} vs blender: diffuse of ${_named} \\(z = [0-9.e+]+ by term")
+endforeach()
+
 # Another renderer under test (label povray: needs the references, not POV-Ray): the engine run
 # as an external command passes the report; a command that crashes fails it, with the crash.
 add_test(NAME report.renderer-command
