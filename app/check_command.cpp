@@ -32,6 +32,7 @@ struct CheckArgs {
     std::string renderer_command;  // --renderer-command: another program under test
     int timeout = 300;             // seconds, for --renderer-command
     int runs = 0;                  // --runs, for --renderer-command with {seed}; 0: 8
+    HeldTolerance held;            // --tolerance-scale, for --image and --renderer-command
 };
 
 // What is under test: the engine (empty), or an image from elsewhere, named for messages, and
@@ -104,14 +105,16 @@ bool check_renderer(const CheckArgs& args, const Scene& scene, const UnderTest& 
         return run_statistical_check(args, scene, *reference, under_test);
     }
     const Image engine = under_test.image ? *under_test.image : render(scene);
+    // An image under test is held to the scene's tolerance or to the stated looser one.
+    const Scene held = under_test.image ? held_to(scene, args.held) : scene;
     SceneCheck c;
     try {
-        c = check_against(scene, engine, *reference, known_bound(scene, args.renderer));
+        c = check_against(held, engine, *reference, known_bound(scene, args.renderer));
     } catch (const std::exception& e) {
         throw BadInput(e.what());
     }
     std::printf("%s vs %s (%s; tolerance: %s)\n", name.c_str(), args.renderer.c_str(),
-                under_test.name.c_str(), scene.meta.tolerance->reason.c_str());
+                under_test.name.c_str(), held.meta.tolerance->reason.c_str());
     if (c.explained.pixels > 0) {
         std::printf(
             "  %lld pixels over fail explained by %s (largest error %g), left out of the "
@@ -139,6 +142,12 @@ void run_check(const CheckArgs& args) {
     }
     if (args.runs != 0 && args.renderer_command.empty()) {
         throw BadInput("--runs " + std::to_string(args.runs) + ": only with --renderer-command");
+    }
+    held_tolerance(args.held);
+    if (args.held.loosened() && args.renderer_command.empty() && args.image.empty()) {
+        throw BadInput(
+            "--tolerance-scale: only with --image or --renderer-command (the engine "
+            "is held to the scene's tolerance)");
     }
     UnderTest under_test;
     if (!args.image.empty()) {
@@ -223,6 +232,7 @@ void add_check_command(CLI::App& app) {
     cmd->add_option("--timeout", args->timeout, "Seconds before --renderer-command is killed")
         ->check(CLI::PositiveNumber);
     add_runs_option(*cmd, args->runs);
+    add_tolerance_options(*cmd, args->held);
     cmd->callback([args] { run_check(*args); });
 }
 

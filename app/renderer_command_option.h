@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/exit_codes.h"
+#include "harness/compare/held_tolerance.h"
 #include "harness/compare/statistical.h"
 #include "harness/references/command_renderer.h"
 
@@ -46,6 +47,28 @@ inline int seeded_runs(const std::string& command, int given) {
         return 1;
     }
     return given != 0 ? given : kEngineSeeds;
+}
+
+// --tolerance-scale F and --tolerance-reason TEXT: a looser tolerance for a renderer under test
+// (harness/compare/held_tolerance.h).
+inline void add_tolerance_options(CLI::App& cmd, HeldTolerance& held) {
+    cmd.add_option("--tolerance-scale", held.scale,
+                   "Hold the renderer under test to F x each scene's fail_steps and hard_fail "
+                   "(F >= 1, default 1: the scene's tolerance), said in every row; needs "
+                   "--tolerance-reason");
+    cmd.add_option("--tolerance-reason", held.reason,
+                   "Why the renderer under test is held to the looser tolerance (e.g. float32 "
+                   "arithmetic in its shaders)");
+}
+
+// The held tolerance, checked (bad input otherwise).
+inline HeldTolerance held_tolerance(const HeldTolerance& held) {
+    try {
+        validate_held_tolerance(held);
+    } catch (const std::invalid_argument& e) {
+        throw BadInput(e.what());
+    }
+    return held;
 }
 
 }  // namespace cc::app

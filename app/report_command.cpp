@@ -32,6 +32,7 @@ struct ReportArgs {
     std::string renderer_command;     // another renderer under test, in the engine's place
     int timeout = 300;                // seconds per scene, for renderer_command
     int runs = 0;                     // seeded runs against a statistical reference; 0: 8
+    HeldTolerance held;               // --tolerance-scale, --tolerance-reason
     std::string bench = "out/bench";  // bench's own default --out, relative to the same folder
     bool no_attribution = false;
     bool no_stability = false;
@@ -59,6 +60,11 @@ void run_report_command(const ReportArgs& args) {
                                            std::chrono::seconds(args.timeout),
                                            {args.references, args.scenes_dir}};
             o.under_test->runs = seeded_runs(args.renderer_command, args.runs);
+            o.held = held_tolerance(args.held);
+        } else if (args.held.loosened()) {
+            throw BadInput(
+                "--tolerance-scale: only with --renderer-command (the engine is held "
+                "to each scene's tolerance)");
         } else if (args.runs != 0) {
             throw BadInput("--runs " + std::to_string(args.runs) +
                            ": only with --renderer-command (the engine makes its own " +
@@ -162,6 +168,7 @@ void add_report_command(CLI::App& app) {
                     "Seconds before --renderer-command is killed, per scene")
         ->check(CLI::PositiveNumber);
     add_runs_option(*cmd, args->runs);
+    add_tolerance_options(*cmd, args->held);
     cmd->add_option("--inject-fault", args->fault,
                     "Testing aid: break the engine on purpose (unclamped-n-dot-l, or "
                     "scale:diffuse|highlight:LIGHT:FACTOR) to see the report catch it");

@@ -215,6 +215,28 @@ add_test(NAME statistical-under-test.report
 set_tests_properties(statistical-under-test.report PROPERTIES LABELS blender
     PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 1 pass")
 
+# A renderer under test held to a looser stated tolerance (label povray: needs the references):
+# the engine with its diffuse 6e-5 too bright fails lambert-point's tolerance and passes 4 x it,
+# the check saying which it was held to.
+set(_slightly_off "$<TARGET_FILE:crosscheck> render {scene} -o {out} --inject-fault scale:diffuse:key:1.00006")
+add_test(NAME check.tolerance-scale.scene
+    COMMAND crosscheck check ${PROJECT_SOURCE_DIR}/scenes/lambert-point.json
+            --references ${PROJECT_SOURCE_DIR}/references --renderer-command "${_slightly_off}")
+set_tests_properties(check.tolerance-scale.scene PROPERTIES LABELS povray WILL_FAIL TRUE)
+add_test(NAME check.tolerance-scale.loosened
+    COMMAND crosscheck check ${PROJECT_SOURCE_DIR}/scenes/lambert-point.json
+            --references ${PROJECT_SOURCE_DIR}/references --renderer-command "${_slightly_off}"
+            --tolerance-scale 4 --tolerance-reason "float32 arithmetic")
+set_tests_properties(check.tolerance-scale.loosened PROPERTIES LABELS povray
+    PASS_REGULAR_EXPRESSION "tolerance: held to 4 x the scene's tolerance \\(fail_steps 8, hard_fail 0.004, fail_percent 0.1\\): float32 arithmetic;.*PASS")
+add_test(NAME report.tolerance-scale
+    COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/report-tolerance-scale --no-stability
+            --scenes lambert-point --renderer-command "${_slightly_off}"
+            --tolerance-scale 4 --tolerance-reason "float32 arithmetic"
+            --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(report.tolerance-scale PROPERTIES LABELS povray
+    PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 1 pass")
+
 # One pixel of the engine's image made white (oiiotool, installed with OpenImageIO): the row's
 # cause is that isolated pixel, the rest of the image within the threshold, no edge shift and no
 # term (label povray: needs the references, not POV-Ray; docs/report.md, "Isolated pixels").

@@ -1,4 +1,5 @@
-add_library(crosscheck_compare compare.cpp edges.cpp explained.cpp image_algorithms_loader.cpp
+add_library(crosscheck_compare compare.cpp edges.cpp explained.cpp held_tolerance.cpp
+                               image_algorithms_loader.cpp
                                measured_twin.cpp scene_check.cpp
                                statistical.cpp)
 target_link_libraries(crosscheck_compare PUBLIC crosscheck_store crosscheck_engine

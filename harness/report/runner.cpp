@@ -333,7 +333,16 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
             }
             return e;
         }
-        tolerance_entry(e, scene, engine, *ref, known_bound(scene, renderer, o.engine));
+        if (o.under_test) {
+            // What it is held to, said in the row: the scene's tolerance or a looser one.
+            tolerance_entry(e, held_to(scene, o.held), engine, *ref,
+                            known_bound(scene, renderer, o.engine));
+            if (o.held.loosened()) {
+                e.tolerance_held = {{"scale", o.held.scale}, {"reason", o.held.reason}};
+            }
+        } else {
+            tolerance_entry(e, scene, engine, *ref, known_bound(scene, renderer, o.engine));
+        }
         if (o.attribution && e.status != "pass") {
             attribute_entry(e, scene, o, e.thresholds.warn, tested);
         }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/integrator.h"
+#include "harness/compare/held_tolerance.h"
 #include "harness/references/command_renderer.h"
 #include "harness/references/povray_renderer.h"
 #include "harness/report/entry.h"
@@ -26,6 +27,9 @@ struct ReportOptions {
     RenderOptions engine;  // a deliberate fault here shows what the report attributes
     // Another renderer in the engine's place (report --renderer-command), run on each scene file.
     std::optional<CommandRenderer> under_test;
+    // The tolerance it is held to: the scene's, or a looser one stated with its reason
+    // (report --tolerance-scale, harness/compare/held_tolerance.h).
+    HeldTolerance held;
 };
 
 // Throws SceneError for a malformed scene (before rendering anything).
