@@ -108,8 +108,9 @@ std::string Attribution::summary() const {
     const Share& l = by_light.empty() ? Share{"?", 0, 0} : by_light.front();
     if (statistical) {
         std::snprintf(buf, sizeof buf,
-                      "%s of %s (z = %.3g by term, %.3g by light: the variants' z-tests)",
-                      t.part.c_str(), l.part.c_str(), t.z, l.z);
+                      "%s of %s (z = %.3g, %lld pixels failing by term; z = %.3g, %lld by light: "
+                      "the variants' z-tests)",
+                      t.part.c_str(), l.part.c_str(), t.z, t.failing_pixels, l.z, l.failing_pixels);
         return buf;
     }
     if (belongs_to_no_light(t.part)) {

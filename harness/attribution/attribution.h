@@ -42,7 +42,8 @@ struct Attribution {
     // belongs to no light is named alone: "mirror (80% of the difference by term)"; a light
     // whose shadows carry most of its difference: "shadows of light 'sun' (100% of the light's
     // difference, 100% of the difference by light)"; statistical: "diffuse of light 'panel'
-    // (z = 41.3 by term, 41.3 by light: the variants' z-tests)".
+    // (z = 41.3, 2009 pixels failing by term; z = 41.3, 2009 by light: the variants' z-tests)",
+    // the parts ranked by the global |z| of their variant.
     std::string summary() const;
 };
 

@@ -201,9 +201,9 @@ void attribute_statistical_entry(ReportEntry& e, const Scene& scene, const Repor
         const Attribution a = attribute_statistically(scene, under_test, reference);
         const std::size_t variants = sampled_variants(attribution_variants(scene)).size();
         e.attribution = a.summary() + "; from " + std::to_string(variants) +
-                        (variants == 1 ? " variant scene" : " variant scenes") + " (" +
-                        std::to_string(rendered) + " rendered by " + e.renderer +
-                        ", the others the scene itself)";
+                        (variants == 1 ? " variant scene" : " variant scenes") + ", " +
+                        (rendered == 0 ? std::string("each the scene itself (its reference serves)")
+                                       : std::to_string(rendered) + " rendered by " + e.renderer);
         e.attribution_detail = attribution_json(a);
         e.attribution_detail["statistical_variants"] = variants;
     } catch (const std::exception& ex) {

@@ -45,10 +45,11 @@ TEST(AttributionSummary, ShadowsThatCarryTheLightsDifferenceAreNamed) {
 TEST(AttributionSummary, AStatisticalOneGivesTheZScores) {
     Attribution a;
     a.statistical = true;
-    a.by_term = {{"diffuse", 1.0, 0.1, 41.3}};
-    a.by_light = {{"light 'panel'", 1.0, 0.1, 41.3}};
+    a.by_term = {{"diffuse", 1.0, 0.1, 41.3, 2009}};
+    a.by_light = {{"light 'panel'", 1.0, 0.1, 41.3, 2009}};
     EXPECT_EQ(a.summary(),
-              "diffuse of light 'panel' (z = 41.3 by term, 41.3 by light: the variants' z-tests)");
+              "diffuse of light 'panel' (z = 41.3, 2009 pixels failing by term; z = 41.3, 2009 by "
+              "light: the variants' z-tests)");
 }
 
 }  // namespace
