@@ -134,9 +134,14 @@ Scene with_seed_offset(const Scene& scene, unsigned offset) {
     return s;
 }
 
-MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& options) {
+MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& options,
+                                    const Image* first_run) {
     std::vector<Image> renders;
     for (unsigned run = 0; run < kEngineSeeds; ++run) {
+        if (run == 0 && first_run) {
+            renders.push_back(*first_run);
+            continue;
+        }
         renders.push_back(render(with_seed_offset(scene, run), options));
     }
     return mean_and_variance(renders);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,10 @@ struct ReportOptions {
     // The tolerance it is held to: the scene's, or a looser one stated with its reason
     // (report --tolerance-scale, harness/compare/held_tolerance.h).
     HeldTolerance held;
+    // When set, the engine's render of each scene with global_illumination is kept here by scene
+    // name (the engine's own options only: no fault, every term and light), for the report's
+    // local-and-global section, which then does not render it again.
+    std::map<std::string, Image>* global_renders = nullptr;
 };
 
 // Throws SceneError for a malformed scene (before rendering anything).
