@@ -4,8 +4,13 @@ add_library(crosscheck_engine
     embree_scene.cpp
     integrator.cpp
     shadow_ambiguity.cpp
-    lights.cpp
-    environment.cpp
+    lights/light.cpp
+    lights/positional.cpp
+    lights/spot.cpp
+    lights/grid_area.cpp
+    lights/rect_area.cpp
+    lights/light_field.cpp
+    lights/environment.cpp
     path_tracer.cpp
     measured.cpp
     merl_tabulation.cpp

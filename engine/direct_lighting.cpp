@@ -2,6 +2,16 @@
 
 namespace cc {
 
+std::vector<ActiveLight> active_lights(const Scene& scene, const std::vector<bool>& mask) {
+    std::vector<ActiveLight> out;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        if (mask.empty() || (i < mask.size() && mask[i])) {
+            out.push_back({&scene.lights[i], prepare_light(scene.lights[i])});
+        }
+    }
+    return out;
+}
+
 Rgb DirectLighting::scaled(const Material& m, const Vec3& N, const Vec3& D, const Vec3& L,
                            const Rgb& I) const {
     Rgb c;

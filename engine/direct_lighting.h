@@ -4,14 +4,57 @@
 // its shadow rays see of the arrival (engine/visibility.h).
 #pragma once
 
+#include <optional>
+#include <span>
 #include <type_traits>
+#include <variant>
+#include <vector>
 
 #include "engine/fault_injection.h"
-#include "engine/lights.h"
+#include "engine/lights/light.h"
 #include "engine/shading.h"
 #include "scene/scene.h"
 
 namespace cc {
+
+// A light a render uses: the scene's light and its engine light (engine/lights/light.h).
+struct ActiveLight {
+    const Light* light;
+    PreparedLight source;
+
+    bool sampled() const {
+        return std::visit([](const auto& s) { return std::decay_t<decltype(s)>::kSampled; },
+                          source);
+    }
+    // The arrival at p of a light with one arrival per point; nullopt for a sampled light.
+    std::optional<LightArrival> arrival(const Vec3& p) const {
+        return std::visit(
+            [&](const auto& s) -> std::optional<LightArrival> {
+                if constexpr (std::decay_t<decltype(s)>::kSampled) {
+                    return std::nullopt;
+                } else {
+                    return s.arrival(p);
+                }
+            },
+            source);
+    }
+    // Where its shadow rays aim (empty: one ray along the arrival, and for a sampled light).
+    std::span<const ShadowSample> shadow_samples() const {
+        return std::visit(
+            [](const auto& s) -> std::span<const ShadowSample> {
+                if constexpr (std::decay_t<decltype(s)>::kSampled) {
+                    return {};
+                } else {
+                    return s.shadow_samples();
+                }
+            },
+            source);
+    }
+};
+
+// The light mask: the scene's lights a render enables, in scene order, prepared. `mask` empty:
+// every light; else mask[i] enables light i (RenderOptions::lights).
+std::vector<ActiveLight> active_lights(const Scene& scene, const std::vector<bool>& mask);
 
 class DirectLighting {
   public:

@@ -11,26 +11,22 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 
 #include "engine/camera.h"
 #include "engine/direct_lighting.h"
-#include "engine/environment.h"
-#include "engine/lights.h"
+#include "engine/lights/environment.h"
+#include "engine/lights/light.h"
 #include "engine/path_tracer.h"
 #include "engine/ray_counts.h"
 #include "engine/shadow_ambiguity.h"
 #include "engine/transparency.h"
+#include "engine/visibility.h"
 
 namespace cc {
 namespace {
-
-// Per-light data computed once per render, not per pixel.
-struct PreparedLight {
-    const Light* light;
-    std::vector<ShadowSample> area_samples;  // grid area lights only
-};
 
 // Per-tile working memory of the packet path, reused from packet to packet: no allocation or
 // clearing per pixel. arrival[i] is light i's arrival at each lane's hit; entry 16·i + k of
@@ -48,53 +44,43 @@ struct PacketScratch {
     std::array<bool, 16> shadow_blocked{};
 };
 
-// The shading of one hit, given each light's visibility there: shared by the single-ray path
-// (mirror recursion) and the packet path (primary rays), so both compute the same terms.
-class Tracer {
+// The local integrator (the local model of engine/shading.h with mirror recursion): the shading
+// of one hit, given each light's visibility there, shared by the single-ray path (mirror
+// recursion) and the packet path (primary rays), so both compute the same terms. Visibility is
+// the policy (engine/visibility.h): RayVisibility for the image, CacheBlockable for
+// shadow_cache_bound's terms (no ambient, no background, each shadowed light weighted by its
+// samples the shadow cache may block, every ray traced alone through trace()).
+template <typename Visibility>
+class LocalTracer {
   public:
-    // kImage: the image; kCacheBound: shadow_cache_bound's terms instead (no ambient, no
-    // background, each light weighted by its samples the shadow cache may block), through trace().
-    enum class Mode { kImage, kCacheBound };
-
-    Tracer(const Scene& scene, const EmbreeScene& geometry, const RenderOptions& options,
-           Mode mode = Mode::kImage)
+    LocalTracer(const Scene& scene, const EmbreeScene& geometry, const RenderOptions& options)
         : scene_(scene),
           geometry_(geometry),
           terms_(options.terms),
-          fault_(mode == Mode::kCacheBound ? FaultInjection{} : options.fault),
+          fault_(Visibility::kImage ? options.fault : FaultInjection{}),
           lighting_(options.terms, fault_),
-          observer_(options.observer),
-          cache_bound_(mode == Mode::kCacheBound) {
-        for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-            if (!options.lights.empty() && !(i < options.lights.size() && options.lights[i])) {
-                continue;
+          observer_(options.observer) {
+        for (ActiveLight& light : active_lights(scene, options.lights)) {
+            if (!Visibility::kImage && !light.light->shadows) continue;  // nothing to block
+            lights_.push_back(std::move(light));
+        }
+        if (Visibility::kImage) {
+            if (scene.ambient_light && (terms_ & kTermAmbient))
+                ambient_light_ = *scene.ambient_light;
+            if (terms_ & kTermBackground) background_ = scene.background.value_or(Rgb{});
+            if (scene.environment) {
+                environment_.emplace(*scene.environment);
+                camera_sees_environment_ =
+                    scene.environment->visible_to_camera && (terms_ & kTermBackground);
             }
-            if (cache_bound_ && !scene.lights[i].shadows) continue;  // nothing to block
-            PreparedLight p{&scene.lights[i], {}};
-            if (const auto* a = std::get_if<GridAreaLight>(&scene.lights[i].kind)) {
-                p.area_samples = grid_area_samples(*a);
-            }
-            lights_.push_back(std::move(p));
-        }
-        if (scene.ambient_light && (terms_ & kTermAmbient) && !cache_bound_) {
-            ambient_light_ = *scene.ambient_light;
-        }
-        if ((terms_ & kTermBackground) && !cache_bound_) {
-            background_ = scene.background.value_or(Rgb{});
-        }
-        if (scene.environment && !cache_bound_) {
-            environment_.emplace(*scene.environment);
-            camera_sees_environment_ =
-                scene.environment->visible_to_camera && (terms_ & kTermBackground);
         }
         // MaterialSet::kPlain (shading.h) where nothing but a plain material's terms can be met:
         // no fault to inject, no sampled light, no mirror (its reflected ray is a call).
-        const bool sampled =
-            std::any_of(lights_.begin(), lights_.end(),
-                        [](const PreparedLight& p) { return is_sampled_light(*p.light); });
+        const bool sampled = std::any_of(lights_.begin(), lights_.end(),
+                                         [](const ActiveLight& a) { return a.sampled(); });
         for (const Material& m : scene.materials) {
-            plain_.push_back(fault_.kind == FaultInjection::Kind::kNone && !sampled &&
-                             !environment_ && is_plain_material(m) && !m.mirror);
+            plain_.push_back(!lighting_.faults() && !sampled && !environment_ &&
+                             is_plain_material(m) && !m.mirror);
         }
     }
 
@@ -108,18 +94,17 @@ class Tracer {
         Rgb c;
         shade_any(
             *hit, N, ray.direction, level, counts,
-            [&](std::size_t i) { return light_arrival(*lights_[i].light, hit->point); },
+            [&](std::size_t i) { return lights_[i].arrival(hit->point); },
             [&](std::size_t i, const LightArrival& a) {
-                return cache_bound_ ? cache_blockable(lights_[i], *hit, a)
-                                    : visibility(lights_[i], *hit, a, counts);
+                return Visibility::seen(geometry_, *hit, a, lights_[i].shadow_samples(), counts);
             },
             c);
         return c;
     }
 
-    // Up to 16 coherent primary rays: one intersection packet, then each light's arrival at
-    // every hit (computed once, for both the shadow rays and the shading), one shadow packet per
-    // light (per sub-light for area lights), then shading.
+    // Up to 16 coherent primary rays: one intersection packet, then, once per light, its arrival
+    // at every hit (computed once, for both the shadow rays and the shading) and its shadow
+    // packets (one per sub-light for grid area lights), then shading.
     void trace_packet(const Ray* rays, int count, Rgb* out, PacketScratch& scratch,
                       RayCounts& counts) const {
         std::array<std::optional<SurfaceHit>, 16> hits;
@@ -136,19 +121,26 @@ class Tracer {
             // A lane without a hit keeps the previous packet's point, or the origin: finite.
             if (points.present[k]) points.p.set(k, hits[k]->point);
         }
-        for (std::size_t i = 0; i < L; ++i) {
-            // Empty for rect area lights: direct() samples those itself.
-            light_arrivals(*lights_[i].light, points, scratch.arrival[i]);
-            std::fill_n(scratch.visibility.data() + 16 * i, 16, 1.0);
-        }
         bool origins_set = false;
         for (std::size_t i = 0; i < L; ++i) {
-            if (!lights_[i].light->shadows) continue;
-            if (!origins_set) {
-                set_shadow_origins(hits, count, scratch);
-                origins_set = true;
-            }
-            packet_visibility(i, hits, normals, count, scratch, counts);
+            std::fill_n(scratch.visibility.data() + 16 * i, 16, 1.0);
+            std::visit(
+                [&](const auto& source) {
+                    if constexpr (std::decay_t<decltype(source)>::kSampled) {
+                        // Its strata are shaded lane by lane (sampled_light()).
+                        scratch.arrival[i].reaches.fill(false);
+                    } else {
+                        source.arrivals(points, scratch.arrival[i]);
+                        if (!source.light().shadows) return;
+                        if (!origins_set) {
+                            set_shadow_origins(hits, count, scratch);
+                            origins_set = true;
+                        }
+                        packet_visibility(i, source.shadow_samples(), hits, normals, count, scratch,
+                                          counts);
+                    }
+                },
+                lights_[i].source);
         }
         for (int k = 0; k < count; ++k) {
             if (!hits[k]) {
@@ -181,9 +173,9 @@ class Tracer {
     // out = shade(), compiled for plain materials where the hit's material is one
     // (MaterialSet). Each branch writes `out` itself: a value returned from both would be put in
     // memory, written in 8-byte parts and read back whole, and the read would stall.
-    template <typename Arrival, typename Visibility>
+    template <typename Arrival, typename Seen>
     void shade_any(const SurfaceHit& hit, const Vec3& N, const Vec3& D, int level,
-                   RayCounts& counts, const Arrival& arrival_of, const Visibility& visibility_of,
+                   RayCounts& counts, const Arrival& arrival_of, const Seen& visibility_of,
                    Rgb& out) const {
         if (plain_[scene_.objects[hit.object].material]) {
             out = shade<MaterialSet::kPlain>(hit, N, D, level, counts, arrival_of, visibility_of);
@@ -192,11 +184,11 @@ class Tracer {
         }
     }
 
-    // arrival_of(i): light i's arrival at the hit, or nullopt where it does not reach it;
-    // visibility_of(i, arrival): the fraction of light i that is not shadowed.
-    template <MaterialSet kSet, typename Arrival, typename Visibility>
+    // arrival_of(i): light i's arrival at the hit, or nullopt where it does not reach it (and for
+    // sampled lights); visibility_of(i, arrival): the fraction of light i that is not shadowed.
+    template <MaterialSet kSet, typename Arrival, typename Seen>
     Rgb shade(const SurfaceHit& hit, const Vec3& N, const Vec3& D, int level, RayCounts& counts,
-              const Arrival& arrival_of, const Visibility& visibility_of) const {
+              const Arrival& arrival_of, const Seen& visibility_of) const {
         const Material& m = material(hit);
         const Vec3& p = hit.point;
         Rgb c;
@@ -204,7 +196,7 @@ class Tracer {
         if (m.diffuse || m.highlight || m.glossy || m.measured) {
             for (std::size_t i = 0; i < lights_.size(); ++i) {
                 c += direct<kSet>(
-                    m, lights_[i], hit, N, D, [&] { return arrival_of(i); },
+                    m, lights_[i], hit, N, D, counts, [&] { return arrival_of(i); },
                     [&](const LightArrival& a) { return visibility_of(i, a); });
             }
         }
@@ -224,88 +216,45 @@ class Tracer {
     }
 
     // With kSet = kPlain, the light is not a sampled light and no fault is injected (plain_).
-    template <MaterialSet kSet, typename Arrival, typename Visibility>
-    Rgb direct(const Material& m, const PreparedLight& pl, const SurfaceHit& hit, const Vec3& N,
-               const Vec3& D, const Arrival& arrival_of, const Visibility& visibility_of) const {
-        const Light& light = *pl.light;
-        const Vec3& p = hit.point;
-        const auto* rect =
-            kSet == MaterialSet::kAny ? std::get_if<RectAreaLight>(&light.kind) : nullptr;
-        if (rect) {
-            if (cache_bound_) return {};
-            return strata_light(m, light, hit, N, D, rect_area_arrivals(light, *rect, p));
-        }
-        const auto* field =
-            kSet == MaterialSet::kAny ? std::get_if<LightFieldLight>(&light.kind) : nullptr;
-        if (field) {
-            if (cache_bound_) return {};
-            // Cell by cell, each cell's strata summed as a rect_area light's (lights.h).
-            Rgb sum;
-            const int cells = field->table.u_cells * field->table.v_cells;
-            for (int c = 0; c < cells; ++c) {
-                sum += strata_light(m, light, hit, N, D, light_field_arrivals(light, *field, c, p));
-            }
-            return sum;
+    template <MaterialSet kSet, typename Arrival, typename Seen>
+    Rgb direct(const Material& m, const ActiveLight& active, const SurfaceHit& hit, const Vec3& N,
+               const Vec3& D, RayCounts& counts, const Arrival& arrival_of,
+               const Seen& visibility_of) const {
+        if constexpr (kSet == MaterialSet::kAny) {
+            if (active.sampled()) return sampled_light(m, active, hit, N, D, counts);
         }
         const std::optional<LightArrival> arrival = arrival_of();
         if (!arrival) return {};
-        return lighting_.arrival_light<kSet>(m, light, N, D, *arrival, visibility_of);
+        return lighting_.arrival_light<kSet>(m, *active.light, N, D, *arrival, visibility_of);
     }
 
-    // A sampled light's strata: each is a point light (lights.h rect_area_arrivals), with its own
-    // shadow ray (not counted in RenderStats).
-    Rgb strata_light(const Material& m, const Light& light, const SurfaceHit& hit, const Vec3& N,
-                     const Vec3& D, const std::vector<LightArrival>& arrivals) const {
-        const Vec3& p = hit.point;
-        Rgb sum;
-        for (const LightArrival& a : arrivals) {
-            sum += lighting_.arrival_light(m, light, N, D, a, [&](const LightArrival& stratum) {
-                const RayInterval range = shadow_interval(p, stratum.distance);
-                return geometry_.occluded({p, stratum.to_light}, range.t_min, range.t_max,
-                                          hit.object)
-                           ? 0.0
-                           : 1.0;
-            });
-        }
-        return sum;
-    }
-
-    bool blocked(const SurfaceHit& from, const Vec3& dir, double distance,
-                 RayCounts& counts) const {
-        ++counts.shadow;
-        const RayInterval range = shadow_interval(from.point, distance);
-        return geometry_.occluded({from.point, dir}, range.t_min, range.t_max, from.object);
-    }
-
-    double visibility(const PreparedLight& pl, const SurfaceHit& from, const LightArrival& a,
-                      RayCounts& counts) const {
-        if (pl.area_samples.empty()) return blocked(from, a.to_light, a.distance, counts) ? 0 : 1;
-        double v = 0;
-        for (const ShadowSample& s : pl.area_samples) {
-            const Vec3 to = s.position - from.point;
-            const double d = length(to);
-            if (d > 0 && !blocked(from, to / d, d, counts)) v += s.weight;
-        }
-        return v;
-    }
-
-    // The weight of light pl's shadow samples at `from` that POV-Ray's cache may block though
-    // visibility() counts them as seen.
-    double cache_blockable(const PreparedLight& pl, const SurfaceHit& from,
-                           const LightArrival& a) const {
-        if (pl.area_samples.empty()) {
-            return cache_may_block(geometry_, from.point, a.to_light, a.distance, from.object) ? 1
-                                                                                               : 0;
-        }
-        double w = 0;
-        for (const ShadowSample& s : pl.area_samples) {
-            const Vec3 to = s.position - from.point;
-            const double d = length(to);
-            if (d > 0 && cache_may_block(geometry_, from.point, to / d, d, from.object)) {
-                w += s.weight;
-            }
-        }
-        return w;
+    // A sampled light's strata, cell by cell (engine/lights/light.h), each a point light with
+    // its own shadow ray; nothing for shadow_cache_bound (no POV-Ray reference has one).
+    Rgb sampled_light(const Material& m, const ActiveLight& active, const SurfaceHit& hit,
+                      const Vec3& N, const Vec3& D, RayCounts& counts) const {
+        if constexpr (!Visibility::kImage) return {};
+        return std::visit(
+            [&](const auto& source) -> Rgb {
+                if constexpr (!std::decay_t<decltype(source)>::kSampled) {
+                    return {};
+                } else {
+                    Rgb sum;
+                    for (int c = 0; c < source.cells(); ++c) {
+                        Rgb cell;
+                        source.for_each_arrival(
+                            c, hit.point, std::nullopt, [&](const LightArrival& a) {
+                                cell += lighting_.arrival_light(
+                                    m, *active.light, N, D, a, [&](const LightArrival& stratum) {
+                                        return Visibility::seen(geometry_, hit, stratum, {},
+                                                                counts);
+                                    });
+                            });
+                        sum += cell;
+                    }
+                    return sum;
+                }
+            },
+            active.source);
     }
 
     // The shadow rays of a packet start at its hits, whichever light they aim at.
@@ -324,13 +273,13 @@ class Tracer {
         geometry_.set_shadow_origins(o, scratch.shadow_packet);
     }
 
-    // Light i's visibility for every lane of a packet, by packets of shadow rays: the same rays,
-    // tolerances and weights as visibility(), traced 16 at a time from the origins set by
-    // set_shadow_origins().
-    void packet_visibility(std::size_t i, const std::array<std::optional<SurfaceHit>, 16>& hits,
+    // Light i's visibility for every lane of a packet, by packets of shadow rays: the packet
+    // form of RayVisibility (engine/visibility.h), the same rays, tolerances and weights, traced
+    // 16 at a time from the origins set by set_shadow_origins().
+    void packet_visibility(std::size_t i, std::span<const ShadowSample> samples,
+                           const std::array<std::optional<SurfaceHit>, 16>& hits,
                            const std::array<Vec3, 16>& normals, int count, PacketScratch& scratch,
                            RayCounts& counts) const {
-        const PreparedLight& pl = lights_[i];
         const ArrivalLanes& arrival = scratch.arrival[i];
         double* vis = scratch.visibility.data() + 16 * i;
         // Lanes where light i reaches the front side of the hit: only those need a shadow test.
@@ -347,7 +296,7 @@ class Tracer {
             if (observer_) observer_->shadow_packet(targets, count);
             geometry_.occluded16(scratch.shadow_packet, targets, hit_blocked.data());
         };
-        if (pl.area_samples.empty()) {
+        if (samples.empty()) {
             for (int k = 0; k < count; ++k) {
                 targets.active[k] = lit[k];
                 if (!lit[k]) continue;
@@ -363,7 +312,7 @@ class Tracer {
         for (int k = 0; k < count; ++k) {
             if (lit[k]) vis[k] = 0;
         }
-        for (const ShadowSample& s : pl.area_samples) {
+        for (const ShadowSample& s : samples) {
             for (int k = 0; k < count; ++k) {
                 targets.active[k] = false;
                 if (!lit[k]) continue;
@@ -387,48 +336,38 @@ class Tracer {
     FaultInjection fault_;
     DirectLighting lighting_;
     PacketObserver* observer_;
-    std::vector<PreparedLight> lights_;
+    std::vector<ActiveLight> lights_;
     std::optional<Rgb> ambient_light_;
     Rgb background_;
     std::vector<char> plain_;  // per material: shaded as MaterialSet::kPlain
-    bool cache_bound_;
     std::optional<EnvironmentLight> environment_;
     bool camera_sees_environment_ = false;  // camera rays that miss see the environment
 };
 
-// shadow_cache_bound's tracer: every primary ray traced alone through Tracer::trace.
-struct CacheBoundTracer {
-    const Tracer& tracer;
-};
+using ImageTracer = LocalTracer<RayVisibility>;
+using CacheBoundTracer = LocalTracer<CacheBlockable>;
 
-// The packets of a tile: the packet integrator traces each as one; the transparency
-// integrator traces its rays one at a time, in the same order.
-void trace_rays(const Tracer& tracer, const Ray* rays, int count, Rgb* out, PacketScratch& scratch,
-                RayCounts& counts) {
+// The packets of a tile: the local integrator traces each as one; the shadow-cache bound, the
+// transparency and the path integrators trace their rays one at a time, in the same order.
+void trace_rays(const ImageTracer& tracer, const Ray* rays, int count, Rgb* out,
+                PacketScratch& scratch, RayCounts& counts) {
     tracer.trace_packet(rays, count, out, scratch, counts);
 }
-void trace_rays(const TransparencyTracer& tracer, const Ray* rays, int count, Rgb* out,
+void trace_rays(const CacheBoundTracer& tracer, const Ray* rays, int count, Rgb* out,
                 PacketScratch&, RayCounts& counts) {
+    for (int k = 0; k < count; ++k) out[k] = tracer.trace(rays[k], 1, counts);
+}
+template <typename OneRay>
+void trace_rays(const OneRay& tracer, const Ray* rays, int count, Rgb* out, PacketScratch&,
+                RayCounts& counts) {
     for (int k = 0; k < count; ++k) out[k] = tracer.trace_primary(rays[k], counts);
 }
-void trace_rays(const CacheBoundTracer& bound, const Ray* rays, int count, Rgb* out, PacketScratch&,
-                RayCounts& counts) {
-    for (int k = 0; k < count; ++k) out[k] = bound.tracer.trace(rays[k], 1, counts);
-}
-std::size_t light_count(const CacheBoundTracer&) {
-    return 0;
-}
-std::size_t light_count(const Tracer& tracer) {
+// The packet scratch's lights: the local integrator's packets only.
+std::size_t light_count(const ImageTracer& tracer) {
     return tracer.light_count();
 }
-std::size_t light_count(const TransparencyTracer&) {
-    return 0;
-}
-void trace_rays(const PathTracer& tracer, const Ray* rays, int count, Rgb* out, PacketScratch&,
-                RayCounts& counts) {
-    for (int k = 0; k < count; ++k) out[k] = tracer.trace_primary(rays[k], counts);
-}
-std::size_t light_count(const PathTracer&) {
+template <typename Other>
+std::size_t light_count(const Other&) {
     return 0;
 }
 
@@ -476,7 +415,7 @@ void render_tile(const AnyTracer& tracer, const CameraModel& camera, int N, int 
 }
 
 Image render_as(const Scene& scene, const RenderOptions& options, RenderStats* stats,
-                Tracer::Mode mode) {
+                bool cache_bound) {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
@@ -491,9 +430,9 @@ Image render_as(const Scene& scene, const RenderOptions& options, RenderStats* s
     const CameraModel camera(scene.camera, W, H);
     // Scenes with global illumination take the path tracer, scenes with transmission or Fresnel
     // mirrors the transparency integrator; every other scene the packet integrator alone.
-    std::optional<Tracer> opaque;
+    std::optional<ImageTracer> opaque;
+    std::optional<CacheBoundTracer> bound;  // shadow_cache_bound's terms instead of the image
     std::optional<TransparencyTracer> transparent;
-    const bool cache_bound = mode == Tracer::Mode::kCacheBound;
     std::optional<PathTracer> paths;  // scenes with global illumination
     if (scene.global_illumination) {
         if (cache_bound) return Image(W, H);
@@ -501,8 +440,10 @@ Image render_as(const Scene& scene, const RenderOptions& options, RenderStats* s
     } else if (uses_transparency(scene)) {
         if (cache_bound) return Image(W, H);
         transparent.emplace(scene, geometry, options);
+    } else if (cache_bound) {
+        bound.emplace(scene, geometry, options);
     } else {
-        opaque.emplace(scene, geometry, options, mode);
+        opaque.emplace(scene, geometry, options);
     }
     // Every pixel (of the band) is set by exactly one tile below, by the thread that renders it,
     // so the image is not cleared first (50 MB at 2048², a sixth of that frame).
@@ -539,9 +480,8 @@ Image render_as(const Scene& scene, const RenderOptions& options, RenderStats* s
                         } else if (transparent) {
                             render_tile(*transparent, camera, N, x0, y0, x1, y1, image,
                                         counts.local());
-                        } else if (cache_bound) {
-                            render_tile(CacheBoundTracer{*opaque}, camera, N, x0, y0, x1, y1, image,
-                                        counts.local());
+                        } else if (bound) {
+                            render_tile(*bound, camera, N, x0, y0, x1, y1, image, counts.local());
                         } else {
                             render_tile(*opaque, camera, N, x0, y0, x1, y1, image, counts.local());
                         }
@@ -569,11 +509,11 @@ Image render_as(const Scene& scene, const RenderOptions& options, RenderStats* s
 }  // namespace
 
 Image render(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
-    return render_as(scene, options, stats, Tracer::Mode::kImage);
+    return render_as(scene, options, stats, false);
 }
 
 Image shadow_cache_bound(const Scene& scene, const RenderOptions& options) {
-    return render_as(scene, options, nullptr, Tracer::Mode::kCacheBound);
+    return render_as(scene, options, nullptr, true);
 }
 
 }  // namespace cc

@@ -5,6 +5,7 @@
 
 #include "engine/sampling.h"
 #include "engine/shading.h"
+#include "engine/visibility.h"
 
 namespace cc {
 
@@ -15,16 +16,7 @@ PathTracer::PathTracer(const Scene& scene, const EmbreeScene& geometry,
       terms_(options.terms),
       lighting_(options.terms, options.fault),
       gi_(*scene.global_illumination) {
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        if (!options.lights.empty() && !(i < options.lights.size() && options.lights[i])) {
-            continue;
-        }
-        PreparedLight p{&scene.lights[i], {}};
-        if (const auto* a = std::get_if<GridAreaLight>(&scene.lights[i].kind)) {
-            p.area_samples = grid_area_samples(*a);
-        }
-        lights_.push_back(std::move(p));
-    }
+    lights_ = active_lights(scene, options.lights);
     if (scene.environment) environment_.emplace(*scene.environment);
     if (terms_ & kTermBackground) background_ = scene.background.value_or(Rgb{});
     const bool emitters = std::any_of(scene.materials.begin(), scene.materials.end(),
@@ -33,65 +25,46 @@ PathTracer::PathTracer(const Scene& scene, const EmbreeScene& geometry,
         emitters || environment_ || background_.r > 0 || background_.g > 0 || background_.b > 0;
 }
 
-bool PathTracer::blocked(const SurfaceHit& from, const Vec3& direction, double distance,
-                         RayCounts& counts) const {
-    ++counts.shadow;
-    const RayInterval range = shadow_interval(from.point, distance);
-    return geometry_.occluded({from.point, direction}, range.t_min, range.t_max, from.object);
-}
-
-Rgb PathTracer::fixed_lights(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
-                             RayCounts& counts) const {
-    const Vec3& p = hit.point;
+Rgb PathTracer::direct_unsampled(const Material& m, const SurfaceHit& hit, const Vec3& N,
+                                 const Vec3& D, RayCounts& counts) const {
     Rgb sum;
-    for (const PreparedLight& pl : lights_) {
-        const Light& light = *pl.light;
-        if (std::holds_alternative<RectAreaLight>(light.kind) ||
-            std::holds_alternative<LightFieldLight>(light.kind))
-            continue;
-        const std::optional<LightArrival> a = light_arrival(light, p);
-        if (!a) continue;
-        sum += lighting_.arrival_light(m, light, N, D, *a, [&](const LightArrival& arrival) {
-            if (pl.area_samples.empty()) {
-                return blocked(hit, arrival.to_light, arrival.distance, counts) ? 0.0 : 1.0;
-            }
-            double visibility =
-                0;  // grid area: the hierarchical weights of the unblocked sub-lights
-            for (const ShadowSample& s : pl.area_samples) {
-                const Vec3 to = s.position - p;
-                const double d = length(to);
-                if (d > 0 && !blocked(hit, to / d, d, counts)) visibility += s.weight;
-            }
-            return visibility;
-        });
+    for (const ActiveLight& active : lights_) {
+        std::visit(
+            [&](const auto& source) {
+                if constexpr (!std::decay_t<decltype(source)>::kSampled) {
+                    const std::optional<LightArrival> a = source.arrival(hit.point);
+                    if (!a) return;
+                    sum += lighting_.arrival_light(
+                        m, *active.light, N, D, *a, [&](const LightArrival& arrival) {
+                            return RayVisibility::seen(geometry_, hit, arrival,
+                                                       source.shadow_samples(), counts);
+                        });
+                }
+            },
+            active.source);
     }
     return sum;
 }
 
-Rgb PathTracer::rect_lights(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
-                            std::uint64_t path, RayCounts& counts) const {
+Rgb PathTracer::direct_sampled(const Material& m, const SurfaceHit& hit, const Vec3& N,
+                               const Vec3& D, std::uint64_t path, RayCounts& counts) const {
     Rgb sum;
-    for (const PreparedLight& pl : lights_) {
-        const Light& light = *pl.light;
-        // Each stratum is a point light with its own shadow ray, added to sum.
-        const auto add = [&](const LightArrival& a) {
-            sum += lighting_.arrival_light(m, light, N, D, a, [&](const LightArrival& stratum) {
-                return blocked(hit, stratum.to_light, stratum.distance, counts) ? 0.0 : 1.0;
-            });
-        };
-        const auto key = [&](const RectAreaLight& r) {
-            return mix_key(point_key(r.seed, hit.point), path);
-        };
-        if (const auto* rect = std::get_if<RectAreaLight>(&light.kind)) {
-            for_each_rectangle_stratum(*rect, hit.point, key(*rect), RectAreaEmission{light}, add);
-        } else if (const auto* field = std::get_if<LightFieldLight>(&light.kind)) {
-            const int cells = field->table.u_cells * field->table.v_cells;
-            for (int c = 0; c < cells; ++c) {
-                const RectAreaLight cell = light_field_cell(*field, c);
-                for_each_rectangle_stratum(cell, hit.point, key(cell),
-                                           LightFieldEmission(light, *field, c), add);
-            }
-        }
+    for (const ActiveLight& active : lights_) {
+        std::visit(
+            [&](const auto& source) {
+                if constexpr (std::decay_t<decltype(source)>::kSampled) {
+                    // Each stratum is a point light with its own shadow ray, added to sum.
+                    for (int c = 0; c < source.cells(); ++c) {
+                        source.for_each_arrival(c, hit.point, path, [&](const LightArrival& a) {
+                            sum += lighting_.arrival_light(
+                                m, *active.light, N, D, a, [&](const LightArrival& stratum) {
+                                    return RayVisibility::seen(geometry_, hit, stratum, {}, counts);
+                                });
+                        });
+                    }
+                }
+            },
+            active.source);
     }
     return sum;
 }
@@ -105,7 +78,10 @@ Rgb PathTracer::environment_sample(const Material& m, const SurfaceHit& hit, con
     const auto s = environment_->sample(xi.x1, xi.x2);
     if (!s) return {};
     const double cos = dot(N, s->direction);
-    if (!(cos >= kFrontSideThreshold) || blocked(hit, s->direction, INFINITY, counts)) return {};
+    if (!(cos >= kFrontSideThreshold) ||
+        shadow_ray_blocked(geometry_, hit, s->direction, INFINITY, counts)) {
+        return {};
+    }
     return direct_light(m, N, D, s->direction, s->radiance * (1 / std::numbers::pi), terms_) *
            power_weight_over_pdf(s->pdf, cos / std::numbers::pi);
 }
@@ -142,7 +118,7 @@ Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uin
         if (k == gi_.bounces + 1) break;
         const std::uint64_t vertex = mix_key(key, static_cast<std::uint64_t>(k));
         const Rgb direct =
-            fixed_lights(m, *hit, N, D, counts) + rect_lights(m, *hit, N, D, path, counts) +
+            direct_unsampled(m, *hit, N, D, counts) + direct_sampled(m, *hit, N, D, path, counts) +
             environment_sample(m, *hit, N, D,
                                {hash_uniform(4 * vertex + 2), hash_uniform(4 * vertex + 3)},
                                counts);
@@ -174,14 +150,14 @@ Rgb PathTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
     // the point) are estimated once; each path jitters the rect_area strata anew, and the
     // environment's light samples and the first directions are each one rotated Hammersley set
     // over the paths.
-    radiance += fixed_lights(m, *hit, N, D, counts);
+    radiance += direct_unsampled(m, *hit, N, D, counts);
     const std::uint64_t key = point_key(point_key(gi_.seed, ray.origin), ray.direction);
     const Uniform2 light_shift{hash_uniform(4 * key + 2), hash_uniform(4 * key + 3)};
     const Uniform2 bsdf_shift{hash_uniform(4 * key), hash_uniform(4 * key + 1)};
     const auto n = static_cast<std::uint32_t>(gi_.samples);
     Rgb paths;
     for (std::uint32_t i = 0; i < n; ++i) {
-        paths += rect_lights(m, *hit, N, D, i, counts) +
+        paths += direct_sampled(m, *hit, N, D, i, counts) +
                  environment_sample(m, *hit, N, D, rotated_hammersley(i, n, light_shift), counts);
         if (gi_.bounces == 0 && !last_hit_adds_) continue;
         const auto next = scatter(m, N, D, rotated_hammersley(i, n, bsdf_shift));

@@ -9,7 +9,7 @@
 //   - x_0 … x_B continue along a cosine-weighted direction ω (density cos θ/π), the throughput
 //     multiplied by π·f_r(ω) = shade(ω, 1)/cos θ (ρd for Lambert); a direction that misses sees
 //     the environment (weighted against its importance sample by the power heuristic, as in
-//     engine/environment.h) or the background.
+//     engine/lights/environment.h) or the background.
 // No Russian roulette: every path runs to its last bounce (Cycles with min_light_bounces ≥
 // max_bounces). Each camera ray traces `samples` paths from its first hit x_0: the lights without
 // samples are estimated there once (a function of the point), the rect_area strata once per path
@@ -24,10 +24,10 @@
 
 #include "engine/direct_lighting.h"
 #include "engine/embree_scene.h"
-#include "engine/environment.h"
-#include "engine/integrator.h"
-#include "engine/lights.h"
+#include "engine/lights/environment.h"
+#include "engine/lights/light.h"
 #include "engine/ray_counts.h"
+#include "engine/render_options.h"
 #include "engine/sampling.h"
 #include "scene/scene.h"
 
@@ -52,11 +52,11 @@ class PathTracer {
                       std::uint64_t key, RayCounts& counts) const;
     // The next-event estimate at a hit of the lights without samples: point, spot, directional
     // and grid area lights (a function of the point).
-    Rgb fixed_lights(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
-                     RayCounts& counts) const;
-    // The rect_area lights' strata at a hit, jittered by a hash of (seed, point, path).
-    Rgb rect_lights(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
-                    std::uint64_t path, RayCounts& counts) const;
+    Rgb direct_unsampled(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
+                         RayCounts& counts) const;
+    // The sampled lights' strata at a hit, jittered by a hash of (seed, point, path).
+    Rgb direct_sampled(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
+                       std::uint64_t path, RayCounts& counts) const;
     // One importance sample of the environment from ξ, MIS-weighted; 0 without one.
     Rgb environment_sample(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
                            const Uniform2& xi, RayCounts& counts) const;
@@ -65,20 +65,12 @@ class PathTracer {
     // The cosine-weighted continuation from ξ; none below the surface or with zero weight.
     std::optional<Continuation> scatter(const Material& m, const Vec3& N, const Vec3& D,
                                         const Uniform2& xi) const;
-    bool blocked(const SurfaceHit& from, const Vec3& direction, double distance,
-                 RayCounts& counts) const;
-
-    struct PreparedLight {
-        const Light* light;
-        std::vector<ShadowSample> area_samples;  // grid area lights only
-    };
-
     const Scene& scene_;
     const EmbreeScene& geometry_;
     unsigned terms_;
     DirectLighting lighting_;
     GlobalIllumination gi_;
-    std::vector<PreparedLight> lights_;
+    std::vector<ActiveLight> lights_;
     std::optional<EnvironmentLight> environment_;
     Rgb background_;
     // Whether x_{B+1} can add anything (an emitter, the environment or a background): without

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <numbers>
 
 #include "core/vec3.h"
@@ -49,6 +50,30 @@ inline Uniform2 rotated_hammersley(std::uint32_t i, std::uint32_t n, const Unifo
 // p: w/p = p/(p² + q²) (Veach 1997, §9.2.4; Cycles' power_heuristic).
 inline double power_weight_over_pdf(double p, double q) {
     return p / (p * p + q * q);
+}
+
+// Deterministic uniform numbers in [0, 1) from a 64-bit key (splitmix64 finaliser,
+// Steele et al. 2014); used for the area-light jitter and the environment's directions.
+inline double hash_uniform(std::uint64_t key) {
+    std::uint64_t z = key + 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+// The key of a sampled light's numbers at point p: from the light's seed and p's bits, so that
+// they depend on neither the thread nor the pixel order. mix_key derives one key per sample.
+inline std::uint64_t mix_key(std::uint64_t h, std::uint64_t v) {
+    return (h ^ v) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL;
+}
+inline std::uint64_t point_key(std::uint64_t seed, const Vec3& p) {
+    const auto bits = [](double v) {
+        std::uint64_t u = 0;
+        std::memcpy(&u, &v, sizeof u);
+        return u;
+    };
+    return mix_key(mix_key(mix_key(seed, bits(p.x)), bits(p.y)), bits(p.z));
 }
 
 }  // namespace cc

@@ -15,14 +15,13 @@ TransparencyTracer::TransparencyTracer(const Scene& scene, const EmbreeScene& ge
       geometry_(geometry),
       terms_(options.terms),
       lighting_(options.terms, options.fault) {
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        if (!options.lights.empty() && !(i < options.lights.size() && options.lights[i])) continue;
-        const Light& l = scene.lights[i];
-        if (std::holds_alternative<GridAreaLight>(l.kind) || is_sampled_light(l)) {
+    for (ActiveLight& light : active_lights(scene, options.lights)) {
+        const Light& l = *light.light;
+        if (light.sampled() || !light.shadow_samples().empty()) {
             throw std::invalid_argument("light '" + l.name +
                                         "': area lights are not modelled with transparency");
         }
-        lights_.push_back(&l);
+        lights_.push_back(std::move(light));
     }
     if (scene.ambient_light && (terms_ & kTermAmbient)) ambient_light_ = *scene.ambient_light;
     if (terms_ & kTermBackground) background_ = scene.background.value_or(Rgb{});
@@ -143,12 +142,13 @@ Rgb TransparencyTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
     Rgb color;
     if (lit.ambient && ambient_light_) color += *lit.ambient * *ambient_light_;  // att·ρa·Ia
     if (m.diffuse || m.highlight || m.glossy || m.measured) {
-        for (const Light* light : lights_) {
-            const auto a = light_arrival(*light, p);
+        for (const ActiveLight& light : lights_) {
+            const auto a = light.arrival(p);
             if (!a) continue;
-            color += lighting_.arrival_light(lit, *light, N, D, *a, [&](const LightArrival& s) {
-                return filtered_light(s.intensity, p, s.to_light, s.distance, inside, counts);
-            });
+            color +=
+                lighting_.arrival_light(lit, *light.light, N, D, *a, [&](const LightArrival& s) {
+                    return filtered_light(s.intensity, p, s.to_light, s.distance, inside, counts);
+                });
         }
     }
     // The reflectance: constant, or Fresnel of the relative index (sheet §3).

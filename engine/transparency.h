@@ -18,9 +18,8 @@
 
 #include "engine/direct_lighting.h"
 #include "engine/embree_scene.h"
-#include "engine/integrator.h"
-#include "engine/lights.h"
 #include "engine/ray_counts.h"
+#include "engine/render_options.h"
 #include "engine/transparency_rules.h"
 #include "scene/scene.h"
 
@@ -64,7 +63,7 @@ class TransparencyTracer {
     const EmbreeScene& geometry_;
     unsigned terms_;
     DirectLighting lighting_;
-    std::vector<const Light*> lights_;
+    std::vector<ActiveLight> lights_;
     std::optional<Rgb> ambient_light_;
     Rgb background_;
     // Per material, its ambient and diffuse already multiplied by att (sheet §1).

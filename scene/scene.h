@@ -125,7 +125,7 @@ struct LightFieldTable {
 //   L(u, v, θ, φ) = (π·I/A) ⊙ T(cell of u, v, θ, φ)
 // with u, v ∈ [0, 1) from corner C − A1/2 − A2/2 along A1 and A2, θ ∈ [0, π/2] the angle of the
 // emitted direction ω from n_l = normalize(A1 × A2), φ ∈ [0, 2π) its azimuth from A1 towards
-// A2: φ = atan2(ω·Â2, ω·Â1). Cells are uniform in u, v, θ and φ (engine/lights.h has the rule).
+// A2: φ = atan2(ω·Â2, ω·Â1). Cells are uniform in u, v, θ and φ (engine/lights/light_field.h has the rule).
 // A constant table T ≡ 1 is the rect_area light of intensity I.
 struct LightFieldLight {
     Vec3 center, axis1, axis2;
@@ -318,7 +318,7 @@ enum class EnvironmentSampling { kImportance, kBsdf };
 // Version 3. An equirectangular map lighting the scene from infinitely far away, looked up as
 // Cycles 3.4's Environment Texture with Closest interpolation (piecewise constant per texel,
 // blender-3.4-cycles-environment-gi.md §1): radiance strength·map(texel of R(−rotation)·d) from
-// direction d, R the right-handed rotation about +y (engine/environment.h has the formulas).
+// direction d, R the right-handed rotation about +y (engine/lights/environment.h has the formulas).
 struct Environment {
     std::filesystem::path file;  // as the scene names it, relative to the scene's folder
     Image map;                   // linear RGB, width = 2·height, row 0 at the top of the file

@@ -213,7 +213,7 @@ class PovrayWriter {
                                              ": a light field (light_field: radiance varying with "
                                              "position and direction; POV-Ray's lights emit the "
                                              "same in every direction)");
-                } else {
+                } else if constexpr (std::is_same_v<T, GridAreaLight>) {
                     position = k.center;
                     factor = falloff(k.falloff, k.center, l, fade);
                     if (l.shadows) {
@@ -221,6 +221,10 @@ class PovrayWriter {
                                std::to_string(k.n1) + ", " + std::to_string(k.n2) +
                                "\n  adaptive 100\n  area_illumination off\n";
                     }
+                } else {
+                    // Every kind is written or refused by name: a new kind does not compile
+                    // until it is one or the other.
+                    static_assert(!sizeof(T*), "a light kind the POV-Ray exporter does not name");
                 }
             },
             l.kind);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/integrator.h"
+#include "engine/lights/light.h"
 #include "harness/bench/cycles.h"
 #include "harness/bench/measure.h"
 #include "harness/bench/tessellation.h"
@@ -19,19 +20,14 @@ namespace {
 
 // Area lights and the environment: lights whose sample count is an accuracy knob.
 bool has_area_light(const Scene& s) {
-    return s.environment || std::any_of(s.lights.begin(), s.lights.end(), [](const Light& l) {
-               return std::holds_alternative<GridAreaLight>(l.kind) || is_sampled_light(l);
-           });
+    return s.environment || std::any_of(s.lights.begin(), s.lights.end(),
+                                        [](const Light& l) { return has_sample_count(l); });
 }
 
 // n×n sub-lights (grid area lights), n×n stratified samples (rect_area lights; per position
 // cell of light fields), n² directions per strategy (the environment).
 Scene with_area_samples(Scene s, int n) {
-    for (auto& l : s.lights) {
-        if (auto* a = std::get_if<GridAreaLight>(&l.kind)) a->n1 = a->n2 = n;
-        if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->samples = n;
-        if (auto* f = std::get_if<LightFieldLight>(&l.kind)) f->samples = n;
-    }
+    for (auto& l : s.lights) set_sample_count(l, n);
     if (s.environment) s.environment->samples = n * n;
     return s;
 }

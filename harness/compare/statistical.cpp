@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "engine/lights/light.h"
 #include "harness/compare/compare.h"
 
 namespace cc {
@@ -117,10 +118,7 @@ MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& opt
     std::vector<Image> renders;
     for (unsigned run = 0; run < kEngineSeeds; ++run) {
         Scene s = scene;
-        for (Light& l : s.lights) {
-            if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->seed += run;
-            if (auto* f = std::get_if<LightFieldLight>(&l.kind)) f->seed += run;
-        }
+        for (Light& l : s.lights) offset_seed(l, run);
         if (s.environment) s.environment->seed += run;
         if (s.global_illumination) s.global_illumination->seed += run;
         renders.push_back(render(s, options));

@@ -1,7 +1,7 @@
-// The environment light (engine/environment.h) against closed forms: the lookup's orientation
+// The environment light (engine/lights/environment.h) against closed forms: the lookup's orientation
 // (blender-3.4-cycles-environment-gi.md §1), the importance map's density and sampling, the
 // exact constant-map case, and a piecewise-constant map integrated texel by texel.
-#include "engine/environment.h"
+#include "engine/lights/environment.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <numbers>
 
 #include "engine/integrator.h"
-#include "engine/lights.h"
+#include "engine/lights/light.h"
 #include "image/image_io.h"
 #include "scene/scene_loader.h"
 

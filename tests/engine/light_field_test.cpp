@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "engine/integrator.h"
-#include "engine/lights.h"
+#include "engine/lights/light.h"
 #include "scene/scene_loader.h"
 
 namespace cc {

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "engine/lights.h"
+#include "engine/lights/light.h"
 
 namespace cc {
 namespace {

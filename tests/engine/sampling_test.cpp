@@ -8,7 +8,7 @@
 #include <set>
 #include <utility>
 
-#include "engine/lights.h"
+#include "engine/lights/light.h"
 
 namespace cc {
 namespace {

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "core/sha256.h"
-#include "engine/lights.h"
+#include "engine/lights/light.h"
 #include "engine/microfacet.h"
 #include "engine/shading.h"
 #include "scene/scene_loader.h"

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "engine/integrator.h"
+#include "engine/lights/light.h"
 #include "harness/compare/statistical.h"
 #include "harness/references/blender_renderer.h"
 #include "harness/store/reference_store.h"
@@ -33,14 +34,13 @@ const Fixture& fixture() {
     return f;
 }
 
-// The engine's mean over 8 seeds starting at `base`, as `crosscheck check` computes it.
-ZTestResult test_scene(const Scene& scene, unsigned base) {
+// The engine's mean over 8 seeds, the scene's own offset by `offset` + 0 … 7, as `crosscheck
+// check` computes it (offset 0).
+ZTestResult test_scene(const Scene& scene, unsigned offset) {
     std::vector<Image> renders;
     for (unsigned run = 0; run < 8; ++run) {
         Scene s = scene;
-        for (Light& l : s.lights) {
-            if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->seed = base + run;
-        }
+        for (Light& l : s.lights) offset_seed(l, offset + run);
         renders.push_back(render(s));
     }
     const MeanVariance m = mean_and_variance(renders);
@@ -52,8 +52,8 @@ RectAreaLight& rect(Scene& s) {
 }
 
 TEST(AreaLightStatistics, TrueScenePassesForIndependentSeedSets) {
-    for (unsigned base : {1u, 101u, 1001u}) {
-        const ZTestResult r = test_scene(fixture().scene, base);
+    for (unsigned offset : {0u, 100u, 1000u}) {
+        const ZTestResult r = test_scene(fixture().scene, offset);
         EXPECT_TRUE(r.pass()) << r.summary();
     }
 }
@@ -62,7 +62,7 @@ TEST(AreaLightStatistics, PowerOnePercentOffFails) {
     for (double f : {1.01, 0.99}) {
         Scene s = fixture().scene;
         s.lights[0].intensity = s.lights[0].intensity * f;
-        const ZTestResult r = test_scene(s, 1);
+        const ZTestResult r = test_scene(s, 0);
         EXPECT_FALSE(r.pass()) << f << ": " << r.summary();
     }
 }
@@ -72,7 +72,7 @@ TEST(AreaLightStatistics, SizeOnePercentOffFails) {
         Scene s = fixture().scene;
         rect(s).axis1 = rect(s).axis1 * f;
         rect(s).axis2 = rect(s).axis2 * f;
-        const ZTestResult r = test_scene(s, 1);
+        const ZTestResult r = test_scene(s, 0);
         EXPECT_FALSE(r.pass()) << f << ": " << r.summary();
     }
 }

@@ -1,10 +1,9 @@
-#include "engine/environment.h"
+#include "engine/lights/environment.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "engine/lights.h"
 #include "engine/sampling.h"
 
 namespace cc {
