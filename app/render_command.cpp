@@ -40,7 +40,7 @@ FaultInjection without_term(const std::string& spec) {
         throw BadInput("--without-term " + spec + ": expected diffuse|highlight[:LIGHT]");
     }
     f.kind = FaultInjection::Kind::kScaleTerm;
-    f.term = m[1] == "diffuse" ? kTermDiffuse : kTermHighlight;
+    f.term = m[1] == "diffuse" ? kTermDiffuse : kTermGlossy;
     f.light = m[3];
     f.factor = 0;
     return f;

@@ -50,7 +50,7 @@ FaultInjection parse_fault(const std::string& spec) {
                        ": expected unclamped-n-dot-l or scale:TERM:LIGHT:FACTOR");
     }
     f.kind = FaultInjection::Kind::kScaleTerm;
-    f.term = m[1] == "diffuse" ? kTermDiffuse : kTermHighlight;
+    f.term = m[1] == "diffuse" ? kTermDiffuse : kTermGlossy;
     f.light = m[2] == "*" ? "" : std::string(m[2]);
     f.factor = std::stod(m[3]);
     return f;

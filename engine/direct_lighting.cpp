@@ -15,7 +15,7 @@ std::vector<ActiveLight> active_lights(const Scene& scene, const std::vector<boo
 Rgb DirectLighting::scaled(const Material& m, const Vec3& N, const Vec3& D, const Vec3& L,
                            const Rgb& I) const {
     Rgb c;
-    for (unsigned term : {unsigned{kTermDiffuse}, unsigned{kTermHighlight}}) {
+    for (unsigned term : {unsigned{kTermDiffuse}, unsigned{kTermGlossy}}) {
         if (!(terms_ & term)) continue;
         const double f = (fault_.term & term) ? fault_.factor : 1.0;
         c += direct_light(m, N, D, L, I, term) * f;

@@ -127,7 +127,7 @@ class LocalTracer {
             std::visit(
                 [&](const auto& source) {
                     if constexpr (std::decay_t<decltype(source)>::kSampled) {
-                        // Its strata are shaded lane by lane (sampled_light()).
+                        // Its strata are shaded lane by lane (direct_sampled()).
                         scratch.arrival[i].reaches.fill(false);
                     } else {
                         source.arrivals(points, scratch.arrival[i]);
@@ -221,7 +221,7 @@ class LocalTracer {
                const Vec3& D, RayCounts& counts, const Arrival& arrival_of,
                const Seen& visibility_of) const {
         if constexpr (kSet == MaterialSet::kAny) {
-            if (active.sampled()) return sampled_light(m, active, hit, N, D, counts);
+            if (active.sampled()) return direct_sampled(m, active, hit, N, D, counts);
         }
         const std::optional<LightArrival> arrival = arrival_of();
         if (!arrival) return {};
@@ -230,8 +230,8 @@ class LocalTracer {
 
     // A sampled light's strata, cell by cell (engine/lights/light.h), each a point light with
     // its own shadow ray; nothing for shadow_cache_bound (no POV-Ray reference has one).
-    Rgb sampled_light(const Material& m, const ActiveLight& active, const SurfaceHit& hit,
-                      const Vec3& N, const Vec3& D, RayCounts& counts) const {
+    Rgb direct_sampled(const Material& m, const ActiveLight& active, const SurfaceHit& hit,
+                       const Vec3& N, const Vec3& D, RayCounts& counts) const {
         if constexpr (!Visibility::kImage) return {};
         return std::visit(
             [&](const auto& source) -> Rgb {
@@ -432,7 +432,7 @@ Image render_as(const Scene& scene, const RenderOptions& options, RenderStats* s
     // mirrors the transparency integrator; every other scene the packet integrator alone.
     std::optional<ImageTracer> opaque;
     std::optional<CacheBoundTracer> bound;  // shadow_cache_bound's terms instead of the image
-    std::optional<TransparencyTracer> transparent;
+    std::optional<WhittedTracer> transparent;
     std::optional<PathTracer> paths;  // scenes with global illumination
     if (scene.global_illumination) {
         if (cache_bound) return Image(W, H);

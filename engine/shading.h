@@ -9,9 +9,9 @@
 //   complete model does; POV-Ray never does).
 //
 //   glossy     weight·π·f_r(V, L)·⟨N·L⟩·I  (micro-facet or Ward lobe, engine/microfacet.h;
-//              π·f_r in the lecture's units, docs/blender-mapping.md); part of kTermHighlight
+//              π·f_r in the lecture's units, docs/blender-mapping.md); part of kTermGlossy
 //   measured   weight ⊙ π·f_r(V, L)·⟨N·L⟩·I, f_r per channel from a MERL table
-//              (engine/measured.h); part of kTermHighlight
+//              (engine/measured.h); part of kTermGlossy
 //
 // A light contributes only when it is on the front side, N·L ≥ 1e-10 (POV-Ray's test), so a
 // highlight never shows from a light behind the surface.
@@ -31,7 +31,10 @@ namespace cc {
 enum Term : std::uint8_t {
     kTermAmbient = 1,
     kTermDiffuse = 2,
-    kTermHighlight = 4,  // Phong/Blinn highlights and glossy lobes
+    // Every lobe but the diffuse one: Phong/Blinn highlights, micro-facet and Ward lobes,
+    // measured BRDFs (Cycles calls them all glossy). Spelt `highlight` where users type or read
+    // it: --without-term highlight[:LIGHT], --inject-fault scale:highlight:…, the report's term.
+    kTermGlossy = 4,
     kTermMirror = 8,
     kTermBackground = 16,  // what rays that hit nothing see
     kAllTerms = 31,
@@ -104,14 +107,14 @@ inline Rgb direct_light(const Material& m, const Vec3& N, const Vec3& D, const V
     if (!(n_dot_l >= kFrontSideThreshold)) return {};
     Rgb c;
     if (m.diffuse && (terms & kTermDiffuse)) c += *m.diffuse * n_dot_l;
-    if (m.highlight && (terms & kTermHighlight)) {
+    if (m.highlight && (terms & kTermGlossy)) {
         c += m.highlight->weight * highlight_factor<kSet>(*m.highlight, N, D, L);
     }
     if constexpr (kSet == MaterialSet::kAny) {
-        if (m.glossy && (terms & kTermHighlight)) {
+        if (m.glossy && (terms & kTermGlossy)) {
             c += m.glossy->weight * (std::numbers::pi * glossy_eval(*m.glossy, N, -D, L));
         }
-        if (m.measured && (terms & kTermHighlight)) {
+        if (m.measured && (terms & kTermGlossy)) {
             c += m.measured->weight * measured_eval(*m.measured, N, -D, L) * std::numbers::pi;
         }
     }

@@ -9,8 +9,8 @@
 
 namespace cc {
 
-TransparencyTracer::TransparencyTracer(const Scene& scene, const EmbreeScene& geometry,
-                                       const RenderOptions& options)
+WhittedTracer::WhittedTracer(const Scene& scene, const EmbreeScene& geometry,
+                             const RenderOptions& options)
     : scene_(scene),
       geometry_(geometry),
       terms_(options.terms),
@@ -35,18 +35,18 @@ TransparencyTracer::TransparencyTracer(const Scene& scene, const EmbreeScene& ge
     }
 }
 
-double TransparencyTracer::ior(int object) const {
+double WhittedTracer::ior(int object) const {
     const auto& interior = scene_.objects[object].interior;
     return interior ? interior->ior : 1.0;
 }
 
-const std::optional<InteriorFade>& TransparencyTracer::fade(int object) const {
+const std::optional<InteriorFade>& WhittedTracer::fade(int object) const {
     static const std::optional<InteriorFade> kNone;
     const auto& interior = scene_.objects[object].interior;
     return interior ? interior->fade : kNone;
 }
 
-Rgb TransparencyTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
+Rgb WhittedTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
     // The camera's interiors, in scene order (tracepixel.cpp InitRayContainerState).
     InteriorList inside;
     for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
@@ -59,7 +59,7 @@ Rgb TransparencyTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
     return c;
 }
 
-void TransparencyTracer::require_within_budget(const RayCounts& sample) const {
+void WhittedTracer::require_within_budget(const RayCounts& sample) const {
     if (sample.shadow + sample.reflection + sample.transmitted <= kMaxRaysPerCameraSample) return;
     throw SceneError(scene_.source.string(), "/max_trace_level",
                      "one camera sample traced more than " +
@@ -71,8 +71,8 @@ void TransparencyTracer::require_within_budget(const RayCounts& sample) const {
                          "bound\")");
 }
 
-Rgb TransparencyTracer::trace(const Ray& ray, int level, bool continued, const InteriorList& inside,
-                              RayCounts& counts, int depth) const {
+Rgb WhittedTracer::trace(const Ray& ray, int level, bool continued, const InteriorList& inside,
+                         RayCounts& counts, int depth) const {
     if (level >= scene_.max_trace_level) return {};
     require_within_budget(counts);
     if (depth > kMaxRayDepth) {
@@ -90,8 +90,8 @@ Rgb TransparencyTracer::trace(const Ray& ray, int level, bool continued, const I
     return shade(*hit, ray.direction, continued ? level : level + 1, inside, counts, depth);
 }
 
-Rgb TransparencyTracer::filtered_light(Rgb light, const Vec3& p, const Vec3& L, double distance,
-                                       const InteriorList& inside, RayCounts& counts) const {
+Rgb WhittedTracer::filtered_light(Rgb light, const Vec3& p, const Vec3& L, double distance,
+                                  const InteriorList& inside, RayCounts& counts) const {
     // Straight to the light, never refracted; every crossing with ε < t < remaining − ε
     // counts, and the ray restarts at each hit (sheet §4, TracePointLightShadowRay). An opaque
     // object stops the light; a transparent one multiplies it by filCol, and by its fade when
@@ -130,8 +130,8 @@ Rgb TransparencyTracer::filtered_light(Rgb light, const Vec3& p, const Vec3& L, 
     }
 }
 
-Rgb TransparencyTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
-                              const InteriorList& inside, RayCounts& counts, int depth) const {
+Rgb WhittedTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
+                         const InteriorList& inside, RayCounts& counts, int depth) const {
     const int object = hit.object;
     const Material& m = scene_.materials[scene_.objects[object].material];
     const Material& lit = lit_[scene_.objects[object].material];

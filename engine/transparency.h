@@ -34,11 +34,12 @@ inline constexpr std::uint64_t kMaxRaysPerCameraSample = std::uint64_t{1} << 20;
 // 4 MB or more).
 inline constexpr int kMaxRayDepth = 1000;
 
-class TransparencyTracer {
+// Whitted's method: every hit spawns its reflected and transmitted rays recursively, and its
+// shadow rays through the transparent surfaces they cross.
+class WhittedTracer {
   public:
     // Throws std::invalid_argument for area lights, which it does not model.
-    TransparencyTracer(const Scene& scene, const EmbreeScene& geometry,
-                       const RenderOptions& options);
+    WhittedTracer(const Scene& scene, const EmbreeScene& geometry, const RenderOptions& options);
 
     // A camera ray: it starts inside the interiors of the objects that contain its origin.
     Rgb trace_primary(const Ray& ray, RayCounts& counts) const;

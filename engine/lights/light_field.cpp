@@ -40,9 +40,9 @@ std::vector<LightArrival> light_field_arrivals(const Light& light, const LightFi
     const RectAreaLight rect = light_field_cell(field, cell);
     std::vector<LightArrival> out;
     out.reserve(static_cast<std::size_t>(rect.samples) * static_cast<std::size_t>(rect.samples));
-    for_each_rectangle_stratum(rect, p, point_key(rect.seed, p),
-                               LightFieldEmission(light, field, cell),
-                               [&](const LightArrival& a) { out.push_back(a); });
+    for_each_stratum_arrival(rect, p, point_key(rect.seed, p),
+                             LightFieldEmission(light, field, cell),
+                             [&](const LightArrival& a) { out.push_back(a); });
     return out;
 }
 

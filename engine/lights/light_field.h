@@ -20,7 +20,7 @@ namespace cc {
 // (φ = 2π after rounding is φ = 0). A table with nθ = 1 (nφ = 1) takes no acos (atan2).
 const Rgb& light_field_radiance(const LightFieldLight& field, int cell, const Vec3& omega);
 
-// The emitted(L, I) of position cell c (for_each_rectangle_stratum): I_c ⊙ T(c, −L), nothing
+// The emitted(L, I) of position cell c (for_each_stratum_arrival): I_c ⊙ T(c, −L), nothing
 // where T is 0 in every channel (no shadow ray for what sends nothing).
 struct LightFieldEmission {
     LightFieldEmission(const Light& light, const LightFieldLight& field, int cell);
@@ -59,8 +59,8 @@ class LightField {
     void for_each_arrival(int c, const Vec3& p, const std::optional<std::uint64_t>& path,
                           F&& f) const {
         const RectAreaLight cell = light_field_cell(*kind_, c);
-        for_each_rectangle_stratum(cell, p, stratum_key(cell.seed, p, path),
-                                   LightFieldEmission(*light_, *kind_, c), f);
+        for_each_stratum_arrival(cell, p, stratum_key(cell.seed, p, path),
+                                 LightFieldEmission(*light_, *kind_, c), f);
     }
 
     // samples × samples strata per position cell; the seed offset per run.

@@ -6,8 +6,8 @@ std::vector<LightArrival> rect_area_arrivals(const Light& light, const RectAreaL
                                              const Vec3& p) {
     std::vector<LightArrival> out;
     out.reserve(static_cast<std::size_t>(rect.samples) * static_cast<std::size_t>(rect.samples));
-    for_each_rectangle_stratum(rect, p, point_key(rect.seed, p), RectAreaEmission{light},
-                               [&](const LightArrival& a) { out.push_back(a); });
+    for_each_stratum_arrival(rect, p, point_key(rect.seed, p), RectAreaEmission{light},
+                             [&](const LightArrival& a) { out.push_back(a); });
     return out;
 }
 

@@ -28,8 +28,8 @@ inline std::uint64_t stratum_key(std::uint64_t seed, const Vec3& p,
 // Strata facing away from p are left out. emitted(L, I) sets the intensity I of the stratum
 // seen along L, or returns false when it sends nothing.
 template <class Emitted, class F>
-void for_each_rectangle_stratum(const RectAreaLight& rect, const Vec3& p, std::uint64_t key,
-                                const Emitted& emitted, F&& f) {
+void for_each_stratum_arrival(const RectAreaLight& rect, const Vec3& p, std::uint64_t key,
+                              const Emitted& emitted, F&& f) {
     const int n = rect.samples;
     const Vec3 normal = normalize(cross(rect.axis1, rect.axis2));
     const double inv = 1.0 / (static_cast<double>(n) * n);
@@ -83,8 +83,8 @@ class RectArea {
     template <class F>
     void for_each_arrival(int, const Vec3& p, const std::optional<std::uint64_t>& path,
                           F&& f) const {
-        for_each_rectangle_stratum(*kind_, p, stratum_key(kind_->seed, p, path),
-                                   RectAreaEmission{*light_}, f);
+        for_each_stratum_arrival(*kind_, p, stratum_key(kind_->seed, p, path),
+                                 RectAreaEmission{*light_}, f);
     }
 
     // samples × samples strata; the seed offset per run.

@@ -69,7 +69,7 @@ Scene only_term(const Scene& s, unsigned term) {
     for (auto& m : v.materials) {
         if (!(term & kTermAmbient)) m.ambient.reset();
         if (!(term & kTermDiffuse)) m.diffuse.reset();
-        if (!(term & kTermHighlight)) {
+        if (!(term & kTermGlossy)) {
             m.highlight.reset();
             m.glossy.reset();
             m.measured.reset();
@@ -124,7 +124,7 @@ Variants variants_of(const Scene& scene) {
     }
     if (any(scene, &Material::highlight) || any(scene, &Material::glossy) ||
         any(scene, &Material::measured)) {
-        parts.push_back({false, "highlight", only_term(scene, kTermHighlight)});
+        parts.push_back({false, "highlight", only_term(scene, kTermGlossy)});
     }
     if (any(scene, &Material::mirror)) v.flat = without_mirrors(scene);
     return v;

@@ -16,7 +16,7 @@ namespace cc {
 
 struct Share {
     // "light 'key'", "ambient", "background", "diffuse", "highlight" (Phong and Blinn–Phong
-    // highlights, glossy and measured lobes: kTermHighlight), "mirror"
+    // highlights, glossy and measured lobes: kTermGlossy), "mirror"
     std::string part;
     // Fraction, over the parts of its kind, of Σ max(0, |engine − reference| − noise): the
     // reference's encoding noise is no one's share.

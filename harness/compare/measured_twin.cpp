@@ -35,7 +35,7 @@ const Image& MeasuredTwin::bound(const RenderOptions& engine) {
             me->lookup = MeasuredLookup::kNearest;
         }
         RenderOptions o = engine;
-        o.terms = kTermHighlight;
+        o.terms = kTermGlossy;
         bound_ = render(s, o);
     }
     return *bound_;

@@ -166,7 +166,7 @@ const Case kCases[] = {
     {"highlight_of_one_light_plus_1pct",
      "complete-colored",
      {},
-     {FaultInjection::Kind::kScaleTerm, kTermHighlight, "blue", 1.01}},
+     {FaultInjection::Kind::kScaleTerm, kTermGlossy, "blue", 1.01}},
     {"ior_1_5_to_1_515",
      "glass-sphere",
      [](json& j) { object_named(j, "glass")["interior"]["ior"] = 1.515; },

@@ -258,7 +258,7 @@ void check_linearity(bool with_mirror) {
         RenderOptions one = options;
         one.lights.assign(3, false);
         one.lights[l] = true;
-        one.terms = kTermDiffuse | kTermHighlight | kTermMirror;
+        one.terms = kTermDiffuse | kTermGlossy | kTermMirror;
         const Image part = render(scene, one);
         // Each light lights something on its own.
         EXPECT_GT(*std::max_element(part.pixels.begin(), part.pixels.end()), 0.05f) << l;

@@ -116,7 +116,7 @@ TEST(ShadingTest, PlainMaterialsShadeAsAnyMaterial) {
             for (double light : {-120.0, -60.0, -45.0, 0.0, 20.0, 70.0, 95.0}) {
                 const Vec3 D = -at(view), L = at(light);
                 for (unsigned terms :
-                     {unsigned{kAllTerms}, unsigned{kTermDiffuse}, unsigned{kTermHighlight}}) {
+                     {unsigned{kAllTerms}, unsigned{kTermDiffuse}, unsigned{kTermGlossy}}) {
                     EXPECT_EQ(direct_light<MaterialSet::kPlain>(m, kN, D, L, {1, 2, 3}, terms),
                               direct_light(m, kN, D, L, {1, 2, 3}, terms))
                         << "view " << view << ", light " << light;
@@ -177,7 +177,7 @@ TEST(ShadingTest, FullModelSumsDiffuseAndHighlight) {
     // Term selection.
     expect_rgb_near(direct_light(m, kN, kD, kL, I, kTermDiffuse),
                     {0.2 * kNdotL, 0.4 * kNdotL * 0.5, 0.8 * kNdotL * 2});
-    expect_rgb_near(direct_light(m, kN, kD, kL, I, kTermHighlight),
+    expect_rgb_near(direct_light(m, kN, kD, kL, I, kTermGlossy),
                     {0.5 * kPhong10, 0.5 * kPhong10 * 0.5, 0.5 * kPhong10 * 2});
     expect_rgb_near(direct_light(m, kN, kD, kL, I, kTermAmbient | kTermMirror), {0, 0, 0});
 }
