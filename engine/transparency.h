@@ -18,9 +18,8 @@
 
 #include "engine/direct_lighting.h"
 #include "engine/embree_scene.h"
-#include "engine/integrator.h"
-#include "engine/lights.h"
 #include "engine/ray_counts.h"
+#include "engine/render_options.h"
 #include "engine/transparency_rules.h"
 #include "scene/scene.h"
 
@@ -35,11 +34,12 @@ inline constexpr std::uint64_t kMaxRaysPerCameraSample = std::uint64_t{1} << 20;
 // 4 MB or more).
 inline constexpr int kMaxRayDepth = 1000;
 
-class TransparencyTracer {
+// Whitted's method: every hit spawns its reflected and transmitted rays recursively, and its
+// shadow rays through the transparent surfaces they cross.
+class WhittedTracer {
   public:
     // Throws std::invalid_argument for area lights, which it does not model.
-    TransparencyTracer(const Scene& scene, const EmbreeScene& geometry,
-                       const RenderOptions& options);
+    WhittedTracer(const Scene& scene, const EmbreeScene& geometry, const RenderOptions& options);
 
     // A camera ray: it starts inside the interiors of the objects that contain its origin.
     Rgb trace_primary(const Ray& ray, RayCounts& counts) const;
@@ -64,7 +64,7 @@ class TransparencyTracer {
     const EmbreeScene& geometry_;
     unsigned terms_;
     DirectLighting lighting_;
-    std::vector<const Light*> lights_;
+    std::vector<ActiveLight> lights_;
     std::optional<Rgb> ambient_light_;
     Rgb background_;
     // Per material, its ambient and diffuse already multiplied by att (sheet §1).

@@ -19,7 +19,7 @@ namespace cc {
 
 struct Share {
     // "light 'key'", "ambient", "background", "the environment", "diffuse", "highlight" (Phong
-    // and Blinn–Phong highlights, glossy and measured lobes: kTermHighlight), "mirror",
+    // and Blinn–Phong highlights, glossy and measured lobes: kTermGlossy), "mirror",
     // "transmission"
     std::string part;
     // Fraction, over the parts of its kind, of Σ max(0, |engine − reference| − noise): the

@@ -71,7 +71,7 @@ Scene only_term(const Scene& s, unsigned term) {
     for (auto& m : v.materials) {
         if (!(term & kTermAmbient)) m.ambient.reset();
         if (!(term & kTermDiffuse)) m.diffuse.reset();
-        if (!(term & kTermHighlight)) {
+        if (!(term & kTermGlossy)) {
             m.highlight.reset();
             m.glossy.reset();
             m.measured.reset();
@@ -108,7 +108,7 @@ AttributionVariants attribution_variants(const Scene& scene, const Reproducible&
     }
     if (any(scene, &Material::highlight) || any(scene, &Material::glossy) ||
         any(scene, &Material::measured)) {
-        parts.push_back({false, "highlight", only_term(scene, kTermHighlight)});
+        parts.push_back({false, "highlight", only_term(scene, kTermGlossy)});
     }
     for (std::size_t l = 0; l < scene.lights.size(); ++l) {
         Scene toggled = parts[l].variant;

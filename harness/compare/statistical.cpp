@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "engine/lights/light.h"
 #include "harness/compare/compare.h"
 
 namespace cc {
@@ -125,10 +126,7 @@ MeanVariance one_draw_estimate(const Image& image, const Image& reference_varian
 
 Scene with_seed_offset(const Scene& scene, unsigned offset) {
     Scene s = scene;
-    for (Light& l : s.lights) {
-        if (auto* r = std::get_if<RectAreaLight>(&l.kind)) r->seed += offset;
-        if (auto* f = std::get_if<LightFieldLight>(&l.kind)) f->seed += offset;
-    }
+    for (Light& l : s.lights) offset_seed(l, offset);
     if (s.environment) s.environment->seed += offset;
     if (s.global_illumination) s.global_illumination->seed += offset;
     return s;
