@@ -1,68 +1,20 @@
-// Whitted-style local illumination (the lecture's model, with POV-Ray's rules where it has one):
-//   I = ρa·Ia + Σ_l V_l(x)·(ρd·⟨N·L⟩ + highlight)·I_l + ρm·I(reflected ray)
-// linear and unclamped. Only the terms a material has are evaluated.
+// render() and its three integrators, named for their method, each scene taking one:
+//   local (LocalTracer, integrator.cpp): the lecture's local model with POV-Ray's rules where it
+//     has one, and perfect mirrors traced recursively, in packets of 16 primary rays:
+//       I = ρa·Ia + Σ_l V_l(x)·(ρd·⟨N·L⟩ + highlight)·I_l + ρm·I(reflected ray)
+//     linear and unclamped; only the terms a material has are evaluated;
+//   Whitted (WhittedTracer, engine/transparency.h): scenes with transmission or Fresnel mirrors;
+//   path (PathTracer, engine/path_tracer.h): scenes with global illumination.
+// Each keeps only its recursion: what a light adds at a hit is the direct-lighting module's
+// (engine/direct_lighting.h), from the lights' one interface (engine/lights/light.h).
 #pragma once
 
-#include <cstdint>
-#include <optional>
-#include <string>
-#include <vector>
-
-#include "engine/embree_scene.h"
-#include "engine/packet_observer.h"
+#include "engine/render_options.h"
 #include "engine/shading.h"
 #include "image/image.h"
 #include "scene/scene.h"
 
 namespace cc {
-
-// A deliberate engine bug, for tests and the report's self-check only: proves that comparisons
-// and error attribution catch real faults. Never set in normal use.
-struct FaultInjection {
-    enum class Kind {
-        kNone,
-        kUnclampedNdotL,  // lights behind the surface subtract ρd·|N·L| (a dropped ⟨N·L⟩ clamp)
-        kScaleTerm,       // multiply `term` of the light named `light` (empty: every light)
-    };
-    Kind kind = Kind::kNone;
-    unsigned term = 0;
-    std::string light;  // by name, so the fault follows the light into scene variants
-    double factor = 1;
-};
-
-// render() works in tiles of kRenderTile × kRenderTile pixels on a fixed grid from the top-left
-// corner; a band of rows (RenderOptions::rows) is whole rows of tiles.
-inline constexpr int kRenderTile = 16;
-
-// Pixel rows [begin, end) of the image.
-struct RowBand {
-    int begin = 0, end = 0;
-};
-
-struct RenderOptions {
-    int threads = 0;        // 0: every core
-    int supersampling = 0;  // 0: the scene's; else N×N rays per pixel
-    unsigned terms = kAllTerms;
-    std::vector<bool> lights;  // empty: every light; else lights[i] enables light i
-    EmbreeOptions embree;
-    FaultInjection fault;
-    // For the bench: render only these rows, in the same 16×16 tiles as the whole image (the
-    // rest of the returned image is left unset); show each ray packet to `observer`.
-    std::optional<RowBand> rows;
-    PacketObserver* observer = nullptr;
-};
-
-struct RenderStats {
-    double seconds = 0;  // rendering only, after the scene build
-    double build_seconds = 0;
-    std::uint64_t primary_rays = 0;
-    std::uint64_t shadow_rays = 0;
-    std::uint64_t reflection_rays = 0;
-    std::uint64_t transmitted_rays = 0;  // transparency only (engine/transparency.h)
-    std::uint64_t total_rays() const {
-        return primary_rays + shadow_rays + reflection_rays + transmitted_rays;
-    }
-};
 
 Image render(const Scene& scene, const RenderOptions& options = {}, RenderStats* stats = nullptr);
 
@@ -71,10 +23,10 @@ Image render(const Scene& scene, const RenderOptions& options = {}, RenderStats*
 //   w_j·(ρd·⟨N·L⟩ + highlight)·I_l
 // (w_j = 1 for a single-ray light, the hierarchical weight for a grid area light), carried
 // through mirror reflections by ρm and averaged over the pixel's samples as render() averages.
-// The visibility is linear in the samples' verdicts (full subdivision, lights.h), so POV-Ray's
-// pixel lies within [I − bound, I] up to float rounding. Zero where nothing can be blocked, for
-// sampled rect area lights (never a POV-Ray reference), and for scenes with transparency, whose
-// integrator does not compute it: none of their pixels can be explained by it.
+// The visibility is linear in the samples' verdicts (full subdivision, engine/lights/grid_area.h),
+// so POV-Ray's pixel lies within [I − bound, I] up to float rounding. Zero where nothing can be
+// blocked, for sampled rect area lights (never a POV-Ray reference), and for scenes with
+// transparency, whose integrator does not compute it: none of their pixels can be explained by it.
 Image shadow_cache_bound(const Scene& scene, const RenderOptions& options = {});
 
 }  // namespace cc

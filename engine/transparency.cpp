@@ -9,17 +9,19 @@
 
 namespace cc {
 
-TransparencyTracer::TransparencyTracer(const Scene& scene, const EmbreeScene& geometry,
-                                       const RenderOptions& options)
-    : scene_(scene), geometry_(geometry), terms_(options.terms), fault_(options.fault) {
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        if (!options.lights.empty() && !(i < options.lights.size() && options.lights[i])) continue;
-        const Light& l = scene.lights[i];
-        if (std::holds_alternative<GridAreaLight>(l.kind) || is_sampled_light(l)) {
+WhittedTracer::WhittedTracer(const Scene& scene, const EmbreeScene& geometry,
+                             const RenderOptions& options)
+    : scene_(scene),
+      geometry_(geometry),
+      terms_(options.terms),
+      lighting_(options.terms, options.fault) {
+    for (ActiveLight& light : active_lights(scene, options.lights)) {
+        const Light& l = *light.light;
+        if (light.sampled() || !light.shadow_samples().empty()) {
             throw std::invalid_argument("light '" + l.name +
                                         "': area lights are not modelled with transparency");
         }
-        lights_.push_back(&l);
+        lights_.push_back(std::move(light));
     }
     if (scene.ambient_light && (terms_ & kTermAmbient)) ambient_light_ = *scene.ambient_light;
     if (terms_ & kTermBackground) background_ = scene.background.value_or(Rgb{});
@@ -33,18 +35,18 @@ TransparencyTracer::TransparencyTracer(const Scene& scene, const EmbreeScene& ge
     }
 }
 
-double TransparencyTracer::ior(int object) const {
+double WhittedTracer::ior(int object) const {
     const auto& interior = scene_.objects[object].interior;
     return interior ? interior->ior : 1.0;
 }
 
-const std::optional<InteriorFade>& TransparencyTracer::fade(int object) const {
+const std::optional<InteriorFade>& WhittedTracer::fade(int object) const {
     static const std::optional<InteriorFade> kNone;
     const auto& interior = scene_.objects[object].interior;
     return interior ? interior->fade : kNone;
 }
 
-Rgb TransparencyTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
+Rgb WhittedTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
     // The camera's interiors, in scene order (tracepixel.cpp InitRayContainerState).
     InteriorList inside;
     for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
@@ -57,7 +59,7 @@ Rgb TransparencyTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
     return c;
 }
 
-void TransparencyTracer::require_within_budget(const RayCounts& sample) const {
+void WhittedTracer::require_within_budget(const RayCounts& sample) const {
     if (sample.shadow + sample.reflection + sample.transmitted <= kMaxRaysPerCameraSample) return;
     throw SceneError(scene_.source.string(), "/max_trace_level",
                      "one camera sample traced more than " +
@@ -69,8 +71,8 @@ void TransparencyTracer::require_within_budget(const RayCounts& sample) const {
                          "bound\")");
 }
 
-Rgb TransparencyTracer::trace(const Ray& ray, int level, bool continued, const InteriorList& inside,
-                              RayCounts& counts, int depth) const {
+Rgb WhittedTracer::trace(const Ray& ray, int level, bool continued, const InteriorList& inside,
+                         RayCounts& counts, int depth) const {
     if (level >= scene_.max_trace_level) return {};
     require_within_budget(counts);
     if (depth > kMaxRayDepth) {
@@ -88,8 +90,8 @@ Rgb TransparencyTracer::trace(const Ray& ray, int level, bool continued, const I
     return shade(*hit, ray.direction, continued ? level : level + 1, inside, counts, depth);
 }
 
-Rgb TransparencyTracer::filtered_light(Rgb light, const Vec3& p, const Vec3& L, double distance,
-                                       const InteriorList& inside, RayCounts& counts) const {
+Rgb WhittedTracer::filtered_light(Rgb light, const Vec3& p, const Vec3& L, double distance,
+                                  const InteriorList& inside, RayCounts& counts) const {
     // Straight to the light, never refracted; every crossing with ε < t < remaining − ε
     // counts, and the ray restarts at each hit (sheet §4, TracePointLightShadowRay). An opaque
     // object stops the light; a transparent one multiplies it by filCol, and by its fade when
@@ -128,33 +130,8 @@ Rgb TransparencyTracer::filtered_light(Rgb light, const Vec3& p, const Vec3& L, 
     }
 }
 
-Rgb TransparencyTracer::direct(const Material& m, const Light& light, const Vec3& N, const Vec3& D,
-                               const Vec3& L, const Rgb& S) const {
-    if (fault_.kind != FaultInjection::Kind::kScaleTerm ||
-        !(fault_.light.empty() || fault_.light == light.name)) {
-        return direct_light(m, N, D, L, S, terms_);
-    }
-    // The injected fault (integrator.h): `term` of this light times `factor`.
-    Rgb c;
-    for (unsigned term : {unsigned{kTermDiffuse}, unsigned{kTermHighlight}}) {
-        if (!(terms_ & term)) continue;
-        c += direct_light(m, N, D, L, S, term) * ((fault_.term & term) ? fault_.factor : 1.0);
-    }
-    return c;
-}
-
-Rgb TransparencyTracer::behind_fault(const Material& m, const Vec3& N,
-                                     const LightArrival& a) const {
-    // The injected fault kUnclampedNdotL (integrator.h): ρd·(N·L)·I from a light behind.
-    if (fault_.kind != FaultInjection::Kind::kUnclampedNdotL || !m.diffuse ||
-        !(terms_ & kTermDiffuse)) {
-        return {};
-    }
-    return *m.diffuse * a.intensity * dot(N, a.to_light);
-}
-
-Rgb TransparencyTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
-                              const InteriorList& inside, RayCounts& counts, int depth) const {
+Rgb WhittedTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
+                         const InteriorList& inside, RayCounts& counts, int depth) const {
     const int object = hit.object;
     const Material& m = scene_.materials[scene_.objects[object].material];
     const Material& lit = lit_[scene_.objects[object].material];
@@ -165,20 +142,13 @@ Rgb TransparencyTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
     Rgb color;
     if (lit.ambient && ambient_light_) color += *lit.ambient * *ambient_light_;  // att·ρa·Ia
     if (m.diffuse || m.highlight || m.glossy || m.measured) {
-        for (const Light* light : lights_) {
-            const auto a = light_arrival(*light, p);
+        for (const ActiveLight& light : lights_) {
+            const auto a = light.arrival(p);
             if (!a) continue;
-            if (!(dot(N, a->to_light) >= kFrontSideThreshold)) {
-                color += behind_fault(lit, N, *a);
-                continue;
-            }
-            Rgb S = a->intensity;
-            if (light->shadows) S = filtered_light(S, p, a->to_light, a->distance, inside, counts);
-            // A light whose colour is below 1e-10 in every channel adds nothing (trace.cpp).
-            if (!(std::abs(S.r) > 1e-10 || std::abs(S.g) > 1e-10 || std::abs(S.b) > 1e-10)) {
-                continue;
-            }
-            color += direct(lit, *light, N, D, a->to_light, S);
+            color +=
+                lighting_.arrival_light(lit, *light.light, N, D, *a, [&](const LightArrival& s) {
+                    return filtered_light(s.intensity, p, s.to_light, s.distance, inside, counts);
+                });
         }
     }
     // The reflectance: constant, or Fresnel of the relative index (sheet §3).

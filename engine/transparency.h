@@ -16,10 +16,10 @@
 #include <optional>
 #include <vector>
 
+#include "engine/direct_lighting.h"
 #include "engine/embree_scene.h"
-#include "engine/integrator.h"
-#include "engine/lights.h"
 #include "engine/ray_counts.h"
+#include "engine/render_options.h"
 #include "engine/transparency_rules.h"
 #include "scene/scene.h"
 
@@ -34,11 +34,12 @@ inline constexpr std::uint64_t kMaxRaysPerCameraSample = std::uint64_t{1} << 20;
 // 4 MB or more).
 inline constexpr int kMaxRayDepth = 1000;
 
-class TransparencyTracer {
+// Whitted's method: every hit spawns its reflected and transmitted rays recursively, and its
+// shadow rays through the transparent surfaces they cross.
+class WhittedTracer {
   public:
     // Throws std::invalid_argument for area lights, which it does not model.
-    TransparencyTracer(const Scene& scene, const EmbreeScene& geometry,
-                       const RenderOptions& options);
+    WhittedTracer(const Scene& scene, const EmbreeScene& geometry, const RenderOptions& options);
 
     // A camera ray: it starts inside the interiors of the objects that contain its origin.
     Rgb trace_primary(const Ray& ray, RayCounts& counts) const;
@@ -54,10 +55,6 @@ class TransparencyTracer {
     // Light `intensity` after the shadow ray from p towards the light (sheet §4).
     Rgb filtered_light(Rgb intensity, const Vec3& p, const Vec3& L, double distance,
                        const InteriorList& inside, RayCounts& counts) const;
-    // The lit terms of one light (direct_light), with an injected fault where one applies.
-    Rgb direct(const Material& m, const Light& light, const Vec3& N, const Vec3& D, const Vec3& L,
-               const Rgb& S) const;
-    Rgb behind_fault(const Material& m, const Vec3& N, const LightArrival& a) const;
     // Throws SceneError once `sample` is over kMaxRaysPerCameraSample.
     void require_within_budget(const RayCounts& sample) const;
     double ior(int object) const;
@@ -66,8 +63,8 @@ class TransparencyTracer {
     const Scene& scene_;
     const EmbreeScene& geometry_;
     unsigned terms_;
-    FaultInjection fault_;
-    std::vector<const Light*> lights_;
+    DirectLighting lighting_;
+    std::vector<ActiveLight> lights_;
     std::optional<Rgb> ambient_light_;
     Rgb background_;
     // Per material, its ambient and diffuse already multiplied by att (sheet §1).

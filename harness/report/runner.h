@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/integrator.h"
+#include "harness/compare/held_tolerance.h"
 #include "harness/references/command_renderer.h"
 #include "harness/references/povray_renderer.h"
 #include "harness/report/entry.h"
@@ -27,6 +28,9 @@ struct ReportOptions {
     RenderOptions engine;  // a deliberate fault here shows what the report attributes
     // Another renderer in the engine's place (report --renderer-command), run on each scene file.
     std::optional<CommandRenderer> under_test;
+    // The tolerance it is held to: the scene's, or a looser one stated with its reason
+    // (report --tolerance-scale, harness/compare/held_tolerance.h).
+    HeldTolerance held;
     // When set, the engine's render of each scene with global_illumination is kept here by scene
     // name (the engine's own options only: no fault, every term and light), for the report's
     // local-and-global section, which then does not render it again.

@@ -1,0 +1,34 @@
+#include "engine/direct_lighting.h"
+
+namespace cc {
+
+std::vector<ActiveLight> active_lights(const Scene& scene, const std::vector<bool>& mask) {
+    std::vector<ActiveLight> out;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        if (mask.empty() || (i < mask.size() && mask[i])) {
+            out.push_back({&scene.lights[i], prepare_light(scene.lights[i])});
+        }
+    }
+    return out;
+}
+
+Rgb DirectLighting::scaled(const Material& m, const Vec3& N, const Vec3& D, const Vec3& L,
+                           const Rgb& I) const {
+    Rgb c;
+    for (unsigned term : {unsigned{kTermDiffuse}, unsigned{kTermGlossy}}) {
+        if (!(terms_ & term)) continue;
+        const double f = (fault_.term & term) ? fault_.factor : 1.0;
+        c += direct_light(m, N, D, L, I, term) * f;
+    }
+    return c;
+}
+
+Rgb DirectLighting::behind(const Material& m, const Vec3& N, const LightArrival& a) const {
+    if (fault_.kind != FaultInjection::Kind::kUnclampedNdotL || !m.diffuse ||
+        !(terms_ & kTermDiffuse)) {
+        return {};
+    }
+    return *m.diffuse * a.intensity * dot(N, a.to_light);
+}
+
+}  // namespace cc
