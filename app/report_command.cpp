@@ -20,6 +20,7 @@ struct ReportArgs {
     std::string out = "out/report";
     std::string junit;
     std::string scenes = "*";
+    std::string profile = "all";
     std::string renderers;
     std::string shard;
     std::vector<std::string> merge;
@@ -70,6 +71,7 @@ void run_report_command(const ReportArgs& args) {
         o.scenes_dir = args.scenes_dir;
         o.references = args.references;
         o.scene_glob = args.scenes;
+        o.profile = args.profile == "physical" ? SceneProfile::kPhysical : SceneProfile::kAll;
         o.povray.executable = args.povray;
         o.attribution = !args.no_attribution;
         o.engine.fault = parse_fault(args.fault);
@@ -109,9 +111,9 @@ void run_report_command(const ReportArgs& args) {
     write_junit(entries,
                 args.junit.empty() ? out / "junit.xml" : std::filesystem::path(args.junit));
     const ReportSummary s = summarize(entries);
-    std::printf("report: %zu comparisons, %d fail, %d warn, %d pass, %d not supported -> %s\n",
-                entries.size(), s.fail, s.warn, s.pass, s.not_supported,
-                (out / "index.html").c_str());
+    std::printf("report: %s%zu comparisons, %d fail, %d warn, %d pass, %d not supported -> %s\n",
+                args.profile == "physical" ? "profile physical, " : "", entries.size(), s.fail,
+                s.warn, s.pass, s.not_supported, (out / "index.html").c_str());
     std::size_t under_test_runs = 0;
     for (const auto& e : entries) {
         const auto& d = e.attribution_detail;
@@ -149,6 +151,10 @@ void add_report_command(CLI::App& app) {
     cmd->add_option("--out", args->out, "Report folder (default out/report)");
     cmd->add_option("--junit", args->junit, "JUnit XML file (default OUT/junit.xml)");
     cmd->add_option("--scenes", args->scenes, "Glob on scene names (default *)");
+    cmd->add_option("--profile", args->profile,
+                    "all, or physical: of those scenes, the ones whose model a physically based "
+                    "renderer shares (docs/scene-format.md §1.7)")
+        ->check(CLI::IsMember({"all", "physical"}));
     cmd->add_option("--renderers", args->renderers,
                     "Comma-separated reference renderers (default: every one each scene declares)");
     cmd->add_option("--shard", args->shard, "Render and compare slice i of n (i/n)");

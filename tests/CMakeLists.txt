@@ -6,6 +6,9 @@ add_compile_options($<$<CONFIG:Release>:-O1>)
 # Engine unit tests: one executable built from every tests/engine/*_test.cpp.
 file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp)
 add_executable(engine_tests ${ENGINE_TEST_SOURCES})
+# Compiled on its own, so that it leaves the other files' unity batches as they are.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/physical_profile_test.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(engine_tests
     PRIVATE crosscheck_engine GTest::gtest_main nlohmann_json::nlohmann_json
             # glb_mesh_test edits .glb files as tinygltf models.

@@ -19,3 +19,12 @@ add_executable(tolerance_tests ${CMAKE_CURRENT_SOURCE_DIR}/discrimination/tolera
 target_link_libraries(tolerance_tests PRIVATE crosscheck_compare GTest::gtest_main)
 target_compile_definitions(tolerance_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tolerance_tests PROPERTIES LABELS povray)
+
+# The physical profile's scenes discriminate, against both renderers' committed references
+# (labels povray and blender: needs the references, neither renderer).
+add_executable(physical_discrimination_tests
+               ${CMAKE_CURRENT_SOURCE_DIR}/discrimination/physical_test.cpp)
+target_link_libraries(physical_discrimination_tests PRIVATE crosscheck_compare GTest::gtest_main)
+target_compile_definitions(physical_discrimination_tests
+                           PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(physical_discrimination_tests PROPERTIES LABELS "povray;blender")

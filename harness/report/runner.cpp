@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "harness/attribution/attribution.h"
@@ -22,6 +23,7 @@
 #include "harness/report/data_uri.h"
 #include "harness/report/outliers.h"
 #include "harness/store/reference_store.h"
+#include "scene/physical_profile.h"
 #include "scene/scene_loader.h"
 
 namespace cc {
@@ -260,8 +262,13 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
     int index = 0;
     for (const auto& file : list_scenes(o.scenes_dir)) {
         if (::fnmatch(o.scene_glob.c_str(), scene_name(file).c_str(), 0) != 0) continue;
+        std::optional<Scene> profiled;  // a profile reads the model: the scene is loaded first
+        if (o.profile == SceneProfile::kPhysical) {
+            profiled = load_suite_scene(file);
+            if (!in_physical_profile(*profiled)) continue;
+        }
         if (index++ % o.shard_count != o.shard_index - 1) continue;
-        scenes.push_back(load_suite_scene(file));
+        scenes.push_back(profiled ? std::move(*profiled) : load_suite_scene(file));
     }
     std::vector<ReportEntry> entries;
     Progress progress(static_cast<int>(scenes.size()));

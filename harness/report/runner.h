@@ -15,11 +15,18 @@
 
 namespace cc {
 
+// Which canonical scenes a report runs (report --profile).
+enum class SceneProfile {
+    kAll,
+    kPhysical,  // the scenes in_physical_profile() admits (scene/physical_profile.h)
+};
+
 struct ReportOptions {
     std::filesystem::path scenes_dir = "scenes";
     std::filesystem::path references = "references";
-    std::string scene_glob = "*";          // on scene names (fnmatch)
-    std::vector<std::string> renderers;    // empty: every renderer each scene declares
+    std::string scene_glob = "*";               // on scene names (fnmatch)
+    SceneProfile profile = SceneProfile::kAll;  // of the scenes the glob selects
+    std::vector<std::string> renderers;         // empty: every renderer each scene declares
     int shard_index = 1, shard_count = 1;  // this shard takes scenes i, i+n, i+2n, … (1-based)
     bool attribution = true;               // needs the reference renderer on PATH
     PovrayOptions povray;
