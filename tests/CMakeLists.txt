@@ -121,6 +121,15 @@ add_test(NAME attribution.blender
 set_tests_properties(attribution.blender PROPERTIES LABELS blender-drift RESOURCE_LOCK blender
     PASS_REGULAR_EXPRESSION "FAIL blender-plastic vs blender: highlight of light 'key' \\(100%")
 
+# The physical profile (label povray: needs the references): of the two scenes the glob names,
+# only blender-lambert-point is in it (lambert-point's light does not fall off), with both rows.
+add_test(NAME report.profile-physical
+    COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/report-profile-physical --no-stability
+            --no-attribution --profile physical --scenes *lambert-point
+            --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(report.profile-physical PROPERTIES LABELS povray
+    PASS_REGULAR_EXPRESSION "report: profile physical, 2 comparisons, 0 fail, 0 warn, 2 pass")
+
 # Another renderer under test (label povray: needs the references, not POV-Ray): the engine run
 # as an external command passes the report; a command that crashes fails it, with the crash.
 add_test(NAME report.renderer-command
