@@ -100,23 +100,24 @@ const Case kCases[] = {
      [](json& j) {
          j["lights"][0]["falloff"] = {{"type", "none"}};
      },
-     "light 'key': fall-off none, not inverse-square"},
+     "falloff.none: a positional light that does not fall off, not 1/d²"},
     {"povray_fade",
      [](json& j) {
          j["lights"][0]["falloff"] = {{"type", "povray_fade"}, {"distance", 3}, {"power", 2}};
      },
-     "light 'key': fall-off povray_fade, not inverse-square"},
+     "falloff.povray_fade: POV-Ray's fade, not 1/d²"},
     {"no_shadows", [](json& j) { j["lights"][0]["shadows"] = false; },
-     "light 'key': casts no shadows (a physical emitter's visibility is not a switch)"},
+     "shadows.off: a light that casts no shadows (a physical emitter's visibility is not a "
+     "switch)"},
     {"unweighted_highlight",
      [](json& j) { j["materials"]["white"]["highlight"]["times_n_dot_l"] = false; },
-     "material 'white': highlight without ⟨N·L⟩"},
+     "lobe.phong: material 'white' without ⟨N·L⟩"},
     {"ambient",
      [](json& j) {
          j["ambient_light"] = {0.1, 0.1, 0.1};
          j["materials"]["white"]["ambient"] = {0.2, 0.2, 0.2};
      },
-     "material 'white': ambient term"},
+     "term.ambient: light from nowhere, in place of the indirect light"},
     {"ambient_light_no_material_uses",
      [](json& j) {
          j["ambient_light"] = {0.1, 0.1, 0.1};
@@ -139,7 +140,7 @@ const Case kCases[] = {
      },
      ""},
     {"povray_spot_tightness_2", spot(povray_profile(2)),
-     "light 'key': POV-Ray spot tightness 2, not 0"},
+     "spot.povray: light 'key' at tightness 2, not 0"},
     {"povray_spot_tightness_0", spot(povray_profile(0)), ""},
     {"blender_spot", spot({{"type", "blender"}, {"spot_size_degrees", 60}, {"blend", 0.3}}), ""},
     {"directional",
@@ -164,7 +165,7 @@ const Case kCases[] = {
                            {"falloff", {{"type", "inverse_square"}}},
                            {"shadows", true}};
      },
-     "light 'panel': grid area light (shaded from its centre, only its shadows spread)"},
+     "light.grid_area: shaded from its centre, only its shadows spread"},
     {"rect_area",
      [](json& j) {
          j["lights"][0] = {{"name", "panel"},    {"type", "rect_area"},    {"center", {0, 4, 0}},
@@ -182,7 +183,7 @@ const Case kCases[] = {
      ""},
     {"glass_beer_lambert", glass(1001), ""},
     {"glass_rational_fade", glass(2),
-     "object 'ball': interior fade power below 1000 (not Beer–Lambert)"},
+     "interior.fade.rational: POV-Ray's rational fade, not Beer–Lambert absorption"},
 };
 
 class PhysicalProfileFeature : public testing::TestWithParam<Case> {};
@@ -201,17 +202,18 @@ TEST_P(PhysicalProfileFeature, IsNamedOrKeepsTheSceneIn) {
 INSTANTIATE_TEST_SUITE_P(Features, PhysicalProfileFeature, testing::ValuesIn(kCases),
                          [](const testing::TestParamInfo<Case>& p) { return p.param.name; });
 
-// Every feature is named, in the scene's order: lights, then materials, then objects.
+// Every cause is named: the features that alone keep a scene out first, then the refinements.
 TEST(PhysicalProfile, NamesEveryFeature) {
     json j = physical_scene();
     j["lights"][0]["falloff"] = {{"type", "none"}};
     j["lights"][0]["shadows"] = false;
     j["materials"]["white"]["highlight"]["times_n_dot_l"] = false;
-    EXPECT_EQ(features_of(j), (std::vector<std::string>{
-                                  "light 'key': casts no shadows (a physical emitter's visibility "
-                                  "is not a switch)",
-                                  "light 'key': fall-off none, not inverse-square",
-                                  "material 'white': highlight without ⟨N·L⟩"}));
+    EXPECT_EQ(features_of(j),
+              (std::vector<std::string>{
+                  "falloff.none: a positional light that does not fall off, not 1/d²",
+                  "shadows.off: a light that casts no shadows (a physical emitter's visibility is "
+                  "not a switch)",
+                  "lobe.phong: material 'white' without ⟨N·L⟩"}));
 }
 
 // The canonical scenes in the profile (report --profile physical), read from their models.
