@@ -209,6 +209,29 @@ set_tests_properties(example-renderer.pass PROPERTIES LABELS povray
     PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 1 pass, 0 not supported")
 set_tests_properties(example-renderer.not-supported PROPERTIES LABELS povray
     PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 0 pass, 1 not supported")
+# The adapter skeleton of docs/testing-your-renderer.md, examples/renderers/minimal (label povray:
+# needs the references): it passes the camera calibration scene against both references and
+# declines a scene with a sphere (exit status 3: not supported).
+if(OIIOTOOL_EXECUTABLE)
+    set(MINIMAL_ADAPTER
+        "${PROJECT_SOURCE_DIR}/examples/renderers/minimal/minimal-adapter.py {scene} {out}")
+    foreach(_case pass:camera-calibration not-supported:blender-lambert-sun)
+        string(REPLACE ":" ";" _case "${_case}")
+        list(GET _case 0 _name)
+        list(GET _case 1 _scene)
+        add_test(NAME example-minimal.${_name}
+            COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/example-minimal-${_name}
+                    --no-stability --no-attribution --scenes ${_scene}
+                    --renderer-command "${MINIMAL_ADAPTER}"
+                    --scenes-dir ${PROJECT_SOURCE_DIR}/scenes
+                    --references ${PROJECT_SOURCE_DIR}/references)
+    endforeach()
+    set_tests_properties(example-minimal.pass PROPERTIES LABELS povray
+        PASS_REGULAR_EXPRESSION "report: 2 comparisons, 0 fail, 0 warn, 2 pass, 0 not supported")
+    set_tests_properties(example-minimal.not-supported PROPERTIES LABELS povray
+        PASS_REGULAR_EXPRESSION "report: 2 comparisons, 0 fail, 0 warn, 0 pass, 2 not supported")
+endif()
+
 # A renderer under test that fails on the variant scenes: the row says attribution failed, why.
 add_test(NAME report.renderer-command-variants-fail
     COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/report-renderer-command-variants-fail
