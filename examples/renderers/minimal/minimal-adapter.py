@@ -27,7 +27,8 @@ def decline(reason):
 
 
 def check_supported(scene):
-    """Everything this renderer cannot reproduce exactly is declined, never approximated."""
+    """Everything this renderer cannot reproduce exactly is declined, never approximated. The
+    reason names the feature, not the scene's names, so that it reads the same in every scene."""
     if scene["camera"]["type"] != "perspective":
         decline("orthographic camera")
     if scene["image"].get("supersampling", 1) != 1:
@@ -38,12 +39,12 @@ def check_supported(scene):
     for light in scene["lights"]:
         if light["type"] != "directional":
             decline("%s light" % light["type"])
-    for name, material in scene["materials"].items():
+    for material in scene["materials"].values():
         if set(material) != {"diffuse"}:
-            decline("material '%s': a term other than diffuse" % name)
+            decline("a material term other than diffuse")
     for obj in scene["objects"]:
         if obj["type"] != "mesh" or "file" in obj or "normals" in obj or "transform" in obj:
-            decline("object '%s': only inline flat meshes without a transform" % obj["name"])
+            decline("an object other than an inline flat mesh without a transform")
 
 
 def sub(a, b):
