@@ -19,10 +19,11 @@ declare -A allowed=(
     [harness/common]="$base harness/process"
     [harness/compare]="$base harness/store"
     [harness/references]="$base exporters harness/process harness/store harness/common harness/compare"
-    [harness/attribution]="$base"
+    [harness/attribution]="$base harness/store harness/compare"
     [harness/stability]="$base harness/process harness/common harness/compare"
     [harness/bench]="$base exporters harness/process harness/store harness/common harness/compare harness/references"
     [harness/report]="$base exporters harness/process harness/store harness/common harness/compare harness/references harness/attribution harness/stability harness/bench"
+    [harness/coverage]="$base exporters harness/process harness/store harness/references"
 )
 
 status=0
