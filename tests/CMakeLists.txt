@@ -6,9 +6,10 @@ add_compile_options($<$<CONFIG:Release>:-O1>)
 # Engine unit tests: one executable built from every tests/engine/*_test.cpp.
 file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp)
 add_executable(engine_tests ${ENGINE_TEST_SOURCES})
-# Compiled alone: in a unity batch it would shift the other files' batches, joining helpers of
+# Compiled alone: in a unity batch each would shift the other files' batches, joining helpers of
 # the same name.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/scene_features_test.cpp
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/physical_profile_test.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/engine/scene_features_test.cpp
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(engine_tests
     PRIVATE crosscheck_engine GTest::gtest_main nlohmann_json::nlohmann_json
@@ -131,6 +132,15 @@ add_test(NAME attribution.blender
             --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
 set_tests_properties(attribution.blender PROPERTIES LABELS blender-drift RESOURCE_LOCK blender
     PASS_REGULAR_EXPRESSION "FAIL blender-plastic vs blender: highlight of light 'key' \\(100%")
+
+# The physical profile (label povray: needs the references): of the two scenes the glob names,
+# only blender-lambert-point is in it (lambert-point's light does not fall off), with both rows.
+add_test(NAME report.profile-physical
+    COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/report-profile-physical --no-stability
+            --no-attribution --profile physical --scenes *lambert-point
+            --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(report.profile-physical PROPERTIES LABELS povray
+    PASS_REGULAR_EXPRESSION "report: profile physical, 2 comparisons, 0 fail, 0 warn, 2 pass")
 
 # Attribution's visibility term (label povray-drift: POV-Ray renders the variants): a renderer
 # that shadows every light, its copy of the scene edited so, is named by the shadows of the light
@@ -290,6 +300,29 @@ set_tests_properties(example-renderer.pass PROPERTIES LABELS povray
     PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 1 pass, 0 not supported")
 set_tests_properties(example-renderer.not-supported PROPERTIES LABELS povray
     PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 0 pass, 1 not supported")
+# The adapter skeleton of docs/testing-your-renderer.md, examples/renderers/minimal (label povray:
+# needs the references): it passes the camera calibration scene against both references and
+# declines a scene with a sphere (exit status 3: not supported).
+if(OIIOTOOL_EXECUTABLE)
+    set(MINIMAL_ADAPTER
+        "${PROJECT_SOURCE_DIR}/examples/renderers/minimal/minimal-adapter.py {scene} {out}")
+    foreach(_case pass:camera-calibration not-supported:blender-lambert-sun)
+        string(REPLACE ":" ";" _case "${_case}")
+        list(GET _case 0 _name)
+        list(GET _case 1 _scene)
+        add_test(NAME example-minimal.${_name}
+            COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/example-minimal-${_name}
+                    --no-stability --no-attribution --scenes ${_scene}
+                    --renderer-command "${MINIMAL_ADAPTER}"
+                    --scenes-dir ${PROJECT_SOURCE_DIR}/scenes
+                    --references ${PROJECT_SOURCE_DIR}/references)
+    endforeach()
+    set_tests_properties(example-minimal.pass PROPERTIES LABELS povray
+        PASS_REGULAR_EXPRESSION "report: 2 comparisons, 0 fail, 0 warn, 2 pass, 0 not supported")
+    set_tests_properties(example-minimal.not-supported PROPERTIES LABELS povray
+        PASS_REGULAR_EXPRESSION "report: 2 comparisons, 0 fail, 0 warn, 0 pass, 2 not supported")
+endif()
+
 # A renderer under test that fails on the variant scenes: the row says attribution failed, why.
 add_test(NAME report.renderer-command-variants-fail
     COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/report-renderer-command-variants-fail
