@@ -17,6 +17,9 @@ packages=(
   python3
   # reference renderers
   povray blender
+  # the Sunflow renderer under test (examples/renderers/sunflow): the renderer, and the JDK
+  # that compiles its driver
+  sunflow default-jdk-headless
   # the report's browser test (Node.js and npm below, only if the machine has none)
   chromium
 )
