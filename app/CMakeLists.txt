@@ -2,6 +2,7 @@ add_executable(crosscheck
     bench_command.cpp
     check_command.cpp
     compare_command.cpp
+    conformance_command.cpp
     export_command.cpp
     main.cpp
     print_compare.cpp

@@ -8,6 +8,7 @@
 #include "app/bench_command.h"
 #include "app/check_command.h"
 #include "app/compare_command.h"
+#include "app/conformance_command.h"
 #include "app/exit_codes.h"
 #include "app/export_command.h"
 #include "app/refs_command.h"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
     cc::app::add_report_command(app);
     cc::app::add_bench_command(app);
     cc::app::add_tabulate_command(app);
+    cc::app::add_conformance_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

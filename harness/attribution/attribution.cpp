@@ -19,6 +19,23 @@ double excess_diff(const Image& a, const Image& b, double noise, double* max_err
     return s;
 }
 
+void fit_factor(const Image& tested, const Image& reference, Share& share) {
+    double tr = 0, rr = 0;
+    for (std::size_t i = 0; i < tested.pixels.size(); ++i) {
+        tr += double(tested.pixels[i]) * double(reference.pixels[i]);
+        rr += double(reference.pixels[i]) * double(reference.pixels[i]);
+    }
+    if (rr <= 0) return;
+    share.factor = tr / rr;
+    double scaled = 0, whole = 0;
+    for (std::size_t i = 0; i < tested.pixels.size(); ++i) {
+        const double t = tested.pixels[i], r = reference.pixels[i];
+        scaled += (t - share.factor * r) * (t - share.factor * r);
+        whole += (t - r) * (t - r);
+    }
+    share.factor_explains = whole > 0 ? 1 - scaled / whole : 0;
+}
+
 Image subtract(const Image& a, const Image& b) {
     Image out = a;
     for (std::size_t i = 0; i < out.pixels.size(); ++i) out.pixels[i] -= b.pixels[i];
@@ -157,6 +174,7 @@ Attribution attribute(const Scene& scene, const VariantRender& under_test,
     for (std::size_t i = 0; i < v.parts.size(); ++i) {
         Share s{v.parts[i].name, 0, 0};
         s.share = excess_diff(tested[i], refs[i], noise, &s.max_error);
+        fit_factor(tested[i], refs[i], s);
         (v.parts[i].by_light ? a.by_light : a.by_term).push_back(s);
     }
     if (v.flat) {
@@ -166,6 +184,7 @@ Attribution attribute(const Scene& scene, const VariantRender& under_test,
         const Image r = subtract(refs[n], refs[n + 1]);
         Share s{"mirror", 0, 0};
         s.share = excess_diff(e, r, 2 * noise, &s.max_error);
+        fit_factor(e, r, s);
         a.by_term.push_back(s);
     }
     normalise(a.by_light);

@@ -22,6 +22,11 @@ struct Share {
     // reference's encoding noise is no one's share.
     double share = 0;
     double max_error = 0;
+    // The scale that fits the reference's part onto the renderer's, s = Σ t·r / Σ r² (least
+    // squares over every pixel and channel), and the fraction of the difference it explains,
+    // 1 − Σ (t − s·r)² / Σ (t − r)²: a part off by a constant factor has explains ≈ 1.
+    double factor = 1;
+    double factor_explains = 0;
 };
 
 struct Attribution {

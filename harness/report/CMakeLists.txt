@@ -1,4 +1,4 @@
-add_library(crosscheck_report bench_section.cpp data_uri.cpp entry.cpp local_global.cpp outliers.cpp
+add_library(crosscheck_report bench_section.cpp conformance.cpp data_uri.cpp entry.cpp local_global.cpp outliers.cpp
                               runner.cpp writer.cpp)
 target_link_libraries(crosscheck_report
     PUBLIC crosscheck_attribution crosscheck_bench crosscheck_stability crosscheck_references

@@ -81,7 +81,11 @@ void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o,
         auto shares = [](const std::vector<Share>& v) {
             nlohmann::json out = nlohmann::json::array();
             for (const auto& s : v) {
-                out.push_back({{"part", s.part}, {"share", s.share}, {"max_error", s.max_error}});
+                out.push_back({{"part", s.part},
+                               {"share", s.share},
+                               {"max_error", s.max_error},
+                               {"factor", s.factor},
+                               {"factor_explains", s.factor_explains}});
             }
             return out;
         };

@@ -32,3 +32,21 @@ add_test(NAME conformance.sunflow
 set_tests_properties(conformance.sunflow PROPERTIES LABELS conformance
     FIXTURES_SETUP conformance.sunflow RESOURCE_LOCK "povray;blender" TIMEOUT 900
     PASS_REGULAR_EXPRESSION "report: [0-9]+ comparisons, ")
+
+# conformance.sunflow-highlight: a Phong highlight without ⟨N·L⟩ under an inverse-square light
+# (checks/phong-inverse-square.json; no scene of the suite has one), which Sunflow renders with
+# ⟨N·L⟩ (ShadingState.specularPhong): the report must name the highlight. Its POV-Ray reference
+# is made in the build folder first.
+set(_checks ${CMAKE_BINARY_DIR}/conformance/sunflow-checks)
+add_test(NAME conformance.sunflow-highlight-reference
+    COMMAND crosscheck refs --scenes-dir ${CMAKE_CURRENT_SOURCE_DIR}/checks
+            --references ${_checks}/references)
+set_tests_properties(conformance.sunflow-highlight-reference PROPERTIES LABELS conformance
+    FIXTURES_SETUP conformance.sunflow-checks RESOURCE_LOCK povray)
+add_test(NAME conformance.sunflow-highlight
+    COMMAND crosscheck report --no-stability --scenes-dir ${CMAKE_CURRENT_SOURCE_DIR}/checks
+            --references ${_checks}/references --out ${_checks}/report
+            --renderer-command ${SUNFLOW_COMMAND} --timeout 120)
+set_tests_properties(conformance.sunflow-highlight PROPERTIES LABELS conformance
+    FIXTURES_REQUIRED conformance.sunflow-checks RESOURCE_LOCK povray
+    PASS_REGULAR_EXPRESSION "FAIL phong-inverse-square vs povray: [^\n]*highlight of light 'key'")

@@ -134,9 +134,13 @@ def apply_normal(m, n):
 # reflected rays and measures a light's distance (ShadingState.faceforward: p += bias·N_g,
 # bias = max(0.001, 25 ulp)), which changes an inverse-square light by up to 2e-3/d of itself.
 # The scene's unit is free (docs/scene-format.md §1.1): one scene unit is UNIT Sunflow units, so
-# the offset is 1e-6 of a scene unit and the light's change 2e-6/d. Lengths are multiplied by
-# UNIT, a point light's power by UNIT² (its radiance falls as 1/d²).
-UNIT = 100.0
+# the offset is 1e-3/UNIT of a scene unit. Lengths are multiplied by UNIT, a point light's power
+# by UNIT² (its radiance falls as 1/d²). A smaller offset lets a shadow ray meet its own surface
+# again in float arithmetic (shadow acne). Measured on the suite: UNIT 1 puts 85 % of
+# physical-shadows-point's pixels over 2 steps (28 at most); UNIT 100 blackens 5 isolated pixels
+# of diffuse-ramp on the terminator; UNIT 10 leaves 10 pixels over 2 steps; UNIT 30 passes
+# physical-shadows-point, blender-lambert-point, diffuse-ramp and hard-shadows-directional.
+UNIT = 30.0
 
 
 def num(x):
