@@ -81,3 +81,4 @@ add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(examples/renderers)

@@ -66,6 +66,13 @@ if [ ! -d "$root/tests/browser/node_modules/playwright-core" ]; then
   (cd "$root/tests/browser" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 fi
 
+# The three.js renderer under test (examples/renderers/threejs): three.js and the same
+# playwright-core, pinned by its package-lock.json.
+if [ ! -d "$root/examples/renderers/threejs/node_modules/three" ]; then
+  echo "install-deps: npm ci in examples/renderers/threejs" >&2
+  (cd "$root/examples/renderers/threejs" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+fi
+
 # The schema test validates scenes with Ajv, pinned by tests/schema/package-lock.json.
 if [ ! -d "$root/tests/schema/node_modules/ajv" ]; then
   echo "install-deps: npm ci in tests/schema" >&2

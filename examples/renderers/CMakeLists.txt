@@ -1,0 +1,2 @@
+# Real renderers under test, one folder each (docs/testing-your-renderer.md).
+add_subdirectory(threejs)
