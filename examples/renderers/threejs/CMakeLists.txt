@@ -12,7 +12,15 @@ if(NODE_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/three)
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     # Attribution renders the failing scenes' variants with POV-Ray and Blender.
     set_tests_properties(conformance.threejs PROPERTIES LABELS conformance
-        RESOURCE_LOCK "povray;blender" TIMEOUT 1800)
+        RESOURCE_LOCK "povray;blender" TIMEOUT 1800 FIXTURES_SETUP threejs-images)
+    # Lambert, ambient and camera agree within the bound bound.mjs states (the rasteriser's
+    # sub-pixel vertex positions), on the images the run kept.
+    add_test(NAME conformance.threejs-lambert-bound
+        COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bound.mjs
+                ${CMAKE_BINARY_DIR}/conformance/threejs/images ${PROJECT_SOURCE_DIR}/scenes
+                ${PROJECT_SOURCE_DIR}/references)
+    set_tests_properties(conformance.threejs-lambert-bound PROPERTIES LABELS conformance
+        FIXTURES_REQUIRED threejs-images)
 else()
     message(WARNING "node or examples/renderers/threejs/node_modules not found: conformance.threejs is not registered (tools/install-deps.sh installs them)")
 endif()

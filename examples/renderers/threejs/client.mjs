@@ -28,7 +28,7 @@ for (const o of scene.objects || []) {
   }
 }
 
-const body = JSON.stringify({ scene: text, files });
+const body = JSON.stringify({ name: path.basename(scenePath), scene: text, files });
 const answer = await new Promise((resolve, reject) => {
   const req = http.request({ host: '127.0.0.1', port: Number(port), path: '/render', method: 'POST',
     headers: { 'content-type': 'application/json', 'content-length': Buffer.byteLength(body) } }, res => {

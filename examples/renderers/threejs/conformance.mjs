@@ -1,7 +1,8 @@
 // Runs the canonical suite with three.js as the renderer under test: starts the render server
 // (server.mjs: one Chromium for the whole run), runs `crosscheck report --renderer-command
 // 'client.mjs PORT {scene} {out}'` with the given report options, prints its output, the run's
-// counts from results.json and its wall time, and stops the server.
+// counts from results.json and its wall time, and stops the server. three.js' images are kept
+// in OUT/images (for bound.mjs).
 //
 //   node examples/renderers/threejs/conformance.mjs build/bin/crosscheck --out build/conformance/threejs \
 //       [more report options]
@@ -24,13 +25,14 @@ if (!crosscheck || outIndex < 0 || !reportArgs[outIndex + 1]) {
 }
 const out = path.resolve(reportArgs[outIndex + 1]);
 
+fs.rmSync(path.join(out, 'results.json'), { force: true });
+fs.rmSync(path.join(out, 'images'), { recursive: true, force: true });
 const started = Date.now();
-const server = await startServer();
+const server = await startServer({ keep: path.join(out, 'images') });
 console.log(`three.js r${server.info.three} on ${server.info.renderer}, render server on 127.0.0.1:${server.port} (${Date.now() - started} ms to start)`);
 // The client is named by its absolute path: the one file of the repository the confined
 // renderer command can see (docs/testing-your-renderer.md).
 const command = `${path.join(here, 'client.mjs')} ${server.port} {scene} {out}`;
-fs.rmSync(path.join(out, 'results.json'), { force: true });
 const status = await new Promise(resolve => {
   const child = spawn(crosscheck, ['report', '--renderer-command', command, ...reportArgs], { stdio: 'inherit' });
   child.on('exit', (code, signal) => resolve(signal ? 128 : code));

@@ -51,10 +51,13 @@ const gl = renderer.getContext();
 const linear = c => new THREE.Color().setRGB(c[0], c[1], c[2], THREE.LinearSRGBColorSpace);
 const vec = a => new THREE.Vector3(a[0], a[1], a[2]);
 
-// A sphere is a latitude-longitude mesh of this many segments around: its polygon lies within
-// r·(1 − cos(π/256)) = 7.5e-5·r of the sphere (a silhouette moved by that), and its normalised
-// interpolated normals are the sphere's radial direction through the point of the facet.
-const kSphereSegments = 256;
+// A sphere is a latitude-longitude mesh (SphereGeometry) of this many segments around and half
+// as many rings: its polygon lies within r·(1 − cos(π/300)) = 5.5e-5·r of the sphere (a
+// silhouette moved by that), and its normalised interpolated normals are the sphere's radial
+// direction through the point of the facet. The suite shows a pixel or two where a ray passes
+// between facets (bound.mjs); their places move with the count (256: one on the unlit side of
+// the sphere of four scenes; 300: one in diffuse-ramp).
+const kSphereSegments = 300;
 
 // The shadow-map side, one texture per light (a cube of six for a point light).
 const kShadowMapSize = 2048;
@@ -226,22 +229,27 @@ function bounds(scene, objects) {
 
 const kPi = Math.PI;
 
-function addLight(root, l, box, shadowNear) {
+function addLight(root, l, box, objectBox, shadowNear) {
   const sphere = box.getBoundingSphere(new THREE.Sphere());
   let light;
   if (l.type === 'directional') {
     light = new THREE.DirectionalLight(linear(l.intensity), kPi);
     const d = vec(l.direction).normalize();
-    light.target.position.copy(sphere.center);
-    light.position.copy(sphere.center).addScaledVector(d, -2 * sphere.radius);
+    // The shadow camera (orthographic, along the light) covers the finite objects' bounding
+    // sphere; a plane outside it casts nothing into the map, and a point outside it is lit.
+    const casters = objectBox.getBoundingSphere(new THREE.Sphere());
+    light.target.position.copy(casters.center);
+    light.position.copy(casters.center).addScaledVector(d, -2 * casters.radius);
     if (l.shadows) {
-      // The shadow camera covers the finite objects' bounding sphere; a plane outside it casts
-      // no shadow map texels.
       const c = light.shadow.camera;
-      c.left = c.bottom = -sphere.radius;
-      c.right = c.top = sphere.radius;
-      c.near = sphere.radius * 1e-3;
-      c.far = 4 * sphere.radius;
+      c.left = c.bottom = -casters.radius;
+      c.right = c.top = casters.radius;
+      c.near = casters.radius * 1e-3;
+      c.far = 4 * casters.radius;
+      // A texel of the map is 2r/size wide; a receiver is moved along its normal by two texels
+      // before the depth comparison (three.js' normalBias), else a curved surface shadows
+      // itself in a pattern of texels (acne). The shadow's edge moves by as much.
+      light.shadow.normalBias = 2 * (2 * casters.radius / kShadowMapSize);
     }
   } else {
     const decay = l.falloff.type === 'inverse_square' ? 2 : 0;
@@ -263,7 +271,6 @@ function addLight(root, l, box, shadowNear) {
   if (l.shadows) {
     light.shadow.mapSize.set(kShadowMapSize, kShadowMapSize);
     light.shadow.bias = -1e-4;
-    light.shadow.normalBias = 0;
   }
   root.add(light);
   if (light.target) root.add(light.target);
@@ -318,7 +325,10 @@ async function build(scene, files) {
     root.add(mesh);
   }
   const shadowNear = 1e-3 * sphere.radius;
-  for (const l of scene.lights) addLight(root, l, box, shadowNear);
+  const objectBox = new THREE.Box3();
+  for (const o of objects) objectBox.expandByObject(o);
+  if (objectBox.isEmpty()) objectBox.copy(box);
+  for (const l of scene.lights) addLight(root, l, box, objectBox, shadowNear);
 
   const W = scene.image.width, H = scene.image.height;
   let camera;

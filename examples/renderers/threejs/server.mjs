@@ -30,7 +30,11 @@ const kChromiumArgs = ['--headless', '--no-sandbox', '--disable-gpu', '--disable
 
 const kTypes = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript' };
 
-export async function startServer({ port = 0, log = () => {} } = {}) {
+// `keep`, when given, is a folder where each rendered image is also written as NAME.exr, NAME
+// the scene file's name without .json (the canonical scenes keep their names; attribution's
+// variants have their own), for bound.mjs.
+export async function startServer({ port = 0, log = () => {}, keep = null } = {}) {
+  if (keep) fs.mkdirSync(keep, { recursive: true });
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: kChromiumArgs });
   const page = await browser.newPage();
   const pageErrors = [];
@@ -60,6 +64,9 @@ export async function startServer({ port = 0, log = () => {} } = {}) {
     const out = await page.evaluate(([s, f]) => window.crosscheckRender(s, f),
       [scene, Object.fromEntries(Object.entries(body.files || {}))]);
     log(`rendered ${scene.image.width}x${scene.image.height} in ${Date.now() - t0} ms (${JSON.stringify(out.ms)})`);
+    if (keep && typeof body.name === 'string') {
+      fs.writeFileSync(path.join(keep, path.basename(body.name).replace(/\.json$/, '') + '.exr'), Buffer.from(out.exr, 'base64'));
+    }
     return { status: 0, exr: out.exr, messages: pageErrors.slice() };
   }
 
