@@ -3,9 +3,11 @@
 //
 //   node examples/renderers/threejs/bound.mjs OUT/images scenes references
 //
-// Scenes: every canonical scene three.js rendered whose lights cast no shadows and whose
-// materials have no highlight (the scene's property, not a list): Lambert, ambient and camera
-// only. Against each of its references, per pixel and channel, with g the reference's local
+// Scenes: every canonical scene three.js rendered whose materials have no highlight (the
+// scene's property, not a list): Lambert, ambient and camera. Those whose lights cast no
+// shadows are checked; those with shadows are measured and listed, not checked (three.js'
+// shadow maps, page.js). Writes OUT/bound.json: per scene and reference, the pixels over the
+// bound and whether it was checked. Against each of its references, per pixel and channel, with g the reference's local
 // variation (the larger one-sided difference to the horizontal neighbours plus the same
 // vertically) and s the reference's encoding step, |three.js − reference| ≤ g/16 + 2·s for all
 // but 0.1 % of the pixels.
@@ -38,14 +40,17 @@ function readExr(file) {
   return { width: t.width, height: t.height, data: t.data, channels: t.data.length / (t.width * t.height) };
 }
 
-const lambertOnly = s => s.lights.every(l => !l.shadows) && Object.values(s.materials).every(m => !m.highlight);
+const lambert = s => Object.values(s.materials).every(m => !m.highlight);
+const shadowless = s => s.lights.every(l => !l.shadows);
+const rows = [];
 
 let failures = 0, checked = 0;
 for (const file of fs.readdirSync(scenesDir).filter(f => f.endsWith('.json')).sort()) {
   const name = file.replace(/\.json$/, '');
   const image = path.join(imagesDir, `${name}.exr`);
   const scene = JSON.parse(fs.readFileSync(path.join(scenesDir, file), 'utf8'));
-  if (!fs.existsSync(image) || !lambertOnly(scene)) continue;
+  if (!fs.existsSync(image) || !lambert(scene)) continue;
+  const checkedScene = shadowless(scene);
   const a = readExr(image);
   for (const renderer of scene.meta.references) {
     const r = readExr(path.join(referencesDir, renderer, `${name}.exr`));
@@ -70,10 +75,16 @@ for (const file of fs.readdirSync(scenesDir).filter(f => f.endsWith('.json')).so
     }
     const percent = 100 * overFine / (W * H);
     const ok = percent <= 0.1;
-    checked++;
-    if (!ok) failures++;
-    console.log(`${ok ? 'ok  ' : 'FAIL'} ${name} vs ${renderer}: ${overFine} of ${W * H} pixels (${percent.toFixed(3)} %, at most 0.1 %) over g/16 + 2 steps${where.length ? ': ' + where.join(', ') : ''}${overFine > 5 ? ', …' : ''}`);
+    if (checkedScene) {
+      checked++;
+      if (!ok) failures++;
+    }
+    rows.push({ scene: name, renderer, checked: checkedScene, pixels: W * H, pixels_over: overFine, percent_over: percent, within: ok });
+    console.log(`${checkedScene ? (ok ? 'ok  ' : 'FAIL') : 'info'} ${name} vs ${renderer}: ${overFine} of ${W * H} pixels (${percent.toFixed(3)} %, at most 0.1 %) over g/16 + 2 steps${where.length ? ': ' + where.join(', ') : ''}${overFine > 5 ? ', …' : ''}`);
   }
 }
+fs.writeFileSync(path.join(imagesDir, '..', 'bound.json'), JSON.stringify({
+  rule: '|three.js - reference| <= g/16 + 2 steps for all but 0.1 % of the pixels (g: the reference\'s local variation)',
+  entries: rows }, null, 1) + '\n');
 console.log(`${checked - failures} passed, ${failures} failed`);
 process.exit(failures > 0 || checked === 0 ? 1 : 0);
