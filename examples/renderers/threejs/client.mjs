@@ -17,15 +17,21 @@ if (!port || !scenePath || !outPath) {
   process.exit(2);
 }
 
-const text = fs.readFileSync(scenePath, 'utf8');
-const scene = JSON.parse(text);
-// Mesh files, relative to the scene's folder as the scene names them (crosscheck copies them
-// beside the scene).
+let text;
 const files = {};
-for (const o of scene.objects || []) {
-  if (o.type === 'mesh' && typeof o.file === 'string') {
-    files[o.file] = fs.readFileSync(path.resolve(path.dirname(scenePath), o.file)).toString('base64');
+try {
+  text = fs.readFileSync(scenePath, 'utf8');
+  const scene = JSON.parse(text);
+  // Mesh files, relative to the scene's folder as the scene names them (crosscheck copies them
+  // beside the scene).
+  for (const o of scene.objects || []) {
+    if (o.type === 'mesh' && typeof o.file === 'string') {
+      files[o.file] = fs.readFileSync(path.resolve(path.dirname(scenePath), o.file)).toString('base64');
+    }
   }
+} catch (e) {
+  process.stderr.write(`client.mjs: ${scenePath}: ${e.message}\n`);
+  process.exit(1);
 }
 
 const body = JSON.stringify({ name: path.basename(scenePath), scene: text, files });

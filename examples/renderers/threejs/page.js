@@ -263,6 +263,8 @@ function addLight(root, l, box, objectBox, shadowNear) {
     }
     light.position.copy(vec(l.position));
     if (l.shadows) {
+      // The shadow camera reaches past every finite object; a receiver beyond its far plane (a
+      // far part of a plane, in a shadow cone that runs to the horizon) is lit.
       light.shadow.camera.near = shadowNear;
       light.shadow.camera.far = 4 * sphere.radius + light.position.distanceTo(sphere.center);
     }
