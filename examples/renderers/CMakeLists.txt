@@ -3,11 +3,12 @@
 # with the renderer in the engine's place, writes <build>/conformance/NAME/results.json and sets
 # up the fixture of the same name.
 add_subdirectory(sunflow)
+add_subdirectory(threejs)
 
 # conformance.table: the conformance table (docs/conformance.md) made from the runs' results
 # must be the committed one. Every renderer's run is required: a run that is absent (its test not
 # registered, or its results.json not written) fails the table, it is not left out of it.
-set(CONFORMANCE_RENDERERS sunflow)
+set(CONFORMANCE_RENDERERS sunflow threejs)
 set(_results "")
 set(_fixtures "")
 foreach(_renderer IN LISTS CONFORMANCE_RENDERERS)
