@@ -122,6 +122,38 @@ add_test(NAME attribution.blender
 set_tests_properties(attribution.blender PROPERTIES LABELS blender-drift RESOURCE_LOCK blender
     PASS_REGULAR_EXPRESSION "FAIL blender-plastic vs blender: highlight of light 'key' \\(100%")
 
+# Attribution's visibility term (label povray-drift: POV-Ray renders the variants): a renderer
+# that shadows every light, its copy of the scene edited so, is named by the shadows of the light
+# stated without shadows.
+add_test(NAME attribution.shadows-of-a-light-without-shadows
+    COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/attribution-shadows --no-stability
+            --scenes lambert-directional
+            --renderer-command "sed -i -E 's/\"shadows\": *false/\"shadows\": true/g' {scene} && $<TARGET_FILE:crosscheck> render {scene} -o {out}"
+            --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(attribution.shadows-of-a-light-without-shadows PROPERTIES
+    LABELS povray-drift RESOURCE_LOCK povray
+    PASS_REGULAR_EXPRESSION "FAIL lambert-directional vs povray: shadows of light 'sun' \\(100% of the light's difference")
+
+# A failing statistical row is attributed by the z-tests of its variants (label blender: each
+# variant of these scenes is the scene itself, so the committed reference serves and Blender is
+# not run): a 5 % diffuse fault of the light, or of the environment, is named.
+foreach(_case "cornell-box-1@panel@light 'panel'" "env-lambert-forest@environment@the environment")
+    string(REPLACE "@" ";" _case "${_case}")
+    list(GET _case 0 _scene)
+    list(GET _case 1 _light)
+    list(GET _case 2 _named)
+    add_test(NAME attribution.statistical.${_scene}
+        COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/attribution-statistical-${_scene}
+                --no-stability --scenes ${_scene} --inject-fault scale:diffuse:${_light}:1.05
+                --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+    set_tests_properties(attribution.statistical.${_scene} PROPERTIES LABELS blender
+        PASS_REGULAR_EXPRESSION "FAIL ${_scene} vs blender: diffuse of ${_named} \\(z = [0-9.e+]+, [0-9]+ pixels failing by term")
+endforeach()
+# The engine's fault injection does not reach the environment light yet (its direct light is
+# computed apart from the lights' direct-lighting module): until it does, the environment case
+# would fail on the engine, not on the attribution.
+set_tests_properties(attribution.statistical.env-lambert-forest PROPERTIES DISABLED TRUE)
+
 # Another renderer under test (label povray: needs the references, not POV-Ray): the engine run
 # as an external command passes the report; a command that crashes fails it, with the crash.
 add_test(NAME report.renderer-command
@@ -163,6 +195,55 @@ foreach(_case
     set_tests_properties(report.renderer-command-${_name} PROPERTIES LABELS povray
         PASS_REGULAR_EXPRESSION "FAIL lambert-point vs povray: the renderer under test .*${_cause}")
 endforeach()
+
+# A statistical reference against a renderer under test (label blender: needs the references,
+# not Blender): the engine's seeded runs through {seed} pass (blender-under-test.<scene>,
+# tests/scene_tests.cmake.in); with one light's intensity 2 % higher in its copy of the scene
+# (python3 edits it) they fail the z-test; without {seed}, the one image is judged under the
+# stated assumption and the check says so.
+set(_scale_panel "/usr/bin/python3 -c \"import json,sys; f=sys.argv[1]; s=json.load(open(f)); [l.update(intensity=[1.02*c for c in l['intensity']]) for l in s['lights'] if l['name']=='panel']; json.dump(s,open(f,'w'))\" {scene}")
+foreach(_scene blender-area-light cornell-box-1)
+    add_test(NAME statistical-under-test.light-2-percent.${_scene}
+        COMMAND crosscheck check ${PROJECT_SOURCE_DIR}/scenes/${_scene}.json --renderer blender
+                --references ${PROJECT_SOURCE_DIR}/references
+                --renderer-command "${_scale_panel} && $<TARGET_FILE:crosscheck> render {scene} -o {out} --seed {seed}")
+    set_tests_properties(statistical-under-test.light-2-percent.${_scene} PROPERTIES LABELS blender
+        PASS_REGULAR_EXPRESSION "8 runs of the renderer under test .* z-test: .*: FAIL")
+endforeach()
+add_test(NAME statistical-under-test.one-image
+    COMMAND crosscheck check ${PROJECT_SOURCE_DIR}/scenes/blender-area-light.json --renderer blender
+            --references ${PROJECT_SOURCE_DIR}/references
+            --renderer-command "$<TARGET_FILE:crosscheck> render {scene} -o {out}")
+set_tests_properties(statistical-under-test.one-image PROPERTIES LABELS blender
+    PASS_REGULAR_EXPRESSION "of one image \\(the command has no \\{seed\\}\\), assuming it is one draw with the per-pixel variance of one of the reference's 8 runs")
+add_test(NAME statistical-under-test.report
+    COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/statistical-under-test-report --no-stability
+            --scenes blender-area-light --renderer-command "$<TARGET_FILE:crosscheck> render {scene} -o {out} --seed {seed}"
+            --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(statistical-under-test.report PROPERTIES LABELS blender
+    PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 1 pass")
+
+# A renderer under test held to a looser stated tolerance (label povray: needs the references):
+# the engine with its diffuse 6e-5 too bright fails lambert-point's tolerance and passes 4 x it,
+# the check saying which it was held to.
+set(_slightly_off "$<TARGET_FILE:crosscheck> render {scene} -o {out} --inject-fault scale:diffuse:key:1.00006")
+add_test(NAME check.tolerance-scale.scene
+    COMMAND crosscheck check ${PROJECT_SOURCE_DIR}/scenes/lambert-point.json
+            --references ${PROJECT_SOURCE_DIR}/references --renderer-command "${_slightly_off}")
+set_tests_properties(check.tolerance-scale.scene PROPERTIES LABELS povray WILL_FAIL TRUE)
+add_test(NAME check.tolerance-scale.loosened
+    COMMAND crosscheck check ${PROJECT_SOURCE_DIR}/scenes/lambert-point.json
+            --references ${PROJECT_SOURCE_DIR}/references --renderer-command "${_slightly_off}"
+            --tolerance-scale 4 --tolerance-reason "float32 arithmetic")
+set_tests_properties(check.tolerance-scale.loosened PROPERTIES LABELS povray
+    PASS_REGULAR_EXPRESSION "tolerance: held to 4 x the scene's tolerance \\(fail_steps 8, hard_fail 0.004, fail_percent 0.1\\): float32 arithmetic;.*PASS")
+add_test(NAME report.tolerance-scale
+    COMMAND crosscheck report --out ${CMAKE_BINARY_DIR}/report-tolerance-scale --no-stability
+            --scenes lambert-point --renderer-command "${_slightly_off}"
+            --tolerance-scale 4 --tolerance-reason "float32 arithmetic"
+            --scenes-dir ${PROJECT_SOURCE_DIR}/scenes --references ${PROJECT_SOURCE_DIR}/references)
+set_tests_properties(report.tolerance-scale PROPERTIES LABELS povray
+    PASS_REGULAR_EXPRESSION "report: 1 comparisons, 0 fail, 0 warn, 1 pass")
 
 # One pixel of the engine's image made white (oiiotool, installed with OpenImageIO): the row's
 # cause is that isolated pixel, the rest of the image within the threshold, no edge shift and no

@@ -65,13 +65,20 @@ const nlohmann::json* top_share(const ReportEntry& e, const char* kind) {
     return &d[kind][0];
 }
 
-// The features a failing row's attribution names: its largest term (harness/attribution), and
-// for a visibility term the light's shadows setting.
+constexpr std::string_view kShadowsOf = "shadows of light '";
+
+bool names_shadows(const ReportEntry& e) {
+    return e.attribution.rfind(kShadowsOf, 0) == 0;
+}
+
+// The features a failing row's attribution names (harness/attribution): the shadows of a light
+// when they carry most of its difference (the light's shadows setting), else the largest term.
 std::vector<Feature> cause_features(const ReportEntry& e, const Scene& scene,
                                     const FeatureSet& features) {
     const nlohmann::json* term = top_share(e, "by_term");
-    if (!term) return {};
-    const std::string part = (*term)["part"].get<std::string>();
+    if (!term && !names_shadows(e)) return {};
+    const std::string part = names_shadows(e) ? e.attribution.substr(0, e.attribution.find(" ("))
+                                              : (*term)["part"].get<std::string>();
     std::vector<Feature> out;
     const auto add_if_used = [&](Feature f) {
         if (features.has(f)) out.push_back(f);
@@ -112,7 +119,7 @@ std::vector<Feature> cause_features(const ReportEntry& e, const Scene& scene,
 std::string cause_text(const ReportEntry& e) {
     std::string cause = e.attribution.substr(0, e.attribution.find(" ("));
     if (cause.empty()) cause = "unattributed difference";
-    if (const nlohmann::json* term = top_share(e, "by_term")) {
+    if (const nlohmann::json* term = top_share(e, "by_term"); term && !names_shadows(e)) {
         if (term->contains("factor") && term->contains("factor_explains") &&
             (*term)["factor"].is_number() && (*term)["factor_explains"].is_number() &&
             (*term)["factor_explains"].get<double>() >= 0.9) {
