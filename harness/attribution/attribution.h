@@ -26,13 +26,13 @@ struct Share {
     // reference's encoding noise is no one's share. Of a statistical attribution: of Σ |z|.
     double share = 0;
     double max_error = 0;
+    double z = 0;  // a statistical attribution's global z-score of the part's variant
+    long long failing_pixels = 0;  // and its pixels that fail the per-pixel test
     // The scale that fits the reference's part onto the renderer's, s = Σ t·r / Σ r² (least
     // squares over every pixel and channel), and the fraction of the difference it explains,
     // 1 − Σ (t − s·r)² / Σ (t − r)²: a part off by a constant factor has explains ≈ 1.
     double factor = 1;
     double factor_explains = 0;
-    double z = 0;  // a statistical attribution's global z-score of the part's variant
-    long long failing_pixels = 0;  // and its pixels that fail the per-pixel test
 };
 
 struct Attribution {
