@@ -9,12 +9,14 @@
 #include "app/check_command.h"
 #include "app/compare_command.h"
 #include "app/conformance_command.h"
+#include "app/coverage_command.h"
 #include "app/exit_codes.h"
 #include "app/export_command.h"
 #include "app/refs_command.h"
 #include "app/render_command.h"
 #include "app/report_command.h"
 #include "app/tabulate_command.h"
+#include "app/twin_bounds_command.h"
 #include "scene/scene_loader.h"
 
 int main(int argc, char** argv) {
@@ -29,6 +31,8 @@ int main(int argc, char** argv) {
     cc::app::add_report_command(app);
     cc::app::add_bench_command(app);
     cc::app::add_tabulate_command(app);
+    cc::app::add_twin_bounds_command(app);
+    cc::app::add_coverage_command(app);
     cc::app::add_conformance_command(app);
     try {
         app.parse(argc, argv);
