@@ -35,7 +35,7 @@ ConformanceRun read_run(const std::string& spec) {
 }
 
 // The first line where the two texts differ, 1-based, both lines quoted.
-std::string first_difference(const std::string& a, const std::string& b) {
+std::string first_differing_line(const std::string& a, const std::string& b) {
     std::size_t line = 1, i = 0;
     while (i < a.size() && i < b.size() && a[i] == b[i]) {
         if (a[i] == '\n') ++line;
@@ -73,7 +73,7 @@ void run_conformance(const ConformanceArgs& args) {
         std::fprintf(stderr,
                      "conformance: %s is not the table the runs give (%s); regenerate it with "
                      "%s\n",
-                     args.check.c_str(), first_difference(committed, table).c_str(),
+                     args.check.c_str(), first_differing_line(committed, table).c_str(),
                      command.c_str());
         throw ExitWith{kExitFailure};
     }
