@@ -17,6 +17,9 @@ packages=(
   python3
   # reference renderers
   povray blender
+  # the Sunflow renderer under test (examples/renderers/sunflow): the renderer, and the JDK
+  # that compiles its driver
+  sunflow default-jdk-headless
   # the report's browser test (Node.js and npm below, only if the machine has none)
   chromium
 )
@@ -64,6 +67,13 @@ done
 if [ ! -d "$root/tests/browser/node_modules/playwright-core" ]; then
   echo "install-deps: npm ci in tests/browser" >&2
   (cd "$root/tests/browser" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+fi
+
+# The three.js renderer under test (examples/renderers/threejs): three.js and the same
+# playwright-core, pinned by its package-lock.json.
+if [ ! -d "$root/examples/renderers/threejs/node_modules/three" ]; then
+  echo "install-deps: npm ci in examples/renderers/threejs" >&2
+  (cd "$root/examples/renderers/threejs" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 fi
 
 # The schema test validates scenes with Ajv, pinned by tests/schema/package-lock.json.

@@ -26,10 +26,29 @@ Image subtract(const Image& a, const Image& b) {
 
 // What a difference of two variants adds, tested minus reference: (ta − tb) against (ra − rb),
 // each a difference of two images, so twice the noise.
+void fit_factor(const Image& tested, const Image& reference, Share& share) {
+    double tr = 0, rr = 0;
+    for (std::size_t i = 0; i < tested.pixels.size(); ++i) {
+        tr += double(tested.pixels[i]) * double(reference.pixels[i]);
+        rr += double(reference.pixels[i]) * double(reference.pixels[i]);
+    }
+    if (rr <= 0) return;
+    share.factor = tr / rr;
+    double scaled = 0, whole = 0;
+    for (std::size_t i = 0; i < tested.pixels.size(); ++i) {
+        const double t = tested.pixels[i], r = reference.pixels[i];
+        scaled += (t - share.factor * r) * (t - share.factor * r);
+        whole += (t - r) * (t - r);
+    }
+    share.factor_explains = whole > 0 ? 1 - scaled / whole : 0;
+}
+
 Share added_by(const std::string& part, const Image& ta, const Image& tb, const Image& ra,
                const Image& rb, double noise) {
     Share s{part, 0, 0};
-    s.share = excess_diff(subtract(ta, tb), subtract(ra, rb), 2 * noise, &s.max_error);
+    const Image t = subtract(ta, tb), r = subtract(ra, rb);
+    s.share = excess_diff(t, r, 2 * noise, &s.max_error);
+    fit_factor(t, r, s);
     return s;
 }
 
@@ -63,6 +82,7 @@ Attribution attribute(const Scene& scene, const VariantRender& under_test,
     for (std::size_t i = 0; i < v.parts.size(); ++i) {
         Share s{v.parts[i].name, 0, 0};
         s.share = excess_diff(tested[i], refs[i], noise, &s.max_error);
+        fit_factor(tested[i], refs[i], s);
         (v.parts[i].by_light ? a.by_light : a.by_term).push_back(s);
     }
     std::size_t at = v.parts.size();

@@ -55,7 +55,10 @@ nlohmann::json shares_json(const std::vector<Share>& v, bool statistical) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& s : v) {
         nlohmann::json j = {{"part", s.part}, {"share", s.share}, {"max_error", s.max_error}};
-        if (statistical) {
+        if (!statistical) {
+            j["factor"] = s.factor;
+            j["factor_explains"] = s.factor_explains;
+        } else {
             j["z"] = s.z;
             j["failing_pixels"] = s.failing_pixels;
         }
