@@ -823,6 +823,78 @@ void require_environment_compatible(const Node& root, const Scene& scene) {
     }
 }
 
+// Pairs the engine renders that no reference renderer can make, so that nothing would validate
+// them (docs/coverage.md, "Interacting pairs"): POV-Ray has no path tracing and no environment
+// light (its radiosity is an approximation), and the Blender exporter refuses what Cycles renders
+// otherwise (docs/blender-mapping.md). Each is refused at the key that makes the pair.
+constexpr const char* kNoReference = " has no reference renderer: ";
+constexpr const char* kSeeCoverage = "; see docs/coverage.md";
+constexpr const char* kNoPovrayGi =
+    "POV-Ray has no path tracing (its radiosity is an approximation)";
+constexpr const char* kNoPovrayEnvironment =
+    "POV-Ray has no environment light (it lights by an image only through radiosity, an "
+    "approximation)";
+
+[[noreturn]] void refuse_unreferenced(const Node& key, const std::string& what,
+                                      const std::string& why) {
+    key.fail_here("got " + describe_json(key.raw()) + ": " + what + kNoReference + why +
+                  kSeeCoverage);
+}
+
+void require_reference_renderer(const Node& root, const Scene& scene) {
+    const bool gi = scene.global_illumination.has_value();
+    const bool environment = scene.environment.has_value();
+    const bool ortho = std::holds_alternative<OrthographicCamera>(scene.camera);
+    bool any_mirror = false;
+    for (const Material& m : scene.materials) {
+        const Node material = root["materials"][m.name];
+        any_mirror = any_mirror || m.mirror.has_value();
+        if (ortho && (m.transmission || m.fresnel_mirror)) {
+            refuse_unreferenced(material[m.transmission ? "transmission" : "fresnel_mirror"],
+                                "a transmitting or Fresnel-mirror material with an orthographic "
+                                "camera",
+                                "POV-Ray's orthographic rays start in interiors it does not "
+                                "report (not verified) and the Blender exporter refuses "
+                                "orthographic cameras");
+        }
+        if (m.glossy && m.glossy->model == GlossyModel::kWard && (gi || environment)) {
+            refuse_unreferenced(
+                material["glossy"]["model"],
+                gi ? "a Ward lobe with global_illumination" : "a Ward lobe under an environment",
+                std::string(gi ? kNoPovrayGi : kNoPovrayEnvironment) +
+                    " and Cycles has no Ward BSDF");
+        }
+        if (m.measured && (gi || environment)) {
+            refuse_unreferenced(material["measured"],
+                                gi ? "a measured BRDF with global_illumination"
+                                   : "a measured BRDF under an environment",
+                                std::string(gi ? kNoPovrayGi : kNoPovrayEnvironment) +
+                                    " and Cycles 3.4 has no tabulated BSDF");
+        }
+        if (m.highlight && environment) {
+            refuse_unreferenced(material["highlight"]["model"],
+                                "a Phong or Blinn-Phong highlight under an environment",
+                                std::string(kNoPovrayEnvironment) +
+                                    " and Cycles has micro-facet lobes, not the highlight");
+        }
+    }
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& l = scene.lights[i];
+        const Node type = root["lights"].array()[i]["type"];
+        if (gi && std::holds_alternative<GridAreaLight>(l.kind)) {
+            refuse_unreferenced(type, "a grid area light with global_illumination",
+                                std::string(kNoPovrayGi) +
+                                    " and Cycles has no POV-Ray grid area light (rect_area is "
+                                    "the area light Cycles makes)");
+        }
+        if (any_mirror && is_sampled_light(l)) {
+            refuse_unreferenced(type, "a rect_area or light_field light with a mirror",
+                                "POV-Ray has grid area lights only and Cycles shows the emitter "
+                                "in the mirror, the engine does not");
+        }
+    }
+}
+
 template <typename T>
 void require_unique_names(const Node& list, const std::vector<T>& items) {
     std::set<std::string> seen;
@@ -915,6 +987,7 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     require_measured_twin_compatible(root, scene);
     require_environment_compatible(root, scene);
     require_global_illumination_compatible(root, scene);
+    require_reference_renderer(root, scene);
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         if (scene.materials[i].ambient && !scene.ambient_light) {
             throw SceneError(

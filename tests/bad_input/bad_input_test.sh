@@ -81,6 +81,22 @@ merlscene merlnan.json nan.binary 4
 merlscene merlv3.json good.binary 3
 merlscene merlescape.json ../good.binary 4
 merlscene merlpovray.json good.binary 4
+# Pairs no reference renderer makes (docs/coverage.md, "Interacting pairs"): lambert-point at
+# version 4 with one change each.
+oiiotool --pattern constant:color=0.5,0.5,0.5 8x4 3 -d float -o goodmap.exr
+pair() {  # pair OUT PYTHON-STATEMENT
+  edit "$1" "j['crosscheck_scene']=4; j['meta'].pop('tolerance'); j['meta'].pop('references'); w=j['materials']['white']; env={'file':'goodmap.exr','strength':1,'rotation_degrees':0,'interpolation':'closest','visible_to_camera':False,'sampling':'importance','samples':1,'seed':0}; gi={'bounces':1,'samples':1,'seed':0}; rect={'name':'panel','type':'rect_area','center':[0,4,0],'axis1':[1,0,0],'axis2':[0,0,-1],'intensity':[1,1,1],'samples':1,'seed':0,'shadows':True}; $2"
+}
+pair pairortho.json "j['camera']={'type':'orthographic','position':[0,2,6],'look_at':[0,0.8,0],'up':[0,1,0],'view_width':4}; w['transmission']={'color':[1,1,1],'filter':0,'transmit':0.5,'conserve_energy':False}; j['objects'][0]['interior']={'ior':1}; j['max_trace_level']=4"
+pair pairgiward.json "j['global_illumination']=gi; w['glossy']={'model':'ward','weight':[0.3,0.3,0.3],'alpha_x':0.2,'alpha_y':0.2,'tangent':[1,0,0]}"
+pair pairgimeasured.json "j['global_illumination']=gi; j['materials']['white']={'measured':{'file':'good.binary','lookup':'nearest','weight':[1,1,1]}}"
+pair pairgigrid.json "j['global_illumination']=gi; j['lights'][0].update(type='grid_area', center=[3,4,4], axis1=[1,0,0], axis2=[0,0,1], samples1=2, samples2=2, falloff={'type':'inverse_square'}); j['lights'][0].pop('position')"
+pair pairenvphong.json "j['environment']=env; w['highlight']={'model':'phong','weight':[0.3,0.3,0.3],'exponent':20,'times_n_dot_l':False}"
+pair pairenvblinn.json "j['environment']=env; w['highlight']={'model':'blinn_phong','weight':[0.3,0.3,0.3],'exponent':20,'times_n_dot_l':False}"
+pair pairenvward.json "j['environment']=env; w['glossy']={'model':'ward','weight':[0.3,0.3,0.3],'alpha_x':0.2,'alpha_y':0.2,'tangent':[1,0,0]}"
+pair pairenvmeasured.json "j['environment']=env; j['materials']['white']={'measured':{'file':'good.binary','lookup':'nearest','weight':[1,1,1]}}"
+pair pairmirrorrect.json "w['mirror']=[0.5,0.5,0.5]; j['max_trace_level']=4; j['lights'].append(rect)"
+pair pairmirrorfield.json "w['mirror']=[0.5,0.5,0.5]; j['max_trace_level']=4; rect.update(type='light_field', interpolation='closest', table={'u_cells':1,'v_cells':1,'theta_cells':1,'phi_cells':1,'radiance':[[1,1,1]]}); j['lights'].append(rect)"
 python3 -c "import json; j=json.load(open('merlpovray.json')); j['meta']['tolerance']={'fail_steps':2,'fail_percent':0.1,'hard_fail':0.001,'reason':'r'}; j['meta']['references']=['povray']; json.dump(j,open('merlpovray.json','w')); j['meta']['references']=['blender']; json.dump(j,open('merlblender.json','w'))"
 sed 's/"radius": 1/"radius": NaN/' "$S/lambert-point.json" > nan.json
 sed 's/"radius": 1/"radius": 1e999/' "$S/lambert-point.json" > inf.json
@@ -130,6 +146,16 @@ expect "measured twin without a glossy lobe" 2 'twinnoglossy.json: /meta/measure
 expect "measured table path escapes" 2 '/materials/white/measured/file: got "../good.binary", expected a path inside the scene' -- "$B" render merlescape.json -o x.exr
 expect "POV-Ray refuses a measured BRDF" 2 'merlpovray.json: /meta/references/0: "povray" cannot reproduce this scene exactly: material .white.: a measured BRDF' -- "$B" refs --references refs merlpovray.json
 expect "Blender refuses a measured BRDF" 2 'merlblender.json: /meta/references/0: "blender" cannot reproduce this scene exactly: material .white.: a measured BRDF' -- "$B" refs --references refs merlblender.json
+expect "orthographic camera with transparency" 2 'pairortho.json: /materials/white/transmission: got .*: a transmitting or Fresnel-mirror material with an orthographic camera has no reference renderer: .*see docs/coverage.md' -- "$B" render pairortho.json -o x.exr
+expect "Ward lobe with global illumination" 2 'pairgiward.json: /materials/white/glossy/model: got "ward": a Ward lobe with global_illumination has no reference renderer: POV-Ray has no path tracing .* Cycles has no Ward BSDF' -- "$B" render pairgiward.json -o x.exr
+expect "measured BRDF with global illumination" 2 'pairgimeasured.json: /materials/white/measured: got .*: a measured BRDF with global_illumination has no reference renderer: .*no tabulated BSDF' -- "$B" render pairgimeasured.json -o x.exr
+expect "grid area light with global illumination" 2 'pairgigrid.json: /lights/0/type: got "grid_area": a grid area light with global_illumination has no reference renderer: ' -- "$B" render pairgigrid.json -o x.exr
+expect "Phong highlight under an environment" 2 'pairenvphong.json: /materials/white/highlight/model: got "phong": a Phong or Blinn-Phong highlight under an environment has no reference renderer: POV-Ray has no environment light' -- "$B" render pairenvphong.json -o x.exr
+expect "Blinn-Phong highlight under an environment" 2 'pairenvblinn.json: /materials/white/highlight/model: got "blinn_phong": ' -- "$B" render pairenvblinn.json -o x.exr
+expect "Ward lobe under an environment" 2 'pairenvward.json: /materials/white/glossy/model: got "ward": a Ward lobe under an environment has no reference renderer: ' -- "$B" render pairenvward.json -o x.exr
+expect "measured BRDF under an environment" 2 'pairenvmeasured.json: /materials/white/measured: got .*: a measured BRDF under an environment has no reference renderer: ' -- "$B" render pairenvmeasured.json -o x.exr
+expect "rect_area light with a mirror" 2 'pairmirrorrect.json: /lights/1/type: got "rect_area": a rect_area or light_field light with a mirror has no reference renderer: .*Cycles shows the emitter in the mirror' -- "$B" render pairmirrorrect.json -o x.exr
+expect "light field with a mirror" 2 'pairmirrorfield.json: /lights/1/type: got "light_field": a rect_area or light_field light with a mirror has no reference renderer: ' -- "$B" render pairmirrorfield.json -o x.exr
 expect "version 2 key in a version 1 scene" 2 'v1transmission.json: /materials/glass/transmission: a key of scene format version 2' -- "$B" render v1transmission.json -o x.exr
 expect "filter out of range" 2 '/materials/glass/transmission/filter: got 1.2, expected a number in \[0, 1\]' -- "$B" render filter.json -o x.exr
 expect "transmission without interior" 2 '/objects/5/interior: missing required key "interior"' -- "$B" render nointerior.json -o x.exr

@@ -142,6 +142,13 @@ const refused = [
     ["ambient_light with global_illumination", "/ambient_light", () => { const j = plain("cornell-box-1"); j.ambient_light = [0.1, 0.1, 0.1]; return j; }],
     ["background where the environment is seen", "/background", () => { const j = withEnvironment(plain("lambert-point"), true); j.background = [0, 0, 0]; return j; }],
     ["mirror with an environment", "/materials/white", () => { const j = withEnvironment(plain("lambert-point"), false); j.max_trace_level = 2; j.materials.white.mirror = [0.5, 0.5, 0.5]; return j; }, "/materials/white/mirror"],
+    // Pairs no reference renderer makes (docs/coverage.md, "Interacting pairs").
+    ["transmission with an orthographic camera", "/materials/glass/transmission", () => { const j = plain("glass-sphere"); j.camera = plain("orthographic-nonsquare").camera; return j; }],
+    ["Ward lobe with global_illumination", "/materials/white/glossy/model", () => { const j = plain("cornell-box-1"); j.materials.white.glossy = { model: "ward", weight: [0.3, 0.3, 0.3], alpha_x: 0.2, alpha_y: 0.2, tangent: [1, 0, 0] }; return j; }],
+    ["grid area light with global_illumination", "/lights/0/type", () => { const j = plain("cornell-box-1"); j.lights[0] = { name: "a", type: "grid_area", intensity: [1, 1, 1], shadows: true, center: [0, 1.9, 0], axis1: [0.5, 0, 0], axis2: [0, 0, 0.5], samples1: 2, samples2: 2, falloff: { type: "none" } }; return j; }],
+    ["Phong highlight under an environment", "/materials/white/highlight/model", () => { const j = withEnvironment(plain("lambert-point"), false); j.materials.white.highlight = { ...highlight, exponent: 10 }; return j; }],
+    ["Ward lobe under an environment", "/materials/white/glossy/model", () => { const j = withEnvironment(plain("lambert-point"), false); j.materials.white.glossy = { model: "ward", weight: [0.3, 0.3, 0.3], alpha_x: 0.2, alpha_y: 0.2, tangent: [1, 0, 0] }; return j; }],
+    ["rect_area light with a mirror", "/lights/1/type", () => { const j = plain("lambert-point"); j.max_trace_level = 2; j.materials.white.mirror = [0.5, 0.5, 0.5]; j.lights.push({ name: "panel", type: "rect_area", intensity: [1, 1, 1], shadows: true, center: [0, 4, 0], axis1: [1, 0, 0], axis2: [0, 0, -1], samples: 1, seed: 0 }); return j; }],
     ["measured twin without a glossy lobe", "/meta/measured_twin", () => { const j = scene("blender-ggx-ramp"); for (const m of Object.values(j.materials)) { delete m.glossy; m.diffuse = [0.5, 0.5, 0.5]; } return j; }],
 ];
 // [what, the scene]: values at the edge of a range, accepted by both.
