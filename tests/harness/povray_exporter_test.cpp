@@ -498,20 +498,13 @@ TEST(PovrayExporterTest, RefusesWhatItsTransparencyCannotReproduce) {
     json j = glass_scene();
     j["materials"]["matte"]["diffuse"] = {0.5, 0.5, 0.5};
     EXPECT_TRUE(contains(refusal(j), "not one number times the transmission colour"));
-    // The loader refuses this pair (no reference renderer makes it), so the exporter's own
-    // refusal is reached with a Scene built past the loader.
-    Scene ortho = scene_from(glass_scene());
-    ortho.camera = OrthographicCamera{{0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 2};
-    EXPECT_THROW(
-        {
-            try {
-                export_povray(ortho);
-            } catch (const UnsupportedFeature& e) {
-                EXPECT_TRUE(contains(e.what(), "orthographic camera with transparency"));
-                throw;
-            }
-        },
-        UnsupportedFeature);
+    j = glass_scene();
+    j["camera"] = {{"type", "orthographic"},
+                   {"position", {0, 0, 5}},
+                   {"look_at", {0, 0, 0}},
+                   {"up", {0, 1, 0}},
+                   {"view_width", 2}};
+    EXPECT_TRUE(contains(refusal(j), "orthographic camera with transparency"));
     j = glass_scene();
     j["objects"].push_back({{"name", "tri"},
                             {"type", "mesh"},
