@@ -844,19 +844,10 @@ constexpr const char* kNoPovrayEnvironment =
 void require_reference_renderer(const Node& root, const Scene& scene) {
     const bool gi = scene.global_illumination.has_value();
     const bool environment = scene.environment.has_value();
-    const bool ortho = std::holds_alternative<OrthographicCamera>(scene.camera);
     bool any_mirror = false;
     for (const Material& m : scene.materials) {
         const Node material = root["materials"][m.name];
         any_mirror = any_mirror || m.mirror.has_value();
-        if (ortho && (m.transmission || m.fresnel_mirror)) {
-            refuse_unreferenced(material[m.transmission ? "transmission" : "fresnel_mirror"],
-                                "a transmitting or Fresnel-mirror material with an orthographic "
-                                "camera",
-                                "POV-Ray's orthographic rays start in interiors it does not "
-                                "report (not verified) and the Blender exporter refuses "
-                                "orthographic cameras");
-        }
         if (m.glossy && m.glossy->model == GlossyModel::kWard && (gi || environment)) {
             refuse_unreferenced(
                 material["glossy"]["model"],

@@ -755,6 +755,8 @@ class EnvironmentLoading : public testing::Test {
         json j = base_scene();
         j["crosscheck_scene"] = 3;
         j["environment"] = environment;
+        // No highlight under an environment: no reference renderer makes the pair.
+        for (auto& [name, m] : j["materials"].items()) m.erase("highlight");
         return j;
     }
     static json environment(const std::string& file = "sky.exr") {

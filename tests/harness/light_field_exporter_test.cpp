@@ -65,15 +65,26 @@ TEST(LightFieldExport, BlenderRefusesRadianceVaryingWithDirection) {
 }
 
 TEST(LightFieldExport, BlenderRefusesItWithMirrors) {
-    json j = scene(1, 0);
-    j["max_trace_level"] = 2;
-    j["materials"]["chrome"] = {{"mirror", {0.9, 0.9, 0.9}}};
-    j["objects"].push_back({{"name", "mirror"},
-                            {"type", "sphere"},
-                            {"center", {2, 1, 0}},
-                            {"radius", 0.5},
-                            {"material", "chrome"}});
-    const std::string why = refusal(j, [](const Scene& s) { export_blender(s); });
+    // The loader refuses the pair (no reference renderer makes it), so the exporter's own refusal
+    // is reached with the mirror added to the Scene past the loader.
+    Scene s = load(scene(1, 0));
+    Material chrome;
+    chrome.name = "chrome";
+    chrome.mirror = Rgb{0.9, 0.9, 0.9};
+    s.materials.push_back(chrome);
+    Object mirror = s.objects.front();
+    mirror.name = "mirror";
+    mirror.shape = Sphere{{2, 1, 0}, 0.5};
+    mirror.material = static_cast<int>(s.materials.size()) - 1;
+    s.objects.push_back(mirror);
+    s.max_trace_level = 2;
+    std::string why;
+    try {
+        export_blender(s);
+        ADD_FAILURE() << "the export was not refused";
+    } catch (const UnsupportedFeature& error) {
+        why = error.what();
+    }
     EXPECT_NE(why.find("a rect_area or light_field light in a scene with mirrors"),
               std::string::npos)
         << why;

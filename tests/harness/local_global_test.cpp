@@ -10,8 +10,12 @@ namespace {
 
 TEST(LocalGlobal, LocalLeavesOutMoreWithEveryBounce) {
     const std::filesystem::path source = CROSSCHECK_SOURCE_DIR;
-    const auto rows = render_local_global(source / "scenes", source / "references");
-    ASSERT_EQ(rows.size(), 3u);  // cornell-box-1, -2, -8, in name order
+    // The relation holds along one box with more bounces: cornell-box-1, -2, -8, in name order.
+    std::vector<LocalGlobal> rows;
+    for (LocalGlobal& r : render_local_global(source / "scenes", source / "references")) {
+        if (r.scene.starts_with("cornell-box-")) rows.push_back(std::move(r));
+    }
+    ASSERT_EQ(rows.size(), 3u);
     double previous = 0;
     for (const LocalGlobal& r : rows) {
         EXPECT_GT(r.missing_share, previous) << r.scene;

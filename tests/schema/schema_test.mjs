@@ -143,7 +143,6 @@ const refused = [
     ["background where the environment is seen", "/background", () => { const j = withEnvironment(plain("lambert-point"), true); j.background = [0, 0, 0]; return j; }],
     ["mirror with an environment", "/materials/white", () => { const j = withEnvironment(plain("lambert-point"), false); j.max_trace_level = 2; j.materials.white.mirror = [0.5, 0.5, 0.5]; return j; }, "/materials/white/mirror"],
     // Pairs no reference renderer makes (docs/coverage.md, "Interacting pairs").
-    ["transmission with an orthographic camera", "/materials/glass/transmission", () => { const j = plain("glass-sphere"); j.camera = plain("orthographic-nonsquare").camera; return j; }],
     ["Ward lobe with global_illumination", "/materials/white/glossy/model", () => { const j = plain("cornell-box-1"); j.materials.white.glossy = { model: "ward", weight: [0.3, 0.3, 0.3], alpha_x: 0.2, alpha_y: 0.2, tangent: [1, 0, 0] }; return j; }],
     ["grid area light with global_illumination", "/lights/0/type", () => { const j = plain("cornell-box-1"); j.lights[0] = { name: "a", type: "grid_area", intensity: [1, 1, 1], shadows: true, center: [0, 1.9, 0], axis1: [0.5, 0, 0], axis2: [0, 0, 0.5], samples1: 2, samples2: 2, falloff: { type: "none" } }; return j; }],
     ["Phong highlight under an environment", "/materials/white/highlight/model", () => { const j = withEnvironment(plain("lambert-point"), false); j.materials.white.highlight = { ...highlight, exponent: 10 }; return j; }],
