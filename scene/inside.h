@@ -10,9 +10,10 @@
 
 namespace cc {
 
-// POV-Ray's Inside() at a point, for the interiors a primary ray starts in (sheet §2,
-// tracepixel.cpp InitRayContainerState): a sphere's interior is |p − c|² < r², a plane's
-// n·p < offset (sheet §8), both with POV-Ray's 1e-10 margin; a mesh has no inside.
+// POV-Ray's Inside() at a point, for the interiors a primary ray starts in
+// (docs/povray-facts.md §8.1; POV-Ray's tracepixel.cpp InitRayContainerState): a sphere's interior
+// is |p − c|² < r², a plane's the half-space n·p < offset, both with POV-Ray's 1e-10 margin; a
+// mesh has no inside.
 inline bool inside_object(const Object& o, const Vec3& p) {
     if (const auto* s = std::get_if<Sphere>(&o.shape)) {
         const Vec3 d = p - s->center;

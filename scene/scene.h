@@ -53,13 +53,14 @@ struct PovrayFade {              // POV-Ray: 2 / (1 + (d / distance)^power)
 };
 using Falloff = std::variant<NoFalloff, InverseSquareFalloff, PovrayFade>;
 
-// POV-Ray's spot profile (conventions §3): cone radius and falloff in degrees, tightness exponent.
+// POV-Ray's spot profile (docs/povray-facts.md §4.2): cone radius and falloff in degrees, tightness
+// exponent.
 struct PovraySpotProfile {
     double radius_degrees = 0;
     double falloff_degrees = 0;
     double tightness = 0;
 };
-// Blender's spot profile (blender-3.4-cycles-conventions.md §1, Cycles 3.4
+// Blender's spot profile (docs/cycles-facts.md §1.1, Cycles 3.4
 // kernel/light/common.h spot_light_attenuation): with c = cos α from the axis,
 // c0 = cos(spot_size/2), t = c − c0, w = (1 − c0)·blend:
 //   f = 0 for c ≤ c0; f = c·smoothstep(t/w) (3x² − 2x³) for t < w; else f = c.
@@ -87,7 +88,7 @@ struct DirectionalLight {
 };
 
 // POV-Ray's grid area light: n1×n2 sub-lights spanning the axes corners included, shading from
-// the centre, visibility averaged with POV-Ray's hierarchical weights (conventions §3).
+// the centre, visibility averaged with POV-Ray's hierarchical weights (docs/povray-facts.md §4.5).
 struct GridAreaLight {
     Vec3 center, axis1, axis2;
     int n1 = 1, n2 = 1;
@@ -183,7 +184,8 @@ enum class GlossyModel { kGgx, kBeckmann, kAshikhminShirley, kWard };
 struct Glossy {
     GlossyModel model = GlossyModel::kGgx;
     Rgb weight;
-    // Blender's roughness r when the scene gives one (isotropic, α = r², conventions §4).
+    // Blender's roughness r when the scene gives one (isotropic, α = r², docs/cycles-facts.md
+    // §1.2).
     std::optional<double> roughness;
     double alpha_x = 0, alpha_y = 0;  // α along the tangent frame's X and Y
     // World-space tangent T for anisotropic lobes: Y = normalize(N × T), X = Y × N (Cycles'
@@ -212,7 +214,7 @@ struct Measured {
     Rgb weight;
 };
 
-// POV-Ray's filter and transmit (povray-3.7-transparency.md §1): what lies behind the surface is
+// POV-Ray's filter and transmit (docs/povray-facts.md §7): what lies behind the surface is
 // seen through the factor color·filter + transmit per channel (filter tinted by the surface
 // colour, transmit untinted); the surface's own ambient and diffuse terms are multiplied by
 // att = 1 − filter − transmit, its highlight and mirror are not. Nothing is clamped.
@@ -225,7 +227,7 @@ struct Transmission {
     bool conserve_energy = false;
 };
 
-// POV-Ray's `reflection { min, max fresnel on }` (transparency sheet §3): the reflectance goes
+// POV-Ray's `reflection { min, max fresnel on }` (docs/povray-facts.md §9): the reflectance goes
 // from `min` at normal incidence (F = 0) to `max` at F = 1 with the unpolarised dielectric
 // Fresnel factor F of the relative index of refraction.
 struct FresnelMirror {
@@ -264,7 +266,7 @@ struct TriangleMesh {
     std::vector<Vec3> normals;  // per vertex, unit length; empty for flat shading
 };
 
-// POV-Ray's fade inside an interior (transparency sheet §5), for a path of length d inside it:
+// POV-Ray's fade inside an interior (docs/povray-facts.md §11), for a path of length d inside it:
 //   power ≥ 1000: exp(−(1 − color)·d/distance);  else color + (1 − color)/(1 + (d/distance)^power)
 struct InteriorFade {
     double distance = 0;  // > 0
@@ -317,7 +319,7 @@ enum class EnvironmentSampling { kImportance, kBsdf };
 
 // Version 3. An equirectangular map lighting the scene from infinitely far away, looked up as
 // Cycles 3.4's Environment Texture with Closest interpolation (piecewise constant per texel,
-// blender-3.4-cycles-environment-gi.md §1): radiance strength·map(texel of R(−rotation)·d) from
+// docs/cycles-facts.md §5.1): radiance strength·map(texel of R(−rotation)·d) from
 // direction d, R the right-handed rotation about +y (engine/environment.h has the formulas).
 struct Environment {
     std::filesystem::path file;  // as the scene names it, relative to the scene's folder
@@ -332,7 +334,7 @@ struct Environment {
 
 // Version 3. Path tracing instead of the local model (engine/path_tracer.h): `samples` paths per
 // camera ray, each with next-event estimation at its first bounces + 1 hits, as Cycles'
-// max_bounces = bounces (blender-3.4-cycles-environment-gi.md §4), without Russian roulette.
+// max_bounces = bounces (docs/cycles-facts.md §2.2), without Russian roulette.
 struct GlobalIllumination {
     int bounces = 0;
     int samples = 1;

@@ -649,7 +649,7 @@ std::vector<std::string> parse_references(const Node& n) {
 
 // An object whose material transmits or has a Fresnel mirror states its interior (its index of
 // refraction enters both); transparency is not modelled with area lights, whose shadow rays
-// through transparent objects are not verified against POV-Ray (transparency sheet §9).
+// through transparent objects are not verified against POV-Ray (docs/povray-facts.md §13).
 void require_interiors(const Node& objects, const Scene& scene) {
     if (!uses_transparency(scene)) return;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {

@@ -18,7 +18,7 @@ double max_channel(const Rgb& c) {
     return std::max({c.r, c.g, c.b});
 }
 
-// Anisotropic BSDF parameters for (αx, αy): conventions §4, for a ≥ 0 αx = r²(1−a),
+// Anisotropic BSDF parameters for (αx, αy): docs/cycles-facts.md §1.2, for a ≥ 0 αx = r²(1−a),
 // αy = r²/(1−a); for a < 0 αx = r²/(1+a), αy = r²(1+a). So r² = √(αx·αy) and
 // a = 1 − √(αx/αy) when αx ≤ αy, else a = √(αy/αx) − 1; Cycles clamps a to ±0.99.
 std::pair<double, double> roughness_anisotropy(const Glossy& g, const std::string& who) {
@@ -50,7 +50,8 @@ class BlenderWriter {
             {"type", options_.filter == BlenderPixelFilter::kBox ? "BOX" : "BLACKMAN_HARRIS"},
             {"width", options_.filter_width}};
         // A mirror needs one Cycles bounce per reflection (max_trace_level − 1); diffuse
-        // continuation rays never reach a second NEE (diffuse_bounces 0, conventions §2).
+        // continuation rays never reach a second NEE (diffuse_bounces 0, docs/cycles-facts.md
+        // §2.2).
         const bool mirror = any([](const Material& m) { return m.mirror.has_value(); });
         out["glossy_bounces"] = mirror ? scene_.max_trace_level - 1 : 0;
         out["camera"] = camera();
@@ -113,7 +114,7 @@ class BlenderWriter {
     }
 
     // The world (render_scene.py environment_world). Cycles' Mapping (POINT) with rotation z = α
-    // looks up tex(R_z(α)·d_b) (environment-gi §1); the engine looks up R_y(−γ)·d, which is
+    // looks up tex(R_z(α)·d_b) (docs/cycles-facts.md §5.1); the engine looks up R_y(−γ)·d, which is
     // R_z(−γ)·d_b in Blender's frame: α = −γ. MANUAL sampling at resolution W builds a W × W/2
     // importance map, one cell per texel of the 2:1 map (§2); NONE leaves the world to BSDF rays.
     nlohmann::json environment(const Environment& e) const {
@@ -140,7 +141,7 @@ class BlenderWriter {
         }
         // Engine (POV-Ray's mapping): tan of the horizontal half-angle = tan(fov/2) at the image
         // edge, square pixels; Blender with sensor_fit HORIZONTAL and angle = fov is the same
-        // (conventions §2, camera model).
+        // (docs/cycles-facts.md §3).
         return {{"position", bl(c.position)},
                 {"look_at", bl(c.look_at)},
                 {"up", bl(c.up)},
@@ -215,7 +216,7 @@ class BlenderWriter {
     nlohmann::json object(const Object& o) const {
         nlohmann::json out = {{"name", o.name}, {"material", o.material}};
         if (const auto* s = std::get_if<Sphere>(&o.shape)) {
-            // Cycles point-cloud points are analytic spheres (conventions §5).
+            // Cycles point-cloud points are analytic spheres (docs/cycles-facts.md §4.1).
             out["type"] = "sphere";
             out["center"] = bl(s->center);
             out["radius"] = s->radius;
@@ -352,7 +353,8 @@ Vec3 to_blender(const Vec3& v) {
 }
 
 // Cycles point light: I_cycles = P/(4π) W/sr per unit colour, and the Diffuse BSDF is ρ/π, so
-// the pixel is ρ/π·P/(4π)·cos/d²; the engine's ρ·I·cos/d² needs P = 4π²·I (conventions §1).
+// the pixel is ρ/π·P/(4π)·cos/d²; the engine's ρ·I·cos/d² needs P = 4π²·I (docs/cycles-facts.md
+// §1.1).
 double blender_point_power(double intensity) {
     return 4 * std::numbers::pi * std::numbers::pi * intensity;
 }
@@ -421,7 +423,7 @@ nlohmann::json export_blender(const Scene& scene, const BlenderExportOptions& op
     refuse_global_illumination_features(scene);
     nlohmann::json out = BlenderWriter(scene, options).run();
     // Cycles' max_bounces = the scene's bounces, with every type limit and min_light_bounces the
-    // same: no Russian roulette (environment-gi §4, "Exact settings for N indirect bounces").
+    // same: no Russian roulette (docs/cycles-facts.md §2.2).
     if (scene.global_illumination) out["bounces"] = scene.global_illumination->bounces;
     return out;
 }

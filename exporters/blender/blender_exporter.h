@@ -1,4 +1,4 @@
-// Converts a scene into data for Blender 3.4 Cycles (blender-3.4-cycles-conventions.md), read by
+// Converts a scene into data for Blender 3.4 Cycles (docs/cycles-facts.md), read by
 // the one fixed script exporters/blender/render_scene.py: no scene string ever becomes Python
 // code. The data is JSON in Blender's frame (+z up: (x, y, z) → (x, −z, y)) and units
 // (docs/blender-mapping.md):
@@ -9,7 +9,7 @@
 //   (the engine's π·f_r·cos θi·I/d² is then Cycles' pixel exactly); mirror ρm → Sharp glossy;
 //   the environment → the world: Texture Coordinate (Generated) → Mapping (POINT, rotation z =
 //   −γ) → Environment Texture (Closest, Linear colour space) → Background (strength)
-//   (blender-3.4-cycles-environment-gi.md §1–2; the engine looks up R_y(−γ)·d, i.e. R_z(−γ)·d_b
+//   (docs/cycles-facts.md §5; the engine looks up R_y(−γ)·d, i.e. R_z(−γ)·d_b
 //   in Blender's frame, and Mapping rotation α looks up R_z(α)·d_b).
 // What Cycles cannot reproduce exactly is refused with UnsupportedFeature naming the feature.
 #pragma once
@@ -46,12 +46,12 @@ std::size_t blender_lamps(const Light& light);
 bool has_sampled_lights(const Scene& scene);
 
 // Cycles' pixel filter. The references sample pixel centres (BLACKMAN_HARRIS of width 0.01,
-// conventions §2); a BOX of width 1 averages each sample over the pixel, which is the engine's
-// supersampling in the limit: Cycles' own anti-aliasing, for the bench.
+// docs/cycles-facts.md §2.4); a BOX of width 1 averages each sample over the pixel, which is the
+// engine's supersampling in the limit: Cycles' own anti-aliasing, for the bench.
 enum class BlenderPixelFilter { kBlackmanHarris, kBox };
 
 struct BlenderExportOptions {
-    int samples = 1;  // Cycles samples per pixel (1 for delta lights: conventions §2)
+    int samples = 1;  // Cycles samples per pixel (1 for delta lights: docs/cycles-facts.md §2.1)
     int seed = 0;
     BlenderPixelFilter filter = BlenderPixelFilter::kBlackmanHarris;
     double filter_width = 0.01;  // pixels

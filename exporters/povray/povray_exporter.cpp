@@ -111,12 +111,14 @@ class PovrayWriter {
                 using T = std::decay_t<decltype(c)>;
                 out_ << "camera {\n";
                 if constexpr (std::is_same_v<T, PerspectiveCamera>) {
-                    // |R| = W/H, |U| = 1: square pixels; angle sets |D| from |R| (conventions §1).
+                    // |R| = W/H, |U| = 1: square pixels; angle sets |D| from |R|
+                    // (docs/povray-facts.md §2.2).
                     out_ << "  perspective\n  location " << vec(c.position) << "\n  right x*"
                          << num(aspect) << "\n  up y\n  direction z\n  sky " << vec(c.up)
                          << "\n  angle " << num(c.fov_degrees) << "\n";
                 } else {
-                    // Explicit right and up without angle are used literally (conventions §1).
+                    // Explicit right and up without angle are used literally (docs/povray-facts.md
+                    // §2.3).
                     out_ << "  orthographic\n  location " << vec(c.position) << "\n  right x*"
                          << num(c.view_width) << "\n  up y*" << num(c.view_width / aspect)
                          << "\n  direction z\n  sky " << vec(c.up) << "\n";
@@ -332,8 +334,8 @@ class PovrayWriter {
                num(m.transmission->filter) + ", " + num(m.transmission->transmit) + ">";
     }
 
-    // `reflection { rgb ρm }`, or `reflection { rgb min, rgb max fresnel on }` (transparency
-    // sheet §3, Parse_Finish).
+    // `reflection { rgb ρm }`, or `reflection { rgb min, rgb max fresnel on }`
+    // (docs/povray-facts.md §3.4, §9; POV-Ray's Parse_Finish).
     static std::string reflection(const Material& m) {
         if (m.fresnel_mirror) {
             return rgb(m.fresnel_mirror->min) + ", " + rgb(m.fresnel_mirror->max) + " fresnel on";
@@ -341,7 +343,7 @@ class PovrayWriter {
         return rgb(m.mirror.value_or(Rgb{}));
     }
 
-    // `interior { ior … fade_distance … fade_power … fade_color … }` (transparency sheet §5);
+    // `interior { ior … fade_distance … fade_power … fade_color … }` (docs/povray-facts.md §11);
     // nothing for an object without one, which POV-Ray gives the default interior (ior 1).
     static std::string interior(const Object& o) {
         if (!o.interior) return "";
@@ -354,7 +356,7 @@ class PovrayWriter {
         return s + "}\n";
     }
 
-    // What POV-Ray's transparency does that is not verified (transparency sheet §8-9), refused.
+    // What POV-Ray's transparency does that is not verified (docs/povray-facts.md §13), refused.
     void check_transparency() const {
         if (!uses_transparency(scene_)) return;
         const auto* camera = std::get_if<PerspectiveCamera>(&scene_.camera);

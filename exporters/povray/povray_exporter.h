@@ -1,4 +1,4 @@
-// Writes a scene as an equivalent POV-Ray 3.7 scene (povray-3.7-conventions.md), or refuses with
+// Writes a scene as an equivalent POV-Ray 3.7 scene (docs/povray-mapping.md), or refuses with
 // a message naming the feature and the object it cannot reproduce exactly.
 //
 // Equivalence rules:

@@ -36,9 +36,9 @@ Scene with_area_samples(Scene s, int n) {
     return s;
 }
 
-// The converged reference (conventions §5 c): POV-Ray at 8× the resolution, box-filtered 8×8,
-// with 17×17 sub-lights; or Cycles the same way; or the engine's own 8×8 with 17×17 (a path-traced
-// scene's own light samples: its 64 paths per sub-pixel already average them).
+// The converged reference (docs/povray-facts.md §6): POV-Ray at 8× the resolution, box-filtered
+// 8×8, with 17×17 sub-lights; or Cycles the same way; or the engine's own 8×8 with 17×17 (a
+// path-traced scene's own light samples: its 64 paths per sub-pixel already average them).
 Image converged(const Scene& scene, BenchReference kind, const BenchOptions& o) {
     const Scene s =
         has_area_light(scene) && !scene.global_illumination ? with_area_samples(scene, 17) : scene;

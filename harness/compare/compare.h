@@ -1,5 +1,5 @@
-// Per-pixel image comparison with idiff's semantics (harness-anchors.md §2), on OpenImageIO's
-// ImageBufAlgo::compare.
+// Per-pixel image comparison with idiff's semantics (OpenImageIO's src/idiff/idiff.cpp), on
+// OpenImageIO's ImageBufAlgo::compare.
 //   A value fails when |A − B| > fail; each pixel counts once in n_fail/n_warn across channels.
 //   Verdict (OpenImageIO 2.4's idiff.cpp, in this order): n_fail ≤ allow_failures → pass;
 //   n_fail > fail_percent% of pixels or max error > hard_fail → fail; n_warn > warn_percent% of

@@ -1,5 +1,5 @@
 // Tells sub-pixel edge shifts apart from shading errors (the idea of rendiff's two-way
-// neighbourhood comparison and pixelmatch's anti-aliasing detector, harness-anchors.md §6).
+// neighbourhood comparison and pixelmatch's anti-aliasing detector).
 // A pixel that differs by more than `threshold` is an *edge* pixel when
 //  1. each image's value lies within the per-channel range of the other image's 3×3
 //     neighbourhood (widened by `threshold`): nothing new appeared, values only moved; and

@@ -1,6 +1,7 @@
 // Statistical comparison of a sampled render with a sampled reference, after Mitsuba 3's render
-// tests (harness-anchors.md §3): a per-pixel, per-channel Z-test with a Šidák correction, plus a
-// global Z-test on the image sum that catches a bias too small to show in any single pixel.
+// tests (src/render/tests/test_renders.py): a per-pixel, per-channel Z-test with a Šidák
+// correction, plus a global Z-test on the image sum that catches a bias too small to show in any
+// single pixel.
 //
 //   per value:  z = |a − b| / √(σa² + σb²),  p = 2(1 − Φ(z)) = erfc(z/√2)
 //   σ² are variances of the two means, each pooled over the 3×3 neighbourhood (a 9× better

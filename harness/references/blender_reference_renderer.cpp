@@ -35,9 +35,9 @@ class BlenderReferenceRenderer final : public ReferenceRenderer {
 
     int steps(const Scene& scene) const override { return blender_reference_jobs(scene, options_); }
 
-    // Cycles is deterministic for a given seed (conventions §2): a re-render must reproduce the
-    // committed image to within float rounding of the sum, 1e-6 of the maximum, far below the
-    // encoding step.
+    // Cycles is deterministic for a given seed (docs/cycles-facts.md §2.1): a re-render must
+    // reproduce the committed image to within float rounding of the sum, 1e-6 of the maximum, far
+    // below the encoding step.
     double drift_bound(const Reference& committed) const override {
         return 1e-6 * max_value(committed.image);
     }

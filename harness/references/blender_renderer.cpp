@@ -50,8 +50,8 @@ std::size_t lamps(const Scene& scene) {
 
 // The number of seeded images a scene's lighting takes per seed: one per lamp, one for the
 // environment's light. An environment scene's camera-seen background is one more image, at
-// 1 spp: Cycles' directly seen background is deterministic only at 1 spp (environment-gi §1,
-// "Caveat for spp > 1": its filter-table quirk moves ~1/1023 of the samples per axis by up to
+// 1 spp: Cycles' directly seen background is deterministic only at 1 spp (docs/cycles-facts.md
+// §2.4: its filter-table quirk moves ~1/1023 of the samples per axis by up to
 // ½ px, which on a high-contrast map changes the mean of background pixels the engine looks up
 // exactly; §5 item 5).
 std::size_t light_jobs(const Scene& scene) {

@@ -1,7 +1,7 @@
 // POV-Ray as a ReferenceRenderer: the scenes' references rendered by several POV-Ray processes
 // at once, one per core, each with the threads left to it, so the machine is busy but not
-// oversubscribed. POV-Ray's image does not depend on its thread count (conventions §3; the
-// drift tests re-render every reference and find no difference).
+// oversubscribed. POV-Ray's image does not depend on its thread count (docs/povray-facts.md §1.4;
+// the drift tests re-render every reference and find no difference).
 #include <algorithm>
 #include <atomic>
 #include <thread>

@@ -3,7 +3,7 @@
 // than 1 are brought into range by scaling every light, the ambient light and the background by
 // 1/k (exact: the model is linear in them) and multiplying back; k is a power of two found from
 // a half-float OpenEXR pre-pass. Supersampled scenes render at N× the resolution without
-// anti-aliasing and are box-filtered (conventions §5, option c).
+// anti-aliasing and are box-filtered (docs/povray-facts.md §6).
 #pragma once
 
 #include <chrono>

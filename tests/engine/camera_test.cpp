@@ -1,4 +1,4 @@
-// Primary rays against the closed form of povray-3.7-conventions.md §1: pixel (i, j) is sampled
+// Primary rays against the closed form of docs/povray-facts.md §2.1: pixel (i, j) is sampled
 // at its centre, row 0 is the top row, x0 = (i + 0.5)/W − 0.5, y0 = 0.5 − (j + 0.5)/H;
 // d = normalize(look_at − position), r = normalize(d × up), u = r × d;
 // perspective:  |R| = W/H, |U| = 1, |D| = |R| / (2 tan(fov/2)),

@@ -1,5 +1,5 @@
 // The environment light (engine/environment.h) against closed forms: the lookup's orientation
-// (blender-3.4-cycles-environment-gi.md §1), the importance map's density and sampling, the
+// (docs/cycles-facts.md §5.1), the importance map's density and sampling, the
 // exact constant-map case, and a piecewise-constant map integrated texel by texel.
 #include "engine/environment.h"
 
@@ -50,8 +50,8 @@ Image constant_map(int w, int h, const Rgb& value) {
     return m;
 }
 
-// The sheet's orientation table: +x the centre column, −x the seam, +z (towards a camera on +z)
-// u = 0.75, −z u = 0.25, +y the top row.
+// Cycles' orientation (docs/cycles-facts.md §5.1): +x the centre column, −x the seam, +z (towards a
+// camera on +z) u = 0.75, −z u = 0.25, +y the top row.
 TEST(EnvironmentLight, LooksUpTheTexelCyclesLooksUp) {
     const Environment e = environment_of(index_map(8, 4));
     const EnvironmentLight light(e);
@@ -160,7 +160,8 @@ Rgb estimate_at(const EnvironmentLight& light, const Scene& scene, const EmbreeS
     return environment_direct(light, geometry, scene.materials[0], hit, n, -n, kAllTerms, counts);
 }
 
-// Cosine-weighted directions under a constant map: every sample is ρ·L exactly (sheet §3a).
+// Cosine-weighted directions under a constant map: every sample is ρ·L exactly
+// (docs/cycles-facts.md §5.2).
 TEST(EnvironmentDirect, ConstantMapWithBsdfSamplingIsRhoTimesLExactly) {
     const Scene scene = lone_sphere();
     const EmbreeScene geometry(scene);

@@ -1,5 +1,5 @@
 // Light attenuation, the POV-Ray spot profile and the grid area light's sample positions and
-// hierarchical weights (povray-3.7-conventions.md §3), against hand-computed values.
+// hierarchical weights (docs/povray-facts.md §4), against hand-computed values.
 #include <gtest/gtest.h>
 
 #include <cmath>

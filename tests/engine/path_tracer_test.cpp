@@ -1,6 +1,6 @@
 // The path tracer (engine/path_tracer.h) against closed forms: the inside of a closed diffuse
 // sphere with uniform emission Le and albedo a is Le·(1 + a + … + a^(B+1)) with B bounces
-// (Cycles' max_bounces, blender-3.4-cycles-environment-gi.md §4), to float rounding, since every
+// (Cycles' max_bounces, docs/cycles-facts.md §2.2), to float rounding, since every
 // cosine-weighted path stays inside and carries exactly a per bounce; a closed sphere lets no
 // light in; a white convex object under a constant world is exactly the world's radiance.
 #include "engine/path_tracer.h"

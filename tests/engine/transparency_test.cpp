@@ -83,7 +83,7 @@ TEST(TransparencyRender, FilterTintsByTheColourAndTransmitAddsUntinted) {
     const json m = {{"tint", {{"transmission", transmission(P, 0.6, 0.3)}}}};
     const Image image =
         render(scene_from(sheets_scene(m, json::array({sheet("a", 0, "tint")}), 2)));
-    // filCol = P·f + t (transparency sheet §1).
+    // filCol = P·f + t (docs/povray-facts.md §7).
     expect_every_pixel(image, (P * 0.6 + Rgb{0.3, 0.3, 0.3}) * kBackground, 1e-7);
 }
 
@@ -118,7 +118,7 @@ TEST(TransparencyRender, AmbientAndDiffuseAreScaledByOneMinusFilterMinusTransmit
 
 TEST(TransparencyRender, ASurfaceAtTheTraceLimitSeesBlackThroughItself) {
     // Shaded at level max_trace_level = 1, every child ray is black, even one of ior 1
-    // (transparency sheet §6).
+    // (docs/povray-facts.md §12).
     const json m = {{"clear", {{"transmission", transmission({1, 1, 1}, 0, 1)}}}};
     const Image image =
         render(scene_from(sheets_scene(m, json::array({sheet("a", 0, "clear")}), 1)));
@@ -139,8 +139,8 @@ TEST(TransparencyRender, ContinuedRaysUseNoTraceLevel) {
 }
 
 TEST(TransparencyRender, ShadowThroughATransmitHalfSphereIsAQuarter) {
-    // The shadow ray crosses both surfaces of a transmit-0.5 sphere: 0.5² (sheet §4), never
-    // refracted (ior 1.5). The camera looks straight down at the middle of the shadow.
+    // The shadow ray crosses both surfaces of a transmit-0.5 sphere: 0.5² (docs/povray-facts.md
+    // §10), never refracted (ior 1.5). The camera looks straight down at the middle of the shadow.
     const Rgb rho_d{0.6, 0.6, 0.6};
     const json j = {
         {"crosscheck_scene", 2},
@@ -231,7 +231,7 @@ double ior_table(int object) {
 }
 
 TEST(TransparencyRules, InteriorListOfNestedAndOverlappingObjects) {
-    // Nested A (B B) A: 1/nA, nA/nB, nB/nA, nA/1 (sheet §7).
+    // Nested A (B B) A: 1/nA, nA/nB, nB/nA, nA/1 (docs/povray-facts.md §8.1).
     Passage p = pass_surface({}, 0, ior_table);
     EXPECT_DOUBLE_EQ(p.eta, 1 / 1.5);
     EXPECT_EQ(p.after, InteriorList{0});
@@ -253,7 +253,7 @@ TEST(TransparencyRules, FresnelRelativeIorQuirkOnLeavingANestedObject) {
     EXPECT_DOUBLE_EQ(fresnel_relative_ior({}, 0, ior_table), 1.5);
     EXPECT_DOUBLE_EQ(fresnel_relative_ior({0}, 0, ior_table), 1 / 1.5);
     EXPECT_DOUBLE_EQ(fresnel_relative_ior({0}, 1, ior_table), 2.0 / 1.5);
-    // Leaving B inside A: n(last)/n(B) with B last, so n = 1 (sheet §3).
+    // Leaving B inside A: n(last)/n(B) with B last, so n = 1 (docs/povray-facts.md §9).
     EXPECT_DOUBLE_EQ(fresnel_relative_ior({0, 1}, 1, ior_table), 1.0);
 }
 

@@ -1,6 +1,6 @@
 // The Blender exporter (exporters/blender, docs/blender-mapping.md): the radiometric mapping
 // between the engine's lecture units and Cycles' (tested against Cycles' formulas from
-// blender-3.4-cycles-conventions.md §1 and §4), the frame change, and one refusal per feature
+// docs/cycles-facts.md §1.1 and §1.2), the frame change, and one refusal per feature
 // Cycles cannot reproduce exactly; the POV-Ray exporter's refusals of the Blender-only features.
 #include "exporters/blender/blender_exporter.h"
 #include "exporters/povray/povray_exporter.h"
@@ -52,7 +52,7 @@ void expect_refused(const json& j, const std::string& feature) {
 }
 
 TEST(BlenderMapping, PointLightPixelEqualsTheEngines) {
-    // Cycles: pixel = ρ/π · P/(4π) · cos/d² (conventions §1). Engine: ρ·I·cos/d².
+    // Cycles: pixel = ρ/π · P/(4π) · cos/d² (docs/cycles-facts.md §1.1). Engine: ρ·I·cos/d².
     const double I = 3.5, rho = 0.8, d = 2.5, cosine = 0.6;
     const double cycles =
         rho / std::numbers::pi * blender_point_power(I) / (4 * std::numbers::pi) * cosine / (d * d);
@@ -105,7 +105,8 @@ TEST(BlenderExport, FrameEnergiesAndPointCloudSpheres) {
 }
 
 TEST(BlenderExport, PixelFilter) {
-    // References sample pixel centres (conventions §2); the bench asks for a 1-pixel box.
+    // References sample pixel centres (docs/cycles-facts.md §2.4); the bench asks for a 1-pixel
+    // box.
     const json centre = export_blender(scene_from(base()));
     EXPECT_EQ(centre["pixel_filter"], json({{"type", "BLACKMAN_HARRIS"}, {"width", 0.01}}));
     BlenderExportOptions o;
@@ -126,7 +127,7 @@ TEST(BlenderExport, AnisotropyFromAlphas) {
                                          {"tangent", {1, 0, 0}}};
     const json g = export_blender(scene_from(j))["materials"][0]["glossy"];
     const double r = g["roughness"], a = g["anisotropy"];
-    EXPECT_NEAR(r * r * (1 - a), 0.06, 1e-12);  // conventions §4, a ≥ 0
+    EXPECT_NEAR(r * r * (1 - a), 0.06, 1e-12);  // docs/cycles-facts.md §1.2, a ≥ 0
     EXPECT_NEAR(r * r / (1 - a), 0.3, 1e-12);
 }
 
@@ -220,8 +221,8 @@ Scene environment_scene_from(const json& j) {
 }
 
 TEST(BlenderExport, EnvironmentIsTheWorld) {
-    // environment-gi §1: Mapping rotation z = α looks up R_z(α)·d_b; the engine looks up
-    // R_y(−γ)·d = R_z(−γ)·d_b, so α = −γ. §2: MANUAL at the map's width, one cell per texel.
+    // docs/cycles-facts.md §5.1: Mapping rotation z = α looks up R_z(α)·d_b; the engine looks up
+    // R_y(−γ)·d = R_z(−γ)·d_b, so α = −γ. §5.2: MANUAL at the map's width, one cell per texel.
     json j = environment_scene();
     const Scene scene = environment_scene_from(j);
     BlenderExportOptions o;

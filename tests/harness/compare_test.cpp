@@ -1,4 +1,4 @@
-// compare_images against idiff's rules (harness-anchors.md §2, OpenImageIO 2.4.7.1's idiff.cpp
+// compare_images against idiff's rules (OpenImageIO 2.4.7.1's idiff.cpp
 // and imagebufalgo_compare.cpp) on small synthetic images, and write_difference_map.
 #include "harness/compare/compare.h"
 

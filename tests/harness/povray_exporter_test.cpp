@@ -1,4 +1,4 @@
-// The POV-Ray exporter (exporters/povray, povray-3.7-conventions.md §1–§4): what it writes for
+// The POV-Ray exporter (exporters/povray, docs/povray-mapping.md): what it writes for
 // each feature, what it refuses and why, and that no scene string becomes POV-Ray syntax.
 #include "exporters/povray/povray_exporter.h"
 
@@ -216,7 +216,7 @@ TEST(PovrayExporterTest, CameraLookingDownMinusZLooksDownPlusZInPovray) {
     expect_vec(vector_in(line_with(cam, "look_at")), 0, 0, 0);
     expect_vec(vector_in(line_with(cam, "sky")), 0, 1, 0);
     EXPECT_DOUBLE_EQ(scalar(cam, "angle"), 40);
-    // |R| = W/H, |U| = 1 (square pixels; conventions §1).
+    // |R| = W/H, |U| = 1 (square pixels; docs/povray-facts.md §2.2).
     const std::string right = line_with(cam, "right");
     ASSERT_EQ(right.rfind("right x*", 0), 0u) << right;
     EXPECT_DOUBLE_EQ(std::strtod(right.c_str() + 8, nullptr), 8.0 / 6);
