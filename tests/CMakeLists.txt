@@ -219,6 +219,29 @@ add_test(NAME architecture.layers
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layers_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.layers PROPERTIES LABELS unit)
 
+# The project cites itself (label unit): no tracked file refers to documents outside the
+# repository; every Markdown link, anchor and "docs/NAME.md §N" citation resolves.
+add_test(NAME architecture.self-citation
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/self_citation_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture.self-citation PROPERTIES LABELS unit)
+find_program(PYTHON3_EXECUTABLE python3 REQUIRED)
+add_test(NAME docs.links
+    COMMAND ${PYTHON3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/docs_links_test.py
+            ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.links PROPERTIES LABELS unit)
+
+# The POV-Ray facts no canonical scene exercises (label facts: runs POV-Ray, about 30 s): pairs
+# of small scenes that must render identical or different images (docs/povray-facts.md).
+add_test(NAME facts.povray
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/facts/povray_facts.sh ${CMAKE_CURRENT_BINARY_DIR}/facts)
+set_tests_properties(facts.povray PROPERTIES LABELS facts RESOURCE_LOCK povray)
+# The Cycles facts no canonical scene shows (label facts: runs Blender, about 20 s): one light per
+# light-sampling step, and a constant world lighting a diffuse surface by ρ·W.
+add_test(NAME facts.cycles
+    COMMAND blender -b --factory-startup --python-exit-code 1
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/facts/cycles_facts.py -- ${CMAKE_CURRENT_BINARY_DIR}/facts)
+set_tests_properties(facts.cycles PROPERTIES LABELS facts RESOURCE_LOCK blender)
+
 # Scenes written from the documentation alone, against POV-Ray equivalents written by hand
 # (tests/docs_alone/run.sh): one test per scene, label povray-drift (runs POV-Ray).
 file(GLOB _docs_alone_scenes ${CMAKE_CURRENT_SOURCE_DIR}/docs_alone/*.json)
