@@ -8,10 +8,10 @@
 //
 // Delta lights: 1 sample per pixel at the pixel centre (BLACKMAN_HARRIS width 0.01), no noise.
 // The encoding step is kBlenderDeltaStep × the image's maximum: Cycles computes in float32 and
-// its sample sits δ ≈ 1e-5 px off the centre; it deviates by ≤ 2.8e-6 (point light)
-// and ≤ 1.4e-4 of the pixel value on glossy peaks (docs/cycles-facts.md §2.4, §1.2), so 5e-5 of the
-// maximum is the unit in which the scenes' tolerances are stated (2 steps = the acceptance bound
-// 1e-4 of the maximum).
+// its sample sits δ ≈ 1e-5 px off the centre; against the engine it differs by ≤ 4.8e-6 of the
+// maximum for a point light and ≤ 3.1e-5 on glossy lobes (docs/cycles-facts.md §1.2, §2.4), so
+// 5e-5 of the maximum is the unit in which the scenes' tolerances are stated (2 steps = the
+// acceptance bound 1e-4 of the maximum).
 //
 // Sampled lights (rect_area, an environment): `runs` renders per light with seeds 1..runs at
 // `samples` spp; an environment's camera-seen background is one more render at 1 spp; the
