@@ -230,12 +230,12 @@ add_test(NAME docs.links
             ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.links PROPERTIES LABELS unit)
 
-# The POV-Ray facts no canonical scene exercises (label facts: runs POV-Ray, about 30 s): pairs
-# of small scenes that must render identical or different images (docs/povray-facts.md).
+# The POV-Ray facts no canonical scene exercises (label facts: runs POV-Ray, under a minute):
+# pairs of small scenes that must render identical or different images (docs/povray-facts.md).
 add_test(NAME facts.povray
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/facts/povray_facts.sh ${CMAKE_CURRENT_BINARY_DIR}/facts)
 set_tests_properties(facts.povray PROPERTIES LABELS facts RESOURCE_LOCK povray)
-# The Cycles facts no canonical scene shows (label facts: runs Blender, about 20 s): one light per
+# The Cycles facts no canonical scene shows (label facts: runs Blender, a few seconds): one light per
 # light-sampling step, and a constant world lighting a diffuse surface by ρ·W.
 add_test(NAME facts.cycles
     COMMAND blender -b --factory-startup --python-exit-code 1
