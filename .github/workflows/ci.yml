@@ -25,6 +25,9 @@ jobs:
       - name: Unit tests
         run: ctest --preset default -L unit --output-junit ${{ github.workspace }}/unit-${{ matrix.shard }}.xml
         if: matrix.shard == 1
+      - name: The renderers' facts that no scene shows (docs/povray-facts.md, docs/cycles-facts.md)
+        run: ctest --preset default -L facts --output-junit ${{ github.workspace }}/facts.xml
+        if: matrix.shard == 2
       - name: Scene tests (this shard's slice)
         run: ctest --preset default -L 'povray' -I ${{ matrix.shard }},,4 --output-junit ${{ github.workspace }}/povray-${{ matrix.shard }}.xml
       - name: Report (this shard's slice)
