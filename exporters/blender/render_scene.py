@@ -1,4 +1,4 @@
-"""Renders crosscheck's Blender data with Cycles 3.4 (blender-3.4-cycles-conventions.md).
+"""Renders crosscheck's Blender data with Cycles 3.4 (docs/cycles-facts.md).
 
 Run as:  blender -b --factory-startup --python-exit-code 1 -P render_scene.py -- DATA OUT.exr [LIGHT]
    or:   blender -b --factory-startup --python-exit-code 1 -P render_scene.py -- JOBS
@@ -67,7 +67,7 @@ def settings(scene, data):
     c.transmission_bounces = 0
     c.transparent_max_bounces = 0
     c.volume_bounces = 0
-    # Global illumination: every limit at the scene's bounce count (environment-gi §4).
+    # Global illumination: every limit at the scene's bounce count (docs/cycles-facts.md §2.2).
     bounces = int(data.get("bounces", -1))
     if bounces >= 0:
         c.max_bounces = c.diffuse_bounces = c.glossy_bounces = bounces
@@ -80,7 +80,7 @@ def settings(scene, data):
     c.caustics_refractive = False
     c.use_guiding = False
     c.use_fast_gi = False
-    # blender-3.4-cycles-environment-gi.md §2 "Settings to fix" and §4: no Russian roulette
+    # docs/cycles-facts.md §2.1 and §2.2: no Russian roulette
     # (min_light_bounces >= max_bounces disables it exactly), the sampler fixed.
     c.min_light_bounces = max(glossy, bounces)
     c.min_transparent_bounces = max(0, bounces)
@@ -120,7 +120,7 @@ def settings(scene, data):
 
 
 def environment_world(env, job):
-    """The environment as Cycles' world (environment-gi §1-2), split in two so that the lighting
+    """The environment as Cycles' world (docs/cycles-facts.md §5), split in two so that the lighting
     and what the camera sees are rendered apart:
       "world":      the map lights the scene; camera rays see black.
       "background": camera rays see strength·map (visible_to_camera) or the background colour;
@@ -266,7 +266,7 @@ def no_terminator_offsets(ob):
 
 
 def sphere(scene, index, data, mat):
-    """An analytic sphere: one vertex turned into a point-cloud point (conventions §5)."""
+    """An analytic sphere: one vertex turned into a point-cloud point (docs/cycles-facts.md §4.1)."""
     me = bpy.data.meshes.new("sphere%d" % index)
     me.from_pydata([tuple(vec(data["center"]))], [], [])
     ob = bpy.data.objects.new("sphere%d" % index, me)
