@@ -1,6 +1,6 @@
-// Primary rays, exactly POV-Ray 3.7's mapping (conventions §1): pixel (i, j), j = 0 at the top,
-// x0 = px/W − 0.5 and y0 = 0.5 − py/H where (px, py) is the sample position in pixel units
-// ((i + 0.5, j + 0.5) for the pixel centre).
+// Primary rays, exactly POV-Ray 3.7's mapping (docs/povray-facts.md §2): pixel (i, j), j = 0 at
+// the top, x0 = px/W − 0.5 and y0 = 0.5 − py/H where (px, py) is the sample position in pixel
+// units ((i + 0.5, j + 0.5) for the pixel centre).
 //   perspective:  origin = position,               direction = normalize(D + x0·R + y0·U)
 //   orthographic: origin = position + x0·R + y0·U, direction = normalize(D)
 // with d = normalize(look_at − position), r = normalize(d × up), u = r × d (right-handed),

@@ -23,8 +23,8 @@ struct SurfaceHit {
     int object = -1;
 };
 
-// POV-Ray's shadow rule (conventions §3): the ray starts at the point itself and an opaque hit
-// blocks only if ε < t < d − ε with ε = 1e-3. Far from the origin Embree's float ray and
+// POV-Ray's shadow rule (docs/povray-facts.md §5.2): the ray starts at the point itself and an
+// opaque hit blocks only if ε < t < d − ε with ε = 1e-3. Far from the origin Embree's float ray and
 // triangles are coarser than 1e-3, so ε grows with the coordinates (1e-6 of the largest), which
 // changes nothing within ±1000 units of the origin: no self-shadowing at any scale.
 inline double shadow_epsilon(const Vec3& p) {

@@ -213,7 +213,7 @@ class LocalTracer {
         if (kSet == MaterialSet::kAny && m.mirror && (terms_ & kTermMirror) &&
             level < scene_.max_trace_level) {
             // Perfect mirror, no Fresnel: ρm·I(R), R = D − 2(D·N)N from the hit point itself
-            // (conventions §2, ComputeReflection); a ray at the trace limit returns black.
+            // (docs/povray-facts.md §3.4, ComputeReflection); at the trace limit it is black.
             const Ray reflected{p, normalize(D - N * (2 * dot(D, N)))};
             ++counts.reflection;
             c += *m.mirror * trace(reflected, level + 1, counts);

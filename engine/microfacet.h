@@ -1,5 +1,5 @@
 // Micro-facet glossy lobes exactly as Cycles 3.4 evaluates them for its Glossy and Anisotropic
-// BSDF nodes (blender-3.4-cycles-conventions.md §4; blender/cycles v3.4.0
+// BSDF nodes (docs/cycles-facts.md §1.2; blender/cycles v3.4.0
 // src/kernel/closure/bsdf_microfacet.h and bsdf_ashikhmin_shirley.h). No Fresnel (F = 1).
 //
 // Every function returns Cycles' `eval`, which already contains cos θi: f_r(V, L)·⟨N·L⟩.

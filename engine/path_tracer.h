@@ -1,6 +1,6 @@
 // The integrator of scenes with global_illumination (scene.h GlobalIllumination): a path tracer
 // with next-event estimation, whose bounce count means what Cycles 3.4's max_bounces means
-// (blender-3.4-cycles-environment-gi.md §4): with B bounces a path has hits x_0 … x_{B+1};
+// (docs/cycles-facts.md §2.2): with B bounces a path has hits x_0 … x_{B+1};
 //   - every hit adds its emission (x_0 as the camera sees it, x_k reached by a BSDF direction);
 //   - x_0 … x_B add every light by next-event estimation (point, spot, directional and grid area
 //     lights with their shadow rays, rect_area lights with their strata, the environment with one

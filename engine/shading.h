@@ -1,6 +1,6 @@
 // The local lighting model, one light at a time (the lecture's "Phong complet"; POV-Ray's finish,
-// conventions §2). N is the shading normal already facing the viewer (N·D ≤ 0), D the unit ray
-// direction (V = −D), L the unit vector to the light, I the light's attenuated intensity:
+// docs/povray-facts.md §3). N is the shading normal already facing the viewer (N·D ≤ 0), D the
+// unit ray direction (V = −D), L the unit vector to the light, I the light's attenuated intensity:
 //
 //   diffuse    ρd·⟨N·L⟩·I                                        (Lambert)
 //   Phong      ρs·⟨R·V⟩ⁿ·I,  R = 2(N·L)N − L  (≡ POV-Ray's (R_view·L)^n, R_view = D − 2(D·N)N)

@@ -1,5 +1,5 @@
-// Where POV-Ray's shadow test is not a function of the scene alone (conventions §3, "Shadow
-// rays"): each thread caches the last opaque object that blocked a light, and tests it first with
+// Where POV-Ray's shadow test is not a function of the scene alone (docs/povray-facts.md
+// §5.3): each thread caches the last opaque object that blocked a light, and tests it first with
 // only 1e-4 ≤ t < d_light instead of the documented ε < t < d_light − ε (ε = 1e-3). Whether
 // that object is in the cache depends on which ray the thread traced before, so a shadow ray that
 // the documented rule leaves unblocked may be blocked in POV-Ray exactly when some opaque object

@@ -93,7 +93,8 @@ Rgb WhittedTracer::trace(const Ray& ray, int level, bool continued, const Interi
 Rgb WhittedTracer::filtered_light(Rgb light, const Vec3& p, const Vec3& L, double distance,
                                   const InteriorList& inside, RayCounts& counts) const {
     // Straight to the light, never refracted; every crossing with ε < t < remaining − ε
-    // counts, and the ray restarts at each hit (sheet §4, TracePointLightShadowRay). An opaque
+    // counts, and the ray restarts at each hit (docs/povray-facts.md §10,
+    // TracePointLightShadowRay). An opaque
     // object stops the light; a transparent one multiplies it by filCol, and by its fade when
     // the ray is inside its interior (depth: the distance from the previous hit). The list
     // starts as the shaded ray's and toggles at every hit while the light is not black in all
@@ -151,7 +152,7 @@ Rgb WhittedTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
                 });
         }
     }
-    // The reflectance: constant, or Fresnel of the relative index (sheet §3).
+    // The reflectance: constant, or Fresnel of the relative index (docs/povray-facts.md §9).
     std::optional<Rgb> refl = m.mirror;
     if (m.fresnel_mirror) {
         const double n = fresnel_relative_ior(inside, object, [&](int o) { return ior(o); });
@@ -162,11 +163,11 @@ Rgb WhittedTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
     if (m.transmission) {
         Rgb fil = filter_colour(*m.transmission);
         if (m.transmission->conserve_energy && refl) {
-            // conserve_energy: filCol·min(1, 1 − refl) per channel (sheet §3).
+            // conserve_energy: filCol·min(1, 1 − refl) per channel (docs/povray-facts.md §9).
             fil = fil * Rgb{std::min(1.0, 1 - refl->r), std::min(1.0, 1 - refl->g),
                             std::min(1.0, 1 - refl->b)};
         }
-        // Spawned only if min(1, |grey(filCol)|) > adc_bailout = 0 (sheet §6).
+        // Spawned only if min(1, |grey(filCol)|) > adc_bailout = 0 (docs/povray-facts.md §7).
         if (std::min(1.0, std::abs(povray_grey(fil))) > 0) {
             const Passage pass = pass_surface(inside, object, [&](int o) { return ior(o); });
             Rgb seen;
@@ -177,19 +178,21 @@ Rgb WhittedTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
                 seen = trace({p, *T}, level, false, pass.after, counts, depth + 1);
             } else {
                 // Total internal reflection: the mirror ray with the incoming ray's interiors,
-                // added without filCol; the surface's reflection is then skipped (sheet §2).
+                // added without filCol; the surface's reflection is then skipped
+                // (docs/povray-facts.md §8.3).
                 total_internal_reflection = true;
                 seen = trace({p, mirrored}, level, false, inside, counts, depth + 1);
             }
             // Fade only where the ray leaves the object's own interior, over this segment
-            // (sheet §5).
+            // (docs/povray-facts.md §11).
             const auto& f = fade(object);
             if (f && contains(inside, object)) seen = seen * fade_factor(*f, hit.t);
             color += total_internal_reflection ? seen : fil * seen;
         }
     }
     if (!total_internal_reflection && refl && !refl->is_black() && (terms_ & kTermMirror)) {
-        // ρm·I(R), R = D − 2(D·N)N from the hit point (conventions §2, ComputeReflection).
+        // ρm·I(R), R = D − 2(D·N)N from the hit point (docs/povray-facts.md §3.4,
+        // ComputeReflection).
         ++counts.reflection;
         color += *refl * trace({p, mirrored}, level, false, inside, counts, depth + 1);
     }

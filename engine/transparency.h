@@ -1,9 +1,9 @@
 // The integrator of scenes with transmission or Fresnel mirrors (scene.h uses_transparency):
 // POV-Ray 3.7's recursive ray tracer for transparent surfaces, one ray at a time, in double
-// precision (povray-3.7-transparency.md, the "sheet"; POV-Ray backend/render/trace.cpp). Every
-// other scene is rendered by the packet integrator of integrator.cpp, unchanged.
+// precision (docs/povray-facts.md §7–§12, cited as "facts"; POV-Ray backend/render/trace.cpp).
+// Every other scene is rendered by the packet integrator of integrator.cpp, unchanged.
 //
-// At a hit, with att = 1 − f − t and filCol = P·f + t (sheet §1, ComputeLightedTexture):
+// At a hit, with att = 1 − f − t and filCol = P·f + t (facts §7, ComputeLightedTexture):
 //   C = att·ρa·Ia + Σ_l (att·ρd·⟨N·L⟩ + highlight)·S_l      S_l: the light through every
 //                                                          surface its shadow ray crosses (§4)
 //     + fade·filCol·T                                      T: the transmitted ray (§2, §5)
@@ -45,14 +45,14 @@ class WhittedTracer {
     Rgb trace_primary(const Ray& ray, RayCounts& counts) const;
 
   private:
-    // POV-Ray's TraceRay (sheet §6): black once `level` reaches max_trace_level; a hit is
+    // POV-Ray's TraceRay (facts §12): black once `level` reaches max_trace_level; a hit is
     // shaded at level + 1, or at `level` for a continued (eta = 1) ray. `depth` counts the
     // nested rays of the camera sample whatever their level; `counts` are the sample's own.
     Rgb trace(const Ray& ray, int level, bool continued, const InteriorList& inside,
               RayCounts& counts, int depth) const;
     Rgb shade(const SurfaceHit& hit, const Vec3& D, int level, const InteriorList& inside,
               RayCounts& counts, int depth) const;
-    // Light `intensity` after the shadow ray from p towards the light (sheet §4).
+    // Light `intensity` after the shadow ray from p towards the light (facts §10).
     Rgb filtered_light(Rgb intensity, const Vec3& p, const Vec3& L, double distance,
                        const InteriorList& inside, RayCounts& counts) const;
     // Throws SceneError once `sample` is over kMaxRaysPerCameraSample.
@@ -67,7 +67,7 @@ class WhittedTracer {
     std::vector<ActiveLight> lights_;
     std::optional<Rgb> ambient_light_;
     Rgb background_;
-    // Per material, its ambient and diffuse already multiplied by att (sheet §1).
+    // Per material, its ambient and diffuse already multiplied by att (facts §7).
     std::vector<Material> lit_;
 };
 

@@ -1,6 +1,6 @@
 // POV-Ray 3.7's rules for transparent surfaces as pure functions, in double precision: the
 // transmitted factor, the interior list a transmitted ray carries, refraction, Fresnel
-// reflectance and fade. Sources: docs povray-3.7-transparency.md (the "sheet") and POV-Ray's
+// reflectance and fade. Sources: docs/povray-facts.md §7–§12 (cited as "facts") and POV-Ray's
 // backend/render/trace.cpp, functions named at each rule.
 #pragma once
 
@@ -15,31 +15,31 @@
 
 namespace cc {
 
-// POV-Ray's luminance weights (base/types.h RED/GREEN/BLUE_INTENSITY), sheet notation grey().
+// POV-Ray's luminance weights (base/types.h RED/GREEN/BLUE_INTENSITY), grey() of facts §7.
 inline double povray_grey(const Rgb& c) {
     return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;
 }
 
-// filCol = P·f + t per channel (sheet §1, ComputeLightedTexture; base/types.h rgbTransm()).
+// filCol = P·f + t per channel (facts §7, ComputeLightedTexture; base/types.h rgbTransm()).
 inline Rgb filter_colour(const Transmission& t) {
     return t.color * t.filter + Rgb{t.transmit, t.transmit, t.transmit};
 }
 
-// att = 1 − f − t: the factor of the surface's own ambient and diffuse terms (sheet §1,
+// att = 1 − f − t: the factor of the surface's own ambient and diffuse terms (facts §7,
 // ComputeLightedTexture, 3.7 scenes). Not clamped.
 inline double opacity(const Transmission& t) {
     return 1 - t.filter - t.transmit;
 }
 
 // The interiors a ray is inside, as object indices in the order they were entered: POV-Ray's
-// per-ray interior list (sheet §2). Every object has an interior (POV-Ray's Post_Process).
+// per-ray interior list (facts §8.1). Every object has an interior (POV-Ray's Post_Process).
 using InteriorList = std::vector<int>;
 
 inline bool contains(const InteriorList& list, int object) {
     return std::find(list.begin(), list.end(), object) != list.end();
 }
 
-// The relative index of refraction of a transmitted ray and the list it carries on (sheet §2,
+// The relative index of refraction of a transmitted ray and the list it carries on (facts §8.1,
 // ComputeRefraction), with I the interior of the object hit and n(x) its index:
 //   list empty        → append I,            eta = 1/n(I)
 //   I last in list    → remove I,            eta = n(I)/n(new last), or n(I)/1 if now empty
@@ -70,13 +70,13 @@ Passage pass_surface(const InteriorList& list, int object, const IorOf& ior_of) 
     return p;
 }
 
-// eta within 1e-10 of 1: the ray continues straight on without using a trace level (sheet §2,
+// eta within 1e-10 of 1: the ray continues straight on without using a trace level (facts §8.2,
 // ComputeRefraction).
 inline bool is_continuation(double eta) {
     return std::abs(eta - 1) < 1e-10;
 }
 
-// Heckbert's refraction (sheet §2, TraceRefractionRay), c = −D·N with N facing the incoming
+// Heckbert's refraction (facts §8.3, TraceRefractionRay), c = −D·N with N facing the incoming
 // ray: k = 1 + eta²(c² − 1); k < 0 is total internal reflection (nullopt); else
 // T = eta·D + (eta·c − √k)·N. T has unit length up to rounding; it is normalised because the
 // engine's intersections take unit directions (a change of order 1e-16).
@@ -87,7 +87,7 @@ inline std::optional<Vec3> refract(const Vec3& D, const Vec3& N, double eta) {
     return normalize(D * eta + N * (eta * c - std::sqrt(k)));
 }
 
-// The relative index n of Fresnel reflection (sheet §3, ComputeRelativeIOR):
+// The relative index n of Fresnel reflection (facts §9, ComputeRelativeIOR):
 //   list empty → n(I);  I in list → 1/n(I) if the list has one entry, else n(last)/n(I);
 //   I not in list → n(I)/n(last).  (Leaving a nested object gives n = 1: POV-Ray's own rule.)
 template <typename IorOf>
@@ -98,7 +98,7 @@ double fresnel_relative_ior(const InteriorList& list, int object, const IorOf& i
     return n / ior_of(list.back());
 }
 
-// Fresnel reflectance (sheet §3, ComputeReflectivity case 1), c = −D·N, sqx = n² + c² − 1:
+// Fresnel reflectance (facts §9, ComputeReflectivity case 1), c = −D·N, sqx = n² + c² − 1:
 //   sqx > 0: g = √sqx, F = ½(g−c)²/(g+c)²·(1 + (c(g+c)−1)²/(c(g−c)+1)²) clamped to [0, 1],
 //            refl = F·max + (1−F)·min;   sqx ≤ 0: refl = max.
 inline Rgb fresnel_reflectance(const FresnelMirror& f, double n, double c) {
@@ -111,7 +111,7 @@ inline Rgb fresnel_reflectance(const FresnelMirror& f, double n, double c) {
     return f.max * F + f.min * (1 - F);
 }
 
-// Fade over a path of length d inside an interior (sheet §5, ComputeLightedTexture "distance
+// Fade over a path of length d inside an interior (facts §11, ComputeLightedTexture "distance
 // based attenuation"): power ≥ 1000: exp(−(1 − fc)·d/fd); else fc + (1 − fc)/(1 + (d/fd)^fp).
 inline Rgb fade_factor(const InteriorFade& f, double d) {
     if (!(std::abs(f.distance) > 1e-10)) return {1, 1, 1};

@@ -1,5 +1,5 @@
 // The environment light (scene.h Environment), looked up and sampled as Cycles 3.4 looks up and
-// samples its world (blender-3.4-cycles-environment-gi.md, "the sheet", §1–2).
+// samples its world (docs/cycles-facts.md §5, cited as "facts").
 //
 // Lookup of a scene direction d, γ the scene's rotation, R_y the right-handed rotation about +y:
 //   d_r = R_y(−γ)·d;  b = (d_r.x, −d_r.z, d_r.y)            (Blender's frame, +z up)
@@ -12,7 +12,7 @@
 // cell weight f = mean(R, G, B)·sin θ_r, θ_r = π(r + ½)/H at the row's centre; a row by the
 // marginal CDF, a column by the row's CDF, a point uniform in (u, v) within the texel. Per solid
 // angle (dω = 2π² sin θ du dv):
-//   p(ω) = f·W·H / (Σf · 2π² sin θ(ω))                      (sheet §2, background_map_pdf)
+//   p(ω) = f·W·H / (Σf · 2π² sin θ(ω))                      (facts §5.2, background_map_pdf)
 #pragma once
 
 #include <optional>
@@ -79,7 +79,7 @@ class EnvironmentLight {
 // (engine/sampling.h) whose shift is a hash of (seed, p):
 //   bsdf:        E ≈ (1/n) Σ f(ω_b)/p_b(ω_b),  ω_b cosine-weighted about N, p_b = cos θ/π
 //   importance:  E ≈ (1/n) Σ [f(ω_l)·w_l/p_l(ω_l) + f(ω_b)·w_b/p_b(ω_b)],
-//                w_l = p_l²/(p_l² + p_b²), w_b = p_b²/(p_b² + p_l²)   (power heuristic, sheet §2)
+//                w_l = p_l²/(p_l² + p_b²), w_b = p_b²/(p_b² + p_l²)   (power heuristic, facts §5.2)
 // Directions behind N contribute nothing. Each shadow ray is counted in counts.shadow.
 Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometry,
                        const Material& material, const SurfaceHit& hit, const Vec3& N,

@@ -1,5 +1,5 @@
 // POV-Ray's grid area light: shaded as a point light at its centre, its visibility the weighted
-// verdicts of its n1 × n2 sub-lights (conventions §3).
+// verdicts of its n1 × n2 sub-lights (docs/povray-facts.md §4.5).
 #pragma once
 
 #include <cstdint>

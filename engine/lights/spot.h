@@ -1,4 +1,4 @@
-// A spotlight: a point light times the spot profile's factor (conventions §3; scene.h
+// A spotlight: a point light times the spot profile's factor (docs/povray-facts.md §4.2; scene.h
 // BlenderSpotProfile for Cycles' profile).
 #pragma once
 
@@ -11,7 +11,7 @@
 
 namespace cc {
 
-// POV-Ray spotlight (conventions §3), c = −L·a with a = normalize(point_at − position):
+// POV-Ray spotlight (docs/povray-facts.md §4.2), c = −L·a with a = normalize(point_at − position):
 //   c ≤ 0 → 0; f = c^tightness; if cos(radius) > 0 and c < cos(radius):
 //   f *= smooth(cos(falloff), cos(radius), c), smooth = (3 − 2t)t², t = (c − lo)/(hi − lo).
 // Blender spot (scene.h BlenderSpotProfile; Cycles 3.4 spot_light_attenuation): c = −L·a,
