@@ -3,6 +3,9 @@
 //   gi-glossy    paths of 1 bounce with GGX and Beckmann lobes (Cycles' caustics_reflective on)
 //   env-gi       an environment with paths of 1 bounce
 //   env-mirror   a mirror under an environment hidden from the camera
+//   gi-point-sun-spot              paths of 1 bounce under a point, a directional and a spot light
+//   gi-lightfield-box              paths under a light field
+//   env-beckmann-ashikhmin-forest  Beckmann and Ashikhmin-Shirley lobes under an environment
 // Each true scene passes for 20 disjoint sets of 8 engine seeds (every seed of the scene 1 + 8k,
 // k = 0..19, each set as `crosscheck check` draws it), and a 1 % change fails. Needs the
 // committed references only (label blender), not Blender.
@@ -130,6 +133,44 @@ TEST(EnvMirrorStatistics, MirrorSphereMovedByOnePercentFails) {
         json& c = object_named(j, "chrome")["center"];
         c[0] = c[0].get<double>() * f;
     });
+}
+
+json& light_named(json& j, const std::string& name) {
+    for (json& l : j["lights"]) {
+        if (l["name"] == name) return l;
+    }
+    throw std::runtime_error("no light " + name);
+}
+
+TEST(GiPointSunSpotStatistics, TrueScenePassesFor20SeedSets) {
+    expect_passes_for_20_seed_sets("gi-point-sun-spot");
+}
+
+TEST(GiPointSunSpotStatistics, EachLightOnePercentOffFails) {
+    for (const char* light : {"bulb", "sun", "spot"}) {
+        expect_one_percent_fails("gi-point-sun-spot", [&](json& j, double f) {
+            scale_rgb(light_named(j, light)["intensity"], f);
+        });
+    }
+}
+
+TEST(GiLightfieldBoxStatistics, TrueScenePassesFor20SeedSets) {
+    expect_passes_for_20_seed_sets("gi-lightfield-box");
+}
+
+TEST(GiLightfieldBoxStatistics, PanelOnePercentOffFails) {
+    expect_one_percent_fails("gi-lightfield-box", [](json& j, double f) {
+        scale_rgb(light_named(j, "panel")["intensity"], f);
+    });
+}
+
+TEST(EnvBeckmannAshikhminStatistics, TrueScenePassesFor20SeedSets) {
+    expect_passes_for_20_seed_sets("env-beckmann-ashikhmin-forest");
+}
+
+TEST(EnvBeckmannAshikhminStatistics, StrengthOnePercentOffFails) {
+    expect_one_percent_fails("env-beckmann-ashikhmin-forest",
+                             [](json& j, double f) { j["environment"]["strength"] = f; });
 }
 
 }  // namespace
