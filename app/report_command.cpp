@@ -94,15 +94,22 @@ void run_report_command(const ReportArgs& args) {
         entries = run_report(o);
     }
     sort_for_report(entries);
-    const std::string bench = bench_section_html(bench_record, args.bench);
+    // The bench, local-and-global and stability sections are the engine's own figures: a report
+    // about a renderer under test speaks of that renderer only.
+    const bool engine_sections = args.renderer_command.empty();
+    const std::string bench =
+        engine_sections ? bench_section_html(bench_record, args.bench) : std::string();
     const std::filesystem::path out = args.out;
     std::filesystem::create_directories(out);
     write_results_json(entries, out / "results.json");
-    const std::string local_global = local_global_section_html(
-        render_local_global(args.scenes_dir, args.references, global_renders));
+    const std::string local_global = engine_sections
+                                         ? local_global_section_html(render_local_global(
+                                               args.scenes_dir, args.references, global_renders))
+                                         : std::string();
     write_html(entries, out / "index.html",
-               args.no_stability ? std::vector<StabilitySeries>{} : run_stability_series(), bench,
-               local_global);
+               args.no_stability || !engine_sections ? std::vector<StabilitySeries>{}
+                                                     : run_stability_series(),
+               bench, local_global);
     write_junit(entries,
                 args.junit.empty() ? out / "junit.xml" : std::filesystem::path(args.junit));
     const ReportSummary s = summarize(entries);
