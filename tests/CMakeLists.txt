@@ -353,10 +353,15 @@ set_tests_properties(architecture.layers PROPERTIES LABELS unit)
 # (tests/coverage/registry.json) held to this build's `ctest -N`.
 add_test(NAME coverage.matches-docs
     COMMAND $<TARGET_FILE:crosscheck> coverage --source ${PROJECT_SOURCE_DIR} --check)
-add_test(NAME coverage.nothing-unvalidated
-    COMMAND $<TARGET_FILE:crosscheck> coverage --source ${PROJECT_SOURCE_DIR}
-            --ctest-dir ${PROJECT_BINARY_DIR} --require-validated)
-set_tests_properties(coverage.matches-docs coverage.nothing-unvalidated PROPERTIES LABELS unit)
+set_tests_properties(coverage.matches-docs PROPERTIES LABELS unit)
+# The registry is held to a build that registers every test: the sanitizer build
+# (CROSSCHECK_SANITIZE, `make test-sanitizers`) builds the unit executables only.
+if(NOT CROSSCHECK_SANITIZE)
+    add_test(NAME coverage.nothing-unvalidated
+        COMMAND $<TARGET_FILE:crosscheck> coverage --source ${PROJECT_SOURCE_DIR}
+                --ctest-dir ${PROJECT_BINARY_DIR} --require-validated)
+    set_tests_properties(coverage.nothing-unvalidated PROPERTIES LABELS unit)
+endif()
 
 # The project cites itself (label unit): no tracked file refers to documents outside the
 # repository; every Markdown link, anchor and "docs/NAME.md §N" citation resolves.
