@@ -126,8 +126,8 @@ struct LightFieldTable {
 //   L(u, v, θ, φ) = (π·I/A) ⊙ T(cell of u, v, θ, φ)
 // with u, v ∈ [0, 1) from corner C − A1/2 − A2/2 along A1 and A2, θ ∈ [0, π/2] the angle of the
 // emitted direction ω from n_l = normalize(A1 × A2), φ ∈ [0, 2π) its azimuth from A1 towards
-// A2: φ = atan2(ω·Â2, ω·Â1). Cells are uniform in u, v, θ and φ (engine/lights/light_field.h has the rule).
-// A constant table T ≡ 1 is the rect_area light of intensity I.
+// A2: φ = atan2(ω·Â2, ω·Â1). Cells are uniform in u, v, θ and φ (engine/lights/light_field.h has
+// the rule). A constant table T ≡ 1 is the rect_area light of intensity I.
 struct LightFieldLight {
     Vec3 center, axis1, axis2;
     int samples = 1;  // n×n strata per position cell

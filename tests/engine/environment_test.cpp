@@ -1,6 +1,6 @@
-// The environment light (engine/lights/environment.h) against closed forms: the lookup's orientation
-// (docs/cycles-facts.md §5.1), the importance map's density and sampling, the
-// exact constant-map case, and a piecewise-constant map integrated texel by texel.
+// The environment light (engine/lights/environment.h) against closed forms: the lookup's
+// orientation (docs/cycles-facts.md §5.1), the importance map's density and sampling, the exact
+// constant-map case, and a piecewise-constant map integrated texel by texel.
 #include "engine/lights/environment.h"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
-// The light field (scene.h LightFieldLight, engine/lights/light_field.h light_field_arrivals) through its exact
-// relations: a constant table is the rect_area light of the same radiance, a table varying only
-// with position is the sum of the rect_area lights of its cells, both to the bit; against closed
-// forms where the table's cells follow the strata; and its stability cases (grazing directions
-// at the edges of the table, zero radiance in some directions).
+// The light field (scene.h LightFieldLight, engine/lights/light_field.h light_field_arrivals)
+// through its exact relations: a constant table is the rect_area light of the same radiance, a
+// table varying only with position is the sum of the rect_area lights of its cells, both to the
+// bit; against closed forms where the table's cells follow the strata; and its stability cases
+// (grazing directions at the edges of the table, zero radiance in some directions).
 #include <gtest/gtest.h>
 
 #include <algorithm>
