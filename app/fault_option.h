@@ -11,7 +11,8 @@
 namespace cc::app {
 
 // "unclamped-n-dot-l" or "scale:TERM:LIGHT:FACTOR" with TERM diffuse|highlight, LIGHT a light's
-// name or * for every light.
+// name, "environment" for the scene's environment (Environment::kLightName), or * for every light
+// and the environment.
 inline FaultInjection parse_fault(const std::string& spec) {
     FaultInjection f;
     if (spec.empty()) return f;

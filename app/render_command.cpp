@@ -33,8 +33,8 @@ struct RenderArgs {
 };
 
 // --without-term TERM[:LIGHT]: the engine with a term (diffuse or highlight) left out for one
-// light (every light without LIGHT). A renderer with a known fault, for the worked example of
-// docs/testing-your-renderer.md.
+// light, "environment" for the environment (every light and the environment without LIGHT). A
+// renderer with a known fault, for the worked example of docs/testing-your-renderer.md.
 FaultInjection without_term(const std::string& spec) {
     FaultInjection f;
     if (spec.empty()) return f;
@@ -119,11 +119,13 @@ void add_render_command(CLI::App& app) {
     cmd->add_flag("--allow-outside-paths", args->allow_outside,
                   "Allow mesh files outside the scene's folder");
     cmd->add_option("--without-term", args->without_term,
-                    "Testing aid: leave out a term (diffuse|highlight[:LIGHT], every light "
-                    "without LIGHT), a renderer with a known fault");
+                    "Testing aid: leave out a term (diffuse|highlight[:LIGHT], LIGHT a light's "
+                    "name or environment for the environment; every light without LIGHT), a "
+                    "renderer with a known fault");
     cmd->add_option("--inject-fault", args->fault,
                     "Testing aid: break the engine on purpose (unclamped-n-dot-l, or "
-                    "scale:diffuse|highlight:LIGHT:FACTOR), as report --inject-fault does");
+                    "scale:diffuse|highlight:LIGHT:FACTOR, LIGHT a light's name, environment for "
+                    "the environment or * for all), as report --inject-fault does");
     cmd->add_option("--seed", args->seed,
                     "Run S of a seeded estimate: every sampled light's, the environment's and the "
                     "paths' seed + S - 1 (default 1: the scene's seeds); distinct seeds give "

@@ -187,7 +187,8 @@ void add_report_command(CLI::App& app) {
     add_tolerance_options(*cmd, args->held);
     cmd->add_option("--inject-fault", args->fault,
                     "Testing aid: break the engine on purpose (unclamped-n-dot-l, or "
-                    "scale:diffuse|highlight:LIGHT:FACTOR) to see the report catch it");
+                    "scale:diffuse|highlight:LIGHT:FACTOR, LIGHT a light's name, environment for "
+                    "the environment or * for all) to see the report catch it");
     cmd->callback([args] { run_report_command(*args); });
 }
 

@@ -1,6 +1,7 @@
 add_library(crosscheck_engine
     camera.cpp
     direct_lighting.cpp
+    visibility.cpp
     embree_scene.cpp
     integrator.cpp
     shadow_ambiguity.cpp

@@ -1,17 +1,22 @@
 // What one light's arrival adds at a hit, for every integrator (local, Whitted, path): the one
 // place that applies the front-side test, the injected fault (engine/fault_injection.h) and the
-// light's visibility. An integrator keeps its recursion and chooses the visibility policy: what
-// its shadow rays see of the arrival (engine/visibility.h).
+// light's visibility, for the scene's lights and the environment (Environment::kLightName). An
+// integrator keeps its recursion and chooses the visibility policy: what its shadow rays see of the
+// arrival (engine/visibility.h).
 #pragma once
 
 #include <optional>
 #include <span>
+#include <string_view>
 #include <type_traits>
 #include <variant>
 #include <vector>
 
+#include "engine/embree_scene.h"
 #include "engine/fault_injection.h"
+#include "engine/lights/environment.h"
 #include "engine/lights/light.h"
+#include "engine/ray_counts.h"
 #include "engine/shading.h"
 #include "scene/scene.h"
 
@@ -76,33 +81,63 @@ class DirectLighting {
     template <MaterialSet kSet = MaterialSet::kAny, typename Seen>
     Rgb arrival_light(const Material& m, const Light& light, const Vec3& N, const Vec3& D,
                       const LightArrival& a, const Seen& seen) const {
+        return lit<kSet>(m, light.name, light.shadows, N, D, a, seen);
+    }
+
+    // The same for one direction of the environment (it always casts shadows), a light named
+    // Environment::kLightName for the injected fault.
+    template <typename Seen>
+    Rgb environment_arrival(const Material& m, const Vec3& N, const Vec3& D, const LightArrival& a,
+                            const Seen& seen) const {
+        return lit<MaterialSet::kAny>(m, Environment::kLightName, true, N, D, a, seen);
+    }
+
+    // The environment's direct light at a hit, the lecture's local model with the map as a
+    // continuum of directional lights: a solid angle dω of radiance L is a directional light of
+    // intensity L·dω/π (under it a Lambert surface gives ρd·L·cos θ·dω/π, Cycles'
+    // (ρd/π)·L·cos θ·dω):
+    //   E = ∫ environment_arrival(m, N, D, {ω, ∞, L(ω)/π}, V) dω,
+    // V(ω) the shadow ray along ω (RayVisibility: t > ε, no far end, as a directional light's).
+    // Estimated with n = `samples` directions per strategy, each strategy's n numbers a rotated
+    // Hammersley set (engine/sampling.h) whose shift is a hash of (seed, p):
+    //   bsdf:        E ≈ (1/n) Σ f(ω_b)/p_b(ω_b),  ω_b cosine-weighted about N, p_b = cos θ/π
+    //   importance:  E ≈ (1/n) Σ [f(ω_l)·w_l/p_l(ω_l) + f(ω_b)·w_b/p_b(ω_b)],
+    //                w_l = p_l²/(p_l² + p_b²), w_b = p_b²/(p_b² + p_l²)
+    //                (power heuristic, docs/cycles-facts.md §5.2)
+    // Directions behind N contribute nothing. Each shadow ray is counted in counts.shadow.
+    Rgb environment(const EnvironmentLight& light, const EmbreeScene& geometry, const Material& m,
+                    const SurfaceHit& hit, const Vec3& N, const Vec3& D, RayCounts& counts) const;
+
+  private:
+    // arrival_light for the light named `name`, which casts shadows when `shadows`.
+    template <MaterialSet kSet, typename Seen>
+    Rgb lit(const Material& m, std::string_view name, bool shadows, const Vec3& N, const Vec3& D,
+            const LightArrival& a, const Seen& seen) const {
         if (!(dot(N, a.to_light) >= kFrontSideThreshold)) {
             if constexpr (kSet == MaterialSet::kAny) return behind(m, N, a);
             return {};
         }
         using Visibility = std::decay_t<decltype(seen(a))>;
         if constexpr (std::is_same_v<Visibility, Rgb>) {
-            const Rgb S = light.shadows ? seen(a) : a.intensity;
+            const Rgb S = shadows ? seen(a) : a.intensity;
             if (!(std::abs(S.r) > 1e-10 || std::abs(S.g) > 1e-10 || std::abs(S.b) > 1e-10)) {
                 return {};
             }
-            if (kSet == MaterialSet::kAny && scales(light)) return scaled(m, N, D, a.to_light, S);
+            if (kSet == MaterialSet::kAny && scales(name)) return scaled(m, N, D, a.to_light, S);
             return direct_light<kSet>(m, N, D, a.to_light, S, terms_);
         } else {
-            const double visibility = light.shadows ? seen(a) : 1.0;
+            const double visibility = shadows ? seen(a) : 1.0;
             if (visibility == 0) return {};
-            if (kSet == MaterialSet::kAny && scales(light)) {
+            if (kSet == MaterialSet::kAny && scales(name)) {
                 return scaled(m, N, D, a.to_light, a.intensity) * visibility;
             }
             return direct_light<kSet>(m, N, D, a.to_light, a.intensity, terms_) * visibility;
         }
     }
-
-  private:
-    // kScaleTerm applies to this light.
-    bool scales(const Light& light) const {
+    // kScaleTerm applies to the light named `name`.
+    bool scales(std::string_view name) const {
         return fault_.kind == FaultInjection::Kind::kScaleTerm &&
-               (fault_.light.empty() || fault_.light == light.name);
+               (fault_.light.empty() || fault_.light == name);
     }
     // The lit terms with `term` times `factor`.
     Rgb scaled(const Material& m, const Vec3& N, const Vec3& D, const Vec3& L, const Rgb& I) const;

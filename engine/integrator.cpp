@@ -30,26 +30,22 @@ namespace {
 
 // Per-tile working memory of the packet path, reused from packet to packet: no allocation or
 // clearing per pixel. arrival[i] is light i's arrival at each lane's hit; entry 16·i + k of
-// visibility is light i's for lane k.
+// visibility is light i's for lane k, from the packets of shadow rays of `shadows`.
 struct PacketScratch {
     explicit PacketScratch(std::size_t lights) : arrival(lights), visibility(16 * lights) {}
     PointLanes points;  // the packet's hits
     std::vector<ArrivalLanes> arrival;
     std::vector<double> visibility;
-    // The shadow rays' origins (the packet's hits), prepared once for every light's packet, and
-    // one light's packet: directions, far ends, which lanes trace, and their answers.
-    ShadowOrigins shadow_origins;
-    ShadowPacket shadow_packet;
-    ShadowTargets shadow_targets;
-    std::array<bool, 16> shadow_blocked{};
+    PacketVisibility shadows;
 };
 
 // The local integrator (the local model of engine/shading.h with mirror recursion): the shading
 // of one hit, given each light's visibility there, shared by the single-ray path (mirror
 // recursion) and the packet path (primary rays), so both compute the same terms. Visibility is
-// the policy (engine/visibility.h): RayVisibility for the image, CacheBlockable for
-// shadow_cache_bound's terms (no ambient, no background, each shadowed light weighted by its
-// samples the shadow cache may block, every ray traced alone through trace()).
+// the policy (engine/visibility.h): RayVisibility for the image (PacketVisibility, its packet
+// form, for the primary rays' hits), CacheBlockable for shadow_cache_bound's terms (no ambient,
+// no background, each shadowed light weighted by its samples the shadow cache may block, every
+// ray traced alone through trace()).
 template <typename Visibility>
 class LocalTracer {
   public:
@@ -139,11 +135,12 @@ class LocalTracer {
                         source.arrivals(points, scratch.arrival[i]);
                         if (!source.light().shadows) return;
                         if (!origins_set) {
-                            set_shadow_origins(hits, count, scratch);
+                            scratch.shadows.set_origins(geometry_, hits, count, observer_);
                             origins_set = true;
                         }
-                        packet_visibility(i, source.shadow_samples(), hits, normals, count, scratch,
-                                          counts);
+                        scratch.shadows.seen(geometry_, hits, normals, count, scratch.arrival[i],
+                                             source.shadow_samples(),
+                                             scratch.visibility.data() + 16 * i, counts, observer_);
                     }
                 },
                 lights_[i].source);
@@ -208,7 +205,7 @@ class LocalTracer {
         }
         if (kSet == MaterialSet::kAny && environment_ &&
             (m.diffuse || m.highlight || m.glossy || m.measured)) {
-            c += environment_direct(*environment_, geometry_, m, hit, N, D, terms_, counts);
+            c += lighting_.environment(*environment_, geometry_, m, hit, N, D, counts);
         }
         if (kSet == MaterialSet::kAny && m.mirror && (terms_ & kTermMirror) &&
             level < scene_.max_trace_level) {
@@ -261,79 +258,6 @@ class LocalTracer {
                 }
             },
             active.source);
-    }
-
-    // The shadow rays of a packet start at its hits, whichever light they aim at.
-    void set_shadow_origins(const std::array<std::optional<SurfaceHit>, 16>& hits, int count,
-                            PacketScratch& scratch) const {
-        ShadowOrigins& o = scratch.shadow_origins;
-        o.count = count;
-        for (int k = 0; k < count; ++k) {
-            o.present[k] = hits[k].has_value();
-            if (!hits[k]) continue;
-            o.point[k] = hits[k]->point;
-            o.t_min[k] = shadow_epsilon(hits[k]->point);  // shadow_interval's near end
-            o.from[k] = hits[k]->object;
-        }
-        if (observer_) observer_->shadow_origins(o);
-        geometry_.set_shadow_origins(o, scratch.shadow_packet);
-    }
-
-    // Light i's visibility for every lane of a packet, by packets of shadow rays: the packet
-    // form of RayVisibility (engine/visibility.h), the same rays, tolerances and weights, traced
-    // 16 at a time from the origins set by set_shadow_origins().
-    void packet_visibility(std::size_t i, std::span<const ShadowSample> samples,
-                           const std::array<std::optional<SurfaceHit>, 16>& hits,
-                           const std::array<Vec3, 16>& normals, int count, PacketScratch& scratch,
-                           RayCounts& counts) const {
-        const ArrivalLanes& arrival = scratch.arrival[i];
-        double* vis = scratch.visibility.data() + 16 * i;
-        // Lanes where light i reaches the front side of the hit: only those need a shadow test.
-        std::array<bool, 16> lit{};
-        for (int k = 0; k < count; ++k) {
-            if (!arrival.reaches[k]) continue;
-            lit[k] = dot(normals[k], arrival.to_light.at(k)) >= kFrontSideThreshold;
-        }
-        ShadowTargets& targets = scratch.shadow_targets;
-        std::array<bool, 16>& hit_blocked = scratch.shadow_blocked;
-        const std::array<double, 16>& epsilon = scratch.shadow_origins.t_min;
-        auto run = [&] {
-            for (int k = 0; k < count; ++k) counts.shadow += targets.active[k];
-            if (observer_) observer_->shadow_packet(targets, count);
-            geometry_.occluded16(scratch.shadow_packet, targets, hit_blocked.data());
-        };
-        if (samples.empty()) {
-            for (int k = 0; k < count; ++k) {
-                targets.active[k] = lit[k];
-                if (!lit[k]) continue;
-                targets.direction[k] = arrival.to_light.at(k);
-                targets.t_max[k] = shadow_interval_for(epsilon[k], arrival.distance[k]).t_max;
-            }
-            run();
-            for (int k = 0; k < count; ++k) {
-                if (targets.active[k]) vis[k] = hit_blocked[k] ? 0 : 1;
-            }
-            return;
-        }
-        for (int k = 0; k < count; ++k) {
-            if (lit[k]) vis[k] = 0;
-        }
-        for (const ShadowSample& s : samples) {
-            for (int k = 0; k < count; ++k) {
-                targets.active[k] = false;
-                if (!lit[k]) continue;
-                const Vec3 to = s.position - hits[k]->point;
-                const double d = length(to);
-                if (!(d > 0)) continue;
-                targets.active[k] = true;
-                targets.direction[k] = to / d;
-                targets.t_max[k] = shadow_interval_for(epsilon[k], d).t_max;
-            }
-            run();
-            for (int k = 0; k < count; ++k) {
-                if (targets.active[k] && !hit_blocked[k]) vis[k] += s.weight;
-            }
-        }
     }
 
     const Scene& scene_;

@@ -77,13 +77,12 @@ Rgb PathTracer::environment_sample(const Material& m, const SurfaceHit& hit, con
     // other half of the power heuristic in continue_path()).
     const auto s = environment_->sample(xi.x1, xi.x2);
     if (!s) return {};
-    const double cos = dot(N, s->direction);
-    if (!(cos >= kFrontSideThreshold) ||
-        shadow_ray_blocked(geometry_, hit, s->direction, INFINITY, counts)) {
-        return {};
-    }
-    return direct_light(m, N, D, s->direction, s->radiance * (1 / std::numbers::pi), terms_) *
-           power_weight_over_pdf(s->pdf, cos / std::numbers::pi);
+    const double weight = power_weight_over_pdf(s->pdf, dot(N, s->direction) / std::numbers::pi);
+    return lighting_.environment_arrival(
+        m, N, D, {s->direction, INFINITY, s->radiance * (1 / std::numbers::pi)},
+        [&](const LightArrival& a) {
+            return shadow_ray_blocked(geometry_, hit, a.to_light, INFINITY, counts) ? 0.0 : weight;
+        });
 }
 
 Rgb PathTracer::missed(const Vec3& direction, double bsdf_pdf) const {

@@ -3,18 +3,23 @@
 //   RayVisibility    the image: the weight of the shadow samples no object blocks, one ray each
 //   CacheBlockable   shadow_cache_bound's terms (engine/integrator.h): the weight of the samples
 //                    POV-Ray's last-occluder cache may block (engine/shadow_ambiguity.h)
-// The packet integrator traces RayVisibility's rays 16 at a time (engine/integrator.cpp), and
-// the transparency integrator filters them through the transparent surfaces they cross
-// (engine/transparency.h). A light without shadow samples sends one ray along its arrival, of
+//   PacketVisibility RayVisibility's rays for a packet's 16 hits at once, as Embree packets (the
+//                    local integrator's primary rays, engine/integrator.cpp)
+// The transparency integrator filters RayVisibility's rays through the transparent surfaces they
+// cross (engine/transparency.h). A light without shadow samples sends one ray along its arrival, of
 // weight 1; a grid area light one ray to each sub-light, of its weight (engine/lights/light.h).
 #pragma once
 
+#include <array>
+#include <optional>
 #include <span>
 
 #include "engine/embree_scene.h"
 #include "engine/lights/arrival.h"
+#include "engine/packet_observer.h"
 #include "engine/ray_counts.h"
 #include "engine/shadow_ambiguity.h"
+#include "engine/shadow_packet.h"
 
 namespace cc {
 
@@ -62,6 +67,34 @@ struct CacheBlockable {
             return cache_may_block(geometry, from.point, L, d, from.object);
         });
     }
+};
+
+// RayVisibility::seen for every lane of a packet of hits: the same rays, tolerances and weights,
+// traced 16 at a time (EmbreeScene::occluded16) from origins prepared once for every light's
+// shadow packets (EmbreeScene::set_shadow_origins), so each lane's visibility is seen's to the
+// bit. One per thread, reused from packet to packet.
+class PacketVisibility {
+  public:
+    using Hits = std::array<std::optional<SurfaceHit>, 16>;
+
+    // The packet's hits, lanes [0, count): where the shadow rays of its lights start until the
+    // next call. Shown to `observer` (may be null).
+    void set_origins(const EmbreeScene& geometry, const Hits& hits, int count,
+                     PacketObserver* observer);
+
+    // A light's visibility, with its arrival `arrival` at each lane's hit and its shadow samples,
+    // into vis[k] for each lane k < count it reaches on the front side of normals[k] (the lanes
+    // whose shading asks for it, DirectLighting::arrival_light's test); the other lanes keep
+    // vis[k]. Its shadow rays counted in counts.shadow and each packet shown to `observer`.
+    void seen(const EmbreeScene& geometry, const Hits& hits, const std::array<Vec3, 16>& normals,
+              int count, const ArrivalLanes& arrival, std::span<const ShadowSample> samples,
+              double* vis, RayCounts& counts, PacketObserver* observer);
+
+  private:
+    ShadowOrigins origins_;
+    ShadowPacket packet_;
+    ShadowTargets targets_;
+    std::array<bool, 16> blocked_{};
 };
 
 }  // namespace cc

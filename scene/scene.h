@@ -326,6 +326,10 @@ enum class EnvironmentSampling { kImportance, kBsdf };
 // docs/cycles-facts.md §5.1): radiance strength·map(texel of R(−rotation)·d) from
 // direction d, R the right-handed rotation about +y (engine/lights/environment.h has the formulas).
 struct Environment {
+    // Its name as a light: --inject-fault, --without-term and the report's attribution name it
+    // so; no light of a scene with an environment takes it (docs/scene-format.md §8b).
+    static constexpr std::string_view kLightName = "environment";
+
     std::filesystem::path file;  // as the scene names it, relative to the scene's folder
     Image map;                   // linear RGB, width = 2·height, row 0 at the top of the file
     double strength = 1;

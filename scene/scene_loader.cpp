@@ -964,6 +964,15 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     const Node lights = root["lights"];
     for (const Node& l : lights.array()) scene.lights.push_back(parse_light(l));
     require_unique_names(lights, scene.lights);
+    if (scene.environment) {
+        for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+            if (scene.lights[i].name == Environment::kLightName) {
+                lights.array()[i]["name"].fail(
+                    "a name other than \"environment\" (in a scene with an environment, the "
+                    "environment's name as a light)");
+            }
+        }
+    }
 
     const Node materials = root["materials"];
     std::map<std::string, int> material_index;

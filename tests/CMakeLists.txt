@@ -169,10 +169,6 @@ foreach(_case "cornell-box-1@panel@light 'panel'" "env-lambert-forest@environmen
     set_tests_properties(attribution.statistical.${_scene} PROPERTIES LABELS blender
         PASS_REGULAR_EXPRESSION "FAIL ${_scene} vs blender: diffuse of ${_named} \\(z = [0-9.e+]+, [0-9]+ pixels failing by term")
 endforeach()
-# The engine's fault injection does not reach the environment light (its direct light is
-# computed apart from the lights' direct-lighting module): the environment case is disabled, as
-# it would fail on the engine, not on the attribution.
-set_tests_properties(attribution.statistical.env-lambert-forest PROPERTIES DISABLED TRUE)
 
 # Another renderer under test (label povray: needs the references, not POV-Ray): the engine run
 # as an external command passes the report; a command that crashes fails it, with the crash.

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/sampling.h"
-
 namespace cc {
 namespace {
 
@@ -92,49 +90,6 @@ std::optional<EnvironmentLight::Sample> EnvironmentLight::sample(double xi1, dou
     const Vec3 d{r.x * cos_g_ + r.z * sin_g_, r.y, -r.x * sin_g_ + r.z * cos_g_};  // R_y(γ)
     if (!(st > 0)) return std::nullopt;
     return Sample{d, density(column, row, st), env_.map.at(column, row) * env_.strength};
-}
-
-Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometry,
-                       const Material& material, const SurfaceHit& hit, const Vec3& N,
-                       const Vec3& D, unsigned terms, RayCounts& counts) {
-    const Environment& env = light.environment();
-    const bool importance = env.sampling == EnvironmentSampling::kImportance;
-    const Vec3& p = hit.point;
-    const double epsilon = shadow_epsilon(p);
-    const std::uint64_t key = point_key(env.seed, p);
-    // f(ω)/p: the integrand over a density, where ω of radiance L reaches the front side
-    // unshadowed.
-    auto term = [&](const Vec3& w, const Rgb& L, double weight_over_pdf) -> Rgb {
-        if (!(dot(N, w) >= kFrontSideThreshold)) return {};
-        ++counts.shadow;
-        if (geometry.occluded({p, w}, epsilon, INFINITY, hit.object)) return {};
-        return direct_light(material, N, D, w, L * (1 / std::numbers::pi), terms) * weight_over_pdf;
-    };
-    // The samples of each strategy are one rotated Hammersley set, its shift drawn per point.
-    const Uniform2 bsdf_shift{hash_uniform(4 * key), hash_uniform(4 * key + 1)};
-    const Uniform2 light_shift{hash_uniform(4 * key + 2), hash_uniform(4 * key + 3)};
-    const auto n = static_cast<std::uint32_t>(env.samples);
-    Rgb sum;
-    for (std::uint32_t i = 0; i < n; ++i) {
-        const Uniform2 xb = rotated_hammersley(i, n, bsdf_shift);
-        const Vec3 wb = cosine_direction(N, xb.x1, xb.x2);
-        const double pb = std::max(0.0, dot(N, wb)) / std::numbers::pi;
-        if (!importance) {
-            if (pb > 0) sum += term(wb, light.radiance(wb), 1 / pb);
-            continue;
-        }
-        if (pb > 0) {
-            const EnvironmentLight::Lookup at = light.lookup(wb);
-            sum += term(wb, at.radiance, power_weight_over_pdf(pb, at.pdf));
-        }
-        const Uniform2 xl = rotated_hammersley(i, n, light_shift);
-        if (const auto s = light.sample(xl.x1, xl.x2)) {
-            const double pl = s->pdf;
-            const double pbl = std::max(0.0, dot(N, s->direction)) / std::numbers::pi;
-            sum += term(s->direction, s->radiance, power_weight_over_pdf(pl, pbl));
-        }
-    }
-    return sum * (1.0 / env.samples);
 }
 
 }  // namespace cc

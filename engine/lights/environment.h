@@ -13,14 +13,13 @@
 // marginal CDF, a column by the row's CDF, a point uniform in (u, v) within the texel. Per solid
 // angle (dω = 2π² sin θ du dv):
 //   p(ω) = f·W·H / (Σf · 2π² sin θ(ω))                      (facts §5.2, background_map_pdf)
+// What its directions add at a hit is the direct-lighting module's (DirectLighting::environment,
+// engine/direct_lighting.h), where the environment is a light named Environment::kLightName.
 #pragma once
 
 #include <optional>
 #include <vector>
 
-#include "engine/embree_scene.h"
-#include "engine/ray_counts.h"
-#include "engine/shading.h"
 #include "scene/scene.h"
 
 namespace cc {
@@ -69,20 +68,5 @@ class EnvironmentLight {
     std::vector<double> column_cdf_;  // per row, width_ + 1 entries, from 0 to the row's sum
     double total_ = 0;
 };
-
-// The environment's direct light at a surface point, the lecture's local model with the map as a
-// continuum of directional lights: a solid angle dω of radiance L is a directional light of
-// intensity L·dω/π (under it a Lambert surface gives ρd·L·cos θ·dω/π, Cycles' (ρd/π)·L·cos θ·dω):
-//   E = ∫ direct_light(m, N, D, ω, L(ω)/π)·V(ω) dω,
-// V(ω) the shadow ray along ω (t > ε, no far end: as a directional light's). Estimated with n =
-// `samples` directions per strategy, each strategy's n numbers a rotated Hammersley set
-// (engine/sampling.h) whose shift is a hash of (seed, p):
-//   bsdf:        E ≈ (1/n) Σ f(ω_b)/p_b(ω_b),  ω_b cosine-weighted about N, p_b = cos θ/π
-//   importance:  E ≈ (1/n) Σ [f(ω_l)·w_l/p_l(ω_l) + f(ω_b)·w_b/p_b(ω_b)],
-//                w_l = p_l²/(p_l² + p_b²), w_b = p_b²/(p_b² + p_l²)   (power heuristic, facts §5.2)
-// Directions behind N contribute nothing. Each shadow ray is counted in counts.shadow.
-Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometry,
-                       const Material& material, const SurfaceHit& hit, const Vec3& N,
-                       const Vec3& D, unsigned terms, RayCounts& counts);
 
 }  // namespace cc

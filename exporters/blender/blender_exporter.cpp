@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/visit.h"
+
 namespace cc {
 namespace {
 
@@ -293,9 +295,13 @@ class BlenderWriter {
                                              "physical area light)");
                 } else if constexpr (std::is_same_v<T, RectAreaLight>) {
                     area(k, s, out);
-                } else {
+                } else if constexpr (std::is_same_v<T, LightFieldLight>) {
                     throw UnsupportedFeature(who +
                                              ": a light field (exported by light_field_lamps)");
+                } else {
+                    // Every kind is written or refused by name: a new kind does not compile
+                    // until it is one or the other.
+                    static_assert(!sizeof(T*), "a light kind the Blender exporter does not name");
                 }
             },
             l.kind);
@@ -386,13 +392,22 @@ bool varies_with_direction(const LightFieldTable& t) {
 }
 
 std::size_t blender_lamps(const Light& light) {
-    const auto* f = std::get_if<LightFieldLight>(&light.kind);
-    if (!f) return 1;
-    std::size_t n = 0;
-    for (int c = 0; c < f->table.u_cells * f->table.v_cells; ++c) {
-        n += max_channel(f->table.at(c % f->table.u_cells, c / f->table.u_cells, 0, 0)) > 0;
-    }
-    return n;
+    // Each kind by name: a new kind does not compile until it says how many lamps it takes.
+    using N = std::size_t;
+    return std::visit(
+        Visit{[](const PointLight&) -> N { return 1; }, [](const SpotLight&) -> N { return 1; },
+              [](const DirectionalLight&) -> N { return 1; },
+              [](const GridAreaLight&) -> N { return 1; },  // refused by light()
+              [](const RectAreaLight&) -> N { return 1; },
+              [](const LightFieldLight& f) -> N {
+                  N n = 0;
+                  for (int c = 0; c < f.table.u_cells * f.table.v_cells; ++c) {
+                      n += max_channel(f.table.at(c % f.table.u_cells, c / f.table.u_cells, 0, 0)) >
+                           0;
+                  }
+                  return n;
+              }},
+        light.kind);
 }
 
 bool has_sampled_lights(const Scene& scene) {

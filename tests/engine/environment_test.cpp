@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "engine/direct_lighting.h"
 #include "engine/integrator.h"
 #include "engine/lights/light.h"
 #include "image/image_io.h"
@@ -157,7 +158,8 @@ Rgb estimate_at(const EnvironmentLight& light, const Scene& scene, const EmbreeS
     hit.normal = n;
     hit.object = 0;
     RayCounts counts;
-    return environment_direct(light, geometry, scene.materials[0], hit, n, -n, kAllTerms, counts);
+    return DirectLighting(kAllTerms, {})
+        .environment(light, geometry, scene.materials[0], hit, n, -n, counts);
 }
 
 // Cosine-weighted directions under a constant map: every sample is ρ·L exactly
@@ -287,6 +289,31 @@ TEST(EnvironmentRender, CameraRaysThatMissSeeTheMapAndTheSphereIsRhoTimesL) {
     EXPECT_NEAR(centre.b, 2 * 0.3 * 1.0, 1e-6);
     // Hidden from the camera: the background (black here) where rays miss.
     EXPECT_EQ(render(files.load("bsdf", false)).at(0, 0).r, 0.f);
+}
+
+// The environment is a light named "environment" for the injected fault (engine/direct_lighting.h):
+// doubling its diffuse term doubles every pixel of the diffuse sphere exactly (each direction's
+// term times 2, a power of two) and leaves the pixels that see the map; a fault on another name
+// changes nothing.
+TEST(EnvironmentRender, HonoursAFaultOnItsName) {
+    const MapScene files(patch_map());
+    const Scene scene = files.load("importance", true);
+    const Image plain = render(scene);
+    RenderOptions doubled;
+    doubled.fault = {FaultInjection::Kind::kScaleTerm, kTermDiffuse,
+                     std::string(Environment::kLightName), 2};
+    RenderOptions other = doubled;
+    other.fault.light = "key";
+    const Image twice = render(scene, doubled), same = render(scene, other);
+    int changed = 0;
+    for (std::size_t i = 0; i < plain.pixels.size(); ++i) {
+        EXPECT_EQ(same.pixels[i], plain.pixels[i]);
+        if (twice.pixels[i] != plain.pixels[i]) {
+            EXPECT_EQ(twice.pixels[i], 2 * plain.pixels[i]) << i;
+            ++changed;
+        }
+    }
+    EXPECT_GT(changed, 100);
 }
 
 TEST(EnvironmentRender, IsTheSameImageOnOneThreadAsOnAll) {

@@ -791,6 +791,18 @@ TEST_F(EnvironmentLoading, AValidMapLoadsWithItsTexels) {
               s.source_sha256);
 }
 
+// "environment" is the environment's name as a light (scene.h Environment::kLightName): no light
+// of a scene with an environment takes it; a scene without one may.
+TEST_F(EnvironmentLoading, NoLightTakesTheEnvironmentsName) {
+    json j = scene(environment());
+    j["lights"][1]["name"] = "environment";
+    expect_rejected(j, "/lights/1/name", "expected a name other than \"environment\"",
+                    dir_ / "scene.json");
+    json without = base_scene();
+    without["lights"][1]["name"] = "environment";
+    EXPECT_EQ(parse_scene(without.dump(), kFile).lights[1].name, "environment");
+}
+
 TEST_F(EnvironmentLoading, BadMapsAreRejectedNamingTheFile) {
     expect_rejected(scene(environment("none.exr")), "/environment/file", "a readable float EXR",
                     dir_ / "scene.json");

@@ -142,6 +142,7 @@ const refused = [
     ["ambient_light with global_illumination", "/ambient_light", () => { const j = plain("cornell-box-1"); j.ambient_light = [0.1, 0.1, 0.1]; return j; }],
     ["background where the environment is seen", "/background", () => { const j = withEnvironment(plain("lambert-point"), true); j.background = [0, 0, 0]; return j; }],
     ["transmission with an environment", "/materials/white/transmission", () => { const j = withEnvironment(plain("lambert-point"), false); j.max_trace_level = 2; j.objects[0].interior = { ior: 1.5 }; j.materials.white.transmission = { color: [1, 1, 1], filter: 0, transmit: 0.5, conserve_energy: false }; return j; }],
+    ["a light named environment with an environment", "/lights/0/name", () => { const j = withEnvironment(plain("lambert-point"), false); j.lights[0].name = "environment"; return j; }],
     // Pairs no reference renderer makes (docs/coverage.md, "Interacting pairs").
     ["Ward lobe with global_illumination", "/materials/white/glossy/model", () => { const j = plain("cornell-box-1"); j.materials.white.glossy = { model: "ward", weight: [0.3, 0.3, 0.3], alpha_x: 0.2, alpha_y: 0.2, tangent: [1, 0, 0] }; return j; }],
     ["Ashikhmin-Shirley lobe with global_illumination", "/materials/white/glossy/model", () => { const j = plain("cornell-box-1"); j.materials.white.glossy = { model: "ashikhmin_shirley", weight: [0.3, 0.3, 0.3], alpha_x: 0.2, alpha_y: 0.2, tangent: [1, 0, 0] }; return j; }],
@@ -161,6 +162,7 @@ const accepted = [
     ["emission with global_illumination", () => { const j = plain("cornell-box-1"); j.materials.white.emission = [1e6, 0, 0]; return j; }],
     ["mirror with an environment", () => { const j = withEnvironment(plain("lambert-point"), false); j.max_trace_level = 2; j.materials.white.mirror = [0.5, 0.5, 0.5]; return j; }],
     ["environment not seen, with a background", () => { const j = withEnvironment(plain("lambert-point"), false); j.background = [1e6, 0, 0]; return j; }],
+    ["a light named environment without an environment", () => { const j = plain("lambert-point"); j.lights[0].name = "environment"; return j; }],
     ["a version 1 scene with every version 1 key", () => { const j = plain("complete-colored"); return j; }],
 ];
 
