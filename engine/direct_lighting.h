@@ -85,10 +85,13 @@ class DirectLighting {
     }
 
     // The same for one direction of the environment (it always casts shadows), a light named
-    // Environment::kLightName for the injected fault.
+    // Environment::kLightName for kScaleTerm. kUnclampedNdotL is the scene's lights' fault: a
+    // direction behind the surface adds nothing (seen(a) carries the estimate's weight, which the
+    // unclamped term behind the surface would not be given).
     template <typename Seen>
     Rgb environment_arrival(const Material& m, const Vec3& N, const Vec3& D, const LightArrival& a,
                             const Seen& seen) const {
+        if (!(dot(N, a.to_light) >= kFrontSideThreshold)) return {};
         return lit<MaterialSet::kAny>(m, Environment::kLightName, true, N, D, a, seen);
     }
 

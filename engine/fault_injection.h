@@ -10,9 +10,15 @@ namespace cc {
 struct FaultInjection {
     enum class Kind {
         kNone,
-        kUnclampedNdotL,  // lights behind the surface subtract ρd·|N·L| (a dropped ⟨N·L⟩ clamp)
-        kScaleTerm,       // multiply `term` of the light named `light` (empty: every light)
+        // The scene's lights behind the surface subtract ρd·|N·L| (a dropped ⟨N·L⟩ clamp).
+        kUnclampedNdotL,
+        // Multiply `term` of the light named `light` (empty: every light and the environment).
+        kScaleTerm,
     };
+    // The environment is the light named Environment::kLightName (scene.h): its directions' terms
+    // are scaled wherever the direct-lighting module shades them (every direction of the local
+    // estimate, the importance sample of the path tracer's next-event estimate); what a path's
+    // BSDF direction finds of the map is a radiance, no light's term, and is left as it is.
     Kind kind = Kind::kNone;
     unsigned term = 0;
     std::string light;  // by name, so the fault follows the light into scene variants
