@@ -313,6 +313,9 @@ struct SceneMeta {
     // (harness/compare/measured_twin.h): each glossy lobe read from a MERL table the engine
     // tabulates from it, with this lookup, the tabulation bound explaining what it can.
     std::optional<MeasuredLookup> measured_twin;
+    // Why the scene states a costlier sampling than the cheapest the bench finds within its
+    // tolerance (docs/performance.md §8); empty when it states none. No effect on the image.
+    std::string setting_reason;
 };
 
 // How an environment's direct light is estimated at a surface point, per sample: the map's

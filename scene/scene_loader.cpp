@@ -935,8 +935,11 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     Scene scene;
     scene.source = file;
     if (auto meta = root.optional("meta")) {
-        meta->object({"description", "tolerance", "references", "measured_twin"});
+        meta->object({"description", "tolerance", "references", "measured_twin", "setting_reason"});
         scene.meta.description = (*meta)["description"].string();
+        if (auto r = meta->optional("setting_reason")) {
+            scene.meta.setting_reason = r->non_empty_string();
+        }
         if (auto t = meta->optional("tolerance")) {
             scene.meta.tolerance = parse_tolerance(*t);
             scene.meta.references = parse_references((*meta)["references"]);

@@ -31,8 +31,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)
 # (the POV-Ray end-to-end cases skip themselves when povray is not on PATH).
 file(GLOB HARNESS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/*_test.cpp)
 add_executable(harness_tests ${HARNESS_TEST_SOURCES})
-# Compiled alone: in a unity batch it would shift the other files' batches.
+# Compiled alone: in a unity batch they would shift the other files' batches.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/harness/coverage_test.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/harness/bench_cheapest_test.cpp
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(harness_tests
     PRIVATE crosscheck_harness GTest::gtest_main nlohmann_json::nlohmann_json)

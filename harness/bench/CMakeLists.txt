@@ -2,6 +2,8 @@ add_library(crosscheck_bench
     bare_embree.cpp
     bench.cpp
     chart.cpp
+    cheapest.cpp
+    choice_html.cpp
     cycles.cpp
     measure.cpp
     perf.cpp
@@ -11,6 +13,7 @@ add_library(crosscheck_bench
     scene_file.cpp
     sweep.cpp
     tessellation.cpp
+    tolerance.cpp
     write.cpp
 )
 target_link_libraries(crosscheck_bench

@@ -27,6 +27,21 @@ std::string utc_now_iso8601() {
 
 }  // namespace
 
+std::vector<PerfFigure> choice_figures(const std::vector<BenchChoice>& choices) {
+    std::vector<PerfFigure> rows;
+    for (const BenchChoice& c : choices) {
+        PerfFigure f;
+        f.group = kChoiceGroup;
+        f.what = c.scene;
+        f.engine_seconds = c.cheapest_seconds;
+        f.other_seconds = c.stated_seconds;
+        f.ratio = c.factor;
+        f.note = c.summary();
+        rows.push_back(f);
+    }
+    return rows;
+}
+
 BenchResult run_bench(const BenchOptions& o) {
     BenchResult result;
     std::vector<Scene> scenes;
@@ -49,7 +64,11 @@ BenchResult run_bench(const BenchOptions& o) {
     if (o.perf) steps += perf_steps(o);
     Progress p(steps);
     for (std::size_t i = 0; i < scenes.size(); ++i) sweep_scene(scenes[i], plans[i], o, result, p);
-    if (o.perf) perf_figures(o, result, p);
+    if (o.perf) {
+        perf_figures(o, result, p);
+        const auto rows = choice_figures(result.choices);
+        result.perf.insert(result.perf.end(), rows.begin(), rows.end());
+    }
     result.provenance = {utc_now_iso8601(), "",
                          o.threads > 0 ? o.threads : tbb::info::default_concurrency(), o.runs,
                          CROSSCHECK_VERSION};

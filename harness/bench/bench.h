@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/bench/cheapest.h"
 #include "harness/bench/cycles.h"
 #include "harness/bench/point.h"
 #include "harness/references/povray_renderer.h"
@@ -23,6 +24,9 @@ namespace cc {
 
 struct BenchOptions {
     std::filesystem::path scenes_dir = "scenes";
+    // The committed references, whose encoding step or noise sets each scene's tolerance on the
+    // bench (harness/bench/tolerance.h).
+    std::filesystem::path references_dir = "references";
     std::string scene_glob = "*";
     int runs = 5;
     int threads = 0;      // engine and POV-Ray alike; 0: every core
@@ -59,7 +63,15 @@ struct BenchResult {
     std::vector<BenchPoint> points;
     std::vector<BenchSkip> skips;
     std::vector<PerfFigure> perf;
+    std::vector<BenchChoice> choices;  // one per scene swept
 };
+
+// The perf table's group of the choices' rows: engine_s is the cheapest setting's time, other_s
+// the stated setting's, ratio the factor the stated one spends beyond it.
+inline constexpr const char* kChoiceGroup = "cheapest within the scene's tolerance vs stated";
+
+// The perf table's rows of the choices: the cheapest setting's time against the stated one's.
+std::vector<PerfFigure> choice_figures(const std::vector<BenchChoice>& choices);
 
 BenchResult run_bench(const BenchOptions& options);
 

@@ -49,6 +49,7 @@ std::vector<BenchPoint> cycles_points(const Scene& scene, const std::string& nam
                       "included; its own frame times (last run, summed over the lights) %.3g s",
                       last.frame_seconds);
         b.note = note;
+        b.frame_seconds = last.frame_seconds;
         points.push_back(b);
     }
     return points;

@@ -16,6 +16,11 @@ struct BenchPoint {
     double rms_error = 0, max_error = 0;  // against the converged reference
     bool pareto = false;                  // on the scene's front: no point faster and better
     std::string note;                     // e.g. Blender's own frame time within the wall time
+    // Cycles: Blender's own frame time (summed over the lights), beside median_seconds, which is
+    // its whole process; 0 for the others.
+    double frame_seconds = 0;
+    bool within_tolerance = false;  // meets the scene's own tolerance (harness/bench/tolerance.h)
+    bool stated = false;            // the scene's settings as its file states them
 };
 
 struct BenchSkip {

@@ -35,6 +35,7 @@ void read_optional(const Field& f, const char* key, T& out, Get get) {
 const auto as_string = [](const Field& f) { return f.string(); };
 const auto as_number = [](const Field& f) { return f.number(); };
 const auto as_integer = [](const Field& f) { return f.integer(0, 1 << 30); };
+const auto as_boolean = [](const Field& f) { return f.boolean(); };
 
 BenchPoint read_point(const Field& f) {
     BenchPoint b;
@@ -48,9 +49,40 @@ BenchPoint read_point(const Field& f) {
     read_optional(f, "min_s", b.min_seconds, as_number);
     read_optional(f, "max_s", b.max_seconds, as_number);
     read_optional(f, "max_error", b.max_error, as_number);
-    read_optional(f, "pareto", b.pareto, [](const Field& v) { return v.boolean(); });
+    read_optional(f, "pareto", b.pareto, as_boolean);
     read_optional(f, "note", b.note, as_string);
+    read_optional(f, "frame_s", b.frame_seconds, as_number);
+    read_optional(f, "within_tolerance", b.within_tolerance, as_boolean);
+    read_optional(f, "stated", b.stated, as_boolean);
     return b;
+}
+
+BenchChoice read_choice(const Field& f) {
+    BenchChoice c;
+    c.scene = required(f, "scene").string();
+    c.criterion = required(f, "criterion").string();
+    c.tolerance = required(f, "tolerance").string();
+    c.tolerance_rms = required(f, "tolerance_rms").number();
+    c.reason = required(f, "reason").string();
+    c.found = as_boolean(required(f, "found"));
+    c.cheapest = required(f, "cheapest").string();
+    c.cheapest_seconds = required(f, "cheapest_s").number();
+    c.cheapest_rms = required(f, "cheapest_rms").number();
+    c.has_stated = as_boolean(required(f, "has_stated"));
+    c.stated = required(f, "stated").string();
+    c.stated_seconds = required(f, "stated_s").number();
+    c.stated_rms = required(f, "stated_rms").number();
+    c.stated_within = as_boolean(required(f, "stated_within"));
+    c.factor = required(f, "factor").number();
+    const Field v = required(f, "verdict");
+    try {
+        c.verdict = stated_verdict_from_name(v.string());
+    } catch (const std::invalid_argument&) {
+        v.fail(
+            "one of \"cheapest\", \"costlier\", \"misses\", \"none within\", \"no stated "
+            "point\", \"no tolerance\"");
+    }
+    return c;
 }
 
 PerfFigure read_perf(const Field& f) {
@@ -118,6 +150,9 @@ std::optional<BenchRecord> read_bench_results(const std::filesystem::path& dir) 
         }
     }
     for (const Field& f : required(root, "perf").array()) r.result.perf.push_back(read_perf(f));
+    if (auto choices = root.optional("choices")) {
+        for (const Field& f : choices->array()) r.result.choices.push_back(read_choice(f));
+    }
     return r;
 }
 

@@ -8,9 +8,11 @@
 
 #include "engine/integrator.h"
 #include "engine/lights/light.h"
+#include "harness/bench/cheapest.h"
 #include "harness/bench/cycles.h"
 #include "harness/bench/measure.h"
 #include "harness/bench/tessellation.h"
+#include "harness/bench/tolerance.h"
 #include "harness/common/generated_scenes.h"
 #include "harness/references/povray_renderer.h"
 #include "harness/references/suite.h"
@@ -69,6 +71,27 @@ void mark_pareto(std::vector<BenchPoint>& points, std::size_t from) {
     }
 }
 
+// The last point is the stated setting's. When exactly one earlier engine point of the scene has
+// the same rays per pixel, robust on, and the same RMS and max error to the bit (the same image:
+// renders are deterministic), that point is the stated one and the last is dropped.
+void mark_stated(std::vector<BenchPoint>& points, std::size_t from, const std::string& spp_name) {
+    BenchPoint& last = points.back();
+    last.stated = true;
+    BenchPoint* same = nullptr;
+    int matches = 0;
+    for (std::size_t i = from; i + 1 < points.size(); ++i) {
+        BenchPoint& b = points[i];
+        if (b.method != "engine" || b.config.rfind(spp_name, 0) != 0) continue;
+        if (b.rms_error == last.rms_error && b.max_error == last.max_error) {
+            same = &b;
+            ++matches;
+        }
+    }
+    if (matches != 1) return;
+    same->stated = true;
+    points.pop_back();
+}
+
 // The engine's sweep: sub-light grids of area lights, supersampling per axis, Embree's robust
 // flag; and POV-Ray's anti-aliasing modes (a label and its arguments).
 constexpr int kAreaSampleGrids[] = {2, 3, 5, 7, 9, 17};
@@ -94,6 +117,35 @@ Scene with_paths(Scene s, int n) {
     s.global_illumination->samples = n;
     return s;
 }
+// Path-traced scenes: fewer bounces than stated, the rest as stated (a different model: the
+// converged reference has the stated bounces, so these meet the tolerance only where the light
+// of the last bounces is below it).
+constexpr int kBounceCounts[] = {1, 2, 4, 8};
+std::vector<int> fewer_bounces(const Scene& s) {
+    std::vector<int> b;
+    if (!s.global_illumination) return b;
+    for (const int n : kBounceCounts) {
+        if (n < s.global_illumination->bounces) b.push_back(n);
+    }
+    return b;
+}
+Scene with_bounces(Scene s, int n) {
+    s.global_illumination->bounces = n;
+    return s;
+}
+// The stated setting's name: the scene's own rays per pixel and, where it has them, its
+// directions, paths and bounces (its lights' own sample counts as the file states them).
+std::string stated_config(const Scene& s) {
+    const int spp = s.image.supersampling;
+    std::string c = "as stated: spp " + std::to_string(spp) + "x" + std::to_string(spp);
+    if (s.environment) c += ", " + std::to_string(s.environment->samples) + " directions";
+    if (s.global_illumination) {
+        c += ", " + std::to_string(s.global_illumination->samples) + " paths, " +
+             std::to_string(s.global_illumination->bounces) + " bounces";
+    }
+    if (has_area_light(s)) c += ", lights' samples as stated";
+    return c;
+}
 const std::vector<std::pair<std::string, std::vector<std::string>>>& povray_modes() {
     static const std::vector<std::pair<std::string, std::vector<std::string>>> modes = {
         {"-A (1 ray)", {"-A", "-J"}},
@@ -113,7 +165,8 @@ int sweep_steps(const Scene& scene, const BenchPlan& plan, const BenchOptions& o
     const std::size_t variants = scene.global_illumination ? std::size(kPathCounts)
                                  : has_area_light(scene)   ? std::size(kAreaSampleGrids)
                                                            : 1;
-    std::size_t n = 1 + variants * supersampling_of(scene).size() * robust_of(scene).size();
+    std::size_t n = 2 + variants * supersampling_of(scene).size() * robust_of(scene).size() +
+                    fewer_bounces(scene).size();
     if (name == kTessellationSceneName) {
         const TessellationSweep ts;
         n += ts.segments.size() * ts.spp.size();
@@ -130,11 +183,25 @@ void sweep_scene(const Scene& scene, const BenchPlan& plan, const BenchOptions& 
     const std::string ref_label = reference_label(plan.reference);
     p.step(name + ": converged reference, " + ref_label);
     const Image reference = converged(scene, plan.reference, o);
+    const BenchTolerance tolerance =
+        bench_tolerance(scene, reference, o.references_dir,
+                        plan.reference == BenchReference::kCycles ? "blender" : "povray");
     const std::size_t first = result.points.size();
     auto add = [&](const std::string& method, const std::string& config, int runs, const Timing& t,
                    const Image& image) {
-        result.points.push_back(
-            measured_point(name, method, config, ref_label, runs, t, image, reference));
+        BenchPoint b = measured_point(name, method, config, ref_label, runs, t, image, reference);
+        b.within_tolerance = meets_tolerance(tolerance, image, reference, b.rms_error);
+        result.points.push_back(std::move(b));
+    };
+    auto engine_point = [&](const Scene& s, int spp, bool robust, const std::string& config) {
+        p.step(name + ": engine " + config);
+        RenderOptions ro;
+        ro.supersampling = spp;
+        ro.threads = o.threads;
+        ro.embree.robust = robust;
+        Image image;
+        const Timing t = time_runs(o.runs, [&] { image = render(s, ro); });
+        add("engine", config, o.runs, t, image);
     };
     std::vector<Scene> variants = {scene};
     std::vector<std::string> variant_names = {""};
@@ -156,20 +223,24 @@ void sweep_scene(const Scene& scene, const BenchPlan& plan, const BenchOptions& 
     for (std::size_t v = 0; v < variants.size(); ++v) {
         for (const int spp : supersampling_of(scene)) {
             for (const bool robust : robust_of(scene)) {
-                p.step(name + ": engine spp " + std::to_string(spp));
-                RenderOptions ro;
-                ro.supersampling = spp;
-                ro.threads = o.threads;
-                ro.embree.robust = robust;
-                Image image;
-                const Timing t = time_runs(o.runs, [&] { image = render(variants[v], ro); });
-                add("engine",
-                    "spp " + std::to_string(spp) + "x" + std::to_string(spp) + ", robust " +
-                        (robust ? "on" : "off") + variant_names[v],
-                    o.runs, t, image);
+                engine_point(variants[v], spp, robust,
+                             "spp " + std::to_string(spp) + "x" + std::to_string(spp) +
+                                 ", robust " + (robust ? "on" : "off") + variant_names[v]);
             }
         }
     }
+    const int stated_spp = scene.image.supersampling;
+    const std::string spp_name =
+        "spp " + std::to_string(stated_spp) + "x" + std::to_string(stated_spp) + ", robust on";
+    for (const int b : fewer_bounces(scene)) {
+        engine_point(with_bounces(scene, b), stated_spp, true,
+                     spp_name + ", " + std::to_string(scene.global_illumination->samples) +
+                         " paths, " + std::to_string(b) + " bounces");
+    }
+    // The stated setting. Renders are deterministic, so a sweep point with its spp, robust on,
+    // and the same error to the bit is the same setting: it is marked instead of a second point.
+    engine_point(scene, stated_spp, true, stated_config(scene));
+    mark_stated(result.points, first, spp_name);
     if (name == kTessellationSceneName) {
         TessellationSweep ts;
         ts.runs = o.runs;
@@ -199,6 +270,9 @@ void sweep_scene(const Scene& scene, const BenchPlan& plan, const BenchOptions& 
         result.points.insert(result.points.end(), points.begin(), points.end());
     }
     mark_pareto(result.points, first);
+    result.choices.push_back(
+        choose_cheapest(name, result.points, criterion_name(tolerance.criterion),
+                        tolerance.description, tolerance.line_rms, scene.meta.setting_reason));
 }
 
 }  // namespace cc

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "harness/bench/chart.h"
+#include "harness/bench/choice_html.h"
 #include "harness/common/html.h"
 #include "harness/report/data_uri.h"
 
@@ -18,6 +19,9 @@ bool starts_with(const std::string& s, const char* prefix) {
 std::string ratio_text(const PerfFigure& f) {
     if (starts_with(f.group, "engine vs POV-Ray")) {
         return f.ratio > 0 ? format_number("%.3g", f.ratio) + "&times; faster" : "-";
+    }
+    if (f.group == kChoiceGroup) {
+        return f.ratio > 0 ? format_number("%.3g", f.ratio) + "&times; the cheapest's time" : "-";
     }
     if (starts_with(f.group, "engine vs bare Embree")) {
         return format_number("%.0f", 100 * f.ratio) + " % of bare Embree's rays/s";
@@ -61,21 +65,34 @@ void perf_table(std::ostringstream& h, const std::vector<PerfFigure>& perf) {
     h << "</tbody></table>\n";
 }
 
-void charts(std::ostringstream& h, const std::vector<BenchPoint>& points) {
+void choices(std::ostringstream& h, const std::vector<BenchChoice>& choices) {
+    if (choices.empty()) {
+        h << "<p class=\"small\">This bench.json does not record the cheapest setting within "
+             "each scene's tolerance.</p>\n";
+        return;
+    }
+    h << "<h3>The cheapest setting within each scene's tolerance</h3>\n"
+      << choices_table_html(choices);
+}
+
+void charts(std::ostringstream& h, const std::vector<BenchPoint>& points,
+            const std::vector<BenchChoice>& choices) {
     const auto scenes = bench_chart_scenes(points);
     h << "<h3>Error against time</h3>\n<p class=\"small\">" << points.size() << " points on "
       << scenes.size() << (scenes.size() == 1 ? " scene." : " scenes.")
       << " RMS error against each scene's converged reference (named on the chart) "
-         "against the median time, log-log; the grey line is the Pareto front.</p>\n"
-         "<div class=\"charts\">";
+         "against the median time, log-log; the grey line is the Pareto front. "
+      << kChartLegend << "</p>\n<div class=\"charts\">";
     for (const auto& scene : scenes) {
-        const std::string svg = bench_chart_svg(scene, points);
+        const BenchChoice* c = choice_for(scene, choices);
+        const std::string svg = bench_chart_svg(scene, points, c);
         if (!starts_with(svg, "<svg")) {
             h << "<div>" << html_escape(scene) << ": " << svg << "</div>\n";
             continue;
         }
-        h << "<figure><img class=\"chart\" alt=\"bench chart " << html_escape(scene)
-          << "\" src=\"data:image/svg+xml;base64," << base64(svg) << "\"></figure>\n";
+        h << "<figure class=\"chart-and-points\"><img class=\"chart\" alt=\"bench chart "
+          << html_escape(scene) << "\" src=\"data:image/svg+xml;base64," << base64(svg) << "\">"
+          << points_table_html(scene, points, c) << "</figure>\n";
     }
     h << "</div>\n";
 }
@@ -109,7 +126,8 @@ std::string bench_section_html(const std::optional<BenchRecord>& record,
     }
     provenance(h, *record, dir);
     perf_table(h, record->result.perf);
-    charts(h, record->result.points);
+    choices(h, record->result.choices);
+    charts(h, record->result.points, record->result.choices);
     skips_table(h, *record);
     return h.str();
 }

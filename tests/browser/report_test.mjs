@@ -9,7 +9,7 @@
 // With --cause TEXT, a row whose cause contains TEXT must have its cause and metrics inside the
 // viewport too (a report with a term broken on purpose names that term and light unscrolled).
 // Usage: node report_test.mjs REPORT_DIR SCREENSHOT_PREFIX [--cause TEXT]  (writes PREFIX-WxH.png)
-import { chromium } from 'playwright-core';
+import { check, finish, launch } from './checks.mjs';
 import path from 'node:path';
 
 const [reportDir, screenshotPrefix, option, expectedCause] = process.argv.slice(2);
@@ -20,17 +20,7 @@ if (!reportDir || !screenshotPrefix || (option !== undefined && (option !== '--c
 const url = 'file://' + path.resolve(reportDir, 'index.html');
 const sizes = [{ width: 1366, height: 768 }, { width: 1920, height: 1080 }];
 
-let passed = 0, failed = 0;
-function check(name, ok, detail = '') {
-  if (ok) { passed++; console.log(`ok   ${name}`); }
-  else { failed++; console.log(`FAIL ${name} ${detail}`); }
-}
-
-const browser = await chromium.launch({
-  executablePath: '/usr/bin/chromium',
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-         '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
+const browser = await launch();
 
 // Opens the report in a fresh page at `viewport`, collecting console errors and network requests.
 async function open(viewport, errors) {
@@ -107,6 +97,14 @@ async function behaviour(page) {
   // make them (its charts are images, checked above).
   const bench = await page.$$eval('#bench-provenance, #bench-missing', ps => ps.length);
   check('bench section present', bench === 1, `(${bench} of #bench-provenance, #bench-missing)`);
+  // A bench that records its choices: one row per scene in the cheapest-setting table, and a
+  // table naming the numbered points beside every chart.
+  if (await page.locator('#bench-cheapest').count()) {
+    const choices = await page.locator('#bench-cheapest tbody tr').count();
+    const figures = await page.locator('figure.chart-and-points').count();
+    const tables = await page.locator('figure.chart-and-points table.bench-points').count();
+    check('bench: a cheapest setting per scene, a points table per chart', choices > 0 && figures === choices && tables === figures, `(${choices} scenes, ${figures} charts, ${tables} tables)`);
+  }
 }
 
 // What a person sees at `size` before touching anything.
@@ -189,5 +187,4 @@ try {
 } finally {
   await browser.close();
 }
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed === 0 ? 0 : 1);
+finish();

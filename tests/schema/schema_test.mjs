@@ -118,6 +118,7 @@ const refused = [
     // Meta.
     ["unknown reference renderer", "/meta/references/1", () => { const j = scene("lambert-point"); j.meta.references = ["povray", "mitsuba"]; return j; }],
     ["tolerance without references", "/meta/references", () => { const j = scene("lambert-point"); delete j.meta.references; return j; }],
+    ["empty setting reason", "/meta/setting_reason", () => { const j = scene("lambert-point"); j.meta.setting_reason = ""; return j; }],
     // A key of a later format version.
     ["version 2 key in a version 1 scene", "/materials/glass/transmission", () => { const j = plain("glass-sphere"); j.crosscheck_scene = 1; return j; }],
     ["interior in a version 1 scene", "/objects/0/interior", () => { const j = plain("lambert-point"); j.objects[0].interior = { ior: 1.5 }; return j; }],
