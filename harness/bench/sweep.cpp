@@ -20,10 +20,15 @@
 namespace cc {
 namespace {
 
+// Lights whose sample count is an accuracy knob (grid area, rect area, light field).
+bool has_sampled_light_knob(const Scene& s) {
+    return std::any_of(s.lights.begin(), s.lights.end(),
+                       [](const Light& l) { return has_sample_count(l); });
+}
+
 // Area lights and the environment: lights whose sample count is an accuracy knob.
 bool has_area_light(const Scene& s) {
-    return s.environment || std::any_of(s.lights.begin(), s.lights.end(),
-                                        [](const Light& l) { return has_sample_count(l); });
+    return s.environment || has_sampled_light_knob(s);
 }
 
 // n×n sub-lights (grid area lights), n×n stratified samples (rect_area lights; per position
@@ -32,6 +37,14 @@ Scene with_area_samples(Scene s, int n) {
     for (auto& l : s.lights) set_sample_count(l, n);
     if (s.environment) s.environment->samples = n * n;
     return s;
+}
+
+// with_area_samples(s, n)'s name: the lights' n×n and the environment's n² directions.
+std::string area_samples_name(const Scene& s, int n) {
+    std::string name;
+    if (has_sampled_light_knob(s)) name += ", area " + std::to_string(n) + "x" + std::to_string(n);
+    if (s.environment) name += ", " + std::to_string(n * n) + " directions";
+    return name;
 }
 
 // The converged reference (docs/povray-facts.md §6): POV-Ray at 8× the resolution, box-filtered
@@ -143,7 +156,7 @@ std::string stated_config(const Scene& s) {
         c += ", " + std::to_string(s.global_illumination->samples) + " paths, " +
              std::to_string(s.global_illumination->bounces) + " bounces";
     }
-    if (has_area_light(s)) c += ", lights' samples as stated";
+    if (has_sampled_light_knob(s)) c += ", lights' samples as stated";
     return c;
 }
 const std::vector<std::pair<std::string, std::vector<std::string>>>& povray_modes() {
@@ -217,7 +230,7 @@ void sweep_scene(const Scene& scene, const BenchPlan& plan, const BenchOptions& 
         variant_names.clear();
         for (const int n : kAreaSampleGrids) {
             variants.push_back(with_area_samples(scene, n));
-            variant_names.push_back(", area " + std::to_string(n) + "x" + std::to_string(n));
+            variant_names.push_back(area_samples_name(scene, n));
         }
     }
     for (std::size_t v = 0; v < variants.size(); ++v) {

@@ -278,7 +278,7 @@ figcaption{color:#555;font-size:.8em}
 ul.attr{margin:.2em 0;padding-left:1.1em}
 .charts{display:flex;flex-wrap:wrap;gap:1em}.charts figure{margin:0}
 img.chart{width:640px;max-width:100%;image-rendering:auto;background:#fff}
-.chart-and-points{display:flex;gap:.5em;align-items:flex-start}tr.cheapest td{background:#eef6ee}
+.chart-and-points{display:flex;flex-wrap:wrap;gap:.5em;align-items:flex-start}.chart-and-points img{flex:none}tr.cheapest td{background:#eef6ee}
 )";
 
 constexpr const char* kScript = R"(
