@@ -279,6 +279,7 @@ json meta_json(const SceneMeta& meta) {
     if (meta.measured_twin) {
         j["measured_twin"] = {{"lookup", measured_lookup_name(*meta.measured_twin)}};
     }
+    if (!meta.setting_reason.empty()) j["setting_reason"] = meta.setting_reason;
     return j;
 }
 

@@ -12,6 +12,7 @@
 #include "harness/bench/cheapest.h"
 #include "harness/bench/tolerance.h"
 #include "scene/scene_loader.h"
+#include "scene/scene_writer.h"
 
 namespace cc {
 namespace {
@@ -180,7 +181,8 @@ TEST(BenchTolerance, TheCriterionFollowsTheScenesCommittedReference) {
     EXPECT_NE(none.description.find("no committed reference"), std::string::npos);
 }
 
-// meta.setting_reason is read as stated, and an empty one is refused at its pointer.
+// meta.setting_reason is read as stated and written back, and an empty one is refused at its
+// pointer.
 TEST(BenchCheapest, TheScenesReasonIsReadFromItsMeta) {
     const std::filesystem::path file =
         std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" / "lambert-point.json";
@@ -190,7 +192,11 @@ TEST(BenchCheapest, TheScenesReasonIsReadFromItsMeta) {
     nlohmann::json j = nlohmann::json::parse(text.str());
     EXPECT_TRUE(parse_scene(text.str(), file).meta.setting_reason.empty());
     j["meta"]["setting_reason"] = "its reference's grid";
-    EXPECT_EQ(parse_scene(j.dump(), file).meta.setting_reason, "its reference's grid");
+    const Scene with_reason = parse_scene(j.dump(), file);
+    EXPECT_EQ(with_reason.meta.setting_reason, "its reference's grid");
+    EXPECT_EQ(parse_scene(write_scene_text(with_reason), file).meta.setting_reason,
+              "its reference's grid")
+        << "the scene writer keeps it";
     j["meta"]["setting_reason"] = "";
     try {
         (void)parse_scene(j.dump(), file);

@@ -29,6 +29,11 @@ BenchResult sample_result() {
     r.perf.push_back({"engine vs POV-Ray (1024x1024, same image)", "complete-colored", 0.44, 1.29,
                       2.93, "same image"});
     r.perf.push_back({"scaling: pixels", "256x256", 0.05, 0, 758, "ns per pixel"});
+    r.points[0].within_tolerance = true;
+    r.points[0].stated = true;
+    r.points[2].frame_seconds = 0.09;
+    r.choices.push_back(choose_cheapest("lambert-point", r.points, "per pixel",
+                                        "per pixel: 2 steps", 4e-5, "its reference's grid"));
     return r;
 }
 
@@ -67,7 +72,8 @@ TEST(BenchResults, WhatWriteBenchWritesReadsBack) {
     // Every field, numbers exactly: JSON's shortest round-trip form loses nothing.
     const auto fields = [](const BenchPoint& p) {
         return std::tie(p.scene, p.method, p.config, p.reference, p.runs, p.median_seconds,
-                        p.min_seconds, p.max_seconds, p.rms_error, p.max_error, p.pareto, p.note);
+                        p.min_seconds, p.max_seconds, p.rms_error, p.max_error, p.pareto, p.note,
+                        p.frame_seconds, p.within_tolerance, p.stated);
     };
     for (std::size_t i = 0; i < r.points.size(); ++i) {
         EXPECT_TRUE(fields(r.points[i]) == fields(written.points[i])) << "point " << i;
@@ -81,6 +87,16 @@ TEST(BenchResults, WhatWriteBenchWritesReadsBack) {
     EXPECT_DOUBLE_EQ(r.perf[0].other_seconds, 1.29);
     EXPECT_DOUBLE_EQ(r.perf[0].ratio, 2.93);
     EXPECT_EQ(r.perf[1].note, "ns per pixel");
+    ASSERT_EQ(r.choices.size(), 1u);
+    const BenchChoice& c = r.choices[0];
+    const BenchChoice& w = written.choices[0];
+    EXPECT_EQ(std::tie(c.scene, c.criterion, c.tolerance, c.tolerance_rms, c.reason, c.found,
+                       c.cheapest, c.cheapest_seconds, c.cheapest_rms, c.has_stated, c.stated,
+                       c.stated_seconds, c.stated_rms, c.stated_within, c.factor, c.verdict),
+              std::tie(w.scene, w.criterion, w.tolerance, w.tolerance_rms, w.reason, w.found,
+                       w.cheapest, w.cheapest_seconds, w.cheapest_rms, w.has_stated, w.stated,
+                       w.stated_seconds, w.stated_rms, w.stated_within, w.factor, w.verdict));
+    EXPECT_EQ(c.verdict, StatedVerdict::kCheapest);
 }
 
 TEST(BenchResults, NoBenchJsonIsOneLineSayingHowToMakeIt) {
@@ -166,6 +182,11 @@ TEST(BenchResults, SectionHasProvenancePerfSkipsAndOneInlinedChartPerScene) {
         ++charts;
     }
     EXPECT_EQ(charts, 2u) << "one chart per scene";
+    EXPECT_NE(html.find("id=\"bench-cheapest\""), std::string::npos) << html;
+    EXPECT_NE(html.find("the stated setting is the cheapest"), std::string::npos) << html;
+    EXPECT_NE(html.find("class=\"bench-points\" data-scene=\"blender-ggx-ramp\""),
+              std::string::npos);
+    EXPECT_NE(html.find("0.09 frame, 2.1 process"), std::string::npos) << "Cycles' two times";
 }
 
 }  // namespace
