@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "harness/bench/bench.h"
 #include "harness/bench/cheapest.h"
 #include "harness/bench/tolerance.h"
 #include "scene/scene_loader.h"
@@ -124,6 +125,20 @@ TEST(BenchCheapest, NoToleranceNoChoiceAndVerdictNamesReadBack) {
         EXPECT_EQ(stated_verdict_from_name(stated_verdict_name(v)), v);
     }
     EXPECT_THROW((void)stated_verdict_from_name("cheap"), std::invalid_argument);
+}
+
+// bench --perf's table carries each choice: the cheapest's time, the stated one's, their factor.
+TEST(BenchCheapest, ThePerfTableHasARowPerChoice) {
+    const BenchChoice c =
+        choose({point("16 paths", 0.4, 0.009, true), point("64 paths", 1.6, 0.004, true, true)});
+    const auto rows = choice_figures({c});
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows[0].group, kChoiceGroup);
+    EXPECT_EQ(rows[0].what, "s");
+    EXPECT_DOUBLE_EQ(rows[0].engine_seconds, 0.4);
+    EXPECT_DOUBLE_EQ(rows[0].other_seconds, 1.6);
+    EXPECT_DOUBLE_EQ(rows[0].ratio, 4.0);
+    EXPECT_EQ(rows[0].note, c.summary());
 }
 
 Image flat(float v) {
