@@ -14,6 +14,8 @@
 #include "harness/bench/tessellation.h"
 #include "harness/bench/tolerance.h"
 #include "harness/common/generated_scenes.h"
+#include "harness/compare/compare.h"
+#include "harness/compare/explained.h"
 #include "harness/references/povray_renderer.h"
 #include "harness/references/suite.h"
 
@@ -206,6 +208,24 @@ void sweep_scene(const Scene& scene, const BenchPlan& plan, const BenchOptions& 
         b.within_tolerance = meets_tolerance(tolerance, image, reference, b.rms_error);
         result.points.push_back(std::move(b));
     };
+    // POV-Ray's pixels that its last-occluder shadow cache may darken are explained as `check`
+    // explains them (docs/references.md, "Explained pixels"). The bound is asked for only for a
+    // point that fails per pixel with its RMS under the line: the only ones it could bring within.
+    auto explain_shadow_cache = [&](BenchPoint& b, const Scene& s, const RenderOptions& ro,
+                                    const Image& image) {
+        if (b.within_tolerance || tolerance.criterion != BenchCriterion::kPerPixel ||
+            plan.reference != BenchReference::kPovray || b.rms_error > tolerance.line_rms) {
+            return;
+        }
+        Explained explained;
+        const Image excused = excuse_explained(
+            image, reference, {shadow_cache_bound(s, ro), false, "the shadow-cache bound"},
+            tolerance.thresholds.fail, explained);
+        if (explained.pixels == 0) return;
+        b.within_tolerance =
+            compare_images(image, excused, tolerance.thresholds).verdict != Verdict::kFail;
+        b.note = std::to_string(explained.pixels) + " pixels explained by the shadow-cache bound";
+    };
     auto engine_point = [&](const Scene& s, int spp, bool robust, const std::string& config) {
         p.step(name + ": engine " + config);
         RenderOptions ro;
@@ -215,6 +235,7 @@ void sweep_scene(const Scene& scene, const BenchPlan& plan, const BenchOptions& 
         Image image;
         const Timing t = time_runs(o.runs, [&] { image = render(s, ro); });
         add("engine", config, o.runs, t, image);
+        explain_shadow_cache(result.points.back(), s, ro, image);
     };
     std::vector<Scene> variants = {scene};
     std::vector<std::string> variant_names = {""};
