@@ -17,6 +17,7 @@ add_library(crosscheck_engine
     microfacet.cpp
     shapes.cpp
     transparency.cpp
+    transparency_packet.cpp
     ward.cpp
 )
 target_link_libraries(crosscheck_engine PUBLIC crosscheck_scene crosscheck_image embree TBB::tbb)

@@ -337,10 +337,11 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, double t_min, d
 }
 
 void EmbreeScene::trace16(const Ray* rays, int count, const RayInterval* ranges, RTCRayHit16& rh,
-                          double* hit_t) const {
+                          double* hit_t, bool coherent) const {
     DoubleRayContext context{{}, rays, ranges, hit_t};
     rtcInitIntersectContext(&context.base);
-    context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    context.base.flags =
+        coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     alignas(64) int valid[16];
     for (int i = 0; i < 16; ++i) {
         valid[i] = i < count ? -1 : 0;
@@ -357,9 +358,14 @@ void EmbreeScene::intersect16(const Ray* rays, int count, double t_min, double t
                               std::optional<SurfaceHit>* hits) const {
     std::array<RayInterval, 16> ranges;
     ranges.fill({t_min, t_max});
+    intersect16(rays, count, ranges.data(), hits);
+}
+
+void EmbreeScene::intersect16(const Ray* rays, int count, const RayInterval* ranges,
+                              std::optional<SurfaceHit>* hits, bool coherent) const {
     std::array<double, 16> hit_t;
     alignas(64) RTCRayHit16 rh;
-    trace16(rays, count, ranges.data(), rh, hit_t.data());
+    trace16(rays, count, ranges, rh, hit_t.data(), coherent);
     for (int i = 0; i < count; ++i) {
         if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
             hits[i].reset();

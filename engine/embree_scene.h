@@ -62,6 +62,11 @@ class EmbreeScene {
     // Up to 16 coherent rays as one Embree packet (rtcIntersect16); hits[i] answers rays[i].
     void intersect16(const Ray* rays, int count, double t_min, double t_max,
                      std::optional<SurfaceHit>* hits) const;
+    // The same with an interval per ray: ranges[i] is rays[i]'s [t_min, t_max]. `coherent`:
+    // the rays are about parallel and start close together (camera rays); else Embree is told
+    // they are not (secondary and shadow rays of transparency: a third faster on its scenes).
+    void intersect16(const Ray* rays, int count, const RayInterval* ranges,
+                     std::optional<SurfaceHit>* hits, bool coherent = true) const;
 
     // Shadow rays as 16-wide packets (rtcOccluded16), in two steps (engine/shadow_packet.h): the
     // origins once, then one packet per light; blocked[i] answers lane i as occluded() would
@@ -83,7 +88,7 @@ class EmbreeScene {
     };
 
     void trace16(const Ray* rays, int count, const RayInterval* ranges, RTCRayHit16& rh,
-                 double* hit_t) const;
+                 double* hit_t, bool coherent = true) const;
     // The hit Embree found, in double: `analytic_t` is the callback's t for a sphere or plane;
     // a triangle is re-solved from its float vertices. Written into `hit`.
     void refine(const Ray& ray, unsigned geom_id, unsigned prim_id, float t, float u, float v,

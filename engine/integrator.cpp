@@ -354,8 +354,8 @@ class LocalTracer {
 using ImageTracer = LocalTracer<RayVisibility>;
 using CacheBoundTracer = LocalTracer<CacheBlockable>;
 
-// The packets of a tile: the local integrator traces each as one; the shadow-cache bound, the
-// transparency and the path integrators trace their rays one at a time, in the same order.
+// The packets of a tile: the local and the transparency integrators trace each as one; the
+// shadow-cache bound and the path integrator trace their rays one at a time, in the same order.
 void trace_rays(const ImageTracer& tracer, const Ray* rays, int count, Rgb* out,
                 PacketScratch& scratch, RayCounts& counts) {
     tracer.trace_packet(rays, count, out, scratch, counts);
@@ -363,6 +363,10 @@ void trace_rays(const ImageTracer& tracer, const Ray* rays, int count, Rgb* out,
 void trace_rays(const CacheBoundTracer& tracer, const Ray* rays, int count, Rgb* out,
                 PacketScratch&, RayCounts& counts) {
     for (int k = 0; k < count; ++k) out[k] = tracer.trace(rays[k], 1, counts);
+}
+void trace_rays(const WhittedTracer& tracer, const Ray* rays, int count, Rgb* out, PacketScratch&,
+                RayCounts& counts) {
+    tracer.trace_packet(rays, count, out, counts);
 }
 template <typename OneRay>
 void trace_rays(const OneRay& tracer, const Ray* rays, int count, Rgb* out, PacketScratch&,

@@ -46,12 +46,17 @@ const std::optional<InteriorFade>& WhittedTracer::fade(int object) const {
     return interior ? interior->fade : kNone;
 }
 
+std::optional<Rgb> WhittedTracer::reflectance(const Material& m, const InteriorList& inside,
+                                              int object, double c) const {
+    // Constant, or Fresnel of the relative index (docs/povray-facts.md §9).
+    if (!m.fresnel_mirror) return m.mirror;
+    const double n = fresnel_relative_ior(inside, object, [&](int o) { return ior(o); });
+    return fresnel_reflectance(*m.fresnel_mirror, n, c);
+}
+
 Rgb WhittedTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
-    // The camera's interiors, in scene order (tracepixel.cpp InitRayContainerState).
     InteriorList inside;
-    for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
-        if (inside_object(scene_.objects[i], ray.origin)) inside.push_back(static_cast<int>(i));
-    }
+    camera_interiors(ray.origin, inside);
     // This sample's rays on their own, held to the budget as they are traced.
     RayCounts sample;
     const Rgb c = trace(ray, 0, false, inside, sample, 0);
@@ -59,8 +64,16 @@ Rgb WhittedTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
     return c;
 }
 
+void WhittedTracer::camera_interiors(const Vec3& origin, InteriorList& inside) const {
+    // In scene order (tracepixel.cpp InitRayContainerState).
+    inside.clear();
+    for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+        if (inside_object(scene_.objects[i], origin)) inside.push_back(static_cast<int>(i));
+    }
+}
+
 void WhittedTracer::require_within_budget(const RayCounts& sample) const {
-    if (sample.shadow + sample.reflection + sample.transmitted <= kMaxRaysPerCameraSample) return;
+    if (within_budget(sample)) return;
     throw SceneError(scene_.source.string(), "/max_trace_level",
                      "one camera sample traced more than " +
                          std::to_string(kMaxRaysPerCameraSample) + " rays (max_trace_level " +
@@ -152,23 +165,12 @@ Rgb WhittedTracer::shade(const SurfaceHit& hit, const Vec3& D, int level,
                 });
         }
     }
-    // The reflectance: constant, or Fresnel of the relative index (docs/povray-facts.md §9).
-    std::optional<Rgb> refl = m.mirror;
-    if (m.fresnel_mirror) {
-        const double n = fresnel_relative_ior(inside, object, [&](int o) { return ior(o); });
-        refl = fresnel_reflectance(*m.fresnel_mirror, n, c);
-    }
+    const std::optional<Rgb> refl = reflectance(m, inside, object, c);
     const Vec3 mirrored = normalize(D - N * (2 * dot(D, N)));
     bool total_internal_reflection = false;
     if (m.transmission) {
-        Rgb fil = filter_colour(*m.transmission);
-        if (m.transmission->conserve_energy && refl) {
-            // conserve_energy: filCol·min(1, 1 − refl) per channel (docs/povray-facts.md §9).
-            fil = fil * Rgb{std::min(1.0, 1 - refl->r), std::min(1.0, 1 - refl->g),
-                            std::min(1.0, 1 - refl->b)};
-        }
-        // Spawned only if min(1, |grey(filCol)|) > adc_bailout = 0 (docs/povray-facts.md §7).
-        if (std::min(1.0, std::abs(povray_grey(fil))) > 0) {
+        const Rgb fil = transmitted_filter(*m.transmission, refl);
+        if (spawns_transmitted(fil)) {
             const Passage pass = pass_surface(inside, object, [&](int o) { return ior(o); });
             Rgb seen;
             ++counts.transmitted;

@@ -25,6 +25,20 @@ inline Rgb filter_colour(const Transmission& t) {
     return t.color * t.filter + Rgb{t.transmit, t.transmit, t.transmit};
 }
 
+// The transmitted ray's factor: filCol, times min(1, 1 − refl) per channel under conserve_energy
+// (facts §9), with refl the surface's reflectance if it has one.
+inline Rgb transmitted_filter(const Transmission& t, const std::optional<Rgb>& refl) {
+    const Rgb fil = filter_colour(t);
+    if (!t.conserve_energy || !refl) return fil;
+    return fil *
+           Rgb{std::min(1.0, 1 - refl->r), std::min(1.0, 1 - refl->g), std::min(1.0, 1 - refl->b)};
+}
+
+// The transmitted ray is spawned only if min(1, |grey(filCol)|) > adc_bailout = 0 (facts §7).
+inline bool spawns_transmitted(const Rgb& fil) {
+    return std::min(1.0, std::abs(povray_grey(fil))) > 0;
+}
+
 // att = 1 − f − t: the factor of the surface's own ambient and diffuse terms (facts §7,
 // ComputeLightedTexture, 3.7 scenes). Not clamped.
 inline double opacity(const Transmission& t) {
@@ -50,23 +64,33 @@ struct Passage {
     InteriorList after;
 };
 
+// The rule with the list written into `after` (its storage reused, no allocation once it has
+// grown): returns eta. `after` must not be `list`.
 template <typename IorOf>
-Passage pass_surface(const InteriorList& list, int object, const IorOf& ior_of) {
-    Passage p{1, list};
+double pass_surface_into(const InteriorList& list, int object, const IorOf& ior_of,
+                         InteriorList& after) {
+    after = list;
     const double n = ior_of(object);
     if (list.empty()) {
-        p.after.push_back(object);
-        p.eta = 1 / n;
-    } else if (list.back() == object) {
-        p.after.pop_back();
-        p.eta = n / (p.after.empty() ? 1.0 : ior_of(p.after.back()));
-    } else if (contains(list, object)) {
-        p.after.erase(std::find(p.after.begin(), p.after.end(), object));
-        p.eta = 1;
-    } else {
-        p.eta = ior_of(list.back()) / n;
-        p.after.push_back(object);
+        after.push_back(object);
+        return 1 / n;
     }
+    if (list.back() == object) {
+        after.pop_back();
+        return n / (after.empty() ? 1.0 : ior_of(after.back()));
+    }
+    if (contains(list, object)) {
+        after.erase(std::find(after.begin(), after.end(), object));
+        return 1;
+    }
+    after.push_back(object);
+    return ior_of(list.back()) / n;
+}
+
+template <typename IorOf>
+Passage pass_surface(const InteriorList& list, int object, const IorOf& ior_of) {
+    Passage p;
+    p.eta = pass_surface_into(list, object, ior_of, p.after);
     return p;
 }
 
