@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/lanes.h"
 #include "engine/shading.h"
 #include "engine/transparency.h"
 
@@ -37,7 +38,6 @@ struct WhittedPacket {
         bool faded = false;
         Rgb fade;
         Rgb refl;
-        int first_light = 0;  // its entries in `arrivals` and `chain_of`, one per light
     };
     // One shadow ray through the transparent surfaces it crosses (filtered_light()).
     struct Chain {
@@ -71,7 +71,16 @@ struct WhittedPacket {
     int size = 0;
     std::array<RayCounts, 16> samples;  // each camera sample's rays
     std::vector<int> level;             // the nodes of the level being shaded
-    std::vector<std::optional<LightArrival>> arrivals;
+    // Per hit of the level and light, its arrival (as fields: an optional's copy stalls).
+    struct Arrival {
+        Vec3 to_light;
+        double distance = 0;
+        Rgb intensity;
+        bool reaches = false;
+    };
+    std::vector<Arrival> arrivals;
+    PointLanes points;
+    ArrivalLanes lanes;
     std::vector<int> chain_of;  // the arrival's chain, or -1
     std::vector<Chain> chains;
     int chains_size = 0;
@@ -173,39 +182,62 @@ bool WhittedTracer::trace_trees(const Ray* rays, int count, WhittedPacket& P) co
 }
 
 bool WhittedTracer::shade_level(WhittedPacket& P) const {
-    // The lights' arrivals at every hit, and a shadow chain for each that casts shadows on the
-    // front side (DirectLighting::arrival_light sees the light only there).
+    // The lights' arrivals at every hit, 16 hits at a time as lanes (the arithmetic of
+    // arrival(), engine/lanes.h), and a shadow chain for each that casts shadows on the front
+    // side (DirectLighting::arrival_light sees the light only there).
     const std::size_t L = lights_.size();
     P.arrivals.resize(P.level.size() * L);
     P.chain_of.resize(P.level.size() * L);
     P.chains_size = 0;
-    for (std::size_t j = 0; j < P.level.size(); ++j) {
-        WhittedPacket::Node& n = P.nodes[static_cast<std::size_t>(P.level[j])];
-        const Material& m = scene_.materials[scene_.objects[n.hit.object].material];
-        const Material& lit = lit_[scene_.objects[n.hit.object].material];
-        const Vec3& D = n.ray.direction;
-        n.N = dot(n.hit.normal, D) > 0 ? -n.hit.normal : n.hit.normal;
-        if (lit.ambient && ambient_light_) n.local += *lit.ambient * *ambient_light_;
-        n.first_light = static_cast<int>(j * L);
-        const bool lights = m.diffuse || m.highlight || m.glossy || m.measured;
+    for (std::size_t g = 0; g < P.level.size(); g += kLanes) {
+        const std::size_t m = std::min<std::size_t>(kLanes, P.level.size() - g);
+        bool any = false;
+        for (std::size_t k = 0; k < static_cast<std::size_t>(kLanes); ++k) {
+            P.points.present[k] = false;
+            if (k >= m) continue;
+            WhittedPacket::Node& n = P.nodes[static_cast<std::size_t>(P.level[g + k])];
+            const Material& mat = scene_.materials[scene_.objects[n.hit.object].material];
+            const Material& lit = lit_[scene_.objects[n.hit.object].material];
+            const Vec3& D = n.ray.direction;
+            n.N = dot(n.hit.normal, D) > 0 ? -n.hit.normal : n.hit.normal;
+            if (lit.ambient && ambient_light_) n.local += *lit.ambient * *ambient_light_;
+            // Lights only where the material has a lit term (shade()).
+            P.points.present[k] = mat.diffuse || mat.highlight || mat.glossy || mat.measured;
+            // A lane without a point keeps a previous one: finite.
+            if (P.points.present[k]) P.points.p.set(static_cast<int>(k), n.hit.point);
+            any = any || P.points.present[k];
+        }
         for (std::size_t l = 0; l < L; ++l) {
-            auto& a = P.arrivals[j * L + l];
-            int& chain = P.chain_of[j * L + l];
-            chain = -1;
-            if (!lights) {
-                a.reset();
-                continue;
+            if (any) {
+                std::visit(
+                    [&](const auto& source) {
+                        if constexpr (!std::decay_t<decltype(source)>::kSampled) {
+                            source.arrivals(P.points, P.lanes);
+                        }
+                    },
+                    lights_[l].source);
             }
-            a = lights_[l].arrival(n.hit.point);
-            if (!a || !lights_[l].light->shadows || !(dot(n.N, a->to_light) >= kFrontSideThreshold))
-                continue;
-            chain = P.add_chain();
-            WhittedPacket::Chain& c = P.chains[static_cast<std::size_t>(chain)];
-            c.node = P.level[j];
-            c.light = a->intensity;
-            c.o = n.hit.point;
-            c.L = a->to_light;
-            c.remaining = a->distance;
+            for (std::size_t k = 0; k < m; ++k) {
+                const std::size_t e = (g + k) * L + l;
+                WhittedPacket::Arrival& a = P.arrivals[e];
+                int& chain = P.chain_of[e];
+                chain = -1;
+                a.reaches = P.points.present[k] && P.lanes.reaches[k];
+                if (!a.reaches) continue;
+                a.to_light = P.lanes.to_light.at(static_cast<int>(k));
+                a.distance = P.lanes.distance[k];
+                a.intensity = {P.lanes.r[k], P.lanes.g[k], P.lanes.b[k]};
+                const WhittedPacket::Node& n = P.nodes[static_cast<std::size_t>(P.level[g + k])];
+                if (!lights_[l].light->shadows || !(dot(n.N, a.to_light) >= kFrontSideThreshold))
+                    continue;
+                chain = P.add_chain();
+                WhittedPacket::Chain& c = P.chains[static_cast<std::size_t>(chain)];
+                c.node = P.level[g + k];
+                c.light = a.intensity;
+                c.o = n.hit.point;
+                c.L = a.to_light;
+                c.remaining = a.distance;
+            }
         }
     }
     if (!trace_shadow_chains(P)) return false;
@@ -215,11 +247,12 @@ bool WhittedTracer::shade_level(WhittedPacket& P) const {
             WhittedPacket::Node& n = P.nodes[static_cast<std::size_t>(i)];
             const Material& lit = lit_[scene_.objects[n.hit.object].material];
             for (std::size_t l = 0; l < L; ++l) {
-                const auto& a = P.arrivals[j * L + l];
-                if (!a) continue;
+                const WhittedPacket::Arrival& e = P.arrivals[j * L + l];
+                if (!e.reaches) continue;
                 const int chain = P.chain_of[j * L + l];
+                const LightArrival a{e.to_light, e.distance, e.intensity};
                 n.local += lighting_.arrival_light(
-                    lit, *lights_[l].light, n.N, n.ray.direction, *a, [&](const LightArrival&) {
+                    lit, *lights_[l].light, n.N, n.ray.direction, a, [&](const LightArrival&) {
                         return P.chains[static_cast<std::size_t>(chain)].light;
                     });
             }
