@@ -332,6 +332,9 @@ void WhittedTracer::spawn(WhittedPacket& P, int i) const {
     };
     const int object = node().hit.object;
     const Material& m = scene_.materials[scene_.objects[object].material];
+    // No secondary ray: nothing to compute (not even the mirrored direction, a square root and
+    // a division).
+    if (!m.transmission && !m.mirror && !m.fresnel_mirror) return;
     const Vec3 D = node().ray.direction;
     const Vec3 N = node().N;
     const Vec3 p = node().hit.point;
