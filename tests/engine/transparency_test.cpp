@@ -87,6 +87,52 @@ TEST(TransparencyRender, FilterTintsByTheColourAndTransmitAddsUntinted) {
     expect_every_pixel(image, (P * 0.6 + Rgb{0.3, 0.3, 0.3}) * kBackground, 1e-7);
 }
 
+TEST(TransparencyRender, OrthographicRaysStartingInsideASphereCrossItsInteriorOnce) {
+    // The image plane cuts a sphere of ior 1 (filter 1, colour P; Beer–Lambert fade of distance
+    // fd and colour fc): a ray whose origin (x, y, 0) lies inside it starts in its interior and
+    // leaves it at z = −d, d = √(r² − x² − y²), through one surface: P·exp(−(1 − fc)·d/fd)·
+    // background (docs/povray-facts.md §7, §11). A ray starting outside misses it: the background.
+    const Rgb P{0.9, 0.6, 0.3}, fc{0.5, 0.25, 0};
+    const double r = 1.2, fd = 0.8;
+    json j = sheets_scene(
+        {{"glass", {{"transmission", transmission(P, 1, 0)}}}},
+        json::array(
+            {{{"name", "ball"},
+              {"type", "sphere"},
+              {"center", {0, 0, 0}},
+              {"radius", r},
+              {"material", "glass"},
+              {"interior",
+               {{"ior", 1},
+                {"fade", {{"distance", fd}, {"power", 1000}, {"color", {fc.r, fc.g, fc.b}}}}}}}}),
+        2);
+    j["image"] = {{"width", 8}, {"height", 8}};
+    j["camera"]["position"] = {0, 0, 0};
+    j["camera"]["look_at"] = {0, 0, -1};
+    j["camera"]["view_width"] = 4;
+    const Image image = render(scene_from(j));
+    int inside = 0;
+    for (int py = 0; py < 8; ++py) {
+        for (int px = 0; px < 8; ++px) {
+            const double x = (px + 0.5) / 8 * 4 - 2, y = 2 - (py + 0.5) / 8 * 4;
+            const double r2 = r * r - x * x - y * y;
+            // Outside: the background; inside: faded and tinted once.
+            const double d = r2 > 0 ? std::sqrt(r2) : 0;
+            if (r2 > 0) ++inside;
+            double want[3];
+            for (int c = 0; c < 3; ++c) {
+                want[c] = r2 > 0 ? P[c] * std::exp(-(1 - fc[c]) * d / fd) * kBackground[c]
+                                 : kBackground[c];
+            }
+            for (int c = 0; c < 3; ++c) {
+                ASSERT_NEAR(channel(image, px, py, c), static_cast<float>(want[c]), 1e-6)
+                    << "pixel " << px << ", " << py << " channel " << c;
+            }
+        }
+    }
+    EXPECT_EQ(inside, 16);  // the 4 × 4 centre pixels, at |x|, |y| ≤ 0.75
+}
+
 // A lit sheet under a sun at N·L = 0.8, filter 0.3 and transmit 0.2 of colour P.
 const Rgb kP{0.8, 0.4, 0.2}, kRhoD{0.4, 0.2, 0.1}, kRhoA{0.1, 0.05, 0.025}, kIa{0.5, 0.5, 0.5};
 Scene lit_sheet() {
