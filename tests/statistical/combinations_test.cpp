@@ -11,13 +11,17 @@
 // committed references only (label blender), not Blender.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "scene/scene_loader.h"
 #include "tests/statistical/committed_reference.h"
 
 namespace cc::combination_statistics {
@@ -151,6 +155,55 @@ TEST(GiPointSunSpotStatistics, EachLightOnePercentOffFails) {
         expect_one_percent_fails("gi-point-sun-spot", [&](json& j, double f) {
             scale_rgb(light_named(j, light)["intensity"], f);
         });
+    }
+}
+
+// Blackman–Harris mass of Cycles' pixel filter of width 0.01 beyond a line at distance `s` px
+// from the pixel centre with unit normal (nx, ny): each axis draws from the window on
+// [−0.01, 0.01] (Cycles doubles a Blackman–Harris width, docs/cycles-facts.md §2.4).
+double blackman_harris_mass_beyond(double s, double nx, double ny) {
+    constexpr int kSteps = 1000;
+    constexpr double kHalfWidth = 0.01;
+    std::vector<double> t(kSteps), w(kSteps);
+    double total = 0;
+    for (int i = 0; i < kSteps; ++i) {
+        t[i] = -1 + 2 * (i + 0.5) / kSteps;
+        const double v = 2 * M_PI * (t[i] / 2 + 0.5);
+        w[i] =
+            0.35875 - 0.48829 * std::cos(v) + 0.14128 * std::cos(2 * v) - 0.01168 * std::cos(3 * v);
+        total += w[i];
+    }
+    double beyond = 0;
+    for (int i = 0; i < kSteps; ++i) {
+        for (int j = 0; j < kSteps; ++j) {
+            if ((t[i] * nx + t[j] * ny) * kHalfWidth > s) beyond += w[i] * w[j];
+        }
+    }
+    return beyond / (total * total);
+}
+
+// gi-point-sun-spot's pixel (46, 33), the smallest p of every seed set: its centre sees the floor
+// in the ball's sun shadow 0.00569 px from the shadow's boundary (along the normal (−0.681,
+// −0.732) in raster x, y), and Cycles' samples that cross it see the sun. The reference exceeds
+// the engine by that mass of the filter (plus at most the 2/1023 of the samples its table quirk
+// moves) times the sun's Lambert term there, ρ·E·cos θ (docs/blender-mapping.md §5).
+TEST(GiPointSunSpotStatistics, Pixel46_33IsCyclesFilterAcrossTheSunShadow) {
+    const double mass = blackman_harris_mass_beyond(0.00569, -0.681, -0.732);
+    EXPECT_NEAR(mass, 0.0193, 0.0005);
+    const CommittedStatisticalReference ref = committed_blender_reference("gi-point-sun-spot");
+    const MeanVariance engine =
+        seeded_engine_estimate(load_scene(kScenes / "gi-point-sun-spot.json"));
+    const double cos_theta = 1 / std::sqrt(0.5 * 0.5 + 1 + 0.4 * 0.4);
+    const double sun[3] = {0.6, 0.6, 0.55};
+    const std::size_t i = engine.mean.index(46, 33);
+    for (int c = 1; c < 3; ++c) {  // G and B: R carries the red wall's noisier bounce
+        const double term = 0.73 * sun[c] * cos_theta;
+        const double excess = ref.reference.image.pixels[i + c] - engine.mean.pixels[i + c];
+        const double sigma = std::sqrt(engine.variance.pixels[i + c] + ref.variance.pixels[i + c]);
+        EXPECT_GT(excess, mass * term - 4 * sigma) << "channel " << c;
+        EXPECT_LT(excess, (mass + 2.0 / 1023) * term + 4 * sigma) << "channel " << c;
+        std::printf("(46, 33) channel %d: excess %.5f, predicted %.5f to %.5f, sigma %.5f\n", c,
+                    excess, mass * term, (mass + 2.0 / 1023) * term, sigma);
     }
 }
 
