@@ -226,5 +226,15 @@ TEST(EnvBeckmannAshikhminStatistics, StrengthOnePercentOffFails) {
                              [](json& j, double f) { j["environment"]["strength"] = f; });
 }
 
+// Each lobe alone: the spheres fill the image and the engine takes 256 environment samples, so
+// that a 1 % change of either weight moves the global Z past the threshold.
+TEST(EnvBeckmannAshikhminStatistics, EachLobeWeightOnePercentOffFails) {
+    for (const char* m : {"beckmann", "ashikhmin"}) {
+        expect_one_percent_fails("env-beckmann-ashikhmin-forest", [&](json& j, double f) {
+            scale_rgb(j["materials"][m]["glossy"]["weight"], f);
+        });
+    }
+}
+
 }  // namespace
 }  // namespace cc::combination_statistics
