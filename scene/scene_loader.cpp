@@ -862,15 +862,6 @@ void require_reference_renderer(const Node& root, const Scene& scene) {
                 std::string(gi ? kNoPovrayGi : kNoPovrayEnvironment) +
                     " and Cycles has no Ward BSDF");
         }
-        if (m.glossy && m.glossy->model == GlossyModel::kAshikhminShirley && gi) {
-            // Cycles can make the pair (caustics_reflective, docs/blender-mapping.md §2), but no
-            // reference scene of the suite has it: refused until one validates it.
-            material["glossy"]["model"].fail_here(
-                "got \"ashikhmin_shirley\": an Ashikhmin-Shirley lobe with global_illumination "
-                "is validated by no reference scene (Cycles could make one; the suite has "
-                "none)" +
-                std::string(kSeeCoverage));
-        }
         if (m.measured && (gi || environment)) {
             refuse_unreferenced(material["measured"],
                                 gi ? "a measured BRDF with global_illumination"

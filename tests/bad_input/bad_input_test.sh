@@ -91,7 +91,6 @@ pair() {  # pair OUT PYTHON-STATEMENT
   edit "$1" "j['crosscheck_scene']=4; j['meta'].pop('tolerance'); j['meta'].pop('references'); w=j['materials']['white']; env={'file':'goodmap.exr','strength':1,'rotation_degrees':0,'interpolation':'closest','visible_to_camera':False,'sampling':'importance','samples':1,'seed':0}; gi={'bounces':1,'samples':1,'seed':0}; rect={'name':'panel','type':'rect_area','center':[0,4,0],'axis1':[1,0,0],'axis2':[0,0,-1],'intensity':[1,1,1],'samples':1,'seed':0,'shadows':True}; $2"
 }
 pair pairgiward.json "j['global_illumination']=gi; w['glossy']={'model':'ward','weight':[0.3,0.3,0.3],'alpha_x':0.2,'alpha_y':0.2,'tangent':[1,0,0]}"
-pair pairgias.json "j['global_illumination']=gi; w['glossy']={'model':'ashikhmin_shirley','weight':[0.3,0.3,0.3],'alpha_x':0.2,'alpha_y':0.2,'tangent':[1,0,0]}"
 pair pairgimeasured.json "j['global_illumination']=gi; j['materials']['white']={'measured':{'file':'good.binary','lookup':'nearest','weight':[1,1,1]}}"
 pair pairgigrid.json "j['global_illumination']=gi; j['lights'][0].update(type='grid_area', center=[3,4,4], axis1=[1,0,0], axis2=[0,0,1], samples1=2, samples2=2, falloff={'type':'inverse_square'}); j['lights'][0].pop('position')"
 pair pairenvphong.json "j['environment']=env; w['highlight']={'model':'phong','weight':[0.3,0.3,0.3],'exponent':20,'times_n_dot_l':False}"
@@ -151,7 +150,6 @@ expect "measured table path escapes" 2 '/materials/white/measured/file: got "../
 expect "POV-Ray refuses a measured BRDF" 2 'merlpovray.json: /meta/references/0: "povray" cannot reproduce this scene exactly: material .white.: a measured BRDF' -- "$B" refs --references refs merlpovray.json
 expect "Blender refuses a measured BRDF" 2 'merlblender.json: /meta/references/0: "blender" cannot reproduce this scene exactly: material .white.: a measured BRDF' -- "$B" refs --references refs merlblender.json
 expect "Ward lobe with global illumination" 2 'pairgiward.json: /materials/white/glossy/model: got "ward": a Ward lobe with global_illumination has no reference renderer: POV-Ray has no path tracing .* Cycles has no Ward BSDF' -- "$B" render pairgiward.json -o x.exr
-expect "Ashikhmin-Shirley lobe with global illumination" 2 'pairgias.json: /materials/white/glossy/model: got "ashikhmin_shirley": an Ashikhmin-Shirley lobe with global_illumination is validated by no reference scene' -- "$B" render pairgias.json -o x.exr
 expect "measured BRDF with global illumination" 2 'pairgimeasured.json: /materials/white/measured: got .*: a measured BRDF with global_illumination has no reference renderer: .*no tabulated BSDF' -- "$B" render pairgimeasured.json -o x.exr
 expect "grid area light with global illumination" 2 'pairgigrid.json: /lights/0/type: got "grid_area": a grid area light with global_illumination has no reference renderer: ' -- "$B" render pairgigrid.json -o x.exr
 expect "Phong highlight under an environment" 2 'pairenvphong.json: /materials/white/highlight/model: got "phong": a Phong or Blinn-Phong highlight under an environment has no reference renderer: POV-Ray has no environment light' -- "$B" render pairenvphong.json -o x.exr

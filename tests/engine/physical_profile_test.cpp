@@ -248,6 +248,7 @@ TEST(PhysicalProfile, CanonicalSuite) {
                                             "env-lambert-forest",
                                             "env-lambert-sunset",
                                             "env-mirror",
+                                            "gi-ashikhmin",
                                             "gi-glossy",
                                             "gi-lightfield-box",
                                             "gi-point-sun-spot",

@@ -11,8 +11,9 @@ namespace {
 TEST(LocalGlobal, LocalLeavesOutMoreWithEveryBounce) {
     const std::filesystem::path source = CROSSCHECK_SOURCE_DIR;
     const auto rows = render_local_global(source / "scenes", source / "references");
-    // cornell-box-1, -2, -8, env-gi, gi-glossy, gi-lightfield-box, gi-point-sun-spot, in name order
-    ASSERT_EQ(rows.size(), 7u);
+    // cornell-box-1, -2, -8, env-gi, gi-ashikhmin, gi-glossy, gi-lightfield-box, gi-point-sun-spot,
+    // in name order
+    ASSERT_EQ(rows.size(), 8u);
     double previous = 0;
     for (const LocalGlobal& r : rows) {
         // The Cornell boxes differ only in their bounce count.

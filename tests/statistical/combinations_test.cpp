@@ -1,6 +1,7 @@
 // The statistical comparison (harness/compare/statistical.h) of the scenes that pair global
 // illumination, an environment and mirrors against their committed Cycles references:
 //   gi-glossy    paths of 1 bounce with GGX and Beckmann lobes (Cycles' caustics_reflective on)
+//   gi-ashikhmin paths of 1 bounce with Ashikhmin-Shirley lobes (caustics_reflective on)
 //   env-gi       an environment with paths of 1 bounce
 //   env-mirror   a mirror under an environment hidden from the camera
 //   gi-point-sun-spot              paths of 1 bounce under a point, a directional and a spot light
@@ -70,6 +71,13 @@ void expect_one_percent_fails(const std::string& scene,
     }
 }
 
+// Without the bounce the light reaching the surfaces after a diffuse bounce is missing.
+void expect_no_bounce_fails(const std::string& scene) {
+    const ZTestResult r = test_scene(
+        scene, [](json& j) { j["global_illumination"]["bounces"] = 0; }, 1);
+    EXPECT_FALSE(r.pass()) << scene << ": " << r.summary();
+}
+
 json& object_named(json& j, const std::string& name) {
     for (json& o : j["objects"]) {
         if (o["name"] == name) return o;
@@ -93,10 +101,22 @@ TEST(GiGlossyStatistics, GlossyWeightsOnePercentOffFail) {
 }
 
 TEST(GiGlossyStatistics, NoBounceFails) {
-    // Without the bounce the light reaching the lobes after a diffuse bounce is missing.
-    const ZTestResult r = test_scene(
-        "gi-glossy", [](json& j) { j["global_illumination"]["bounces"] = 0; }, 1);
-    EXPECT_FALSE(r.pass()) << r.summary();
+    expect_no_bounce_fails("gi-glossy");
+}
+
+TEST(GiAshikhminStatistics, TrueScenePassesFor20SeedSets) {
+    expect_passes_for_20_seed_sets("gi-ashikhmin");
+}
+
+TEST(GiAshikhminStatistics, GlossyWeightsOnePercentOffFail) {
+    expect_one_percent_fails("gi-ashikhmin", [](json& j, double f) {
+        scale_rgb(j["materials"]["ashikhmin"]["glossy"]["weight"], f);
+        scale_rgb(j["materials"]["ashikhmin_wall"]["glossy"]["weight"], f);
+    });
+}
+
+TEST(GiAshikhminStatistics, NoBounceFails) {
+    expect_no_bounce_fails("gi-ashikhmin");
 }
 
 TEST(EnvGiStatistics, TrueScenePassesFor20SeedSets) {
@@ -113,9 +133,7 @@ TEST(EnvGiStatistics, FloorAlbedoOnePercentOffFails) {
 }
 
 TEST(EnvGiStatistics, NoBounceFails) {
-    const ZTestResult r = test_scene(
-        "env-gi", [](json& j) { j["global_illumination"]["bounces"] = 0; }, 1);
-    EXPECT_FALSE(r.pass()) << r.summary();
+    expect_no_bounce_fails("env-gi");
 }
 
 TEST(EnvMirrorStatistics, TrueScenePassesFor20SeedSets) {
