@@ -313,6 +313,9 @@ struct SceneMeta {
     // (harness/compare/measured_twin.h): each glossy lobe read from a MERL table the engine
     // tabulates from it, with this lookup, the tabulation bound explaining what it can.
     std::optional<MeasuredLookup> measured_twin;
+    // Why the scene states a costlier sampling than the cheapest the bench finds within its
+    // tolerance (docs/performance.md §8); empty when it states none. No effect on the image.
+    std::string setting_reason;
 };
 
 // How an environment's direct light is estimated at a surface point, per sample: the map's
@@ -326,6 +329,10 @@ enum class EnvironmentSampling { kImportance, kBsdf };
 // docs/cycles-facts.md §5.1): radiance strength·map(texel of R(−rotation)·d) from
 // direction d, R the right-handed rotation about +y (engine/lights/environment.h has the formulas).
 struct Environment {
+    // Its name as a light: --inject-fault, --without-term and the report's attribution name it
+    // so; no light of a scene with an environment takes it (docs/scene-format.md §8b).
+    static constexpr std::string_view kLightName = "environment";
+
     std::filesystem::path file;  // as the scene names it, relative to the scene's folder
     Image map;                   // linear RGB, width = 2·height, row 0 at the top of the file
     double strength = 1;

@@ -926,8 +926,11 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     Scene scene;
     scene.source = file;
     if (auto meta = root.optional("meta")) {
-        meta->object({"description", "tolerance", "references", "measured_twin"});
+        meta->object({"description", "tolerance", "references", "measured_twin", "setting_reason"});
         scene.meta.description = (*meta)["description"].string();
+        if (auto r = meta->optional("setting_reason")) {
+            scene.meta.setting_reason = r->non_empty_string();
+        }
         if (auto t = meta->optional("tolerance")) {
             scene.meta.tolerance = parse_tolerance(*t);
             scene.meta.references = parse_references((*meta)["references"]);
@@ -955,6 +958,15 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
     const Node lights = root["lights"];
     for (const Node& l : lights.array()) scene.lights.push_back(parse_light(l));
     require_unique_names(lights, scene.lights);
+    if (scene.environment) {
+        for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+            if (scene.lights[i].name == Environment::kLightName) {
+                lights.array()[i]["name"].fail(
+                    "a name other than \"environment\" (in a scene with an environment, the "
+                    "environment's name as a light)");
+            }
+        }
+    }
 
     const Node materials = root["materials"];
     std::map<std::string, int> material_index;
