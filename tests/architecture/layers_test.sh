@@ -51,15 +51,16 @@ done
 # Inside engine/, the integrators are the top: engine/integrator.h dispatches to
 # engine/transparency.h and engine/path_tracer.h, and each includes only what lies below it (the
 # lights, the direct-lighting module, the Embree scene, shading). No other engine file includes
-# an integrator header: RenderOptions and FaultInjection have headers of their own.
+# an integrator header, except the integrator's own NAME_*.cpp parts: RenderOptions and
+# FaultInjection have headers of their own.
 integrators="engine/integrator.h engine/transparency.h engine/path_tracer.h"
 while IFS= read -r line; do
     file=${line%%:*}
     [[ $line =~ \#include\ \"([^\"]+)\" ]] || continue
     included=${BASH_REMATCH[1]}
     case " $integrators " in *" $included "*) ;; *) continue ;; esac
-    [[ $file == engine/integrator.cpp || $file == "${included%.h}.cpp" ]] && continue
-    echo "$file includes $included: inside engine/ only engine/integrator.cpp and the integrator's own .cpp include an integrator header"
+    [[ $file == engine/integrator.cpp || $file == "${included%.h}.cpp" || $file == "${included%.h}"_*.cpp ]] && continue
+    echo "$file includes $included: inside engine/ only engine/integrator.cpp and the integrator's own .cpp files (NAME.cpp, NAME_*.cpp) include an integrator header"
     status=1
 done < <(grep -rHE '^#include "' --include='*.h' --include='*.cpp' engine || true)
 # Every harness folder has a row above.
