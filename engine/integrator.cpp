@@ -22,6 +22,7 @@
 #include "engine/path_tracer.h"
 #include "engine/ray_counts.h"
 #include "engine/shadow_ambiguity.h"
+#include "engine/sobol.h"
 #include "engine/transparency.h"
 #include "engine/visibility.h"
 
@@ -90,7 +91,8 @@ class LocalTracer {
     // One ray, traced alone (mirror recursion; single shadow rays). A reflected ray that misses
     // sees the environment whether or not the camera does, as Cycles' reflected rays see its
     // world (docs/blender-mapping.md §1, the world's Mix by Is Camera Ray).
-    Rgb trace(const Ray& ray, int level, RayCounts& counts) const {
+    // `at`: the pixel sample the camera ray belongs to (the environment's numbers).
+    Rgb trace(const Ray& ray, int level, const PixelSample& at, RayCounts& counts) const {
         const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
         if (!hit) {
             return reflections_see_environment_ ? environment_->radiance(ray.direction)
@@ -99,7 +101,7 @@ class LocalTracer {
         const Vec3 N = facing(*hit, ray.direction);
         Rgb c;
         shade_any(
-            *hit, N, ray.direction, level, counts,
+            *hit, N, ray.direction, level, at, counts,
             [&](std::size_t i) { return lights_[i].arrival(hit->point); },
             [&](std::size_t i, const LightArrival& a) {
                 return Visibility::seen(geometry_, *hit, a, lights_[i].shadow_samples(), counts);
@@ -111,8 +113,8 @@ class LocalTracer {
     // Up to 16 coherent primary rays: one intersection packet, then, once per light, its arrival
     // at every hit (computed once, for both the shadow rays and the shading) and its shadow
     // packets (one per sub-light for grid area lights), then shading.
-    void trace_packet(const Ray* rays, int count, Rgb* out, PacketScratch& scratch,
-                      RayCounts& counts) const {
+    void trace_packet(const Ray* rays, int count, const PixelSample* at, Rgb* out,
+                      PacketScratch& scratch, RayCounts& counts) const {
         std::array<std::optional<SurfaceHit>, 16> hits;
         if (observer_) observer_->primary_packet(rays, count, kMinHitDistance, kMaxDistance);
         geometry_.intersect16(rays, count, kMinHitDistance, kMaxDistance, hits.data());
@@ -160,7 +162,7 @@ class LocalTracer {
             const ArrivalLanes* arrival = scratch.arrival.data();
             const double* vis = scratch.visibility.data();
             shade_any(
-                *hits[k], normals[k], rays[k].direction, 1, counts,
+                *hits[k], normals[k], rays[k].direction, 1, at[k], counts,
                 [=](std::size_t i) { return arrival[i].at(k); },
                 [vis, k](std::size_t i, const LightArrival&) { return vis[16 * i + k]; }, out[k]);
         }
@@ -181,20 +183,21 @@ class LocalTracer {
     // memory, written in 8-byte parts and read back whole, and the read would stall.
     template <typename Arrival, typename Seen>
     void shade_any(const SurfaceHit& hit, const Vec3& N, const Vec3& D, int level,
-                   RayCounts& counts, const Arrival& arrival_of, const Seen& visibility_of,
-                   Rgb& out) const {
+                   const PixelSample& at, RayCounts& counts, const Arrival& arrival_of,
+                   const Seen& visibility_of, Rgb& out) const {
         if (plain_[scene_.objects[hit.object].material]) {
-            out = shade<MaterialSet::kPlain>(hit, N, D, level, counts, arrival_of, visibility_of);
+            out =
+                shade<MaterialSet::kPlain>(hit, N, D, level, at, counts, arrival_of, visibility_of);
         } else {
-            out = shade<MaterialSet::kAny>(hit, N, D, level, counts, arrival_of, visibility_of);
+            out = shade<MaterialSet::kAny>(hit, N, D, level, at, counts, arrival_of, visibility_of);
         }
     }
 
     // arrival_of(i): light i's arrival at the hit, or nullopt where it does not reach it (and for
     // sampled lights); visibility_of(i, arrival): the fraction of light i that is not shadowed.
     template <MaterialSet kSet, typename Arrival, typename Seen>
-    Rgb shade(const SurfaceHit& hit, const Vec3& N, const Vec3& D, int level, RayCounts& counts,
-              const Arrival& arrival_of, const Seen& visibility_of) const {
+    Rgb shade(const SurfaceHit& hit, const Vec3& N, const Vec3& D, int level, const PixelSample& at,
+              RayCounts& counts, const Arrival& arrival_of, const Seen& visibility_of) const {
         const Material& m = material(hit);
         const Vec3& p = hit.point;
         Rgb c;
@@ -208,7 +211,12 @@ class LocalTracer {
         }
         if (kSet == MaterialSet::kAny && environment_ &&
             (m.diffuse || m.highlight || m.glossy || m.measured)) {
-            c += environment_direct(*environment_, geometry_, m, hit, N, D, terms_, counts);
+            // The pixel sample's directions, two pairs per trace level.
+            const Environment& env = environment_->environment();
+            const SampleNumbers xi{pixel_sequence(env.seed, at),
+                                   at.sub * static_cast<std::uint32_t>(env.samples),
+                                   2 * static_cast<std::uint32_t>(level - 1)};
+            c += environment_direct(*environment_, geometry_, m, hit, N, D, terms_, xi, counts);
         }
         if (kSet == MaterialSet::kAny && m.mirror && (terms_ & kTermMirror) &&
             level < scene_.max_trace_level) {
@@ -216,7 +224,7 @@ class LocalTracer {
             // (docs/povray-facts.md §3.4, ComputeReflection); at the trace limit it is black.
             const Ray reflected{p, normalize(D - N * (2 * dot(D, N)))};
             ++counts.reflection;
-            c += *m.mirror * trace(reflected, level + 1, counts);
+            c += *m.mirror * trace(reflected, level + 1, at, counts);
         }
         return c;
     }
@@ -356,17 +364,22 @@ using CacheBoundTracer = LocalTracer<CacheBlockable>;
 
 // The packets of a tile: the local integrator traces each as one; the shadow-cache bound, the
 // transparency and the path integrators trace their rays one at a time, in the same order.
-void trace_rays(const ImageTracer& tracer, const Ray* rays, int count, Rgb* out,
-                PacketScratch& scratch, RayCounts& counts) {
-    tracer.trace_packet(rays, count, out, scratch, counts);
+// at[k]: the pixel sample of rays[k] (the numbers of sampled estimates, engine/sobol.h).
+void trace_rays(const ImageTracer& tracer, const Ray* rays, const PixelSample* at, int count,
+                Rgb* out, PacketScratch& scratch, RayCounts& counts) {
+    tracer.trace_packet(rays, count, at, out, scratch, counts);
 }
-void trace_rays(const CacheBoundTracer& tracer, const Ray* rays, int count, Rgb* out,
-                PacketScratch&, RayCounts& counts) {
-    for (int k = 0; k < count; ++k) out[k] = tracer.trace(rays[k], 1, counts);
+void trace_rays(const CacheBoundTracer& tracer, const Ray* rays, const PixelSample* at, int count,
+                Rgb* out, PacketScratch&, RayCounts& counts) {
+    for (int k = 0; k < count; ++k) out[k] = tracer.trace(rays[k], 1, at[k], counts);
+}
+void trace_rays(const PathTracer& tracer, const Ray* rays, const PixelSample* at, int count,
+                Rgb* out, PacketScratch&, RayCounts& counts) {
+    for (int k = 0; k < count; ++k) out[k] = tracer.trace_primary(rays[k], at[k], counts);
 }
 template <typename OneRay>
-void trace_rays(const OneRay& tracer, const Ray* rays, int count, Rgb* out, PacketScratch&,
-                RayCounts& counts) {
+void trace_rays(const OneRay& tracer, const Ray* rays, const PixelSample*, int count, Rgb* out,
+                PacketScratch&, RayCounts& counts) {
     for (int k = 0; k < count; ++k) out[k] = tracer.trace_primary(rays[k], counts);
 }
 // The packet scratch's lights: the local integrator's packets only.
@@ -394,17 +407,22 @@ void render_tile(const AnyTracer& tracer, const CameraModel& camera, int N, int 
     std::array<Ray, 16> rays;
     std::array<Rgb, 16> values;
     std::array<int, 16> slot;
+    std::array<PixelSample, 16> at;
+    const auto W = static_cast<std::uint32_t>(image.width);
     for (int by = 0; by < sh; by += 4) {
         for (int bx = 0; bx < sw; bx += 4) {
             int n = 0;
             for (int j = by; j < std::min(by + 4, sh); ++j) {
                 for (int i = bx; i < std::min(bx + 4, sw); ++i) {
                     rays[n] = camera.primary(sample_x[i], sample_y[j]);
+                    at[n] = {static_cast<std::uint32_t>(y0 + j / N) * W +
+                                 static_cast<std::uint32_t>(x0 + i / N),
+                             static_cast<std::uint32_t>((j % N) * N + i % N)};
                     slot[n++] = j * sw + i;
                 }
             }
             counts.primary += static_cast<std::uint64_t>(n);
-            trace_rays(tracer, rays.data(), n, values.data(), scratch, counts);
+            trace_rays(tracer, rays.data(), at.data(), n, values.data(), scratch, counts);
             for (int k = 0; k < n; ++k) samples[slot[k]] = values[k];
         }
     }

@@ -5,6 +5,7 @@
 
 #include "engine/sampling.h"
 #include "engine/shading.h"
+#include "engine/sobol.h"
 #include "engine/visibility.h"
 
 namespace cc {
@@ -23,6 +24,10 @@ PathTracer::PathTracer(const Scene& scene, const EmbreeScene& geometry,
                                       [](const Material& m) { return m.emission.has_value(); });
     last_hit_adds_ =
         emitters || environment_ || background_.r > 0 || background_.g > 0 || background_.b > 0;
+    for (const ActiveLight& active : lights_) {
+        if (const auto* rect = std::get_if<lights::RectArea>(&active.source))
+            pairs_per_vertex_ += static_cast<std::uint32_t>(rect->strata());
+    }
 }
 
 Rgb PathTracer::direct_unsampled(const Material& m, const SurfaceHit& hit, const Vec3& N,
@@ -47,12 +52,31 @@ Rgb PathTracer::direct_unsampled(const Material& m, const SurfaceHit& hit, const
 }
 
 Rgb PathTracer::direct_sampled(const Material& m, const SurfaceHit& hit, const Vec3& N,
-                               const Vec3& D, std::uint64_t path, RayCounts& counts) const {
+                               const Vec3& D, std::uint64_t path, const PathNumbers& xi,
+                               RayCounts& counts) const {
     Rgb sum;
+    std::uint32_t pair = xi.first_pair + kStrataPair;
     for (const ActiveLight& active : lights_) {
         std::visit(
             [&](const auto& source) {
-                if constexpr (std::decay_t<decltype(source)>::kSampled) {
+                using Source = std::decay_t<decltype(source)>;
+                if constexpr (std::is_same_v<Source, lights::RectArea>) {
+                    // Stratum (i, j) jittered by its own pair of the path's sequence.
+                    const int n = source.grid();
+                    source.for_each_jittered_arrival(
+                        hit.point,
+                        [&](int i, int j) {
+                            return xi.sequence.pair(xi.index,
+                                                    pair + static_cast<std::uint32_t>(j * n + i));
+                        },
+                        [&](const LightArrival& a) {
+                            sum += lighting_.arrival_light(
+                                m, *active.light, N, D, a, [&](const LightArrival& stratum) {
+                                    return RayVisibility::seen(geometry_, hit, stratum, {}, counts);
+                                });
+                        });
+                    pair += static_cast<std::uint32_t>(source.strata());
+                } else if constexpr (Source::kSampled) {
                     // Each stratum is a point light with its own shadow ray, added to sum.
                     for (int c = 0; c < source.cells(); ++c) {
                         source.for_each_arrival(c, hit.point, path, [&](const LightArrival& a) {
@@ -106,7 +130,7 @@ std::optional<PathTracer::Continuation> PathTracer::scatter(const Material& m, c
 }
 
 Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t path,
-                              std::uint64_t key, RayCounts& counts) const {
+                              PathNumbers xi, RayCounts& counts) const {
     Rgb radiance;
     for (int k = 1; k <= gi_.bounces + 1; ++k) {
         const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
@@ -116,16 +140,13 @@ Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uin
         const Material& m = scene_.materials[scene_.objects[hit->object].material];
         if (m.emission) radiance += throughput * *m.emission;
         if (k == gi_.bounces + 1) break;
-        const std::uint64_t vertex = mix_key(key, static_cast<std::uint64_t>(k));
-        const Rgb direct =
-            direct_unsampled(m, *hit, N, D, counts) + direct_sampled(m, *hit, N, D, path, counts) +
-            environment_sample(m, *hit, N, D,
-                               {hash_uniform(4 * vertex + 2), hash_uniform(4 * vertex + 3)},
-                               counts);
+        xi.first_pair = static_cast<std::uint32_t>(k) * pairs_per_vertex_;
+        const Rgb direct = direct_unsampled(m, *hit, N, D, counts) +
+                           direct_sampled(m, *hit, N, D, path, xi, counts) +
+                           environment_sample(m, *hit, N, D, xi.pair(kLightPair), counts);
         radiance += throughput * direct;
         if (k == gi_.bounces && !last_hit_adds_) break;
-        const auto next =
-            scatter(m, N, D, {hash_uniform(4 * vertex), hash_uniform(4 * vertex + 1)});
+        const auto next = scatter(m, N, D, xi.pair(kBsdfPair));
         if (!next) break;
         throughput = throughput * next->weight;
         bsdf_pdf = next->pdf;
@@ -135,7 +156,7 @@ Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uin
     return radiance;
 }
 
-Rgb PathTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
+Rgb PathTracer::trace_primary(const Ray& ray, const PixelSample& at, RayCounts& counts) const {
     const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
     if (!hit) {
         const bool sees_map = environment_ && environment_->environment().visible_to_camera &&
@@ -147,24 +168,24 @@ Rgb PathTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
     const Material& m = scene_.materials[scene_.objects[hit->object].material];
     Rgb radiance = m.emission ? *m.emission : Rgb{};
     // x_0 is the same hit for every path of this ray: the lights without samples (a function of
-    // the point) are estimated once; each path jitters the rect_area strata anew, and the
-    // environment's light samples and the first directions are each one rotated Hammersley set
-    // over the paths.
+    // the point) are estimated once; path i is sample sub·n + i of the pixel's sequence
+    // (engine/sobol.h), whose pairs at each hit jitter the rect_area strata, draw the
+    // environment's light sample and the next direction.
     radiance += direct_unsampled(m, *hit, N, D, counts);
-    const std::uint64_t key = point_key(point_key(gi_.seed, ray.origin), ray.direction);
-    const Uniform2 light_shift{hash_uniform(4 * key + 2), hash_uniform(4 * key + 3)};
-    const Uniform2 bsdf_shift{hash_uniform(4 * key), hash_uniform(4 * key + 1)};
     const auto n = static_cast<std::uint32_t>(gi_.samples);
+    PathNumbers xi{pixel_sequence(gi_.seed, at), 0, 0};
     Rgb paths;
     for (std::uint32_t i = 0; i < n; ++i) {
-        paths += direct_sampled(m, *hit, N, D, i, counts) +
-                 environment_sample(m, *hit, N, D, rotated_hammersley(i, n, light_shift), counts);
+        xi.index = at.sub * n + i;
+        xi.first_pair = 0;
+        paths += direct_sampled(m, *hit, N, D, i, xi, counts) +
+                 environment_sample(m, *hit, N, D, xi.pair(kLightPair), counts);
         if (gi_.bounces == 0 && !last_hit_adds_) continue;
-        const auto next = scatter(m, N, D, rotated_hammersley(i, n, bsdf_shift));
+        const auto next = scatter(m, N, D, xi.pair(kBsdfPair));
         if (!next) continue;
         ++counts.reflection;
-        paths += continue_path({hit->point, next->direction}, next->weight, next->pdf, i,
-                               mix_key(key, i + 0x5bd1e995ULL), counts);
+        paths +=
+            continue_path({hit->point, next->direction}, next->weight, next->pdf, i, xi, counts);
     }
     return radiance + paths * (1.0 / n);
 }

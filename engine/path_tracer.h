@@ -12,11 +12,13 @@
 //     engine/lights/environment.h) or the background.
 // No Russian roulette: every path runs to its last bounce (Cycles with min_light_bounces ≥
 // max_bounces). Each camera ray traces `samples` paths from its first hit x_0: the lights without
-// samples are estimated there once (a function of the point), the rect_area strata once per path
-// (jittered by a hash of the light's seed, the point and the path); the paths' first directions,
-// and their importance samples of the environment at x_0, are each one rotated Hammersley set
-// (engine/sampling.h) shifted by a hash of (seed, ray); later hits take their numbers from a hash
-// of (seed, ray, path, hit): deterministic and independent of the threads.
+// samples are estimated there once (a function of the point). Path i of the camera ray of
+// sub-pixel s is sample s·samples + i of its pixel's Owen-scrambled Sobol sequence
+// (engine/sobol.h), and every number of the path is a pair of that sample: at hit x_k, pairs
+// k·P + 0 (the environment's importance sample), k·P + 1 (the next direction) and k·P + 2 … (the
+// rect_area strata's jitter, one pair per stratum), P = 2 + the strata of all rect_area lights;
+// light_field strata keep a hash of (light seed, point, path). Deterministic and independent of
+// the threads.
 #pragma once
 
 #include <optional>
@@ -29,6 +31,7 @@
 #include "engine/ray_counts.h"
 #include "engine/render_options.h"
 #include "engine/sampling.h"
+#include "engine/sobol.h"
 #include "scene/scene.h"
 
 namespace cc {
@@ -37,10 +40,13 @@ class PathTracer {
   public:
     PathTracer(const Scene& scene, const EmbreeScene& geometry, const RenderOptions& options);
 
-    // The mean of `samples` paths from a camera ray.
-    Rgb trace_primary(const Ray& ray, RayCounts& counts) const;
+    // The mean of `samples` paths from the camera ray of pixel sample `at`.
+    Rgb trace_primary(const Ray& ray, const PixelSample& at, RayCounts& counts) const;
 
   private:
+    // A path's numbers: sample sub·n + i of its pixel's sequence, from pair k·P at hit x_k.
+    using PathNumbers = SampleNumbers;
+    static constexpr std::uint32_t kLightPair = 0, kBsdfPair = 1, kStrataPair = 2;
     struct Continuation {
         Vec3 direction;
         Rgb weight;  // π·f_r(ω): the throughput's factor
@@ -48,15 +54,16 @@ class PathTracer {
     };
     // Path number `path` after x_0: from the ray leaving x_{k−1} (k ≥ 1) with the throughput so
     // far, its numbers from `key`.
-    Rgb continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t path,
-                      std::uint64_t key, RayCounts& counts) const;
+    Rgb continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t path, PathNumbers xi,
+                      RayCounts& counts) const;
     // The next-event estimate at a hit of the lights without samples: point, spot, directional
     // and grid area lights (a function of the point).
     Rgb direct_unsampled(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
                          RayCounts& counts) const;
-    // The sampled lights' strata at a hit, jittered by a hash of (seed, point, path).
+    // The sampled lights' strata at a hit: rect_area strata jittered by the path's pairs,
+    // light_field strata by a hash of (seed, point, path).
     Rgb direct_sampled(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
-                       std::uint64_t path, RayCounts& counts) const;
+                       std::uint64_t path, const PathNumbers& xi, RayCounts& counts) const;
     // One importance sample of the environment from ξ, MIS-weighted; 0 without one.
     Rgb environment_sample(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
                            const Uniform2& xi, RayCounts& counts) const;
@@ -76,6 +83,7 @@ class PathTracer {
     // Whether x_{B+1} can add anything (an emitter, the environment or a background): without
     // one, the paths end at x_B, whose continuation would only find zero.
     bool last_hit_adds_ = false;
+    std::uint32_t pairs_per_vertex_ = kStrataPair;  // P: the pairs a hit takes
 };
 
 }  // namespace cc

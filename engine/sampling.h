@@ -27,14 +27,18 @@ struct Uniform2 {
     double x1, x2;
 };
 
-// The base-2 radical inverse Φ2(i): i's bits mirrored about the binary point.
-inline double radical_inverse_2(std::uint32_t i) {
+// i's 32 bits in reverse order.
+inline std::uint32_t reverse_bits_32(std::uint32_t i) {
     i = (i << 16) | (i >> 16);
     i = ((i & 0x00ff00ffU) << 8) | ((i & 0xff00ff00U) >> 8);
     i = ((i & 0x0f0f0f0fU) << 4) | ((i & 0xf0f0f0f0U) >> 4);
     i = ((i & 0x33333333U) << 2) | ((i & 0xccccccccU) >> 2);
-    i = ((i & 0x55555555U) << 1) | ((i & 0xaaaaaaaaU) >> 1);
-    return i * 0x1.0p-32;
+    return ((i & 0x55555555U) << 1) | ((i & 0xaaaaaaaaU) >> 1);
+}
+
+// The base-2 radical inverse Φ2(i): i's bits mirrored about the binary point.
+inline double radical_inverse_2(std::uint32_t i) {
+    return reverse_bits_32(i) * 0x1.0p-32;
 }
 
 // Point i of the n-point Hammersley set (i/n, Φ2(i)) shifted by `shift` modulo 1 (a
@@ -52,14 +56,18 @@ inline double power_weight_over_pdf(double p, double q) {
     return p / (p * p + q * q);
 }
 
-// Deterministic uniform numbers in [0, 1) from a 64-bit key (splitmix64 finaliser,
-// Steele et al. 2014); used for the area-light jitter and the environment's directions.
-inline double hash_uniform(std::uint64_t key) {
+// The splitmix64 finaliser (Steele et al. 2014): 64 well-mixed bits of a 64-bit key.
+inline std::uint64_t splitmix64(std::uint64_t key) {
     std::uint64_t z = key + 0x9e3779b97f4a7c15ULL;
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * 0x1.0p-53;
+    return z ^ (z >> 31);
+}
+
+// Deterministic uniform numbers in [0, 1) from a 64-bit key; used for the area-light jitter and
+// the environment's directions.
+inline double hash_uniform(std::uint64_t key) {
+    return static_cast<double>(splitmix64(key) >> 11) * 0x1.0p-53;
 }
 
 // The key of a sampled light's numbers at point p: from the light's seed and p's bits, so that

@@ -10,14 +10,39 @@ namespace cc {
 namespace {
 
 // The index i with cdf[i] ≤ x < cdf[i + 1] among entries of non-zero width, and where x lies
-// within it, in [0, 1).
-std::pair<int, double> invert(const double* cdf, int n, double x) {
-    const double* it = std::upper_bound(cdf, cdf + n + 1, x);
+// within it, in [0, 1). The search runs within [first, last] (a guide's bounds on the answer of
+// std::upper_bound over the whole table, so the answer is the same).
+std::pair<int, double> invert(const double* cdf, int n, double x, int first, int last) {
+    const double* it = std::upper_bound(cdf + first, cdf + last + 1, x);
     int i = static_cast<int>(it - cdf) - 1;
     i = std::clamp(i, 0, n - 1);
     while (i > 0 && !(cdf[i + 1] > cdf[i])) --i;  // x at the very top: the last non-empty entry
     const double width = cdf[i + 1] - cdf[i];
     return {i, width > 0 ? std::clamp((x - cdf[i]) / width, 0.0, std::nextafter(1.0, 0.0)) : 0};
+}
+
+// A guide to a CDF of n entries (n + 1 values from 0 to cdf[n]): for cell k of n equal parts of
+// [0, cdf[n]], guide[k] is upper_bound's answer at the cell's lower end, so that the answer for
+// any x in the cell lies in [guide[k], guide[k + 1]] (guide[n] = n + 1, the table's end). The
+// search then takes a step or two where a whole-table search takes log₂ n (Chen and Asau 1974,
+// "On generating random variates from an empirical distribution").
+void build_guide(const double* cdf, int n, int* guide) {
+    int i = 0;
+    for (int k = 0; k < n; ++k) {
+        const double x = cdf[n] * k / n;
+        while (i <= n && !(cdf[i] > x)) ++i;
+        guide[k] = i;
+    }
+    guide[n] = n + 1;
+}
+
+// invert() through the guide: the cell of x, its bounds on the answer, then the search in them.
+std::pair<int, double> guided_invert(const double* cdf, const int* guide, int n, double x) {
+    const int k = std::clamp(static_cast<int>(x / cdf[n] * n), 0, n - 1);
+    // x may round into the cell above or below the one whose lower end bounds it: widen by one.
+    const int first = std::max(guide[std::max(k - 1, 0)] - 1, 0);
+    const int last = std::min(guide[std::min(k + 2, n)], n + 1) - 1;
+    return invert(cdf, n, x, first, last);
 }
 
 }  // namespace
@@ -30,17 +55,31 @@ EnvironmentLight::EnvironmentLight(const Environment& environment)
       sin_g_(std::sin(environment.rotation_degrees * std::numbers::pi / 180)) {
     row_cdf_.assign(static_cast<std::size_t>(height_) + 1, 0.0);
     column_cdf_.assign(static_cast<std::size_t>(height_) * (width_ + 1), 0.0);
+    weights_.resize(static_cast<std::size_t>(height_) * width_);
     for (int r = 0; r < height_; ++r) {
+        const double sin_row = std::sin(std::numbers::pi * (r + 0.5) / height_);
         double* cdf = column_cdf_.data() + static_cast<std::size_t>(r) * (width_ + 1);
-        for (int c = 0; c < width_; ++c) cdf[c + 1] = cdf[c] + weight(c, r);
+        for (int c = 0; c < width_; ++c) {
+            const Rgb t = env_.map.at(c, r);
+            const double w = (t.r + t.g + t.b) / 3 * sin_row;
+            weights_[static_cast<std::size_t>(r) * width_ + c] = w;
+            cdf[c + 1] = cdf[c] + w;
+        }
         row_cdf_[r + 1] = row_cdf_[r] + cdf[width_];
     }
     total_ = row_cdf_[height_];
+    row_guide_.resize(static_cast<std::size_t>(height_) + 1);
+    build_guide(row_cdf_.data(), height_, row_guide_.data());
+    column_guide_.resize(static_cast<std::size_t>(height_) * (width_ + 1));
+    for (int r = 0; r < height_; ++r) {
+        const std::size_t at = static_cast<std::size_t>(r) * (width_ + 1);
+        if (column_cdf_[at + width_] > 0)
+            build_guide(column_cdf_.data() + at, width_, column_guide_.data() + at);
+    }
 }
 
 double EnvironmentLight::weight(int column, int row) const {
-    const Rgb t = env_.map.at(column, row);
-    return (t.r + t.g + t.b) / 3 * std::sin(std::numbers::pi * (row + 0.5) / height_);
+    return weights_[static_cast<std::size_t>(row) * width_ + column];
 }
 
 double EnvironmentLight::density(int column, int row, double sin_theta) const {
@@ -80,9 +119,12 @@ EnvironmentLight::Lookup EnvironmentLight::lookup(const Vec3& d) const {
 
 std::optional<EnvironmentLight::Sample> EnvironmentLight::sample(double xi1, double xi2) const {
     if (!(total_ > 0)) return std::nullopt;
-    const auto [row, eta] = invert(row_cdf_.data(), height_, xi1 * total_);
-    const double* cdf = column_cdf_.data() + static_cast<std::size_t>(row) * (width_ + 1);
-    const auto [column, zeta] = invert(cdf, width_, xi2 * cdf[width_]);
+    const auto [row, eta] =
+        guided_invert(row_cdf_.data(), row_guide_.data(), height_, xi1 * total_);
+    const std::size_t at = static_cast<std::size_t>(row) * (width_ + 1);
+    const double* cdf = column_cdf_.data() + at;
+    const auto [column, zeta] =
+        guided_invert(cdf, column_guide_.data() + at, width_, xi2 * cdf[width_]);
     // File row r spans θ ∈ [rπ/H, (r+1)π/H]; column c spans u ∈ [c/W, (c+1)/W), φ = π − 2πu.
     const double theta = std::numbers::pi * (row + eta) / height_;
     const double phi = std::numbers::pi - 2 * std::numbers::pi * (column + zeta) / width_;
@@ -96,12 +138,11 @@ std::optional<EnvironmentLight::Sample> EnvironmentLight::sample(double xi1, dou
 
 Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometry,
                        const Material& material, const SurfaceHit& hit, const Vec3& N,
-                       const Vec3& D, unsigned terms, RayCounts& counts) {
+                       const Vec3& D, unsigned terms, const SampleNumbers& xi, RayCounts& counts) {
     const Environment& env = light.environment();
     const bool importance = env.sampling == EnvironmentSampling::kImportance;
     const Vec3& p = hit.point;
     const double epsilon = shadow_epsilon(p);
-    const std::uint64_t key = point_key(env.seed, p);
     // f(ω)/p: the integrand over a density, where ω of radiance L reaches the front side
     // unshadowed.
     auto term = [&](const Vec3& w, const Rgb& L, double weight_over_pdf) -> Rgb {
@@ -110,13 +151,10 @@ Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometr
         if (geometry.occluded({p, w}, epsilon, INFINITY, hit.object)) return {};
         return direct_light(material, N, D, w, L * (1 / std::numbers::pi), terms) * weight_over_pdf;
     };
-    // The samples of each strategy are one rotated Hammersley set, its shift drawn per point.
-    const Uniform2 bsdf_shift{hash_uniform(4 * key), hash_uniform(4 * key + 1)};
-    const Uniform2 light_shift{hash_uniform(4 * key + 2), hash_uniform(4 * key + 3)};
     const auto n = static_cast<std::uint32_t>(env.samples);
     Rgb sum;
     for (std::uint32_t i = 0; i < n; ++i) {
-        const Uniform2 xb = rotated_hammersley(i, n, bsdf_shift);
+        const Uniform2 xb = xi.sequence.pair(xi.index + i, xi.first_pair);
         const Vec3 wb = cosine_direction(N, xb.x1, xb.x2);
         const double pb = std::max(0.0, dot(N, wb)) / std::numbers::pi;
         if (!importance) {
@@ -127,7 +165,7 @@ Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometr
             const EnvironmentLight::Lookup at = light.lookup(wb);
             sum += term(wb, at.radiance, power_weight_over_pdf(pb, at.pdf));
         }
-        const Uniform2 xl = rotated_hammersley(i, n, light_shift);
+        const Uniform2 xl = xi.sequence.pair(xi.index + i, xi.first_pair + 1);
         if (const auto s = light.sample(xl.x1, xl.x2)) {
             const double pl = s->pdf;
             const double pbl = std::max(0.0, dot(N, s->direction)) / std::numbers::pi;

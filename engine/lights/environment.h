@@ -21,6 +21,7 @@
 #include "engine/embree_scene.h"
 #include "engine/ray_counts.h"
 #include "engine/shading.h"
+#include "engine/sobol.h"
 #include "scene/scene.h"
 
 namespace cc {
@@ -65,8 +66,13 @@ class EnvironmentLight {
     const Environment& env_;
     int width_, height_;
     double cos_g_, sin_g_;
+    std::vector<double> weights_;     // f per texel, row by row
     std::vector<double> row_cdf_;     // height_ + 1 entries, from 0 to total_
     std::vector<double> column_cdf_;  // per row, width_ + 1 entries, from 0 to the row's sum
+    // Guides to the CDFs' inversion (environment.cpp build_guide): height_ + 1 entries, and
+    // width_ + 1 per row.
+    std::vector<int> row_guide_;
+    std::vector<int> column_guide_;
     double total_ = 0;
 };
 
@@ -75,14 +81,16 @@ class EnvironmentLight {
 // intensity L·dω/π (under it a Lambert surface gives ρd·L·cos θ·dω/π, Cycles' (ρd/π)·L·cos θ·dω):
 //   E = ∫ direct_light(m, N, D, ω, L(ω)/π)·V(ω) dω,
 // V(ω) the shadow ray along ω (t > ε, no far end: as a directional light's). Estimated with n =
-// `samples` directions per strategy, each strategy's n numbers a rotated Hammersley set
-// (engine/sampling.h) whose shift is a hash of (seed, p):
+// `samples` directions per strategy: direction i takes sample xi.index + i of the pixel's
+// Owen-scrambled Sobol sequence (engine/sobol.h), pair xi.first_pair for the BSDF direction and
+// the next pair for the map's (the integrator numbers the samples s·n + i on sub-pixel s, so a
+// pixel's N²·n directions of each strategy are one stratified set):
 //   bsdf:        E ≈ (1/n) Σ f(ω_b)/p_b(ω_b),  ω_b cosine-weighted about N, p_b = cos θ/π
 //   importance:  E ≈ (1/n) Σ [f(ω_l)·w_l/p_l(ω_l) + f(ω_b)·w_b/p_b(ω_b)],
 //                w_l = p_l²/(p_l² + p_b²), w_b = p_b²/(p_b² + p_l²)   (power heuristic, facts §5.2)
 // Directions behind N contribute nothing. Each shadow ray is counted in counts.shadow.
 Rgb environment_direct(const EnvironmentLight& light, const EmbreeScene& geometry,
                        const Material& material, const SurfaceHit& hit, const Vec3& N,
-                       const Vec3& D, unsigned terms, RayCounts& counts);
+                       const Vec3& D, unsigned terms, const SampleNumbers& xi, RayCounts& counts);
 
 }  // namespace cc

@@ -21,24 +21,22 @@ inline std::uint64_t stratum_key(std::uint64_t seed, const Vec3& p,
 }
 
 // f(arrival) for each stratum of a rectangle's samples×samples grid at p, in order: stratum
-// (i, j) at u = (i + ξ1)/n − ½, v = (j + ξ2)/n − ½, y = C + u·A1 + v·A2, ξ from a hash of
-// (key, i, j). Each is a point light at y of intensity I·⟨n_l·(p − y)/|p − y|⟩/(n²·d²)
-// (Lambertian emitter of radiance π·I/A, one-sided towards n_l = normalize(A1 × A2)): the
-// Monte Carlo estimate of ∫ L cos θ' /d² dA over the rectangle, in the lecture's units.
-// Strata facing away from p are left out. emitted(L, I) sets the intensity I of the stratum
-// seen along L, or returns false when it sends nothing.
-template <class Emitted, class F>
-void for_each_stratum_arrival(const RectAreaLight& rect, const Vec3& p, std::uint64_t key,
-                              const Emitted& emitted, F&& f) {
+// (i, j) at u = (i + ξ1)/n − ½, v = (j + ξ2)/n − ½, y = C + u·A1 + v·A2, ξ = jitter(i, j). Each is
+// a point light at y of intensity I·⟨n_l·(p − y)/|p − y|⟩/(n²·d²) (Lambertian emitter of radiance
+// π·I/A, one-sided towards n_l = normalize(A1 × A2)): the Monte Carlo estimate of ∫ L cos θ' /d² dA
+// over the rectangle, in the lecture's units. Strata facing away from p are left out. emitted(L, I)
+// sets the intensity I of the stratum seen along L, or returns false when it sends nothing.
+template <class Jitter, class Emitted, class F>
+void for_each_jittered_stratum(const RectAreaLight& rect, const Vec3& p, const Jitter& jitter,
+                               const Emitted& emitted, F&& f) {
     const int n = rect.samples;
     const Vec3 normal = normalize(cross(rect.axis1, rect.axis2));
     const double inv = 1.0 / (static_cast<double>(n) * n);
     for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
-            const std::uint64_t k = mix_key(
-                key, static_cast<std::uint64_t>(j) * 65536u + static_cast<std::uint64_t>(i));
-            const double u = (i + hash_uniform(2 * k)) / n - 0.5;
-            const double v = (j + hash_uniform(2 * k + 1)) / n - 0.5;
+            const Uniform2 xi = jitter(i, j);
+            const double u = (i + xi.x1) / n - 0.5;
+            const double v = (j + xi.x2) / n - 0.5;
             const Vec3 to = rect.center + rect.axis1 * u + rect.axis2 * v - p;
             const double d = length(to);
             if (!(d > 0)) continue;
@@ -50,6 +48,18 @@ void for_each_stratum_arrival(const RectAreaLight& rect, const Vec3& p, std::uin
             f(LightArrival{L, d, intensity * (cos_light * inv / (d * d))});
         }
     }
+}
+
+// The same with ξ from a hash of (key, i, j).
+template <class Emitted, class F>
+void for_each_stratum_arrival(const RectAreaLight& rect, const Vec3& p, std::uint64_t key,
+                              const Emitted& emitted, F&& f) {
+    const auto hashed = [key](int i, int j) {
+        const std::uint64_t k =
+            mix_key(key, static_cast<std::uint64_t>(j) * 65536u + static_cast<std::uint64_t>(i));
+        return Uniform2{hash_uniform(2 * k), hash_uniform(2 * k + 1)};
+    };
+    for_each_jittered_stratum(rect, p, hashed, emitted, f);
 }
 
 // The emitted(L, I) of a rect_area light: its intensity, always.
@@ -85,6 +95,15 @@ class RectArea {
                           F&& f) const {
         for_each_stratum_arrival(*kind_, p, stratum_key(kind_->seed, p, path),
                                  RectAreaEmission{*light_}, f);
+    }
+
+    // The same with ξ = jitter(i, j) for stratum (i, j) of the grid × grid strata: the path
+    // tracer's sequence.
+    int grid() const { return kind_->samples; }
+    int strata() const { return kind_->samples * kind_->samples; }
+    template <class Jitter, class F>
+    void for_each_jittered_arrival(const Vec3& p, const Jitter& jitter, F&& f) const {
+        for_each_jittered_stratum(*kind_, p, jitter, RectAreaEmission{*light_}, f);
     }
 
     // samples × samples strata; the seed offset per run.

@@ -157,7 +157,9 @@ Rgb estimate_at(const EnvironmentLight& light, const Scene& scene, const EmbreeS
     hit.normal = n;
     hit.object = 0;
     RayCounts counts;
-    return environment_direct(light, geometry, scene.materials[0], hit, n, -n, kAllTerms, counts);
+    const SampleNumbers xi{pixel_sequence(light.environment().seed, {}), 0, 0};
+    return environment_direct(light, geometry, scene.materials[0], hit, n, -n, kAllTerms, xi,
+                              counts);
 }
 
 // Cosine-weighted directions under a constant map: every sample is ρ·L exactly
@@ -207,8 +209,10 @@ Rgb quadrature(const Image& map, double rotation, const Rgb& rho, const Vec3& n,
     return rho * sum * (1 / std::numbers::pi);
 }
 
-// The importance-sampled estimate over 8 seeds against the quadrature: within 5 standard errors
-// of the mean, for both strategies.
+// The importance-sampled estimate over 64 seeds against the quadrature: within 5 standard errors
+// of the mean, for both strategies. Each estimate takes 64 directions: with thousands, a
+// stratified set's error comes from the few strata a texel edge cuts, and 8 seeds rarely see
+// them (their spread can be 0 while the error is not).
 TEST(EnvironmentDirect, PiecewiseConstantMapAgreesWithTheTexelByTexelIntegral) {
     const Scene scene = lone_sphere();
     const EmbreeScene geometry(scene);
@@ -217,9 +221,9 @@ TEST(EnvironmentDirect, PiecewiseConstantMapAgreesWithTheTexelByTexelIntegral) {
         for (const Vec3& n : {normalize(Vec3{0.3, 0.8, -0.5}), Vec3{0, 0, 1}, Vec3{0, -1, 0}}) {
             const Rgb model = quadrature(map, 30, {0.8, 0.5, 0.3}, n, 24);
             double s = 0, s2 = 0;
-            const int seeds = 8;
+            const int seeds = 64;
             for (int k = 0; k < seeds; ++k) {
-                Environment e = environment_of(map, 30, sampling, 4096);
+                Environment e = environment_of(map, 30, sampling, 64);
                 e.seed = static_cast<std::uint64_t>(k);
                 const double v = estimate_at(EnvironmentLight(e), scene, geometry, n).r;
                 s += v;

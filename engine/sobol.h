@@ -1,0 +1,102 @@
+// The Monte Carlo numbers of sampled pixels: Owen-scrambled Sobol points, padded by pairs of
+// dimensions (Burley 2020, "Practical Hash-based Owen Scrambling", JCGT 9(4), §§3–5; the
+// scramble is Laine and Karras' hash permutation, 2011, with Burley's constants).
+//
+// A pixel's samples are numbered 0, 1, 2, … (sample i of sub-pixel s of n samples each is
+// s·n + i), and each sample asks for pairs of numbers by dimension pair d = 0, 1, 2, …. Pair d
+// of sample i is the first two dimensions of the Sobol (0,2)-sequence at index π_d(i), each
+// coordinate Owen-scrambled:
+//   (x, y) = (O_{d,0}(S_0(π_d(i))), O_{d,1}(S_1(π_d(i)))) · 2⁻³²,
+// S_0 the van der Corput radical inverse, S_1 Sobol's second dimension (direction numbers
+// v_{k+1} = v_k ⊕ (v_k ≫ 1), v_0 = 2³¹), O a nested uniform (Owen) scramble in base 2 and π_d
+// the same scramble applied to the index (a shuffle that keeps every aligned block of 2^m
+// indices a block). Every seed is a hash of (pixel seed, d, coordinate), so:
+//   - each point is uniform on [0, 1)² over the seeds (an Owen scramble maps a fixed point to a
+//     uniform one), so an average over any set of samples is unbiased;
+//   - for each pair, the first 2^m samples, and every aligned block of 2^m, are a (0, m, 2)-net:
+//     each dyadic box of area 2^−m holds one point (the sub-pixel's block of n = 2^m samples,
+//     and the pixel's N²·n samples together);
+//   - pairs are decorrelated from one another by their independent shuffles (padding), as
+//     Cycles pads its PMJ02 pairs.
+// Debian 12's libraries have the unscrambled sequence (Boost.Random's boost::random::sobol,
+// GSL's gsl_qrng_sobol) but neither scrambles, and both step through the sequence in order,
+// where a pixel needs random access by index and dimension; the two dimensions used here are a
+// loop each, checked against Joe and Kuo's direction numbers in tests/engine/sobol_test.cpp.
+#pragma once
+
+#include <cstdint>
+
+#include "engine/sampling.h"
+
+namespace cc {
+
+// Sobol's first two dimensions at index i, as 32-bit fractions.
+inline std::uint32_t sobol_dimension_0(std::uint32_t i) {
+    return reverse_bits_32(i);
+}
+inline std::uint32_t sobol_dimension_1(std::uint32_t i) {
+    std::uint32_t x = 0;
+    for (std::uint32_t v = 1U << 31; i != 0; i >>= 1, v ^= v >> 1) {
+        if (i & 1U) x ^= v;
+    }
+    return x;
+}
+
+// Laine and Karras' permutation of the bit-reversed value: each bit is flipped by a hash of the
+// bits below it, so that, reversed, each bit of x is flipped by a function of the bits above it,
+// which is Owen's nested uniform scramble in base 2 (Burley 2020, §3, constants of his listing).
+inline std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
+    x = reverse_bits_32(x);
+    x += seed;
+    x ^= x * 0x6c50b47cU;
+    x ^= x * 0xb82f1e52U;
+    x ^= x * 0xc7afe638U;
+    x ^= x * 0x8d22f6e6U;
+    return reverse_bits_32(x);
+}
+
+// 32 bits of a hash of (key, v).
+inline std::uint32_t seed_hash(std::uint64_t key, std::uint64_t v) {
+    return static_cast<std::uint32_t>(splitmix64(mix_key(key, v)) >> 32);
+}
+
+// One pixel's sequence: the scrambles are hashes of its seed.
+class PixelSequence {
+  public:
+    explicit PixelSequence(std::uint64_t pixel_seed = 0) : seed_(pixel_seed) {}
+
+    // Pair d of sample i, in [0, 1)².
+    Uniform2 pair(std::uint32_t i, std::uint32_t d) const {
+        const std::uint64_t key = mix_key(seed_, d);
+        const std::uint32_t index = owen_scramble(i, seed_hash(key, 0));
+        const std::uint32_t x = owen_scramble(sobol_dimension_0(index), seed_hash(key, 1));
+        const std::uint32_t y = owen_scramble(sobol_dimension_1(index), seed_hash(key, 2));
+        return {x * 0x1.0p-32, y * 0x1.0p-32};
+    }
+
+  private:
+    std::uint64_t seed_;
+};
+
+// Which sample of which pixel a camera ray is: its pixel's number y·W + x and its sub-pixel's
+// number among the N² of the pixel (engine/integrator.cpp's render_tile).
+struct PixelSample {
+    std::uint32_t pixel = 0;
+    std::uint32_t sub = 0;
+};
+
+// The numbers of one sample: sample `index` of a pixel's sequence, its pairs counted from
+// `first_pair`.
+struct SampleNumbers {
+    PixelSequence sequence;
+    std::uint32_t index = 0;
+    std::uint32_t first_pair = 0;
+    Uniform2 pair(std::uint32_t offset) const { return sequence.pair(index, first_pair + offset); }
+};
+
+// The sequence of a pixel under a scene seed.
+inline PixelSequence pixel_sequence(std::uint64_t seed, const PixelSample& at) {
+    return PixelSequence(splitmix64(mix_key(mix_key(seed, 0x50495845ULL), at.pixel)));
+}
+
+}  // namespace cc

@@ -1,0 +1,105 @@
+// The pixels' Owen-scrambled Sobol sequence (engine/sobol.h): Sobol's first two dimensions with
+// their published direction numbers, the (0, m, 2)-net property kept by every scramble and
+// shuffle, and points uniform over the seeds (so estimates over them are unbiased).
+#include "engine/sobol.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace cc {
+namespace {
+
+// Index 2^k is the k-th direction number v_k. For the second dimension (primitive polynomial
+// x + 1, m_1 = 1) Joe and Kuo's recurrence m_k = 2·m_{k−1} ⊕ m_{k−1} gives m = 1, 3, 5, 15,
+// 17, 51, and v_k = m_k / 2^(k+1) (Joe and Kuo 2008, "Constructing Sobol sequences with better
+// two-dimensional projections", new-joe-kuo-6.21201, dimension 2).
+TEST(Sobol, DirectionNumbersOfTheFirstTwoDimensions) {
+    const std::uint32_t m[] = {1, 3, 5, 15, 17, 51};
+    for (int k = 0; k < 6; ++k) {
+        EXPECT_EQ(sobol_dimension_0(1U << k), 1U << (31 - k)) << k;
+        EXPECT_EQ(sobol_dimension_1(1U << k), m[k] << (31 - k)) << k;
+    }
+    // Linear over GF(2): index a ⊕ b gives the xor of the points.
+    for (std::uint32_t a = 0; a < 64; ++a) {
+        for (std::uint32_t b = 0; b < 64; ++b) {
+            EXPECT_EQ(sobol_dimension_1(a ^ b), sobol_dimension_1(a) ^ sobol_dimension_1(b));
+        }
+    }
+}
+
+// Every dyadic box of area 2^−m (2^a columns by 2^(m−a) rows) holds one of the points.
+bool is_net(const std::vector<Uniform2>& points, int m) {
+    for (int a = 0; a <= m; ++a) {
+        std::set<std::pair<int, int>> boxes;
+        for (const Uniform2& x : points) {
+            boxes.insert(
+                {static_cast<int>(x.x1 * (1 << a)), static_cast<int>(x.x2 * (1 << (m - a)))});
+        }
+        if (boxes.size() != points.size()) return false;
+    }
+    return true;
+}
+
+TEST(PixelSequence, EveryAlignedBlockOfEveryPairIsANet) {
+    constexpr int m = 6, n = 1 << m;
+    for (std::uint64_t seed : {1ULL, 2ULL, 12345ULL}) {
+        const PixelSequence sequence(seed);
+        for (std::uint32_t d : {0U, 1U, 5U, 17U}) {
+            for (std::uint32_t block : {0U, 1U, 7U}) {
+                std::vector<Uniform2> points;
+                for (std::uint32_t i = 0; i < n; ++i) {
+                    const Uniform2 x = sequence.pair(block * n + i, d);
+                    ASSERT_GE(x.x1, 0.0);
+                    ASSERT_LT(x.x1, 1.0);
+                    ASSERT_GE(x.x2, 0.0);
+                    ASSERT_LT(x.x2, 1.0);
+                    points.push_back(x);
+                }
+                EXPECT_TRUE(is_net(points, m)) << seed << " " << d << " " << block;
+            }
+            // The first 2^(m+2) together, as a pixel's 2×2 sub-pixels of n samples each.
+            std::vector<Uniform2> all;
+            for (std::uint32_t i = 0; i < 4 * n; ++i) all.push_back(sequence.pair(i, d));
+            EXPECT_TRUE(is_net(all, m + 2));
+        }
+    }
+}
+
+// Over many pixels (seeds), a fixed sample's pair is uniform on the square: its mean is ½ and
+// its 8×8 histogram flat, for a first and a later sample and a first and a later pair; the two
+// pairs of one sample are uncorrelated.
+TEST(PixelSequence, IsUniformOverSeedsAndPairsAreIndependent) {
+    constexpr int kSeeds = 64000;
+    for (std::uint32_t i : {0U, 37U}) {
+        for (std::uint32_t d : {0U, 3U}) {
+            std::vector<int> histogram(64, 0);
+            double mean1 = 0, mean2 = 0, cross = 0;
+            for (int s = 0; s < kSeeds; ++s) {
+                const PixelSequence sequence =
+                    pixel_sequence(7, {static_cast<std::uint32_t>(s), 0});
+                const Uniform2 x = sequence.pair(i, d);
+                const Uniform2 y = sequence.pair(i, d + 1);
+                ++histogram[static_cast<int>(x.x1 * 8) * 8 + static_cast<int>(x.x2 * 8)];
+                mean1 += x.x1;
+                mean2 += x.x2;
+                cross += (x.x1 - 0.5) * (y.x1 - 0.5);
+            }
+            // Standard errors: 1/√(12·S) for a mean, 1/(12·√S) for the covariance.
+            EXPECT_NEAR(mean1 / kSeeds, 0.5, 4 / std::sqrt(12.0 * kSeeds));
+            EXPECT_NEAR(mean2 / kSeeds, 0.5, 4 / std::sqrt(12.0 * kSeeds));
+            EXPECT_NEAR(cross / kSeeds, 0, 4 / (12 * std::sqrt(1.0 * kSeeds)));
+            double chi2 = 0;
+            const double expected = kSeeds / 64.0;
+            for (int c : histogram) chi2 += (c - expected) * (c - expected) / expected;
+            // χ² with 63 degrees of freedom: mean 63, standard deviation √126 ≈ 11.2.
+            EXPECT_LT(chi2, 63 + 5 * 11.3) << i << " " << d;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace cc
