@@ -375,7 +375,7 @@ void trace_rays(const CacheBoundTracer& tracer, const Ray* rays, const PixelSamp
 }
 void trace_rays(const PathTracer& tracer, const Ray* rays, const PixelSample* at, int count,
                 Rgb* out, PacketScratch&, RayCounts& counts) {
-    for (int k = 0; k < count; ++k) out[k] = tracer.trace_primary(rays[k], at[k], counts);
+    tracer.trace_packet(rays, at, count, out, counts);
 }
 template <typename OneRay>
 void trace_rays(const OneRay& tracer, const Ray* rays, const PixelSample*, int count, Rgb* out,

@@ -1,6 +1,8 @@
 #include "engine/path_tracer.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <numbers>
 
 #include "engine/sampling.h"
@@ -53,7 +55,7 @@ Rgb PathTracer::direct_unsampled(const Material& m, const SurfaceHit& hit, const
 
 Rgb PathTracer::direct_sampled(const Material& m, const SurfaceHit& hit, const Vec3& N,
                                const Vec3& D, std::uint64_t path, const PathNumbers& xi,
-                               RayCounts& counts) const {
+                               RayCounts& counts, bool rect_area) const {
     Rgb sum;
     std::uint32_t pair = xi.first_pair + kStrataPair;
     for (const ActiveLight& active : lights_) {
@@ -61,6 +63,7 @@ Rgb PathTracer::direct_sampled(const Material& m, const SurfaceHit& hit, const V
             [&](const auto& source) {
                 using Source = std::decay_t<decltype(source)>;
                 if constexpr (std::is_same_v<Source, lights::RectArea>) {
+                    if (!rect_area) return;
                     // Stratum (i, j) jittered by its own pair of the path's sequence.
                     const int n = source.grid();
                     source.for_each_jittered_arrival(
@@ -188,6 +191,137 @@ Rgb PathTracer::trace_primary(const Ray& ray, const PixelSample& at, RayCounts& 
             continue_path({hit->point, next->direction}, next->weight, next->pdf, i, xi, counts);
     }
     return radiance + paths * (1.0 / n);
+}
+
+void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count, Rgb* out,
+                              RayCounts& counts) const {
+    std::array<std::optional<SurfaceHit>, 16> hits;
+    geometry_.intersect16(rays, count, kMinHitDistance, kMaxDistance, hits.data());
+    std::array<Vec3, 16> normals;
+    std::array<const Material*, 16> materials{};
+    ShadowOrigins origins;
+    origins.count = count;
+    for (int k = 0; k < count; ++k) {
+        origins.present[k] = hits[k].has_value();
+        if (!hits[k]) {
+            const bool sees_map = environment_ && environment_->environment().visible_to_camera &&
+                                  (terms_ & kTermBackground);
+            out[k] = sees_map ? environment_->radiance(rays[k].direction) : background_;
+            continue;
+        }
+        const SurfaceHit& hit = *hits[k];
+        const Vec3& D = rays[k].direction;
+        normals[k] = dot(hit.normal, D) > 0 ? -hit.normal : hit.normal;
+        materials[k] = &scene_.materials[scene_.objects[hit.object].material];
+        out[k] = materials[k]->emission ? *materials[k]->emission : Rgb{};
+        out[k] += direct_unsampled(*materials[k], hit, normals[k], D, counts);
+        origins.point[k] = hit.point;
+        origins.t_min[k] = shadow_epsilon(hit.point);
+        origins.from[k] = hit.object;
+    }
+    ShadowPacket packet;
+    geometry_.set_shadow_origins(origins, packet);
+    // Per lane, the shadowed terms of one path at x_0, in order: each rect_area stratum that
+    // asks for a ray, then the environment's sample. Term j of every lane goes in packet j.
+    struct ShadowedTerm {
+        Rgb value;  // with visibility 1
+        Vec3 direction;
+        double distance = 0;
+    };
+    const std::size_t most = pairs_per_vertex_ - kStrataPair + 1;
+    std::vector<ShadowedTerm> terms(16 * most);
+    std::array<std::size_t, 16> term_count{};
+    std::array<Rgb, 16> paths;
+    std::array<PixelSequence, 16> sequences;
+    for (int k = 0; k < count; ++k) sequences[k] = pixel_sequence(gi_.seed, at[k]);
+    ShadowTargets targets;
+    std::array<bool, 16> blocked{};
+    const auto n = static_cast<std::uint32_t>(gi_.samples);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        std::size_t deepest = 0;
+        for (int k = 0; k < count; ++k) {
+            term_count[k] = 0;
+            if (!hits[k]) continue;
+            const SurfaceHit& hit = *hits[k];
+            const Material& m = *materials[k];
+            const Vec3& N = normals[k];
+            const Vec3& D = rays[k].direction;
+            const PathNumbers xi{sequences[k], at[k].sub * n + i, 0};
+            ShadowedTerm* lane = terms.data() + static_cast<std::size_t>(k) * most;
+            std::size_t& t = term_count[k];
+            // What arrival_light() adds with the stratum seen, and whether it asked.
+            std::uint32_t pair = kStrataPair;
+            for (const ActiveLight& active : lights_) {
+                const auto* rect = std::get_if<lights::RectArea>(&active.source);
+                if (!rect) continue;
+                const int g = rect->grid();
+                rect->for_each_jittered_arrival(
+                    hit.point,
+                    [&](int a, int b) {
+                        return xi.pair(pair + static_cast<std::uint32_t>(b * g + a));
+                    },
+                    [&](const LightArrival& arrival) {
+                        bool asked = false;
+                        const Rgb value = lighting_.arrival_light(m, *active.light, N, D, arrival,
+                                                                  [&](const LightArrival&) {
+                                                                      asked = true;
+                                                                      return 1.0;
+                                                                  });
+                        if (!asked) {
+                            paths[k] += value;
+                        } else if (value.r != 0 || value.g != 0 || value.b != 0) {
+                            lane[t++] = {value, arrival.to_light, arrival.distance};
+                        }
+                    });
+                pair += static_cast<std::uint32_t>(rect->strata());
+            }
+            paths[k] += direct_sampled(m, hit, N, D, i, xi, counts, false);
+            if (environment_ &&
+                environment_->environment().sampling == EnvironmentSampling::kImportance) {
+                const Uniform2 u = xi.pair(kLightPair);
+                if (const auto s = environment_->sample(u.x1, u.x2)) {
+                    const double cos = dot(N, s->direction);
+                    if (cos >= kFrontSideThreshold) {
+                        const Rgb value =
+                            direct_light(m, N, D, s->direction,
+                                         s->radiance * (1 / std::numbers::pi), terms_) *
+                            power_weight_over_pdf(s->pdf, cos / std::numbers::pi);
+                        lane[t++] = {value, s->direction, INFINITY};
+                    }
+                }
+            }
+            deepest = std::max(deepest, t);
+        }
+        for (std::size_t j = 0; j < deepest; ++j) {
+            for (int k = 0; k < count; ++k) {
+                targets.active[k] = j < term_count[k];
+                if (!targets.active[k]) continue;
+                const ShadowedTerm& term = terms[static_cast<std::size_t>(k) * most + j];
+                targets.direction[k] = term.direction;
+                targets.t_max[k] = shadow_interval_for(origins.t_min[k], term.distance).t_max;
+                ++counts.shadow;
+            }
+            geometry_.occluded16(packet, targets, blocked.data());
+            for (int k = 0; k < count; ++k) {
+                if (targets.active[k] && !blocked[k])
+                    paths[k] += terms[static_cast<std::size_t>(k) * most + j].value;
+            }
+        }
+        if (gi_.bounces == 0 && !last_hit_adds_) continue;
+        for (int k = 0; k < count; ++k) {
+            if (!hits[k]) continue;
+            const PathNumbers xi{sequences[k], at[k].sub * n + i, 0};
+            const auto next =
+                scatter(*materials[k], normals[k], rays[k].direction, xi.pair(kBsdfPair));
+            if (!next) continue;
+            ++counts.reflection;
+            paths[k] += continue_path({hits[k]->point, next->direction}, next->weight, next->pdf, i,
+                                      xi, counts);
+        }
+    }
+    for (int k = 0; k < count; ++k) {
+        if (hits[k]) out[k] += paths[k] * (1.0 / n);
+    }
 }
 
 }  // namespace cc

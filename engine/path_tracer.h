@@ -42,6 +42,13 @@ class PathTracer {
 
     // The mean of `samples` paths from the camera ray of pixel sample `at`.
     Rgb trace_primary(const Ray& ray, const PixelSample& at, RayCounts& counts) const;
+    // The same for up to 16 camera rays (a 4×4 block of samples): one rtcIntersect16 packet,
+    // and at their first hits, for each path number, the rect_area strata's and the
+    // environment's shadow rays as rtcOccluded16 packets (engine/shadow_packet.h), one per
+    // stratum; each path's later hits are traced ray by ray (continue_path). Lane k's value is
+    // trace_primary(rays[k], at[k]) up to the order of its sums.
+    void trace_packet(const Ray* rays, const PixelSample* at, int count, Rgb* out,
+                      RayCounts& counts) const;
 
   private:
     // A path's numbers: sample sub·n + i of its pixel's sequence, from pair k·P at hit x_k.
@@ -62,8 +69,10 @@ class PathTracer {
                          RayCounts& counts) const;
     // The sampled lights' strata at a hit: rect_area strata jittered by the path's pairs,
     // light_field strata by a hash of (seed, point, path).
+    // Without `rect_area`, the light_field strata alone.
     Rgb direct_sampled(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
-                       std::uint64_t path, const PathNumbers& xi, RayCounts& counts) const;
+                       std::uint64_t path, const PathNumbers& xi, RayCounts& counts,
+                       bool rect_area = true) const;
     // One importance sample of the environment from ξ, MIS-weighted; 0 without one.
     Rgb environment_sample(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
                            const Uniform2& xi, RayCounts& counts) const;

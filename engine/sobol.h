@@ -24,6 +24,7 @@
 // loop each, checked against Joe and Kuo's direction numbers in tests/engine/sobol_test.cpp.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "engine/sampling.h"
@@ -34,12 +35,33 @@ namespace cc {
 inline std::uint32_t sobol_dimension_0(std::uint32_t i) {
     return reverse_bits_32(i);
 }
-inline std::uint32_t sobol_dimension_1(std::uint32_t i) {
+// Sobol's second dimension by its direction numbers, one bit of i at a time.
+constexpr std::uint32_t sobol_dimension_1_by_bits(std::uint32_t i) {
     std::uint32_t x = 0;
     for (std::uint32_t v = 1U << 31; i != 0; i >>= 1, v ^= v >> 1) {
         if (i & 1U) x ^= v;
     }
     return x;
+}
+
+// The same a byte of i at a time: the point is linear in i's bits over GF(2), so it is the xor
+// of one table entry per byte (4 KB of tables, built at compile time).
+struct SobolByteTables {
+    std::uint32_t entry[4][256];
+};
+constexpr SobolByteTables make_sobol_byte_tables() {
+    SobolByteTables t{};
+    for (std::uint32_t b = 0; b < 4; ++b) {
+        for (std::uint32_t v = 0; v < 256; ++v)
+            t.entry[b][v] = sobol_dimension_1_by_bits(v << (8 * b));
+    }
+    return t;
+}
+inline constexpr SobolByteTables kSobolByteTables = make_sobol_byte_tables();
+
+inline std::uint32_t sobol_dimension_1(std::uint32_t i) {
+    const auto& t = kSobolByteTables.entry;
+    return t[0][i & 0xffU] ^ t[1][(i >> 8) & 0xffU] ^ t[2][(i >> 16) & 0xffU] ^ t[3][i >> 24];
 }
 
 // Laine and Karras' permutation of the bit-reversed value: each bit is flipped by a hash of the
@@ -63,19 +85,33 @@ inline std::uint32_t seed_hash(std::uint64_t key, std::uint64_t v) {
 // One pixel's sequence: the scrambles are hashes of its seed.
 class PixelSequence {
   public:
-    explicit PixelSequence(std::uint64_t pixel_seed = 0) : seed_(pixel_seed) {}
+    // The scrambles' seeds of the first pairs, hashed once per pixel sample rather than once per
+    // number (a path of the Cornell box takes 12 pairs).
+    static constexpr std::uint32_t kCachedPairs = 16;
+
+    explicit PixelSequence(std::uint64_t pixel_seed = 0) : seed_(pixel_seed) {
+        for (std::uint32_t d = 0; d < kCachedPairs; ++d) seeds_[d] = seeds_of(d);
+    }
 
     // Pair d of sample i, in [0, 1)².
     Uniform2 pair(std::uint32_t i, std::uint32_t d) const {
-        const std::uint64_t key = mix_key(seed_, d);
-        const std::uint32_t index = owen_scramble(i, seed_hash(key, 0));
-        const std::uint32_t x = owen_scramble(sobol_dimension_0(index), seed_hash(key, 1));
-        const std::uint32_t y = owen_scramble(sobol_dimension_1(index), seed_hash(key, 2));
+        const Seeds s = d < kCachedPairs ? seeds_[d] : seeds_of(d);
+        const std::uint32_t index = owen_scramble(i, s.index);
+        const std::uint32_t x = owen_scramble(sobol_dimension_0(index), s.x);
+        const std::uint32_t y = owen_scramble(sobol_dimension_1(index), s.y);
         return {x * 0x1.0p-32, y * 0x1.0p-32};
     }
 
   private:
+    struct Seeds {
+        std::uint32_t index = 0, x = 0, y = 0;
+    };
+    Seeds seeds_of(std::uint32_t d) const {
+        const std::uint64_t key = mix_key(seed_, d);
+        return {seed_hash(key, 0), seed_hash(key, 1), seed_hash(key, 2)};
+    }
     std::uint64_t seed_;
+    std::array<Seeds, kCachedPairs> seeds_;
 };
 
 // Which sample of which pixel a camera ray is: its pixel's number y·W + x and its sub-pixel's

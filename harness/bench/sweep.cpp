@@ -70,8 +70,10 @@ void mark_pareto(std::vector<BenchPoint>& points, std::size_t from) {
 }
 
 // The engine's sweep: sub-light grids of area lights, supersampling per axis, Embree's robust
-// flag; and POV-Ray's anti-aliasing modes (a label and its arguments).
-constexpr int kAreaSampleGrids[] = {2, 3, 5, 7, 9, 17};
+// flag; and POV-Ray's anti-aliasing modes (a label and its arguments). Grids 2 and 4 give an
+// environment 4 and 16 directions per strategy: powers of two, where each sub-pixel's block of
+// the pixel's Sobol sequence is a net (engine/sobol.h).
+constexpr int kAreaSampleGrids[] = {2, 3, 4, 5, 7, 9, 17};
 constexpr int kSupersampling[] = {1, 2, 4, 8};
 constexpr bool kRobust[] = {true, false};
 // Path-traced scenes: their paths per camera ray are the knob, beside the rays per pixel (the

@@ -8,8 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "scene/scene_loader.h"
@@ -103,6 +105,38 @@ TEST(PathTracer, IsTheSameImageOnOneThreadAsOnAll) {
         sum += v;
     }
     EXPECT_GT(sum, 0);
+}
+
+// A packet of camera rays (PathTracer::trace_packet) gives each lane what the ray traced alone
+// gives (trace_primary), to the rounding of sums taken in another order: the Cornell box with
+// its rect_area light and one bounce, 16 rays of a 4×4 block of sub-pixels, 12 lanes (a partial
+// packet) and rays that miss.
+TEST(PathTracer, APacketGivesEachRayItsOwnValue) {
+    Scene s =
+        load_scene(std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" / "cornell-box-1.json");
+    s.global_illumination->samples = 8;
+    const EmbreeScene geometry(s);
+    const PathTracer tracer(s, geometry, RenderOptions{});
+    for (const int count : {16, 12}) {
+        std::array<Ray, 16> rays;
+        std::array<PixelSample, 16> at;
+        for (int k = 0; k < count; ++k) {
+            const Vec3 target{-1.2 + 0.4 * (k % 4), 0.1 + 0.5 * (k / 4), -1};
+            const Vec3 eye{0.0123, 1.0071, 3.4};  // the scene's camera
+            rays[k] = {eye, normalize(target - eye)};
+            at[k] = {static_cast<std::uint32_t>(100 + k / 4), static_cast<std::uint32_t>(k % 4)};
+        }
+        rays[3].direction = {0, 0, 1};  // away from the box: a miss
+        std::array<Rgb, 16> packet;
+        RayCounts counts;
+        tracer.trace_packet(rays.data(), at.data(), count, packet.data(), counts);
+        for (int k = 0; k < count; ++k) {
+            const Rgb alone = tracer.trace_primary(rays[k], at[k], counts);
+            EXPECT_NEAR(packet[k].r, alone.r, 1e-12 * (1 + alone.r)) << k;
+            EXPECT_NEAR(packet[k].g, alone.g, 1e-12 * (1 + alone.g)) << k;
+            EXPECT_NEAR(packet[k].b, alone.b, 1e-12 * (1 + alone.b)) << k;
+        }
+    }
 }
 
 // The injected fault (engine/fault_injection.h) reaches the path tracer's lights: with no bounce

@@ -23,6 +23,11 @@ TEST(Sobol, DirectionNumbersOfTheFirstTwoDimensions) {
         EXPECT_EQ(sobol_dimension_0(1U << k), 1U << (31 - k)) << k;
         EXPECT_EQ(sobol_dimension_1(1U << k), m[k] << (31 - k)) << k;
     }
+    // The byte tables give the bit-by-bit sum.
+    for (std::uint32_t k = 0; k < 4096; ++k) {
+        const std::uint32_t i = static_cast<std::uint32_t>(splitmix64(k));
+        EXPECT_EQ(sobol_dimension_1(i), sobol_dimension_1_by_bits(i)) << i;
+    }
     // Linear over GF(2): index a ⊕ b gives the xor of the points.
     for (std::uint32_t a = 0; a < 64; ++a) {
         for (std::uint32_t b = 0; b < 64; ++b) {
