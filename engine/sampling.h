@@ -1,4 +1,5 @@
-// Directions drawn for Monte Carlo estimates, and the keys of their random numbers.
+// Directions drawn for Monte Carlo estimates, and the keys of their random numbers (the pixels'
+// sequence is engine/sobol.h).
 #pragma once
 
 #include <algorithm>
@@ -26,29 +27,6 @@ inline Vec3 cosine_direction(const Vec3& N, double xi1, double xi2) {
 struct Uniform2 {
     double x1, x2;
 };
-
-// i's 32 bits in reverse order.
-inline std::uint32_t reverse_bits_32(std::uint32_t i) {
-    i = (i << 16) | (i >> 16);
-    i = ((i & 0x00ff00ffU) << 8) | ((i & 0xff00ff00U) >> 8);
-    i = ((i & 0x0f0f0f0fU) << 4) | ((i & 0xf0f0f0f0U) >> 4);
-    i = ((i & 0x33333333U) << 2) | ((i & 0xccccccccU) >> 2);
-    return ((i & 0x55555555U) << 1) | ((i & 0xaaaaaaaaU) >> 1);
-}
-
-// The base-2 radical inverse Φ2(i): i's bits mirrored about the binary point.
-inline double radical_inverse_2(std::uint32_t i) {
-    return reverse_bits_32(i) * 0x1.0p-32;
-}
-
-// Point i of the n-point Hammersley set (i/n, Φ2(i)) shifted by `shift` modulo 1 (a
-// Cranley–Patterson rotation; pbrt-v4 §8.6.2 and §8.7). With a uniform shift each point is
-// uniform on [0, 1)², so an average over the n points is unbiased, and the n points stratify the
-// square: every column of width 1/n holds one, and for n = 2^m every dyadic box of area 1/n.
-inline Uniform2 rotated_hammersley(std::uint32_t i, std::uint32_t n, const Uniform2& shift) {
-    const auto wrap = [](double x) { return x < 1 ? x : x - 1; };
-    return {wrap(static_cast<double>(i) / n + shift.x1), wrap(radical_inverse_2(i) + shift.x2)};
-}
 
 // The power heuristic's weight of a strategy of density p against one of density q, divided by
 // p: w/p = p/(p² + q²) (Veach 1997, §9.2.4; Cycles' power_heuristic).

@@ -31,6 +31,15 @@
 
 namespace cc {
 
+// i's 32 bits in reverse order.
+inline std::uint32_t reverse_bits_32(std::uint32_t i) {
+    i = (i << 16) | (i >> 16);
+    i = ((i & 0x00ff00ffU) << 8) | ((i & 0xff00ff00U) >> 8);
+    i = ((i & 0x0f0f0f0fU) << 4) | ((i & 0xf0f0f0f0U) >> 4);
+    i = ((i & 0x33333333U) << 2) | ((i & 0xccccccccU) >> 2);
+    return ((i & 0x55555555U) << 1) | ((i & 0xaaaaaaaaU) >> 1);
+}
+
 // Sobol's first two dimensions at index i, as 32-bit fractions.
 inline std::uint32_t sobol_dimension_0(std::uint32_t i) {
     return reverse_bits_32(i);

@@ -17,6 +17,15 @@ namespace {
 // x + 1, m_1 = 1) Joe and Kuo's recurrence m_k = 2·m_{k−1} ⊕ m_{k−1} gives m = 1, 3, 5, 15,
 // 17, 51, and v_k = m_k / 2^(k+1) (Joe and Kuo 2008, "Constructing Sobol sequences with better
 // two-dimensional projections", new-joe-kuo-6.21201, dimension 2).
+TEST(Sobol, TheFirstDimensionMirrorsTheBits) {
+    EXPECT_EQ(sobol_dimension_0(0), 0U);
+    EXPECT_EQ(sobol_dimension_0(1), 0x80000000U);
+    EXPECT_EQ(sobol_dimension_0(2), 0x40000000U);
+    EXPECT_EQ(sobol_dimension_0(3), 0xc0000000U);
+    EXPECT_EQ(sobol_dimension_0(6), 0x60000000U);
+    EXPECT_EQ(sobol_dimension_0(0x80000000U), 1U);
+}
+
 TEST(Sobol, DirectionNumbersOfTheFirstTwoDimensions) {
     const std::uint32_t m[] = {1, 3, 5, 15, 17, 51};
     for (int k = 0; k < 6; ++k) {
