@@ -104,13 +104,12 @@ Rgb PathTracer::environment_sample(const Material& m, const SurfaceHit& hit, con
     // other half of the power heuristic in continue_path()).
     const auto s = environment_->sample(xi.x1, xi.x2);
     if (!s) return {};
-    const double cos = dot(N, s->direction);
-    if (!(cos >= kFrontSideThreshold) ||
-        shadow_ray_blocked(geometry_, hit, s->direction, INFINITY, counts)) {
-        return {};
-    }
-    return direct_light(m, N, D, s->direction, s->radiance * (1 / std::numbers::pi), terms_) *
-           power_weight_over_pdf(s->pdf, cos / std::numbers::pi);
+    const double weight = power_weight_over_pdf(s->pdf, dot(N, s->direction) / std::numbers::pi);
+    return lighting_.environment_arrival(
+        m, N, D, {s->direction, INFINITY, s->radiance * (1 / std::numbers::pi)},
+        [&](const LightArrival& a) {
+            return shadow_ray_blocked(geometry_, hit, a.to_light, INFINITY, counts) ? 0.0 : weight;
+        });
 }
 
 Rgb PathTracer::missed(const Vec3& direction, double bsdf_pdf) const {
@@ -280,12 +279,19 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
                 environment_->environment().sampling == EnvironmentSampling::kImportance) {
                 const Uniform2 u = xi.pair(kLightPair);
                 if (const auto s = environment_->sample(u.x1, u.x2)) {
-                    const double cos = dot(N, s->direction);
-                    if (cos >= kFrontSideThreshold) {
-                        const Rgb value =
-                            direct_light(m, N, D, s->direction,
-                                         s->radiance * (1 / std::numbers::pi), terms_) *
-                            power_weight_over_pdf(s->pdf, cos / std::numbers::pi);
+                    // As environment_sample(), the shadow ray's answer taken after the packet.
+                    const double weight =
+                        power_weight_over_pdf(s->pdf, dot(N, s->direction) / std::numbers::pi);
+                    bool asked = false;
+                    const Rgb value = lighting_.environment_arrival(
+                        m, N, D, {s->direction, INFINITY, s->radiance * (1 / std::numbers::pi)},
+                        [&](const LightArrival&) {
+                            asked = true;
+                            return weight;
+                        });
+                    if (!asked) {
+                        paths[k] += value;
+                    } else if (value.r != 0 || value.g != 0 || value.b != 0) {
                         lane[t++] = {value, s->direction, INFINITY};
                     }
                 }

@@ -31,8 +31,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)
 # (the POV-Ray end-to-end cases skip themselves when povray is not on PATH).
 file(GLOB HARNESS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/*_test.cpp)
 add_executable(harness_tests ${HARNESS_TEST_SOURCES})
-# Compiled alone: in a unity batch it would shift the other files' batches.
+# Compiled alone: in a unity batch they would shift the other files' batches.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/harness/coverage_test.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/harness/bench_cheapest_test.cpp
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(harness_tests
     PRIVATE crosscheck_harness GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -169,10 +170,6 @@ foreach(_case "cornell-box-1@panel@light 'panel'" "env-lambert-forest@environmen
     set_tests_properties(attribution.statistical.${_scene} PROPERTIES LABELS blender
         PASS_REGULAR_EXPRESSION "FAIL ${_scene} vs blender: diffuse of ${_named} \\(z = [0-9.e+]+, [0-9]+ pixels failing by term")
 endforeach()
-# The engine's fault injection does not reach the environment light (its direct light is
-# computed apart from the lights' direct-lighting module): the environment case is disabled, as
-# it would fail on the engine, not on the attribution.
-set_tests_properties(attribution.statistical.env-lambert-forest PROPERTIES DISABLED TRUE)
 
 # Another renderer under test (label povray: needs the references, not POV-Ray): the engine run
 # as an external command passes the report; a command that crashes fails it, with the crash.
