@@ -20,10 +20,9 @@ std::vector<ActiveLight> active_lights(const Scene& scene, const std::vector<boo
 
 Rgb DirectLighting::environment(const EnvironmentLight& light, const EmbreeScene& geometry,
                                 const Material& m, const SurfaceHit& hit, const Vec3& N,
-                                const Vec3& D, RayCounts& counts) const {
+                                const Vec3& D, const SampleNumbers& xi, RayCounts& counts) const {
     const Environment& env = light.environment();
     const bool importance = env.sampling == EnvironmentSampling::kImportance;
-    const std::uint64_t key = point_key(env.seed, hit.point);
     // f(ω)/p: the integrand over a density, where ω of radiance L reaches the front side
     // unshadowed; the direction's weight over its density is the weight its shadow ray carries.
     auto term = [&](const Vec3& w, const Rgb& L, double weight_over_pdf) -> Rgb {
@@ -33,13 +32,10 @@ Rgb DirectLighting::environment(const EnvironmentLight& light, const EmbreeScene
                                                                                : 0.0;
         });
     };
-    // The samples of each strategy are one rotated Hammersley set, its shift drawn per point.
-    const Uniform2 bsdf_shift{hash_uniform(4 * key), hash_uniform(4 * key + 1)};
-    const Uniform2 light_shift{hash_uniform(4 * key + 2), hash_uniform(4 * key + 3)};
     const auto n = static_cast<std::uint32_t>(env.samples);
     Rgb sum;
     for (std::uint32_t i = 0; i < n; ++i) {
-        const Uniform2 xb = rotated_hammersley(i, n, bsdf_shift);
+        const Uniform2 xb = xi.sequence.pair(xi.index + i, xi.first_pair);
         const Vec3 wb = cosine_direction(N, xb.x1, xb.x2);
         const double pb = std::max(0.0, dot(N, wb)) / std::numbers::pi;
         if (!importance) {
@@ -50,7 +46,7 @@ Rgb DirectLighting::environment(const EnvironmentLight& light, const EmbreeScene
             const EnvironmentLight::Lookup at = light.lookup(wb);
             sum += term(wb, at.radiance, power_weight_over_pdf(pb, at.pdf));
         }
-        const Uniform2 xl = rotated_hammersley(i, n, light_shift);
+        const Uniform2 xl = xi.sequence.pair(xi.index + i, xi.first_pair + 1);
         if (const auto s = light.sample(xl.x1, xl.x2)) {
             const double pl = s->pdf;
             const double pbl = std::max(0.0, dot(N, s->direction)) / std::numbers::pi;

@@ -18,6 +18,7 @@
 #include "engine/lights/light.h"
 #include "engine/ray_counts.h"
 #include "engine/shading.h"
+#include "engine/sobol.h"
 #include "scene/scene.h"
 
 namespace cc {
@@ -101,15 +102,19 @@ class DirectLighting {
     // (ρd/π)·L·cos θ·dω):
     //   E = ∫ environment_arrival(m, N, D, {ω, ∞, L(ω)/π}, V) dω,
     // V(ω) the shadow ray along ω (RayVisibility: t > ε, no far end, as a directional light's).
-    // Estimated with n = `samples` directions per strategy, each strategy's n numbers a rotated
-    // Hammersley set (engine/sampling.h) whose shift is a hash of (seed, p):
+    // Estimated with n = `samples` directions per strategy: direction i takes sample
+    // xi.index + i of the pixel's Owen-scrambled Sobol sequence (engine/sobol.h), pair
+    // xi.first_pair for the BSDF direction and the next pair for the map's (the integrator
+    // numbers the samples s·n + i on sub-pixel s, so a pixel's N²·n directions of each strategy
+    // are one stratified set):
     //   bsdf:        E ≈ (1/n) Σ f(ω_b)/p_b(ω_b),  ω_b cosine-weighted about N, p_b = cos θ/π
     //   importance:  E ≈ (1/n) Σ [f(ω_l)·w_l/p_l(ω_l) + f(ω_b)·w_b/p_b(ω_b)],
     //                w_l = p_l²/(p_l² + p_b²), w_b = p_b²/(p_b² + p_l²)
     //                (power heuristic, docs/cycles-facts.md §5.2)
     // Directions behind N contribute nothing. Each shadow ray is counted in counts.shadow.
     Rgb environment(const EnvironmentLight& light, const EmbreeScene& geometry, const Material& m,
-                    const SurfaceHit& hit, const Vec3& N, const Vec3& D, RayCounts& counts) const;
+                    const SurfaceHit& hit, const Vec3& N, const Vec3& D, const SampleNumbers& xi,
+                    RayCounts& counts) const;
 
   private:
     // arrival_light for the light named `name`, which casts shadows when `shadows`.

@@ -1,10 +1,13 @@
 #include "engine/path_tracer.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <numbers>
 
 #include "engine/sampling.h"
 #include "engine/shading.h"
+#include "engine/sobol.h"
 #include "engine/visibility.h"
 
 namespace cc {
@@ -23,6 +26,10 @@ PathTracer::PathTracer(const Scene& scene, const EmbreeScene& geometry,
                                       [](const Material& m) { return m.emission.has_value(); });
     last_hit_adds_ =
         emitters || environment_ || background_.r > 0 || background_.g > 0 || background_.b > 0;
+    for (const ActiveLight& active : lights_) {
+        if (const auto* rect = std::get_if<lights::RectArea>(&active.source))
+            pairs_per_vertex_ += static_cast<std::uint32_t>(rect->strata());
+    }
 }
 
 Rgb PathTracer::direct_unsampled(const Material& m, const SurfaceHit& hit, const Vec3& N,
@@ -47,12 +54,32 @@ Rgb PathTracer::direct_unsampled(const Material& m, const SurfaceHit& hit, const
 }
 
 Rgb PathTracer::direct_sampled(const Material& m, const SurfaceHit& hit, const Vec3& N,
-                               const Vec3& D, std::uint64_t path, RayCounts& counts) const {
+                               const Vec3& D, std::uint64_t path, const PathNumbers& xi,
+                               RayCounts& counts, bool rect_area) const {
     Rgb sum;
+    std::uint32_t pair = xi.first_pair + kStrataPair;
     for (const ActiveLight& active : lights_) {
         std::visit(
             [&](const auto& source) {
-                if constexpr (std::decay_t<decltype(source)>::kSampled) {
+                using Source = std::decay_t<decltype(source)>;
+                if constexpr (std::is_same_v<Source, lights::RectArea>) {
+                    if (!rect_area) return;
+                    // Stratum (i, j) jittered by its own pair of the path's sequence.
+                    const int n = source.grid();
+                    source.for_each_jittered_arrival(
+                        hit.point,
+                        [&](int i, int j) {
+                            return xi.sequence.pair(xi.index,
+                                                    pair + static_cast<std::uint32_t>(j * n + i));
+                        },
+                        [&](const LightArrival& a) {
+                            sum += lighting_.arrival_light(
+                                m, *active.light, N, D, a, [&](const LightArrival& stratum) {
+                                    return RayVisibility::seen(geometry_, hit, stratum, {}, counts);
+                                });
+                        });
+                    pair += static_cast<std::uint32_t>(source.strata());
+                } else if constexpr (Source::kSampled) {
                     // Each stratum is a point light with its own shadow ray, added to sum.
                     for (int c = 0; c < source.cells(); ++c) {
                         source.for_each_arrival(c, hit.point, path, [&](const LightArrival& a) {
@@ -105,7 +132,7 @@ std::optional<PathTracer::Continuation> PathTracer::scatter(const Material& m, c
 }
 
 Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t path,
-                              std::uint64_t key, RayCounts& counts) const {
+                              PathNumbers xi, RayCounts& counts) const {
     Rgb radiance;
     for (int k = 1; k <= gi_.bounces + 1; ++k) {
         const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
@@ -115,16 +142,13 @@ Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uin
         const Material& m = scene_.materials[scene_.objects[hit->object].material];
         if (m.emission) radiance += throughput * *m.emission;
         if (k == gi_.bounces + 1) break;
-        const std::uint64_t vertex = mix_key(key, static_cast<std::uint64_t>(k));
-        const Rgb direct =
-            direct_unsampled(m, *hit, N, D, counts) + direct_sampled(m, *hit, N, D, path, counts) +
-            environment_sample(m, *hit, N, D,
-                               {hash_uniform(4 * vertex + 2), hash_uniform(4 * vertex + 3)},
-                               counts);
+        xi.first_pair = static_cast<std::uint32_t>(k) * pairs_per_vertex_;
+        const Rgb direct = direct_unsampled(m, *hit, N, D, counts) +
+                           direct_sampled(m, *hit, N, D, path, xi, counts) +
+                           environment_sample(m, *hit, N, D, xi.pair(kLightPair), counts);
         radiance += throughput * direct;
         if (k == gi_.bounces && !last_hit_adds_) break;
-        const auto next =
-            scatter(m, N, D, {hash_uniform(4 * vertex), hash_uniform(4 * vertex + 1)});
+        const auto next = scatter(m, N, D, xi.pair(kBsdfPair));
         if (!next) break;
         throughput = throughput * next->weight;
         bsdf_pdf = next->pdf;
@@ -134,7 +158,7 @@ Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uin
     return radiance;
 }
 
-Rgb PathTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
+Rgb PathTracer::trace_primary(const Ray& ray, const PixelSample& at, RayCounts& counts) const {
     const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
     if (!hit) {
         const bool sees_map = environment_ && environment_->environment().visible_to_camera &&
@@ -146,26 +170,164 @@ Rgb PathTracer::trace_primary(const Ray& ray, RayCounts& counts) const {
     const Material& m = scene_.materials[scene_.objects[hit->object].material];
     Rgb radiance = m.emission ? *m.emission : Rgb{};
     // x_0 is the same hit for every path of this ray: the lights without samples (a function of
-    // the point) are estimated once; each path jitters the rect_area strata anew, and the
-    // environment's light samples and the first directions are each one rotated Hammersley set
-    // over the paths.
+    // the point) are estimated once; path i is sample sub·n + i of the pixel's sequence
+    // (engine/sobol.h), whose pairs at each hit jitter the rect_area strata, draw the
+    // environment's light sample and the next direction.
     radiance += direct_unsampled(m, *hit, N, D, counts);
-    const std::uint64_t key = point_key(point_key(gi_.seed, ray.origin), ray.direction);
-    const Uniform2 light_shift{hash_uniform(4 * key + 2), hash_uniform(4 * key + 3)};
-    const Uniform2 bsdf_shift{hash_uniform(4 * key), hash_uniform(4 * key + 1)};
     const auto n = static_cast<std::uint32_t>(gi_.samples);
+    PathNumbers xi{pixel_sequence(gi_.seed, at), 0, 0};
     Rgb paths;
     for (std::uint32_t i = 0; i < n; ++i) {
-        paths += direct_sampled(m, *hit, N, D, i, counts) +
-                 environment_sample(m, *hit, N, D, rotated_hammersley(i, n, light_shift), counts);
+        xi.index = at.sub * n + i;
+        xi.first_pair = 0;
+        paths += direct_sampled(m, *hit, N, D, i, xi, counts) +
+                 environment_sample(m, *hit, N, D, xi.pair(kLightPair), counts);
         if (gi_.bounces == 0 && !last_hit_adds_) continue;
-        const auto next = scatter(m, N, D, rotated_hammersley(i, n, bsdf_shift));
+        const auto next = scatter(m, N, D, xi.pair(kBsdfPair));
         if (!next) continue;
         ++counts.reflection;
-        paths += continue_path({hit->point, next->direction}, next->weight, next->pdf, i,
-                               mix_key(key, i + 0x5bd1e995ULL), counts);
+        paths +=
+            continue_path({hit->point, next->direction}, next->weight, next->pdf, i, xi, counts);
     }
     return radiance + paths * (1.0 / n);
+}
+
+void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count, Rgb* out,
+                              RayCounts& counts) const {
+    std::array<std::optional<SurfaceHit>, 16> hits;
+    geometry_.intersect16(rays, count, kMinHitDistance, kMaxDistance, hits.data());
+    std::array<Vec3, 16> normals;
+    std::array<const Material*, 16> materials{};
+    ShadowOrigins origins;
+    origins.count = count;
+    for (int k = 0; k < count; ++k) {
+        origins.present[k] = hits[k].has_value();
+        if (!hits[k]) {
+            const bool sees_map = environment_ && environment_->environment().visible_to_camera &&
+                                  (terms_ & kTermBackground);
+            out[k] = sees_map ? environment_->radiance(rays[k].direction) : background_;
+            continue;
+        }
+        const SurfaceHit& hit = *hits[k];
+        const Vec3& D = rays[k].direction;
+        normals[k] = dot(hit.normal, D) > 0 ? -hit.normal : hit.normal;
+        materials[k] = &scene_.materials[scene_.objects[hit.object].material];
+        out[k] = materials[k]->emission ? *materials[k]->emission : Rgb{};
+        out[k] += direct_unsampled(*materials[k], hit, normals[k], D, counts);
+        origins.point[k] = hit.point;
+        origins.t_min[k] = shadow_epsilon(hit.point);
+        origins.from[k] = hit.object;
+    }
+    ShadowPacket packet;
+    geometry_.set_shadow_origins(origins, packet);
+    // Per lane, the shadowed terms of one path at x_0, in order: each rect_area stratum that
+    // asks for a ray, then the environment's sample. Term j of every lane goes in packet j.
+    struct ShadowedTerm {
+        Rgb value;  // with visibility 1
+        Vec3 direction;
+        double distance = 0;
+    };
+    const std::size_t most = pairs_per_vertex_ - kStrataPair + 1;
+    std::vector<ShadowedTerm> terms(16 * most);
+    std::array<std::size_t, 16> term_count{};
+    std::array<Rgb, 16> paths;
+    std::array<PixelSequence, 16> sequences;
+    for (int k = 0; k < count; ++k) sequences[k] = pixel_sequence(gi_.seed, at[k]);
+    ShadowTargets targets;
+    std::array<bool, 16> blocked{};
+    const auto n = static_cast<std::uint32_t>(gi_.samples);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        std::size_t deepest = 0;
+        for (int k = 0; k < count; ++k) {
+            term_count[k] = 0;
+            if (!hits[k]) continue;
+            const SurfaceHit& hit = *hits[k];
+            const Material& m = *materials[k];
+            const Vec3& N = normals[k];
+            const Vec3& D = rays[k].direction;
+            const PathNumbers xi{sequences[k], at[k].sub * n + i, 0};
+            ShadowedTerm* lane = terms.data() + static_cast<std::size_t>(k) * most;
+            std::size_t& t = term_count[k];
+            // What arrival_light() adds with the stratum seen, and whether it asked.
+            std::uint32_t pair = kStrataPair;
+            for (const ActiveLight& active : lights_) {
+                const auto* rect = std::get_if<lights::RectArea>(&active.source);
+                if (!rect) continue;
+                const int g = rect->grid();
+                rect->for_each_jittered_arrival(
+                    hit.point,
+                    [&](int a, int b) {
+                        return xi.pair(pair + static_cast<std::uint32_t>(b * g + a));
+                    },
+                    [&](const LightArrival& arrival) {
+                        bool asked = false;
+                        const Rgb value = lighting_.arrival_light(m, *active.light, N, D, arrival,
+                                                                  [&](const LightArrival&) {
+                                                                      asked = true;
+                                                                      return 1.0;
+                                                                  });
+                        if (!asked) {
+                            paths[k] += value;
+                        } else if (value.r != 0 || value.g != 0 || value.b != 0) {
+                            lane[t++] = {value, arrival.to_light, arrival.distance};
+                        }
+                    });
+                pair += static_cast<std::uint32_t>(rect->strata());
+            }
+            paths[k] += direct_sampled(m, hit, N, D, i, xi, counts, false);
+            if (environment_ &&
+                environment_->environment().sampling == EnvironmentSampling::kImportance) {
+                const Uniform2 u = xi.pair(kLightPair);
+                if (const auto s = environment_->sample(u.x1, u.x2)) {
+                    // As environment_sample(), the shadow ray's answer taken after the packet.
+                    const double weight =
+                        power_weight_over_pdf(s->pdf, dot(N, s->direction) / std::numbers::pi);
+                    bool asked = false;
+                    const Rgb value = lighting_.environment_arrival(
+                        m, N, D, {s->direction, INFINITY, s->radiance * (1 / std::numbers::pi)},
+                        [&](const LightArrival&) {
+                            asked = true;
+                            return weight;
+                        });
+                    if (!asked) {
+                        paths[k] += value;
+                    } else if (value.r != 0 || value.g != 0 || value.b != 0) {
+                        lane[t++] = {value, s->direction, INFINITY};
+                    }
+                }
+            }
+            deepest = std::max(deepest, t);
+        }
+        for (std::size_t j = 0; j < deepest; ++j) {
+            for (int k = 0; k < count; ++k) {
+                targets.active[k] = j < term_count[k];
+                if (!targets.active[k]) continue;
+                const ShadowedTerm& term = terms[static_cast<std::size_t>(k) * most + j];
+                targets.direction[k] = term.direction;
+                targets.t_max[k] = shadow_interval_for(origins.t_min[k], term.distance).t_max;
+                ++counts.shadow;
+            }
+            geometry_.occluded16(packet, targets, blocked.data());
+            for (int k = 0; k < count; ++k) {
+                if (targets.active[k] && !blocked[k])
+                    paths[k] += terms[static_cast<std::size_t>(k) * most + j].value;
+            }
+        }
+        if (gi_.bounces == 0 && !last_hit_adds_) continue;
+        for (int k = 0; k < count; ++k) {
+            if (!hits[k]) continue;
+            const PathNumbers xi{sequences[k], at[k].sub * n + i, 0};
+            const auto next =
+                scatter(*materials[k], normals[k], rays[k].direction, xi.pair(kBsdfPair));
+            if (!next) continue;
+            ++counts.reflection;
+            paths[k] += continue_path({hits[k]->point, next->direction}, next->weight, next->pdf, i,
+                                      xi, counts);
+        }
+    }
+    for (int k = 0; k < count; ++k) {
+        if (hits[k]) out[k] += paths[k] * (1.0 / n);
+    }
 }
 
 }  // namespace cc

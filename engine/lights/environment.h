@@ -64,8 +64,13 @@ class EnvironmentLight {
     const Environment& env_;
     int width_, height_;
     double cos_g_, sin_g_;
+    std::vector<double> weights_;     // f per texel, row by row
     std::vector<double> row_cdf_;     // height_ + 1 entries, from 0 to total_
     std::vector<double> column_cdf_;  // per row, width_ + 1 entries, from 0 to the row's sum
+    // Guides to the CDFs' inversion (environment.cpp build_guide): height_ + 1 entries, and
+    // width_ + 1 per row.
+    std::vector<int> row_guide_;
+    std::vector<int> column_guide_;
     double total_ = 0;
 };
 
