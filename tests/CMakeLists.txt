@@ -56,7 +56,8 @@ target_link_libraries(kill_tests PRIVATE crosscheck_store GTest::gtest_main)
 target_compile_definitions(kill_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               CROSSCHECK_BINARY="$<TARGET_FILE:crosscheck>")
 add_dependencies(kill_tests crosscheck)
-gtest_discover_tests(kill_tests PROPERTIES LABELS stability RESOURCE_LOCK "povray;blender")
+# Its lock on both renderers is set in tests/list_properties.cmake.
+gtest_discover_tests(kill_tests PROPERTIES LABELS stability COST 20)
 
 # Bad input, clear errors: every input class of docs/bad-input.md, made on the fly (label unit).
 add_test(NAME bad_input.command_line
@@ -88,7 +89,7 @@ add_executable(statistical_tests ${CMAKE_CURRENT_SOURCE_DIR}/statistical/area_li
                                  ${CMAKE_CURRENT_SOURCE_DIR}/statistical/light_field_test.cpp)
 target_link_libraries(statistical_tests PRIVATE crosscheck_references GTest::gtest_main)
 target_compile_definitions(statistical_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(statistical_tests PROPERTIES LABELS blender)
+gtest_discover_tests(statistical_tests PROPERTIES LABELS blender COST 5)
 
 # Measured materials against the analytic lobes they tabulate (label unit) and, transitively,
 # against the committed Cycles references of those lobes (label blender: needs the references,
@@ -96,19 +97,24 @@ gtest_discover_tests(statistical_tests PROPERTIES LABELS blender)
 add_executable(measured_tests ${CMAKE_CURRENT_SOURCE_DIR}/measured/measured_twin_test.cpp)
 target_link_libraries(measured_tests PRIVATE crosscheck_compare GTest::gtest_main)
 target_compile_definitions(measured_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(measured_tests PROPERTIES LABELS unit)
+# The tests of canonical scenes' twins read the bounds recorded with the references, which
+# measured.twin-bounds-current (below) holds equal to the computed ones: it is their fixture.
+gtest_discover_tests(measured_tests PROPERTIES LABELS unit FIXTURES_REQUIRED measured.twin-bounds
+                     COST 10)
 add_executable(measured_reference_tests
                ${CMAKE_CURRENT_SOURCE_DIR}/measured/measured_reference_test.cpp)
 target_link_libraries(measured_reference_tests PRIVATE crosscheck_report GTest::gtest_main)
 target_compile_definitions(measured_reference_tests
                            PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(measured_reference_tests PROPERTIES LABELS blender)
+gtest_discover_tests(measured_reference_tests PROPERTIES LABELS blender
+                     FIXTURES_REQUIRED measured.twin-bounds COST 10)
 # The twins' tabulation bounds recorded with the references are the ones the engine computes
 # (bit for bit), so the report may read them (label blender: beside the Cycles references).
 add_test(NAME measured.twin-bounds-current
          COMMAND crosscheck twin-bounds --check --scenes-dir ${PROJECT_SOURCE_DIR}/scenes
                  --references ${PROJECT_SOURCE_DIR}/references)
-set_tests_properties(measured.twin-bounds-current PROPERTIES LABELS blender)
+set_tests_properties(measured.twin-bounds-current PROPERTIES LABELS blender
+                     FIXTURES_SETUP measured.twin-bounds)
 
 # Reference regeneration as a user runs it (labels povray-drift and blender-drift: runs both
 # renderers): batched renders reproduce single renders bit for bit, and `crosscheck refs` on a
@@ -116,8 +122,8 @@ set_tests_properties(measured.twin-bounds-current PROPERTIES LABELS blender)
 add_executable(batch_tests ${CMAKE_CURRENT_SOURCE_DIR}/references/batch_test.cpp)
 target_link_libraries(batch_tests PRIVATE crosscheck_references GTest::gtest_main)
 target_compile_definitions(batch_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(batch_tests PROPERTIES LABELS "povray-drift;blender-drift"
-                     RESOURCE_LOCK "povray;blender")
+# Its labels and lock are set in tests/list_properties.cmake.
+gtest_discover_tests(batch_tests PROPERTIES COST 5)
 add_test(NAME refs.unchanged
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/references/refs_unchanged_test.sh
             $<TARGET_FILE:crosscheck> ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/references)
@@ -395,5 +401,25 @@ foreach(_file ${_docs_alone_scenes})
              COMMAND env OUT=${CMAKE_CURRENT_BINARY_DIR}/docs_alone WT=1
                      bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_alone/run.sh $<TARGET_FILE:crosscheck>
                      ${_name})
-    set_tests_properties(docs-alone.${_name} PROPERTIES LABELS povray-drift RESOURCE_LOCK povray)
+    set_tests_properties(docs-alone.${_name} PROPERTIES LABELS povray-drift RESOURCE_LOCK povray
+                         COST 3)
 endforeach()
+
+# The order of a first run, when CTest has no timings of its own yet
+# (Testing/Temporary/CTestCostData.txt, which a fresh clone lacks): CTest starts tests in
+# descending COST, so the longest ones, and those holding a renderer's lock (one at a time),
+# start first and the short ones fill the other core instead of leaving it idle at the end
+# (docs/performance.md §7). Roughly their seconds on 2 cores; the executables' tests above, the
+# scene tests (tests/scene_tests.cmake.in) and the conformance runs (examples/renderers) have
+# theirs where they are registered.
+set_tests_properties(measured.twin-bounds-current PROPERTIES COST 60)
+set_tests_properties(bad_input.command_line PROPERTIES COST 23)
+set_tests_properties(example-renderer.fail report.renderer-command-variants-fail
+                     PROPERTIES COST 11)
+set_tests_properties(facts.povray facts.cycles PROPERTIES COST 10)
+set_tests_properties(attribution.blender attribution.shadows-of-a-light-without-shadows
+                     PROPERTIES COST 4)
+
+# List-valued properties of the executables' tests, set after their lists are read.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+             ${CMAKE_CURRENT_SOURCE_DIR}/list_properties.cmake)

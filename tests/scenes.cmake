@@ -30,4 +30,5 @@ add_executable(physical_discrimination_tests
 target_link_libraries(physical_discrimination_tests PRIVATE crosscheck_compare GTest::gtest_main)
 target_compile_definitions(physical_discrimination_tests
                            PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(physical_discrimination_tests PROPERTIES LABELS "povray;blender")
+# Both labels are set in tests/list_properties.cmake.
+gtest_discover_tests(physical_discrimination_tests)

@@ -39,6 +39,18 @@ inline std::unique_ptr<TestTwin> make_test_twin(
     auto twin = std::make_unique<TestTwin>();
     static_cast<MeasuredTwin&>(*twin) =
         make_measured_twin(analytic_file, twin_json, twin->dir.path(), table_of);
+    // A canonical scene's twin takes the bound recorded with the references for its inputs
+    // (read_twin_bound), as the report does: CTest measured.twin-bounds-current, the fixture these
+    // tests require (tests/CMakeLists.txt), computes each recorded bound and holds it equal to
+    // the recorded one bit for bit, so it is not computed once more per test. Other twins (a
+    // lookup or a scene nothing records) compute theirs.
+    for (const Material& m : twin->measured.materials) {
+        if (!m.measured) continue;
+        auto recorded = read_twin_bound(std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "references",
+                                        analytic_file, m.measured->lookup, twin->subdivisions);
+        if (recorded) twin->set_bound(std::move(*recorded));
+        break;
+    }
     return twin;
 }
 
