@@ -4,7 +4,7 @@
 JOBS ?= $(shell nproc)
 BUILD := build
 
-.PHONY: deps build report test test-sanitizers clean format
+.PHONY: deps build report test test-sanitizers build-sanitizers clean format
 
 deps:
 	@bash tools/install-deps.sh
@@ -35,9 +35,14 @@ clean:
 
 # Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, and short fuzz runs (the loader,
 # OBJ and .glb meshes, environment maps, MERL tables; tests/fuzz.cmake),
-# from one clang build.
-test-sanitizers: deps
+# from one clang build of what those tests run.
+SANITIZER_TARGETS := crosscheck engine_tests harness_tests image_io_tests stability_tests \
+	scene_loader_fuzzer obj_mesh_fuzzer glb_mesh_fuzzer environment_map_fuzzer merl_table_fuzzer
+
+build-sanitizers: deps
 	$(call fresh_if_other_generator,build-asan)
 	@cmake --preset asan >/dev/null
-	@cmake --build --preset asan -j $(JOBS) --target crosscheck engine_tests harness_tests image_io_tests stability_tests scene_loader_fuzzer obj_mesh_fuzzer glb_mesh_fuzzer environment_map_fuzzer merl_table_fuzzer
+	@cmake --build --preset asan -j $(JOBS) --target $(SANITIZER_TARGETS)
+
+test-sanitizers: build-sanitizers
 	ctest --preset asan -j $(JOBS)

@@ -14,7 +14,7 @@ if(NODE_EXECUTABLE)
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     # The report exits 1 on its failing rows; its output must name the broken term and light.
     set_tests_properties(browser.write-report PROPERTIES LABELS browser FIXTURES_SETUP report
-        RESOURCE_LOCK "povray;blender"
+        RESOURCE_LOCK "povray;blender" COST 45
         PASS_REGULAR_EXPRESSION "FAIL lambert-spot vs povray: diffuse of light 'spot'")
     add_test(NAME browser.report
         COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_test.mjs ${_report}

@@ -30,7 +30,7 @@ add_test(NAME conformance.sunflow
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # Attribution renders the failing scenes' variants with POV-Ray and Blender too.
 set_tests_properties(conformance.sunflow PROPERTIES LABELS conformance
-    FIXTURES_SETUP conformance.sunflow RESOURCE_LOCK "povray;blender" TIMEOUT 900
+    FIXTURES_SETUP conformance.sunflow RESOURCE_LOCK "povray;blender" TIMEOUT 900 COST 35
     PASS_REGULAR_EXPRESSION "report: [0-9]+ comparisons, ")
 
 # conformance.sunflow-highlight: a Phong highlight without ⟨N·L⟩ under an inverse-square light
@@ -42,11 +42,11 @@ add_test(NAME conformance.sunflow-highlight-reference
     COMMAND crosscheck refs --scenes-dir ${CMAKE_CURRENT_SOURCE_DIR}/checks
             --references ${_checks}/references)
 set_tests_properties(conformance.sunflow-highlight-reference PROPERTIES LABELS conformance
-    FIXTURES_SETUP conformance.sunflow-checks RESOURCE_LOCK povray)
+    FIXTURES_SETUP conformance.sunflow-checks RESOURCE_LOCK povray COST 2)
 add_test(NAME conformance.sunflow-highlight
     COMMAND crosscheck report --no-stability --scenes-dir ${CMAKE_CURRENT_SOURCE_DIR}/checks
             --references ${_checks}/references --out ${_checks}/report
             --renderer-command ${SUNFLOW_COMMAND} --timeout 120)
 set_tests_properties(conformance.sunflow-highlight PROPERTIES LABELS conformance
-    FIXTURES_REQUIRED conformance.sunflow-checks RESOURCE_LOCK povray
+    FIXTURES_REQUIRED conformance.sunflow-checks RESOURCE_LOCK povray COST 9
     PASS_REGULAR_EXPRESSION "FAIL phong-inverse-square vs povray: [^\n]*highlight of light 'key'")

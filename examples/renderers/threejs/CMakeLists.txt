@@ -12,7 +12,7 @@ if(NODE_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/three)
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     # Attribution renders the failing scenes' variants with POV-Ray and Blender.
     set_tests_properties(conformance.threejs PROPERTIES LABELS conformance
-        RESOURCE_LOCK "povray;blender" TIMEOUT 1800 FIXTURES_SETUP conformance.threejs)
+        RESOURCE_LOCK "povray;blender" TIMEOUT 1800 FIXTURES_SETUP conformance.threejs COST 65)
     # Lambert, ambient and camera agree within the bound bound.mjs states (the rasteriser's
     # sub-pixel vertex positions), on the images the run kept.
     add_test(NAME conformance.threejs-lambert-bound
