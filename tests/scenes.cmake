@@ -5,7 +5,9 @@
 #                             scene's tolerance, or the statistical z-test for sampled
 #                             references (label <renderer>; needs no renderer)
 #   <renderer>-drift.<scene>  the renderer re-renders the exported scene; it must reproduce the
-#                             committed reference (label <renderer>-drift)
+#                             committed reference (label <renderer>-drift). Blender's are
+#                             rendered by one batch, blender-drift.batch, whose verdict on the
+#                             scene the test reads (tests/drift_batch.cmake)
 #   <renderer>-under-test.<scene>  for a statistical reference: the engine run as a renderer
 #                             under test, `render --seed {seed}` 8 times, passes the z-test
 #                             (label <renderer>)
