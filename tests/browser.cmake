@@ -16,8 +16,9 @@ if(NODE_EXECUTABLE)
                 --no-blender --scenes-dir ${PROJECT_SOURCE_DIR}/scenes
                 --references ${PROJECT_SOURCE_DIR}/references
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    # COST: it sets up browser.write-report (COST 45, below), so it starts as early.
     set_tests_properties(browser.write-bench PROPERTIES LABELS browser FIXTURES_SETUP bench
-        RESOURCE_LOCK povray)
+        RESOURCE_LOCK povray COST 45)
     add_test(NAME browser.bench
         COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/bench_test.mjs ${_bench}
                 ${CMAKE_BINARY_DIR}/browser-bench)
