@@ -5,7 +5,9 @@
 #                             scene's tolerance, or the statistical z-test for sampled
 #                             references (label <renderer>; needs no renderer)
 #   <renderer>-drift.<scene>  the renderer re-renders the exported scene; it must reproduce the
-#                             committed reference (label <renderer>-drift)
+#                             committed reference (label <renderer>-drift). Blender's are
+#                             rendered by one batch, blender-drift.batch, whose verdict on the
+#                             scene the test reads (tests/drift_batch.cmake)
 #   <renderer>-under-test.<scene>  for a statistical reference: the engine run as a renderer
 #                             under test, `render --seed {seed}` 8 times, passes the z-test
 #                             (label <renderer>)
@@ -30,4 +32,5 @@ add_executable(physical_discrimination_tests
 target_link_libraries(physical_discrimination_tests PRIVATE crosscheck_compare GTest::gtest_main)
 target_compile_definitions(physical_discrimination_tests
                            PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(physical_discrimination_tests PROPERTIES LABELS "povray;blender")
+# Both labels are set in tests/list_properties.cmake.
+gtest_discover_tests(physical_discrimination_tests)
