@@ -10,6 +10,7 @@
 #include "app/fault_option.h"
 #include "app/renderer_command_option.h"
 #include "harness/bench/results.h"
+#include "harness/common/stage_clock.h"
 #include "harness/compare/statistical.h"
 #include "harness/report/bench_section.h"
 #include "harness/report/local_global.h"
@@ -36,6 +37,8 @@ struct ReportArgs {
     int runs = 0;                     // seeded runs against a statistical reference; 0: 8
     HeldTolerance held;               // --tolerance-scale, --tolerance-reason
     std::string bench = "out/bench";  // bench's own default --out, relative to the same folder
+    int jobs = 0;                     // scenes at once; 0: as many as the cores
+    bool timings = false;             // print where the time went, scene by scene
     bool no_attribution = false;
     bool no_stability = false;
 };
@@ -45,6 +48,7 @@ void run_report_command(const ReportArgs& args) {
     const std::optional<BenchRecord> bench_record = read_bench_results(args.bench);
     std::vector<ReportEntry> entries;
     std::map<std::string, Image> global_renders;  // the rows' renders, for local and global
+    std::vector<StageTimes> times;                // of each scene, then of the sections
     if (!args.merge.empty()) {
         for (const auto& dir : args.merge) {
             auto part = read_results_json(std::filesystem::path(dir) / "results.json");
@@ -91,6 +95,8 @@ void run_report_command(const ReportArgs& args) {
             o.shard_count = std::stoi(m[2]);
         }
         o.global_renders = &global_renders;
+        o.jobs = args.jobs;
+        if (args.timings) o.stage_times = &times;
         entries = run_report(o);
     }
     sort_for_report(entries);
@@ -101,17 +107,32 @@ void run_report_command(const ReportArgs& args) {
         engine_sections ? bench_section_html(bench_record, args.bench) : std::string();
     const std::filesystem::path out = args.out;
     std::filesystem::create_directories(out);
-    write_results_json(entries, out / "results.json");
-    const std::string local_global = engine_sections
-                                         ? local_global_section_html(render_local_global(
-                                               args.scenes_dir, args.references, global_renders))
-                                         : std::string();
-    write_html(entries, out / "index.html",
-               args.no_stability || !engine_sections ? std::vector<StabilitySeries>{}
-                                                     : run_stability_series(),
-               bench, local_global);
-    write_junit(entries,
-                args.junit.empty() ? out / "junit.xml" : std::filesystem::path(args.junit));
+    StageTimes sections{"the page's sections", {}};
+    {
+        const RecordStages record(sections);
+        std::optional<StageClock> clock(std::in_place, "results.json");
+        write_results_json(entries, out / "results.json");
+        clock.emplace("local and global");
+        const std::string local_global =
+            engine_sections ? local_global_section_html(render_local_global(
+                                  args.scenes_dir, args.references, global_renders))
+                            : std::string();
+        clock.emplace("stability series");
+        const std::vector<StabilitySeries> stability = args.no_stability || !engine_sections
+                                                           ? std::vector<StabilitySeries>{}
+                                                           : run_stability_series();
+        clock.emplace("index.html");
+        write_html(entries, out / "index.html", stability, bench, local_global);
+        clock.emplace("junit.xml");
+        write_junit(entries,
+                    args.junit.empty() ? out / "junit.xml" : std::filesystem::path(args.junit));
+    }
+    if (args.timings) {
+        times.push_back(sections);
+        std::fprintf(stderr, "report: wall time by stage (scenes run %s)\n%s",
+                     args.jobs == 1 ? "one at a time" : "in parallel: stages overlap",
+                     stage_table(times).c_str());
+    }
     const ReportSummary s = summarize(entries);
     std::printf("report: %s%zu comparisons, %d fail, %d warn, %d pass, %d not supported -> %s\n",
                 args.profile == "physical" ? "profile physical, " : "", entries.size(), s.fail,
@@ -183,6 +204,13 @@ void add_report_command(CLI::App& app) {
     cmd->add_option("--timeout", args->timeout,
                     "Seconds before --renderer-command is killed, per scene")
         ->check(CLI::PositiveNumber);
+    cmd->add_option("--jobs", args->jobs,
+                    "Scenes rendered and compared at once (default: as many as the cores; 1: "
+                    "one at a time); the report is the same")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_flag("--timings", args->timings,
+                  "Print to stderr each scene's wall time by stage (render, seeded runs, "
+                  "compare, PNG encoding, …), the slowest first, then the page's sections'");
     add_runs_option(*cmd, args->runs);
     add_tolerance_options(*cmd, args->held);
     cmd->add_option("--inject-fault", args->fault,

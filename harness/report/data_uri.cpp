@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "harness/common/stage_clock.h"
 #include "image/image_io.h"
 
 namespace cc {
@@ -20,6 +21,7 @@ std::string base64(const std::string& bytes) {
 namespace {
 
 std::string encode(const Image& image, PngValues values, double exposure) {
+    const StageClock clock("PNG encoding");
     Image scaled = image;
     for (float& v : scaled.pixels) {
         v = static_cast<float>(std::clamp(v * exposure, 0.0, 1.0));

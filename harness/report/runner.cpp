@@ -3,14 +3,20 @@
 #include <fnmatch.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <optional>
 #include <stdexcept>
+
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include "harness/attribution/attribution.h"
 #include "harness/attribution/statistical_attribution.h"
 #include "harness/common/progress.h"
+#include "harness/common/stage_clock.h"
 #include "harness/compare/edges.h"
 #include "harness/compare/measured_twin.h"
 #include "harness/compare/scene_check.h"
@@ -101,6 +107,7 @@ std::unique_ptr<ReferenceRenderer> row_renderer(const ReportEntry& e, const Repo
 // Attribution with the row's own reference renderer: every variant scene in one call.
 void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o, double noise,
                      TestedVariants& tested) {
+    const StageClock clock("attribution");
     const auto renderer = row_renderer(e, o);
     const auto render_all = [&](const std::vector<const Scene*>& variants) {
         std::vector<Image> images;
@@ -150,6 +157,7 @@ void attribute_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o,
 void attribute_statistical_entry(ReportEntry& e, const Scene& scene, const ReportOptions& o,
                                  const MeanVariance& row_reference,
                                  const MeanVariance& row_estimate, int reference_runs) {
+    const StageClock clock("attribution");
     const auto renderer = row_renderer(e, o);
     int rendered = 0;
     std::vector<MeanVariance> references;  // the reference's, of the same list, asked for first
@@ -223,8 +231,14 @@ void statistical_entry(ReportEntry& e, const Scene& scene, const Image& engine,
     const Image variance =
         read_variance(reference_paths(o.references, e.renderer, e.scene), ref.provenance);
     // The row's render is the first seeded run: the scene's own seeds, the same options.
-    const MeanVariance m = seeded_engine_estimate(scene, o.engine, &engine);
-    const ZTestResult z = z_test(m.mean, m.variance, ref.image, variance);
+    const MeanVariance m = [&] {
+        const StageClock clock("seeded runs");
+        return seeded_engine_estimate(scene, o.engine, &engine);
+    }();
+    const ZTestResult z = [&] {
+        const StageClock clock("z-test");
+        return z_test(m.mean, m.variance, ref.image, variance);
+    }();
     e.status = z.pass() ? "pass" : "fail";
     e.message = z.summary();
     e.tolerance_reason = "statistical z-test with Sidak correction (harness/compare/statistical.h)";
@@ -260,6 +274,7 @@ void statistical_under_test_entry(ReportEntry& e, const Scene& scene, const Refe
 // thresholds, verdict and images.
 void tolerance_entry(ReportEntry& e, const Scene& scene, const Image& engine, const Reference& ref,
                      const DifferenceBound& bound) {
+    const StageClock clock("compare");
     const SceneCheck c = check_against(scene, engine, ref, bound);
     e.measured = true;
     e.metrics = c.result;
@@ -317,6 +332,7 @@ ReportEntry row(const Scene& scene, const std::string& renderer, const ReportOpt
 // The scene's committed reference of the row's renderer, its version noted in the row; nullopt
 // with the row marked missing, and the command that makes it, when there is none.
 std::optional<Reference> row_reference(ReportEntry& e, const Scene& scene, const ReportOptions& o) {
+    const StageClock clock("read references");
     auto ref = read_reference(reference_paths(o.references, e.renderer, scene_name(scene.source)));
     if (!ref) {
         e.status = "missing";
@@ -393,8 +409,10 @@ ReportEntry measured_twin_entry(const Scene& scene, const std::string& renderer,
             return e;
         }
         const WorkDir dir("measured-twin");
+        std::optional<StageClock> clock(std::in_place, "twin tables");
         MeasuredTwin twin =
             make_measured_twin(scene.source, measured_twin_json(scene.source, lookup), dir.path());
+        clock.emplace("twin bound");
         // The bound recorded with the references is the one of the engine's default options.
         std::optional<Image> recorded;
         if (default_options(o.engine)) {
@@ -402,13 +420,18 @@ ReportEntry measured_twin_entry(const Scene& scene, const std::string& renderer,
                                        twin.subdivisions);
         }
         if (recorded) twin.set_bound(std::move(*recorded));
+        clock.emplace("twin render");
         const auto t0 = std::chrono::steady_clock::now();
         const Image engine = render(twin.measured, o.engine);
+        clock.reset();
         e.engine_seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         e.image_width = engine.width;
         e.images.engine = png_data_uri(engine);
-        tolerance_entry(e, scene, engine, *ref, measured_twin_bound(twin, o.engine));
+        clock.emplace("twin bound");
+        const DifferenceBound bound = measured_twin_bound(twin, o.engine);
+        clock.reset();
+        tolerance_entry(e, scene, engine, *ref, bound);
         e.tolerance_reason += "; the tabulation bound explains the twin's difference from " + name +
                               (recorded ? " (the bound recorded in " +
                                               twin_bound_path(o.references, name).string() + ")"
@@ -418,6 +441,63 @@ ReportEntry measured_twin_entry(const Scene& scene, const std::string& renderer,
         e.message = ex.what();
     }
     return e;
+}
+
+// One scene's rows: its render (or the renderer under test's), each reference's comparison, and
+// its measured twins' rows. `global` receives the engine's render of a scene with global
+// illumination (ReportOptions::global_renders).
+std::vector<ReportEntry> scene_rows(const Scene& scene, const ReportOptions& o,
+                                    std::optional<Image>& global) {
+    std::vector<ReportEntry> entries;
+    const auto t0 = std::chrono::steady_clock::now();
+    Image image;
+    std::string failure;   // of the renderer under test: every row of the scene fails
+    std::string declined;  // its reason for not rendering the scene: not supported
+    TestedVariants tested;
+    {
+        const StageClock clock("render");
+        if (o.under_test) {
+            try {
+                image = render_with_command(*o.under_test, scene.source, scene.image.width,
+                                            scene.image.height);
+            } catch (const RendererFailure& e) {
+                failure = e.what();
+            } catch (const RendererNotSupported& e) {
+                declined = e.what();
+            }
+        } else {
+            image = render(scene, o.engine);
+            if (o.global_renders && scene.global_illumination && default_options(o.engine)) {
+                global = image;
+            }
+        }
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (const auto& r : compared_renderers(scene, o)) {
+        if (failure.empty() && declined.empty()) {
+            entries.push_back(compare_entry(scene, image, seconds, r, o, tested));
+            continue;
+        }
+        ReportEntry e = row(scene, r, o);
+        e.engine_seconds = seconds;
+        e.status = failure.empty() ? "not-supported" : "error";
+        e.message =
+            failure.empty() ? "not supported by the renderer under test: " + declined : failure;
+        entries.push_back(e);
+    }
+    if (scene.meta.measured_twin && !o.under_test) {
+        for (const auto& r : compared_renderers(scene, o)) {
+            entries.push_back(measured_twin_entry(scene, r, o));
+        }
+    }
+    return entries;
+}
+
+// The number of scenes worked on at once: --jobs, else the threads TBB may use here (the cores
+// this process may run on); the engine's renders inside share the same threads.
+int report_jobs(const ReportOptions& o) {
+    return o.jobs > 0 ? o.jobs : tbb::this_task_arena::max_concurrency();
 }
 
 }  // namespace
@@ -435,49 +515,59 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
         if (index++ % o.shard_count != o.shard_index - 1) continue;
         scenes.push_back(profiled ? std::move(*profiled) : load_suite_scene(file));
     }
+    // Each scene is one task; a bounded pool of `jobs` takes them in order. Each scene's rows go
+    // to its own slot, so the rows come out in the scenes' order whatever finishes first, and a
+    // scene's work is the same as in a serial run (the engine's image does not depend on the
+    // threads: engine/integrator.cpp).
+    const std::size_t n = scenes.size();
+    std::vector<std::vector<ReportEntry>> rows(n);
+    std::vector<std::optional<Image>> globals(n);
+    std::vector<StageTimes> times(n);
+    Progress progress(static_cast<int>(n));
+    const auto one = [&](std::size_t i) {
+        const std::string name = scene_name(scenes[i].source);
+        progress.step(name);
+        times[i].item = name;
+        const RecordStages record(times[i]);
+        const StageClock clock("other");  // what no inner stage names
+        rows[i] = scene_rows(scenes[i], o, globals[i]);
+    };
+    const int jobs = report_jobs(o);
+    if (jobs <= 1) {
+        for (std::size_t i = 0; i < n; ++i) one(i);
+    } else {
+        // Up to `jobs` scenes at once, each render's own parallel loop (engine/integrator.cpp)
+        // running in TBB's same pool of threads: the cores stay busy through a scene's serial
+        // parts (comparison, PNG encoding) and through the last scene's renders alike.
+        std::atomic<std::size_t> next{0};
+        std::vector<std::exception_ptr> errors(n);
+        tbb::task_arena arena(jobs);
+        arena.execute([&] {
+            tbb::task_group workers;
+            for (int w = 0; w < jobs; ++w) {
+                workers.run([&] {
+                    for (std::size_t i; (i = next++) < n;) {
+                        try {
+                            one(i);
+                        } catch (...) {
+                            errors[i] = std::current_exception();
+                        }
+                    }
+                });
+            }
+            workers.wait();
+        });
+        for (const auto& e : errors) {
+            if (e) std::rethrow_exception(e);  // the first scene's, as a serial run throws it
+        }
+    }
     std::vector<ReportEntry> entries;
-    Progress progress(static_cast<int>(scenes.size()));
-    for (const Scene& scene : scenes) {
-        progress.step(scene_name(scene.source));
-        const auto t0 = std::chrono::steady_clock::now();
-        Image image;
-        std::string failure;   // of the renderer under test: every row of the scene fails
-        std::string declined;  // its reason for not rendering the scene: not supported
-        TestedVariants tested;
-        if (o.under_test) {
-            try {
-                image = render_with_command(*o.under_test, scene.source, scene.image.width,
-                                            scene.image.height);
-            } catch (const RendererFailure& e) {
-                failure = e.what();
-            } catch (const RendererNotSupported& e) {
-                declined = e.what();
-            }
-        } else {
-            image = render(scene, o.engine);
-            if (o.global_renders && scene.global_illumination && default_options(o.engine)) {
-                (*o.global_renders)[scene_name(scene.source)] = image;
-            }
-        }
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        for (const auto& r : compared_renderers(scene, o)) {
-            if (failure.empty() && declined.empty()) {
-                entries.push_back(compare_entry(scene, image, seconds, r, o, tested));
-                continue;
-            }
-            ReportEntry e = row(scene, r, o);
-            e.engine_seconds = seconds;
-            e.status = failure.empty() ? "not-supported" : "error";
-            e.message =
-                failure.empty() ? "not supported by the renderer under test: " + declined : failure;
-            entries.push_back(e);
-        }
-        if (scene.meta.measured_twin && !o.under_test) {
-            for (const auto& r : compared_renderers(scene, o)) {
-                entries.push_back(measured_twin_entry(scene, r, o));
-            }
-        }
+    for (std::size_t i = 0; i < n; ++i) {
+        for (auto& e : rows[i]) entries.push_back(std::move(e));
+        if (globals[i]) (*o.global_renders)[scene_name(scenes[i].source)] = std::move(*globals[i]);
+    }
+    if (o.stage_times) {
+        o.stage_times->insert(o.stage_times->end(), times.begin(), times.end());
     }
     return entries;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/integrator.h"
+#include "harness/common/stage_clock.h"
 #include "harness/compare/held_tolerance.h"
 #include "harness/references/command_renderer.h"
 #include "harness/references/povray_renderer.h"
@@ -42,6 +43,11 @@ struct ReportOptions {
     // name (the engine's own options only: no fault, every term and light), for the report's
     // local-and-global section, which then does not render it again.
     std::map<std::string, Image>* global_renders = nullptr;
+    // Scenes worked on at once (report --jobs); 0: as many as the cores TBB may use. The rows and
+    // their figures do not depend on it.
+    int jobs = 0;
+    // When set, each scene's time by stage is appended here (report --timings).
+    std::vector<StageTimes>* stage_times = nullptr;
 };
 
 // Throws SceneError for a malformed scene (before rendering anything).
