@@ -1,5 +1,7 @@
 #include "app/report_command.h"
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -43,7 +45,18 @@ struct ReportArgs {
     bool no_stability = false;
 };
 
+// The report allocates and frees many large buffers (images of up to 9 MB, the measured twins'
+// 35 MB tables three times a lobe). glibc serves those from fresh mmap'd pages, freed back at once,
+// so each allocation pays a page fault per 4 KB page; on a virtual machine that costs about
+// 2.5 ms of CPU per MB (docs/performance.md §9). Served from the heap and kept there, a freed
+// buffer's pages are reused.
+void keep_large_buffers() {
+    ::mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
+}
+
 void run_report_command(const ReportArgs& args) {
+    keep_large_buffers();
     // Read before rendering anything: a malformed bench.json fails the report at once (exit 2).
     const std::optional<BenchRecord> bench_record = read_bench_results(args.bench);
     std::vector<ReportEntry> entries;

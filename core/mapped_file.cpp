@@ -22,7 +22,9 @@ MappedFile::MappedFile(const std::filesystem::path& file) {
     }
     size_ = static_cast<std::size_t>(st.st_size);
     if (size_ > 0) {  // mmap of length 0 fails: an empty file is an empty view
-        void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+        // Every byte is read (hashed, then parsed): the pages are mapped in one call, not one
+        // page fault each (docs/performance.md §9).
+        void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
         if (p == MAP_FAILED) {
             ::close(fd);
             throw std::runtime_error("cannot map " + file.string());

@@ -142,6 +142,16 @@ add_test(NAME report.profile-physical
 set_tests_properties(report.profile-physical PROPERTIES LABELS povray
     PASS_REGULAR_EXPRESSION "report: profile physical, 2 comparisons, 0 fail, 0 warn, 2 pass")
 
+# The report's scenes at once (label povray: needs the references): --jobs 1 and --jobs 3 write the
+# same rows, images included (blender-area-light is sampled: its seeded runs overlap the others).
+add_test(NAME report.jobs-same
+    COMMAND ${CMAKE_COMMAND} -DCROSSCHECK=$<TARGET_FILE:crosscheck>
+            -DSCENES=${PROJECT_SOURCE_DIR}/scenes -DREFERENCES=${PROJECT_SOURCE_DIR}/references
+            -DOUT=${CMAKE_BINARY_DIR}/report-jobs "-DGLOB=blender-[al]*"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/report_jobs.cmake)
+set_tests_properties(report.jobs-same PROPERTIES LABELS povray
+    PASS_REGULAR_EXPRESSION "of --jobs 1 and --jobs 3: the same rows")
+
 # Attribution's visibility term (label povray-drift: POV-Ray renders the variants): a renderer
 # that shadows every light, its copy of the scene edited so, is named by the shadows of the light
 # stated without shadows.
