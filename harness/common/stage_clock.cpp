@@ -75,14 +75,15 @@ std::string stage_table(std::vector<StageTimes> items) {
         char head[64];
         std::snprintf(head, sizeof head, "%7.2f s  ", item.total());
         out += head + item.item + ":";
-        for (const auto& [name, s] : item.stages) {
-            out += " " + name + " " + seconds_text(s) + ",";
+        for (const auto& stage : item.stages) {
+            const std::string& name = stage.first;
+            out += " " + name + " " + seconds_text(stage.second) + ",";
             auto it = std::find_if(all.stages.begin(), all.stages.end(),
                                    [&](const auto& p) { return p.first == name; });
             if (it == all.stages.end()) {
-                all.stages.emplace_back(name, s);
+                all.stages.emplace_back(name, stage.second);
             } else {
-                it->second += s;
+                it->second += stage.second;
             }
         }
         out.back() = '\n';
