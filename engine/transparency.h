@@ -73,6 +73,11 @@ class WhittedTracer {
     void spawn(WhittedPacket& packet, int node) const;
     // The interiors containing a camera ray's origin.
     void camera_interiors(const Vec3& origin, InteriorList& inside) const;
+    // A number no other tracer of the process has: a thread's packet store outlives the scene it
+    // traced, so what it keeps of a scene (the camera's interiors) is keyed by it, not by the
+    // tracer's address, which a later tracer may reuse.
+    static std::uint64_t next_instance();
+    std::uint64_t instance_ = next_instance();
     bool within_budget(const RayCounts& sample) const {
         return sample.shadow + sample.reflection + sample.transmitted <= kMaxRaysPerCameraSample;
     }

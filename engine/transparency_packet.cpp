@@ -7,6 +7,8 @@
 // chain's next segment traced together with the others'.
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -85,11 +87,17 @@ struct WhittedPacket {
     std::vector<Chain> chains;
     int chains_size = 0;
     std::vector<int> active, next;
-    // The camera's interiors for the last origin seen (a pinhole camera has one).
-    bool camera_known = false;
+    // The camera's interiors for the last origin seen (a pinhole camera has one), and the tracer
+    // (WhittedTracer::instance_) whose scene they are of: 0 for none.
+    std::uint64_t camera_owner = 0;
     Vec3 camera_origin;
     InteriorList camera_inside;
 };
+
+std::uint64_t WhittedTracer::next_instance() {
+    static std::atomic<std::uint64_t> last{0};
+    return ++last;
+}
 
 void WhittedTracer::trace_packet(const Ray* rays, int count, Rgb* out, RayCounts& counts) const {
     thread_local WhittedPacket packet;
@@ -114,10 +122,10 @@ bool WhittedTracer::trace_trees(const Ray* rays, int count, WhittedPacket& P) co
         n.continued = false;
         n.depth = 0;
         n.sample = k;
-        if (!P.camera_known || !(P.camera_origin == rays[k].origin)) {
+        if (P.camera_owner != instance_ || !(P.camera_origin == rays[k].origin)) {
             camera_interiors(rays[k].origin, P.camera_inside);
             P.camera_origin = rays[k].origin;
-            P.camera_known = true;
+            P.camera_owner = instance_;
         }
         n.inside = P.camera_inside;
     }

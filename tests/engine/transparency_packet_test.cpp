@@ -62,6 +62,20 @@ TEST(TransparencyPackets, EveryCanonicalTransparentSceneMatchesTheRecursionBitFo
     EXPECT_GE(scenes, 10);
 }
 
+TEST(TransparencyPackets, AThreadsPacketStoreKeepsNothingOfTheSceneBefore) {
+    // The same camera origin, inside a sphere in one scene and in the open in the other: one
+    // thread traces each after the other, both ways, as the report's scenes come.
+    const std::filesystem::path dir = std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes";
+    const Scene inside = load_scene(dir / "fresnel-camera-inside.json");
+    const Scene outside = load_scene(dir / "fresnel-glass.json");
+    ASSERT_TRUE(std::get<PerspectiveCamera>(inside.camera).position ==
+                std::get<PerspectiveCamera>(outside.camera).position);
+    for (int round = 0; round < 2; ++round) {
+        expect_packets_match_recursion(inside, "fresnel-camera-inside");
+        expect_packets_match_recursion(outside, "fresnel-glass");
+    }
+}
+
 TEST(TransparencyPackets, TreesBeyondThePacketStoreAreTracedByTheRecursion) {
     // The camera inside a box of six glass planes that reflect and transmit: most rays meet
     // another plane, and at max_trace_level 24 a packet of 16 camera rays spawns more than
