@@ -305,11 +305,6 @@ void trace_rays(const WhittedTracer& tracer, const Ray* rays, const PixelSample*
                 Rgb* out, PacketScratch&, RayCounts& counts) {
     tracer.trace_packet(rays, count, out, counts);
 }
-template <typename OneRay>
-void trace_rays(const OneRay& tracer, const Ray* rays, const PixelSample*, int count, Rgb* out,
-                PacketScratch&, RayCounts& counts) {
-    for (int k = 0; k < count; ++k) out[k] = tracer.trace_primary(rays[k], counts);
-}
 // The packet scratch's lights: the local integrator's packets only.
 std::size_t light_count(const ImageTracer& tracer) {
     return tracer.light_count();
