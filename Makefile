@@ -35,7 +35,8 @@ clean:
 
 # Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, and short fuzz runs (the loader,
 # OBJ and .glb meshes, environment maps, MERL tables; tests/fuzz.cmake),
-# from one clang build of what those tests run.
+# from one clang build of what those tests run (the GoogleTest executables here are the ones
+# tests/CMakeLists.txt registers with crosscheck_gtests).
 SANITIZER_TARGETS := crosscheck engine_tests harness_tests image_io_tests stability_tests \
 	scene_loader_fuzzer obj_mesh_fuzzer glb_mesh_fuzzer environment_map_fuzzer merl_table_fuzzer
 

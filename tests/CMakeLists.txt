@@ -1,5 +1,45 @@
 include(GoogleTest)
 
+# crosscheck_gtests(TARGET LABEL SHARDS [ALONE TEST...]): a GoogleTest executable's tests. In the
+# default build each is a CTest test of its own (gtest_discover_tests), run, labelled and timed
+# alone. The sanitizer build (CROSSCHECK_SANITIZE, `make test-sanitizers`) runs the same tests in
+# SHARDS processes (GoogleTest's sharding, each shard a CTest test): a sanitized process takes
+# 0.09 CPU s to start, which one process per test pays some 550 times (docs/performance.md §7).
+# The ALONE tests, which measure their own process (its peak memory, or a child's, which starts
+# from the parent's), keep a process each. Only the executables that build builds
+# (SANITIZER_TARGETS in the Makefile) are registered so there.
+function(crosscheck_gtests target label shards)
+    cmake_parse_arguments(PARSE_ARGV 3 _arg "" "" "ALONE")
+    if(NOT CROSSCHECK_SANITIZE)
+        gtest_discover_tests(${target} PROPERTIES LABELS ${label})
+        return()
+    endif()
+    set(_flags --gtest_also_run_disabled_tests --gtest_brief=1)
+    set(_others "*")
+    foreach(_test IN LISTS _arg_ALONE)
+        add_test(NAME ${_test} COMMAND ${target} ${_flags} --gtest_filter=${_test})
+        set_tests_properties(${_test} PROPERTIES LABELS ${label})
+        string(APPEND _others ":-${_test}")
+    endforeach()
+    string(REPLACE "*:-" "-" _others "${_others}")
+    string(REPLACE ":-" ":" _others "${_others}")
+    math(EXPR _last "${shards} - 1")
+    foreach(_i RANGE ${_last})
+        set(_name ${target})
+        if(shards GREATER 1)
+            math(EXPR _n "${_i} + 1")
+            set(_name ${target}.shard-${_n}-of-${shards})
+        endif()
+        add_test(NAME ${_name} COMMAND ${target} ${_flags} --gtest_filter=${_others})
+        # Tens of seconds each: the long tests start first (COST).
+        set_tests_properties(${_name} PROPERTIES LABELS ${label} COST 30)
+        if(shards GREATER 1)
+            set_tests_properties(${_name} PROPERTIES ENVIRONMENT
+                                 "GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${_i}")
+        endif()
+    endforeach()
+endfunction()
+
 # The tests' own code only sets up and asserts: -O1 (the code under test keeps its level).
 add_compile_options($<$<CONFIG:Release>:-O1>)
 
@@ -19,7 +59,7 @@ target_compile_definitions(engine_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT
 # GoogleTest's and nlohmann/json's headers, compiled once per test executable of many files
 # rather than once per file.
 target_precompile_headers(engine_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
-gtest_discover_tests(engine_tests PROPERTIES LABELS unit)
+crosscheck_gtests(engine_tests unit 2)
 
 # Further test executables (e.g. the harness tests) go below, each with its own
 # add_executable / target_link_libraries / gtest_discover_tests(... PROPERTIES LABELS ...).
@@ -41,14 +81,15 @@ target_compile_definitions(harness_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJEC
                                                  CROSSCHECK_BINARY="$<TARGET_FILE:crosscheck>")
 add_dependencies(harness_tests crosscheck)
 target_precompile_headers(harness_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
-gtest_discover_tests(harness_tests PROPERTIES LABELS unit)
+crosscheck_gtests(harness_tests unit 2
+                  ALONE ImageInput.AnExrBombIsRefusedFromItsHeaderWithLittleMemory)
 include(${CMAKE_CURRENT_SOURCE_DIR}/browser.cmake)
 
 # Stability where methods fail (label stability): finite, bounded, continuous, deterministic.
 add_executable(stability_tests ${CMAKE_CURRENT_SOURCE_DIR}/stability/stability_test.cpp)
 target_link_libraries(stability_tests PRIVATE crosscheck_engine GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(stability_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(stability_tests PROPERTIES LABELS stability)
+crosscheck_gtests(stability_tests stability 1)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz.cmake)
 
 # Reference regeneration killed at random moments (label stability; runs POV-Ray and Blender).
@@ -352,7 +393,8 @@ set_tests_properties(example-renderer.fail PROPERTIES LABELS povray-drift RESOUR
 add_executable(image_io_tests ${CMAKE_CURRENT_SOURCE_DIR}/images/image_io_test.cpp)
 target_link_libraries(image_io_tests PRIVATE crosscheck_engine OpenImageIO::OpenImageIO GTest::gtest_main)
 target_include_directories(image_io_tests PRIVATE ${PROJECT_SOURCE_DIR})
-gtest_discover_tests(image_io_tests PROPERTIES LABELS unit)
+crosscheck_gtests(image_io_tests unit 1
+    ALONE ImageIoTest.AnExrOverTheLimitIsRefusedFromItsHeaderBeforeAnyPixelIsAllocated)
 
 # The folders are layers (label unit): every include runs down the chain scene → engine /
 # exporters → references → compare → report (docs/architecture.md).
