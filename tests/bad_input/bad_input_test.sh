@@ -224,7 +224,9 @@ j['image']={'width':1024,'height':768}; j['max_trace_level']=12; json.dump(j,ope
 j['max_trace_level']=64; json.dump(j,open('costlyglass.json','w'))"
 expect "light field over the cost bound" 2 'lfcost.json: /image: a render of about .* rays .*expected at most 1e\+10' -- "$B" render lfcost.json -o x.exr
 expect "supersampling override over the cost bound" 2 '/image: a render of about .* rays \(.* x 256 samples' -- timeout 10 "$B" render costlyglass.json -o x.exr --spp 16
-expect "recursion over the per-sample bound" 2 'nestedglass.json: /max_trace_level: one camera sample traced more than 1048576 rays' -- timeout 60 "$B" render nestedglass.json -o x.exr
+# The bound stops this render after 3.9 CPU s (13 under the sanitizers); `timeout` only ends a
+# render that would not stop, with room for a machine shared with other work.
+expect "recursion over the per-sample bound" 2 'nestedglass.json: /max_trace_level: one camera sample traced more than 1048576 rays' -- timeout 300 "$B" render nestedglass.json -o x.exr
 expect "render timeout" 1 'render slowglass.json timed out after 1 s \(--timeout\); nothing was written' -- timeout 10 "$B" render slowglass.json -o x.exr --timeout 1
 expect "render timeout not a number" 2 '--timeout: got nan, expected a finite number >= 0.001' -- "$B" render slowglass.json -o x.exr --timeout nan
 mkdir dir.exr
