@@ -4,10 +4,10 @@
 // the file's pointer naming the file and the line (OBJ) or the accessor and element (.glb).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -158,7 +158,9 @@ TEST(ObjMeshFile, TheTriangleLimitIsCheckedBeforeReading) {
 }
 
 // A polygon of 100 000 corners took tinyobjloader 30 s to triangulate; it is refused at once,
-// and one at the limit is read.
+// and one at the limit is read. "At once" is the process's processor time (std::clock), which
+// another program's load on the machine does not lengthen: 0.4 s for the whole test under the
+// sanitizers.
 TEST(ObjMeshFile, PolygonsOverTheCornerLimitAreRefused) {
     const auto polygon = [](std::size_t n) {
         std::string text, face = "f";
@@ -170,11 +172,11 @@ TEST(ObjMeshFile, PolygonsOverTheCornerLimitAreRefused) {
         return text + face + "\n";
     };
     MeshDir dir;
-    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t start = std::clock();
     dir.expect_refused("big.obj", polygon(100000),
                        "line 100001 \"f 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 "
                        "23 24 25 26 27 28 29 ...\": a polygon of 100000 corners, more than 256");
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+    EXPECT_LT(double(std::clock() - start) / CLOCKS_PER_SEC, 1.0);
     EXPECT_EQ(dir.load("limit.obj", polygon(kMaxObjPolygonVertices)).triangles.size(),
               kMaxObjPolygonVertices - 2);
 }
