@@ -85,6 +85,7 @@ endif()
 # Blender).
 add_executable(statistical_tests ${CMAKE_CURRENT_SOURCE_DIR}/statistical/area_light_test.cpp
                                  ${CMAKE_CURRENT_SOURCE_DIR}/statistical/combinations_test.cpp
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/statistical/cycles_ashikhmin_sampler_test.cpp
                                  ${CMAKE_CURRENT_SOURCE_DIR}/statistical/environment_test.cpp
                                  ${CMAKE_CURRENT_SOURCE_DIR}/statistical/global_illumination_test.cpp
                                  ${CMAKE_CURRENT_SOURCE_DIR}/statistical/light_field_test.cpp)

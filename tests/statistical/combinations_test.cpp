@@ -115,6 +115,23 @@ TEST(GiAshikhminStatistics, GlossyWeightsOnePercentOffFail) {
     });
 }
 
+// The wall's lobe alone fails the global test. The ball's alone (a third of the lobes' light)
+// moves the global Z by ±2.8, within the reference's own noise (docs/blender-mapping.md §5), but
+// its highlight fails at least 4 pixels (p < 1e-50), where the true scene's 20 seed sets fail at
+// most 2.
+TEST(GiAshikhminStatistics, EachGlossyWeightOnePercentOffShows) {
+    expect_one_percent_fails("gi-ashikhmin", [](json& j, double f) {
+        scale_rgb(j["materials"]["ashikhmin_wall"]["glossy"]["weight"], f);
+    });
+    for (double f : {1.01, 0.99}) {
+        const ZTestResult r = test_scene(
+            "gi-ashikhmin",
+            [&](json& j) { scale_rgb(j["materials"]["ashikhmin"]["glossy"]["weight"], f); }, 1);
+        EXPECT_GE(r.failing_pixels, 4) << "ball x" << f << ": " << r.summary();
+        EXPECT_LT(r.min_p, 1e-50) << "ball x" << f << ": " << r.summary();
+    }
+}
+
 TEST(GiAshikhminStatistics, NoBounceFails) {
     expect_no_bounce_fails("gi-ashikhmin");
 }
