@@ -67,25 +67,26 @@ std::string bench_chart_svg(const std::string& scene, const std::vector<BenchPoi
         const BenchPoint& b = mine[i];
         const bool engine = b.method.rfind("engine", 0) == 0;
         const std::string series = engine && b.within_tolerance ? b.method + "-within" : b.method;
-        data[series] << xy(b.median_seconds, b.rms_error) << "\n";
-        labels << xy(b.median_seconds, b.rms_error) << " " << i + 1 << "\n";
+        data[series] << xy(b.median_seconds, b.chart_error()) << "\n";
+        labels << xy(b.median_seconds, b.chart_error()) << " " << i + 1 << "\n";
         if (b.frame_seconds > 0) {
-            data["cycles-frame"] << xy(b.frame_seconds, b.rms_error) << "\n";
-            span << xy(b.frame_seconds, b.rms_error) << "\n"
-                 << xy(b.median_seconds, b.rms_error) << "\n\n";
+            data["cycles-frame"] << xy(b.frame_seconds, b.chart_error()) << "\n";
+            span << xy(b.frame_seconds, b.chart_error()) << "\n"
+                 << xy(b.median_seconds, b.chart_error()) << "\n\n";
         }
-        if (b.stated) stated << xy(b.median_seconds, b.rms_error) << "\n";
+        if (b.stated) stated << xy(b.median_seconds, b.chart_error()) << "\n";
         if (choice && choice->found && engine && b.config == choice->cheapest) {
-            cheapest << xy(b.median_seconds, b.rms_error) << "\n";
+            cheapest << xy(b.median_seconds, b.chart_error()) << "\n";
         }
-        reference = b.reference;
+        reference =
+            b.scene_rms >= 0 && choice && !choice->against.empty() ? choice->against : b.reference;
         if (b.pareto) f.push_back(b);
     }
     std::sort(f.begin(), f.end(), [](const BenchPoint& a, const BenchPoint& b) {
         return a.median_seconds < b.median_seconds;
     });
     std::ostringstream front;
-    for (const auto& b : f) front << xy(b.median_seconds, b.rms_error) << "\n";
+    for (const auto& b : f) front << xy(b.median_seconds, b.chart_error()) << "\n";
     write_text_file(dir.path() / "front.dat", front.str());
     write_text_file(dir.path() / "labels.dat", labels.str());
     std::ostringstream plot;

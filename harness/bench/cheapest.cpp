@@ -9,10 +9,6 @@ namespace {
 constexpr const char* kVerdictNames[] = {"cheapest",    "costlier",        "misses",
                                          "none within", "no stated point", "no tolerance"};
 
-bool engine_method(const std::string& method) {
-    return method.rfind("engine", 0) == 0;
-}
-
 std::string seconds_and_rms(double seconds, double rms) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.3g s (RMS %.3g)", seconds, rms);
@@ -20,6 +16,10 @@ std::string seconds_and_rms(double seconds, double rms) {
 }
 
 }  // namespace
+
+bool scene_can_state(const BenchPoint& b) {
+    return b.method.rfind("engine", 0) == 0 && b.config.find("robust off") == std::string::npos;
+}
 
 std::string stated_verdict_name(StatedVerdict verdict) {
     return kVerdictNames[static_cast<int>(verdict)];
@@ -51,17 +51,22 @@ std::string BenchChoice::summary() const {
 
 BenchChoice choose_cheapest(const std::string& scene, const std::vector<BenchPoint>& points,
                             const std::string& criterion, const std::string& tolerance,
-                            double tolerance_rms, const std::string& reason) {
+                            double tolerance_rms, const std::string& reason,
+                            const std::string& against) {
     BenchChoice c;
     c.scene = scene;
     c.criterion = criterion;
     c.tolerance = tolerance;
     c.tolerance_rms = tolerance_rms;
     c.reason = reason;
+    c.against = against;
+    const auto error = [&](const BenchPoint& b) {
+        return against.empty() ? b.rms_error : b.scene_rms;
+    };
     const BenchPoint* best = nullptr;
     const BenchPoint* stated = nullptr;
     for (const BenchPoint& b : points) {
-        if (b.scene != scene || !engine_method(b.method)) continue;
+        if (b.scene != scene || !scene_can_state(b)) continue;
         if (b.stated && !stated) stated = &b;
         if (b.within_tolerance && (!best || b.median_seconds < best->median_seconds)) best = &b;
     }
@@ -69,13 +74,13 @@ BenchChoice choose_cheapest(const std::string& scene, const std::vector<BenchPoi
         c.found = true;
         c.cheapest = best->config;
         c.cheapest_seconds = best->median_seconds;
-        c.cheapest_rms = best->rms_error;
+        c.cheapest_rms = error(*best);
     }
     if (stated) {
         c.has_stated = true;
         c.stated = stated->config;
         c.stated_seconds = stated->median_seconds;
-        c.stated_rms = stated->rms_error;
+        c.stated_rms = error(*stated);
         c.stated_within = stated->within_tolerance;
         if (best && best->median_seconds > 0)
             c.factor = stated->median_seconds / best->median_seconds;

@@ -1,11 +1,13 @@
 // The cheapest engine setting of a scene that meets its own tolerance (harness/bench/tolerance.h),
 // and what the scene's stated setting spends beyond it (docs/performance.md §8). Chosen from the
 // recorded points alone, so the bench and the report (from bench.json) say the same.
-//   cheapest: the engine point within the tolerance with the smallest median time;
+//   cheapest: among the settings a scene can state (engine points with Embree's ROBUST flag on,
+//   the engine's default: the flag is the engine's, not the scene's), the one within the
+//   tolerance with the smallest median time;
 //   the stated setting is "the cheapest" when it is within and not measurably slower (its fastest
 //   run no slower than the cheapest's slowest: the two time ranges overlap), "costlier" when it is
 //   within but slower (the scene then states why in meta.setting_reason), "misses" when it is not
-//   within the tolerance against the converged image.
+//   within the scene's own tolerance.
 #pragma once
 
 #include <string>
@@ -24,12 +26,15 @@ StatedVerdict stated_verdict_from_name(const std::string& name);
 
 struct BenchChoice {
     std::string scene;
-    std::string criterion;     // criterion_name(): "per pixel", "noise" or "none"
+    std::string criterion;     // criterion_name(): "per pixel", "z-test" or "none"
     std::string tolerance;     // BenchTolerance::description
     double tolerance_rms = 0;  // the chart's line (0: none)
-    std::string reason;        // the scene's meta.setting_reason, or empty
-    bool found = false;        // some engine point is within the tolerance
-    std::string cheapest;      // its config
+    // What the tolerance's errors (the points' scene_rms, the RMS below) are measured against,
+    // e.g. "the committed povray reference"; empty: the converged reference (rms_error).
+    std::string against;
+    std::string reason;    // the scene's meta.setting_reason, or empty
+    bool found = false;    // some engine point is within the tolerance
+    std::string cheapest;  // its config
     double cheapest_seconds = 0, cheapest_rms = 0;
     bool has_stated = false;
     std::string stated;  // the stated point's config
@@ -44,10 +49,16 @@ struct BenchChoice {
     std::string summary() const;
 };
 
-// From the points of `scene` (others are ignored): the engine points ("engine",
-// "engine-tessellation") with within_tolerance and stated as measured.
+// Whether a point is a setting the scene can state: an engine point ("engine",
+// "engine-tessellation") whose config does not switch Embree's ROBUST flag off.
+bool scene_can_state(const BenchPoint& point);
+
+// From the points of `scene` (others are ignored) that the scene can state, with
+// within_tolerance and stated as measured. The RMS figures are the points' scene_rms when
+// `against` is given, else their rms_error.
 BenchChoice choose_cheapest(const std::string& scene, const std::vector<BenchPoint>& points,
                             const std::string& criterion, const std::string& tolerance,
-                            double tolerance_rms, const std::string& reason);
+                            double tolerance_rms, const std::string& reason,
+                            const std::string& against = "");
 
 }  // namespace cc

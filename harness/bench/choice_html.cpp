@@ -18,7 +18,7 @@ std::string verdict_text(const BenchChoice& c) {
                    (c.reason.empty() ? std::string(": no reason in the scene's meta")
                                      : ": " + html_escape(c.reason));
         case StatedVerdict::kMisses:
-            return "the stated setting misses the tolerance against the converged image (" +
+            return "the stated setting misses the scene's own tolerance (" +
                    format_number("%.3g", c.factor) + "&times; the cheapest's time)" +
                    (c.reason.empty() ? std::string() : ": " + html_escape(c.reason));
         case StatedVerdict::kNoneWithin:
@@ -73,8 +73,11 @@ std::string points_table_html(const std::string& scene, const std::vector<BenchP
                               const BenchChoice* choice) {
     std::ostringstream h;
     h << "<table class=\"bench-points\" data-scene=\"" << html_escape(scene)
-      << "\"><thead><tr><th>#</th><th>method</th><th>setting</th><th>time s</th><th>RMS</th>"
-         "<th>within</th></tr></thead>\n<tbody>\n";
+      << "\"><thead><tr><th>#</th><th>method</th><th>setting</th><th>time s</th>"
+      << (choice && !choice->against.empty()
+              ? "<th>RMS vs " + html_escape(choice->against) + "</th>"
+              : std::string())
+      << "<th>RMS vs converged</th><th>within</th><th>note</th></tr></thead>\n<tbody>\n";
     const auto numbered = bench_chart_points(scene, points);
     for (std::size_t i = 0; i < numbered.size(); ++i) {
         const BenchPoint& b = numbered[i];
@@ -87,8 +90,14 @@ std::string points_table_html(const std::string& scene, const std::vector<BenchP
         h << "<tr" << (cheapest ? " class=\"cheapest\"" : "") << "><td>" << i + 1 << "</td><td>"
           << html_escape(b.method) << "</td><td>" << html_escape(b.config)
           << (b.stated ? " <b>(stated)</b>" : "") << (cheapest ? " <b>(cheapest within)</b>" : "")
-          << "</td><td>" << time << "</td><td>" << format_number("%.3g", b.rms_error) << "</td><td>"
-          << (b.within_tolerance ? "yes" : "no") << "</td></tr>\n";
+          << "</td><td>" << time << "</td><td>";
+        if (choice && !choice->against.empty()) {
+            h << (b.scene_rms >= 0 ? format_number("%.3g", b.scene_rms) : std::string("-"))
+              << "</td><td>";
+        }
+        h << format_number("%.3g", b.rms_error) << "</td><td>"
+          << (b.within_tolerance ? "yes" : "no") << "</td><td>" << html_escape(b.note)
+          << "</td></tr>\n";
     }
     h << "</tbody></table>\n";
     return h.str();

@@ -14,9 +14,11 @@ namespace cc {
 // What the marks of every chart mean (harness/bench/chart.h), for the pages' text.
 inline constexpr const char* kChartLegend =
     "Each point carries the number of its row in the table beside the chart, which names its "
-    "setting. The dashed green line is the scene's tolerance (per pixel: the largest RMS error an "
-    "image within it can have; noise: the committed reference's own standard error); engine points "
-    "within the tolerance are filled, the others open; the purple square is the scene's stated "
+    "setting. The dashed green line is the scene's tolerance, on the RMS error against the "
+    "committed reference its own test compares with (per pixel: the largest RMS error an image "
+    "that passes can have; z-test: the stated setting's own error, which a point must not exceed "
+    "besides passing the z-test); engine points within the tolerance are filled, the others open; "
+    "the purple square is the scene's stated "
     "setting, the black ring the cheapest within the tolerance. A Cycles point stands at its "
     "process time (filled diamond), joined to its frame time (open diamond).";
 

@@ -23,7 +23,8 @@ Image cycles_converged(const Scene& scene, const CyclesSweep& sweep) {
 
 std::vector<BenchPoint> cycles_points(const Scene& scene, const std::string& name,
                                       const Image& reference, const std::string& reference_label,
-                                      const CyclesSweep& sweep, Progress& progress) {
+                                      const CyclesSweep& sweep, Progress& progress,
+                                      const PointJudge& judge) {
     std::vector<BenchPoint> points;
     for (const int samples : sweep.samples) {
         const std::string config = std::to_string(samples) + " samples, box 1 px";
@@ -50,6 +51,7 @@ std::vector<BenchPoint> cycles_points(const Scene& scene, const std::string& nam
                       last.frame_seconds);
         b.note = note;
         b.frame_seconds = last.frame_seconds;
+        if (judge) judge(b, last.image);
         points.push_back(b);
     }
     return points;

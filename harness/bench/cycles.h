@@ -4,6 +4,7 @@
 // timed over fewer runs than the engine's; each point records how many.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,10 +32,15 @@ struct CyclesSweep {
 // engine's 8×8 sub-pixel grid, as POV-Ray's reference.
 Image cycles_converged(const Scene& scene, const CyclesSweep& sweep);
 
+// Judges a point by its image against the scene's own tolerance (harness/bench/tolerance.h).
+using PointJudge = std::function<void(BenchPoint&, const Image&)>;
+
 // One point per sample count: seed 1, box filter of width 1 px, the error against `reference`
-// measured as for every other point (Cycles' noise included).
+// measured as for every other point (Cycles' noise included), and `judge` (when given) called
+// with its image.
 std::vector<BenchPoint> cycles_points(const Scene& scene, const std::string& name,
                                       const Image& reference, const std::string& reference_label,
-                                      const CyclesSweep& sweep, Progress& progress);
+                                      const CyclesSweep& sweep, Progress& progress,
+                                      const PointJudge& judge = {});
 
 }  // namespace cc

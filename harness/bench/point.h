@@ -14,11 +14,16 @@ struct BenchPoint {
     int runs = 0;           // timed runs behind the median, min and max
     double median_seconds = 0, min_seconds = 0, max_seconds = 0;
     double rms_error = 0, max_error = 0;  // against the converged reference
-    bool pareto = false;                  // on the scene's front: no point faster and better
-    std::string note;                     // e.g. Blender's own frame time within the wall time
+    bool pareto = false;  // on the scene's front: no point faster and better (chart_error)
+    std::string note;     // e.g. Blender's own frame time within the wall time
     // Cycles: Blender's own frame time (summed over the lights), beside median_seconds, which is
     // its whole process; 0 for the others.
     double frame_seconds = 0;
+    // RMS error against the committed reference the scene's own test compares with, which the
+    // tolerance judges (harness/bench/tolerance.h); negative when the scene has none.
+    double scene_rms = -1;
+    // The error the scene's chart plots: scene_rms when measured, else rms_error.
+    double chart_error() const { return scene_rms >= 0 ? scene_rms : rms_error; }
     bool within_tolerance = false;  // meets the scene's own tolerance (harness/bench/tolerance.h)
     bool stated = false;            // the scene's settings as its file states them
 };

@@ -54,6 +54,7 @@ BenchPoint read_point(const Field& f) {
     read_optional(f, "frame_s", b.frame_seconds, as_number);
     read_optional(f, "within_tolerance", b.within_tolerance, as_boolean);
     read_optional(f, "stated", b.stated, as_boolean);
+    read_optional(f, "scene_rms", b.scene_rms, as_number);
     return b;
 }
 
@@ -64,6 +65,7 @@ BenchChoice read_choice(const Field& f) {
     c.tolerance = required(f, "tolerance").string();
     c.tolerance_rms = required(f, "tolerance_rms").number();
     c.reason = required(f, "reason").string();
+    read_optional(f, "against", c.against, as_string);
     c.found = as_boolean(required(f, "found"));
     c.cheapest = required(f, "cheapest").string();
     c.cheapest_seconds = required(f, "cheapest_s").number();

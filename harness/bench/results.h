@@ -4,14 +4,15 @@
 //    "provenance": {"date", "command", "threads", "runs", "crosscheck_version"},
 //    "points": [{"scene", "method", "config", "reference", "runs", "median_s", "min_s", "max_s",
 //                "rms_error", "max_error", "pareto", "note", "frame_s", "within_tolerance",
-//                "stated"}, …],
+//                "stated", "scene_rms"}, …],
 //    "skips": [{"scene", "method", "reason"}, …],
 //    "perf": [{"group", "what", "engine_s", "other_s", "ratio", "note"}, …],
-//    "choices": [{"scene", "criterion", "tolerance", "tolerance_rms", "reason", "found",
+//    "choices": [{"scene", "criterion", "tolerance", "tolerance_rms", "against", "reason", "found",
 //                 "cheapest", "cheapest_s", "cheapest_rms", "has_stated", "stated", "stated_s",
 //                 "stated_rms", "stated_within", "factor", "verdict"}, …]}
-// (harness/bench/cheapest.h). A bench.json without "choices" or the points' last three keys is
-// read without them: no choice, no tolerance line, no point marked.
+// (harness/bench/cheapest.h). A bench.json without "choices" or the points' last four keys is
+// read without them: no choice, no tolerance line, no point marked; without "scene_rms" and
+// "against", its charts plot rms_error.
 // A bench.json from before the report embedded it has no version, provenance or skips, and its
 // points only scene, method, config, median_s, min_s, max_s, rms_error, max_error and pareto: it
 // is read, with what it lacks marked. Every key that is there must have its type: otherwise

@@ -78,9 +78,9 @@ void mark_pareto(std::vector<BenchPoint>& points, std::size_t from) {
         points[i].pareto = true;
         for (std::size_t j = from; j < points.size(); ++j) {
             const bool faster = points[j].median_seconds <= points[i].median_seconds;
-            const bool better = points[j].rms_error <= points[i].rms_error;
+            const bool better = points[j].chart_error() <= points[i].chart_error();
             const bool strictly = points[j].median_seconds < points[i].median_seconds ||
-                                  points[j].rms_error < points[i].rms_error;
+                                  points[j].chart_error() < points[i].chart_error();
             if (j != i && faster && better && strictly) points[i].pareto = false;
         }
     }
@@ -105,6 +105,21 @@ void mark_stated(std::vector<BenchPoint>& points, std::size_t from, const std::s
     if (matches != 1) return;
     same->stated = true;
     points.pop_back();
+}
+
+// A z-tested scene's RMS condition (harness/bench/tolerance.h): an engine point that passed the
+// z-test is within when its RMS error against the committed reference is at most the stated
+// point's. Returns that RMS, the chart's line (0 without a stated point: none is within).
+double apply_stated_rms(std::vector<BenchPoint>& points, std::size_t from) {
+    const auto stated = std::find_if(points.begin() + std::ptrdiff_t(from), points.end(),
+                                     [](const BenchPoint& b) { return b.stated; });
+    const double line = stated == points.end() ? 0 : stated->scene_rms;
+    for (std::size_t i = from; i < points.size(); ++i) {
+        BenchPoint& b = points[i];
+        if (b.method.rfind("engine", 0) != 0) continue;
+        b.within_tolerance = within_z_tolerance({b.within_tolerance, b.scene_rms, ""}, line);
+    }
+    return std::max(line, 0.0);
 }
 
 // The engine's sweep: sub-light grids of area lights, supersampling per axis, Embree's robust
@@ -200,44 +215,60 @@ void sweep_scene(const Scene& scene, const BenchPlan& plan, const BenchOptions& 
     const std::string ref_label = reference_label(plan.reference);
     p.step(name + ": converged reference, " + ref_label);
     const Image reference = converged(scene, plan.reference, o);
-    const BenchTolerance tolerance =
-        bench_tolerance(scene, reference, o.references_dir,
-                        plan.reference == BenchReference::kCycles ? "blender" : "povray");
+    // The scene's own tolerance, against the committed reference its own test compares with
+    // (harness/bench/tolerance.h).
+    const BenchTolerance tolerance = bench_tolerance(
+        scene, o.references_dir, plan.reference == BenchReference::kCycles ? "blender" : "povray");
+    const bool z_tested = tolerance.criterion == BenchCriterion::kZTest;
     const std::size_t first = result.points.size();
+    // A point's error against the converged image, and against the committed reference with the
+    // scene's test: per pixel for every method (an engine point's with the reference renderer's
+    // known bound); the z-test for the engine's points only, from their seeded runs (`seeded`),
+    // its RMS condition applied once the stated point is known (below).
+    auto judge = [&](BenchPoint& b, const Image& image, const std::vector<Image>& seeded,
+                     const DifferenceBound& bound) {
+        ToleranceTest test;
+        if (tolerance.criterion == BenchCriterion::kPerPixel) {
+            test = per_pixel_test(tolerance, scene, image, bound);
+        } else if (z_tested && seeded.size() >= 2) {
+            test = z_test_of_runs(tolerance, seeded);
+        } else if (z_tested) {
+            test.rms = rms_error(image, tolerance.reference.image, nullptr);
+            test.note = "not z-tested: one image, no seeded runs";
+        }
+        b.scene_rms = test.rms;
+        b.within_tolerance = test.pass;
+        if (!test.note.empty()) b.note = b.note.empty() ? test.note : b.note + "; " + test.note;
+    };
     auto add = [&](const std::string& method, const std::string& config, int runs, const Timing& t,
-                   const Image& image) {
+                   const Image& image, const std::vector<Image>& seeded = {},
+                   const DifferenceBound& bound = {}) {
         BenchPoint b = measured_point(name, method, config, ref_label, runs, t, image, reference);
-        b.within_tolerance = meets_tolerance(tolerance, image, reference, b.rms_error);
+        judge(b, image, seeded, bound);
         result.points.push_back(std::move(b));
     };
-    // POV-Ray's pixels that its last-occluder shadow cache may darken are explained as `check`
-    // explains them (docs/references.md, "Explained pixels"). The bound is asked for only for a
-    // point that fails per pixel with its RMS under the line: the only ones it could bring within.
-    auto explain_shadow_cache = [&](BenchPoint& b, const Scene& s, const RenderOptions& ro,
-                                    const Image& image) {
-        if (b.within_tolerance || tolerance.criterion != BenchCriterion::kPerPixel ||
-            plan.reference != BenchReference::kPovray || b.rms_error > tolerance.line_rms) {
-            return;
-        }
-        Explained explained;
-        const Image excused = excuse_explained(
-            image, reference, {shadow_cache_bound(s, ro), false, "the shadow-cache bound"},
-            tolerance.thresholds.fail, explained);
-        if (explained.pixels == 0) return;
-        b.within_tolerance =
-            compare_images(image, excused, tolerance.thresholds).verdict != Verdict::kFail;
-        b.note = std::to_string(explained.pixels) + " pixels explained by the shadow-cache bound";
-    };
+    // An engine point: timed over the runs; on a z-tested scene, those are kEngineSeeds seeded
+    // runs at least (with_seed_offset 0, 1, …, as the report's estimate), and the z-test takes
+    // the first kEngineSeeds. Its image is the first run's: the scene's own seeds.
     auto engine_point = [&](const Scene& s, int spp, bool robust, const std::string& config) {
         p.step(name + ": engine " + config);
         RenderOptions ro;
         ro.supersampling = spp;
         ro.threads = o.threads;
         ro.embree.robust = robust;
+        const int runs = z_tested ? std::max(o.runs, kEngineSeeds) : o.runs;
         Image image;
-        const Timing t = time_runs(o.runs, [&] { image = render(s, ro); });
-        add("engine", config, o.runs, t, image);
-        explain_shadow_cache(result.points.back(), s, ro, image);
+        std::vector<Image> seeded;
+        std::vector<double> seconds;
+        for (int r = 0; r < runs; ++r) {
+            const Scene run = z_tested ? with_seed_offset(s, unsigned(r % kEngineSeeds)) : s;
+            Image im;
+            seconds.push_back(time_once([&] { im = render(run, ro); }));
+            if (r == 0) image = im;
+            if (z_tested && r < kEngineSeeds) seeded.push_back(std::move(im));
+        }
+        add("engine", config, runs, summarize_seconds(seconds), image, seeded,
+            known_bound(s, tolerance.renderer, ro));
     };
     std::vector<Scene> variants = {scene};
     std::vector<std::string> variant_names = {""};
@@ -302,13 +333,20 @@ void sweep_scene(const Scene& scene, const BenchPlan& plan, const BenchOptions& 
         }
     }
     if (plan.cycles_points) {
-        const auto points = cycles_points(scene, name, reference, ref_label, o.cycles, p);
+        const auto points =
+            cycles_points(scene, name, reference, ref_label, o.cycles, p,
+                          [&](BenchPoint& b, const Image& image) { judge(b, image, {}, {}); });
         result.points.insert(result.points.end(), points.begin(), points.end());
     }
     mark_pareto(result.points, first);
+    double line_rms = tolerance.line_rms;
+    if (z_tested) line_rms = apply_stated_rms(result.points, first);
     result.choices.push_back(
         choose_cheapest(name, result.points, criterion_name(tolerance.criterion),
-                        tolerance.description, tolerance.line_rms, scene.meta.setting_reason));
+                        tolerance.description, line_rms, scene.meta.setting_reason,
+                        tolerance.criterion == BenchCriterion::kNone
+                            ? ""
+                            : "the committed " + tolerance.renderer + " reference"));
 }
 
 }  // namespace cc

@@ -24,7 +24,7 @@ void write_bench(const BenchResult& r, const std::filesystem::path& out) {
     std::filesystem::create_directories(out);
     std::ostringstream csv;
     csv << "scene,method,config,reference,runs,median_s,min_s,max_s,rms_error,max_error,pareto,"
-           "note,frame_s,within_tolerance,stated\n";
+           "note,frame_s,within_tolerance,stated,scene_rms\n";
     const BenchProvenance& pv = r.provenance;
     nlohmann::json j = {{"crosscheck_bench", 1},
                         {"provenance",
@@ -42,7 +42,8 @@ void write_bench(const BenchResult& r, const std::filesystem::path& out) {
             << csv_field(b.reference) << "," << b.runs << "," << b.median_seconds << ","
             << b.min_seconds << "," << b.max_seconds << "," << b.rms_error << "," << b.max_error
             << "," << (b.pareto ? 1 : 0) << "," << csv_field(b.note) << "," << b.frame_seconds
-            << "," << (b.within_tolerance ? 1 : 0) << "," << (b.stated ? 1 : 0) << "\n";
+            << "," << (b.within_tolerance ? 1 : 0) << "," << (b.stated ? 1 : 0) << ","
+            << b.scene_rms << "\n";
         j["points"].push_back({{"scene", b.scene},
                                {"method", b.method},
                                {"config", b.config},
@@ -57,13 +58,15 @@ void write_bench(const BenchResult& r, const std::filesystem::path& out) {
                                {"note", b.note},
                                {"frame_s", b.frame_seconds},
                                {"within_tolerance", b.within_tolerance},
-                               {"stated", b.stated}});
+                               {"stated", b.stated},
+                               {"scene_rms", b.scene_rms}});
     }
     for (const auto& c : r.choices) {
         j["choices"].push_back({{"scene", c.scene},
                                 {"criterion", c.criterion},
                                 {"tolerance", c.tolerance},
                                 {"tolerance_rms", c.tolerance_rms},
+                                {"against", c.against},
                                 {"reason", c.reason},
                                 {"found", c.found},
                                 {"cheapest", c.cheapest},
@@ -109,10 +112,12 @@ void write_bench(const BenchResult& r, const std::filesystem::path& out) {
          "td{background:#eef6ee}table{border-collapse:collapse}"
          "td,th{border-bottom:1px solid #ddd;padding:.3em .6em;font-size:.9em;text-align:left}"
          "</style></head><body>\n<h1>crosscheck bench: speed against accuracy</h1>\n"
-         "<p>Error (RMS against the scene's converged reference, named on each chart: POV-Ray "
-         "supersampled 8x8, else Cycles 8x8, else the engine's own 8x8) against time (median of "
-         "the runs: see the runs column of bench.csv; Cycles points are timed over fewer runs, "
-         "one Blender process per point, its start-up included), log-log; the grey line is the "
+         "<p>Error against time: on a scene with a tolerance, the RMS error against the "
+         "committed reference its own test compares with (named on its chart); else against the "
+         "converged reference (POV-Ray supersampled 8x8, else Cycles 8x8, else the engine's own "
+         "8x8), which the tables give beside it for every point. Time: the median of the runs "
+         "(see the runs column of bench.csv; Cycles points are timed over fewer runs, one "
+         "Blender process per point, its start-up included). Log-log; the grey line is the "
          "Pareto front. "
       << kChartLegend << "</p>\n";
     if (!r.choices.empty()) {

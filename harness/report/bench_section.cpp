@@ -80,8 +80,9 @@ void charts(std::ostringstream& h, const std::vector<BenchPoint>& points,
     const auto scenes = bench_chart_scenes(points);
     h << "<h3>Error against time</h3>\n<p class=\"small\">" << points.size() << " points on "
       << scenes.size() << (scenes.size() == 1 ? " scene." : " scenes.")
-      << " RMS error against each scene's converged reference (named on the chart) "
-         "against the median time, log-log; the grey line is the Pareto front. "
+      << " RMS error (on a scene with a tolerance, against the committed reference its own test "
+         "compares with; else against its converged reference; named on the chart) against the "
+         "median time, log-log; the grey line is the Pareto front. "
       << kChartLegend << "</p>\n<div class=\"charts\">";
     for (const auto& scene : scenes) {
         const BenchChoice* c = choice_for(scene, choices);
