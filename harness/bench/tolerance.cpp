@@ -114,8 +114,14 @@ ToleranceTest per_pixel_test(const BenchTolerance& t, const Scene& scene, const 
     if (c.result.verdict == Verdict::kFail && bound &&
         compare_images(image, explain_every_candidate(image, ref, t.thresholds.fail), t.thresholds)
                 .verdict != Verdict::kFail) {
-        c = check_against(scene, image, t.reference, bound);
+        const ComputedBound computed = bound();
+        c = check_against(scene, image, t.reference, [&] { return computed; });
         if (c.explained.pixels > 0) {
+            // As `check`, the explained pixels are left out of the figures: the RMS error is
+            // against the reference with them replaced by the image's.
+            Explained again;
+            r.rms = rms_error(
+                image, excuse_explained(image, ref, computed, t.thresholds.fail, again), nullptr);
             r.note = std::to_string(c.explained.pixels) + " pixels explained by " + c.explained.by;
         }
     }

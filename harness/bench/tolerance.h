@@ -6,7 +6,8 @@
 //     comparison (harness/compare/scene_check.h), the scene's meta.tolerance with idiff's
 //     semantics, a renderer's known bound (POV-Ray's shadow cache) explaining what it can. Its
 //     line on the chart is the largest RMS error an image that passes can have over the pixels
-//     it judges, √((1 − p)·fail² + p·hard²) with p = fail_percent / 100.
+//     it judges (the chart's error leaves the explained ones out, as `check` leaves them out of
+//     its figures), √((1 − p)·fail² + p·hard²) with p = fail_percent / 100.
 //   z-test (a statistical reference): the report's test (harness/compare/statistical.h) on the
 //     point's mean over kEngineSeeds seeded runs, with the report's thresholds, and the RMS error
 //     of the point's image against the reference at most the stated setting's. The z-test alone
@@ -53,7 +54,9 @@ BenchTolerance bench_tolerance(const Scene& scene, const std::filesystem::path& 
 
 struct ToleranceTest {
     bool pass = false;
-    double rms = -1;   // RMS error of the point's image against the committed reference
+    // RMS error of the point's image against the committed reference (kPerPixel: over the pixels
+    // the comparison judges, those a bound explains left out, as `check` leaves them out).
+    double rms = -1;
     std::string note;  // what the test found, for the point's note
 };
 

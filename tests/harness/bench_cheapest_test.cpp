@@ -227,6 +227,7 @@ TEST(BenchTolerance, AOneSidedBoundIsAskedForOnlyWhenItCouldBringTheImageWithin)
     EXPECT_EQ(asked, 1);
     EXPECT_NE(explained.note.find("2 pixels explained by a synthetic bound"), std::string::npos)
         << explained.note;
+    EXPECT_DOUBLE_EQ(explained.rms, 0) << "the explained pixels are left out of its error";
     Image darker = c.t.reference.image;
     darker.pixels[0] -= 0.03f;
     darker.pixels[3] -= 0.03f;
