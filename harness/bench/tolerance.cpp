@@ -139,7 +139,9 @@ ToleranceTest z_test_of_runs(const BenchTolerance& t, const std::vector<Image>& 
     const MeanVariance m = mean_and_variance(runs);
     const ZTestResult z = z_test(m.mean, m.variance, t.reference.image, t.variance, t.z);
     r.pass = z.pass();
-    r.note = std::to_string(runs.size()) + " seeded runs, " + z.summary();
+    r.note = std::to_string(runs.size()) + " seeded runs; z-test " + (r.pass ? "PASS" : "FAIL") +
+             ": " + std::to_string(z.failing_pixels) + " of " + std::to_string(z.pixels) +
+             " pixels fail, global p " + number("%.3g", z.global_p);
     return r;
 }
 
