@@ -120,8 +120,9 @@ TEST(CyclesAshikhminSampler, FlippedHalfVectorsBrightenGrazingViews) {
 // farthest a filtered Cycles sample lies from it (0.01 px, docs/cycles-facts.md §2.4), at a view
 // where Cycles' furnace excess is below kCameraExcess of the lobe's light: Cycles is unbiased at
 // the camera's vertex to within that (docs/blender-mapping.md §5). Framed with the ball of
-// `gi-glossy` (centre (0.3, 0.45, −0.2), radius 0.45) the ball's smallest cos_o was 0.038, at
-// pixel (29, 31), where the excess is ~35 %.
+// `gi-glossy` (centre (0.3, 0.45, −0.2), radius 0.45) this test fails: the ball's smallest
+// cos_o is 0.005 (a filter sample of a pixel whose centre passes 0.0008 px outside the
+// silhouette), where the excess is 94 %; (29, 31)'s centre sees it at 0.038.
 constexpr double kCameraExcess = 1e-3;
 
 TEST(CyclesAshikhminSampler, GiAshikhminShowsNoBiasedView) {
