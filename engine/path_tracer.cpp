@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "engine/sampling.h"
 #include "engine/shading.h"
@@ -69,8 +70,8 @@ Rgb PathTracer::direct_sampled(const Material& m, const SurfaceHit& hit, const V
                     source.for_each_jittered_arrival(
                         hit.point,
                         [&](int i, int j) {
-                            return xi.sequence.pair(xi.index,
-                                                    pair + static_cast<std::uint32_t>(j * n + i));
+                            return xi.sequence->pair(xi.index,
+                                                     pair + static_cast<std::uint32_t>(j * n + i));
                         },
                         [&](const LightArrival& a) {
                             sum += lighting_.arrival_light(
@@ -158,6 +159,202 @@ Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uin
     return radiance;
 }
 
+namespace {
+
+// One lane's next-event term at a hit of continue_packet, in continue_path's order of sums: its
+// value with the light seen, and its shadow ray (an index among the lane's), or -1 for a term
+// that asked for none or was seen already.
+struct BounceTerm {
+    Rgb value;
+    int ray = -1;
+};
+struct BounceShadowRay {
+    Vec3 direction;
+    double distance = 0;
+    bool blocked = false;
+};
+// Per thread, reused from bounce to bounce: a lane's terms and shadow rays at its hit.
+struct BounceLanes {
+    std::array<std::vector<BounceTerm>, 16> terms;
+    std::array<std::vector<BounceShadowRay>, 16> rays;
+};
+thread_local BounceLanes path_bounce_lanes;
+
+}  // namespace
+
+void PathTracer::continue_packet(PathLanes& lanes, std::uint64_t path, RayCounts& counts) const {
+    BounceLanes& scratch = path_bounce_lanes;
+    std::array<Ray, 16> rays;
+    std::array<int, 16> lane_of{};
+    std::array<RayInterval, 16> ranges;
+    ranges.fill({kMinHitDistance, kMaxDistance});
+    std::array<std::optional<SurfaceHit>, 16> hits;
+    std::array<Vec3, 16> normals;
+    std::array<const Material*, 16> materials{};
+    std::array<Rgb, 16> unsampled;
+    std::array<BounceTerm, 16> environment;
+    ShadowOrigins origins;
+    ShadowPacket packet;
+    ShadowTargets targets;
+    std::array<bool, 16> blocked{};
+    const bool importance =
+        environment_ && environment_->environment().sampling == EnvironmentSampling::kImportance;
+    for (int b = 1; b <= gi_.bounces + 1; ++b) {
+        // The alive lanes, packed: slot j is lane lane_of[j].
+        int count = 0;
+        for (int k = 0; k < lanes.count; ++k) {
+            if (!lanes.alive[k]) continue;
+            lane_of[count] = k;
+            rays[count++] = lanes.ray[k];
+        }
+        if (count == 0) return;
+        geometry_.intersect16(rays.data(), count, ranges.data(), hits.data(), false);
+        origins.count = count;
+        std::size_t deepest = 0;
+        for (int j = 0; j < count; ++j) {
+            const int k = lane_of[j];
+            origins.present[j] = false;
+            if (!hits[j]) {
+                lanes.radiance[k] +=
+                    lanes.throughput[k] * missed(rays[j].direction, lanes.bsdf_pdf[k]);
+                lanes.alive[k] = false;
+                continue;
+            }
+            const SurfaceHit& hit = *hits[j];
+            const Vec3& D = rays[j].direction;
+            const Vec3 N = dot(hit.normal, D) > 0 ? -hit.normal : hit.normal;
+            const Material& m = scene_.materials[scene_.objects[hit.object].material];
+            if (m.emission) lanes.radiance[k] += lanes.throughput[k] * *m.emission;
+            if (b == gi_.bounces + 1) {
+                lanes.alive[k] = false;
+                continue;
+            }
+            normals[j] = N;
+            materials[j] = &m;
+            PathNumbers& xi = lanes.xi[k];
+            xi.first_pair = static_cast<std::uint32_t>(b) * pairs_per_vertex_;
+            unsampled[j] = direct_unsampled(m, hit, N, D, counts);
+            std::vector<BounceTerm>& terms = scratch.terms[j];
+            std::vector<BounceShadowRay>& shadow = scratch.rays[j];
+            terms.clear();
+            shadow.clear();
+            // The term's value with the light seen, and its ray where it asks for one.
+            const auto deferred = [&](const Vec3& direction, double distance, double seen) {
+                return [&shadow, direction, distance, seen](const LightArrival&) {
+                    shadow.push_back({direction, distance});
+                    return seen;
+                };
+            };
+            std::uint32_t pair = xi.first_pair + kStrataPair;
+            for (const ActiveLight& active : lights_) {
+                std::visit(
+                    [&](const auto& source) {
+                        using Source = std::decay_t<decltype(source)>;
+                        if constexpr (std::is_same_v<Source, lights::RectArea>) {
+                            const int g = source.grid();
+                            source.for_each_jittered_arrival(
+                                hit.point,
+                                [&](int i, int jj) {
+                                    return xi.sequence->pair(
+                                        xi.index, pair + static_cast<std::uint32_t>(jj * g + i));
+                                },
+                                [&](const LightArrival& a) {
+                                    const std::size_t before = shadow.size();
+                                    const Rgb value = lighting_.arrival_light(
+                                        m, *active.light, N, D, a,
+                                        deferred(a.to_light, a.distance, 1.0));
+                                    terms.push_back({value, shadow.size() > before
+                                                                ? static_cast<int>(before)
+                                                                : -1});
+                                });
+                            pair += static_cast<std::uint32_t>(source.strata());
+                        } else if constexpr (Source::kSampled) {
+                            for (int c = 0; c < source.cells(); ++c) {
+                                source.for_each_arrival(
+                                    c, hit.point, path, [&](const LightArrival& a) {
+                                        terms.push_back({lighting_.arrival_light(
+                                                             m, *active.light, N, D, a,
+                                                             [&](const LightArrival& stratum) {
+                                                                 return RayVisibility::seen(
+                                                                     geometry_, hit, stratum, {},
+                                                                     counts);
+                                                             }),
+                                                         -1});
+                                    });
+                            }
+                        }
+                    },
+                    active.source);
+            }
+            environment[j] = {};
+            if (importance) {
+                const Uniform2 u = xi.pair(kLightPair);
+                if (const auto s = environment_->sample(u.x1, u.x2)) {
+                    // As environment_sample().
+                    const double weight =
+                        power_weight_over_pdf(s->pdf, dot(N, s->direction) / std::numbers::pi);
+                    const std::size_t before = shadow.size();
+                    environment[j].value = lighting_.environment_arrival(
+                        m, N, D, {s->direction, INFINITY, s->radiance * (1 / std::numbers::pi)},
+                        deferred(s->direction, INFINITY, weight));
+                    if (shadow.size() > before) environment[j].ray = static_cast<int>(before);
+                }
+            }
+            origins.present[j] = true;
+            origins.point[j] = hit.point;
+            origins.t_min[j] = shadow_epsilon(hit.point);
+            origins.from[j] = hit.object;
+            deepest = std::max(deepest, shadow.size());
+        }
+        if (deepest > 0) {
+            geometry_.set_shadow_origins(origins, packet);
+            for (std::size_t r = 0; r < deepest; ++r) {
+                for (int j = 0; j < count; ++j) {
+                    targets.active[j] = origins.present[j] && r < scratch.rays[j].size();
+                    if (!targets.active[j]) continue;
+                    const BounceShadowRay& ray = scratch.rays[j][r];
+                    targets.direction[j] = ray.direction;
+                    targets.t_max[j] = shadow_interval_for(origins.t_min[j], ray.distance).t_max;
+                    ++counts.shadow;
+                }
+                geometry_.occluded16(packet, targets, blocked.data());
+                for (int j = 0; j < count; ++j) {
+                    if (targets.active[j]) scratch.rays[j][r].blocked = blocked[j];
+                }
+            }
+        }
+        for (int j = 0; j < count; ++j) {
+            if (!origins.present[j]) continue;
+            const int k = lane_of[j];
+            const std::vector<BounceShadowRay>& shadow = scratch.rays[j];
+            const auto seen = [&](const BounceTerm& term) {
+                return term.ray < 0 || !shadow[static_cast<std::size_t>(term.ray)].blocked
+                           ? term.value
+                           : Rgb{};
+            };
+            // continue_path's direct_unsampled + direct_sampled + environment_sample.
+            Rgb sampled;
+            for (const BounceTerm& term : scratch.terms[j]) sampled += seen(term);
+            const Rgb direct = unsampled[j] + sampled + seen(environment[j]);
+            lanes.radiance[k] += lanes.throughput[k] * direct;
+            if (b == gi_.bounces && !last_hit_adds_) {
+                lanes.alive[k] = false;
+                continue;
+            }
+            const auto next =
+                scatter(*materials[j], normals[j], rays[j].direction, lanes.xi[k].pair(kBsdfPair));
+            if (!next) {
+                lanes.alive[k] = false;
+                continue;
+            }
+            lanes.throughput[k] = lanes.throughput[k] * next->weight;
+            lanes.bsdf_pdf[k] = next->pdf;
+            lanes.ray[k] = {hits[j]->point, next->direction};
+            ++counts.reflection;
+        }
+    }
+}
+
 Rgb PathTracer::trace_primary(const Ray& ray, const PixelSample& at, RayCounts& counts) const {
     const auto hit = geometry_.intersect(ray, kMinHitDistance, kMaxDistance);
     if (!hit) {
@@ -175,7 +372,8 @@ Rgb PathTracer::trace_primary(const Ray& ray, const PixelSample& at, RayCounts& 
     // environment's light sample and the next direction.
     radiance += direct_unsampled(m, *hit, N, D, counts);
     const auto n = static_cast<std::uint32_t>(gi_.samples);
-    PathNumbers xi{pixel_sequence(gi_.seed, at), 0, 0};
+    const PixelSequence sequence = pixel_sequence(gi_.seed, at);
+    PathNumbers xi{&sequence, 0, 0};
     Rgb paths;
     for (std::uint32_t i = 0; i < n; ++i) {
         xi.index = at.sub * n + i;
@@ -235,6 +433,8 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
     for (int k = 0; k < count; ++k) sequences[k] = pixel_sequence(gi_.seed, at[k]);
     ShadowTargets targets;
     std::array<bool, 16> blocked{};
+    PathLanes lanes;
+    std::array<bool, 16> started{};
     const auto n = static_cast<std::uint32_t>(gi_.samples);
     for (std::uint32_t i = 0; i < n; ++i) {
         std::size_t deepest = 0;
@@ -245,7 +445,7 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
             const Material& m = *materials[k];
             const Vec3& N = normals[k];
             const Vec3& D = rays[k].direction;
-            const PathNumbers xi{sequences[k], at[k].sub * n + i, 0};
+            const PathNumbers xi{&sequences[k], at[k].sub * n + i, 0};
             ShadowedTerm* lane = terms.data() + static_cast<std::size_t>(k) * most;
             std::size_t& t = term_count[k];
             // What arrival_light() adds with the stratum seen, and whether it asked.
@@ -314,15 +514,26 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
             }
         }
         if (gi_.bounces == 0 && !last_hit_adds_) continue;
+        lanes.count = count;
         for (int k = 0; k < count; ++k) {
+            lanes.alive[k] = false;
             if (!hits[k]) continue;
-            const PathNumbers xi{sequences[k], at[k].sub * n + i, 0};
+            const PathNumbers xi{&sequences[k], at[k].sub * n + i, 0};
             const auto next =
                 scatter(*materials[k], normals[k], rays[k].direction, xi.pair(kBsdfPair));
             if (!next) continue;
             ++counts.reflection;
-            paths[k] += continue_path({hits[k]->point, next->direction}, next->weight, next->pdf, i,
-                                      xi, counts);
+            lanes.alive[k] = true;
+            lanes.ray[k] = {hits[k]->point, next->direction};
+            lanes.throughput[k] = next->weight;
+            lanes.bsdf_pdf[k] = next->pdf;
+            lanes.radiance[k] = {};
+            lanes.xi[k] = xi;
+        }
+        started = lanes.alive;
+        continue_packet(lanes, i, counts);
+        for (int k = 0; k < count; ++k) {
+            if (started[k]) paths[k] += lanes.radiance[k];
         }
     }
     for (int k = 0; k < count; ++k) {

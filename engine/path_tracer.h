@@ -21,6 +21,7 @@
 // the threads.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -45,14 +46,32 @@ class PathTracer {
     // The same for up to 16 camera rays (a 4×4 block of samples): one rtcIntersect16 packet,
     // and at their first hits, for each path number, the rect_area strata's and the
     // environment's shadow rays as rtcOccluded16 packets (engine/shadow_packet.h), one per
-    // stratum; each path's later hits are traced ray by ray (continue_path). Lane k's value is
-    // trace_primary(rays[k], at[k]) up to the order of its sums.
+    // stratum; then the 16 paths of that number bounce together (continue_packet). Lane k's
+    // value is trace_primary(rays[k], at[k]) up to the order of the sums at x_0.
     void trace_packet(const Ray* rays, const PixelSample* at, int count, Rgb* out,
                       RayCounts& counts) const;
 
   private:
     // A path's numbers: sample sub·n + i of its pixel's sequence, from pair k·P at hit x_k.
-    using PathNumbers = SampleNumbers;
+    struct PathNumbers {
+        const PixelSequence* sequence;
+        std::uint32_t index = 0;
+        std::uint32_t first_pair = 0;
+        Uniform2 pair(std::uint32_t offset) const {
+            return sequence->pair(index, first_pair + offset);
+        }
+    };
+    // The paths of one number i of a packet after x_0, lane by lane: where each stands
+    // (continue_path's arguments and its running sum).
+    struct PathLanes {
+        int count = 0;
+        std::array<bool, 16> alive{};
+        std::array<Ray, 16> ray;
+        std::array<Rgb, 16> throughput;
+        std::array<double, 16> bsdf_pdf{};
+        std::array<Rgb, 16> radiance;
+        std::array<PathNumbers, 16> xi{};
+    };
     static constexpr std::uint32_t kLightPair = 0, kBsdfPair = 1, kStrataPair = 2;
     struct Continuation {
         Vec3 direction;
@@ -63,6 +82,12 @@ class PathTracer {
     // far, its numbers from `key`.
     Rgb continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t path, PathNumbers xi,
                       RayCounts& counts) const;
+    // continue_path for every alive lane at once, bounce by bounce: the lanes' rays as one
+    // rtcIntersect16 packet, their hits' rect_area strata and environment samples as
+    // rtcOccluded16 packets by term (the j-th shadowed term of every lane in packet j), each
+    // lane's sums then taken in continue_path's order, so lanes.radiance[k] is continue_path's
+    // value to the bit, with the same rays counted.
+    void continue_packet(PathLanes& lanes, std::uint64_t path, RayCounts& counts) const;
     // The next-event estimate at a hit of the lights without samples: point, spot, directional
     // and grid area lights (a function of the point).
     Rgb direct_unsampled(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,

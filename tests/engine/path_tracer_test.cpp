@@ -108,35 +108,48 @@ TEST(PathTracer, IsTheSameImageOnOneThreadAsOnAll) {
 }
 
 // A packet of camera rays (PathTracer::trace_packet) gives each lane what the ray traced alone
-// gives (trace_primary), to the rounding of sums taken in another order: the Cornell box with
-// its rect_area light and one bounce, 16 rays of a 4×4 block of sub-pixels, 12 lanes (a partial
-// packet) and rays that miss.
-TEST(PathTracer, APacketGivesEachRayItsOwnValue) {
-    Scene s =
-        load_scene(std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" / "cornell-box-1.json");
-    s.global_illumination->samples = 8;
+// gives (trace_primary), to the rounding of sums taken in another order at the first hit (the
+// later bounces take continue_path's order), and traces the same rays: 16 rays of a 4×4 block of
+// sub-pixels, 12 lanes (a partial packet) and rays that miss, for `scene` with `samples` paths.
+void expect_packet_gives_each_ray_its_own_value(const char* scene, int samples, const Vec3& eye,
+                                                const Vec3& centre) {
+    Scene s = load_scene(std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" / scene);
+    s.global_illumination->samples = samples;
     const EmbreeScene geometry(s);
     const PathTracer tracer(s, geometry, RenderOptions{});
     for (const int count : {16, 12}) {
         std::array<Ray, 16> rays;
         std::array<PixelSample, 16> at;
         for (int k = 0; k < count; ++k) {
-            const Vec3 target{-1.2 + 0.4 * (k % 4), 0.1 + 0.5 * (k / 4), -1};
-            const Vec3 eye{0.0123, 1.0071, 3.4};  // the scene's camera
+            const Vec3 target = centre + Vec3{-1.2 + 0.4 * (k % 4), -0.9 + 0.5 * (k / 4), 0};
             rays[k] = {eye, normalize(target - eye)};
             at[k] = {static_cast<std::uint32_t>(100 + k / 4), static_cast<std::uint32_t>(k % 4)};
         }
-        rays[3].direction = {0, 0, 1};  // away from the box: a miss
+        rays[3].direction = normalize(eye - centre);  // away from the scene: a miss
         std::array<Rgb, 16> packet;
-        RayCounts counts;
-        tracer.trace_packet(rays.data(), at.data(), count, packet.data(), counts);
+        RayCounts packet_counts, alone_counts;
+        tracer.trace_packet(rays.data(), at.data(), count, packet.data(), packet_counts);
         for (int k = 0; k < count; ++k) {
-            const Rgb alone = tracer.trace_primary(rays[k], at[k], counts);
-            EXPECT_NEAR(packet[k].r, alone.r, 1e-12 * (1 + alone.r)) << k;
-            EXPECT_NEAR(packet[k].g, alone.g, 1e-12 * (1 + alone.g)) << k;
-            EXPECT_NEAR(packet[k].b, alone.b, 1e-12 * (1 + alone.b)) << k;
+            const Rgb alone = tracer.trace_primary(rays[k], at[k], alone_counts);
+            EXPECT_NEAR(packet[k].r, alone.r, 1e-12 * (1 + alone.r)) << scene << " " << k;
+            EXPECT_NEAR(packet[k].g, alone.g, 1e-12 * (1 + alone.g)) << scene << " " << k;
+            EXPECT_NEAR(packet[k].b, alone.b, 1e-12 * (1 + alone.b)) << scene << " " << k;
         }
+        EXPECT_EQ(packet_counts.shadow, alone_counts.shadow) << scene;
+        EXPECT_EQ(packet_counts.reflection, alone_counts.reflection) << scene;
     }
+}
+
+// The Cornell box's rect_area light, with one bounce and with eight.
+TEST(PathTracer, APacketGivesEachRayItsOwnValue) {
+    const Vec3 eye{0.0123, 1.0071, 3.4};  // the scenes' camera
+    expect_packet_gives_each_ray_its_own_value("cornell-box-1.json", 8, eye, {0, 1, -1});
+    expect_packet_gives_each_ray_its_own_value("cornell-box-8.json", 4, eye, {0, 1, -1});
+}
+
+// The environment's importance samples at every hit of a path.
+TEST(PathTracer, APacketGivesEachRayItsOwnValueUnderAnEnvironment) {
+    expect_packet_gives_each_ray_its_own_value("env-gi.json", 4, {0, 2, 6}, {0, 0.8, 0});
 }
 
 // The injected fault (engine/fault_injection.h) reaches the path tracer's lights: with no bounce
