@@ -426,11 +426,14 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
         double distance = 0;
     };
     const std::size_t most = pairs_per_vertex_ - kStrataPair + 1;
-    std::vector<ShadowedTerm> terms(16 * most);
+    // Per thread, kept from packet to packet (every entry read is written first).
+    static thread_local std::vector<ShadowedTerm> terms;
+    terms.resize(16 * most);
     std::array<std::size_t, 16> term_count{};
     std::array<Rgb, 16> paths;
-    std::array<PixelSequence, 16> sequences;
-    for (int k = 0; k < count; ++k) sequences[k] = pixel_sequence(gi_.seed, at[k]);
+    // Each lane's sequence, built once (a default-constructed one would hash its seeds too).
+    std::array<std::optional<PixelSequence>, 16> sequences;
+    for (int k = 0; k < count; ++k) sequences[k].emplace(pixel_sequence(gi_.seed, at[k]));
     ShadowTargets targets;
     std::array<bool, 16> blocked{};
     PathLanes lanes;
@@ -445,7 +448,7 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
             const Material& m = *materials[k];
             const Vec3& N = normals[k];
             const Vec3& D = rays[k].direction;
-            const PathNumbers xi{&sequences[k], at[k].sub * n + i, 0};
+            const PathNumbers xi{&*sequences[k], at[k].sub * n + i, 0};
             ShadowedTerm* lane = terms.data() + static_cast<std::size_t>(k) * most;
             std::size_t& t = term_count[k];
             // What arrival_light() adds with the stratum seen, and whether it asked.
@@ -518,7 +521,7 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
         for (int k = 0; k < count; ++k) {
             lanes.alive[k] = false;
             if (!hits[k]) continue;
-            const PathNumbers xi{&sequences[k], at[k].sub * n + i, 0};
+            const PathNumbers xi{&*sequences[k], at[k].sub * n + i, 0};
             const auto next =
                 scatter(*materials[k], normals[k], rays[k].direction, xi.pair(kBsdfPair));
             if (!next) continue;

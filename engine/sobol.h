@@ -32,7 +32,7 @@
 namespace cc {
 
 // i's 32 bits in reverse order.
-inline std::uint32_t reverse_bits_32(std::uint32_t i) {
+constexpr std::uint32_t reverse_bits_32(std::uint32_t i) {
     i = (i << 16) | (i >> 16);
     i = ((i & 0x00ff00ffU) << 8) | ((i & 0xff00ff00U) >> 8);
     i = ((i & 0x0f0f0f0fU) << 4) | ((i & 0xf0f0f0f0U) >> 4);
@@ -41,7 +41,7 @@ inline std::uint32_t reverse_bits_32(std::uint32_t i) {
 }
 
 // Sobol's first two dimensions at index i, as 32-bit fractions.
-inline std::uint32_t sobol_dimension_0(std::uint32_t i) {
+constexpr std::uint32_t sobol_dimension_0(std::uint32_t i) {
     return reverse_bits_32(i);
 }
 // Sobol's second dimension by its direction numbers, one bit of i at a time.
@@ -54,36 +54,61 @@ constexpr std::uint32_t sobol_dimension_1_by_bits(std::uint32_t i) {
 }
 
 // The same a byte of i at a time: the point is linear in i's bits over GF(2), so it is the xor
-// of one table entry per byte (4 KB of tables, built at compile time).
+// of one table entry per byte (4 KB of tables, built at compile time). `reversed`: the point's
+// bits in reverse order (a bit permutation, so linear too), as owen_scramble reads it.
 struct SobolByteTables {
     std::uint32_t entry[4][256];
 };
-constexpr SobolByteTables make_sobol_byte_tables() {
+constexpr SobolByteTables make_sobol_byte_tables(bool reversed) {
     SobolByteTables t{};
     for (std::uint32_t b = 0; b < 4; ++b) {
-        for (std::uint32_t v = 0; v < 256; ++v)
-            t.entry[b][v] = sobol_dimension_1_by_bits(v << (8 * b));
+        for (std::uint32_t v = 0; v < 256; ++v) {
+            const std::uint32_t x = sobol_dimension_1_by_bits(v << (8 * b));
+            t.entry[b][v] = reversed ? reverse_bits_32(x) : x;
+        }
     }
     return t;
 }
-inline constexpr SobolByteTables kSobolByteTables = make_sobol_byte_tables();
+inline constexpr SobolByteTables kSobolByteTables = make_sobol_byte_tables(false);
+inline constexpr SobolByteTables kSobolReversedByteTables = make_sobol_byte_tables(true);
 
-inline std::uint32_t sobol_dimension_1(std::uint32_t i) {
-    const auto& t = kSobolByteTables.entry;
+inline std::uint32_t sobol_by_tables(const SobolByteTables& tables, std::uint32_t i) {
+    const auto& t = tables.entry;
     return t[0][i & 0xffU] ^ t[1][(i >> 8) & 0xffU] ^ t[2][(i >> 16) & 0xffU] ^ t[3][i >> 24];
+}
+inline std::uint32_t sobol_dimension_1(std::uint32_t i) {
+    return sobol_by_tables(kSobolByteTables, i);
 }
 
 // Laine and Karras' permutation of the bit-reversed value: each bit is flipped by a hash of the
 // bits below it, so that, reversed, each bit of x is flipped by a function of the bits above it,
 // which is Owen's nested uniform scramble in base 2 (Burley 2020, §3, constants of his listing).
-inline std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
-    x = reverse_bits_32(x);
+// laine_karras_permutation works on the reversed value, owen_scramble on the value itself.
+inline std::uint32_t laine_karras_permutation(std::uint32_t x, std::uint32_t seed) {
     x += seed;
     x ^= x * 0x6c50b47cU;
     x ^= x * 0xb82f1e52U;
     x ^= x * 0xc7afe638U;
     x ^= x * 0x8d22f6e6U;
-    return reverse_bits_32(x);
+    return x;
+}
+inline std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
+    return reverse_bits_32(laine_karras_permutation(reverse_bits_32(x), seed));
+}
+
+// The point (O_x(S_0(π(i))), O_y(S_1(π(i)))) of the header, π = owen_scramble(·, index_seed),
+// as 32-bit fractions, with the reversals that cancel left out: S_0 is the reversal, so
+// O_x(S_0(j)) = reverse(P(j + x_seed)), and reverse(S_1(j)) comes from reversed tables (four
+// reversals where the definition has seven; tests/engine/sobol_test.cpp checks the two agree).
+struct SobolPoint {
+    std::uint32_t x, y;
+};
+inline SobolPoint scrambled_sobol_point(std::uint32_t i, std::uint32_t index_seed,
+                                        std::uint32_t x_seed, std::uint32_t y_seed) {
+    const std::uint32_t index = owen_scramble(i, index_seed);
+    return {reverse_bits_32(laine_karras_permutation(index, x_seed)),
+            reverse_bits_32(laine_karras_permutation(
+                sobol_by_tables(kSobolReversedByteTables, index), y_seed))};
 }
 
 // 32 bits of a hash of (key, v).
@@ -105,10 +130,8 @@ class PixelSequence {
     // Pair d of sample i, in [0, 1)².
     Uniform2 pair(std::uint32_t i, std::uint32_t d) const {
         const Seeds s = d < kCachedPairs ? seeds_[d] : seeds_of(d);
-        const std::uint32_t index = owen_scramble(i, s.index);
-        const std::uint32_t x = owen_scramble(sobol_dimension_0(index), s.x);
-        const std::uint32_t y = owen_scramble(sobol_dimension_1(index), s.y);
-        return {x * 0x1.0p-32, y * 0x1.0p-32};
+        const SobolPoint p = scrambled_sobol_point(i, s.index, s.x, s.y);
+        return {p.x * 0x1.0p-32, p.y * 0x1.0p-32};
     }
 
   private:

@@ -45,6 +45,22 @@ TEST(Sobol, DirectionNumbersOfTheFirstTwoDimensions) {
     }
 }
 
+// The scrambled point without the reversals that cancel is the header's definition, bit for bit.
+TEST(Sobol, TheScrambledPointIsItsDefinition) {
+    std::uint64_t state = 99;
+    for (int n = 0; n < 200000; ++n) {
+        const auto next = [&] {
+            return static_cast<std::uint32_t>((state = splitmix64(state)) >> 32);
+        };
+        const std::uint32_t i = n < 1000 ? static_cast<std::uint32_t>(n) : next();
+        const std::uint32_t a = next(), b = next(), c = next();
+        const std::uint32_t index = owen_scramble(i, a);
+        const SobolPoint p = scrambled_sobol_point(i, a, b, c);
+        ASSERT_EQ(p.x, owen_scramble(sobol_dimension_0(index), b)) << i;
+        ASSERT_EQ(p.y, owen_scramble(sobol_dimension_1(index), c)) << i;
+    }
+}
+
 // Every dyadic box of area 2^−m (2^a columns by 2^(m−a) rows) holds one of the points.
 bool is_net(const std::vector<Uniform2>& points, int m) {
     for (int a = 0; a <= m; ++a) {
