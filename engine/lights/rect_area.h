@@ -26,11 +26,14 @@ inline std::uint64_t stratum_key(std::uint64_t seed, const Vec3& p,
 // π·I/A, one-sided towards n_l = normalize(A1 × A2)): the Monte Carlo estimate of ∫ L cos θ' /d² dA
 // over the rectangle, in the lecture's units. Strata facing away from p are left out. emitted(L, I)
 // sets the intensity I of the stratum seen along L, or returns false when it sends nothing.
+// `normal`: n_l, which the caller may have computed once for every point.
+inline Vec3 rect_area_normal(const RectAreaLight& rect) {
+    return normalize(cross(rect.axis1, rect.axis2));
+}
 template <class Jitter, class Emitted, class F>
-void for_each_jittered_stratum(const RectAreaLight& rect, const Vec3& p, const Jitter& jitter,
-                               const Emitted& emitted, F&& f) {
+void for_each_jittered_stratum(const RectAreaLight& rect, const Vec3& normal, const Vec3& p,
+                               const Jitter& jitter, const Emitted& emitted, F&& f) {
     const int n = rect.samples;
-    const Vec3 normal = normalize(cross(rect.axis1, rect.axis2));
     const double inv = 1.0 / (static_cast<double>(n) * n);
     for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
@@ -48,6 +51,12 @@ void for_each_jittered_stratum(const RectAreaLight& rect, const Vec3& p, const J
             f(LightArrival{L, d, intensity * (cos_light * inv / (d * d))});
         }
     }
+}
+
+template <class Jitter, class Emitted, class F>
+void for_each_jittered_stratum(const RectAreaLight& rect, const Vec3& p, const Jitter& jitter,
+                               const Emitted& emitted, F&& f) {
+    for_each_jittered_stratum(rect, rect_area_normal(rect), p, jitter, emitted, f);
 }
 
 // The same with ξ from a hash of (key, i, j).
@@ -84,7 +93,8 @@ class RectArea {
     using Kind = RectAreaLight;
     static constexpr bool kSampled = true;  // arrivals are random strata (engine/lights/light.h)
 
-    RectArea(const Light& light, const RectAreaLight& kind) : light_(&light), kind_(&kind) {}
+    RectArea(const Light& light, const RectAreaLight& kind)
+        : light_(&light), kind_(&kind), normal_(rect_area_normal(kind)) {}
     const Light& light() const { return *light_; }
 
     // One cell: the whole rectangle (engine/lights/light.h).
@@ -103,7 +113,7 @@ class RectArea {
     int strata() const { return kind_->samples * kind_->samples; }
     template <class Jitter, class F>
     void for_each_jittered_arrival(const Vec3& p, const Jitter& jitter, F&& f) const {
-        for_each_jittered_stratum(*kind_, p, jitter, RectAreaEmission{*light_}, f);
+        for_each_jittered_stratum(*kind_, normal_, p, jitter, RectAreaEmission{*light_}, f);
     }
 
     // samples × samples strata; the seed offset per run.
@@ -114,6 +124,7 @@ class RectArea {
   private:
     const Light* light_;
     const RectAreaLight* kind_;
+    Vec3 normal_;  // n_l, once (the path tracer asks for the strata at every hit)
 };
 
 template <>
