@@ -60,8 +60,8 @@ void run_report_command(const ReportArgs& args) {
     // Read before rendering anything: a malformed bench.json fails the report at once (exit 2).
     const std::optional<BenchRecord> bench_record = read_bench_results(args.bench);
     std::vector<ReportEntry> entries;
-    std::map<std::string, Image> global_renders;  // the rows' renders, for local and global
-    std::vector<StageTimes> times;                // of each scene, then of the sections
+    LocalGlobalMade local_global_made;  // the rows' local-and-global entries
+    std::vector<StageTimes> times;      // of each scene, then of the sections
     if (!args.merge.empty()) {
         for (const auto& dir : args.merge) {
             auto part = read_results_json(std::filesystem::path(dir) / "results.json");
@@ -107,7 +107,7 @@ void run_report_command(const ReportArgs& args) {
             o.shard_index = std::stoi(m[1]);
             o.shard_count = std::stoi(m[2]);
         }
-        o.global_renders = &global_renders;
+        o.local_global = &local_global_made;
         o.jobs = args.jobs;
         if (args.timings) o.stage_times = &times;
         entries = run_report(o);
@@ -128,7 +128,7 @@ void run_report_command(const ReportArgs& args) {
         clock.emplace("local and global");
         const std::string local_global =
             engine_sections ? local_global_section_html(render_local_global(
-                                  args.scenes_dir, args.references, global_renders))
+                                  args.scenes_dir, args.references, local_global_made))
                             : std::string();
         clock.emplace("stability series");
         const std::vector<StabilitySeries> stability = args.no_stability || !engine_sections

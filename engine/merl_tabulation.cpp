@@ -11,26 +11,63 @@
 
 namespace cc {
 
-double isotropic_brdf(const Glossy& g, const Vec3& V, const Vec3& L) {
+namespace {
+
+// The frame every entry is evaluated in: N = +z, the lobe's tangent or the isotropic one. Made
+// once per table rather than once per entry (glossy_eval(g, N, …) makes it each call): the same
+// frame, so the same bits.
+TangentFrame table_frame(const Glossy& g) {
     if (g.alpha_x != g.alpha_y) {
         throw std::invalid_argument("a MERL table holds isotropic lobes only");
     }
+    return glossy_frame(g, {0, 0, 1});
+}
+
+double brdf_in(const Glossy& g, const TangentFrame& f, const Vec3& V, const Vec3& L) {
     if (!(V.z > 0 && L.z > 0)) return 0;
-    return glossy_eval(g, {0, 0, 1}, V, L) / L.z;
+    return glossy_eval(g, f, V, L) / L.z;
+}
+
+// The sines and cosines of the entries' angles along each axis (theta_half_at(i), …): the
+// lattice's trigonometry is separable by axis.
+template <typename Angle>
+std::vector<SinCos> axis_sin_cos(int n, const Angle& angle) {
+    std::vector<SinCos> t(n);
+    for (int i = 0; i < n; ++i) t[i] = sin_cos(angle(double(i)));
+    return t;
+}
+
+double theta_half_at(double u) {
+    return merl_angles({u, 0, 0}).theta_half;
+}
+double theta_diff_at(double v) {
+    return merl_angles({0, v, 0}).theta_diff;
+}
+double phi_diff_at(double w) {
+    return merl_angles({0, 0, w}).phi_diff;
+}
+
+}  // namespace
+
+double isotropic_brdf(const Glossy& g, const Vec3& V, const Vec3& L) {
+    return brdf_in(g, table_frame(g), V, L);
 }
 
 MerlTable tabulate(const Glossy& g) {
+    const TangentFrame frame = table_frame(g);
+    const std::vector<SinCos> h = axis_sin_cos(kMerlThetaHalf, theta_half_at);
+    const std::vector<SinCos> d = axis_sin_cos(kMerlThetaDiff, theta_diff_at);
+    const std::vector<SinCos> p = axis_sin_cos(kMerlPhiDiff, phi_diff_at);
     MerlTable table;
     // Slabs of fixed i in parallel: each entry is computed alone, so the table is the same
     // whatever the threads.
     tbb::parallel_for(0, kMerlThetaHalf, [&](int i) {
         for (int j = 0; j < kMerlThetaDiff; ++j) {
+            double* out = &table.stored[3 * merl_cell(i, j, 0)];
             for (int k = 0; k < kMerlPhiDiff; ++k) {
-                const MerlDirections d =
-                    merl_directions(merl_angles({double(i), double(j), double(k)}));
-                const double f = isotropic_brdf(g, d.V, d.L);
-                for (int c = 0; c < 3; ++c)
-                    table.stored[3 * merl_cell(i, j, k) + c] = f / kMerlScale[c];
+                const MerlDirections dir = merl_directions(h[i], d[j], p[k]);
+                const double f = brdf_in(g, frame, dir.V, dir.L);
+                for (int c = 0; c < 3; ++c) out[3 * k + c] = f / kMerlScale[c];
             }
         }
     });
@@ -57,16 +94,6 @@ std::vector<SinCos> cell_lattice(int cells, int n, const Angle& angle) {
     return t;
 }
 
-double theta_half_at(double u) {
-    return merl_angles({u, 0, 0}).theta_half;
-}
-double theta_diff_at(double v) {
-    return merl_angles({0, v, 0}).theta_diff;
-}
-double phi_diff_at(double w) {
-    return merl_angles({0, 0, w}).phi_diff;
-}
-
 // The horizon sub-grid of every cell, by axis.
 struct HorizonLattice {
     static constexpr int n = kHorizonSubdivisions;
@@ -75,8 +102,9 @@ struct HorizonLattice {
     std::vector<SinCos> p = cell_lattice(kMerlPhiDiff, n, phi_diff_at);
 };
 
-void horizon_cell_bound(const Glossy& g, const MerlTable& table, MeasuredLookup lookup,
-                        const HorizonLattice& lattice, int i, int j, int k, double worst[3]) {
+void horizon_cell_bound(const Glossy& g, const TangentFrame& frame, const MerlTable& table,
+                        MeasuredLookup lookup, const HorizonLattice& lattice, int i, int j, int k,
+                        double worst[3]) {
     const int D = HorizonLattice::n;
     const SinCos* h = &lattice.h[std::size_t(i) * (D + 1)];
     const SinCos* d = &lattice.d[std::size_t(j) * (D + 1)];
@@ -88,7 +116,7 @@ void horizon_cell_bound(const Glossy& g, const MerlTable& table, MeasuredLookup 
             for (int c = 0; c <= D; ++c) {
                 const MerlDirections dir = merl_directions(h[a], d[b], p[c]);
                 if (!(dir.V.z > 0 && dir.L.z > 0)) continue;
-                lobe = std::max(lobe, std::abs(isotropic_brdf(g, dir.V, dir.L)));
+                lobe = std::max(lobe, std::abs(brdf_in(g, frame, dir.V, dir.L)));
                 const Rgb t = merl_cell_value(cell, double(a) / D, double(b) / D, double(c) / D);
                 for (int ch = 0; ch < 3; ++ch) read[ch] = std::max(read[ch], std::abs(t[ch]));
             }
@@ -165,6 +193,7 @@ MerlTable tabulation_bound(const Glossy& g, const MerlTable& table, MeasuredLook
                            int subdivisions) {
     if (subdivisions < 1) throw std::invalid_argument("subdivisions must be at least 1");
     const int S = subdivisions;
+    const TangentFrame frame = table_frame(g);
     const int nv = kMerlThetaDiff * S + 1, nw = kMerlPhiDiff * S;  // w wraps: nw·(1/S) = 180 ≡ 0
     // The sub-grid's rows along v and w: v = b/S, w = c/S.
     std::vector<SinCos> dv(nv), pw(nw);
@@ -189,7 +218,7 @@ MerlTable tabulation_bound(const Glossy& g, const MerlTable& table, MeasuredLook
                     for (int c = 0; c < nw; ++c) {
                         const MerlDirections d = merl_directions(h, dv[b], pw[c]);
                         f[(std::size_t(r) * nv + b) * nw + c] =
-                            d.V.z > 0 && d.L.z > 0 ? isotropic_brdf(g, d.V, d.L) : NAN;
+                            d.V.z > 0 && d.L.z > 0 ? brdf_in(g, frame, d.V, d.L) : NAN;
                     }
                 }
             }
@@ -204,7 +233,7 @@ MerlTable tabulation_bound(const Glossy& g, const MerlTable& table, MeasuredLook
                         };
                         double worst[3] = {0, 0, 0};
                         if (any_below_horizon(S, lobe)) {
-                            horizon_cell_bound(g, table, lookup, horizon, i, j, k, worst);
+                            horizon_cell_bound(g, frame, table, lookup, horizon, i, j, k, worst);
                         } else {
                             inside_cell_bound(merl_cell_entries(table, lookup, i, j, k), S, lobe,
                                               worst);

@@ -107,8 +107,15 @@ double ashikhmin_shirley_eval(double alpha_x, double alpha_y, const TangentFrame
     return cos_i * std::sqrt((nx + 1) * (ny + 1)) / (8 * std::numbers::pi) * lobe * pump;
 }
 
+TangentFrame glossy_frame(const Glossy& g, const Vec3& N) {
+    return g.tangent ? tangent_frame(N, *g.tangent) : isotropic_frame(N);
+}
+
 double glossy_eval(const Glossy& g, const Vec3& N, const Vec3& V, const Vec3& L) {
-    const TangentFrame f = g.tangent ? tangent_frame(N, *g.tangent) : isotropic_frame(N);
+    return glossy_eval(g, glossy_frame(g, N), V, L);
+}
+
+double glossy_eval(const Glossy& g, const TangentFrame& f, const Vec3& V, const Vec3& L) {
     switch (g.model) {
         case GlossyModel::kGgx:
             return ggx_eval(g.alpha_x, g.alpha_y, f, V, L);
@@ -117,7 +124,7 @@ double glossy_eval(const Glossy& g, const Vec3& N, const Vec3& V, const Vec3& L)
         case GlossyModel::kAshikhminShirley:
             return ashikhmin_shirley_eval(g.alpha_x, g.alpha_y, f, V, L);
         case GlossyModel::kWard:
-            return ward_brdf(g.alpha_x, g.alpha_y, f, V, L) * std::max(dot(N, L), 0.0);
+            return ward_brdf(g.alpha_x, g.alpha_y, f, V, L) * std::max(dot(f.N, L), 0.0);
     }
     return 0;
 }

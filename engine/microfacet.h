@@ -50,4 +50,11 @@ double ashikhmin_shirley_eval(double alpha_x, double alpha_y, const TangentFrame
 // The lobe's eval (f_r·⟨N·L⟩) for the material's model, including Ward (engine/ward.h).
 double glossy_eval(const Glossy& g, const Vec3& N, const Vec3& V, const Vec3& L);
 
+// The frame glossy_eval evaluates the lobe in at N: tangent_frame(N, its tangent), or
+// isotropic_frame(N) without one.
+TangentFrame glossy_frame(const Glossy& g, const Vec3& N);
+// glossy_eval in that frame (f = glossy_frame(g, N)), for callers that evaluate one normal's
+// lobe many times (engine/merl_tabulation.cpp): the same value, bit for bit.
+double glossy_eval(const Glossy& g, const TangentFrame& f, const Vec3& V, const Vec3& L);
+
 }  // namespace cc

@@ -355,12 +355,18 @@ Measured parse_measured(const Node& n) {
     const Node file = n["file"];
     m.file = file.non_empty_string();
     const std::filesystem::path full = resolve_input_path(file);
-    std::optional<MappedFile> mapped;
-    const std::string_view bytes = map_input_file(file, full, "MERL table", mapped);
-    try {
-        m.table = std::make_shared<const MerlTable>(parse_merl_table(bytes));
-    } catch (const MerlTableError& e) {
-        file.fail("a MERL table (" + full.string() + ": " + e.what() + ")");
+    const auto& provided = n.ctx().options.merl_tables;
+    if (const auto t = provided.find(m.file.string()); t != provided.end()) {
+        m.table = t->second;
+        n.ctx().extra_hash_input += m.file.string() + "\0provided in memory\0";
+    } else {
+        std::optional<MappedFile> mapped;
+        const std::string_view bytes = map_input_file(file, full, "MERL table", mapped);
+        try {
+            m.table = std::make_shared<const MerlTable>(parse_merl_table(bytes));
+        } catch (const MerlTableError& e) {
+            file.fail("a MERL table (" + full.string() + ": " + e.what() + ")");
+        }
     }
     m.lookup = parse_measured_lookup(n["lookup"]);
     m.weight = n["weight"].rgb();

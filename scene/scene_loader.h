@@ -5,6 +5,8 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -19,6 +21,11 @@ struct LoadOptions {
     bool allow_paths_outside_scene_dir = false;
     // Meshes larger than this are rejected rather than exhausting memory.
     std::size_t max_triangles = std::size_t{1} << 24;
+    // MERL tables the caller holds in memory, by the "file" a measured lobe names (as written):
+    // such a lobe takes its table from here, and no file is read. A measured twin's tables
+    // (harness/compare/measured_twin.h) are made by the engine and handed over as they are; the
+    // inputs hash notes the name as provided, not the table's bytes.
+    std::map<std::string, std::shared_ptr<const MerlTable>> merl_tables;
 };
 
 Scene load_scene(const std::filesystem::path& file, const LoadOptions& options = {});

@@ -47,14 +47,25 @@ MeasuredTwin make_measured_twin(const std::filesystem::path& analytic_file,
                                 const std::function<MerlTable(const Glossy&)>& table_of) {
     MeasuredTwin twin;
     twin.analytic = load_scene(analytic_file);
-    std::filesystem::create_directories(dir / "tables");
+    LoadOptions tables;
     for (const Material& m : twin.analytic.materials) {
-        if (m.glossy) write_merl_table(table_of(*m.glossy), dir / "tables" / (m.name + ".binary"));
+        if (m.glossy) {
+            tables.merl_tables["tables/" + m.name + ".binary"] =
+                std::make_shared<const MerlTable>(table_of(*m.glossy));
+        }
     }
     const std::filesystem::path file = dir / analytic_file.filename();
     write_text_file(file, twin_json.dump(2));
-    twin.measured = load_scene(file);
+    twin.measured = load_scene(file, tables);
     return twin;
+}
+
+void write_measured_twin_tables(const MeasuredTwin& twin, const std::filesystem::path& dir) {
+    for (const Material& m : twin.measured.materials) {
+        if (!m.measured) continue;
+        std::filesystem::create_directories((dir / m.measured->file).parent_path());
+        write_merl_table(*m.measured->table, dir / m.measured->file);
+    }
 }
 
 std::string twin_bound_inputs_sha256(const std::filesystem::path& analytic_file,

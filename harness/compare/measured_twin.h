@@ -1,8 +1,7 @@
 // The measured twin of a scene with isotropic glossy lobes: each lobe replaced by a measured lobe
-// reading a MERL table the engine tabulates from it (engine/merl_tabulation.h), the tables
-// written beside the twin's scene file. The twin is cross-validated transitively against the
-// analytic scene's references, under its tolerance, with the tabulation bound B as a two-sided
-// computed bound (explained.h):
+// reading a MERL table the engine tabulates from it (engine/merl_tabulation.h). The twin is
+// cross-validated transitively against the analytic scene's references, under its tolerance, with
+// the tabulation bound B as a two-sided computed bound (explained.h):
 //   |E_twin − R| ≤ |E_twin − E_analytic| + |E_analytic − R| ≤ B + the tolerance,
 // the first from the bound, the second the analytic scene's own check.
 #pragma once
@@ -42,16 +41,23 @@ struct MeasuredTwin {
     std::optional<Image> bound_;
 };
 
-// Makes the twin in `dir` (which must exist): its scene file and tables/<material>.binary for
-// each glossy lobe. `table_of` makes a lobe's table (tabulate, or a perturbed one for
-// discrimination tests); the bound is always that of the exact tabulation, for the lookup the
-// twin names, so a perturbed table shows as differences beyond it.
+// Makes the twin in `dir` (which must exist): its scene file, loaded with each glossy lobe's
+// table handed to the loader in memory (LoadOptions::merl_tables, under the name the scene file
+// gives it, tables/<material>.binary), not written: a table is 35 MB, and writing, hashing and
+// parsing four of them costs several times their tabulation (docs/performance.md §9).
+// `table_of` makes a lobe's table (tabulate, or a perturbed one for discrimination tests); the
+// bound is always that of the exact tabulation, for the lookup the twin names, so a perturbed
+// table shows as differences beyond it.
 MeasuredTwin make_measured_twin(
     const std::filesystem::path& analytic_file, const nlohmann::json& twin_json,
     const std::filesystem::path& dir,
     const std::function<MerlTable(const Glossy&)>& table_of = [](const Glossy& g) {
         return tabulate(g);
     });
+
+// Writes the twin's tables where its scene file names them, relative to `dir` (the twin's
+// folder): the folder is then a scene that loads from its files alone.
+void write_measured_twin_tables(const MeasuredTwin& twin, const std::filesystem::path& dir);
 
 // The bound is recorded with the references, as a computed bound is: references/measured-twins/
 // <scene>.exr, the bound image of the engine's default options, its provenance naming the hash

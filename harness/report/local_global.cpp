@@ -15,41 +15,63 @@
 
 namespace cc {
 
+LocalGlobal local_global_of(const Scene& scene, const Image& global, std::string global_png,
+                            std::string cycles_png) {
+    LocalGlobal r;
+    r.scene = scene_name(scene.source);
+    r.description = scene.meta.description;
+    r.bounces = scene.global_illumination->bounces;
+    r.width = global.width;
+    Scene without = scene;
+    without.global_illumination.reset();
+    const Image local = render(without);
+    double missing = 0, total = 0, top = 0;
+    for (std::size_t i = 0; i < global.pixels.size(); ++i) {
+        const double d = static_cast<double>(global.pixels[i]) - local.pixels[i];
+        missing += d;
+        total += global.pixels[i];
+        top = std::max(top, d);
+    }
+    r.missing_share = total > 0 ? missing / total : 0;
+    r.local_png = png_data_uri(local);
+    r.global_png = std::move(global_png);
+    r.cycles_png = std::move(cycles_png);
+    r.difference_png = display_png_data_uri(difference_map(global, local, std::max(top, 1e-12)));
+    return r;
+}
+
 std::vector<LocalGlobal> render_local_global(const std::filesystem::path& dir,
                                              const std::filesystem::path& references,
-                                             const std::map<std::string, Image>& rendered) {
-    std::vector<Scene> scenes;
+                                             const LocalGlobalMade& made) {
+    std::vector<LocalGlobal> rows;
+    std::vector<Scene> scenes;  // to render here
+    std::vector<std::size_t> slots;
     if (std::filesystem::is_directory(dir)) {
         for (const auto& file : list_scenes(dir)) {
+            if (const auto m = made.find(scene_name(file)); m != made.end()) {
+                if (m->second) rows.push_back(*m->second);
+                continue;
+            }
             Scene s = load_scene(file);
-            if (s.global_illumination) scenes.push_back(std::move(s));
+            if (!s.global_illumination) continue;
+            slots.push_back(rows.size());
+            rows.emplace_back();
+            scenes.push_back(std::move(s));
         }
     }
-    std::vector<LocalGlobal> rows;
     Progress progress(static_cast<int>(scenes.size()));
-    for (const Scene& scene : scenes) {
+    for (std::size_t k = 0; k < scenes.size(); ++k) {
+        const Scene& scene = scenes[k];
         progress.step("local and global: " + scene_name(scene.source));
-        LocalGlobal r;
-        r.scene = scene_name(scene.source);
-        r.description = scene.meta.description;
-        r.bounces = scene.global_illumination->bounces;
-        const auto kept = rendered.find(r.scene);
-        r.global = kept != rendered.end() ? kept->second : render(scene);
-        Scene local = scene;
-        local.global_illumination.reset();
-        r.local = render(local);
+        const Image global = render(scene);
+        std::string cycles;
         if (!references.empty()) {
-            if (auto ref = read_reference(reference_paths(references, "blender", r.scene))) {
-                r.cycles = std::move(ref->image);
+            if (auto ref = read_reference(
+                    reference_paths(references, "blender", scene_name(scene.source)))) {
+                cycles = png_data_uri(ref->image);
             }
         }
-        double missing = 0, total = 0;
-        for (std::size_t i = 0; i < r.global.pixels.size(); ++i) {
-            missing += static_cast<double>(r.global.pixels[i]) - r.local.pixels[i];
-            total += r.global.pixels[i];
-        }
-        r.missing_share = total > 0 ? missing / total : 0;
-        rows.push_back(std::move(r));
+        rows[slots[k]] = local_global_of(scene, global, png_data_uri(global), std::move(cycles));
     }
     return rows;
 }
@@ -65,22 +87,16 @@ std::string local_global_section_html(const std::vector<LocalGlobal>& rows) {
          "reference; the global image's z-test against it is the scene's row above.</p>\n";
     h << "<div style=\"display:flex;flex-wrap:wrap;gap:1.5em\">";
     for (const LocalGlobal& r : rows) {
-        double top = 0;
-        for (std::size_t i = 0; i < r.global.pixels.size(); ++i) {
-            top = std::max(top, static_cast<double>(r.global.pixels[i]) - r.local.pixels[i]);
-        }
         char share[64];
         std::snprintf(share, sizeof share, "%.1f %%", 100 * r.missing_share);
         h << "<figure style=\"margin:0\" class=\"local-global\" data-scene=\""
-          << html_escape(r.scene) << "\"><div class=\"imgs\" style=\"--w:" << r.global.width
-          << "\">";
+          << html_escape(r.scene) << "\"><div class=\"imgs\" style=\"--w:" << r.width << "\">";
         for (const auto& [label, uri] :
-             {std::pair<std::string, std::string>{"local", png_data_uri(r.local)},
+             {std::pair<std::string, const std::string&>{"local", r.local_png},
               {"global, " + std::to_string(r.bounces) + (r.bounces == 1 ? " bounce" : " bounces"),
-               png_data_uri(r.global)},
-              {"Cycles 3.4", r.cycles ? png_data_uri(*r.cycles) : std::string()},
-              {"global − local",
-               display_png_data_uri(difference_map(r.global, r.local, std::max(top, 1e-12)))}}) {
+               r.global_png},
+              {"Cycles 3.4", r.cycles_png},
+              {"global − local", r.difference_png}}) {
             if (uri.empty()) continue;  // no committed Cycles reference
             h << "<figure><img class=\"im\" alt=\"" << html_escape(label + " " + r.scene)
               << "\" src=\"" << uri << "\"><figcaption class=\"small\">" << html_escape(label)

@@ -9,6 +9,7 @@
 #include <exception>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
@@ -18,6 +19,7 @@
 #include "harness/common/progress.h"
 #include "harness/common/stage_clock.h"
 #include "harness/compare/edges.h"
+#include "harness/compare/image_algorithms.h"
 #include "harness/compare/measured_twin.h"
 #include "harness/compare/scene_check.h"
 #include "harness/compare/statistical.h"
@@ -344,13 +346,13 @@ std::optional<Reference> row_reference(ReportEntry& e, const Scene& scene, const
     return ref;
 }
 
-ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine_seconds,
-                          const std::string& renderer, const ReportOptions& o,
-                          TestedVariants& tested) {
+ReportEntry compare_entry(const Scene& scene, const Image& engine, const std::string& engine_png,
+                          double engine_seconds, const std::string& renderer,
+                          const ReportOptions& o, TestedVariants& tested) {
     ReportEntry e = row(scene, renderer, o);
     e.engine_seconds = engine_seconds;
     e.image_width = engine.width;
-    e.images.engine = png_data_uri(engine);
+    e.images.engine = engine_png;
     try {
         const auto ref = row_reference(e, scene, o);
         if (!ref) return e;
@@ -384,9 +386,9 @@ ReportEntry compare_entry(const Scene& scene, const Image& engine, double engine
 
 // The measured twin's row for one of the scene's references (meta.measured_twin): the engine's
 // image of the twin against the analytic scene's reference, transitively
-// (harness/compare/measured_twin.h). The tables are made anew in a scratch folder (35 MB each:
-// not committed); the bound is the one recorded with the references when its inputs are the
-// scene's, else computed.
+// (harness/compare/measured_twin.h). The tables are made anew, in memory (35 MB each: not
+// committed), the twin's scene file in a scratch folder; the bound is the one recorded with the
+// references when its inputs are the scene's, else computed.
 ReportEntry measured_twin_entry(const Scene& scene, const std::string& renderer,
                                 const ReportOptions& o) {
     ReportEntry e = row(scene, renderer, o);
@@ -443,11 +445,35 @@ ReportEntry measured_twin_entry(const Scene& scene, const std::string& renderer,
     return e;
 }
 
+// The scene's entry of the local-and-global section (ReportOptions::local_global), from the
+// row's render and the PNGs its rows hold: the engine's, and the Blender row's reference (read
+// here when that row has none: it is missing or failed before its comparison).
+std::optional<LocalGlobal> local_global_entry(const Scene& scene, const Image& image,
+                                              const std::string& engine_png,
+                                              const std::vector<ReportEntry>& entries,
+                                              const ReportOptions& o) {
+    if (!scene.global_illumination) return std::nullopt;
+    const StageClock clock("local and global");
+    std::string cycles;
+    for (const ReportEntry& e : entries) {
+        if (e.renderer == "blender" && e.scene == scene_name(scene.source)) {
+            cycles = e.images.reference;
+        }
+    }
+    if (cycles.empty()) {
+        if (auto ref = read_reference(
+                reference_paths(o.references, "blender", scene_name(scene.source)))) {
+            cycles = png_data_uri(ref->image);
+        }
+    }
+    return local_global_of(scene, image, engine_png, std::move(cycles));
+}
+
 // One scene's rows: its render (or the renderer under test's), each reference's comparison, and
-// its measured twins' rows. `global` receives the engine's render of a scene with global
-// illumination (ReportOptions::global_renders).
+// its measured twins' rows. `made` receives its local-and-global entry when the report keeps them
+// (ReportOptions::local_global); it stays unset otherwise.
 std::vector<ReportEntry> scene_rows(const Scene& scene, const ReportOptions& o,
-                                    std::optional<Image>& global) {
+                                    std::optional<std::optional<LocalGlobal>>& made) {
     std::vector<ReportEntry> entries;
     const auto t0 = std::chrono::steady_clock::now();
     Image image;
@@ -467,16 +493,16 @@ std::vector<ReportEntry> scene_rows(const Scene& scene, const ReportOptions& o,
             }
         } else {
             image = render(scene, o.engine);
-            if (o.global_renders && scene.global_illumination && default_options(o.engine)) {
-                global = image;
-            }
         }
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // Encoded once, for every row of the scene (and its local-and-global entry).
+    const std::string engine_png =
+        failure.empty() && declined.empty() ? png_data_uri(image) : std::string();
     for (const auto& r : compared_renderers(scene, o)) {
         if (failure.empty() && declined.empty()) {
-            entries.push_back(compare_entry(scene, image, seconds, r, o, tested));
+            entries.push_back(compare_entry(scene, image, engine_png, seconds, r, o, tested));
             continue;
         }
         ReportEntry e = row(scene, r, o);
@@ -490,6 +516,9 @@ std::vector<ReportEntry> scene_rows(const Scene& scene, const ReportOptions& o,
         for (const auto& r : compared_renderers(scene, o)) {
             entries.push_back(measured_twin_entry(scene, r, o));
         }
+    }
+    if (o.local_global && !o.under_test && default_options(o.engine)) {
+        made = local_global_entry(scene, image, engine_png, entries, o);
     }
     return entries;
 }
@@ -515,13 +544,22 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
         if (index++ % o.shard_count != o.shard_index - 1) continue;
         scenes.push_back(profiled ? std::move(*profiled) : load_suite_scene(file));
     }
+    // OpenImageIO's algorithms load in about 0.3 s (harness/compare/image_algorithms.h): on a
+    // thread of their own while the first scenes render, rather than in the first comparisons,
+    // which would wait for them. A failure to load is left to the first comparison to report.
+    const std::jthread preload([] {
+        try {
+            image_algorithms();
+        } catch (const std::exception&) {
+        }
+    });
     // Each scene is one task; a bounded pool of `jobs` takes them in order. Each scene's rows go
     // to its own slot, so the rows come out in the scenes' order whatever finishes first, and a
     // scene's work is the same as in a serial run (the engine's image does not depend on the
     // threads: engine/integrator.cpp).
     const std::size_t n = scenes.size();
     std::vector<std::vector<ReportEntry>> rows(n);
-    std::vector<std::optional<Image>> globals(n);
+    std::vector<std::optional<std::optional<LocalGlobal>>> made(n);
     std::vector<StageTimes> times(n);
     Progress progress(static_cast<int>(n));
     const auto one = [&](std::size_t i) {
@@ -530,7 +568,7 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
         times[i].item = name;
         const RecordStages record(times[i]);
         const StageClock clock("other");  // what no inner stage names
-        rows[i] = scene_rows(scenes[i], o, globals[i]);
+        rows[i] = scene_rows(scenes[i], o, made[i]);
     };
     const int jobs = report_jobs(o);
     if (jobs <= 1) {
@@ -564,7 +602,7 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
     std::vector<ReportEntry> entries;
     for (std::size_t i = 0; i < n; ++i) {
         for (auto& e : rows[i]) entries.push_back(std::move(e));
-        if (globals[i]) (*o.global_renders)[scene_name(scenes[i].source)] = std::move(*globals[i]);
+        if (made[i]) (*o.local_global)[scene_name(scenes[i].source)] = std::move(*made[i]);
     }
     if (o.stage_times) {
         o.stage_times->insert(o.stage_times->end(), times.begin(), times.end());

@@ -15,6 +15,7 @@
 #include "harness/references/command_renderer.h"
 #include "harness/references/povray_renderer.h"
 #include "harness/report/entry.h"
+#include "harness/report/local_global.h"
 
 namespace cc {
 
@@ -39,10 +40,12 @@ struct ReportOptions {
     // The tolerance it is held to: the scene's, or a looser one stated with its reason
     // (report --tolerance-scale, harness/compare/held_tolerance.h).
     HeldTolerance held;
-    // When set, the engine's render of each scene with global_illumination is kept here by scene
-    // name (the engine's own options only: no fault, every term and light), for the report's
-    // local-and-global section, which then does not render it again.
-    std::map<std::string, Image>* global_renders = nullptr;
+    // When set, each scene's entry of the report's local-and-global section is made with its
+    // rows and kept here by scene name (the engine's own options only: no fault, every term and
+    // light): its global image is the row's render and its PNG the row's, the Cycles reference's
+    // PNG the Blender row's, and the local image is rendered in the scene's task. The section then
+    // loads and renders none of these scenes again.
+    LocalGlobalMade* local_global = nullptr;
     // Scenes worked on at once (report --jobs); 0: as many as the cores TBB may use. The rows and
     // their figures do not depend on it.
     int jobs = 0;

@@ -937,6 +937,23 @@ TEST_F(MeasuredLoading, LoadsTheTableItsLookupAndWeight) {
     EXPECT_NE(parse_scene(scene().dump(), file()).source_sha256, s.source_sha256);
 }
 
+// A table the caller holds (LoadOptions::merl_tables, as a measured twin's are) is taken by the
+// name the scene gives it, shared, and no file is read: none exists under that name.
+TEST_F(MeasuredLoading, TakesATableHandedOverInMemory) {
+    auto held = std::make_shared<const MerlTable>();
+    LoadOptions o;
+    o.merl_tables["tables/in-memory.binary"] = held;
+    const Scene s = parse_scene(scene("tables/in-memory.binary").dump(), file(), o);
+    const Material& red = s.materials[0].name == "red" ? s.materials[0] : s.materials[1];
+    ASSERT_TRUE(red.measured);
+    EXPECT_EQ(red.measured->table, held);
+    EXPECT_EQ(red.measured->file, "tables/in-memory.binary");
+    // A name it does not hold is read from the file, as without the option.
+    const Scene t = parse_scene(scene().dump(), file(), o);
+    const Material& red_t = t.materials[0].name == "red" ? t.materials[0] : t.materials[1];
+    EXPECT_EQ(red_t.measured->table->value(merl_cell(1, 2, 3), 2), 0.5);
+}
+
 // meta.measured_twin (version 4): a compared scene whose glossy lobes, all isotropic, its twin
 // measures.
 TEST(MeasuredTwinMeta, NeedsVersion4ATolerancedSceneAndIsotropicGlossyLobes) {

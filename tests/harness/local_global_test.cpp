@@ -24,7 +24,8 @@ TEST(LocalGlobal, LocalLeavesOutMoreWithEveryBounce) {
         EXPECT_GT(r.missing_share, 0) << r.scene;
         EXPECT_LT(r.missing_share, 1) << r.scene;
         if (box) previous = r.missing_share;
-        EXPECT_TRUE(r.cycles) << r.scene << ": its Cycles reference is shown beside it";
+        EXPECT_FALSE(r.cycles_png.empty())
+            << r.scene << ": its Cycles reference is shown beside it";
     }
     const std::string html = local_global_section_html(rows);
     EXPECT_NE(html.find("<h2 id=\"local-global\">"), std::string::npos);

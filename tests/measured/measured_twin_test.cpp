@@ -103,8 +103,10 @@ TEST_F(GgxTwin, UnmeasuredEntriesRenderAsZero) {
 }
 
 // The writer names the table by its absolute path; loading what it writes gives the same scene
-// and the same render, bit for bit.
+// and the same render, bit for bit. The twin's tables are in memory: written here, beside its
+// scene file, where the written scene names them.
 TEST_F(GgxTwin, WriterRoundTripsTheMeasuredScene) {
+    write_measured_twin_tables(*twin_, twin_->dir.path());
     const std::string text = write_scene_text(twin_->measured);
     const auto written = twin_->dir.path() / "written" / "twin.json";
     std::filesystem::create_directories(written.parent_path());
