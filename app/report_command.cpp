@@ -3,10 +3,12 @@
 #include <malloc.h>
 
 #include <cstdio>
+#include <exception>
 #include <map>
 #include <memory>
 #include <optional>
 #include <regex>
+#include <thread>
 
 #include "app/exit_codes.h"
 #include "app/fault_option.h"
@@ -18,6 +20,7 @@
 #include "harness/report/local_global.h"
 #include "harness/report/runner.h"
 #include "harness/report/writer.h"
+#include "harness/stability/charts.h"
 
 namespace cc::app {
 namespace {
@@ -59,6 +62,28 @@ void run_report_command(const ReportArgs& args) {
     keep_large_buffers();
     // Read before rendering anything: a malformed bench.json fails the report at once (exit 2).
     const std::optional<BenchRecord> bench_record = read_bench_results(args.bench);
+    // The bench, local-and-global and stability sections are the engine's own figures: a report
+    // about a renderer under test speaks of that renderer only.
+    const bool engine_sections = args.renderer_command.empty();
+    // The stability section depends on no scene of the suite: its series and charts are made on
+    // a thread of their own while the scenes run (docs/performance.md §9), not after them.
+    StageTimes stability_times{"the stability section", {}};
+    std::vector<StabilityChart> stability;
+    std::exception_ptr stability_error;
+    std::jthread stability_thread;
+    if (!args.no_stability && engine_sections) {
+        stability_thread = std::jthread([&] {
+            try {
+                const RecordStages record(stability_times);
+                std::optional<StageClock> clock(std::in_place, "stability series");
+                std::vector<StabilitySeries> series = run_stability_series();
+                clock.emplace("stability charts");
+                stability = chart_stability_series(std::move(series));
+            } catch (...) {
+                stability_error = std::current_exception();
+            }
+        });
+    }
     std::vector<ReportEntry> entries;
     LocalGlobalMade local_global_made;  // the rows' local-and-global entries
     std::vector<StageTimes> times;      // of each scene, then of the sections
@@ -113,9 +138,6 @@ void run_report_command(const ReportArgs& args) {
         entries = run_report(o);
     }
     sort_for_report(entries);
-    // The bench, local-and-global and stability sections are the engine's own figures: a report
-    // about a renderer under test speaks of that renderer only.
-    const bool engine_sections = args.renderer_command.empty();
     const std::string bench =
         engine_sections ? bench_section_html(bench_record, args.bench) : std::string();
     const std::filesystem::path out = args.out;
@@ -130,10 +152,9 @@ void run_report_command(const ReportArgs& args) {
             engine_sections ? local_global_section_html(render_local_global(
                                   args.scenes_dir, args.references, local_global_made))
                             : std::string();
-        clock.emplace("stability series");
-        const std::vector<StabilitySeries> stability = args.no_stability || !engine_sections
-                                                           ? std::vector<StabilitySeries>{}
-                                                           : run_stability_series();
+        clock.emplace("stability section, waited for");
+        if (stability_thread.joinable()) stability_thread.join();
+        if (stability_error) std::rethrow_exception(stability_error);
         clock.emplace("index.html");
         write_html(entries, out / "index.html", stability, bench, local_global);
         clock.emplace("junit.xml");
@@ -142,6 +163,7 @@ void run_report_command(const ReportArgs& args) {
     }
     if (args.timings) {
         times.push_back(sections);
+        if (!stability_times.stages.empty()) times.push_back(stability_times);
         std::fprintf(stderr, "report: wall time by stage (scenes run %s)\n%s",
                      args.jobs == 1 ? "one at a time" : "in parallel: stages overlap",
                      stage_table(times).c_str());

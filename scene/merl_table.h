@@ -15,6 +15,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/huge_page_allocator.h"
+
 namespace cc {
 
 inline constexpr int kMerlThetaHalf = 90;
@@ -31,8 +33,10 @@ inline constexpr std::size_t merl_cell(int i, int j, int k) {
 }
 
 struct MerlTable {
-    // The stored values as the file holds them (unscaled), interleaved: cell·3 + channel.
-    std::vector<double> stored = std::vector<double>(3 * kMerlCells, 0.0);
+    // The stored values as the file holds them (unscaled), interleaved: cell·3 + channel. 35 MB,
+    // in huge pages (core/huge_page_allocator.h).
+    using Values = std::vector<double, HugePageAllocator<double>>;
+    Values stored = Values(3 * kMerlCells, 0.0);
     double value(std::size_t cell, int channel) const { return stored[3 * cell + channel]; }
 };
 

@@ -10,12 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include <tbb/parallel_for.h>
-
 #include "core/atomic_file.h"
 #include "core/sha256.h"
 #include "harness/common/html.h"
-#include "harness/common/stage_clock.h"
 #include "harness/compare/compare.h"
 #include "harness/report/data_uri.h"
 
@@ -410,7 +407,7 @@ void write_junit(const std::vector<ReportEntry>& entries, const std::filesystem:
 }
 
 void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::path& file,
-                const std::vector<StabilitySeries>& stability, const std::string& bench,
+                const std::vector<StabilityChart>& stability, const std::string& bench,
                 const std::string& local_global) {
     const ReportSummary s = summarize(entries);
     std::ostringstream h;
@@ -489,18 +486,9 @@ void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::
              "regime measured on the engine; a dashed red line marks where the method breaks. "
              "The assertions are in the <code>stability</code> tests.</p>\n<div "
              "style=\"display:flex;flex-wrap:wrap;gap:1em\">";
-        // One gnuplot process a chart, as many at once as the cores.
-        std::vector<std::string> charts(stability.size());
-        {
-            const StageClock clock("stability charts");
-            tbb::parallel_for(std::size_t{0}, stability.size(), [&](std::size_t i) {
-                charts[i] = stability_chart_svg(stability[i]);
-            });
-        }
-        for (std::size_t i = 0; i < stability.size(); ++i) {
-            h << "<figure style=\"margin:0\">" << charts[i] << "<figcaption "
-              << "class=\"small\">" << html_escape(stability[i].verdict)
-              << "</figcaption></figure>\n";
+        for (const StabilityChart& c : stability) {
+            h << "<figure style=\"margin:0\">" << c.svg << "<figcaption "
+              << "class=\"small\">" << html_escape(c.series.verdict) << "</figcaption></figure>\n";
         }
         h << "</div>\n";
     }

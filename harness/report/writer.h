@@ -26,10 +26,10 @@ std::vector<ReportEntry> read_results_json(const std::filesystem::path& file);
 
 void write_junit(const std::vector<ReportEntry>& entries, const std::filesystem::path& file);
 
-// `stability`: the stability section's series (stability_charts.h), charted after the table.
+// `stability`: the stability section's charts (harness/stability/charts.h), after the table.
 // `bench`: the speed-against-accuracy section's HTML (report_bench_section.h), after that.
 void write_html(const std::vector<ReportEntry>& entries, const std::filesystem::path& file,
-                const std::vector<StabilitySeries>& stability = {}, const std::string& bench = "",
+                const std::vector<StabilityChart>& stability = {}, const std::string& bench = "",
                 const std::string& local_global = "");
 
 // The row's one-line cause, shown first: the term and light carrying the difference, "edge

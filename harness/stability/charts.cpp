@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 
+#include <tbb/parallel_for.h>
+
 #include "harness/common/gnuplot.h"
 #include "harness/process/work_dir.h"
 #include "harness/stability/series.h"
@@ -15,6 +17,15 @@ std::vector<StabilitySeries> run_stability_series() {
     return {grazing(),      exponent(),  blinn_opposite(),       light_distance(),
             spot_edge(),    area_size(), degenerate_triangles(), coincident_surfaces(),
             shared_edges(), scale(),     terminator(),           facing_mirrors()};
+}
+
+std::vector<StabilityChart> chart_stability_series(std::vector<StabilitySeries> series) {
+    std::vector<StabilityChart> charts(series.size());
+    tbb::parallel_for(std::size_t{0}, series.size(), [&](std::size_t i) {
+        charts[i].svg = stability_chart_svg(series[i]);
+        charts[i].series = std::move(series[i]);
+    });
+    return charts;
 }
 
 std::string stability_chart_svg(const StabilitySeries& s) {

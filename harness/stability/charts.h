@@ -28,4 +28,13 @@ std::vector<StabilitySeries> run_stability_series();
 // One SVG (gnuplot) per series, with the break marked; a note if gnuplot is missing.
 std::string stability_chart_svg(const StabilitySeries& s);
 
+// A series and its chart, as the report's stability section shows them.
+struct StabilityChart {
+    StabilitySeries series;
+    std::string svg;
+};
+
+// Each series' chart, one gnuplot process a chart, as many at once as the cores.
+std::vector<StabilityChart> chart_stability_series(std::vector<StabilitySeries> series);
+
 }  // namespace cc
