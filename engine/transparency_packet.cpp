@@ -241,10 +241,11 @@ bool WhittedTracer::shade_level(WhittedPacket& P) const {
                 chain = P.add_chain();
                 WhittedPacket::Chain& c = P.chains[static_cast<std::size_t>(chain)];
                 c.node = P.level[g + k];
-                c.light = a.intensity;
+                // From the lanes, not from `a`: a load of the fields just stored stalls.
+                c.light = {P.lanes.r[k], P.lanes.g[k], P.lanes.b[k]};
                 c.o = n.hit.point;
-                c.L = a.to_light;
-                c.remaining = a.distance;
+                c.L = P.lanes.to_light.at(static_cast<int>(k));
+                c.remaining = P.lanes.distance[k];
             }
         }
     }
