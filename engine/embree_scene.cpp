@@ -91,32 +91,80 @@ struct UserShape {
         }
     }
 
-    static void intersect(const RTCIntersectFunctionNArguments* args) {
-        const Shape& s = *static_cast<const Shape*>(args->geometryUserPtr);
+    // The far end of lane i's interval: it shrinks as closer hits are found, so it is taken
+    // from Embree's ray, one float step further (a hit Embree rounded down to it stays in).
+    static double far_end(const DoubleRayContext& ctx, unsigned id, float t_far) {
+        return std::min(ctx.intervals[id].t_max, static_cast<double>(float_up(t_far)));
+    }
+    // Lane i's root t, kept if Embree's t_far (read before the solve) has not passed it.
+    static void accept(const RTCIntersectFunctionNArguments* args, unsigned i, unsigned id,
+                       float t_far, double t) {
+        if (t > static_cast<double>(t_far) * (1 + 1e-6)) return;
         RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
         RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+        reinterpret_cast<const DoubleRayContext*>(args->context)->hit_t[id] = t;
+        RTCRayN_tfar(ray, args->N, i) = static_cast<float>(t);
+        RTCHitN_Ng_x(hit, args->N, i) = 0;
+        RTCHitN_Ng_y(hit, args->N, i) = 0;
+        RTCHitN_Ng_z(hit, args->N, i) = 1;
+        RTCHitN_u(hit, args->N, i) = 0;
+        RTCHitN_v(hit, args->N, i) = 0;
+        RTCHitN_primID(hit, args->N, i) = args->primID;
+        RTCHitN_geomID(hit, args->N, i) = args->geomID;
+        RTCHitN_instID(hit, args->N, i, 0) = args->context->instID[0];
+    }
+
+    static void intersect(const RTCIntersectFunctionNArguments* args) {
+        const Shape& s = *static_cast<const Shape*>(args->geometryUserPtr);
+        if constexpr (std::is_same_v<Shape, Sphere>) {
+            // Embree's 16-wide packets reach a sphere with 11 to 14 of their rays on average
+            // (glass-sphere, nested-spheres): solved as lanes.
+            if (args->N == kLanes) return intersect_lanes(args, s);
+        }
+        RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+        const auto& ctx = *reinterpret_cast<const DoubleRayContext*>(args->context);
         for (unsigned i = 0; i < args->N; ++i) {
             if (args->valid[i] != -1) continue;
-            const auto* ctx = reinterpret_cast<const DoubleRayContext*>(args->context);
             const unsigned id = RTCRayN_id(ray, args->N, i);
-            const Ray& r = ctx->rays[id];
-            // The far end shrinks as closer hits are found: take it from Embree's ray, one float
-            // step further (a hit Embree rounded down to it stays in).
+            const Ray& r = ctx.rays[id];
             const float t_far = RTCRayN_tfar(ray, args->N, i);
             const auto t =
-                solve(s, r.origin, r.direction, ctx->intervals[id].t_min,
-                      std::min(ctx->intervals[id].t_max, static_cast<double>(float_up(t_far))));
-            if (!t || *t > static_cast<double>(t_far) * (1 + 1e-6)) continue;
-            ctx->hit_t[id] = *t;
-            RTCRayN_tfar(ray, args->N, i) = static_cast<float>(*t);
-            RTCHitN_Ng_x(hit, args->N, i) = 0;
-            RTCHitN_Ng_y(hit, args->N, i) = 0;
-            RTCHitN_Ng_z(hit, args->N, i) = 1;
-            RTCHitN_u(hit, args->N, i) = 0;
-            RTCHitN_v(hit, args->N, i) = 0;
-            RTCHitN_primID(hit, args->N, i) = args->primID;
-            RTCHitN_geomID(hit, args->N, i) = args->geomID;
-            RTCHitN_instID(hit, args->N, i, 0) = args->context->instID[0];
+                solve(s, r.origin, r.direction, ctx.intervals[id].t_min, far_end(ctx, id, t_far));
+            if (t) accept(args, i, id, t_far, *t);
+        }
+    }
+
+    static void intersect_lanes(const RTCIntersectFunctionNArguments* args, const Sphere& s) {
+        // N = 16: Embree's RTCRayHitN is then laid out as RTCRayHit16.
+        const RTCRay16& ray = reinterpret_cast<const RTCRayHit16*>(args->rayhit)->ray;
+        const auto& ctx = *reinterpret_cast<const DoubleRayContext*>(args->context);
+        SphereLanes lanes;
+        std::array<unsigned, kLanes> id;
+        std::array<float, kLanes> t_far;
+        // Without a branch per lane (which lanes are valid is not predictable): a lane without
+        // a ray takes the numbers of ray 0 (a packet has one) and an empty interval (NaN).
+        for (unsigned i = 0; i < kLanes; ++i) {
+            const bool valid = args->valid[i] == -1;
+            const unsigned k = valid ? ray.id[i] : 0u;
+            const Ray& r = ctx.rays[k];
+            id[i] = k;
+            t_far[i] = ray.tfar[i];
+            lanes.ox[i] = r.origin.x;
+            lanes.oy[i] = r.origin.y;
+            lanes.oz[i] = r.origin.z;
+            lanes.dx[i] = r.direction.x;
+            lanes.dy[i] = r.direction.y;
+            lanes.dz[i] = r.direction.z;
+            lanes.t_min[i] = ctx.intervals[k].t_min;
+            lanes.t_max[i] =
+                valid ? far_end(ctx, k, t_far[i]) : std::numeric_limits<double>::quiet_NaN();
+        }
+        intersect_sphere_lanes(s, lanes);
+        unsigned hits = 0;
+        for (unsigned i = 0; i < kLanes; ++i) hits |= (lanes.hit[i] != 0 ? 1u : 0u) << i;
+        for (; hits != 0; hits &= hits - 1) {
+            const auto i = static_cast<unsigned>(std::countr_zero(hits));
+            accept(args, i, id[i], t_far[i], lanes.t[i]);
         }
     }
 

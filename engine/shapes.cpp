@@ -22,6 +22,29 @@ std::optional<double> intersect_sphere(const Sphere& s, const Vec3& origin, cons
     return std::nullopt;
 }
 
+// Each test a select on doubles, bitwise rather than short-circuit: a branch would keep the loop
+// scalar. A square root of a negative half-chord² is computed and not used.
+CROSSCHECK_LANE_CLONES void intersect_sphere_lanes(const Sphere& s, SphereLanes& io) {
+    constexpr double kEpsilon = 1e-10;
+    const double cx = s.center.x, cy = s.center.y, cz = s.center.z;
+    const double r2 = s.radius * s.radius;
+    for (int k = 0; k < kLanes; ++k) {
+        const double ocx = cx - io.ox[k], ocy = cy - io.oy[k], ocz = cz - io.oz[k];
+        const double oc2 = ocx * ocx + ocy * ocy + ocz * ocz;
+        const double closest = ocx * io.dx[k] + ocy * io.dy[k] + ocz * io.dz[k];
+        const bool away = (oc2 >= r2) & (closest < kEpsilon);
+        const double half_chord2 = r2 - oc2 + closest * closest;
+        const double half_chord = std::sqrt(half_chord2);
+        const double near = closest - half_chord, far = closest + half_chord;
+        const double t_min = io.t_min[k], t_max = io.t_max[k];
+        const bool near_in = (near >= t_min) & (near <= t_max);
+        const bool far_in = (far >= t_min) & (far <= t_max);
+        const bool hit = !away & (half_chord2 > kEpsilon) & (near_in | far_in);
+        io.t[k] = near_in ? near : far;
+        io.hit[k] = hit ? 1.0 : 0.0;
+    }
+}
+
 std::optional<double> intersect_plane(const Plane& p, const Vec3& origin, const Vec3& dir,
                                       double t_min, double t_max) {
     // n·(o + t·d) = offset.

@@ -5,6 +5,7 @@
 
 #include <optional>
 
+#include "engine/lanes.h"
 #include "engine/ray.h"
 #include "scene/scene.h"
 
@@ -15,6 +16,17 @@ namespace cc {
 // grazing ray misses.
 std::optional<double> intersect_sphere(const Sphere& s, const Vec3& origin, const Vec3& dir,
                                        double t_min, double t_max);
+
+// intersect_sphere on 16 rays as lanes (engine/lanes.h), with the same operations in the same
+// order, so the same bits: lane k's ray o[k] + t·d[k] over [t_min[k], t_max[k]] has its root t[k]
+// where hit[k] is 1. A lane without a ray has numbers and a NaN t_max.
+struct SphereLanes {
+    alignas(64) double ox[kLanes], oy[kLanes], oz[kLanes];
+    alignas(64) double dx[kLanes], dy[kLanes], dz[kLanes];
+    alignas(64) double t_min[kLanes], t_max[kLanes];
+    alignas(64) double t[kLanes], hit[kLanes];
+};
+void intersect_sphere_lanes(const Sphere& s, SphereLanes& lanes);
 
 std::optional<double> intersect_plane(const Plane& p, const Vec3& origin, const Vec3& dir,
                                       double t_min, double t_max);
