@@ -25,6 +25,18 @@ struct SphereLanes {
     alignas(64) double dx[kLanes], dy[kLanes], dz[kLanes];
     alignas(64) double t_min[kLanes], t_max[kLanes];
     alignas(64) double t[kLanes], hit[kLanes];
+
+    // Lane k: the ray and its interval [from, to].
+    void set(int k, const Ray& ray, double from, double to) {
+        ox[k] = ray.origin.x;
+        oy[k] = ray.origin.y;
+        oz[k] = ray.origin.z;
+        dx[k] = ray.direction.x;
+        dy[k] = ray.direction.y;
+        dz[k] = ray.direction.z;
+        t_min[k] = from;
+        t_max[k] = to;
+    }
 };
 void intersect_sphere_lanes(const Sphere& s, SphereLanes& lanes);
 

@@ -6,6 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <limits>
+#include <optional>
+#include <random>
+
+#include "engine/shapes.h"
 
 namespace cc {
 namespace {
@@ -213,6 +218,57 @@ TEST(EmbreeSceneTest, PacketHitsEqualSingleRayHits) {
         EXPECT_EQ(hits[k]->t, single->t) << k;
         EXPECT_EQ(hits[k]->point, single->point) << k;
     }
+}
+
+// The sphere callback's lanes against the scalar solver, bit for bit: rays from outside, inside
+// and on the sphere, aimed at it, past it and grazing it, over intervals that keep either root,
+// both or neither, and lanes without a ray (a NaN far end).
+TEST(EmbreeSceneTest, SphereLanesGiveTheScalarSolversBits) {
+    const Sphere sphere{{0.3, 1.1, -2.0}, 0.9};
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    const auto direction = [&] {
+        Vec3 d{unit(random), unit(random), unit(random)};
+        return normalize(d);
+    };
+    int hits = 0, misses = 0;
+    for (int round = 0; round < 2000; ++round) {
+        SphereLanes lanes;
+        std::array<Ray, kLanes> rays;
+        std::array<RayInterval, kLanes> ranges;
+        for (int k = 0; k < kLanes; ++k) {
+            // A point 0 to 3 radii from the centre (on the sphere for a quarter of the rays).
+            const double r =
+                k % 4 == 0 ? sphere.radius : 3 * sphere.radius * (unit(random) + 1) / 2;
+            const Vec3 o = sphere.center + direction() * r;
+            // Aimed at the centre, through a point near the rim (grazing), or anywhere.
+            Vec3 d = direction();
+            if (k % 3 == 0) d = normalize(sphere.center + direction() * (0.2 * unit(random)) - o);
+            if (k % 3 == 1) d = normalize(sphere.center + direction() * sphere.radius - o);
+            const double t_min = k % 5 == 0 ? kMinHitDistance : 2 * (unit(random) + 1);
+            const double t_max = k % 7 == 0 ? t_min / 2 : t_min + 3 * (unit(random) + 1);
+            rays[k] = {o, d};
+            ranges[k] = {t_min, t_max};
+            lanes.set(k, rays[k], t_min,
+                      k == 15 ? std::numeric_limits<double>::quiet_NaN() : t_max);
+        }
+        intersect_sphere_lanes(sphere, lanes);
+        for (int k = 0; k < kLanes; ++k) {
+            const auto t = k == 15 ? std::nullopt
+                                   : intersect_sphere(sphere, rays[k].origin, rays[k].direction,
+                                                      ranges[k].t_min, ranges[k].t_max);
+            ASSERT_EQ(lanes.hit[k] != 0, t.has_value()) << "round " << round << " lane " << k;
+            if (t) {
+                ASSERT_EQ(lanes.t[k], *t) << "round " << round << " lane " << k;
+                ++hits;
+            } else {
+                ++misses;
+            }
+        }
+    }
+    // Both outcomes well represented.
+    EXPECT_GT(hits, 5000);
+    EXPECT_GT(misses, 5000);
 }
 
 }  // namespace
