@@ -149,15 +149,8 @@ struct UserShape {
             const Ray& r = ctx.rays[k];
             id[i] = k;
             t_far[i] = ray.tfar[i];
-            lanes.ox[i] = r.origin.x;
-            lanes.oy[i] = r.origin.y;
-            lanes.oz[i] = r.origin.z;
-            lanes.dx[i] = r.direction.x;
-            lanes.dy[i] = r.direction.y;
-            lanes.dz[i] = r.direction.z;
-            lanes.t_min[i] = ctx.intervals[k].t_min;
-            lanes.t_max[i] =
-                valid ? far_end(ctx, k, t_far[i]) : std::numeric_limits<double>::quiet_NaN();
+            lanes.set(static_cast<int>(i), r, ctx.intervals[k].t_min,
+                      valid ? far_end(ctx, k, t_far[i]) : std::numeric_limits<double>::quiet_NaN());
         }
         intersect_sphere_lanes(s, lanes);
         unsigned hits = 0;
