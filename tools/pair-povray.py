@@ -2,12 +2,12 @@
 """Paired, interleaved timings of two engine builds and POV-Ray 3.7 on one scene
 (docs/performance.md §5, "Transparency in packets").
 
-Each round runs, in turn, `OLD render`, `NEW render` and `povray`, each a fresh process started
+Each round runs, in turn, `BASELINE render`, `BUILD render` and `povray`, each a fresh process started
 from one folder, and takes per run the process's wall time and its own figure: the engine's
 `render` seconds, POV-Ray's Trace Time. Ratios are POV-Ray's over the engine's within a round;
 printed are their medians over the rounds with the rounds' range, and the load average seen.
 
-  tools/pair-povray.py --old A/crosscheck --new B/crosscheck scenes/glass-sphere.json \\
+  tools/pair-povray.py --baseline A/crosscheck --build B/crosscheck scenes/glass-sphere.json \\
       --size 1024 --threads 2 --rounds 5
 """
 import argparse
@@ -51,8 +51,8 @@ def summary(values):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("scene")
-    ap.add_argument("--old", required=True, help="the engine build to compare against")
-    ap.add_argument("--new", required=True, help="the engine build measured")
+    ap.add_argument("--baseline", required=True, help="the engine build to compare against")
+    ap.add_argument("--build", required=True, help="the engine build measured")
     ap.add_argument("--size", type=int, default=1024, help="image width and height")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--rounds", type=int, default=5)
@@ -66,8 +66,8 @@ def main():
     json_path = os.path.join(work, name + ".json")
     with open(json_path, "w") as f:
         json.dump(scene, f)
-    new = os.path.abspath(args.new)
-    old = os.path.abspath(args.old)
+    new = os.path.abspath(args.build)
+    old = os.path.abspath(args.baseline)
     run([new, "export", "povray", json_path, "-o", name + ".pov"], work)
 
     threads = str(args.threads)
@@ -88,22 +88,22 @@ def main():
             "pov_trace": povray_figure(pov_out), "pov_wall": pov_wall,
         }
         rows.append(row)
-        print(f"round {r + 1}: load {loads[-1]:.1f}  old {row['old_render']:.3f}/{old_wall:.3f} s"
-              f"  new {row['new_render']:.3f}/{new_wall:.3f} s"
+        print(f"round {r + 1}: load {loads[-1]:.1f}  baseline {row['old_render']:.3f}/{old_wall:.3f} s"
+              f"  build {row['new_render']:.3f}/{new_wall:.3f} s"
               f"  povray {row['pov_trace']:.3f}/{pov_wall:.3f} s  (figure/process)")
     col = lambda key: [row[key] for row in rows]
     ratio = lambda a, b: [row[a] / row[b] for row in rows]
     print(f"{name} at {args.size}², {threads} threads, {args.rounds} interleaved rounds, load "
           f"average {min(loads):.1f}–{max(loads):.1f}; medians, the rounds' range in parentheses")
-    print(f"  trace to trace, new: {summary(ratio('pov_trace', 'new_render'))}×"
+    print(f"  trace to trace, build: {summary(ratio('pov_trace', 'new_render'))}×"
           f"  ({summary(col('new_render'))} s vs {summary(col('pov_trace'))} s)")
-    print(f"  trace to trace, old: {summary(ratio('pov_trace', 'old_render'))}×"
+    print(f"  trace to trace, baseline: {summary(ratio('pov_trace', 'old_render'))}×"
           f"  ({summary(col('old_render'))} s)")
-    print(f"  process to process, new: {summary(ratio('pov_wall', 'new_wall'))}×"
+    print(f"  process to process, build: {summary(ratio('pov_wall', 'new_wall'))}×"
           f"  ({summary(col('new_wall'))} s vs {summary(col('pov_wall'))} s)")
-    print(f"  process to process, old: {summary(ratio('pov_wall', 'old_wall'))}×"
+    print(f"  process to process, baseline: {summary(ratio('pov_wall', 'old_wall'))}×"
           f"  ({summary(col('old_wall'))} s)")
-    print(f"  render, old / new: {summary(ratio('old_render', 'new_render'))}×")
+    print(f"  render, baseline / build: {summary(ratio('old_render', 'new_render'))}×")
 
 
 if __name__ == "__main__":
