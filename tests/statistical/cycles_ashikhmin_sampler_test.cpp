@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "engine/camera.h"
@@ -125,24 +126,50 @@ TEST(CyclesAshikhminSampler, FlippedHalfVectorsBrightenGrazingViews) {
 // silhouette), where the excess is 94 %; (29, 31)'s centre sees it at 0.038.
 constexpr double kCameraExcess = 1e-3;
 
+// The smallest cos θo at which the camera sees an Ashikhmin–Shirley surface of `scene` in pixel
+// (x, y): its centre and the farthest filtered Cycles samples, 0.01 px away; 1 where it sees none.
+struct GrazingView {
+    double cos_o = 1;
+    std::size_t material = 0;
+};
+
+GrazingView smallest_view(const Scene& scene, const EmbreeScene& geometry,
+                          const CameraModel& camera, int x, int y) {
+    GrazingView v;
+    for (double d : {-0.01, 0.0, 0.01}) {
+        for (double e : {-0.01, 0.0, 0.01}) {
+            const Ray ray = camera.primary(x + 0.5 + d, y + 0.5 + e);
+            const auto hit = geometry.intersect(ray, kMinHitDistance, kMaxDistance);
+            if (!hit) continue;
+            const auto m = static_cast<std::size_t>(scene.objects[hit->object].material);
+            const auto& g = scene.materials[m].glossy;
+            if (!g || g->model != GlossyModel::kAshikhminShirley || !g->roughness) continue;
+            const double c = std::abs(dot(hit->normal, ray.direction));
+            if (c < v.cos_o) v = {c, m};
+        }
+    }
+    return v;
+}
+
+Scene canonical(const char* name) {
+    return load_scene(std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" /
+                      (std::string(name) + ".json"));
+}
+
+double cycles_excess(double roughness, double cos_o) {
+    const Vec3 I = view(cos_o);
+    return furnace_expectation(roughness, I, true) / albedo(roughness, I) - 1;
+}
+
 TEST(CyclesAshikhminSampler, GiAshikhminShowsNoBiasedView) {
-    const std::filesystem::path file =
-        std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes" / "gi-ashikhmin.json";
-    const Scene scene = load_scene(file);
+    const Scene scene = canonical("gi-ashikhmin");
     const EmbreeScene geometry(scene);
     const CameraModel camera(scene.camera, scene.image.width, scene.image.height);
     std::vector<double> smallest(scene.materials.size(), 1);
     for (int y = 0; y < scene.image.height; ++y) {
         for (int x = 0; x < scene.image.width; ++x) {
-            for (double d : {-0.01, 0.0, 0.01}) {
-                for (double e : {-0.01, 0.0, 0.01}) {
-                    const Ray ray = camera.primary(x + 0.5 + d, y + 0.5 + e);
-                    const auto hit = geometry.intersect(ray, kMinHitDistance, kMaxDistance);
-                    if (!hit) continue;
-                    const auto m = static_cast<std::size_t>(scene.objects[hit->object].material);
-                    smallest[m] = std::min(smallest[m], std::abs(dot(hit->normal, ray.direction)));
-                }
-            }
+            const GrazingView v = smallest_view(scene, geometry, camera, x, y);
+            smallest[v.material] = std::min(smallest[v.material], v.cos_o);
         }
     }
     int lobes = 0;
@@ -150,9 +177,7 @@ TEST(CyclesAshikhminSampler, GiAshikhminShowsNoBiasedView) {
         const auto& g = scene.materials[m].glossy;
         if (!g || g->model != GlossyModel::kAshikhminShirley || !g->roughness) continue;
         ++lobes;
-        const Vec3 I = view(smallest[m]);
-        const double excess =
-            furnace_expectation(*g->roughness, I, true) / albedo(*g->roughness, I) - 1;
+        const double excess = cycles_excess(*g->roughness, smallest[m]);
         std::printf(
             "gi-ashikhmin, material %zu (roughness %.2f): smallest cos_o %.4f, Cycles' "
             "furnace excess there %.2e\n",
@@ -160,6 +185,30 @@ TEST(CyclesAshikhminSampler, GiAshikhminShowsNoBiasedView) {
         EXPECT_LE(excess, kCameraExcess) << "material " << m;
     }
     EXPECT_EQ(lobes, 2);
+}
+
+// `env-beckmann-ashikhmin-forest`'s pixels that fail most often over its 20 seed sets
+// (docs/blender-mapping.md §5) are grazing views of its Ashikhmin–Shirley sphere, where
+// Cycles' sampler is biased upwards: the excess of its BSDF-sampled estimate there is at least
+// 3 % (63 % at (49, 7)). This records where the scene's failing pixels come from; the scene's
+// per-pixel test bounds how many may fail, not by how much.
+TEST(CyclesAshikhminSampler, EnvBeckmannAshikhminForestsFailingPixelsAreBiasedViews) {
+    const Scene scene = canonical("env-beckmann-ashikhmin-forest");
+    const EmbreeScene geometry(scene);
+    const CameraModel camera(scene.camera, scene.image.width, scene.image.height);
+    struct Pixel {
+        int x, y;
+        double excess_at_least;
+    };
+    for (const Pixel& p : {Pixel{49, 7, 0.6}, Pixel{46, 8, 0.07}, Pixel{44, 9, 0.03}}) {
+        const GrazingView v = smallest_view(scene, geometry, camera, p.x, p.y);
+        ASSERT_LT(v.cos_o, 1) << "pixel (" << p.x << ", " << p.y << ") sees no lobe";
+        const double excess =
+            cycles_excess(*scene.materials[v.material].glossy->roughness, v.cos_o);
+        std::printf("env-beckmann-ashikhmin-forest (%d, %d): cos_o %.4f, Cycles' excess %.4f\n",
+                    p.x, p.y, v.cos_o, excess);
+        EXPECT_GE(excess, p.excess_at_least) << "pixel (" << p.x << ", " << p.y << ")";
+    }
 }
 
 // The engine's side, as its path tracer uses the lobe (engine/path_tracer.cpp: cosine-weighted
