@@ -54,10 +54,10 @@ Rgb PathTracer::direct_unsampled(const Material& m, const SurfaceHit& hit, const
     return sum;
 }
 
-Rgb PathTracer::direct_sampled(const Material& m, const SurfaceHit& hit, const Vec3& N,
-                               const Vec3& D, std::uint64_t path, const PathNumbers& xi,
-                               RayCounts& counts, bool rect_area) const {
-    Rgb sum;
+template <typename Rect, typename Sampled>
+void PathTracer::for_each_sampled_arrival(const SurfaceHit& hit, std::uint64_t path,
+                                          const PathNumbers& xi, bool rect_area, Rect&& rect,
+                                          Sampled&& sampled) const {
     std::uint32_t pair = xi.first_pair + kStrataPair;
     for (const ActiveLight& active : lights_) {
         std::visit(
@@ -73,27 +73,30 @@ Rgb PathTracer::direct_sampled(const Material& m, const SurfaceHit& hit, const V
                             return xi.sequence->pair(xi.index,
                                                      pair + static_cast<std::uint32_t>(j * n + i));
                         },
-                        [&](const LightArrival& a) {
-                            sum += lighting_.arrival_light(
-                                m, *active.light, N, D, a, [&](const LightArrival& stratum) {
-                                    return RayVisibility::seen(geometry_, hit, stratum, {}, counts);
-                                });
-                        });
+                        [&](const LightArrival& a) { rect(active, a); });
                     pair += static_cast<std::uint32_t>(source.strata());
                 } else if constexpr (Source::kSampled) {
-                    // Each stratum is a point light with its own shadow ray, added to sum.
                     for (int c = 0; c < source.cells(); ++c) {
-                        source.for_each_arrival(c, hit.point, path, [&](const LightArrival& a) {
-                            sum += lighting_.arrival_light(
-                                m, *active.light, N, D, a, [&](const LightArrival& stratum) {
-                                    return RayVisibility::seen(geometry_, hit, stratum, {}, counts);
-                                });
-                        });
+                        source.for_each_arrival(c, hit.point, path,
+                                                [&](const LightArrival& a) { sampled(active, a); });
                     }
                 }
             },
             active.source);
     }
+}
+
+Rgb PathTracer::direct_sampled(const Material& m, const SurfaceHit& hit, const Vec3& N,
+                               const Vec3& D, std::uint64_t path, const PathNumbers& xi,
+                               RayCounts& counts, bool rect_area) const {
+    // Each stratum is a point light with its own shadow ray, added to sum.
+    Rgb sum;
+    const auto add = [&](const ActiveLight& active, const LightArrival& a) {
+        sum += lighting_.arrival_light(m, *active.light, N, D, a, [&](const LightArrival& stratum) {
+            return RayVisibility::seen(geometry_, hit, stratum, {}, counts);
+        });
+    };
+    for_each_sampled_arrival(hit, path, xi, rect_area, add, add);
     return sum;
 }
 
@@ -245,47 +248,24 @@ void PathTracer::continue_packet(PathLanes& lanes, std::uint64_t path, RayCounts
                     return seen;
                 };
             };
-            std::uint32_t pair = xi.first_pair + kStrataPair;
-            for (const ActiveLight& active : lights_) {
-                std::visit(
-                    [&](const auto& source) {
-                        using Source = std::decay_t<decltype(source)>;
-                        if constexpr (std::is_same_v<Source, lights::RectArea>) {
-                            const int g = source.grid();
-                            source.for_each_jittered_arrival(
-                                hit.point,
-                                [&](int i, int jj) {
-                                    return xi.sequence->pair(
-                                        xi.index, pair + static_cast<std::uint32_t>(jj * g + i));
-                                },
-                                [&](const LightArrival& a) {
-                                    const std::size_t before = shadow.size();
-                                    const Rgb value = lighting_.arrival_light(
-                                        m, *active.light, N, D, a,
-                                        deferred(a.to_light, a.distance, 1.0));
-                                    terms.push_back({value, shadow.size() > before
-                                                                ? static_cast<int>(before)
-                                                                : -1});
-                                });
-                            pair += static_cast<std::uint32_t>(source.strata());
-                        } else if constexpr (Source::kSampled) {
-                            for (int c = 0; c < source.cells(); ++c) {
-                                source.for_each_arrival(
-                                    c, hit.point, path, [&](const LightArrival& a) {
-                                        terms.push_back({lighting_.arrival_light(
-                                                             m, *active.light, N, D, a,
+            for_each_sampled_arrival(
+                hit, path, xi, true,
+                [&](const ActiveLight& active, const LightArrival& a) {
+                    const std::size_t before = shadow.size();
+                    const Rgb value = lighting_.arrival_light(
+                        m, *active.light, N, D, a, deferred(a.to_light, a.distance, 1.0));
+                    terms.push_back(
+                        {value, shadow.size() > before ? static_cast<int>(before) : -1});
+                },
+                [&](const ActiveLight& active, const LightArrival& a) {
+                    terms.push_back({lighting_.arrival_light(m, *active.light, N, D, a,
                                                              [&](const LightArrival& stratum) {
                                                                  return RayVisibility::seen(
                                                                      geometry_, hit, stratum, {},
                                                                      counts);
                                                              }),
-                                                         -1});
-                                    });
-                            }
-                        }
-                    },
-                    active.source);
-            }
+                                     -1});
+                });
             environment[j] = {};
             if (importance) {
                 const Uniform2 u = xi.pair(kLightPair);

@@ -98,6 +98,12 @@ class PathTracer {
     Rgb direct_sampled(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
                        std::uint64_t path, const PathNumbers& xi, RayCounts& counts,
                        bool rect_area = true) const;
+    // The sampled lights' arrivals at a hit, in the lights' order: rect(light, a) for each
+    // rect_area stratum jittered by its pair of the path's sequence (skipped without
+    // `rect_area`), sampled(light, a) for each light_field stratum.
+    template <typename Rect, typename Sampled>
+    void for_each_sampled_arrival(const SurfaceHit& hit, std::uint64_t path, const PathNumbers& xi,
+                                  bool rect_area, Rect&& rect, Sampled&& sampled) const;
     // One importance sample of the environment from ξ, MIS-weighted; 0 without one.
     Rgb environment_sample(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
                            const Uniform2& xi, RayCounts& counts) const;
