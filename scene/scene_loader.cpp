@@ -35,9 +35,9 @@ struct Context {
     std::string file;
     std::filesystem::path dir;
     LoadOptions options;
-    // What referenced files add to the inputs hash: the name and SHA-256 of each mesh and table
-    // file, the texels of each environment map.
-    std::string extra_hash_input;
+    // The inputs hash: the scene file's bytes, a zero byte, then what referenced files add: the
+    // name and SHA-256 of each mesh and table file, the texels of each environment map.
+    Sha256 inputs_hash;
     int version = kSceneFormatVersion;  // the scene's crosscheck_scene
 };
 
@@ -342,7 +342,7 @@ std::string_view map_input_file(const Node& n, const std::filesystem::path& file
         n.fail("a readable " + kind + " (cannot read " + file.string() + ")");
     }
     const std::string_view bytes = mapped->bytes();
-    n.ctx().extra_hash_input += file.filename().string() + '\0' + sha256_hex(bytes) + '\0';
+    n.ctx().inputs_hash.add(file.filename().string() + '\0' + sha256_hex(bytes) + '\0');
     return bytes;
 }
 
@@ -358,7 +358,7 @@ Measured parse_measured(const Node& n) {
     const auto& provided = n.ctx().options.merl_tables;
     if (const auto t = provided.find(m.file.string()); t != provided.end()) {
         m.table = t->second;
-        n.ctx().extra_hash_input += m.file.string() + "\0provided in memory\0";
+        n.ctx().inputs_hash.add(m.file.string() + "\0provided in memory\0");
     } else {
         std::optional<MappedFile> mapped;
         const std::string_view bytes = map_input_file(file, full, "MERL table", mapped);
@@ -705,10 +705,10 @@ Image read_environment_map(const Node& n, const std::filesystem::path& file) {
     }
     // The texels, not the file's bytes, join the inputs hash: the same radiances written by
     // another encoder are the same scene.
-    n.ctx().extra_hash_input += file.filename().string() + '\0' +
-                                std::string(reinterpret_cast<const char*>(map.pixels.data()),
-                                            map.pixels.size() * sizeof(float)) +
-                                '\0';
+    Sha256& hash = n.ctx().inputs_hash;
+    hash.add(file.filename().string() + '\0');
+    hash.add({reinterpret_cast<const char*>(map.pixels.data()), map.pixels.size() * sizeof(float)});
+    hash.add(std::string_view("\0", 1));
     return map;
 }
 
@@ -915,6 +915,8 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
                   const LoadOptions& options) {
     Context ctx{file.string(), file.parent_path(), options, {}};
     if (ctx.dir.empty()) ctx.dir = ".";
+    ctx.inputs_hash.add(text);
+    ctx.inputs_hash.add(std::string_view("\0", 1));
     const json doc = parse_json_document(text, ctx.file);
 
     const Node root(doc, "", ctx);
@@ -1013,7 +1015,7 @@ Scene parse_scene(std::string_view text, const std::filesystem::path& file,
         }
     }
     require_within_ray_budget(scene, scene.image.supersampling);
-    scene.source_sha256 = sha256_hex(std::string(text) + '\0' + ctx.extra_hash_input);
+    scene.source_sha256 = ctx.inputs_hash.hex();
     return scene;
 }
 
