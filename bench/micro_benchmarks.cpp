@@ -1,5 +1,6 @@
 // Google Benchmark micro-benchmarks: primary rays, shadow rays, shading per model, image
-// comparison. Run: build/bin/micro_benchmarks (not part of the tests: no timing is asserted).
+// comparison, a seeded run's set-up. Run: build/bin/micro_benchmarks (not part of the tests: no
+// timing is asserted).
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -7,9 +8,11 @@
 #include "engine/camera.h"
 #include "engine/embree_scene.h"
 #include "engine/integrator.h"
+#include "engine/lights/environment.h"
 #include "engine/shading.h"
 #include "harness/common/generated_scenes.h"
 #include "harness/compare/compare.h"
+#include "harness/compare/statistical.h"
 #include "scene/scene_loader.h"
 
 namespace cc {
@@ -127,6 +130,27 @@ void BM_RenderFrame(benchmark::State& state) {
     state.SetLabel(state.range(0) == 0 ? "complete-colored" : "1M triangles, 16 lights");
 }
 BENCHMARK(BM_RenderFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// What each seeded run of an environment scene repeats before its first ray (the report renders
+// eight, harness/compare/statistical.h): the copy of the scene with its seeds offset, and the
+// environment light's sampling tables (env-lambert-forest: a 2048×1024 map).
+const Scene& environment_scene() {
+    static const Scene s = load_scene(CROSSCHECK_SCENES_DIR "/env-lambert-forest.json");
+    return s;
+}
+void BM_EnvironmentLightTables(benchmark::State& state) {
+    const Environment& e = *environment_scene().environment;
+    for (auto _ : state) {
+        const EnvironmentLight light(e);
+        benchmark::DoNotOptimize(light.pdf({0, 1, 0}));
+    }
+    state.SetLabel(std::to_string(e.map.width) + "x" + std::to_string(e.map.height));
+}
+BENCHMARK(BM_EnvironmentLightTables)->Unit(benchmark::kMillisecond);
+void BM_SeedOffsetCopy(benchmark::State& state) {
+    for (auto _ : state) benchmark::DoNotOptimize(with_seed_offset(environment_scene(), 1));
+}
+BENCHMARK(BM_SeedOffsetCopy)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace cc

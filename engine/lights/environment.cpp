@@ -51,33 +51,41 @@ EnvironmentLight::EnvironmentLight(const Environment& environment)
       height_(environment.map.height),
       cos_g_(std::cos(environment.rotation_degrees * std::numbers::pi / 180)),
       sin_g_(std::sin(environment.rotation_degrees * std::numbers::pi / 180)) {
-    row_cdf_.assign(static_cast<std::size_t>(height_) + 1, 0.0);
-    column_cdf_.assign(static_cast<std::size_t>(height_) * (width_ + 1), 0.0);
-    weights_.resize(static_cast<std::size_t>(height_) * width_);
+    // The tables are written entry by entry, none read before it is written: allocated without
+    // the zero fill (most of a 2048×1024 map's set-up, which every render of the scene repeats).
+    const std::size_t row_entries = static_cast<std::size_t>(width_) + 1;
+    row_cdf_ = std::make_unique_for_overwrite<double[]>(static_cast<std::size_t>(height_) + 1);
+    column_cdf_ = std::make_unique_for_overwrite<double[]>(height_ * row_entries);
+    sin_rows_ = std::make_unique_for_overwrite<double[]>(static_cast<std::size_t>(height_));
+    row_cdf_[0] = 0;
     for (int r = 0; r < height_; ++r) {
-        const double sin_row = std::sin(std::numbers::pi * (r + 0.5) / height_);
-        double* cdf = column_cdf_.data() + static_cast<std::size_t>(r) * (width_ + 1);
-        for (int c = 0; c < width_; ++c) {
-            const Rgb t = env_.map.at(c, r);
-            const double w = (t.r + t.g + t.b) / 3 * sin_row;
-            weights_[static_cast<std::size_t>(r) * width_ + c] = w;
-            cdf[c + 1] = cdf[c] + w;
-        }
+        sin_rows_[r] = std::sin(std::numbers::pi * (r + 0.5) / height_);
+        double* cdf = column_cdf_.get() + r * row_entries;
+        cdf[0] = 0;
+        for (int c = 0; c < width_; ++c) cdf[c + 1] = cdf[c] + weight(c, r);
         row_cdf_[r + 1] = row_cdf_[r] + cdf[width_];
     }
     total_ = row_cdf_[height_];
-    row_guide_.resize(static_cast<std::size_t>(height_) + 1);
-    build_guide(row_cdf_.data(), height_, row_guide_.data());
-    column_guide_.resize(static_cast<std::size_t>(height_) * (width_ + 1));
+    row_guide_ = std::make_unique_for_overwrite<int[]>(static_cast<std::size_t>(height_) + 1);
+    build_guide(row_cdf_.get(), height_, row_guide_.get());
+    column_guide_ = std::make_unique_for_overwrite<int[]>(height_ * row_entries);
     for (int r = 0; r < height_; ++r) {
-        const std::size_t at = static_cast<std::size_t>(r) * (width_ + 1);
-        if (column_cdf_[at + width_] > 0)
-            build_guide(column_cdf_.data() + at, width_, column_guide_.data() + at);
+        const double* cdf = column_cdf_.get() + r * row_entries;
+        int* guide = column_guide_.get() + r * row_entries;
+        // A row of zero weight is never drawn (invert() steps down to a row of some weight).
+        if (cdf[width_] > 0) {
+            build_guide(cdf, width_, guide);
+        } else {
+            std::fill(guide, guide + row_entries, 0);
+        }
     }
 }
 
+// f = mean(R, G, B)·sin θ_r of the texel, computed where it is needed rather than stored: its
+// texel is read anyway for the radiance.
 double EnvironmentLight::weight(int column, int row) const {
-    return weights_[static_cast<std::size_t>(row) * width_ + column];
+    const Rgb t = env_.map.at(column, row);
+    return (t.r + t.g + t.b) / 3 * sin_rows_[row];
 }
 
 double EnvironmentLight::density(int column, int row, double sin_theta) const {
@@ -117,12 +125,11 @@ EnvironmentLight::Lookup EnvironmentLight::lookup(const Vec3& d) const {
 
 std::optional<EnvironmentLight::Sample> EnvironmentLight::sample(double xi1, double xi2) const {
     if (!(total_ > 0)) return std::nullopt;
-    const auto [row, eta] =
-        guided_invert(row_cdf_.data(), row_guide_.data(), height_, xi1 * total_);
+    const auto [row, eta] = guided_invert(row_cdf_.get(), row_guide_.get(), height_, xi1 * total_);
     const std::size_t at = static_cast<std::size_t>(row) * (width_ + 1);
-    const double* cdf = column_cdf_.data() + at;
+    const double* cdf = column_cdf_.get() + at;
     const auto [column, zeta] =
-        guided_invert(cdf, column_guide_.data() + at, width_, xi2 * cdf[width_]);
+        guided_invert(cdf, column_guide_.get() + at, width_, xi2 * cdf[width_]);
     // File row r spans θ ∈ [rπ/H, (r+1)π/H]; column c spans u ∈ [c/W, (c+1)/W), φ = π − 2πu.
     const double theta = std::numbers::pi * (row + eta) / height_;
     const double phi = std::numbers::pi - 2 * std::numbers::pi * (column + zeta) / width_;

@@ -17,8 +17,8 @@
 // engine/direct_lighting.h), where the environment is a light named Environment::kLightName.
 #pragma once
 
+#include <memory>
 #include <optional>
-#include <vector>
 
 #include "scene/scene.h"
 
@@ -64,13 +64,13 @@ class EnvironmentLight {
     const Environment& env_;
     int width_, height_;
     double cos_g_, sin_g_;
-    std::vector<double> weights_;     // f per texel, row by row
-    std::vector<double> row_cdf_;     // height_ + 1 entries, from 0 to total_
-    std::vector<double> column_cdf_;  // per row, width_ + 1 entries, from 0 to the row's sum
+    std::unique_ptr<double[]> sin_rows_;    // sin θ_r per row
+    std::unique_ptr<double[]> row_cdf_;     // height_ + 1 entries, from 0 to total_
+    std::unique_ptr<double[]> column_cdf_;  // per row, width_ + 1 entries, from 0 to its sum
     // Guides to the CDFs' inversion (environment.cpp build_guide): height_ + 1 entries, and
     // width_ + 1 per row.
-    std::vector<int> row_guide_;
-    std::vector<int> column_guide_;
+    std::unique_ptr<int[]> row_guide_;
+    std::unique_ptr<int[]> column_guide_;
     double total_ = 0;
 };
 
