@@ -112,6 +112,12 @@ TangentFrame glossy_frame(const Glossy& g, const Vec3& N) {
 }
 
 double glossy_eval(const Glossy& g, const Vec3& N, const Vec3& V, const Vec3& L) {
+    if (g.model == GlossyModel::kAshikhminShirley && !g.tangent &&
+        std::clamp(g.alpha_x, 1e-4, 1.0) == std::clamp(g.alpha_y, 1e-4, 1.0)) {
+        // Its isotropic branch (nx = ny) reads the frame's N alone: the tangents, two cross
+        // products and a square root, are left out.
+        return ashikhmin_shirley_eval(g.alpha_x, g.alpha_y, TangentFrame{{}, {}, N}, V, L);
+    }
     return glossy_eval(g, glossy_frame(g, N), V, L);
 }
 

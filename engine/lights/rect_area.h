@@ -35,11 +35,16 @@ void for_each_jittered_stratum(const RectAreaLight& rect, const Vec3& normal, co
                                const Jitter& jitter, const Emitted& emitted, F&& f) {
     const int n = rect.samples;
     const double inv = 1.0 / (static_cast<double>(n) * n);
+    // x/n is x·(1/n) to the bit where n is a power of two (1/n exact, the product exact): the
+    // cheaper multiplication then, the division otherwise.
+    const bool power_of_two = (n & (n - 1)) == 0;
+    const double inv_n = 1.0 / n;
+    const auto over_n = [&](double x) { return power_of_two ? x * inv_n : x / n; };
     for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
             const Uniform2 xi = jitter(i, j);
-            const double u = (i + xi.x1) / n - 0.5;
-            const double v = (j + xi.x2) / n - 0.5;
+            const double u = over_n(i + xi.x1) - 0.5;
+            const double v = over_n(j + xi.x2) - 0.5;
             const Vec3 to = rect.center + rect.axis1 * u + rect.axis2 * v - p;
             const double d = length(to);
             if (!(d > 0)) continue;
