@@ -42,13 +42,17 @@ if(NOT CMAKE_CONFIGURATION_TYPES AND CMAKE_BUILD_TYPE STREQUAL "Release")
     set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 endif()
 
-# Every target compiles as unity batches of up to 8 files (CMake's unity build): the files of a
-# batch share CLI11's, nlohmann/json's, GoogleTest's and the standard library's headers, whose
-# parsing and instantiation are much of a file's compile time (docs/performance.md §7). Names a
-# file keeps to itself must therefore differ between the files of a target.
-# -DCMAKE_UNITY_BUILD=OFF compiles file by file.
+# Every target compiles as one translation unit (CMake's unity build, one batch of all its
+# files): the compiler parses CLI11's, nlohmann/json's, GoogleTest's and the standard library's
+# headers once per target, and generates once the code of their templates and inline functions
+# that the files share, which is most of a small file's compile time (docs/performance.md §7).
+# Names a file keeps to itself must therefore differ between the files of a target; the compiler
+# says so when they do not. -DCMAKE_UNITY_BUILD=OFF compiles file by file.
 if(NOT DEFINED CMAKE_UNITY_BUILD)
     set(CMAKE_UNITY_BUILD ON)
+endif()
+if(NOT DEFINED CMAKE_UNITY_BUILD_BATCH_SIZE)
+    set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)
 endif()
 
 find_package(embree 3 REQUIRED)

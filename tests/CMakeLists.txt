@@ -46,19 +46,11 @@ add_compile_options($<$<CONFIG:Release>:-O1>)
 # Engine unit tests: one executable built from every tests/engine/*_test.cpp.
 file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp)
 add_executable(engine_tests ${ENGINE_TEST_SOURCES})
-# Compiled alone: in a unity batch each would shift the other files' batches, joining helpers of
-# the same name.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/physical_profile_test.cpp
-                            ${CMAKE_CURRENT_SOURCE_DIR}/engine/scene_features_test.cpp
-                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(engine_tests
     PRIVATE crosscheck_engine GTest::gtest_main nlohmann_json::nlohmann_json
             # glb_mesh_test edits .glb files as tinygltf models.
             TinyGLTF::TinyGLTF)
 target_compile_definitions(engine_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# GoogleTest's and nlohmann/json's headers, compiled once per test executable of many files
-# rather than once per file.
-target_precompile_headers(engine_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
 crosscheck_gtests(engine_tests unit 2)
 
 # Further test executables (e.g. the harness tests) go below, each with its own
@@ -71,16 +63,11 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)
 # (the POV-Ray end-to-end cases skip themselves when povray is not on PATH).
 file(GLOB HARNESS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/*_test.cpp)
 add_executable(harness_tests ${HARNESS_TEST_SOURCES})
-# Compiled alone: in a unity batch they would shift the other files' batches.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/harness/coverage_test.cpp
-                            ${CMAKE_CURRENT_SOURCE_DIR}/harness/bench_cheapest_test.cpp
-                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(harness_tests
     PRIVATE crosscheck_harness GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(harness_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  CROSSCHECK_BINARY="$<TARGET_FILE:crosscheck>")
 add_dependencies(harness_tests crosscheck)
-target_precompile_headers(harness_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
 crosscheck_gtests(harness_tests unit 2
                   ALONE ImageInput.AnExrBombIsRefusedFromItsHeaderWithLittleMemory)
 include(${CMAKE_CURRENT_SOURCE_DIR}/browser.cmake)

@@ -15,13 +15,13 @@ namespace {
 
 constexpr double kShadingEps = 1e-12;
 
-double radians(double degrees) {
+double shading_radians(double degrees) {
     return degrees * std::numbers::pi / 180.0;
 }
 
 // A unit vector in the xz-plane, `degrees` from +z towards +x.
 Vec3 at(double degrees) {
-    return {std::sin(radians(degrees)), 0, std::cos(radians(degrees))};
+    return {std::sin(shading_radians(degrees)), 0, std::cos(shading_radians(degrees))};
 }
 
 const Vec3 kN{0, 0, 1};
@@ -77,7 +77,7 @@ TEST(ShadingTest, PhongIsRDotVToTheN) {
     EXPECT_NEAR(highlight_factor(h, kN, -at(-45), kL), 1.0, kShadingEps);
     // Exponent 1: the plain cosine, cos 15°.
     const Highlight h1{HighlightModel::kPhong, {1, 1, 1}, 1, false};
-    EXPECT_NEAR(highlight_factor(h1, kN, kD, kL), std::cos(radians(15)), kShadingEps);
+    EXPECT_NEAR(highlight_factor(h1, kN, kD, kL), std::cos(shading_radians(15)), kShadingEps);
 }
 
 TEST(ShadingTest, WholeExponentsAreWithinNUlpsOfPow) {

@@ -16,6 +16,8 @@
 namespace cc {
 namespace {
 
+using json = nlohmann::json;
+
 // Returns the most secondary rays of one packet.
 std::uint64_t expect_packets_match_recursion(const Scene& scene, const std::string& name) {
     const EmbreeScene geometry(scene);
@@ -80,7 +82,6 @@ TEST(TransparencyPackets, TreesBeyondThePacketStoreAreTracedByTheRecursion) {
     // The camera inside a box of six glass planes that reflect and transmit: most rays meet
     // another plane, and at max_trace_level 24 a packet of 16 camera rays spawns more than
     // kMaxPacketRays rays (checked below).
-    using json = nlohmann::json;
     const json glass = {{"diffuse", {0.2, 0.2, 0.2}},
                         {"mirror", {0.3, 0.3, 0.3}},
                         {"transmission",

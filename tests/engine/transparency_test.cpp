@@ -17,11 +17,11 @@ namespace {
 
 using json = nlohmann::json;
 
-Scene scene_from(const json& j) {
+Scene transparency_scene(const json& j) {
     return parse_scene(j.dump(), "/nonexistent/transparency_test.json");
 }
 
-double channel(const Image& image, int x, int y, int c) {
+double pixel_channel(const Image& image, int x, int y, int c) {
     return image.pixels[image.index(x, y) + static_cast<std::size_t>(c)];
 }
 
@@ -59,7 +59,7 @@ void expect_every_pixel(const Image& image, const Rgb& want, double tolerance = 
     for (int y = 0; y < image.height; ++y) {
         for (int x = 0; x < image.width; ++x) {
             for (int c = 0; c < 3; ++c) {
-                ASSERT_NEAR(channel(image, x, y, c), static_cast<float>(want[c]), tolerance)
+                ASSERT_NEAR(pixel_channel(image, x, y, c), static_cast<float>(want[c]), tolerance)
                     << "pixel " << x << ", " << y << " channel " << c;
             }
         }
@@ -74,7 +74,7 @@ const Rgb kBackground{0.2, 0.5, 0.8};
 TEST(TransparencyRender, TransmitOneSheetOfIorOneLeavesTheBackgroundUnchanged) {
     const json m = {{"clear", {{"transmission", transmission({0.3, 0.6, 0.9}, 0, 1)}}}};
     const Image image =
-        render(scene_from(sheets_scene(m, json::array({sheet("a", 0, "clear")}), 2)));
+        render(transparency_scene(sheets_scene(m, json::array({sheet("a", 0, "clear")}), 2)));
     expect_every_pixel(image, kBackground);
 }
 
@@ -82,7 +82,7 @@ TEST(TransparencyRender, FilterTintsByTheColourAndTransmitAddsUntinted) {
     const Rgb P{1.0, 0.5, 0.25};
     const json m = {{"tint", {{"transmission", transmission(P, 0.6, 0.3)}}}};
     const Image image =
-        render(scene_from(sheets_scene(m, json::array({sheet("a", 0, "tint")}), 2)));
+        render(transparency_scene(sheets_scene(m, json::array({sheet("a", 0, "tint")}), 2)));
     // filCol = P·f + t (docs/povray-facts.md §7).
     expect_every_pixel(image, (P * 0.6 + Rgb{0.3, 0.3, 0.3}) * kBackground, 1e-7);
 }
@@ -110,7 +110,7 @@ TEST(TransparencyRender, OrthographicRaysStartingInsideASphereCrossItsInteriorOn
     j["camera"]["position"] = {0, 0, 0};
     j["camera"]["look_at"] = {0, 0, -1};
     j["camera"]["view_width"] = 4;
-    const Image image = render(scene_from(j));
+    const Image image = render(transparency_scene(j));
     int inside = 0;
     for (int py = 0; py < 8; ++py) {
         for (int px = 0; px < 8; ++px) {
@@ -125,7 +125,7 @@ TEST(TransparencyRender, OrthographicRaysStartingInsideASphereCrossItsInteriorOn
                                  : kBackground[c];
             }
             for (int c = 0; c < 3; ++c) {
-                ASSERT_NEAR(channel(image, px, py, c), static_cast<float>(want[c]), 1e-6)
+                ASSERT_NEAR(pixel_channel(image, px, py, c), static_cast<float>(want[c]), 1e-6)
                     << "pixel " << px << ", " << py << " channel " << c;
             }
         }
@@ -147,7 +147,7 @@ Scene lit_sheet() {
                     {"direction", {0, -0.6, -0.8}},
                     {"intensity", {1, 1, 1}},
                     {"shadows", true}}};
-    return scene_from(j);
+    return transparency_scene(j);
 }
 
 TEST(TransparencyRender, AmbientAndDiffuseAreScaledByOneMinusFilterMinusTransmit) {
@@ -167,7 +167,7 @@ TEST(TransparencyRender, ASurfaceAtTheTraceLimitSeesBlackThroughItself) {
     // (docs/povray-facts.md §12).
     const json m = {{"clear", {{"transmission", transmission({1, 1, 1}, 0, 1)}}}};
     const Image image =
-        render(scene_from(sheets_scene(m, json::array({sheet("a", 0, "clear")}), 1)));
+        render(transparency_scene(sheets_scene(m, json::array({sheet("a", 0, "clear")}), 1)));
     expect_every_pixel(image, {0, 0, 0});
 }
 
@@ -176,12 +176,13 @@ TEST(TransparencyRender, ContinuedRaysUseNoTraceLevel) {
     // level, so the background is seen through all three.
     const json m = {{"clear", {{"transmission", transmission({1, 1, 1}, 0, 1)}}}};
     const json objects = {sheet("a", 0, "clear"), sheet("b", -1, "clear"), sheet("c", -2, "clear")};
-    expect_every_pixel(render(scene_from(sheets_scene(m, objects, 2))), kBackground);
+    expect_every_pixel(render(transparency_scene(sheets_scene(m, objects, 2))), kBackground);
     // With refraction (a different ior behind each surface) each crossing takes a level; a
     // perpendicular ray is not bent, so the result is black only from the trace limit.
     const json refracting = {sheet("a", 0, "clear", 1.5), sheet("b", -1, "clear", 1.2)};
-    expect_every_pixel(render(scene_from(sheets_scene(m, refracting, 2))), {0, 0, 0});
-    expect_every_pixel(render(scene_from(sheets_scene(m, refracting, 3))), kBackground, 1e-7);
+    expect_every_pixel(render(transparency_scene(sheets_scene(m, refracting, 2))), {0, 0, 0});
+    expect_every_pixel(render(transparency_scene(sheets_scene(m, refracting, 3))), kBackground,
+                       1e-7);
 }
 
 TEST(TransparencyRender, ShadowThroughATransmitHalfSphereIsAQuarter) {
@@ -220,7 +221,7 @@ TEST(TransparencyRender, ShadowThroughATransmitHalfSphereIsAQuarter) {
            {"material", "glass"},
            {"interior", {{"ior", 1.5}}}}}},
     };
-    expect_every_pixel(render(scene_from(j)), rho_d * (std::sqrt(0.5) * 0.25), 1e-7);
+    expect_every_pixel(render(transparency_scene(j)), rho_d * (std::sqrt(0.5) * 0.25), 1e-7);
 }
 
 TEST(TransparencyRender, ImageDoesNotDependOnTheThreadCount) {
@@ -261,7 +262,7 @@ TEST(TransparencyRender, ImageDoesNotDependOnTheThreadCount) {
                     {"intensity", {1, 1, 1}},
                     {"falloff", {{"type", "none"}}},
                     {"shadows", true}}};
-    const Scene scene = scene_from(j);
+    const Scene scene = transparency_scene(j);
     RenderOptions one, two;
     one.threads = 1;
     two.threads = 2;
@@ -356,9 +357,10 @@ json v2_scene() {
     return sheets_scene(m, json::array({sheet("a", 0, "glass", 1.5)}), 3);
 }
 
-void expect_rejected(const json& j, const std::string& pointer, const std::string& expected) {
+void expect_transparency_rejected(const json& j, const std::string& pointer,
+                                  const std::string& expected) {
     try {
-        scene_from(j);
+        transparency_scene(j);
         ADD_FAILURE() << "accepted; expected a rejection at " << pointer;
     } catch (const SceneError& e) {
         EXPECT_EQ(e.json_path(), pointer) << e.what();
@@ -370,7 +372,7 @@ TEST(TransparencyFormat, VersionTwoSceneLoads) {
     json j = v2_scene();
     j["objects"][0]["interior"]["fade"] = {
         {"distance", 0.5}, {"power", 2}, {"color", {0.1, 0.2, 0.3}}};
-    const Scene s = scene_from(j);
+    const Scene s = transparency_scene(j);
     ASSERT_TRUE(s.materials[0].transmission.has_value());
     EXPECT_EQ(s.materials[0].transmission->transmit, 0.9);
     ASSERT_TRUE(s.materials[0].fresnel_mirror.has_value());
@@ -383,36 +385,39 @@ TEST(TransparencyFormat, VersionTwoSceneLoads) {
 TEST(TransparencyFormat, VersionOneSceneCannotUseVersionTwoKeys) {
     json j = v2_scene();
     j["crosscheck_scene"] = 1;
-    expect_rejected(j, "/materials/glass/transmission", "a key of scene format version 2");
+    expect_transparency_rejected(j, "/materials/glass/transmission",
+                                 "a key of scene format version 2");
     j["materials"]["glass"] = {{"diffuse", {0.5, 0.5, 0.5}}};
-    expect_rejected(j, "/objects/0/interior", "a key of scene format version 2");
+    expect_transparency_rejected(j, "/objects/0/interior", "a key of scene format version 2");
 }
 
 TEST(TransparencyFormat, ATransmittingObjectStatesItsInterior) {
     json j = v2_scene();
     j["objects"][0].erase("interior");
-    expect_rejected(j, "/objects/0/interior", "missing required key \"interior\"");
+    expect_transparency_rejected(j, "/objects/0/interior", "missing required key \"interior\"");
 }
 
 TEST(TransparencyFormat, EveryTransmissionKeyIsRequired) {
     json j = v2_scene();
     j["materials"]["glass"]["transmission"].erase("conserve_energy");
-    expect_rejected(j, "/materials/glass/transmission/conserve_energy", "missing required key");
+    expect_transparency_rejected(j, "/materials/glass/transmission/conserve_energy",
+                                 "missing required key");
     j = v2_scene();
     j["materials"]["glass"]["transmission"]["filter"] = 1.5;
-    expect_rejected(j, "/materials/glass/transmission/filter", "a number in [0, 1]");
+    expect_transparency_rejected(j, "/materials/glass/transmission/filter", "a number in [0, 1]");
     j = v2_scene();
     j["objects"][0]["interior"]["ior"] = 0;
-    expect_rejected(j, "/objects/0/interior/ior", "got 0, expected a number in [1e-3, 1e3]");
+    expect_transparency_rejected(j, "/objects/0/interior/ior",
+                                 "got 0, expected a number in [1e-3, 1e3]");
     // 1e160 would square to infinity in the refracted direction (scene/limits.h).
     j["objects"][0]["interior"]["ior"] = 1e160;
-    expect_rejected(j, "/objects/0/interior/ior", "expected a number in [1e-3, 1e3]");
+    expect_transparency_rejected(j, "/objects/0/interior/ior", "expected a number in [1e-3, 1e3]");
 }
 
 TEST(TransparencyFormat, MirrorAndFresnelMirrorAreExclusive) {
     json j = v2_scene();
     j["materials"]["glass"]["mirror"] = {0.5, 0.5, 0.5};
-    expect_rejected(j, "/materials/glass/fresnel_mirror", "are exclusive");
+    expect_transparency_rejected(j, "/materials/glass/fresnel_mirror", "are exclusive");
 }
 
 TEST(TransparencyFormat, AreaLightsAreRefusedWithTransparency) {
@@ -427,7 +432,7 @@ TEST(TransparencyFormat, AreaLightsAreRefusedWithTransparency) {
                     {"intensity", {1, 1, 1}},
                     {"falloff", {{"type", "none"}}},
                     {"shadows", true}}};
-    expect_rejected(j, "/lights/0/type", "an area light in a scene with transmission");
+    expect_transparency_rejected(j, "/lights/0/type", "an area light in a scene with transmission");
 }
 
 }  // namespace

@@ -168,7 +168,7 @@ TEST(BenchCheapest, ThePerfTableHasARowPerChoice) {
     EXPECT_EQ(rows[0].note, c.summary());
 }
 
-Image flat(float v, int size = 10) {
+Image flat_image(float v, int size = 10) {
     Image im;
     im.width = size;
     im.height = size;
@@ -186,7 +186,7 @@ struct PerPixelCase {
         scene.meta.tolerance = Tolerance{1, 1, 0.1, "synthetic"};
         t.criterion = BenchCriterion::kPerPixel;
         t.renderer = "povray";
-        t.reference = {flat(0.5f), {{"encoding_step", 1e-3}}};
+        t.reference = {flat_image(0.5f), {{"encoding_step", 1e-3}}};
         t.thresholds = thresholds_for(*scene.meta.tolerance, t.reference);
     }
 };
@@ -217,7 +217,7 @@ TEST(BenchTolerance, AOneSidedBoundIsAskedForOnlyWhenItCouldBringTheImageWithin)
     int asked = 0;
     const DifferenceBound bound = [&] {
         ++asked;
-        return ComputedBound{flat(0.05f), false, "a synthetic bound"};
+        return ComputedBound{flat_image(0.05f), false, "a synthetic bound"};
     };
     Image brighter = c.t.reference.image;
     brighter.pixels[0] += 0.03f;
@@ -243,13 +243,13 @@ TEST(BenchTolerance, AOneSidedBoundIsAskedForOnlyWhenItCouldBringTheImageWithin)
 TEST(BenchTolerance, TheZTestOfTheSeededRunsAndTheStatedSettingsRms) {
     BenchTolerance t;
     t.criterion = BenchCriterion::kZTest;
-    t.reference = {flat(0.5f, 16), {{"statistical", true}}};
-    t.variance = flat(float(0.01 * 0.01 / 8), 16);
+    t.reference = {flat_image(0.5f, 16), {{"statistical", true}}};
+    t.variance = flat_image(float(0.01 * 0.01 / 8), 16);
     std::mt19937 rng(7);
     std::normal_distribution<float> noise(0, 0.01f);
     std::vector<Image> runs, biased;
     for (int r = 0; r < 8; ++r) {
-        Image im = flat(0.5f, 16);
+        Image im = flat_image(0.5f, 16);
         for (float& v : im.pixels) v += noise(rng);
         runs.push_back(im);
         for (float& v : im.pixels) v += 0.02f;

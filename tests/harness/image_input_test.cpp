@@ -28,11 +28,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kSource = CROSSCHECK_SOURCE_DIR;
-const std::string kScene = (kSource / "scenes" / "lambert-point.json").string();  // 160x120
-const std::string kReferences = (kSource / "references").string();
+const fs::path kInputSource = CROSSCHECK_SOURCE_DIR;
+const std::string kInputScene =
+    (kInputSource / "scenes" / "lambert-point.json").string();  // 160x120
+const std::string kReferences = (kInputSource / "references").string();
 
-struct Outcome {
+struct RunOutcome {
     int status = -1;  // the exit status; -1 when killed at the deadline
     std::string out, err;
     long max_rss_kb = 0;
@@ -49,7 +50,7 @@ std::string read_text(const fs::path& file) {
 }
 
 // crosscheck with `args`, in `dir`, killed after 20 s.
-Outcome crosscheck(const fs::path& dir, const std::vector<std::string>& args) {
+RunOutcome crosscheck(const fs::path& dir, const std::vector<std::string>& args) {
     const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
     const pid_t pid = ::fork();
     if (pid == 0) {
@@ -62,7 +63,7 @@ Outcome crosscheck(const fs::path& dir, const std::vector<std::string>& args) {
         ::execv(CROSSCHECK_BINARY, argv.data());
         ::_exit(127);
     }
-    Outcome r;
+    RunOutcome r;
     int status = 0;
     rusage usage{};
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
@@ -150,18 +151,18 @@ TEST(ImageInput, FilesThatAreNotRegularEndCompareAndCheckAtOnce) {
         {{"compare", "a.exr", "folder.exr"},
          4,
          "folder.exr: is a directory, expected a regular file"},
-        {{"check", "--image", "fifo", kScene, "--references", kReferences},
+        {{"check", "--image", "fifo", kInputScene, "--references", kReferences},
          2,
          "fifo: is a FIFO, expected a regular file"},
-        {{"check", "--image", "/dev/zero", kScene, "--references", kReferences},
+        {{"check", "--image", "/dev/zero", kInputScene, "--references", kReferences},
          2,
          "/dev/zero: is a character device"},
-        {{"check", "--image", "folder.exr", kScene, "--references", kReferences},
+        {{"check", "--image", "folder.exr", kInputScene, "--references", kReferences},
          2,
          "folder.exr: is a directory"},
     };
     for (const auto& c : cases) {
-        const Outcome r = crosscheck(dir.path(), c.args);
+        const RunOutcome r = crosscheck(dir.path(), c.args);
         EXPECT_EQ(r.status, c.status) << c.args[1] << " " << c.args[2] << "\n" << r.err;
         EXPECT_TRUE(has(r.err, c.message)) << r.err;
     }
@@ -173,15 +174,15 @@ TEST(ImageInput, AnExrBombIsRefusedFromItsHeaderWithLittleMemory) {
              "--pattern constant:color=0,0,0 12000x6000 3 -d half --compression zip -o bomb.exr");
     ASSERT_LT(fs::file_size(dir.path() / "bomb.exr"), 2'000'000u);  // 864 MB as float RGB
 
-    const Outcome check = crosscheck(
-        dir.path(), {"check", "--image", "bomb.exr", kScene, "--references", kReferences});
+    const RunOutcome check = crosscheck(
+        dir.path(), {"check", "--image", "bomb.exr", kInputScene, "--references", kReferences});
     EXPECT_EQ(check.status, 2) << check.err;
     EXPECT_TRUE(has(check.err, "bomb.exr: the image under test is 12000x6000, the scene's image (" +
-                                   kScene + " /image) is 160x120"))
+                                   kInputScene + " /image) is 160x120"))
         << check.err;
     EXPECT_LT(check.max_rss_kb, 64'000);
 
-    const Outcome compare = crosscheck(dir.path(), {"compare", "bomb.exr", "bomb.exr"});
+    const RunOutcome compare = crosscheck(dir.path(), {"compare", "bomb.exr", "bomb.exr"});
     EXPECT_EQ(compare.status, 4) << compare.err;
     EXPECT_TRUE(has(compare.err,
                     "bomb.exr: the image is 12000x6000, over the limit of 16384 per "
@@ -190,9 +191,9 @@ TEST(ImageInput, AnExrBombIsRefusedFromItsHeaderWithLittleMemory) {
     // OpenImageIO's libraries alone take about 140 MB; the pixels would take 864 MB more.
     EXPECT_LT(compare.max_rss_kb, 400'000);
 
-    const Outcome renderer =
-        crosscheck(dir.path(), {"check", kScene, "--references", kReferences, "--renderer-command",
-                                "cp '" + (dir.path() / "bomb.exr").string() + "' {out} # {scene}"});
+    const RunOutcome renderer = crosscheck(
+        dir.path(), {"check", kInputScene, "--references", kReferences, "--renderer-command",
+                     "cp '" + (dir.path() / "bomb.exr").string() + "' {out} # {scene}"});
     EXPECT_EQ(renderer.status, 1) << renderer.err;
     // Told from the header: its size is not the scene's.
     EXPECT_TRUE(has(renderer.err,
@@ -205,10 +206,11 @@ TEST(ImageInput, AnExrBombIsRefusedFromItsHeaderWithLittleMemory) {
 TEST(ImageInput, AnImageUnderTestOfAnotherSizeIsNamedAsSuch) {
     const test::TempDir dir;
     write_plain(dir.path() / "small.exr", 8, 4);
-    const Outcome r = crosscheck(
-        dir.path(), {"check", "--image", "small.exr", kScene, "--references", kReferences});
+    const RunOutcome r = crosscheck(
+        dir.path(), {"check", "--image", "small.exr", kInputScene, "--references", kReferences});
     EXPECT_EQ(r.status, 2);
-    EXPECT_TRUE(has(r.err, "small.exr: the image under test is 8x4, the scene's image (" + kScene +
+    EXPECT_TRUE(has(r.err, "small.exr: the image under test is 8x4, the scene's image (" +
+                               kInputScene +
                                " /image) is 160x120; check an image rendered at the scene's size"))
         << r.err;
     EXPECT_FALSE(has(r.err, "regenerate")) << r.err;
@@ -225,18 +227,18 @@ TEST(ImageInput, DataWindowsAndChannelsOtherThanRgbAreRefusedByBothReaders) {
         "window.exr: the data window is 160x120 from (100, 100), the display window 260x220 from "
         "(0, 0); expected both the same, from (0, 0)";
     const std::string xyz = "xyz.exr: channels X, Y, Z; expected R, G, B and optionally A";
-    Outcome r = crosscheck(dir.path(), {"compare", "window.exr", "a.exr"});
+    RunOutcome r = crosscheck(dir.path(), {"compare", "window.exr", "a.exr"});
     EXPECT_EQ(r.status, 4);
     EXPECT_TRUE(has(r.err, window)) << r.err;
     r = crosscheck(dir.path(), {"compare", "a.exr", "xyz.exr"});
     EXPECT_EQ(r.status, 4);
     EXPECT_TRUE(has(r.err, xyz)) << r.err;
     r = crosscheck(dir.path(),
-                   {"check", "--image", "window.exr", kScene, "--references", kReferences});
+                   {"check", "--image", "window.exr", kInputScene, "--references", kReferences});
     EXPECT_EQ(r.status, 2);
     EXPECT_TRUE(has(r.err, window)) << r.err;
     r = crosscheck(dir.path(),
-                   {"check", "--image", "xyz.exr", kScene, "--references", kReferences});
+                   {"check", "--image", "xyz.exr", kInputScene, "--references", kReferences});
     EXPECT_EQ(r.status, 2);
     EXPECT_TRUE(has(r.err, xyz)) << r.err;
     // An RGBA image is read: its R, G, B compared.
@@ -264,20 +266,20 @@ TEST(ImageInput, ANonFiniteValueFailsCompareInEitherImageAndCheck) {
         {"nan-half.exr", "a.exr", "nan-half.exr: pixel (0, 0) channel R is nan"},
     };
     for (const auto& c : cases) {
-        const Outcome r = crosscheck(dir.path(), {"compare", c.a, c.b});
+        const RunOutcome r = crosscheck(dir.path(), {"compare", c.a, c.b});
         EXPECT_EQ(r.status, 2) << c.a << " " << c.b;
         EXPECT_TRUE(has(r.out, c.message + ", expected a finite value\nFAILURE\n")) << r.out;
     }
-    const Outcome check = crosscheck(
-        dir.path(), {"check", "--image", "inf.exr", kScene, "--references", kReferences});
+    const RunOutcome check = crosscheck(
+        dir.path(), {"check", "--image", "inf.exr", kInputScene, "--references", kReferences});
     EXPECT_EQ(check.status, 1) << check.err;
     EXPECT_TRUE(has(check.out,
                     "the image under test fails: inf.exr: pixel (3, 9) channel G is "
                     "inf, expected a finite value"))
         << check.out;
-    const Outcome renderer =
-        crosscheck(dir.path(), {"check", kScene, "--references", kReferences, "--renderer-command",
-                                "cp '" + (dir.path() / "nan.exr").string() + "' {out} # {scene}"});
+    const RunOutcome renderer = crosscheck(
+        dir.path(), {"check", kInputScene, "--references", kReferences, "--renderer-command",
+                     "cp '" + (dir.path() / "nan.exr").string() + "' {out} # {scene}"});
     EXPECT_EQ(renderer.status, 1);
     EXPECT_TRUE(has(renderer.err, "pixel (7, 5) channel B is nan")) << renderer.err;
 }
@@ -300,12 +302,13 @@ TEST(ImageInput, ThresholdsPercentagesAndLobeParametersOutOfRangeAreBadInput) {
         {"--allow-failures", "-1", "an integer >= 0"},
     };
     for (const auto& c : compare_cases) {
-        const Outcome r = crosscheck(dir.path(), {"compare", "a.exr", "a.exr", c.option, c.value});
+        const RunOutcome r =
+            crosscheck(dir.path(), {"compare", "a.exr", "a.exr", c.option, c.value});
         EXPECT_EQ(r.status, 2) << c.option << " " << c.value;
         EXPECT_TRUE(has(r.err, c.option + ": got " + c.value + ", expected " + c.range)) << r.err;
     }
-    const Outcome ok = crosscheck(dir.path(), {"compare", "a.exr", "a.exr", "--fail", "0",
-                                               "--fail-percent", "100", "--hard-fail", "1e30"});
+    const RunOutcome ok = crosscheck(dir.path(), {"compare", "a.exr", "a.exr", "--fail", "0",
+                                                  "--fail-percent", "100", "--hard-fail", "1e30"});
     EXPECT_EQ(ok.status, 0) << ok.err;
     const struct {
         std::string option, value, range;
@@ -318,7 +321,7 @@ TEST(ImageInput, ThresholdsPercentagesAndLobeParametersOutOfRangeAreBadInput) {
         {"--alpha", "-1", "a finite number in [0.0001, 1]"},
     };
     for (const auto& c : tabulate_cases) {
-        const Outcome r = crosscheck(
+        const RunOutcome r = crosscheck(
             dir.path(), {"tabulate", "ggx", c.option, c.value, "-o", "t.bin", "--bound", "b.bin"});
         EXPECT_EQ(r.status, 2) << c.option << " " << c.value;
         EXPECT_TRUE(has(r.err, c.option + ": got " + c.value + ", expected " + c.range)) << r.err;

@@ -20,7 +20,8 @@ namespace {
 
 using json = nlohmann::json;
 
-Scene scene_from(const json& j, const std::string& file = "/nonexistent/exporter_test.json") {
+Scene povray_scene_from(const json& j,
+                        const std::string& file = "/nonexistent/exporter_test.json") {
     return parse_scene(j.dump(), file);
 }
 
@@ -137,7 +138,7 @@ bool contains(const std::string& text, const std::string& part) {
 
 // The message of the UnsupportedFeature that exporting `j` throws ("" if none is thrown).
 std::string refusal(const json& j) {
-    const Scene scene = scene_from(j);
+    const Scene scene = povray_scene_from(j);
     try {
         export_povray(scene);
     } catch (const UnsupportedFeature& e) {
@@ -154,7 +155,7 @@ TEST(PovrayExporterTest, HeaderAndGlobalSettingsAreExplicit) {
     json j = base_scene();
     j["max_trace_level"] = 3;
     j["materials"]["matte"]["mirror"] = {0.5, 0.5, 0.5};
-    const std::string text = export_povray(scene_from(j)).text;
+    const std::string text = export_povray(povray_scene_from(j)).text;
     EXPECT_EQ(text.rfind("#version 3.7;\n", 0), 0u) << text.substr(0, 40);
     const std::string global = block(text, "global_settings");
     EXPECT_TRUE(contains(global, "assumed_gamma 1.0")) << global;
@@ -167,7 +168,7 @@ TEST(PovrayExporterTest, HeaderAndGlobalSettingsAreExplicit) {
 }
 
 TEST(PovrayExporterTest, EveryFinishTermIsWritten) {
-    const std::string text = export_povray(scene_from(base_scene())).text;
+    const std::string text = export_povray(povray_scene_from(base_scene())).text;
     const std::string finish = block(text, "finish");
     for (const char* term : {"ambient", "diffuse", "phong", "phong_size", "specular", "roughness",
                              "reflection", "metallic", "emission", "brilliance"}) {
@@ -199,7 +200,7 @@ TEST(PovrayExporterTest, ZIsMirrored) {
                             {"normal", {0, 0.6, 0.8}},
                             {"offset", -1},
                             {"material", "matte"}});
-    const std::string text = export_povray(scene_from(j)).text;
+    const std::string text = export_povray(povray_scene_from(j)).text;
     const std::string sph = block(text, "sphere");
     expect_vec(vector_in(sph), 0, 0, -2);
     EXPECT_TRUE(contains(sph, ", 0.5\n")) << sph;  // radius
@@ -209,7 +210,7 @@ TEST(PovrayExporterTest, ZIsMirrored) {
 }
 
 TEST(PovrayExporterTest, CameraLookingDownMinusZLooksDownPlusZInPovray) {
-    const std::string text = export_povray(scene_from(base_scene())).text;
+    const std::string text = export_povray(povray_scene_from(base_scene())).text;
     const std::string cam = block(text, "camera");
     EXPECT_TRUE(contains(cam, "perspective")) << cam;
     expect_vec(vector_in(line_with(cam, "location")), 0, 0, -5);
@@ -231,7 +232,7 @@ TEST(PovrayExporterTest, MeshVerticesAndNormalsAreMirrored) {
                                  {"positions", {{0, 0, 1}, {1, 0, 2}, {0, 1, 3}}},
                                  {"triangles", json::array({json::array({0, 1, 2})})},
                                  {"normals", {{0, 0, 1}, {0, 0, 1}, {0, 0.6, 0.8}}}}});
-    const std::string text = export_povray(scene_from(j)).text;
+    const std::string text = export_povray(povray_scene_from(j)).text;
     const std::string vertices = block(text, "vertex_vectors");
     EXPECT_TRUE(contains(vertices, "<0, 0, -1>")) << vertices;
     EXPECT_TRUE(contains(vertices, "<1, 0, -2>")) << vertices;
@@ -248,7 +249,7 @@ TEST(PovrayExporterTest, PigmentIsDiffuseAndAmbientIsDividedByIt) {
     json j = base_scene();
     j["ambient_light"] = {1, 1, 1};
     j["materials"]["matte"] = {{"ambient", {0.1, 0.2, 0.3}}, {"diffuse", {0.5, 0.4, 0.6}}};
-    const std::string text = export_povray(scene_from(j)).text;
+    const std::string text = export_povray(povray_scene_from(j)).text;
     expect_vec(vector_in(line_with(block(text, "pigment"), "pigment")), 0.5, 0.4, 0.6);
     const std::string finish = block(text, "finish");
     expect_vec(vector_in(line_with(finish, "ambient")), 0.1 / 0.5, 0.2 / 0.4, 0.3 / 0.6);
@@ -259,7 +260,7 @@ TEST(PovrayExporterTest, AmbientOnlyMaterialHasWhitePigmentAndNoDiffuse) {
     json j = base_scene();
     j["ambient_light"] = {1, 1, 1};
     j["materials"]["matte"] = {{"ambient", {0.1, 0.2, 0.3}}};
-    const std::string text = export_povray(scene_from(j)).text;
+    const std::string text = export_povray(povray_scene_from(j)).text;
     expect_vec(vector_in(line_with(text, "pigment")), 1, 1, 1);
     const std::string finish = block(text, "finish");
     expect_vec(vector_in(line_with(finish, "ambient")), 0.1, 0.2, 0.3);
@@ -269,7 +270,7 @@ TEST(PovrayExporterTest, AmbientOnlyMaterialHasWhitePigmentAndNoDiffuse) {
 TEST(PovrayExporterTest, PhongHighlightBecomesPhongAndPhongSize) {
     json j = base_scene();
     j["materials"]["matte"]["highlight"] = phong(0.6, 25);
-    const std::string finish = block(export_povray(scene_from(j)).text, "finish");
+    const std::string finish = block(export_povray(povray_scene_from(j)).text, "finish");
     EXPECT_DOUBLE_EQ(scalar(finish, "phong"), 0.6);
     EXPECT_DOUBLE_EQ(scalar(finish, "phong_size"), 25);
     EXPECT_DOUBLE_EQ(scalar(finish, "specular"), 0);
@@ -281,13 +282,13 @@ TEST(PovrayExporterTest, BlinnExponentBecomesRoughnessOneOverN) {
                                             {"weight", {0.3, 0.3, 0.3}},
                                             {"exponent", 8},
                                             {"times_n_dot_l", false}};
-    const std::string finish = block(export_povray(scene_from(j)).text, "finish");
+    const std::string finish = block(export_povray(povray_scene_from(j)).text, "finish");
     EXPECT_DOUBLE_EQ(scalar(finish, "specular"), 0.3);
     EXPECT_DOUBLE_EQ(scalar(finish, "roughness"), 1.0 / 8);
     EXPECT_DOUBLE_EQ(scalar(finish, "phong"), 0);
 
     j["materials"]["matte"]["highlight"]["exponent"] = 3;
-    const std::string finish3 = block(export_povray(scene_from(j)).text, "finish");
+    const std::string finish3 = block(export_povray(povray_scene_from(j)).text, "finish");
     EXPECT_DOUBLE_EQ(scalar(finish3, "roughness"), 1.0 / 3);  // written to round-trip
 }
 
@@ -295,7 +296,7 @@ TEST(PovrayExporterTest, MirrorBecomesReflection) {
     json j = base_scene();
     j["max_trace_level"] = 2;
     j["materials"]["matte"]["mirror"] = {0.8, 0.7, 0.6};
-    const std::string finish = block(export_povray(scene_from(j)).text, "finish");
+    const std::string finish = block(export_povray(povray_scene_from(j)).text, "finish");
     expect_vec(vector_in(line_with(finish, "reflection")), 0.8, 0.7, 0.6);
 }
 
@@ -307,7 +308,7 @@ TEST(PovrayExporterTest, PointLightPositionIsMirroredAndColourWritten) {
     json l = point_light("key", {1, 2, 3});
     l["intensity"] = {0.9, 0.8, 0.7};
     j["lights"].push_back(l);
-    const std::string light = block(export_povray(scene_from(j)).text, "light_source");
+    const std::string light = block(export_povray(povray_scene_from(j)).text, "light_source");
     const auto lines = lines_of(light);
     ASSERT_GE(lines.size(), 2u);
     expect_vec(vector_in(lines[1]), 1, 2, -3);
@@ -320,7 +321,7 @@ TEST(PovrayExporterTest, InverseSquareFalloffIsAFadeWithATinyBound) {
     json j = base_scene();
     j["objects"] = json::array({sphere("ball", {0, 0, 0}, 1, "matte")});
     j["lights"].push_back(point_light("lamp", {0, 5, 0}, true, {{"type", "inverse_square"}}));
-    const PovrayExport e = export_povray(scene_from(j));
+    const PovrayExport e = export_povray(povray_scene_from(j));
     const std::string light = block(e.text, "light_source");
     EXPECT_DOUBLE_EQ(scalar(light, "fade_power"), 2);
     const double fd = scalar(light, "fade_distance");
@@ -346,7 +347,7 @@ TEST(PovrayExporterTest, PovrayFadeIsWrittenAsIs) {
     json j = base_scene();
     j["lights"].push_back(point_light("lamp", {0, 5, 0}, true,
                                       {{"type", "povray_fade"}, {"distance", 3}, {"power", 1.5}}));
-    const PovrayExport e = export_povray(scene_from(j));
+    const PovrayExport e = export_povray(povray_scene_from(j));
     const std::string light = block(e.text, "light_source");
     EXPECT_DOUBLE_EQ(scalar(light, "fade_distance"), 3);
     EXPECT_DOUBLE_EQ(scalar(light, "fade_power"), 1.5);
@@ -376,7 +377,7 @@ TEST(PovrayExporterTest, InverseSquareLightTouchingAnObjectIsRefused) {
 TEST(PovrayExporterTest, ShadowlessPointLightWithoutHighlightsIsShadowless) {
     json j = base_scene();
     j["lights"].push_back(point_light("fill", {0, 5, 0}, false));
-    const std::string light = block(export_povray(scene_from(j)).text, "light_source");
+    const std::string light = block(export_povray(povray_scene_from(j)).text, "light_source");
     EXPECT_TRUE(contains(light, "\n  shadowless\n")) << light;
 }
 
@@ -392,7 +393,7 @@ TEST(PovrayExporterTest, SpotLightWritesItsProfile) {
          {"profile",
           {{"type", "povray"}, {"radius_degrees", 10}, {"falloff_degrees", 20}, {"tightness", 5}}},
          {"shadows", true}});
-    const std::string light = block(export_povray(scene_from(j)).text, "light_source");
+    const std::string light = block(export_povray(povray_scene_from(j)).text, "light_source");
     EXPECT_TRUE(contains(light, "\n  spotlight\n")) << light;
     EXPECT_DOUBLE_EQ(scalar(light, "radius"), 10);
     EXPECT_DOUBLE_EQ(scalar(light, "falloff"), 20);
@@ -474,7 +475,7 @@ json glass_scene() {
 }
 
 TEST(PovrayExporterTest, TransmissionIsAnRgbftPigmentWithAScalarDiffuse) {
-    const std::string pov = export_povray(scene_from(glass_scene())).text;
+    const std::string pov = export_povray(povray_scene_from(glass_scene())).text;
     EXPECT_EQ(line_with(pov, "pigment"), "pigment { rgbft <1, 0.5, 0.25, 0.4, 0.3> }");
     EXPECT_DOUBLE_EQ(scalar(pov, "diffuse"), 0.5);  // ρd = 0.5·P
     EXPECT_EQ(line_with(pov, "reflection"),
@@ -488,7 +489,7 @@ TEST(PovrayExporterTest, TransmissionIsAnRgbftPigmentWithAScalarDiffuse) {
 }
 
 TEST(PovrayExporterTest, AnOpaqueSceneHasNoInteriorOrConserveEnergy) {
-    const std::string pov = export_povray(scene_from(base_scene())).text;
+    const std::string pov = export_povray(povray_scene_from(base_scene())).text;
     EXPECT_FALSE(contains(pov, "interior")) << pov;
     EXPECT_FALSE(contains(pov, "conserve_energy")) << pov;
     EXPECT_FALSE(contains(pov, "rgbft")) << pov;
@@ -513,7 +514,7 @@ TEST(PovrayExporterTest, RefusesWhatItsTransparencyCannotReproduce) {
                             {"material", "matte"},
                             {"interior", {{"ior", 1}}}});
     // A transmitting mesh is its mesh2 with its interior (docs/povray-mapping.md).
-    const std::string pov = export_povray(scene_from(j)).text;
+    const std::string pov = export_povray(povray_scene_from(j)).text;
     EXPECT_TRUE(contains(pov, "mesh2")) << pov;
     EXPECT_TRUE(contains(pov.substr(pov.find("mesh2")), "interior")) << pov;
     j = glass_scene();
@@ -573,8 +574,8 @@ json scene_named(const std::vector<std::string>& names) {
 }
 
 TEST(PovrayExporterTest, HostileNamesNeverReachTheOutput) {
-    const Scene hostile = scene_from(scene_named(kHostileNames),
-                                     "/nonexistent/evil\n#include \"/etc/passwd\" */.json");
+    const Scene hostile = povray_scene_from(scene_named(kHostileNames),
+                                            "/nonexistent/evil\n#include \"/etc/passwd\" */.json");
     ASSERT_EQ(hostile.objects.size(), kHostileNames.size());
     ASSERT_EQ(hostile.objects[1].name, kHostileNames[1]);  // the loader kept them as they are
     ASSERT_EQ(hostile.materials.size(), kHostileNames.size());
@@ -600,7 +601,7 @@ TEST(PovrayExporterTest, HostileNamesNeverReachTheOutput) {
     std::vector<std::string> plain;
     for (std::size_t i = 0; i < kHostileNames.size(); ++i) plain.push_back("n" + std::to_string(i));
     const std::string reference =
-        export_povray(scene_from(scene_named(plain), "/nonexistent/plain.json")).text;
+        export_povray(povray_scene_from(scene_named(plain), "/nonexistent/plain.json")).text;
     const auto ref_lines = lines_of(reference);
     ASSERT_EQ(lines.size(), ref_lines.size()) << text;
     for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -641,7 +642,7 @@ TEST(PovrayExporterTest, LightScaleMultipliesLightsAmbientLightAndBackgroundOnly
                 {"intensity", {0.3, 0.6, 0.9}},
                 {"shadows", true}};
     j["lights"].push_back(sun);
-    const Scene scene = scene_from(j);
+    const Scene scene = povray_scene_from(j);
     const double s = 0.25;
     const std::string one = export_povray(scene).text;
     const std::string scaled = export_povray(scene, {s}).text;
@@ -678,7 +679,7 @@ TEST(PovrayExporterTest, LightScaleAppliesOnTopOfTheInverseSquareCompensation) {
     json j = base_scene();
     j["objects"] = json::array({sphere("ball", {0, 0, 0}, 1, "matte")});
     j["lights"].push_back(point_light("lamp", {0, 5, 0}, true, {{"type", "inverse_square"}}));
-    const Scene scene = scene_from(j);
+    const Scene scene = povray_scene_from(j);
     auto colour = [](const std::string& text) {
         const auto lines = lines_of(block(text, "light_source"));
         return vector_in(lines.at(1).substr(lines.at(1).find("rgb")));

@@ -15,7 +15,8 @@
 namespace cc {
 namespace {
 
-const std::filesystem::path kScenes = std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes";
+const std::filesystem::path kRendererScenes =
+    std::filesystem::path(CROSSCHECK_SOURCE_DIR) / "scenes";
 
 TEST(ReferenceRendererKinds, EveryNameTheFormatKnowsHasOneKind) {
     ASSERT_EQ(reference_renderer_kinds().size(), kReferenceRendererNames.size());
@@ -29,7 +30,7 @@ TEST(ReferenceRendererKinds, EveryNameTheFormatKnowsHasOneKind) {
 
 // Every canonical scene loads with the renderers it declares.
 TEST(SuiteScene, EveryCanonicalSceneDeclaresRenderersThatReproduceIt) {
-    for (const auto& file : list_scenes(kScenes)) {
+    for (const auto& file : list_scenes(kRendererScenes)) {
         const Scene s = load_suite_scene(file);
         EXPECT_FALSE(s.meta.references.empty()) << file;
     }
@@ -39,7 +40,8 @@ TEST(SuiteScene, EveryCanonicalSceneDeclaresRenderersThatReproduceIt) {
 // feature; the same scene without that renderer loads.
 TEST(SuiteScene, ADeclaredRendererThatRefusesIsALoadError) {
     const test::TempDir dir;
-    nlohmann::json j = nlohmann::json::parse(read_file_bytes(kScenes / "blender-plastic.json"));
+    nlohmann::json j =
+        nlohmann::json::parse(read_file_bytes(kRendererScenes / "blender-plastic.json"));
     j["meta"]["references"] = {"blender", "povray"};
     const auto file = dir.path() / "glossy.json";
     std::ofstream(file) << j.dump(2);

@@ -29,7 +29,7 @@ ProcessSpec sh(const std::string& script) {
     return spec;
 }
 
-bool contains(const std::string& text, const std::string& part) {
+bool has_text(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
 }
 
@@ -50,9 +50,9 @@ TEST(SubprocessTest, LargeOutputIsCapturedCompletely) {
     const ProcessResult r = run_process(
         sh("i=0; while [ $i -lt 20000 ]; do echo line$i; echo err$i >&2; i=$((i+1)); done"));
     ASSERT_TRUE(r.ok()) << r.describe();
-    EXPECT_TRUE(contains(r.stdout_text, "line0\nline1\n"));
-    EXPECT_TRUE(contains(r.stdout_text, "line19999\n"));
-    EXPECT_TRUE(contains(r.stderr_text, "err19999\n"));
+    EXPECT_TRUE(has_text(r.stdout_text, "line0\nline1\n"));
+    EXPECT_TRUE(has_text(r.stdout_text, "line19999\n"));
+    EXPECT_TRUE(has_text(r.stderr_text, "err19999\n"));
     EXPECT_EQ(std::count(r.stdout_text.begin(), r.stdout_text.end(), '\n'), 20000);
 }
 
@@ -63,8 +63,8 @@ TEST(SubprocessTest, NonZeroExitCapturesStderrAndDescribesIt) {
     EXPECT_FALSE(r.ok());
     EXPECT_EQ(r.stderr_text, "something broke\n");
     const std::string d = r.describe();
-    EXPECT_TRUE(contains(d, "status 3")) << d;
-    EXPECT_TRUE(contains(d, "something broke")) << d;
+    EXPECT_TRUE(has_text(d, "status 3")) << d;
+    EXPECT_TRUE(has_text(d, "something broke")) << d;
 }
 
 TEST(SubprocessTest, DescribeKeepsTheTailOfLongStderr) {
@@ -72,7 +72,7 @@ TEST(SubprocessTest, DescribeKeepsTheTailOfLongStderr) {
         run_process(sh("i=0; while [ $i -lt 2000 ]; do echo noise$i >&2; i=$((i+1)); done; "
                        "echo 'the real error' >&2; exit 1"));
     const std::string d = r.describe();
-    EXPECT_TRUE(contains(d, "the real error")) << d.substr(0, 200);
+    EXPECT_TRUE(has_text(d, "the real error")) << d.substr(0, 200);
     EXPECT_LT(d.size(), r.stderr_text.size());
 }
 
@@ -82,9 +82,9 @@ TEST(SubprocessTest, KilledBySignalIsReportedWithTheSignalName) {
     EXPECT_EQ(r.signal, SIGSEGV);
     EXPECT_FALSE(r.ok());
     const std::string d = r.describe();
-    EXPECT_TRUE(contains(d, "signal 11")) << d;
-    EXPECT_TRUE(contains(d, "Segmentation fault")) << d;
-    EXPECT_TRUE(contains(d, "dying")) << d;
+    EXPECT_TRUE(has_text(d, "signal 11")) << d;
+    EXPECT_TRUE(has_text(d, "Segmentation fault")) << d;
+    EXPECT_TRUE(has_text(d, "dying")) << d;
 }
 
 TEST(SubprocessTest, TimeoutKillsTheChildAndItsChildren) {
@@ -97,7 +97,7 @@ TEST(SubprocessTest, TimeoutKillsTheChildAndItsChildren) {
     const ProcessResult r = run_process(spec);
     EXPECT_EQ(r.outcome, Outcome::kTimedOut);
     EXPECT_FALSE(r.ok());
-    EXPECT_TRUE(contains(r.describe(), "timed out")) << r.describe();
+    EXPECT_TRUE(has_text(r.describe(), "timed out")) << r.describe();
 
     std::ifstream in(pid_file);
     pid_t grandchild = 0;
@@ -118,7 +118,7 @@ TEST(SubprocessTest, MissingExecutableIsNotFound) {
     ProcessResult r = run_process(spec);
     EXPECT_EQ(r.outcome, Outcome::kNotFound);
     EXPECT_FALSE(r.ok());
-    EXPECT_TRUE(contains(r.describe(), "not found")) << r.describe();
+    EXPECT_TRUE(has_text(r.describe(), "not found")) << r.describe();
 
     spec.argv = {"/nonexistent/bin/program"};
     r = run_process(spec);
@@ -162,7 +162,7 @@ TEST(SubprocessTest, ConfinedChildWritesOnlyInsideItsFolder) {
     spec.writable_only_under = allowed.path();
     const ProcessResult r = run_process(spec);
     EXPECT_FALSE(r.ok());
-    EXPECT_TRUE(contains(r.stderr_text, "Read-only file system")) << r.describe();
+    EXPECT_TRUE(has_text(r.stderr_text, "Read-only file system")) << r.describe();
     EXPECT_TRUE(std::filesystem::exists(allowed.path() / "in.txt")) << r.describe();
     EXPECT_FALSE(std::filesystem::exists(other.path() / "out.txt"));
     // The read-only view was the child's alone.
@@ -205,7 +205,7 @@ TEST(SubprocessTest, OutputTailIsBoundedAndEveryLineIsSeen) {
     EXPECT_EQ(lines[0], "line0");
     EXPECT_EQ(lines[4999], "line4999");
     EXPECT_EQ(lines[5000], std::string(1000, 'x'));
-    EXPECT_TRUE(contains(r.describe(), "; stderr:\n...")) << r.describe();
+    EXPECT_TRUE(has_text(r.describe(), "; stderr:\n...")) << r.describe();
 }
 
 TEST(SubprocessTest, AFloodOfOutputIsBoundedAndTheTimeoutHolds) {
@@ -220,7 +220,7 @@ TEST(SubprocessTest, AFloodOfOutputIsBoundedAndTheTimeoutHolds) {
     EXPECT_EQ(r.stderr_text.size(), 64u * 1024);
     // What was read and let go: far more than was kept.
     EXPECT_GT(r.stderr_dropped, std::size_t{16} << 20);
-    EXPECT_TRUE(contains(r.stderr_text, "xxxxxxxxxxxxxxxx\nxxxxxxxxxxxxxxxx\n"));
+    EXPECT_TRUE(has_text(r.stderr_text, "xxxxxxxxxxxxxxxx\nxxxxxxxxxxxxxxxx\n"));
 }
 
 // A confined command that starts a process detached with setsid, marked so that
@@ -278,12 +278,12 @@ TEST(SubprocessTest, HiddenFoldersAreEmptyButForWhatIsVisible) {
     spec.hidden = {project};
     spec.visible = {tool};
     const ProcessResult r = run_process(spec);
-    EXPECT_FALSE(contains(r.stdout_text, "secret")) << r.stdout_text;
-    EXPECT_TRUE(contains(r.stdout_text, "project:\nbin\nwork\n\nproject/bin:\ntool\n"))
+    EXPECT_FALSE(has_text(r.stdout_text, "secret")) << r.stdout_text;
+    EXPECT_TRUE(has_text(r.stdout_text, "project:\nbin\nwork\n\nproject/bin:\ntool\n"))
         << r.stdout_text;
-    EXPECT_TRUE(contains(r.stdout_text, "tool ran\n")) << r.describe();
-    EXPECT_TRUE(contains(r.stdout_text, "written\n")) << r.describe();
-    EXPECT_TRUE(contains(r.stdout_text, "CapEff:\t0000000000000000")) << r.stdout_text;
+    EXPECT_TRUE(has_text(r.stdout_text, "tool ran\n")) << r.describe();
+    EXPECT_TRUE(has_text(r.stdout_text, "written\n")) << r.describe();
+    EXPECT_TRUE(has_text(r.stdout_text, "CapEff:\t0000000000000000")) << r.stdout_text;
     EXPECT_TRUE(std::filesystem::exists(project / "work" / "out.txt"));
     std::ifstream in(project / "reference.txt");
     std::string text;
