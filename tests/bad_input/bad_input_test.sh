@@ -224,10 +224,13 @@ j['image']={'width':1024,'height':768}; j['max_trace_level']=12; json.dump(j,ope
 j['max_trace_level']=64; json.dump(j,open('costlyglass.json','w'))"
 expect "light field over the cost bound" 2 'lfcost.json: /image: a render of about .* rays .*expected at most 1e\+10' -- "$B" render lfcost.json -o x.exr
 expect "supersampling override over the cost bound" 2 '/image: a render of about .* rays \(.* x 256 samples' -- timeout 10 "$B" render costlyglass.json -o x.exr --spp 16
-# The bound stops this render after 3.9 CPU s (13 under the sanitizers); `timeout` only ends a
-# render that would not stop, with room for a machine shared with other work.
-expect "recursion over the per-sample bound" 2 'nestedglass.json: /max_trace_level: one camera sample traced more than 1048576 rays' -- timeout 300 "$B" render nestedglass.json -o x.exr
-expect "render timeout" 1 'render slowglass.json timed out after 1 s \(--timeout\); nothing was written' -- timeout 10 "$B" render slowglass.json -o x.exr --timeout 1
+# These two renders run on one thread: each thread takes the same time to reach the per-sample
+# bound, or the timeout, so a second one doubles the processor time and ends them no sooner
+# (nestedglass: 1.5 CPU s on one thread, 3.8 on two, in the Release build; 13 on two under the
+# sanitizers). `timeout` only ends a render that would not stop, with room for a machine shared
+# with other work.
+expect "recursion over the per-sample bound" 2 'nestedglass.json: /max_trace_level: one camera sample traced more than 1048576 rays' -- timeout 300 "$B" render nestedglass.json -o x.exr --threads 1
+expect "render timeout" 1 'render slowglass.json timed out after 1 s \(--timeout\); nothing was written' -- timeout 10 "$B" render slowglass.json -o x.exr --timeout 1 --threads 1
 expect "render timeout not a number" 2 '--timeout: got nan, expected a finite number >= 0.001' -- "$B" render slowglass.json -o x.exr --timeout nan
 mkdir dir.exr
 expect "output is a directory" 1 'dir.exr: cannot replace the file: Is a directory' -- "$B" render "$S/lambert-point.json" -o dir.exr
