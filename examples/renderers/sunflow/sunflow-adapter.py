@@ -416,9 +416,13 @@ def main():
     with open(sc, "w") as f:
         f.write(text)
     # -XX:-UsePerfData: the JVM would otherwise write its performance file under /tmp, which is
-    # read-only for a renderer under test.
-    subprocess.run(["java", "-XX:-UsePerfData", "-cp", "/usr/share/java/sunflow.jar:" + driver,
-                    "SunflowDriver", sc, pfm], check=True)
+    # read-only for a renderer under test. A render here is a fraction of a second: the client
+    # compiler alone (-XX:TieredStopAtLevel=1) and the serial collector start and end the JVM for
+    # 0.1 CPU s less a run, 0.3 instead of 0.4. Neither changes a pixel: Java's floating point is
+    # strict (the same results compiled or interpreted), and the collector moves no value.
+    subprocess.run(["java", "-XX:-UsePerfData", "-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC",
+                    "-cp", "/usr/share/java/sunflow.jar:" + driver, "SunflowDriver", sc, pfm],
+                   check=True)
     # oiiotool reads PFM's bottom-up rows into a top-first image; float32 channels R, G, B.
     subprocess.run(["oiiotool", pfm, "-d", "float", "-o", out], check=True)
     return 0
