@@ -394,6 +394,14 @@ set_tests_properties(example-renderer.fail PROPERTIES LABELS povray-drift RESOUR
 add_executable(image_io_tests ${CMAKE_CURRENT_SOURCE_DIR}/images/image_io_test.cpp)
 target_link_libraries(image_io_tests PRIVATE crosscheck_engine OpenImageIO::OpenImageIO GTest::gtest_main)
 target_include_directories(image_io_tests PRIVATE ${PROJECT_SOURCE_DIR})
+# Both "EXR bomb" tests (ImageIoTest.AnExrOverTheLimitIsRefusedFromItsHeaderBeforeAnyPixelIsAllocated,
+# ImageInput.AnExrBombIsRefusedFromItsHeaderWithLittleMemory) read tests/images/data/
+# bomb-12000x6000.exr, made once by
+#   oiiotool --pattern constant:color=0,0,0 12000x6000 3 -d half --compression dwab -o bomb-12000x6000.exr
+# 28 KB that decode to 864 MB as float RGB: made in each run instead, such a file takes 1.8 CPU s
+# to write with OpenImageIO's writer and 5.6 CPU s and 1 GB of memory with oiiotool
+# (docs/performance.md §7).
+target_compile_definitions(image_io_tests PRIVATE CROSSCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 crosscheck_gtests(image_io_tests unit 1
     ALONE ImageIoTest.AnExrOverTheLimitIsRefusedFromItsHeaderBeforeAnyPixelIsAllocated)
 

@@ -169,8 +169,9 @@ TEST(ImageInput, FilesThatAreNotRegularEndCompareAndCheckAtOnce) {
 
 TEST(ImageInput, AnExrBombIsRefusedFromItsHeaderWithLittleMemory) {
     const test::TempDir dir;
-    oiiotool(dir.path(),
-             "--pattern constant:color=0,0,0 12000x6000 3 -d half --compression zip -o bomb.exr");
+    // tests/images/data/bomb-12000x6000.exr (tests/CMakeLists.txt says how it is made).
+    fs::copy_file(kSource / "tests" / "images" / "data" / "bomb-12000x6000.exr",
+                  dir.path() / "bomb.exr");
     ASSERT_LT(fs::file_size(dir.path() / "bomb.exr"), 2'000'000u);  // 864 MB as float RGB
 
     const Outcome check = crosscheck(

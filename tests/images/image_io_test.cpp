@@ -178,16 +178,10 @@ TEST(ImageIoTest, RefusesWhatItCannotWriteOrReadExactly) {
 
 // A 12000x6000 black half EXR, ZIP-compressed, written one scanline at a time: under 1 MB on
 // disk, 864 MB as float RGB.
-fs::path exr_bomb(const fs::path& dir) {
-    const fs::path file = dir / "bomb.exr";
-    OIIO::ImageSpec spec(12000, 6000, 3, OIIO::TypeDesc::HALF);
-    spec.attribute("compression", "zip");
-    auto out = OIIO::ImageOutput::create(file.string());
-    EXPECT_TRUE(out && out->open(file.string(), spec));
-    const std::vector<float> row(12000 * 3, 0.f);
-    for (int y = 0; y < 6000; ++y) out->write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data());
-    EXPECT_TRUE(out->close());
-    return file;
+// An EXR of 12000x6000 zeros, 864 MB as float RGB, in 28 KB (tests/CMakeLists.txt says how it
+// is made).
+fs::path exr_bomb() {
+    return fs::path(CROSSCHECK_SOURCE_DIR) / "tests" / "images" / "data" / "bomb-12000x6000.exr";
 }
 
 long peak_rss_kb() {
@@ -206,8 +200,7 @@ std::string error_of(const fs::path& file, const ImageLimits& limits = {}) {
 }
 
 TEST(ImageIoTest, AnExrOverTheLimitIsRefusedFromItsHeaderBeforeAnyPixelIsAllocated) {
-    const test::TempDir dir;
-    const fs::path bomb = exr_bomb(dir.path());
+    const fs::path bomb = exr_bomb();
     EXPECT_LT(fs::file_size(bomb), 2'000'000u);
     const long before = peak_rss_kb();
     EXPECT_EQ(error_of(bomb), bomb.string() +
