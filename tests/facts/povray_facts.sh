@@ -3,14 +3,17 @@
 # exporter relies on them to refuse a feature or to write every value explicitly. Each probe
 # renders two small scenes and states whether their pixels are equal: "same" must give identical
 # images, "differs" a difference (the control that shows the probe scene can see the rule).
-# Usage: povray_facts.sh [WORK_DIR]. Env: POVRAY (default povray). Needs idiff (openimageio-tools).
+# The images are 16-bit binary PPMs (+FP16): their last 32 x 24 x 3 x 2 bytes are the pixels, so
+# that two images have the same pixels exactly when those bytes are the same (the header before
+# them holds the render's date). cmp compares them: an image tool such as idiff takes 0.3 CPU s
+# to start, most of this test's processor time for its 15 comparisons.
+# Usage: povray_facts.sh [WORK_DIR]. Env: POVRAY (default povray).
 # Exit status: 0 if every probe holds, 1 if one does not, 2 if a tool is missing or fails.
 set -u
 povray="${POVRAY:-povray}"
 work="${1:-$(mktemp -d)}"
 mkdir -p "$work"
 command -v "$povray" >/dev/null || { echo "povray not found" >&2; exit 2; }
-command -v idiff >/dev/null || { echo "idiff not found (openimageio-tools)" >&2; exit 2; }
 
 # A lit sphere on a floor, seen by a perspective camera. $1 = the light, $2 = the sphere's finish,
 # $3 = the floor's finish, $4 = global settings, $5 = "none" for no `#version` line, $6 = the sphere's extra,
@@ -33,9 +36,14 @@ render() {  # $1 = name; the scene on stdin. One thread, two for the "threads" p
     local threads=1
     [ "$1" = threads.b ] && threads=2
     cat >"$work/$1.pov"
-    "$povray" +I"$work/$1.pov" +O"$work/$1.png" +W32 +H24 -D -V -GS -GR -A -J +FN16 File_Gamma=1.0 \
+    "$povray" +I"$work/$1.pov" +O"$work/$1.ppm" +W32 +H24 -D -V -GS -GR -A -J +FP16 File_Gamma=1.0 \
         +WT$threads >"$work/$1.log" 2>&1 || { echo "povray failed on $1:" >&2; tail -5 "$work/$1.log" >&2; exit 2; }
+    # The header's last lines: the size and the 16-bit maximum, then the pixels.
+    head -c 512 "$work/$1.ppm" | grep -aqx '32 24' && head -c 512 "$work/$1.ppm" | grep -aqx 65535 ||
+        { echo "povray wrote no 16-bit 32x24 PPM for $1" >&2; exit 2; }
+    tail -c $pixel_bytes "$work/$1.ppm" >"$work/$1.pixels"
 }
+pixel_bytes=$((32 * 24 * 3 * 2))
 
 status=0
 # probe NAME same|differs FACT A-ARGS... -- B-ARGS...: renders scene A-ARGS and scene B-ARGS (the
@@ -48,8 +56,8 @@ probe() {
     b=("$@")
     scene "${a[@]}" | render "$name.a"
     scene "${b[@]}" | render "$name.b"
-    idiff -fail 0 -warn 0 "$work/$name.a.png" "$work/$name.b.png" >"$work/$name.idiff" 2>&1
-    case $? in 0) got=same ;; 1 | 2) got=differs ;; *) echo "idiff failed on $name" >&2; exit 2 ;; esac
+    cmp -s "$work/$name.a.pixels" "$work/$name.b.pixels"
+    case $? in 0) got=same ;; 1) got=differs ;; *) echo "cmp failed on $name" >&2; exit 2 ;; esac
     if [ "$got" = "$want" ]; then
         echo "ok     $name: $fact"
     else
