@@ -35,18 +35,20 @@ for s in "${scenes[@]}"; do
   k=$(awk -v m="$max" 'BEGIN {k=1; while (k < m) k*=2; print k}')
   # 2. reference: 16-bit linear PNG with lights, ambient light and background divided by k
   "$povray" "${pov[@]}" +O"$out/$s.pov.png" +FN16 File_Gamma=1.0 Declare=K="$k" >>"$out/$s.povray.log" 2>&1 || { echo "$s: povray failed" >&2; status=1; continue; }
-  # 3. linear float image: code/65535 times k
+  # 3. linear float image: code/65535 times k, and its statistics (the image just written: one
+  # oiiotool run, which takes 0.3 CPU s to start, instead of a second one reading it back)
   if [ "$N" -gt 1 ]; then
-    oiiotool "$out/$s.pov.png" --mulc "$k" -d float --resize:filter=box "${W}x${H}" -d float -o "$out/$s.pov.exr" || { status=1; continue; }
+    stats=$(oiiotool "$out/$s.pov.png" --mulc "$k" -d float --resize:filter=box "${W}x${H}" -d float -o "$out/$s.pov.exr" --printstats) || { status=1; continue; }
   else
-    oiiotool "$out/$s.pov.png" --mulc "$k" -d float -o "$out/$s.pov.exr" || { status=1; continue; }
+    stats=$(oiiotool "$out/$s.pov.png" --mulc "$k" -d float -o "$out/$s.pov.exr" --printstats) || { status=1; continue; }
   fi
   # 4. engine
   "$cc" render "$s.json" -o "$out/$s.engine.exr" >"$out/$s.engine.log" 2>&1 || { echo "$s: engine failed:" >&2; cat "$out/$s.engine.log" >&2; status=1; continue; }
   # 5. compare
   fail=$(awk -v k="$k" 'BEGIN {printf "%.9g", 2*k/65535}')
   warn=$(awk -v k="$k" 'BEGIN {printf "%.9g", k/65535}')
-  rmax=$(oiiotool --stats "$out/$s.pov.exr" | awk '/Stats Max:/ {m=$3; if ($4>m) m=$4; if ($5>m) m=$5; print m}')
+  rmax=$(echo "$stats" | awk '/Stats Max:/ {m=$3; if ($4>m) m=$4; if ($5>m) m=$5; print m}')
+  [ -n "$rmax" ] || { echo "$s: no maximum in oiiotool's statistics of the reference" >&2; status=1; continue; }
   hard=$(awk -v m="$rmax" 'BEGIN {printf "%.9g", 1e-3*m}')
   "$cc" compare "$out/$s.engine.exr" "$out/$s.pov.exr" --fail "$fail" --fail-percent 0.1 --warn "$warn" --warn-percent 0.1 \
         --hard-fail "$hard" --diff "$out/$s.diff.png" >"$out/$s.compare.txt" 2>&1
