@@ -2,10 +2,12 @@
 // are its strata, each a point light with its own shadow ray.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <vector>
 
+#include "engine/lanes.h"
 #include "engine/lights/arrival.h"
 #include "engine/sampling.h"
 #include "scene/scene.h"
@@ -30,30 +32,44 @@ inline std::uint64_t stratum_key(std::uint64_t seed, const Vec3& p,
 inline Vec3 rect_area_normal(const RectAreaLight& rect) {
     return normalize(cross(rect.axis1, rect.axis2));
 }
+// The geometry of up to kLanes strata at p as lanes (engine/lanes.h): stratum s of a chunk has
+// a[s] = i + ξ1, b[s] = j + ξ2, and gets its direction L, distance d, cos_light = −n_l·L and its
+// intensity's factor cos_light·inv/d² (inv = 1/n²), each by the operations of the one-stratum
+// form above, in its order, so the same bits; x/n is x·(1/n) where n is a power of two (1/n
+// exact, so the product is the quotient). A stratum with d = 0 has NaN in L, which no caller
+// reads.
+struct StratumLanes {
+    alignas(64) double a[kLanes], b[kLanes];
+    alignas(64) double lx[kLanes], ly[kLanes], lz[kLanes];
+    alignas(64) double d[kLanes], cos_light[kLanes], scale[kLanes];
+};
+void rect_strata_lanes(const RectAreaLight& rect, const Vec3& normal, const Vec3& p, int count,
+                       StratumLanes& io);
+
 template <class Jitter, class Emitted, class F>
 void for_each_jittered_stratum(const RectAreaLight& rect, const Vec3& normal, const Vec3& p,
                                const Jitter& jitter, const Emitted& emitted, F&& f) {
     const int n = rect.samples;
-    const double inv = 1.0 / (static_cast<double>(n) * n);
-    // x/n is x·(1/n) to the bit where n is a power of two (1/n exact, the product exact): the
-    // cheaper multiplication then, the division otherwise.
-    const bool power_of_two = (n & (n - 1)) == 0;
-    const double inv_n = 1.0 / n;
-    const auto over_n = [&](double x) { return power_of_two ? x * inv_n : x / n; };
-    for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
+    const int strata = n * n;
+    StratumLanes lanes;
+    // The strata in chunks of kLanes, in order: their numbers, their geometry as lanes, then
+    // f for each that faces p.
+    for (int first = 0; first < strata; first += kLanes) {
+        const int count = std::min(kLanes, strata - first);
+        for (int s = 0; s < count; ++s) {
+            const int i = (first + s) % n, j = (first + s) / n;
             const Uniform2 xi = jitter(i, j);
-            const double u = over_n(i + xi.x1) - 0.5;
-            const double v = over_n(j + xi.x2) - 0.5;
-            const Vec3 to = rect.center + rect.axis1 * u + rect.axis2 * v - p;
-            const double d = length(to);
-            if (!(d > 0)) continue;
-            const Vec3 L = to / d;
-            const double cos_light = -dot(normal, L);
-            if (!(cos_light > 0)) continue;
+            lanes.a[s] = i + xi.x1;
+            lanes.b[s] = j + xi.x2;
+        }
+        rect_strata_lanes(rect, normal, p, count, lanes);
+        for (int s = 0; s < count; ++s) {
+            if (!(lanes.d[s] > 0)) continue;
+            if (!(lanes.cos_light[s] > 0)) continue;
+            const Vec3 L{lanes.lx[s], lanes.ly[s], lanes.lz[s]};
             Rgb intensity;
             if (!emitted(L, intensity)) continue;
-            f(LightArrival{L, d, intensity * (cos_light * inv / (d * d))});
+            f(LightArrival{L, lanes.d[s], intensity * lanes.scale[s]});
         }
     }
 }
