@@ -1,7 +1,10 @@
 #include "engine/direct_lighting.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "engine/sampling.h"
 #include "engine/visibility.h"
@@ -33,24 +36,45 @@ Rgb DirectLighting::environment(const EnvironmentLight& light, const EmbreeScene
         });
     };
     const auto n = static_cast<std::uint32_t>(env.samples);
+    // By chunks of samples: their directions, densities and texels first, then their terms in
+    // the samples' order. A direction's table and texel reads do not wait for the previous
+    // sample's shadow ray, so their cache misses overlap (the importance map's tables are a few
+    // MB); the sums are the same, in the same order.
+    struct Drawn {
+        Vec3 wb;
+        double pb = 0;
+        EnvironmentLight::Lookup at;
+        std::optional<EnvironmentLight::Sample> s;
+        double pbl = 0;
+    };
+    constexpr std::uint32_t kChunk = 16;
+    std::array<Drawn, kChunk> drawn;
     Rgb sum;
-    for (std::uint32_t i = 0; i < n; ++i) {
-        const Uniform2 xb = xi.sequence.pair(xi.index + i, xi.first_pair);
-        const Vec3 wb = cosine_direction(N, xb.x1, xb.x2);
-        const double pb = std::max(0.0, dot(N, wb)) / std::numbers::pi;
-        if (!importance) {
-            if (pb > 0) sum += term(wb, light.radiance(wb), 1 / pb);
-            continue;
+    for (std::uint32_t first = 0; first < n; first += kChunk) {
+        const std::uint32_t count = std::min(kChunk, n - first);
+        for (std::uint32_t k = 0; k < count; ++k) {
+            Drawn& d = drawn[k];
+            const Uniform2 xb = xi.sequence.pair(xi.index + first + k, xi.first_pair);
+            d.wb = cosine_direction(N, xb.x1, xb.x2);
+            d.pb = std::max(0.0, dot(N, d.wb)) / std::numbers::pi;
+            if (!importance) {
+                if (d.pb > 0) d.at.radiance = light.radiance(d.wb);
+                continue;
+            }
+            if (d.pb > 0) d.at = light.lookup(d.wb);
+            const Uniform2 xl = xi.sequence.pair(xi.index + first + k, xi.first_pair + 1);
+            d.s = light.sample(xl.x1, xl.x2);
+            if (d.s) d.pbl = std::max(0.0, dot(N, d.s->direction)) / std::numbers::pi;
         }
-        if (pb > 0) {
-            const EnvironmentLight::Lookup at = light.lookup(wb);
-            sum += term(wb, at.radiance, power_weight_over_pdf(pb, at.pdf));
-        }
-        const Uniform2 xl = xi.sequence.pair(xi.index + i, xi.first_pair + 1);
-        if (const auto s = light.sample(xl.x1, xl.x2)) {
-            const double pl = s->pdf;
-            const double pbl = std::max(0.0, dot(N, s->direction)) / std::numbers::pi;
-            sum += term(s->direction, s->radiance, power_weight_over_pdf(pl, pbl));
+        for (std::uint32_t k = 0; k < count; ++k) {
+            const Drawn& d = drawn[k];
+            if (!importance) {
+                if (d.pb > 0) sum += term(d.wb, d.at.radiance, 1 / d.pb);
+                continue;
+            }
+            if (d.pb > 0) sum += term(d.wb, d.at.radiance, power_weight_over_pdf(d.pb, d.at.pdf));
+            if (d.s)
+                sum += term(d.s->direction, d.s->radiance, power_weight_over_pdf(d.s->pdf, d.pbl));
         }
     }
     return sum * (1.0 / env.samples);
