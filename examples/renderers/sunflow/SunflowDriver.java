@@ -1,28 +1,26 @@
-// Renders one Sunflow 0.07 scene file (.sc) into a linear float PFM, for the Sunflow adapter
+// Renders one Sunflow 0.07 scene file (.sc) into a linear float EXR, for the Sunflow adapter
 // (examples/renderers/sunflow/sunflow-adapter.py; docs/testing-your-renderer.md).
 //
-//   java -XX:-UsePerfData -cp /usr/share/java/sunflow.jar:sunflow-driver.jar SunflowDriver SCENE.sc OUT.pfm
+//   java -XX:-UsePerfData -cp /usr/share/java/sunflow.jar:sunflow-driver.jar SunflowDriver SCENE.sc OUT.exr
 //
 // Debian's sunflow package does not register the .sc parser with its plugin registry, so its own
 // command line reads no scene; this calls the parser (org.sunflow.core.parser.SCParser) directly
 // and renders through SunflowAPI.render with a Display that keeps each pixel's float RGB as
 // Sunflow's bucket renderer hands it over (BucketRenderer.renderBucket: the filtered samples, no
-// clamping, no gamma). Sunflow's own image writers are of no use here: its EXR writer writes half
-// floats and its other formats are 8-bit. PFM keeps the float32 values; the adapter converts it.
+// clamping, no gamma). Those values are written with Sunflow's own EXR writer
+// (org.sunflow.image.writers.EXRBitmapWriter), configured for float32 channels: its default, as
+// its file display uses it, is half floats, and its other formats are 8-bit. The same values as a
+// float PFM converted by OpenImageIO's oiiotool, bit for bit (`crosscheck compare --fail 0`),
+// without oiiotool's 0.3 CPU s start a render.
 //
 // Any warning or error Sunflow prints (an unknown token, a shader it cannot make) fails the run
 // with status 1: Sunflow goes on after them, and the image would not be the scene written.
-import java.io.BufferedOutputStream;
-import java.io.FileOutputStream;
 import java.io.IOException;
-import java.io.OutputStream;
-import java.nio.ByteBuffer;
-import java.nio.ByteOrder;
-import java.nio.charset.StandardCharsets;
 import org.sunflow.SunflowAPI;
 import org.sunflow.core.Display;
 import org.sunflow.core.parser.SCParser;
 import org.sunflow.image.Color;
+import org.sunflow.image.writers.EXRBitmapWriter;
 import org.sunflow.system.UI;
 import org.sunflow.system.UserInterface;
 
@@ -87,22 +85,34 @@ public final class SunflowDriver implements Display, UserInterface {
     @Override
     public void taskStop() {}
 
-    // PFM (Netpbm's float map): "PF", width and height, a negative scale for little-endian data,
-    // then the rows from the bottom of the image up, three float32 per pixel.
-    private void writePfm(String path) throws IOException {
-        ByteBuffer b = ByteBuffer.allocate(rgb.length * 4).order(ByteOrder.LITTLE_ENDIAN);
-        for (int y = height - 1; y >= 0; y--)
-            for (int k = 0; k < 3 * width; k++)
-                b.putFloat(rgb[3 * width * y + k]);
-        try (OutputStream out = new BufferedOutputStream(new FileOutputStream(path))) {
-            out.write(("PF\n" + width + " " + height + "\n-1.0\n").getBytes(StandardCharsets.US_ASCII));
-            out.write(b.array());
-        }
+    // A tiled EXR of float32 R, G, B and A (1 everywhere), zip-compressed, in tiles of 32 pixels,
+    // rows from the top.
+    private void writeExr(String path) throws IOException {
+        final int tile = 32;
+        EXRBitmapWriter out = new EXRBitmapWriter();
+        out.configure("compression", "zip");
+        out.configure("channeltype", "float");
+        out.openFile(path);
+        out.writeHeader(width, height, tile);
+        for (int y0 = 0; y0 < height; y0 += tile)
+            for (int x0 = 0; x0 < width; x0 += tile) {
+                int w = Math.min(tile, width - x0), h = Math.min(tile, height - y0);
+                Color[] c = new Color[w * h];
+                float[] alpha = new float[w * h];
+                for (int j = 0; j < h; j++)
+                    for (int i = 0; i < w; i++) {
+                        int o = 3 * ((y0 + j) * width + x0 + i);
+                        c[j * w + i] = new Color(rgb[o], rgb[o + 1], rgb[o + 2]);
+                        alpha[j * w + i] = 1;
+                    }
+                out.writeTile(x0, y0, w, h, c, alpha);
+            }
+        out.closeFile();
     }
 
     public static void main(String[] args) throws IOException {
         if (args.length != 2) {
-            System.err.println("usage: SunflowDriver SCENE.sc OUT.pfm");
+            System.err.println("usage: SunflowDriver SCENE.sc OUT.exr");
             System.exit(2);
         }
         SunflowDriver driver = new SunflowDriver();
@@ -121,6 +131,6 @@ public final class SunflowDriver implements Display, UserInterface {
             System.err.println("sunflow: the render failed");
             System.exit(1);
         }
-        driver.writePfm(args[1]);
+        driver.writeExr(args[1]);
     }
 }

@@ -5,7 +5,7 @@
 
 Reads a crosscheck scene (docs/scene-format.md), writes the equivalent Sunflow scene (.sc),
 renders it with DRIVER.jar (SunflowDriver.java beside this file, compiled by CMake into the build
-folder) and converts the driver's float PFM into a linear float EXR with OpenImageIO's oiiotool.
+folder), which writes the linear float EXR with Sunflow's own EXR writer.
 Exit status 3 with a one-line reason on stderr declines a scene whose model Sunflow cannot
 reproduce (docs/testing-your-renderer.md, the contract). Only Debian's /usr/bin/python3 and its
 standard library are used.
@@ -412,7 +412,6 @@ def main():
         print("; ".join(REASONS), file=sys.stderr)
         return 3
     sc = os.path.abspath("scene.sc")
-    pfm = os.path.abspath("image.pfm")
     with open(sc, "w") as f:
         f.write(text)
     # -XX:-UsePerfData: the JVM would otherwise write its performance file under /tmp, which is
@@ -421,10 +420,8 @@ def main():
     # 0.1 CPU s less a run, 0.3 instead of 0.4. Neither changes a pixel: Java's floating point is
     # strict (the same results compiled or interpreted), and the collector moves no value.
     subprocess.run(["java", "-XX:-UsePerfData", "-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC",
-                    "-cp", "/usr/share/java/sunflow.jar:" + driver, "SunflowDriver", sc, pfm],
-                   check=True)
-    # oiiotool reads PFM's bottom-up rows into a top-first image; float32 channels R, G, B.
-    subprocess.run(["oiiotool", pfm, "-d", "float", "-o", out], check=True)
+                    "-cp", "/usr/share/java/sunflow.jar:" + driver, "SunflowDriver", sc,
+                    os.path.abspath(out)], check=True)
     return 0
 
 
