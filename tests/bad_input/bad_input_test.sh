@@ -52,12 +52,15 @@ python3 -c "import json; j=json.load(open('$S/glass-sphere.json')); j['meta']['r
 envscene() {  # envscene OUT MAP: lambert-point lit by the map MAP instead of its lights
   python3 -c "import json; j=json.load(open('$S/lambert-point.json')); j['crosscheck_scene']=3; j['meta'].pop('tolerance'); j['meta'].pop('references'); j['environment']={'file':'$2','strength':1,'rotation_degrees':0,'interpolation':'closest','visible_to_camera':False,'sampling':'importance','samples':1,'seed':0}; json.dump(j,open('$1','w'))"
 }
-oiiotool --pattern constant:color=0.5,-0.01,0.5 8x4 3 -d float -o negative.exr
-oiiotool --pattern constant:color=0.5,0.5,0.5 8x8 3 -d float -o square.exr
+# The test's images from one oiiotool run (each run takes 0.3 CPU s to start): a reference made
+# smaller, then float maps.
+oiiotool "$R/povray/lambert-point.exr" --resize 80x60 -o small.exr \
+    --pattern constant:color=0.5,-0.01,0.5 8x4 3 -d float -o negative.exr \
+    --pattern constant:color=0.5,0.5,0.5 8x8 3 -o square.exr \
+    --pattern constant:color=0.5,0.5,0.5 8x4 3 -o grey.exr -o goodmap.exr
 envscene envmissing.json missing.exr
 envscene envnegative.json negative.exr
 envscene envsquare.json square.exr
-oiiotool --pattern constant:color=0.5,0.5,0.5 8x4 3 -d float -o grey.exr
 envscene envglass.json grey.exr
 python3 -c "import json; j=json.load(open('envglass.json')); j['materials']['white']['transmission']={'color':[1,1,1],'filter':0,'transmit':0.5,'conserve_energy':False}; j['max_trace_level']=2; j['objects'][0]['interior']={'ior':1.5}; json.dump(j,open('envglass.json','w'))"
 lightfield() {  # lightfield OUT PYTHON-STATEMENT: lightfield-panel with one change
@@ -86,7 +89,6 @@ merlscene merlescape.json ../good.binary 4
 merlscene merlpovray.json good.binary 4
 # Pairs no reference renderer makes (docs/coverage.md, "Interacting pairs"): lambert-point at
 # version 4 with one change each.
-oiiotool --pattern constant:color=0.5,0.5,0.5 8x4 3 -d float -o goodmap.exr
 pair() {  # pair OUT PYTHON-STATEMENT
   edit "$1" "j['crosscheck_scene']=4; j['meta'].pop('tolerance'); j['meta'].pop('references'); w=j['materials']['white']; env={'file':'goodmap.exr','strength':1,'rotation_degrees':0,'interpolation':'closest','visible_to_camera':False,'sampling':'importance','samples':1,'seed':0}; gi={'bounces':1,'samples':1,'seed':0}; rect={'name':'panel','type':'rect_area','center':[0,4,0],'axis1':[1,0,0],'axis2':[0,0,-1],'intensity':[1,1,1],'samples':1,'seed':0,'shadows':True}; $2"
 }
@@ -110,7 +112,6 @@ head -c 300 "$R/povray/lambert-point.exr" > truncated.exr
 cp "$R/povray/lambert-point.exr" corrupt.exr
 size=$(stat -c %s corrupt.exr)
 printf 'garbagegarbagegarbage' | dd of=corrupt.exr bs=1 seek=$((size - 2000)) conv=notrunc 2>/dev/null
-oiiotool "$R/povray/lambert-point.exr" --resize 80x60 -o small.exr
 printf '#!/bin/sh\necho "POV-Ray 3.7.0.10" >&2\n[ "$1" = --version ] && exit 0\necho "parser blew up" >&2\nkill -SEGV $$\n' > crashing-povray
 printf '#!/bin/sh\necho "POV-Ray 3.7.0.10" >&2\n[ "$1" = --version ] && exit 0\nsleep 60\n' > hanging-povray
 chmod +x crashing-povray hanging-povray
