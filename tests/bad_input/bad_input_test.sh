@@ -52,12 +52,15 @@ python3 -c "import json; j=json.load(open('$S/glass-sphere.json')); j['meta']['r
 envscene() {  # envscene OUT MAP: lambert-point lit by the map MAP instead of its lights
   python3 -c "import json; j=json.load(open('$S/lambert-point.json')); j['crosscheck_scene']=3; j['meta'].pop('tolerance'); j['meta'].pop('references'); j['environment']={'file':'$2','strength':1,'rotation_degrees':0,'interpolation':'closest','visible_to_camera':False,'sampling':'importance','samples':1,'seed':0}; json.dump(j,open('$1','w'))"
 }
-oiiotool --pattern constant:color=0.5,-0.01,0.5 8x4 3 -d float -o negative.exr
-oiiotool --pattern constant:color=0.5,0.5,0.5 8x8 3 -d float -o square.exr
+# The test's images from one oiiotool run (each run takes 0.3 CPU s to start): a reference made
+# smaller, then float maps.
+oiiotool "$R/povray/lambert-point.exr" --resize 80x60 -o small.exr \
+    --pattern constant:color=0.5,-0.01,0.5 8x4 3 -d float -o negative.exr \
+    --pattern constant:color=0.5,0.5,0.5 8x8 3 -o square.exr \
+    --pattern constant:color=0.5,0.5,0.5 8x4 3 -o grey.exr -o goodmap.exr
 envscene envmissing.json missing.exr
 envscene envnegative.json negative.exr
 envscene envsquare.json square.exr
-oiiotool --pattern constant:color=0.5,0.5,0.5 8x4 3 -d float -o grey.exr
 envscene envglass.json grey.exr
 python3 -c "import json; j=json.load(open('envglass.json')); j['materials']['white']['transmission']={'color':[1,1,1],'filter':0,'transmit':0.5,'conserve_energy':False}; j['max_trace_level']=2; j['objects'][0]['interior']={'ior':1.5}; json.dump(j,open('envglass.json','w'))"
 lightfield() {  # lightfield OUT PYTHON-STATEMENT: lightfield-panel with one change
@@ -86,7 +89,6 @@ merlscene merlescape.json ../good.binary 4
 merlscene merlpovray.json good.binary 4
 # Pairs no reference renderer makes (docs/coverage.md, "Interacting pairs"): lambert-point at
 # version 4 with one change each.
-oiiotool --pattern constant:color=0.5,0.5,0.5 8x4 3 -d float -o goodmap.exr
 pair() {  # pair OUT PYTHON-STATEMENT
   edit "$1" "j['crosscheck_scene']=4; j['meta'].pop('tolerance'); j['meta'].pop('references'); w=j['materials']['white']; env={'file':'goodmap.exr','strength':1,'rotation_degrees':0,'interpolation':'closest','visible_to_camera':False,'sampling':'importance','samples':1,'seed':0}; gi={'bounces':1,'samples':1,'seed':0}; rect={'name':'panel','type':'rect_area','center':[0,4,0],'axis1':[1,0,0],'axis2':[0,0,-1],'intensity':[1,1,1],'samples':1,'seed':0,'shadows':True}; $2"
 }
@@ -110,7 +112,6 @@ head -c 300 "$R/povray/lambert-point.exr" > truncated.exr
 cp "$R/povray/lambert-point.exr" corrupt.exr
 size=$(stat -c %s corrupt.exr)
 printf 'garbagegarbagegarbage' | dd of=corrupt.exr bs=1 seek=$((size - 2000)) conv=notrunc 2>/dev/null
-oiiotool "$R/povray/lambert-point.exr" --resize 80x60 -o small.exr
 printf '#!/bin/sh\necho "POV-Ray 3.7.0.10" >&2\n[ "$1" = --version ] && exit 0\necho "parser blew up" >&2\nkill -SEGV $$\n' > crashing-povray
 printf '#!/bin/sh\necho "POV-Ray 3.7.0.10" >&2\n[ "$1" = --version ] && exit 0\nsleep 60\n' > hanging-povray
 chmod +x crashing-povray hanging-povray
@@ -224,10 +225,13 @@ j['image']={'width':1024,'height':768}; j['max_trace_level']=12; json.dump(j,ope
 j['max_trace_level']=64; json.dump(j,open('costlyglass.json','w'))"
 expect "light field over the cost bound" 2 'lfcost.json: /image: a render of about .* rays .*expected at most 1e\+10' -- "$B" render lfcost.json -o x.exr
 expect "supersampling override over the cost bound" 2 '/image: a render of about .* rays \(.* x 256 samples' -- timeout 10 "$B" render costlyglass.json -o x.exr --spp 16
-# The bound stops this render after 3.9 CPU s (13 under the sanitizers); `timeout` only ends a
-# render that would not stop, with room for a machine shared with other work.
-expect "recursion over the per-sample bound" 2 'nestedglass.json: /max_trace_level: one camera sample traced more than 1048576 rays' -- timeout 300 "$B" render nestedglass.json -o x.exr
-expect "render timeout" 1 'render slowglass.json timed out after 1 s \(--timeout\); nothing was written' -- timeout 10 "$B" render slowglass.json -o x.exr --timeout 1
+# These two renders run on one thread: each thread takes the same time to reach the per-sample
+# bound, or the timeout, so a second one doubles the processor time and ends them no sooner
+# (nestedglass: 1.5 CPU s on one thread, 3.8 on two, in the Release build; 13 on two under the
+# sanitizers). `timeout` only ends a render that would not stop, with room for a machine shared
+# with other work.
+expect "recursion over the per-sample bound" 2 'nestedglass.json: /max_trace_level: one camera sample traced more than 1048576 rays' -- timeout 300 "$B" render nestedglass.json -o x.exr --threads 1
+expect "render timeout" 1 'render slowglass.json timed out after 1 s \(--timeout\); nothing was written' -- timeout 10 "$B" render slowglass.json -o x.exr --timeout 1 --threads 1
 expect "render timeout not a number" 2 '--timeout: got nan, expected a finite number >= 0.001' -- "$B" render slowglass.json -o x.exr --timeout nan
 mkdir dir.exr
 expect "output is a directory" 1 'dir.exr: cannot replace the file: Is a directory' -- "$B" render "$S/lambert-point.json" -o dir.exr
