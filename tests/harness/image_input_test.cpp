@@ -171,7 +171,7 @@ TEST(ImageInput, FilesThatAreNotRegularEndCompareAndCheckAtOnce) {
 TEST(ImageInput, AnExrBombIsRefusedFromItsHeaderWithLittleMemory) {
     const test::TempDir dir;
     // tests/images/data/bomb-12000x6000.exr (tests/CMakeLists.txt says how it is made).
-    fs::copy_file(kSource / "tests" / "images" / "data" / "bomb-12000x6000.exr",
+    fs::copy_file(kInputSource / "tests" / "images" / "data" / "bomb-12000x6000.exr",
                   dir.path() / "bomb.exr");
     ASSERT_LT(fs::file_size(dir.path() / "bomb.exr"), 2'000'000u);  // 864 MB as float RGB
 
