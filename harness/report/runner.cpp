@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <numeric>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -523,6 +524,38 @@ std::vector<ReportEntry> scene_rows(const Scene& scene, const ReportOptions& o,
     return entries;
 }
 
+// A render's cost in camera rays times the work of each: its pixels and rays per pixel, times
+// the paths of each camera ray and their hits, the environment's directions and the sampled
+// lights' strata. Only the order the report takes its scenes in: the rows are the same.
+double render_cost(const Scene& scene) {
+    double rays = static_cast<double>(scene.image.width) * scene.image.height *
+                  scene.image.supersampling * scene.image.supersampling;
+    if (scene.global_illumination) {
+        rays *= scene.global_illumination->samples * (scene.global_illumination->bounces + 1.0);
+    }
+    if (scene.environment) rays *= 2.0 * scene.environment->samples;
+    double strata = 1;
+    for (const Light& l : scene.lights) {
+        if (const auto* r = std::get_if<RectAreaLight>(&l.kind)) {
+            strata += static_cast<double>(r->samples) * r->samples;
+        } else if (const auto* f = std::get_if<LightFieldLight>(&l.kind)) {
+            strata += static_cast<double>(f->samples) * f->samples;
+        }
+    }
+    return rays * strata;
+}
+
+// The scenes' indices, the costliest render first, ties in the suite's order.
+std::vector<std::size_t> costliest_first(const std::vector<Scene>& scenes) {
+    std::vector<double> cost(scenes.size());
+    for (std::size_t i = 0; i < scenes.size(); ++i) cost[i] = render_cost(scenes[i]);
+    std::vector<std::size_t> order(scenes.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+    return order;
+}
+
 // The number of scenes worked on at once: --jobs, else the threads TBB may use here (the cores
 // this process may run on); the engine's renders inside share the same threads.
 int report_jobs(const ReportOptions& o) {
@@ -574,6 +607,10 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
     if (jobs <= 1) {
         for (std::size_t i = 0; i < n; ++i) one(i);
     } else {
+        // The pool takes the costliest scenes first (longest processing time first): a long
+        // render started last leaves the other workers idle at the end, and the first scenes'
+        // comparisons then come after OpenImageIO has loaded rather than waiting for it.
+        const std::vector<std::size_t> order = costliest_first(scenes);
         // Up to `jobs` scenes at once, each render's own parallel loop (engine/integrator.cpp)
         // running in TBB's same pool of threads: the cores stay busy through a scene's serial
         // parts (comparison, PNG encoding) and through the last scene's renders alike.
@@ -584,7 +621,8 @@ std::vector<ReportEntry> run_report(const ReportOptions& o) {
             tbb::task_group workers;
             for (int w = 0; w < jobs; ++w) {
                 workers.run([&] {
-                    for (std::size_t i; (i = next++) < n;) {
+                    for (std::size_t k; (k = next++) < n;) {
+                        const std::size_t i = order[k];
                         try {
                             one(i);
                         } catch (...) {
