@@ -52,7 +52,7 @@ EnvironmentLight::EnvironmentLight(const Environment& environment)
       cos_g_(std::cos(environment.rotation_degrees * std::numbers::pi / 180)),
       sin_g_(std::sin(environment.rotation_degrees * std::numbers::pi / 180)) {
     // The tables are written entry by entry, none read before it is written: allocated without
-    // the zero fill (most of a 2048×1024 map's set-up, which every render of the scene repeats).
+    // a zero fill, which would be most of their set-up (every render of the scene repeats it).
     const std::size_t row_entries = static_cast<std::size_t>(width_) + 1;
     row_cdf_ = std::make_unique_for_overwrite<double[]>(static_cast<std::size_t>(height_) + 1);
     column_cdf_ = std::make_unique_for_overwrite<double[]>(height_ * row_entries);
