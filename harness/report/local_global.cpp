@@ -15,6 +15,12 @@
 
 namespace cc {
 
+std::string cycles_reference_png(const std::filesystem::path& references,
+                                 const std::string& scene) {
+    const auto ref = read_reference(reference_paths(references, "blender", scene));
+    return ref ? png_data_uri(ref->image) : std::string();
+}
+
 LocalGlobal local_global_of(const Scene& scene, const Image& global, std::string global_png,
                             std::string cycles_png) {
     LocalGlobal r;
@@ -64,13 +70,9 @@ std::vector<LocalGlobal> render_local_global(const std::filesystem::path& dir,
         const Scene& scene = scenes[k];
         progress.step("local and global: " + scene_name(scene.source));
         const Image global = render(scene);
-        std::string cycles;
-        if (!references.empty()) {
-            if (auto ref = read_reference(
-                    reference_paths(references, "blender", scene_name(scene.source)))) {
-                cycles = png_data_uri(ref->image);
-            }
-        }
+        std::string cycles = references.empty()
+                                 ? std::string()
+                                 : cycles_reference_png(references, scene_name(scene.source));
         rows[slots[k]] = local_global_of(scene, global, png_data_uri(global), std::move(cycles));
     }
     return rows;

@@ -29,6 +29,10 @@ struct LocalGlobal {
     std::string local_png, global_png, cycles_png, difference_png;
 };
 
+// The PNG data URI of the scene's committed Blender reference in `references`, "" where there
+// is none.
+std::string cycles_reference_png(const std::filesystem::path& references, const std::string& scene);
+
 // One scene's entry: `global` is its engine render with the default options, `global_png` that
 // image's PNG (png_data_uri) and `cycles_png` its Blender reference's ("" when none is
 // committed), as the report's rows have them; the local image is rendered here.

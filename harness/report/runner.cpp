@@ -461,12 +461,7 @@ std::optional<LocalGlobal> local_global_entry(const Scene& scene, const Image& i
             cycles = e.images.reference;
         }
     }
-    if (cycles.empty()) {
-        if (auto ref = read_reference(
-                reference_paths(o.references, "blender", scene_name(scene.source)))) {
-            cycles = png_data_uri(ref->image);
-        }
-    }
+    if (cycles.empty()) cycles = cycles_reference_png(o.references, scene_name(scene.source));
     return local_global_of(scene, image, engine_png, std::move(cycles));
 }
 
