@@ -111,14 +111,22 @@ TangentFrame glossy_frame(const Glossy& g, const Vec3& N) {
     return g.tangent ? tangent_frame(N, *g.tangent) : isotropic_frame(N);
 }
 
+namespace {
+
+// Whether the lobe's eval reads the frame's tangents X and Y: GGX, Beckmann and Ward take every
+// vector's local coordinates; Ashikhmin–Shirley's isotropic branch (equal clamped α, so nx = ny)
+// reads N alone.
+bool reads_tangents(const Glossy& g) {
+    return g.model != GlossyModel::kAshikhminShirley ||
+           std::clamp(g.alpha_x, 1e-4, 1.0) != std::clamp(g.alpha_y, 1e-4, 1.0);
+}
+
+}  // namespace
+
 double glossy_eval(const Glossy& g, const Vec3& N, const Vec3& V, const Vec3& L) {
-    if (g.model == GlossyModel::kAshikhminShirley && !g.tangent &&
-        std::clamp(g.alpha_x, 1e-4, 1.0) == std::clamp(g.alpha_y, 1e-4, 1.0)) {
-        // Its isotropic branch (nx = ny) reads the frame's N alone: the tangents, two cross
-        // products and a square root, are left out.
-        return ashikhmin_shirley_eval(g.alpha_x, g.alpha_y, TangentFrame{{}, {}, N}, V, L);
-    }
-    return glossy_eval(g, glossy_frame(g, N), V, L);
+    // A frame without tangents where the eval reads none: two cross products and a square root
+    // less.
+    return glossy_eval(g, reads_tangents(g) ? glossy_frame(g, N) : TangentFrame{{}, {}, N}, V, L);
 }
 
 double glossy_eval(const Glossy& g, const TangentFrame& f, const Vec3& V, const Vec3& L) {
