@@ -358,7 +358,9 @@ Measured parse_measured(const Node& n) {
     const auto& provided = n.ctx().options.merl_tables;
     if (const auto t = provided.find(m.file.string()); t != provided.end()) {
         m.table = t->second;
-        n.ctx().inputs_hash.add(m.file.string() + "\0provided in memory\0");
+        using namespace std::string_view_literals;
+        n.ctx().inputs_hash.add(m.file.string());
+        n.ctx().inputs_hash.add("\0provided in memory\0"sv);
     } else {
         std::optional<MappedFile> mapped;
         const std::string_view bytes = map_input_file(file, full, "MERL table", mapped);
