@@ -75,7 +75,8 @@ void PathTracer::for_each_sampled_arrival(const SurfaceHit& hit, std::uint64_t p
                         },
                         [&](const LightArrival& a) { rect(active, a); });
                     pair += static_cast<std::uint32_t>(source.strata());
-                } else if constexpr (Source::kSampled) {
+                } else if constexpr (Source::kSampled &&
+                                     !std::is_same_v<std::decay_t<Sampled>, std::nullptr_t>) {
                     for (int c = 0; c < source.cells(); ++c) {
                         source.for_each_arrival(c, hit.point, path,
                                                 [&](const LightArrival& a) { sampled(active, a); });
@@ -432,31 +433,22 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
             ShadowedTerm* lane = terms.data() + static_cast<std::size_t>(k) * most;
             std::size_t& t = term_count[k];
             // What arrival_light() adds with the stratum seen, and whether it asked.
-            std::uint32_t pair = kStrataPair;
-            for (const ActiveLight& active : lights_) {
-                const auto* rect = std::get_if<lights::RectArea>(&active.source);
-                if (!rect) continue;
-                const int g = rect->grid();
-                rect->for_each_jittered_arrival(
-                    hit.point,
-                    [&](int a, int b) {
-                        return xi.pair(pair + static_cast<std::uint32_t>(b * g + a));
-                    },
-                    [&](const LightArrival& arrival) {
-                        bool asked = false;
-                        const Rgb value = lighting_.arrival_light(m, *active.light, N, D, arrival,
-                                                                  [&](const LightArrival&) {
-                                                                      asked = true;
-                                                                      return 1.0;
-                                                                  });
-                        if (!asked) {
-                            paths[k] += value;
-                        } else if (value.r != 0 || value.g != 0 || value.b != 0) {
-                            lane[t++] = {value, arrival.to_light, arrival.distance};
-                        }
-                    });
-                pair += static_cast<std::uint32_t>(rect->strata());
-            }
+            for_each_sampled_arrival(
+                hit, i, xi, true,
+                [&](const ActiveLight& active, const LightArrival& arrival) {
+                    bool asked = false;
+                    const Rgb value = lighting_.arrival_light(m, *active.light, N, D, arrival,
+                                                              [&](const LightArrival&) {
+                                                                  asked = true;
+                                                                  return 1.0;
+                                                              });
+                    if (!asked) {
+                        paths[k] += value;
+                    } else if (value.r != 0 || value.g != 0 || value.b != 0) {
+                        lane[t++] = {value, arrival.to_light, arrival.distance};
+                    }
+                },
+                nullptr);
             paths[k] += direct_sampled(m, hit, N, D, i, xi, counts, false);
             if (environment_ &&
                 environment_->environment().sampling == EnvironmentSampling::kImportance) {

@@ -100,7 +100,7 @@ class PathTracer {
                        bool rect_area = true) const;
     // The sampled lights' arrivals at a hit, in the lights' order: rect(light, a) for each
     // rect_area stratum jittered by its pair of the path's sequence (skipped without
-    // `rect_area`), sampled(light, a) for each light_field stratum.
+    // `rect_area`), sampled(light, a) for each light_field stratum (none for sampled = nullptr).
     template <typename Rect, typename Sampled>
     void for_each_sampled_arrival(const SurfaceHit& hit, std::uint64_t path, const PathNumbers& xi,
                                   bool rect_area, Rect&& rect, Sampled&& sampled) const;
