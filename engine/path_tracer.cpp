@@ -78,8 +78,10 @@ void PathTracer::for_each_sampled_arrival(const SurfaceHit& hit, std::uint64_t p
                 } else if constexpr (Source::kSampled &&
                                      !std::is_same_v<std::decay_t<Sampled>, std::nullptr_t>) {
                     for (int c = 0; c < source.cells(); ++c) {
+                        // A generic lambda, so that its body is instantiated only where this
+                        // branch is kept (clang checks a plain lambda's body in a discarded one).
                         source.for_each_arrival(c, hit.point, path,
-                                                [&](const LightArrival& a) { sampled(active, a); });
+                                                [&](const auto& a) { sampled(active, a); });
                     }
                 }
             },
