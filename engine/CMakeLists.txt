@@ -17,6 +17,7 @@ add_library(crosscheck_engine
     merl_tabulation.cpp
     microfacet.cpp
     shapes.cpp
+    sobol.cpp
     transparency.cpp
     transparency_packet.cpp
     ward.cpp

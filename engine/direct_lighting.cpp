@@ -50,11 +50,22 @@ Rgb DirectLighting::environment(const EnvironmentLight& light, const EmbreeScene
     constexpr std::uint32_t kChunk = 16;
     std::array<Drawn, kChunk> drawn;
     Rgb sum;
+    // The chunk's pairs as lanes (engine/sobol.h): the BSDF's, then the map's.
+    static_assert(kChunk == kLanes);
+    SobolLanes bsdf_pairs{}, light_pairs{};
     for (std::uint32_t first = 0; first < n; first += kChunk) {
         const std::uint32_t count = std::min(kChunk, n - first);
         for (std::uint32_t k = 0; k < count; ++k) {
+            const auto lane = static_cast<int>(k);
+            xi.sequence.set_lane(bsdf_pairs, lane, xi.index + first + k, xi.first_pair);
+            if (importance)
+                xi.sequence.set_lane(light_pairs, lane, xi.index + first + k, xi.first_pair + 1);
+        }
+        scrambled_sobol_lanes(bsdf_pairs);
+        if (importance) scrambled_sobol_lanes(light_pairs);
+        for (std::uint32_t k = 0; k < count; ++k) {
             Drawn& d = drawn[k];
-            const Uniform2 xb = xi.sequence.pair(xi.index + first + k, xi.first_pair);
+            const Uniform2 xb{bsdf_pairs.x[k], bsdf_pairs.y[k]};
             d.wb = cosine_direction(N, xb.x1, xb.x2);
             d.pb = std::max(0.0, dot(N, d.wb)) / std::numbers::pi;
             if (!importance) {
@@ -62,8 +73,7 @@ Rgb DirectLighting::environment(const EnvironmentLight& light, const EmbreeScene
                 continue;
             }
             if (d.pb > 0) d.at = light.lookup(d.wb);
-            const Uniform2 xl = xi.sequence.pair(xi.index + first + k, xi.first_pair + 1);
-            d.s = light.sample(xl.x1, xl.x2);
+            d.s = light.sample(light_pairs.x[k], light_pairs.y[k]);
             if (d.s) d.pbl = std::max(0.0, dot(N, d.s->direction)) / std::numbers::pi;
         }
         for (std::uint32_t k = 0; k < count; ++k) {

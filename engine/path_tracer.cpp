@@ -58,7 +58,7 @@ template <typename Rect, typename Sampled>
 void PathTracer::for_each_sampled_arrival(const SurfaceHit& hit, std::uint64_t path,
                                           const PathNumbers& xi, bool rect_area, Rect&& rect,
                                           Sampled&& sampled) const {
-    std::uint32_t pair = xi.first_pair + kStrataPair;
+    std::uint32_t pair = kStrataPair;  // from xi.first_pair
     for (const ActiveLight& active : lights_) {
         std::visit(
             [&](const auto& source) {
@@ -70,8 +70,7 @@ void PathTracer::for_each_sampled_arrival(const SurfaceHit& hit, std::uint64_t p
                     source.for_each_jittered_arrival(
                         hit.point,
                         [&](int i, int j) {
-                            return xi.sequence->pair(xi.index,
-                                                     pair + static_cast<std::uint32_t>(j * n + i));
+                            return xi.pair(pair + static_cast<std::uint32_t>(j * n + i));
                         },
                         [&](const LightArrival& a) { rect(active, a); });
                     pair += static_cast<std::uint32_t>(source.strata());
@@ -138,6 +137,20 @@ std::optional<PathTracer::Continuation> PathTracer::scatter(const Material& m, c
     return Continuation{w, weight, cos / std::numbers::pi};
 }
 
+void PathTracer::numbers_ahead(const std::array<const PixelSequence*, 16>& sequences,
+                               const std::array<std::uint32_t, 16>& index, std::uint32_t first,
+                               std::vector<SobolLanes>& out) const {
+    const std::uint32_t P = pairs_per_vertex_;
+    if (out.size() < P) out.resize(P);  // every lane read is written below, the others finite
+    for (std::uint32_t d = 0; d < P; ++d) {
+        SobolLanes& lanes = out[d];
+        for (int k = 0; k < 16; ++k) {
+            if (sequences[k]) sequences[k]->set_lane(lanes, k, index[k], first + d);
+        }
+        scrambled_sobol_lanes(lanes);
+    }
+}
+
 Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t path,
                               PathNumbers xi, RayCounts& counts) const {
     Rgb radiance;
@@ -185,6 +198,9 @@ struct BounceLanes {
     std::array<std::vector<BounceShadowRay>, 16> rays;
 };
 thread_local BounceLanes path_bounce_lanes;
+// Per thread, the packet's numbers computed ahead (PathTracer::numbers_ahead): at x_0, and at
+// the hits of the bounce continue_packet traces.
+thread_local std::vector<SobolLanes> first_hit_numbers, bounce_numbers;
 
 }  // namespace
 
@@ -215,6 +231,18 @@ void PathTracer::continue_packet(PathLanes& lanes, std::uint64_t path, RayCounts
         }
         if (count == 0) return;
         geometry_.intersect16(rays.data(), count, ranges.data(), hits.data(), false);
+        // The numbers of the hits that go on (slot j's from bounce_numbers[j·P]).
+        std::array<const PixelSequence*, 16> sequences{};
+        std::array<std::uint32_t, 16> index{};
+        if (b < gi_.bounces + 1) {
+            for (int j = 0; j < count; ++j) {
+                if (!hits[j]) continue;
+                sequences[j] = lanes.xi[lane_of[j]].sequence;
+                index[j] = lanes.xi[lane_of[j]].index;
+            }
+            numbers_ahead(sequences, index, static_cast<std::uint32_t>(b) * pairs_per_vertex_,
+                          bounce_numbers);
+        }
         origins.count = count;
         std::size_t deepest = 0;
         for (int j = 0; j < count; ++j) {
@@ -239,6 +267,8 @@ void PathTracer::continue_packet(PathLanes& lanes, std::uint64_t path, RayCounts
             materials[j] = &m;
             PathNumbers& xi = lanes.xi[k];
             xi.first_pair = static_cast<std::uint32_t>(b) * pairs_per_vertex_;
+            xi.ahead = bounce_numbers.data();
+            xi.lane = j;
             unsampled[j] = direct_unsampled(m, hit, N, D, counts);
             std::vector<BounceTerm>& terms = scratch.terms[j];
             std::vector<BounceShadowRay>& shadow = scratch.rays[j];
@@ -422,7 +452,17 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
     PathLanes lanes;
     std::array<bool, 16> started{};
     const auto n = static_cast<std::uint32_t>(gi_.samples);
+    std::array<const PixelSequence*, 16> lane_sequences{};
+    for (int k = 0; k < count; ++k) {
+        if (hits[k]) lane_sequences[k] = &*sequences[k];
+    }
+    std::array<std::uint32_t, 16> index{};
     for (std::uint32_t i = 0; i < n; ++i) {
+        for (int k = 0; k < count; ++k) index[k] = at[k].sub * n + i;
+        numbers_ahead(lane_sequences, index, 0, first_hit_numbers);
+        const auto numbers = [&](int k) {
+            return PathNumbers{&*sequences[k], index[k], 0, first_hit_numbers.data(), k};
+        };
         std::size_t deepest = 0;
         for (int k = 0; k < count; ++k) {
             term_count[k] = 0;
@@ -431,7 +471,7 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
             const Material& m = *materials[k];
             const Vec3& N = normals[k];
             const Vec3& D = rays[k].direction;
-            const PathNumbers xi{&*sequences[k], at[k].sub * n + i, 0};
+            const PathNumbers xi = numbers(k);
             ShadowedTerm* lane = terms.data() + static_cast<std::size_t>(k) * most;
             std::size_t& t = term_count[k];
             // What arrival_light() adds with the stratum seen, and whether it asked.
@@ -495,7 +535,7 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
         for (int k = 0; k < count; ++k) {
             lanes.alive[k] = false;
             if (!hits[k]) continue;
-            const PathNumbers xi{&*sequences[k], at[k].sub * n + i, 0};
+            const PathNumbers xi = numbers(k);
             const auto next =
                 scatter(*materials[k], normals[k], rays[k].direction, xi.pair(kBsdfPair));
             if (!next) continue;

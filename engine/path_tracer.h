@@ -57,10 +57,21 @@ class PathTracer {
         const PixelSequence* sequence;
         std::uint32_t index = 0;
         std::uint32_t first_pair = 0;
+        // Where a packet computed them ahead (numbers_ahead): pair first_pair + d is lane
+        // `lane` of ahead[d]; else nullptr.
+        const SobolLanes* ahead = nullptr;
+        int lane = 0;
         Uniform2 pair(std::uint32_t offset) const {
-            return sequence->pair(index, first_pair + offset);
+            return ahead ? Uniform2{ahead[offset].x[lane], ahead[offset].y[lane]}
+                         : sequence->pair(index, first_pair + offset);
         }
     };
+    // Pairs first … first + P − 1 of sample index[k] of *sequences[k] for every lane k with a
+    // sequence, 16 lanes at a time (engine/sobol.h scrambled_sobol_lanes): pair first + d of
+    // lane k in out[d]'s lane k, the same bits as PathNumbers::pair.
+    void numbers_ahead(const std::array<const PixelSequence*, 16>& sequences,
+                       const std::array<std::uint32_t, 16>& index, std::uint32_t first,
+                       std::vector<SobolLanes>& out) const;
     // The paths of one number i of a packet after x_0, lane by lane: where each stands
     // (continue_path's arguments and its running sum).
     struct PathLanes {

@@ -27,6 +27,7 @@
 #include <array>
 #include <cstdint>
 
+#include "engine/lanes.h"
 #include "engine/sampling.h"
 
 namespace cc {
@@ -79,6 +80,18 @@ inline std::uint32_t sobol_by_tables(const SobolByteTables& tables, std::uint32_
 inline std::uint32_t sobol_dimension_1(std::uint32_t i) {
     return sobol_by_tables(kSobolByteTables, i);
 }
+// The reversed point, reverse(S_1(i)), without tables, for lanes (a table read per lane would be
+// a gather): v_k has bit 31 − m where the binomial C(k, m) is odd, that is where m's bits are
+// among k's (Lucas' theorem), so bit m of the reversed point is the parity of i's bits at the
+// positions k ⊇ m, a sum over supersets taken one bit of the position at a time.
+constexpr std::uint32_t sobol_dimension_1_reversed(std::uint32_t i) {
+    i ^= (i >> 1) & 0x55555555U;
+    i ^= (i >> 2) & 0x33333333U;
+    i ^= (i >> 4) & 0x0f0f0f0fU;
+    i ^= (i >> 8) & 0x00ff00ffU;
+    i ^= (i >> 16) & 0x0000ffffU;
+    return i;
+}
 
 // Laine and Karras' permutation of the bit-reversed value: each bit is flipped by a hash of the
 // bits below it, so that, reversed, each bit of x is flipped by a function of the bits above it,
@@ -111,6 +124,19 @@ inline SobolPoint scrambled_sobol_point(std::uint32_t i, std::uint32_t index_see
                 sobol_by_tables(kSobolReversedByteTables, index), y_seed))};
 }
 
+// scrambled_sobol_point of every lane at once, as fractions (the point's coordinates times
+// 2⁻³², as PixelSequence::pair gives them): integer operations, so the same bits as one point
+// at a time, in vector instructions (engine/lanes.h's clones), Sobol's second dimension by
+// sobol_dimension_1_reversed. Lanes a caller leaves unset compute on whatever they hold.
+struct SobolLanes {
+    alignas(64) std::uint32_t index[kLanes], index_seed[kLanes], x_seed[kLanes], y_seed[kLanes];
+    alignas(64) double x[kLanes], y[kLanes];
+};
+void scrambled_sobol_lanes(SobolLanes& io);
+// The same as a loop over the lanes, vectorised by the compiler (engine/lanes.h's clones): what
+// scrambled_sobol_lanes runs on a processor without GFNI and AVX-512, named for the tests.
+void scrambled_sobol_lanes_by_loop(SobolLanes& io);
+
 // 32 bits of a hash of (key, v).
 inline std::uint32_t seed_hash(std::uint64_t key, std::uint64_t v) {
     return static_cast<std::uint32_t>(splitmix64(mix_key(key, v)) >> 32);
@@ -129,15 +155,26 @@ class PixelSequence {
 
     // Pair d of sample i, in [0, 1)².
     Uniform2 pair(std::uint32_t i, std::uint32_t d) const {
-        const Seeds s = d < kCachedPairs ? seeds_[d] : seeds_of(d);
+        const Seeds s = seeds(d);
         const SobolPoint p = scrambled_sobol_point(i, s.index, s.x, s.y);
         return {p.x * 0x1.0p-32, p.y * 0x1.0p-32};
     }
 
-  private:
+    // The scrambles of pair d: of the index, of x and of y.
     struct Seeds {
         std::uint32_t index = 0, x = 0, y = 0;
     };
+    Seeds seeds(std::uint32_t d) const { return d < kCachedPairs ? seeds_[d] : seeds_of(d); }
+    // Lane k of `lanes` set to pair d of sample i.
+    void set_lane(SobolLanes& lanes, int k, std::uint32_t i, std::uint32_t d) const {
+        const Seeds s = seeds(d);
+        lanes.index[k] = i;
+        lanes.index_seed[k] = s.index;
+        lanes.x_seed[k] = s.x;
+        lanes.y_seed[k] = s.y;
+    }
+
+  private:
     Seeds seeds_of(std::uint32_t d) const {
         const std::uint64_t key = mix_key(seed_, d);
         return {seed_hash(key, 0), seed_hash(key, 1), seed_hash(key, 2)};

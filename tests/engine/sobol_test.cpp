@@ -74,6 +74,34 @@ bool is_net(const std::vector<Uniform2>& points, int m) {
     return true;
 }
 
+// The second dimension without tables (the superset sums of sobol_dimension_1_reversed) is the
+// reversed bit-by-bit sum, and the lanes give each lane's pair, bit for bit.
+TEST(Sobol, TheReversedSecondDimensionAndTheLanesAreThePointsOneAtATime) {
+    for (std::uint32_t k = 0; k < 65536; ++k) {
+        const std::uint32_t i = k < 4096 ? k : static_cast<std::uint32_t>(splitmix64(k));
+        ASSERT_EQ(sobol_dimension_1_reversed(i), reverse_bits_32(sobol_dimension_1_by_bits(i)))
+            << i;
+    }
+    // Both forms: the one the processor runs and the loop.
+    for (const auto lanes_of : {&scrambled_sobol_lanes, &scrambled_sobol_lanes_by_loop}) {
+        const PixelSequence sequence(12345);
+        SobolLanes lanes{};
+        for (std::uint32_t round = 0; round < 512; ++round) {
+            for (int k = 0; k < kLanes; ++k) {
+                const auto i = static_cast<std::uint32_t>(splitmix64(round * kLanes + k));
+                sequence.set_lane(lanes, k, i, (round + static_cast<std::uint32_t>(k)) % 40);
+            }
+            lanes_of(lanes);
+            for (int k = 0; k < kLanes; ++k) {
+                const auto i = static_cast<std::uint32_t>(splitmix64(round * kLanes + k));
+                const Uniform2 p = sequence.pair(i, (round + static_cast<std::uint32_t>(k)) % 40);
+                ASSERT_EQ(lanes.x[k], p.x1) << round << " " << k;
+                ASSERT_EQ(lanes.y[k], p.x2) << round << " " << k;
+            }
+        }
+    }
+}
+
 TEST(PixelSequence, EveryAlignedBlockOfEveryPairIsANet) {
     constexpr int m = 6, n = 1 << m;
     for (std::uint64_t seed : {1ULL, 2ULL, 12345ULL}) {
