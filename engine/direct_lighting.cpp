@@ -62,7 +62,12 @@ Rgb DirectLighting::environment(const EnvironmentLight& light, const EmbreeScene
                 xi.sequence.set_lane(light_pairs, lane, xi.index + first + k, xi.first_pair + 1);
         }
         scrambled_sobol_lanes(bsdf_pairs);
-        if (importance) scrambled_sobol_lanes(light_pairs);
+        std::array<std::optional<EnvironmentLight::Sample>, kChunk> samples;
+        if (importance) {
+            scrambled_sobol_lanes(light_pairs);
+            light.sample_lanes(light_pairs.x, light_pairs.y, static_cast<int>(count),
+                               samples.data());
+        }
         for (std::uint32_t k = 0; k < count; ++k) {
             Drawn& d = drawn[k];
             const Uniform2 xb{bsdf_pairs.x[k], bsdf_pairs.y[k]};
@@ -73,7 +78,7 @@ Rgb DirectLighting::environment(const EnvironmentLight& light, const EmbreeScene
                 continue;
             }
             if (d.pb > 0) d.at = light.lookup(d.wb);
-            d.s = light.sample(light_pairs.x[k], light_pairs.y[k]);
+            d.s = samples[k];
             if (d.s) d.pbl = std::max(0.0, dot(N, d.s->direction)) / std::numbers::pi;
         }
         for (std::uint32_t k = 0; k < count; ++k) {

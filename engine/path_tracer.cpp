@@ -151,6 +151,25 @@ void PathTracer::numbers_ahead(const std::array<const PixelSequence*, 16>& seque
     }
 }
 
+template <class Numbers>
+void PathTracer::draw_environment_lanes(
+    const std::array<const PixelSequence*, 16>& lanes, const Numbers& numbers,
+    std::array<std::optional<EnvironmentLight::Sample>, 16>& out) const {
+    std::array<double, 16> xi1, xi2;
+    std::array<int, 16> lane_of;
+    int count = 0;
+    for (int k = 0; k < 16; ++k) {
+        if (!lanes[k]) continue;
+        const Uniform2 u = numbers(k).pair(kLightPair);
+        xi1[count] = u.x1;
+        xi2[count] = u.x2;
+        lane_of[count++] = k;
+    }
+    std::array<std::optional<EnvironmentLight::Sample>, 16> drawn;
+    environment_->sample_lanes(xi1.data(), xi2.data(), count, drawn.data());
+    for (int j = 0; j < count; ++j) out[lane_of[j]] = drawn[j];
+}
+
 Rgb PathTracer::continue_path(Ray ray, Rgb throughput, double bsdf_pdf, std::uint64_t path,
                               PathNumbers xi, RayCounts& counts) const {
     Rgb radiance;
@@ -221,6 +240,7 @@ void PathTracer::continue_packet(PathLanes& lanes, std::uint64_t path, RayCounts
     std::array<bool, 16> blocked{};
     const bool importance =
         environment_ && environment_->environment().sampling == EnvironmentSampling::kImportance;
+    std::array<std::optional<EnvironmentLight::Sample>, 16> environment_samples;
     for (int b = 1; b <= gi_.bounces + 1; ++b) {
         // The alive lanes, packed: slot j is lane lane_of[j].
         int count = 0;
@@ -242,6 +262,17 @@ void PathTracer::continue_packet(PathLanes& lanes, std::uint64_t path, RayCounts
             }
             numbers_ahead(sequences, index, static_cast<std::uint32_t>(b) * pairs_per_vertex_,
                           bounce_numbers);
+            if (importance) {
+                draw_environment_lanes(
+                    sequences,
+                    [&](int j) {
+                        PathNumbers xi = lanes.xi[lane_of[j]];
+                        xi.ahead = bounce_numbers.data();
+                        xi.lane = j;
+                        return xi;
+                    },
+                    environment_samples);
+            }
         }
         origins.count = count;
         std::size_t deepest = 0;
@@ -301,8 +332,7 @@ void PathTracer::continue_packet(PathLanes& lanes, std::uint64_t path, RayCounts
                 });
             environment[j] = {};
             if (importance) {
-                const Uniform2 u = xi.pair(kLightPair);
-                if (const auto s = environment_->sample(u.x1, u.x2)) {
+                if (const auto& s = environment_samples[j]) {
                     // As environment_sample().
                     const double weight =
                         power_weight_over_pdf(s->pdf, dot(N, s->direction) / std::numbers::pi);
@@ -452,6 +482,9 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
     PathLanes lanes;
     std::array<bool, 16> started{};
     const auto n = static_cast<std::uint32_t>(gi_.samples);
+    const bool importance =
+        environment_ && environment_->environment().sampling == EnvironmentSampling::kImportance;
+    std::array<std::optional<EnvironmentLight::Sample>, 16> environment_samples;
     std::array<const PixelSequence*, 16> lane_sequences{};
     for (int k = 0; k < count; ++k) {
         if (hits[k]) lane_sequences[k] = &*sequences[k];
@@ -463,6 +496,7 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
         const auto numbers = [&](int k) {
             return PathNumbers{&*sequences[k], index[k], 0, first_hit_numbers.data(), k};
         };
+        if (importance) draw_environment_lanes(lane_sequences, numbers, environment_samples);
         std::size_t deepest = 0;
         for (int k = 0; k < count; ++k) {
             term_count[k] = 0;
@@ -492,10 +526,8 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
                 },
                 nullptr);
             paths[k] += direct_sampled(m, hit, N, D, i, xi, counts, false);
-            if (environment_ &&
-                environment_->environment().sampling == EnvironmentSampling::kImportance) {
-                const Uniform2 u = xi.pair(kLightPair);
-                if (const auto s = environment_->sample(u.x1, u.x2)) {
+            if (importance) {
+                if (const auto& s = environment_samples[k]) {
                     // As environment_sample(), the shadow ray's answer taken after the packet.
                     const double weight =
                         power_weight_over_pdf(s->pdf, dot(N, s->direction) / std::numbers::pi);

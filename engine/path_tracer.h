@@ -72,6 +72,12 @@ class PathTracer {
     void numbers_ahead(const std::array<const PixelSequence*, 16>& sequences,
                        const std::array<std::uint32_t, 16>& index, std::uint32_t first,
                        std::vector<SobolLanes>& out) const;
+    // The environment's importance sample from pair kLightPair of numbers(k), for each lane k
+    // with a sequence, drawn together (EnvironmentLight::sample_lanes): out[k].
+    template <class Numbers>
+    void draw_environment_lanes(const std::array<const PixelSequence*, 16>& lanes,
+                                const Numbers& numbers,
+                                std::array<std::optional<EnvironmentLight::Sample>, 16>& out) const;
     // The paths of one number i of a packet after x_0, lane by lane: where each stands
     // (continue_path's arguments and its running sum).
     struct PathLanes {

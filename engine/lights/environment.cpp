@@ -1,8 +1,10 @@
 #include "engine/lights/environment.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 namespace cc {
 namespace {
@@ -34,13 +36,21 @@ void build_guide(const double* cdf, int n, int* guide) {
     guide[n] = n + 1;
 }
 
+// The guide's bounds [first, last] on invert()'s answer at x: the cell of x, widened by one on
+// each side (x may round into the cell above or below the one whose lower end bounds it).
+struct GuideBounds {
+    int first, last;
+};
+GuideBounds guide_bounds(const double* cdf, const int* guide, int n, double x) {
+    const int k = std::clamp(static_cast<int>(x / cdf[n] * n), 0, n - 1);
+    return {std::max(guide[std::max(k - 1, 0)] - 1, 0),
+            std::min(guide[std::min(k + 2, n)], n + 1) - 1};
+}
+
 // invert() through the guide: the cell of x, its bounds on the answer, then the search in them.
 std::pair<int, double> guided_invert(const double* cdf, const int* guide, int n, double x) {
-    const int k = std::clamp(static_cast<int>(x / cdf[n] * n), 0, n - 1);
-    // x may round into the cell above or below the one whose lower end bounds it: widen by one.
-    const int first = std::max(guide[std::max(k - 1, 0)] - 1, 0);
-    const int last = std::min(guide[std::min(k + 2, n)], n + 1) - 1;
-    return invert(cdf, n, x, first, last);
+    const GuideBounds b = guide_bounds(cdf, guide, n, x);
+    return invert(cdf, n, x, b.first, b.last);
 }
 
 }  // namespace
@@ -130,6 +140,56 @@ std::optional<EnvironmentLight::Sample> EnvironmentLight::sample(double xi1, dou
     const double* cdf = column_cdf_.get() + at;
     const auto [column, zeta] =
         guided_invert(cdf, column_guide_.get() + at, width_, xi2 * cdf[width_]);
+    return sample_at(row, eta, column, zeta);
+}
+
+void EnvironmentLight::sample_lanes(const double* xi1, const double* xi2, int count,
+                                    std::optional<Sample>* out) const {
+    if (!(total_ > 0)) {
+        for (int k = 0; k < count; ++k) out[k].reset();
+        return;
+    }
+    struct Draw {
+        int row;
+        double eta;
+        const double* cdf;  // the row's column CDF and guide
+        const int* guide;
+        double x;
+        GuideBounds bounds;
+    };
+    std::array<Draw, 16> draws;
+    const std::size_t row_entries = static_cast<std::size_t>(width_) + 1;
+    // The rows (their tables are small), and a prefetch of what the columns' bounds read: the
+    // row's sum and the guide around the cell of ξ2 (x / cdf[n] · n is ξ2 · n up to rounding).
+    for (int k = 0; k < count; ++k) {
+        Draw& d = draws[static_cast<std::size_t>(k)];
+        std::tie(d.row, d.eta) =
+            guided_invert(row_cdf_.get(), row_guide_.get(), height_, xi1[k] * total_);
+        const std::size_t at = static_cast<std::size_t>(d.row) * row_entries;
+        d.cdf = column_cdf_.get() + at;
+        d.guide = column_guide_.get() + at;
+        const int cell = std::clamp(static_cast<int>(xi2[k] * width_), 0, width_ - 1);
+        __builtin_prefetch(d.cdf + width_);
+        __builtin_prefetch(d.guide + std::max(cell - 1, 0));
+        __builtin_prefetch(d.guide + std::min(cell + 2, width_));
+    }
+    // The columns' bounds, and a prefetch of the CDF entries the search reads.
+    for (int k = 0; k < count; ++k) {
+        Draw& d = draws[static_cast<std::size_t>(k)];
+        d.x = xi2[k] * d.cdf[width_];
+        d.bounds = guide_bounds(d.cdf, d.guide, width_, d.x);
+        __builtin_prefetch(d.cdf + d.bounds.first);
+        __builtin_prefetch(d.cdf + d.bounds.last + 1);
+    }
+    for (int k = 0; k < count; ++k) {
+        const Draw& d = draws[static_cast<std::size_t>(k)];
+        const auto [column, zeta] = invert(d.cdf, width_, d.x, d.bounds.first, d.bounds.last);
+        out[k] = sample_at(d.row, d.eta, column, zeta);
+    }
+}
+
+std::optional<EnvironmentLight::Sample> EnvironmentLight::sample_at(int row, double eta, int column,
+                                                                    double zeta) const {
     // File row r spans θ ∈ [rπ/H, (r+1)π/H]; column c spans u ∈ [c/W, (c+1)/W), φ = π − 2πu.
     const double theta = std::numbers::pi * (row + eta) / height_;
     const double phi = std::numbers::pi - 2 * std::numbers::pi * (column + zeta) / width_;

@@ -41,6 +41,12 @@ class EnvironmentLight {
     // A direction drawn by the importance map from (ξ1, ξ2) ∈ [0, 1)²; nullopt when the map is
     // black everywhere (nothing to sample).
     std::optional<Sample> sample(double xi1, double xi2) const;
+    // sample(xi1[k], xi2[k]) into out[k] for k < count ≤ 16, step by step over all k: the rows,
+    // then the columns' bounds, then the columns and the rest, each step's table reads
+    // prefetched by the step before, so that the lanes' cache misses overlap (a map's column
+    // tables are megabytes). The same values as sample().
+    void sample_lanes(const double* xi1, const double* xi2, int count,
+                      std::optional<Sample>* out) const;
     // The importance map's density at unit d, per solid angle (0 at the poles, where sin θ = 0).
     double pdf(const Vec3& d) const;
 
@@ -60,6 +66,8 @@ class EnvironmentLight {
     double weight(int column, int row) const;
     // p(ω) for a direction in texel (column, row) with sin θ(ω) = sin_theta > 0.
     double density(int column, int row, double sin_theta) const;
+    // sample()'s direction, density and radiance at (row + η, column + ζ) of the map.
+    std::optional<Sample> sample_at(int row, double eta, int column, double zeta) const;
 
     const Environment& env_;
     int width_, height_;

@@ -6,10 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 
 #include "engine/direct_lighting.h"
 #include "engine/integrator.h"
@@ -132,10 +135,39 @@ TEST(EnvironmentLight, SamplesHaveTheDensityTheyReportAndAvoidBlackTexels) {
     EXPECT_NEAR(bright / n, p, 5 * std::sqrt(p * (1 - p) / n));
 }
 
+// Drawn together, every count of lanes: each lane's sample is sample()'s, bit for bit.
+TEST(EnvironmentLight, SamplesDrawnAsLanesAreTheSamplesOneAtATime) {
+    const Environment e = environment_of(patch_map(), 30);
+    const EnvironmentLight light(e);
+    int i = 0;
+    for (int count = 1; count <= 16; ++count) {
+        for (int round = 0; round < 64; ++round) {
+            std::array<double, 16> xi1, xi2;
+            for (int k = 0; k < count; ++k, ++i) {
+                xi1[k] = hash_uniform(2 * i);
+                xi2[k] = hash_uniform(2 * i + 1);
+            }
+            std::array<std::optional<EnvironmentLight::Sample>, 16> lanes;
+            light.sample_lanes(xi1.data(), xi2.data(), count, lanes.data());
+            for (int k = 0; k < count; ++k) {
+                const auto one = light.sample(xi1[k], xi2[k]);
+                ASSERT_EQ(lanes[k].has_value(), one.has_value());
+                if (!one) continue;
+                ASSERT_EQ(lanes[k]->direction, one->direction) << count << " " << k;
+                ASSERT_EQ(lanes[k]->pdf, one->pdf);
+                ASSERT_EQ(lanes[k]->radiance, one->radiance);
+            }
+        }
+    }
+}
+
 TEST(EnvironmentLight, ABlackMapHasNothingToSample) {
     const Environment e = environment_of(constant_map(8, 4, {0, 0, 0}));
     const EnvironmentLight light(e);
     EXPECT_FALSE(light.sample(0.3, 0.7));
+    std::optional<EnvironmentLight::Sample> lane;
+    light.sample_lanes(std::array{0.3}.data(), std::array{0.7}.data(), 1, &lane);
+    EXPECT_FALSE(lane);
     EXPECT_EQ(light.pdf({0, 0, 1}), 0);
 }
 
