@@ -139,11 +139,18 @@ std::optional<PathTracer::Continuation> PathTracer::scatter(const Material& m, c
 
 void PathTracer::numbers_ahead(const std::array<const PixelSequence*, 16>& sequences,
                                const std::array<std::uint32_t, 16>& index, std::uint32_t first,
-                               std::vector<SobolLanes>& out) const {
+                               bool continues, std::vector<SobolLanes>& out) const {
     const std::uint32_t P = pairs_per_vertex_;
     if (out.size() < P) out.resize(P);  // every lane read is written below, the others finite
+    const bool importance =
+        environment_ && environment_->environment().sampling == EnvironmentSampling::kImportance;
     for (std::uint32_t d = 0; d < P; ++d) {
         SobolLanes& lanes = out[d];
+        if ((d == kLightPair && !importance) || (d == kBsdfPair && !continues)) {
+            std::fill(std::begin(lanes.x), std::end(lanes.x), std::nan(""));
+            std::fill(std::begin(lanes.y), std::end(lanes.y), std::nan(""));
+            continue;
+        }
         for (int k = 0; k < 16; ++k) {
             if (sequences[k]) sequences[k]->set_lane(lanes, k, index[k], first + d);
         }
@@ -261,7 +268,7 @@ void PathTracer::continue_packet(PathLanes& lanes, std::uint64_t path, RayCounts
                 index[j] = lanes.xi[lane_of[j]].index;
             }
             numbers_ahead(sequences, index, static_cast<std::uint32_t>(b) * pairs_per_vertex_,
-                          bounce_numbers);
+                          b < gi_.bounces || last_hit_adds_, bounce_numbers);
             if (importance) {
                 draw_environment_lanes(
                     sequences,
@@ -492,7 +499,8 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
     std::array<std::uint32_t, 16> index{};
     for (std::uint32_t i = 0; i < n; ++i) {
         for (int k = 0; k < count; ++k) index[k] = at[k].sub * n + i;
-        numbers_ahead(lane_sequences, index, 0, first_hit_numbers);
+        numbers_ahead(lane_sequences, index, 0, gi_.bounces > 0 || last_hit_adds_,
+                      first_hit_numbers);
         const auto numbers = [&](int k) {
             return PathNumbers{&*sequences[k], index[k], 0, first_hit_numbers.data(), k};
         };

@@ -68,10 +68,12 @@ class PathTracer {
     };
     // Pairs first … first + P − 1 of sample index[k] of *sequences[k] for every lane k with a
     // sequence, 16 lanes at a time (engine/sobol.h scrambled_sobol_lanes): pair first + d of
-    // lane k in out[d]'s lane k, the same bits as PathNumbers::pair.
+    // lane k in out[d]'s lane k, the same bits as PathNumbers::pair. Only the pairs the vertex
+    // reads: kLightPair with an importance-sampled environment, kBsdfPair where the paths go
+    // on (`continues`); a pair left out reads as NaN.
     void numbers_ahead(const std::array<const PixelSequence*, 16>& sequences,
                        const std::array<std::uint32_t, 16>& index, std::uint32_t first,
-                       std::vector<SobolLanes>& out) const;
+                       bool continues, std::vector<SobolLanes>& out) const;
     // The environment's importance sample from pair kLightPair of numbers(k), for each lane k
     // with a sequence, drawn together (EnvironmentLight::sample_lanes): out[k].
     template <class Numbers>
