@@ -104,8 +104,7 @@ Rgb PathTracer::direct_sampled(const Material& m, const SurfaceHit& hit, const V
 
 Rgb PathTracer::environment_sample(const Material& m, const SurfaceHit& hit, const Vec3& N,
                                    const Vec3& D, const Uniform2& xi, RayCounts& counts) const {
-    if (!environment_ || environment_->environment().sampling != EnvironmentSampling::kImportance)
-        return {};
+    if (!importance_sampled()) return {};
     // One importance sample of the map, weighted against the BSDF direction (whose miss adds the
     // other half of the power heuristic in continue_path()).
     const auto s = environment_->sample(xi.x1, xi.x2);
@@ -142,8 +141,7 @@ void PathTracer::numbers_ahead(const std::array<const PixelSequence*, 16>& seque
                                bool continues, std::vector<SobolLanes>& out) const {
     const std::uint32_t P = pairs_per_vertex_;
     if (out.size() < P) out.resize(P);  // every lane read is written below, the others finite
-    const bool importance =
-        environment_ && environment_->environment().sampling == EnvironmentSampling::kImportance;
+    const bool importance = importance_sampled();
     for (std::uint32_t d = 0; d < P; ++d) {
         SobolLanes& lanes = out[d];
         if ((d == kLightPair && !importance) || (d == kBsdfPair && !continues)) {
@@ -245,8 +243,7 @@ void PathTracer::continue_packet(PathLanes& lanes, std::uint64_t path, RayCounts
     ShadowPacket packet;
     ShadowTargets targets;
     std::array<bool, 16> blocked{};
-    const bool importance =
-        environment_ && environment_->environment().sampling == EnvironmentSampling::kImportance;
+    const bool importance = importance_sampled();
     std::array<std::optional<EnvironmentLight::Sample>, 16> environment_samples;
     for (int b = 1; b <= gi_.bounces + 1; ++b) {
         // The alive lanes, packed: slot j is lane lane_of[j].
@@ -258,7 +255,7 @@ void PathTracer::continue_packet(PathLanes& lanes, std::uint64_t path, RayCounts
         }
         if (count == 0) return;
         geometry_.intersect16(rays.data(), count, ranges.data(), hits.data(), false);
-        // The numbers of the hits that go on (slot j's from bounce_numbers[j·P]).
+        // The numbers of the hits that go on: slot j's in lane j of bounce_numbers.
         std::array<const PixelSequence*, 16> sequences{};
         std::array<std::uint32_t, 16> index{};
         if (b < gi_.bounces + 1) {
@@ -489,8 +486,7 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
     PathLanes lanes;
     std::array<bool, 16> started{};
     const auto n = static_cast<std::uint32_t>(gi_.samples);
-    const bool importance =
-        environment_ && environment_->environment().sampling == EnvironmentSampling::kImportance;
+    const bool importance = importance_sampled();
     std::array<std::optional<EnvironmentLight::Sample>, 16> environment_samples;
     std::array<const PixelSequence*, 16> lane_sequences{};
     for (int k = 0; k < count; ++k) {

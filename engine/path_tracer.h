@@ -126,6 +126,12 @@ class PathTracer {
     // One importance sample of the environment from ξ, MIS-weighted; 0 without one.
     Rgb environment_sample(const Material& m, const SurfaceHit& hit, const Vec3& N, const Vec3& D,
                            const Uniform2& xi, RayCounts& counts) const;
+    // Whether the scene has an environment drawn by its importance map
+    // (engine/lights/environment.h).
+    bool importance_sampled() const {
+        return environment_ &&
+               environment_->environment().sampling == EnvironmentSampling::kImportance;
+    }
     // What a path direction that hits nothing sees, reached with BSDF density bsdf_pdf.
     Rgb missed(const Vec3& direction, double bsdf_pdf) const;
     // The cosine-weighted continuation from ξ; none below the surface or with zero weight.
