@@ -362,8 +362,23 @@ void render_tile(const AnyTracer& tracer, const CameraModel& camera, int N, int 
     }
 }
 
-Image render_as(const Scene& scene, const RenderOptions& options, RenderStats* stats,
+}  // namespace
+
+FaultInjection fault_in(const Scene& scene, const FaultInjection& fault) {
+    if (fault.kind != FaultInjection::Kind::kScaleTerm || fault.light.empty()) return fault;
+    for (const Light& l : scene.lights) {
+        if (l.name == fault.light) return fault;
+    }
+    if (scene.environment && fault.light == Environment::kLightName) return fault;
+    return {};
+}
+
+namespace {
+
+Image render_as(const Scene& scene, const RenderOptions& requested, RenderStats* stats,
                 bool cache_bound) {
+    RenderOptions options = requested;
+    options.fault = fault_in(scene, requested.fault);
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();

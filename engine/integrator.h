@@ -18,6 +18,12 @@ namespace cc {
 
 Image render(const Scene& scene, const RenderOptions& options = {}, RenderStats* stats = nullptr);
 
+// options.fault as it acts on `scene`, which render() applies: none where the fault scales a
+// term of a light the scene does not have (by name; Environment::kLightName for the
+// environment), so that such a scene renders by the code, and to the bits, of no fault (the
+// packet integrator's plain materials among them). Every other fault as it is.
+FaultInjection fault_in(const Scene& scene, const FaultInjection& fault);
+
 // The most POV-Ray's last-occluder cache can take from each pixel of render()'s image
 // (engine/shadow_ambiguity.h): for every shadow sample j of light l the cache may block,
 //   w_j·(ρd·⟨N·L⟩ + highlight)·I_l

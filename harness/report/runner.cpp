@@ -416,9 +416,13 @@ ReportEntry measured_twin_entry(const Scene& scene, const std::string& renderer,
         MeasuredTwin twin =
             make_measured_twin(scene.source, measured_twin_json(scene.source, lookup), dir.path());
         clock.emplace("twin bound");
-        // The bound recorded with the references is the one of the engine's default options.
+        // The bound recorded with the references is the one of the engine's default options
+        // (a fault that acts on none of the scene's lights leaves them so: engine/direct_lighting.h
+        // fault_in).
         std::optional<Image> recorded;
-        if (default_options(o.engine)) {
+        RenderOptions as_run = o.engine;
+        as_run.fault = fault_in(twin.measured, o.engine.fault);
+        if (default_options(as_run)) {
             recorded = read_twin_bound(o.references, scene.source, *scene.meta.measured_twin,
                                        twin.subdivisions);
         }

@@ -304,6 +304,34 @@ TEST(RenderTest, LightMaskOfAllFalseAndNoTermsGivesBackgroundOnly) {
     }
 }
 
+// A fault that scales a term of a light the scene does not have is no fault: render() runs the
+// scene as without one (engine/integrator.h fault_in), to the same bits; one on a light it has,
+// on every light, or behind the surface is kept.
+TEST(RenderTest, AFaultOnALightTheSceneLacksIsNoFault) {
+    const Scene scene = scene_from(three_light_scene(true));
+    const FaultInjection absent{FaultInjection::Kind::kScaleTerm, kTermDiffuse, "no-such-light",
+                                1.05};
+    EXPECT_EQ(fault_in(scene, absent).kind, FaultInjection::Kind::kNone);
+    FaultInjection present = absent;
+    present.light = scene.lights[0].name;
+    EXPECT_EQ(fault_in(scene, present).light, present.light);
+    FaultInjection every = absent;
+    every.light.clear();
+    EXPECT_EQ(fault_in(scene, every).kind, FaultInjection::Kind::kScaleTerm);
+    FaultInjection environment = absent;
+    environment.light = std::string(Environment::kLightName);
+    EXPECT_EQ(fault_in(scene, environment).kind, FaultInjection::Kind::kNone);  // no map here
+    const FaultInjection behind{FaultInjection::Kind::kUnclampedNdotL, 0, "", 1};
+    EXPECT_EQ(fault_in(scene, behind).kind, FaultInjection::Kind::kUnclampedNdotL);
+
+    RenderOptions with_absent, with_present;
+    with_absent.fault = absent;
+    with_present.fault = present;
+    const Image plain = render(scene);
+    EXPECT_EQ(render(scene, with_absent).pixels, plain.pixels);
+    EXPECT_NE(render(scene, with_present).pixels, plain.pixels);
+}
+
 // ---------------------------------------------------------------------------------------------
 // (d) Determinism: the thread count does not change a single bit.
 
