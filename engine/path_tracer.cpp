@@ -156,18 +156,16 @@ void PathTracer::numbers_ahead(const std::array<const PixelSequence*, 16>& seque
     }
 }
 
-template <class Numbers>
 void PathTracer::draw_environment_lanes(
-    const std::array<const PixelSequence*, 16>& lanes, const Numbers& numbers,
+    const std::array<const PixelSequence*, 16>& lanes, const SobolLanes& light_pairs,
     std::array<std::optional<EnvironmentLight::Sample>, 16>& out) const {
     std::array<double, 16> xi1, xi2;
     std::array<int, 16> lane_of;
     int count = 0;
     for (int k = 0; k < 16; ++k) {
         if (!lanes[k]) continue;
-        const Uniform2 u = numbers(k).pair(kLightPair);
-        xi1[count] = u.x1;
-        xi2[count] = u.x2;
+        xi1[count] = light_pairs.x[k];
+        xi2[count] = light_pairs.y[k];
         lane_of[count++] = k;
     }
     std::array<std::optional<EnvironmentLight::Sample>, 16> drawn;
@@ -267,15 +265,7 @@ void PathTracer::continue_packet(PathLanes& lanes, std::uint64_t path, RayCounts
             numbers_ahead(sequences, index, static_cast<std::uint32_t>(b) * pairs_per_vertex_,
                           b < gi_.bounces || last_hit_adds_, bounce_numbers);
             if (importance) {
-                draw_environment_lanes(
-                    sequences,
-                    [&](int j) {
-                        PathNumbers xi = lanes.xi[lane_of[j]];
-                        xi.ahead = bounce_numbers.data();
-                        xi.lane = j;
-                        return xi;
-                    },
-                    environment_samples);
+                draw_environment_lanes(sequences, bounce_numbers[kLightPair], environment_samples);
             }
         }
         origins.count = count;
@@ -500,7 +490,10 @@ void PathTracer::trace_packet(const Ray* rays, const PixelSample* at, int count,
         const auto numbers = [&](int k) {
             return PathNumbers{&*sequences[k], index[k], 0, first_hit_numbers.data(), k};
         };
-        if (importance) draw_environment_lanes(lane_sequences, numbers, environment_samples);
+        if (importance) {
+            draw_environment_lanes(lane_sequences, first_hit_numbers[kLightPair],
+                                   environment_samples);
+        }
         std::size_t deepest = 0;
         for (int k = 0; k < count; ++k) {
             term_count[k] = 0;

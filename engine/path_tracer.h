@@ -74,11 +74,10 @@ class PathTracer {
     void numbers_ahead(const std::array<const PixelSequence*, 16>& sequences,
                        const std::array<std::uint32_t, 16>& index, std::uint32_t first,
                        bool continues, std::vector<SobolLanes>& out) const;
-    // The environment's importance sample from pair kLightPair of numbers(k), for each lane k
-    // with a sequence, drawn together (EnvironmentLight::sample_lanes): out[k].
-    template <class Numbers>
+    // The environment's importance sample of each lane k with a sequence, from lane k of its
+    // pairs kLightPair (numbers_ahead's), drawn together (EnvironmentLight::sample_lanes): out[k].
     void draw_environment_lanes(const std::array<const PixelSequence*, 16>& lanes,
-                                const Numbers& numbers,
+                                const SobolLanes& light_pairs,
                                 std::array<std::optional<EnvironmentLight::Sample>, 16>& out) const;
     // The paths of one number i of a packet after x_0, lane by lane: where each stands
     // (continue_path's arguments and its running sum).

@@ -417,7 +417,7 @@ ReportEntry measured_twin_entry(const Scene& scene, const std::string& renderer,
             make_measured_twin(scene.source, measured_twin_json(scene.source, lookup), dir.path());
         clock.emplace("twin bound");
         // The bound recorded with the references is the one of the engine's default options
-        // (a fault that acts on none of the scene's lights leaves them so: engine/direct_lighting.h
+        // (a fault that acts on none of the scene's lights leaves them so: engine/integrator.h
         // fault_in).
         std::optional<Image> recorded;
         RenderOptions as_run = o.engine;
