@@ -29,8 +29,9 @@ inline CLI::Validator renderer_command_template() {
 // --runs K: how many seeded runs a renderer under test makes against a statistical reference.
 inline void add_runs_option(CLI::App& cmd, int& runs) {
     cmd.add_option("--runs", runs,
-                   "With {seed} in --renderer-command: run it K times (seeds 1..K, default 8) "
-                   "against a sampled reference's z-test; without {seed} it gives one image")
+                   "With {seed} in --renderer-command: run it K times (seeds 1..K, default " +
+                       std::to_string(kEngineSeeds) +
+                       ") against a sampled reference's z-test; without {seed} it gives one image")
         ->check(CLI::Range(2, 64));
 }
 

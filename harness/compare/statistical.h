@@ -72,7 +72,8 @@ Scene with_seed_offset(const Scene& scene, unsigned offset);
 // The engine's side of a comparison with a sampled reference: the scene rendered kEngineSeeds
 // times, with_seed_offset 0, 1, …, kEngineSeeds − 1, and the mean and variance of the mean of
 // those renders. `first_run`, when given, is the render of offset 0 (the scene's own seeds, with
-// `options`), made by the caller: it is used in place of rendering it again.
+// `options`), made by the caller: it is used in place of rendering it again. Not fewer: at 4,
+// two of the tests' 1 % changes (a glossy lobe's weight) pass (docs/performance.md §9.4).
 inline constexpr int kEngineSeeds = 8;
 MeanVariance seeded_engine_estimate(const Scene& scene, const RenderOptions& options = {},
                                     const Image* first_run = nullptr);

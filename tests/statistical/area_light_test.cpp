@@ -34,11 +34,11 @@ const Fixture& fixture() {
     return f;
 }
 
-// The engine's mean over 8 seeds, the scene's own offset by `offset` + 0 … 7, as `crosscheck
-// check` computes it (offset 0).
+// The engine's mean over kEngineSeeds seeds, the scene's own offset by `offset` + 0, 1, …, as
+// `crosscheck check` computes it (offset 0).
 ZTestResult test_scene(const Scene& scene, unsigned offset) {
     std::vector<Image> renders;
-    for (unsigned run = 0; run < 8; ++run) {
+    for (unsigned run = 0; run < kEngineSeeds; ++run) {
         Scene s = scene;
         for (Light& l : s.lights) offset_seed(l, offset + run);
         renders.push_back(render(s));

@@ -7,9 +7,9 @@
 //   gi-point-sun-spot              paths of 1 bounce under a point, a directional and a spot light
 //   gi-lightfield-box              paths under a light field
 //   env-beckmann-ashikhmin-forest  Beckmann and Ashikhmin-Shirley lobes under an environment
-// Each true scene passes for 20 disjoint sets of 8 engine seeds (every seed of the scene 1 + 8k,
-// k = 0..19, each set as `crosscheck check` draws it), and a 1 % change fails. Needs the
-// committed references only (label blender), not Blender.
+// Each true scene passes for 20 disjoint sets of kEngineSeeds engine seeds (every seed of the
+// scene 1 + kEngineSeeds·k, k = 0..19, each set as `crosscheck check` draws it), and a 1 % change
+// fails. Needs the committed references only (label blender), not Blender.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,8 +56,8 @@ ZTestResult test_scene(const std::string& scene, const Edit& edit, unsigned seed
 
 void expect_passes_for_20_seed_sets(const std::string& scene) {
     for (unsigned k = 0; k < 20; ++k) {
-        const ZTestResult r = test_scene(scene, {}, 1 + 8 * k);
-        EXPECT_TRUE(r.pass()) << scene << ", seed " << 1 + 8 * k << ": " << r.summary();
+        const ZTestResult r = test_scene(scene, {}, 1 + kEngineSeeds * k);
+        EXPECT_TRUE(r.pass()) << scene << ", seed " << 1 + kEngineSeeds * k << ": " << r.summary();
     }
 }
 

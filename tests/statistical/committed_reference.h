@@ -30,8 +30,9 @@ inline CommittedStatisticalReference committed_blender_reference(const std::stri
     return out;
 }
 
-// The scene file with `edit` applied to its JSON, the engine's 8-seed estimate, z-tested against
-// `reference` as `crosscheck check` tests it; the summary is printed, for the docs' figures.
+// The scene file with `edit` applied to its JSON, the engine's kEngineSeeds-seed estimate, z-tested
+// against `reference` as `crosscheck check` tests it; the summary is printed, for the docs'
+// figures.
 inline ZTestResult z_test_edited(const std::filesystem::path& scene_file,
                                  const CommittedStatisticalReference& reference,
                                  const std::function<void(nlohmann::json&)>& edit,

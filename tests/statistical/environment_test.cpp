@@ -1,8 +1,9 @@
 // The statistical comparison (harness/compare/statistical.h) of the environment-lit scene
 // env-lambert-forest against its committed Cycles reference neither flakes nor hides bias: the
-// true scene passes for 20 disjoint sets of 8 engine seeds (environment seed 1 + 8k, k = 0..19,
-// each set as `crosscheck check` draws it), and a 1 % change of the environment's strength or of
-// the sphere's albedo fails. Needs the committed reference only (label blender), not Blender.
+// true scene passes for 20 disjoint sets of kEngineSeeds engine seeds (environment seed
+// 1 + kEngineSeeds·k, k = 0..19, each set as `crosscheck check` draws it), and a 1 % change of
+// the environment's strength or of the sphere's albedo fails. Needs the committed reference only
+// (label blender), not Blender.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -40,8 +41,8 @@ ZTestResult test_scene(const std::function<void(json&)>& edit, unsigned seed) {
 
 TEST(EnvironmentStatistics, TrueScenePassesFor20SeedSets) {
     for (unsigned k = 0; k < 20; ++k) {
-        const ZTestResult r = test_scene({}, 1 + 8 * k);
-        EXPECT_TRUE(r.pass()) << "seed " << 1 + 8 * k << ": " << r.summary();
+        const ZTestResult r = test_scene({}, 1 + kEngineSeeds * k);
+        EXPECT_TRUE(r.pass()) << "seed " << 1 + kEngineSeeds * k << ": " << r.summary();
     }
 }
 

@@ -1,8 +1,8 @@
 // The statistical comparison (harness/compare/statistical.h) of the path-traced Cornell box
 // cornell-box-1 (one bounce) against its committed Cycles reference: the true scene passes for 20
-// disjoint sets of 8 engine seeds (path and panel-light seed 1 + 8k, k = 0..19), and one bounce
-// more or less, or the white walls' albedo 1 % off, fails. Needs the committed reference only
-// (label blender).
+// disjoint sets of kEngineSeeds engine seeds (path and panel-light seed 1 + kEngineSeeds·k,
+// k = 0..19), and one bounce more or less, or the white walls' albedo 1 % off, fails. Needs the
+// committed reference only (label blender).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -38,8 +38,8 @@ ZTestResult test_scene(const std::function<void(json&)>& edit, unsigned seed) {
 
 TEST(GlobalIlluminationStatistics, TrueScenePassesFor20SeedSets) {
     for (unsigned k = 0; k < 20; ++k) {
-        const ZTestResult r = test_scene({}, 1 + 8 * k);
-        EXPECT_TRUE(r.pass()) << "seed " << 1 + 8 * k << ": " << r.summary();
+        const ZTestResult r = test_scene({}, 1 + kEngineSeeds * k);
+        EXPECT_TRUE(r.pass()) << "seed " << 1 + kEngineSeeds * k << ": " << r.summary();
     }
 }
 

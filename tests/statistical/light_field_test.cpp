@@ -1,9 +1,10 @@
 // The statistical comparison (harness/compare/statistical.h) of the light-field scene
 // lightfield-panel against its committed Cycles reference (one area lamp per emitting position
 // cell, docs/blender-mapping.md) neither flakes nor hides bias: the true scene passes for 10
-// disjoint sets of 8 engine seeds (seed 1 + 8k, k = 0..9, each set as `crosscheck check` draws
-// it), and a 1 % change of the table's scale (every entry × 1.01 or × 0.99), or of one cell's
-// radiance by 5 %, fails. Needs the committed reference only (label blender), not Blender.
+// disjoint sets of kEngineSeeds engine seeds (seed 1 + kEngineSeeds·k, k = 0..9, each set as
+// `crosscheck check` draws it), and a 1 % change of the table's scale (every entry × 1.01 or ×
+// 0.99), or of one cell's radiance by 5 %, fails. Needs the committed reference only (label
+// blender), not Blender.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -47,8 +48,8 @@ void scale_table(json& j, double f) {
 
 TEST(LightFieldStatistics, TrueScenePassesFor10SeedSets) {
     for (unsigned k = 0; k < 10; ++k) {
-        const ZTestResult r = test_scene({}, 1 + 8 * k);
-        EXPECT_TRUE(r.pass()) << "seed " << 1 + 8 * k << ": " << r.summary();
+        const ZTestResult r = test_scene({}, 1 + kEngineSeeds * k);
+        EXPECT_TRUE(r.pass()) << "seed " << 1 + kEngineSeeds * k << ": " << r.summary();
     }
 }
 
