@@ -42,7 +42,7 @@ CROSSCHECK_SOBOL_GFNI_TARGET inline __m512i reversed_lanes(__m512i v) {
 
 CROSSCHECK_SOBOL_GFNI_TARGET inline __m512i laine_karras_lanes(__m512i x, __m512i seed) {
     x = _mm512_add_epi32(x, seed);
-    for (const std::uint32_t c : {0x6c50b47cU, 0xb82f1e52U, 0xc7afe638U, 0x8d22f6e6U}) {
+    for (const std::uint32_t c : kLaineKarrasMultipliers) {
         x = _mm512_xor_si512(x, _mm512_mullo_epi32(x, _mm512_set1_epi32(static_cast<int>(c))));
     }
     return x;

@@ -97,12 +97,12 @@ constexpr std::uint32_t sobol_dimension_1_reversed(std::uint32_t i) {
 // bits below it, so that, reversed, each bit of x is flipped by a function of the bits above it,
 // which is Owen's nested uniform scramble in base 2 (Burley 2020, §3, constants of his listing).
 // laine_karras_permutation works on the reversed value, owen_scramble on the value itself.
+// Its four rounds' multipliers, shared with the lanes' form (engine/sobol.cpp).
+inline constexpr std::array<std::uint32_t, 4> kLaineKarrasMultipliers = {0x6c50b47cU, 0xb82f1e52U,
+                                                                         0xc7afe638U, 0x8d22f6e6U};
 inline std::uint32_t laine_karras_permutation(std::uint32_t x, std::uint32_t seed) {
     x += seed;
-    x ^= x * 0x6c50b47cU;
-    x ^= x * 0xb82f1e52U;
-    x ^= x * 0xc7afe638U;
-    x ^= x * 0x8d22f6e6U;
+    for (const std::uint32_t c : kLaineKarrasMultipliers) x ^= x * c;
     return x;
 }
 inline std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
@@ -160,11 +160,6 @@ class PixelSequence {
         return {p.x * 0x1.0p-32, p.y * 0x1.0p-32};
     }
 
-    // The scrambles of pair d: of the index, of x and of y.
-    struct Seeds {
-        std::uint32_t index = 0, x = 0, y = 0;
-    };
-    Seeds seeds(std::uint32_t d) const { return d < kCachedPairs ? seeds_[d] : seeds_of(d); }
     // Lane k of `lanes` set to pair d of sample i.
     void set_lane(SobolLanes& lanes, int k, std::uint32_t i, std::uint32_t d) const {
         const Seeds s = seeds(d);
@@ -175,6 +170,11 @@ class PixelSequence {
     }
 
   private:
+    // The scrambles of pair d: of the index, of x and of y.
+    struct Seeds {
+        std::uint32_t index = 0, x = 0, y = 0;
+    };
+    Seeds seeds(std::uint32_t d) const { return d < kCachedPairs ? seeds_[d] : seeds_of(d); }
     Seeds seeds_of(std::uint32_t d) const {
         const std::uint64_t key = mix_key(seed_, d);
         return {seed_hash(key, 0), seed_hash(key, 1), seed_hash(key, 2)};

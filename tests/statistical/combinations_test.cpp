@@ -56,8 +56,9 @@ ZTestResult test_scene(const std::string& scene, const Edit& edit, unsigned seed
 
 void expect_passes_for_20_seed_sets(const std::string& scene) {
     for (unsigned k = 0; k < 20; ++k) {
-        const ZTestResult r = test_scene(scene, {}, 1 + kEngineSeeds * k);
-        EXPECT_TRUE(r.pass()) << scene << ", seed " << 1 + kEngineSeeds * k << ": " << r.summary();
+        const unsigned seed = seed_set_start(k);
+        const ZTestResult r = test_scene(scene, {}, seed);
+        EXPECT_TRUE(r.pass()) << scene << ", seed " << seed << ": " << r.summary();
     }
 }
 

@@ -30,6 +30,11 @@ inline CommittedStatisticalReference committed_blender_reference(const std::stri
     return out;
 }
 
+// The first seed of stability set k: sets of kEngineSeeds consecutive seeds from 1, disjoint.
+inline unsigned seed_set_start(unsigned k) {
+    return 1 + kEngineSeeds * k;
+}
+
 // The scene file with `edit` applied to its JSON, the engine's kEngineSeeds-seed estimate, z-tested
 // against `reference` as `crosscheck check` tests it; the summary is printed, for the docs'
 // figures.

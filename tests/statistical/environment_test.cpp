@@ -41,8 +41,9 @@ ZTestResult test_scene(const std::function<void(json&)>& edit, unsigned seed) {
 
 TEST(EnvironmentStatistics, TrueScenePassesFor20SeedSets) {
     for (unsigned k = 0; k < 20; ++k) {
-        const ZTestResult r = test_scene({}, 1 + kEngineSeeds * k);
-        EXPECT_TRUE(r.pass()) << "seed " << 1 + kEngineSeeds * k << ": " << r.summary();
+        const unsigned seed = seed_set_start(k);
+        const ZTestResult r = test_scene({}, seed);
+        EXPECT_TRUE(r.pass()) << "seed " << seed << ": " << r.summary();
     }
 }
 

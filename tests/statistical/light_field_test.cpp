@@ -48,8 +48,9 @@ void scale_table(json& j, double f) {
 
 TEST(LightFieldStatistics, TrueScenePassesFor10SeedSets) {
     for (unsigned k = 0; k < 10; ++k) {
-        const ZTestResult r = test_scene({}, 1 + kEngineSeeds * k);
-        EXPECT_TRUE(r.pass()) << "seed " << 1 + kEngineSeeds * k << ": " << r.summary();
+        const unsigned seed = seed_set_start(k);
+        const ZTestResult r = test_scene({}, seed);
+        EXPECT_TRUE(r.pass()) << "seed " << seed << ": " << r.summary();
     }
 }
 
